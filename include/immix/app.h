@@ -1,0 +1,21 @@
+#ifndef IMMIX_APP_H
+#define IMMIX_APP_H
+/*
+   Commands of bin/immix.  Each reads its options (SetFromOptions of every object it
+   owns), rejects unknown options, computes, and writes one TSV table (-o FILE or stdout).
+*/
+#include <petscsys.h>
+#include <immix/mixture.h>
+#include <immix/table.h>
+
+PetscErrorCode ImmixCommandHCS(void);
+PetscErrorCode ImmixCommandTransport(void);
+PetscErrorCode ImmixCommandDSMC(void);
+PetscErrorCode ImmixCommandSpectrum(void);
+
+/* shared by the commands: -o FILE */
+PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
+/* comment lines every table carries: command line, mixture, units */
+PetscErrorCode ImmixAppTableHeader(ImmixTable, const char command[], const ImmixMixture *);
+
+#endif

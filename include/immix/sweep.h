@@ -1,0 +1,24 @@
+#ifndef IMMIX_SWEEP_H
+#define IMMIX_SWEEP_H
+/*
+   A sweep over one mixture parameter (options -sweep NAME -sweep_min A -sweep_max B
+   -sweep_n N -sweep_log).  NAME is mu, x1, alpha (all three), alpha11, alpha22 or alpha12.
+   Without -sweep the "sweep" is the single point given by the mixture options.
+*/
+#include <immix/mixture.h>
+
+typedef struct {
+  PetscBool active;
+  char      param[32];
+  PetscReal min, max;
+  PetscInt  n;
+  PetscBool log;
+} ImmixSweep;
+
+PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *);
+PetscErrorCode ImmixSweepGetSize(const ImmixSweep *, PetscInt *);
+/* the k-th point: a copy of base with the swept parameter set (and ImmixMixtureSetUp called) */
+PetscErrorCode ImmixSweepGetPoint(const ImmixSweep *, const ImmixMixture *base, PetscInt k, ImmixMixture *out);
+PetscErrorCode ImmixSweepComment(const ImmixSweep *, char buf[], size_t len);
+
+#endif

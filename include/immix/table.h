@@ -1,0 +1,29 @@
+#ifndef IMMIX_TABLE_H
+#define IMMIX_TABLE_H
+/*
+   TSV output tables.  Format: comment lines beginning with '#' (parameters, units,
+   warnings), one header line of column names, then one line per row.  Reals are
+   written with 12 significant digits; +-inf is written "inf"/"-inf".  A NaN is refused
+   (an error): modules must flag a quantity that does not exist instead of printing it.
+   Rows are buffered and written only by ImmixTableWrite(), so an error never leaves a
+   partial table.
+*/
+#include <petscsys.h>
+
+typedef struct _p_ImmixTable *ImmixTable;
+
+PetscErrorCode ImmixTableCreate(ImmixTable *);
+PetscErrorCode ImmixTableDestroy(ImmixTable *);
+PetscErrorCode ImmixTableAddComment(ImmixTable, const char fmt[], ...);
+/* declare a column; unit text goes into the header comments ("# name: unit") */
+PetscErrorCode ImmixTableAddColumn(ImmixTable, const char name[], const char unit[]);
+PetscErrorCode ImmixTableBeginRow(ImmixTable);
+PetscErrorCode ImmixTableSetReal(ImmixTable, const char name[], PetscReal);
+PetscErrorCode ImmixTableSetInt(ImmixTable, const char name[], PetscInt);
+PetscErrorCode ImmixTableSetString(ImmixTable, const char name[], const char value[]);
+PetscErrorCode ImmixTableEndRow(ImmixTable);
+PetscErrorCode ImmixTableGetNumRows(ImmixTable, PetscInt *);
+/* write to file name, or to stdout when name is NULL or empty or "-" (rank 0 only) */
+PetscErrorCode ImmixTableWrite(ImmixTable, const char name[]);
+
+#endif

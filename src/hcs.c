@@ -1,0 +1,2 @@
+/* placeholder until the HCS module lands */
+#include <immix/hcs.h>
