@@ -1,0 +1,326 @@
+/*
+   Collisional moment engine (see include/immix/moments.h).
+
+   psi(V1') with V1' = V1 - a s sigma, s = sigma.g, g = V1 - V2:
+     prod_k (V1_k - a s sigma_k)^e_k
+       = sum_{m <= e} prod_k C(e_k, m_k) V1_k^(e_k - m_k) (-a)^(m_k) sigma_k^(m_k)  s^M,
+     s^M = sum_{|r| = M} M!/prod r_l!  prod_l sigma_l^(r_l) g_l^(r_l),
+     g_l^(r_l) = sum_{q_l <= r_l} C(r_l, q_l) V1_l^(r_l - q_l) (-V2_l)^(q_l).
+   The m = 0 term is psi(V1) itself and cancels the loss term exactly, so it is skipped.
+*/
+#include <immix/moments.h>
+#include <stdint.h>
+#include <stdlib.h>
+
+static PetscReal Binomial(PetscInt n, PetscInt k)
+{
+  PetscReal r = 1;
+  if (k < 0 || k > n) return 0;
+  for (PetscInt i = 1; i <= k; i++) r = r * (PetscReal)(n - k + i) / (PetscReal)i;
+  return r;
+}
+
+static PetscReal DoubleFactorialOdd(PetscInt n) /* n!! for odd n >= -1 */
+{
+  PetscReal r = 1;
+  for (PetscInt i = n; i > 1; i -= 2) r *= (PetscReal)i;
+  return r;
+}
+
+PetscErrorCode ImmixSphereAverage(PetscInt d, const PetscInt k[], PetscReal *avg)
+{
+  PetscInt  J   = 0;
+  PetscReal num = 1, den = 1;
+
+  PetscFunctionBegin;
+  *avg = 0;
+  for (PetscInt i = 0; i < d; i++) {
+    if (k[i] % 2) PetscFunctionReturn(0);
+    num *= DoubleFactorialOdd(k[i] - 1);
+    J += k[i] / 2;
+  }
+  for (PetscInt i = 0; i < J; i++) den *= (PetscReal)(d + 2 * i);
+  *avg = num / den;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixIsotropicWeight(PetscInt d, const PetscInt e[], PetscReal *w)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixSphereAverage(d, e, w)); /* <V^e> = <|V|^|e|> avg_sigma sigma^e */
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixBilinearDestroy(ImmixBilinear *B)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(B->coef));
+  PetscCall(PetscFree(B->b));
+  PetscCall(PetscFree(B->c));
+  B->nterms = B->maxterms = 0;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode BilinearAdd(ImmixBilinear *B, PetscReal coef, const PetscInt b[], const PetscInt c[])
+{
+  PetscInt d = B->d;
+
+  PetscFunctionBegin;
+  if (B->nterms == B->maxterms) {
+    B->maxterms = PetscMax(64, 2 * B->maxterms);
+    PetscCall(PetscRealloc(sizeof(PetscReal) * B->maxterms, &B->coef));
+    PetscCall(PetscRealloc(sizeof(PetscInt) * B->maxterms * d, &B->b));
+    PetscCall(PetscRealloc(sizeof(PetscInt) * B->maxterms * d, &B->c));
+  }
+  B->coef[B->nterms] = coef;
+  for (PetscInt k = 0; k < d; k++) {
+    B->b[B->nterms * d + k] = b[k];
+    B->c[B->nterms * d + k] = c[k];
+  }
+  B->nterms++;
+  PetscFunctionReturn(0);
+}
+
+/* pack (b, c) into a key; exponents < 16 each, d <= 8 */
+static uint64_t TermKey(PetscInt d, const PetscInt b[], const PetscInt c[])
+{
+  uint64_t key = 0;
+  for (PetscInt k = 0; k < d; k++) key = (key << 4) | (uint64_t)b[k];
+  for (PetscInt k = 0; k < d; k++) key = (key << 4) | (uint64_t)c[k];
+  return key;
+}
+
+typedef struct {
+  uint64_t key;
+  PetscInt index;
+} KeyIndex;
+
+static int CompareKey(const void *x, const void *y)
+{
+  const KeyIndex *p = (const KeyIndex *)x, *q = (const KeyIndex *)y;
+  return p->key < q->key ? -1 : (p->key > q->key ? 1 : (p->index < q->index ? -1 : 1));
+}
+
+/* merge equal monomials, drop exact zeros */
+static PetscErrorCode BilinearCompress(ImmixBilinear *B)
+{
+  PetscInt      d = B->d, n = B->nterms;
+  KeyIndex     *ki;
+  ImmixBilinear C = {0};
+
+  PetscFunctionBegin;
+  C.d = d;
+  PetscCall(PetscMalloc1(n, &ki));
+  for (PetscInt t = 0; t < n; t++) {
+    ki[t].key   = TermKey(d, &B->b[t * d], &B->c[t * d]);
+    ki[t].index = t;
+  }
+  qsort(ki, (size_t)n, sizeof(KeyIndex), CompareKey);
+  for (PetscInt s = 0; s < n;) {
+    PetscInt  t   = s;
+    PetscReal sum = 0;
+    while (t < n && ki[t].key == ki[s].key) sum += B->coef[ki[t++].index];
+    if (sum != 0) PetscCall(BilinearAdd(&C, sum, &B->b[ki[s].index * d], &B->c[ki[s].index * d]));
+    s = t;
+  }
+  PetscCall(PetscFree(ki));
+  PetscCall(ImmixBilinearDestroy(B));
+  *B = C;
+  PetscFunctionReturn(0);
+}
+
+/* odometer over 0 <= v[k] <= hi[k]; returns PETSC_FALSE after the last vector */
+static PetscBool NextBounded(PetscInt d, const PetscInt hi[], PetscInt v[])
+{
+  for (PetscInt k = 0; k < d; k++) {
+    if (v[k] < hi[k]) {
+      v[k]++;
+      return PETSC_TRUE;
+    }
+    v[k] = 0;
+  }
+  return PETSC_FALSE;
+}
+
+/* odometer over compositions r of M into d nonnegative parts */
+static PetscBool NextComposition(PetscInt d, PetscInt M, PetscInt r[])
+{
+  PetscInt hi[IMMIX_MAXD];
+  for (PetscInt k = 0; k < d; k++) hi[k] = M;
+  for (;;) {
+    PetscInt s = 0;
+    if (!NextBounded(d, hi, r)) return PETSC_FALSE;
+    for (PetscInt k = 0; k < d; k++) s += r[k];
+    if (s == M) return PETSC_TRUE;
+  }
+}
+
+PetscErrorCode ImmixCollisionMomentMonomial(PetscInt d, PetscReal a, const PetscInt e[], ImmixBilinear *B)
+{
+  PetscInt m[IMMIX_MAXD] = {0}, r[IMMIX_MAXD], q[IMMIX_MAXD], sig[IMMIX_MAXD], b[IMMIX_MAXD], deg = 0;
+
+  PetscFunctionBegin;
+  PetscCheck(d >= 1 && d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "moment engine supports 1 <= d <= %d", IMMIX_MAXD);
+  for (PetscInt k = 0; k < d; k++) deg += e[k];
+  PetscCheck(deg < 16, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "moment engine supports degree < 16");
+  PetscCall(PetscMemzero(B, sizeof(*B)));
+  B->d = d;
+  while (NextBounded(d, e, m)) { /* skips m = 0 */
+    PetscInt  M  = 0;
+    PetscReal c1 = 1;
+    for (PetscInt k = 0; k < d; k++) {
+      M += m[k];
+      c1 *= Binomial(e[k], m[k]);
+    }
+    c1 *= PetscPowRealInt(-a, M);
+    for (PetscInt k = 0; k < d; k++) r[k] = 0;
+    r[0] = M; /* first composition: then iterate (NextComposition visits all others) */
+    do {
+      PetscReal multinom = 1, avg;
+      PetscInt  rest     = M;
+      for (PetscInt k = 0; k < d; k++) {
+        multinom *= Binomial(rest, r[k]);
+        rest -= r[k];
+        sig[k] = m[k] + r[k];
+      }
+      PetscCall(ImmixSphereAverage(d, sig, &avg));
+      if (avg == 0) continue;
+      for (PetscInt k = 0; k < d; k++) q[k] = 0;
+      do {
+        PetscReal c3 = 1;
+        for (PetscInt k = 0; k < d; k++) {
+          c3 *= Binomial(r[k], q[k]) * ((q[k] % 2) ? -1.0 : 1.0);
+          b[k] = e[k] - m[k] + r[k] - q[k];
+        }
+        PetscCall(BilinearAdd(B, c1 * multinom * avg * c3, b, q));
+      } while (NextBounded(d, r, q));
+    } while (NextComposition(d, M, r));
+  }
+  PetscCall(BilinearCompress(B));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCollisionMomentIsotropic(PetscInt d, PetscReal a, PetscInt n, PetscReal C[])
+{
+  PetscInt      e[IMMIX_MAXD] = {0};
+  PetscReal     we;
+  ImmixBilinear B;
+
+  PetscFunctionBegin;
+  e[0] = 2 * n;
+  PetscCall(ImmixIsotropicWeight(d, e, &we));
+  PetscCall(ImmixCollisionMomentMonomial(d, a, e, &B));
+  for (PetscInt k = 0; k <= n; k++) C[k] = 0;
+  for (PetscInt t = 0; t < B.nterms; t++) {
+    PetscReal wb, wc;
+    PetscInt  nb = 0;
+    PetscCall(ImmixIsotropicWeight(d, &B.b[t * d], &wb));
+    PetscCall(ImmixIsotropicWeight(d, &B.c[t * d], &wc));
+    for (PetscInt k = 0; k < d; k++) nb += B.b[t * d + k];
+    if (wb * wc != 0) C[nb / 2] += B.coef[t] * wb * wc / we;
+  }
+  PetscCall(ImmixBilinearDestroy(&B));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHarmonic(PetscInt d, PetscInt ell, PetscInt *nmono, PetscReal coef[], PetscInt exps[])
+{
+  PetscFunctionBegin;
+  PetscCheck(ell >= 0 && ell < 16, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "harmonic degree %" PetscInt_FMT " out of range", ell);
+  PetscCheck(ell <= 1 || d >= 2, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "harmonic degree %" PetscInt_FMT " needs d >= 2", ell);
+  *nmono = 0;
+  if (ell == 2) { /* V_1 V_2 */
+    for (PetscInt k = 0; k < d; k++) exps[k] = 0;
+    exps[0] = exps[1] = 1;
+    coef[0]           = 1;
+    *nmono            = 1;
+    PetscFunctionReturn(0);
+  }
+  /* Re (V_1 + i V_2)^ell = sum_{j even} C(ell, j) (-1)^(j/2) V_1^(ell-j) V_2^j; ell = 0, 1 give 1, V_1 */
+  for (PetscInt j = 0; j <= ell; j += 2) {
+    PetscInt *x = &exps[(*nmono) * d];
+    for (PetscInt k = 0; k < d; k++) x[k] = 0;
+    x[0]            = ell - j;
+    if (d > 1) x[1] = j;
+    coef[*nmono]    = Binomial(ell, j) * ((j / 2) % 2 ? -1.0 : 1.0);
+    (*nmono)++;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* <V^b>^(1) for a perturbation Y(V) phi(|V|), divided by <Y V^(2k)>^(1) with |b| = ell + 2k */
+static PetscErrorCode PerturbationWeight(PetscInt d, PetscInt ny, const PetscReal yc[], const PetscInt ye[], PetscReal norm, const PetscInt b[], PetscReal *w)
+{
+  PetscInt s[IMMIX_MAXD];
+
+  PetscFunctionBegin;
+  *w = 0;
+  for (PetscInt t = 0; t < ny; t++) {
+    PetscReal wt;
+    for (PetscInt k = 0; k < d; k++) s[k] = b[k] + ye[t * d + k];
+    PetscCall(ImmixSphereAverage(d, s, &wt));
+    *w += yc[t] * wt;
+  }
+  *w /= norm;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCollisionMomentLinear(PetscInt d, PetscReal a, PetscInt ell, PetscInt n, const PetscReal iso_i[], const PetscReal iso_j[], PetscReal P[], PetscReal Q[])
+{
+  PetscInt  ny, ye[16 * IMMIX_MAXD], t[IMMIX_MAXD] = {0}, hi[IMMIX_MAXD], e[IMMIX_MAXD], s[IMMIX_MAXD];
+  PetscReal yc[16], norm = 0;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixHarmonic(d, ell, &ny, yc, ye));
+  for (PetscInt u = 0; u < ny; u++) /* norm = avg_sigma Y^2 */
+    for (PetscInt v = 0; v < ny; v++) {
+      PetscReal w;
+      for (PetscInt k = 0; k < d; k++) s[k] = ye[u * d + k] + ye[v * d + k];
+      PetscCall(ImmixSphereAverage(d, s, &w));
+      norm += yc[u] * yc[v] * w;
+    }
+  for (PetscInt k = 0; k <= n; k++) P[k] = Q[k] = 0;
+  for (PetscInt k = 0; k < d; k++) hi[k] = n;
+  /* target Y V^(2n) = sum_u y_u V^(ye_u) sum_{|t| = n} n!/prod t_k! V^(2t) */
+  do {
+    PetscInt  tn = 0;
+    PetscReal multinom = 1;
+    for (PetscInt k = 0; k < d; k++) tn += t[k];
+    if (tn != n) continue;
+    {
+      PetscInt rest = n;
+      for (PetscInt k = 0; k < d; k++) {
+        multinom *= Binomial(rest, t[k]);
+        rest -= t[k];
+      }
+    }
+    for (PetscInt u = 0; u < ny; u++) {
+      ImmixBilinear B;
+      for (PetscInt k = 0; k < d; k++) e[k] = ye[u * d + k] + 2 * t[k];
+      PetscCall(ImmixCollisionMomentMonomial(d, a, e, &B));
+      for (PetscInt term = 0; term < B.nterms; term++) {
+        const PetscInt *b = &B.b[term * d], *c = &B.c[term * d];
+        PetscInt        nb = 0, nc = 0;
+        PetscReal       w1, w0, cf = multinom * yc[u] * B.coef[term];
+        for (PetscInt k = 0; k < d; k++) {
+          nb += b[k];
+          nc += c[k];
+        }
+        /* species i perturbed, species j isotropic */
+        if (nb >= ell && (nb - ell) % 2 == 0 && nc % 2 == 0) {
+          PetscCall(PerturbationWeight(d, ny, yc, ye, norm, b, &w1));
+          PetscCall(ImmixIsotropicWeight(d, c, &w0));
+          P[(nb - ell) / 2] += cf * w1 * w0 * iso_j[nc / 2];
+        }
+        /* species j perturbed, species i isotropic */
+        if (nc >= ell && (nc - ell) % 2 == 0 && nb % 2 == 0) {
+          PetscCall(PerturbationWeight(d, ny, yc, ye, norm, c, &w1));
+          PetscCall(ImmixIsotropicWeight(d, b, &w0));
+          Q[(nc - ell) / 2] += cf * w1 * w0 * iso_i[nb / 2];
+        }
+      }
+      PetscCall(ImmixBilinearDestroy(&B));
+    }
+  } while (NextBounded(d, hi, t));
+  PetscFunctionReturn(0);
+}
