@@ -8,6 +8,10 @@
    particle of species i with particles of species j is omega_ij = x_j nu (eq. 2.21).
 */
 #include <petscsys.h>
+#include <math.h>
+
+/* IEEE infinity: marks a quantity that diverges (PETSC_INFINITY is only a large finite number) */
+#define IMMIX_INF ((PetscReal)INFINITY)
 
 typedef struct {
   /* parameters */
