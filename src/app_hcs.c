@@ -26,6 +26,7 @@ static PetscErrorCode HCSOptionsSetFromOptions(HCSOptions *o)
   o->relax_n       = 101;
   o->near          = 0.01;
   o->M0_set        = PETSC_FALSE;
+  o->M0[0] = o->M0[1] = 0;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "immix hcs: homogeneous cooling state", NULL);
   PetscCall(PetscOptionsBool("-relax", "Instead of the steady state, print Lambda4(tau) of eq. 3.18 at the base state point", NULL, o->relax, &o->relax, NULL));
   PetscCall(ImmixOptionsRealMacro("-relax_tau_max", "Last tau of the relaxation table", 0.0, PETSC_TRUE, PETSC_MAX_REAL, &o->relax_tau_max, NULL));
@@ -54,7 +55,7 @@ static PetscErrorCode AddColumns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "Lambda4_1", "<v^4>_1/(n v0^4), v0^2 = 2T/mbar; inf: no steady value (xi >= 0)"));
   PetscCall(ImmixTableAddColumn(t, "Lambda4_2", "<v^4>_2/(n v0^4); inf: no steady value (xi >= 0)"));
   PetscCall(ImmixTableAddColumn(t, "xi", "largest eigenvalue of the fourth-degree matrix L (eq. 3.20), units nu"));
-  PetscCall(ImmixTableAddColumn(t, "fourth", "steady: Lambda4 tend to steady values; diverges: xi >= 0"));
+  PetscCall(ImmixTableAddColumn(t, "fourth", "steady: Lambda4 tend to steady values; diverges: xi >= 0; impurity_diverges (tracer only): gas moment steady, impurity <V^4> grows"));
   PetscCall(ImmixTableAddColumn(t, "phase", "tracer-limit phase at this mass ratio: ordered iff lambda1^(0) > lambda2^(0)"));
   PetscCall(ImmixTableAddColumn(t, "mu_minus", "critical mass ratio mu_HCS^(-) (eq. 3.21; <= 0: no light-impurity ordered phase)"));
   PetscCall(ImmixTableAddColumn(t, "mu_plus", "critical mass ratio mu_HCS^(+) (eq. 3.21)"));
@@ -81,7 +82,7 @@ static PetscErrorCode AddRow(ImmixTable t, const ImmixMixture *mix, const ImmixH
   PetscCall(ImmixTableSetReal(t, "Lambda4_1", h->Lambda4[0]));
   PetscCall(ImmixTableSetReal(t, "Lambda4_2", h->Lambda4[1]));
   PetscCall(ImmixTableSetReal(t, "xi", h->xi));
-  PetscCall(ImmixTableSetString(t, "fourth", h->fourth_exists ? "steady" : "diverges"));
+  PetscCall(ImmixTableSetString(t, "fourth", h->fourth_exists ? "steady" : (h->Lambda4_gas_steady ? "impurity_diverges" : "diverges")));
   PetscCall(ImmixTableSetString(t, "phase", h->ordered ? "ordered" : "disordered"));
   PetscCall(ImmixTableSetReal(t, "mu_minus", h->mu_minus));
   PetscCall(ImmixTableSetReal(t, "mu_plus", h->mu_plus));

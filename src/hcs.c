@@ -117,7 +117,8 @@ static PetscErrorCode SolveFourthDegree(const ImmixMixture *mix, ImmixHCS *h)
   h->L[0][1] = mix->x[0] * C[0][1][0];
   h->L[1][0] = mix->x[1] * C[1][0][0];
   DominantEigen((const PetscReal(*)[2])h->L, &h->xi, &ratio, &first);
-  h->fourth_exists = h->xi < 0 ? PETSC_TRUE : PETSC_FALSE;
+  h->fourth_exists      = h->xi < 0 ? PETSC_TRUE : PETSC_FALSE;
+  h->Lambda4_gas_steady = h->fourth_exists;
   det              = h->L[0][0] * h->L[1][1] - h->L[0][1] * h->L[1][0];
   if (h->fourth_exists && det != 0) { /* M(inf) = -L^{-1} D */
     h->Lambda4[0] = -(h->L[1][1] * h->D[0] - h->L[0][1] * h->D[1]) / det;
@@ -186,10 +187,15 @@ PetscErrorCode ImmixHCSTracer(const ImmixMixture *mix, ImmixHCS *h)
   om22 = -2 * h->lambda - nu22;
   h->xi = 0.5 * (om11 + om22 + PetscAbsReal(om11 - om22)); /* eq. 3.24 */
   h->fourth_exists = h->xi < 0 ? PETSC_TRUE : PETSC_FALSE;
-  if (h->fourth_exists) {
-    h->Lambda4[0] = 0;
-    h->Lambda4[1] = 0.25 * d * (d + 2) * mu12 * mu12 * (3 * a22 * a22 - 6 * a22 + 4 * d - 1) / (6 * a22 - 3 * a22 * a22 + 4 * d - 7); /* eq. 3.26 */
-  } else h->Lambda4[0] = h->Lambda4[1] = IMMIX_INF;
+  /* At x1 = 0 the limits x1 -> 0 and tau -> inf do not commute: the impurities feed the
+     gas's fourth moment through L21 Lambda4^(1), with Lambda4^(1) = O(x1 exp(omega11 tau))
+     in the disordered phase.  Taking x1 -> 0 first, the gas moment is steady whenever
+     omega22 < 0 (eq. 3.26), and the impurity moment Lambda4^(1) -> 0 if omega11 < 0 while
+     <V^4>_1 grows without bound if omega11 > 0 (reported as inf).  In the ordered phase
+     Lambda4^(1) = O(1/x1) and both diverge (sect. 3.1, fig. 4). */
+  h->Lambda4_gas_steady = (!h->ordered && om22 < 0) ? PETSC_TRUE : PETSC_FALSE;
+  h->Lambda4[1]         = h->Lambda4_gas_steady ? 0.25 * d * (d + 2) * mu12 * mu12 * (3 * a22 * a22 - 6 * a22 + 4 * d - 1) / (6 * a22 - 3 * a22 * a22 + 4 * d - 7) : IMMIX_INF; /* eq. 3.26 */
+  h->Lambda4[0]         = (h->Lambda4_gas_steady && om11 < 0) ? 0 : IMMIX_INF;
   (void)a11;
   PetscFunctionReturn(0);
 }

@@ -19,7 +19,17 @@ PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *s)
   PetscCall(ImmixOptionsRealMacro("-sweep_max", "Last value of the swept parameter", -PETSC_MAX_REAL, PETSC_FALSE, PETSC_MAX_REAL, &s->max, NULL));
   PetscCall(ImmixOptionsIntMacro("-sweep_n", "Number of sweep points", 1, 10000000, &s->n, NULL));
   PetscCall(PetscOptionsBool("-sweep_log", "Logarithmic spacing", NULL, s->log, &s->log, &set));
+  {
+    PetscInt wseries = 0;
+    PetscCall(PetscOptionsEList("-series", "Second parameter: repeat the sweep for each of -series_values", NULL, names, 6, names[0], &wseries, &s->series));
+    PetscCall(PetscStrncpy(s->series_param, names[wseries], sizeof(s->series_param)));
+  }
+  s->nseries = 64;
+  PetscCall(PetscOptionsRealArray("-series_values", "Comma-separated values of the -series parameter", NULL, s->series_values, &s->nseries, &set));
+  if (!set) s->nseries = 0;
   PetscOptionsEnd();
+  PetscCheck(!s->series || s->nseries > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series needs -series_values v1,v2,...");
+  PetscCheck(s->series || !s->nseries, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series_values needs -series NAME");
   PetscCall(PetscStrncpy(s->param, names[which], sizeof(s->param)));
   if (s->log) PetscCheck(s->min > 0 && s->max > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -sweep_log needs -sweep_min > 0 and -sweep_max > 0 (got %g, %g)", (double)s->min, (double)s->max);
   PetscFunctionReturn(0);
@@ -28,7 +38,7 @@ PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *s)
 PetscErrorCode ImmixSweepGetSize(const ImmixSweep *s, PetscInt *n)
 {
   PetscFunctionBegin;
-  *n = s->active ? s->n : 1;
+  *n = (s->active ? s->n : 1) * (s->series ? s->nseries : 1);
   PetscFunctionReturn(0);
 }
 
@@ -38,6 +48,11 @@ PetscErrorCode ImmixSweepGetPoint(const ImmixSweep *s, const ImmixMixture *base,
 
   PetscFunctionBegin;
   *out = *base;
+  if (s->series) {
+    PetscInt per = s->active ? s->n : 1;
+    PetscCall(ImmixMixtureSetParameter(out, s->series_param, s->series_values[k / per]));
+    k = k % per;
+  }
   if (!s->active) PetscFunctionReturn(0);
   t = s->n > 1 ? (PetscReal)k / (PetscReal)(s->n - 1) : 0.0;
   v = s->log ? PetscExpReal(PetscLogReal(s->min) + t * (PetscLogReal(s->max) - PetscLogReal(s->min))) : s->min + t * (s->max - s->min);
@@ -51,5 +66,10 @@ PetscErrorCode ImmixSweepComment(const ImmixSweep *s, char buf[], size_t len)
   PetscFunctionBegin;
   if (!s->active) PetscCall(PetscSNPrintf(buf, len, "single state point (no -sweep)"));
   else PetscCall(PetscSNPrintf(buf, len, "sweep of %s from %.12g to %.12g, %" PetscInt_FMT " points, %s spacing", s->param, (double)s->min, (double)s->max, s->n, s->log ? "logarithmic" : "linear"));
+  if (s->series) {
+    size_t l;
+    PetscCall(PetscStrlen(buf, &l));
+    PetscCall(PetscSNPrintf(buf + l, len - l, "; repeated for %" PetscInt_FMT " values of %s", s->nseries, s->series_param));
+  }
   PetscFunctionReturn(0);
 }

@@ -18,6 +18,7 @@ typedef struct {
   PetscReal xi;          /* largest eigenvalue of L (eq. 3.20)                        */
   PetscBool fourth_exists; /* xi < 0: steady Lambda4 exist                           */
   PetscReal Lambda4[2];  /* steady Lambda4^(i) = -L^{-1} D; inf when !fourth_exists   */
+  PetscBool Lambda4_gas_steady; /* tracer limit: the gas moment is steady (x1 -> 0 first) */
   /* tracer limit (also filled by ImmixHCSCompute from the closed forms) */
   PetscReal lambda0[2];  /* lambda_1^(0) (eq. 3.21.1), lambda_2^(0) (eq. 3.20.1)       */
   PetscReal mu_minus, mu_plus; /* critical mass ratios, eq. 3.21 (mu_minus may be <= 0) */

@@ -4,6 +4,8 @@
    A sweep over one mixture parameter (options -sweep NAME -sweep_min A -sweep_max B
    -sweep_n N -sweep_log).  NAME is mu, x1, alpha (all three), alpha11, alpha22 or alpha12.
    Without -sweep the "sweep" is the single point given by the mixture options.
+   A series (-series NAME -series_values v1,v2,...) repeats the sweep for each value of a
+   second parameter: one option file then holds every curve of a figure.
 */
 #include <immix/mixture.h>
 
@@ -13,6 +15,10 @@ typedef struct {
   PetscReal min, max;
   PetscInt  n;
   PetscBool log;
+  PetscBool series;
+  char      series_param[32];
+  PetscInt  nseries;
+  PetscReal series_values[64];
 } ImmixSweep;
 
 PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *);

@@ -1,0 +1,29 @@
+#!/bin/sh
+# make run: every option file under options/paper/ (its first line "# command: NAME"
+# names the immix command), tables into results/, then every figure script under
+# scripts/plots/ into results/*.png.  RESULTS=dir overrides the folder.
+cd "$(dirname "$0")/.." || exit 1
+out=${RESULTS:-results}
+mkdir -p "$out"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+status=0
+for f in options/paper/*.opts; do
+  name=$(basename "$f" .opts)
+  cmd=$(sed -n '1s/^# command: *//p' "$f")
+  [ -n "$cmd" ] || { echo "skip $f: first line must be '# command: NAME'"; continue; }
+  start=$(date +%s)
+  if bin/immix "$cmd" -options_file "$f" -o "$out/$name.tsv" 2> "$out/$name.log"; then
+    echo "  $out/$name.tsv  ($cmd, $(( $(date +%s) - start )) s)"
+  else
+    echo "FAILED: bin/immix $cmd -options_file $f  (see $out/$name.log)"; status=1
+  fi
+done
+for g in scripts/plots/fig*.gp scripts/plots/spectrum*.gp; do
+  [ -e "$g" ] || continue
+  if gnuplot -e "dir='$out'" "$g" 2> "$out/$(basename "$g" .gp)-plot.log"; then :; else
+    echo "FAILED: gnuplot $g (see $out/$(basename "$g" .gp)-plot.log)"; status=1
+  fi
+done
+echo "immix: results in $out/:"
+ls "$out"/*.png 2>/dev/null | sed 's/^/  /'
+exit $status
