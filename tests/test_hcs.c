@@ -165,6 +165,44 @@ static void TestXiOrdered(ImmixMixture m)
   CheckClose(name, h.xi, 3 * pow(1 + b, 2) * pow(3 - b, 2) / (16 * D * (D + 2)), 1e-12, 0);
 }
 
+/* Correction 3 of README: xi > 0 inside the disordered phase near mu_pm (fig. 3 system) */
+static double TracerXi(double lnmu, void *ctx)
+{
+  ImmixMixture m = *(ImmixMixture *)ctx;
+  ImmixHCS     h;
+  m.mu = exp(lnmu);
+  ImmixMixtureSetUp(&m);
+  ImmixHCSTracer(&m, &h);
+  return h.xi;
+}
+
+static void TestDisorderedFourthDivergence(void)
+{
+  ImmixMixture      m = Mix(2, 9.0, 1e-9, 0.9, 0.6, 0.9), t = Mix(2, 1, 0, 0.9, 0.6, 0.9);
+  ImmixHCS          h, ht;
+  gsl_function      F = {TracerXi, &t};
+  gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  double            lo[2] = {0.045, 7.5}, hi[2] = {0.08, 9.8};
+  ImmixHCSCompute(&m, &h);
+  ImmixHCSTracer(&m, &ht);
+  CheckTrue("mu = 9 (fig 3 system) is disordered in the tracer limit", !ht.ordered);
+  CheckTrue("mu = 9, x1 = 1e-9: xi > 0 (finite x1) although disordered", h.xi > 0);
+  CheckClose("mu = 9: finite-x1 xi -> tracer xi = omega_4|0^(11)", h.xi, ht.xi, 1e-5, 0);
+  for (int k = 0; k < 2; k++) {
+    char   name[128];
+    double r = 0;
+    gsl_root_fsolver_set(s, &F, log(lo[k]), log(hi[k]));
+    for (int it = 0; it < 100; it++) {
+      gsl_root_fsolver_iterate(s);
+      r = gsl_root_fsolver_root(s);
+      if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0, 1e-12) == GSL_SUCCESS) break;
+    }
+    PetscSNPrintf(name, sizeof(name), "fourth moments stop existing inside the disordered phase at mu = %.6f (between mu_- and mu_+)", exp(r));
+    CheckTrue(name, exp(r) > ht.mu_minus && exp(r) < ht.mu_plus);
+  }
+  gsl_root_fsolver_free(s);
+}
+
 static void TestEquivalentSpecies(PetscInt d, PetscReal alpha)
 {
   const PetscReal xs[] = {1e-9, 0.1, 0.5, 0.9, 1 - 1e-9};
@@ -275,6 +313,7 @@ int main(int argc, char **argv)
   TestXiOrdered(Mix(2, 0.02, 0, 0.9, 0.6, 0.9));
   TestXiOrdered(Mix(2, 20, 0, 0.9, 0.6, 0.9));
   TestXiOrdered(Mix(3, 30, 0, 0.8, 0.8, 0.8));
+  TestDisorderedFourthDivergence();
   TestEquivalentSpecies(3, 0.8);
   TestEquivalentSpecies(2, 0.5);
   TestElastic(3, 4, 0.3);
