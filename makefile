@@ -7,7 +7,7 @@
 # honoured when set (their lib/pkgconfig is searched first).
 
 PKGS      := PETSc SLEPc gsl
-DEB_PKGS  := petsc-dev slepc-dev libgsl-dev gnuplot-nox
+DEB_PKGS  := pkg-config petsc-dev slepc-dev libgsl-dev gnuplot-nox
 PKG_CONFIG_PATH := $(if $(PETSC_DIR),$(PETSC_DIR)/lib/pkgconfig:$(PETSC_DIR)/$(PETSC_ARCH)/lib/pkgconfig:)$(if $(SLEPC_DIR),$(SLEPC_DIR)/lib/pkgconfig:$(SLEPC_DIR)/$(PETSC_ARCH)/lib/pkgconfig:)$(PKG_CONFIG_PATH)
 export PKG_CONFIG_PATH
 HAVE_PKGS := $(shell pkg-config --exists $(PKGS) 2>/dev/null && echo yes)
@@ -39,7 +39,7 @@ deps:
 	@if ! pkg-config --exists $(PKGS) 2>/dev/null || ! command -v gnuplot >/dev/null 2>&1; then \
 	  echo "immix: installing $(DEB_PKGS) from Debian's archive"; \
 	  SUDO=; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
-	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q --no-install-recommends $(DEB_PKGS) openmpi-bin; \
+	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q $(DEB_PKGS) openmpi-bin; \
 	fi
 
 build: $(BIN) $(TEST_BIN) $(BENCH_BIN)

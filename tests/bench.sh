@@ -1,0 +1,12 @@
+#!/bin/sh
+# make bench: every benchmark program build/tests/bench_* prints its own measured numbers
+# and ratios (all measured in the same run, on this machine).
+cd "$(dirname "$0")/.." || exit 1
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+status=0
+for b in build/tests/bench_*; do
+  [ -x "$b" ] || continue
+  echo "== $(basename "$b")"
+  "$b" || status=1
+done
+exit $status
