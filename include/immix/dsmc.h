@@ -1,0 +1,110 @@
+#ifndef IMMIX_DSMC_H
+#define IMMIX_DSMC_H
+/*
+   Direct simulation Monte Carlo of the spatially homogeneous Boltzmann equation of a
+   binary inelastic Maxwell mixture (plain vanilla rates omega_ij = x_j nu, seed eq. 2.21).
+   The algorithm, the MSD/VACF relations to D/D0 and the error bars: docs/dsmc.md.
+
+   - N particles, N1 = round(x1 N) impurities (indices 0..N1-1 are species 1).
+   - Each collision picks a pair uniformly among all N particles (this realises
+     omega_ij = x_j nu) and advances tau by 2/N (N/2 pair collisions per unit tau).
+   - Collision rule (seed eq. 2.4, direct form):
+       v_i' = v_i - mu_ji (1+alpha_ij)(sigma.g) sigma,  v_j' = v_j + mu_ij (1+alpha_ij)(sigma.g) sigma
+     with sigma uniform on the unit sphere; energy change
+       Delta E = -(m_i m_j / (2 (m_i+m_j))) (1 - alpha_ij^2) (sigma.g)^2.
+   - Velocities are stored in arbitrary units u; the scaled velocity is c = u / v0_u with
+     v0 = sqrt(2T/mbar) measured from the total energy (zero total momentum).
+   - Random numbers: one gsl_rng (default taus2), 32-bit draws converted here.
+   One ImmixDSMC object is one replica; replicas, MPI and the table live in app_dsmc.c.
+*/
+#include <petscsys.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <immix/mixture.h>
+
+/* moments accumulated per sampling block (index into a block's moment record) */
+enum {
+  IMMIX_DSMC_M_T1,     /* sum of T1/T over impurity samples                  */
+  IMMIX_DSMC_M_T2,     /* sum of T2/T                                        */
+  IMMIX_DSMC_M_E1E,    /* sum of E1/E = N1 T1 / (N T)                        */
+  IMMIX_DSMC_M_L41,    /* sum of Lambda4^(1) = x1 <c^4>_1 (c = V/v0)         */
+  IMMIX_DSMC_M_NIMP,   /* number of impurity samples                          */
+  IMMIX_DSMC_M_L42,    /* sum of Lambda4^(2) = x2 <c^4>_2 over full samples   */
+  IMMIX_DSMC_M_NFULL,  /* number of full samples                              */
+  IMMIX_DSMC_M_LNE,    /* sum of ln(E(t+dt)/E(t)) between impurity samples    */
+  IMMIX_DSMC_M_DTAU,   /* the matching sum of dt (so lambda = LNE / DTAU)     */
+  IMMIX_DSMC_NMOM
+};
+
+typedef struct {
+  PetscInt      N;           /* number of particles                                       */
+  PetscReal     tau_equil;   /* equilibration length (tau)                                */
+  PetscReal     tau_sample;  /* sampling length (tau)                                     */
+  PetscReal     sample_dt;   /* interval of impurity samples (T1, Lambda4^(1))            */
+  PetscReal     full_dt;     /* interval of full samples (Lambda4^(2), O(N) each)         */
+  PetscReal     rescale_dt;  /* interval of rescaling and momentum removal                */
+  PetscReal     lag_max;     /* longest lag of MSD/VACF (tau)                             */
+  PetscInt      nlag;        /* number of lag steps in [0, lag_max]                       */
+  PetscInt      ntrack;      /* impurities whose displacement is followed (<= N1)          */
+  PetscInt      nblocks;     /* sampling blocks (batch means and relaxation check)        */
+  unsigned long seed;        /* base seed; replica r uses a hash of (seed, r)             */
+  char          rng[32];     /* GSL generator name: taus2 (default), taus113, mt19937     */
+} ImmixDSMCParams;
+
+typedef struct _p_ImmixDSMC *ImmixDSMC;
+
+PetscErrorCode ImmixDSMCParamsSetDefaults(ImmixDSMCParams *);
+/* number of impurities round(x1 N); the command refuses N1 < 1 */
+PetscInt       ImmixDSMCImpurities(const ImmixMixture *, PetscInt N);
+/* doubles in the result record of one replica (blocks x (moments + msd/vacf/count per lag)) */
+PetscInt       ImmixDSMCResultSize(const ImmixDSMCParams *);
+/* seed actually given to gsl_rng_set for replica r (a 64-bit mix of seed and r) */
+unsigned long  ImmixDSMCReplicaSeed(unsigned long seed, PetscInt replica);
+
+PetscErrorCode ImmixDSMCCreate(const ImmixMixture *, const ImmixDSMCParams *, PetscInt replica, ImmixDSMC *);
+PetscErrorCode ImmixDSMCDestroy(ImmixDSMC *);
+/* advance by at most maxcoll collisions (all events are placed by collision count, so how a run
+   is chopped into calls never changes its trajectory); *done when equilibration and sampling
+   are complete */
+PetscErrorCode ImmixDSMCRun(ImmixDSMC, uint64_t maxcoll, PetscBool *done);
+PetscErrorCode ImmixDSMCGetProgress(ImmixDSMC, uint64_t *ncoll, uint64_t *ntotal, PetscBool *sampling);
+/* copy the accumulated result record (ImmixDSMCResultSize doubles) */
+PetscErrorCode ImmixDSMCGetResult(ImmixDSMC, double res[]);
+/* binary state (everything needed to continue bit for bit) */
+PetscErrorCode ImmixDSMCSave(ImmixDSMC, FILE *);
+PetscErrorCode ImmixDSMCLoad(const ImmixMixture *, const ImmixDSMCParams *, FILE *, ImmixDSMC *);
+
+/* low level, for tests: one collision of particles i, j with direction sigma; returns the
+   energy change computed from the stored velocities (before - after, direct sums) and
+   the change of total momentum (max over components) */
+PetscErrorCode ImmixDSMCCollide(ImmixDSMC, PetscInt i, PetscInt j, const double sigma[], double *dE_direct, double *dE_formula, double *dP);
+PetscErrorCode ImmixDSMCGetTotals(ImmixDSMC, double *E, double P[], double *Pscale);
+/* time-critical loop without physics: draws the same random numbers and touches the same
+   memory (the bound of docs/dsmc.md); returns a checksum so it is not optimised away */
+PetscErrorCode ImmixDSMCBoundLoop(ImmixDSMC, uint64_t ncoll, double *checksum);
+
+/* statistics of a set of result records */
+typedef struct {
+  PetscInt  nunits;        /* replicas (R >= 2) or blocks of the single replica (R = 1)  */
+  PetscBool by_replicas;
+  PetscReal gamma, gamma_err, E1_E, E1_E_err, T1, T1_err, Lambda4[2], Lambda4_err[2];
+  PetscReal lambda, lambda_err;        /* measured cooling exponent d ln T / d tau        */
+  PetscReal D_msd, D_msd_err;          /* D/D0 from the mean-square displacement           */
+  PetscReal D_vacf, D_vacf_err;        /* D/D0 from the velocity autocorrelation           */
+  PetscReal drift_z;                   /* (second half - first half) of T1/T in sigma units */
+  PetscReal drift_L4_z;                /* same for Lambda4^(1)                             */
+  PetscBool have_D;                    /* MSD/VACF were sampled (ntrack >= 1)              */
+} ImmixDSMCStats;
+
+PetscErrorCode ImmixDSMCStatistics(const ImmixMixture *, const ImmixDSMCParams *, PetscInt nrep, const double *results, ImmixDSMCStats *);
+/* per-unit D/D0 estimators from one record's (or one block's) lag arrays */
+PetscErrorCode ImmixDSMCDiffusion(const ImmixMixture *, const ImmixDSMCParams *, const double msd[], const double vacf[], const double cnt[], double *D_msd, double *D_vacf);
+
+/* exact self-diffusion of the impurities at finite x1 (Boltzmann level, docs/dsmc.md):
+   D_self/D0 = (2 mu_21 / d) (T1/T) / (r + lambda/2), r = [x1 (1+alpha11)/2 + x2 mu_21 (1+alpha12)]/d;
+   needs lambda and p1* (seed eqs. 3.4, 3.7) */
+PetscReal ImmixDSMCSelfDiffusionTheory(const ImmixMixture *, PetscReal lambda, PetscReal p1);
+/* the impurity velocity correlation time 1/(r + lambda/2) */
+PetscReal ImmixDSMCCorrelationTime(const ImmixMixture *, PetscReal lambda);
+
+#endif

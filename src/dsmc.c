@@ -1,0 +1,799 @@
+/*
+   DSMC of the homogeneous binary inelastic Maxwell mixture (see include/immix/dsmc.h and
+   docs/dsmc.md for the algorithm and the derivations).
+
+   Time.  Collision number n (counting from 1) happens at tau_n = n h, h = 2/N: between
+   collisions nothing moves in velocity space (N/2 collisions per unit tau; the rate does
+   not depend on the velocities, seed eq. 2.21).
+
+   Scaled frame.  Velocities u are kept in arbitrary units; v0_u = sqrt(2 T_u / mbar),
+   T_u = 2E/(N d) with E = sum m u^2/2 (the total momentum is zero), and c = u/v0_u.  E is
+   updated at every collision by the exact Delta E of the collision, and recomputed (with
+   removal of the rounding-level total momentum and a rescaling to v0_u = 1) every
+   rescale_dt.
+
+   Displacements (units of the mean free path l = v0/nu, constant in the HCS): dr = c dtau.
+   For a particle whose u is constant on [tau_a, tau_b], Delta r = u Phi(tau_a, tau_b) with
+   Phi = int dtau / v0_u(tau).  E(tau) is treated as exponential between "events" (impurity
+   collisions, samples, rescales), where it is known:
+     Phi = (tau_b - tau_a) / v0_u(E_a) * expm1(y)/y,   y = ln(E_a/E_b)/2.
+*/
+#include <immix/dsmc.h>
+#include <gsl/gsl_rng.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_statistics_double.h>
+#include <gsl/gsl_fit.h>
+#include <math.h>
+#include <string.h>
+
+#if defined(__GNUC__)
+  #define DSMC_INLINE static inline __attribute__((always_inline))
+  #define DSMC_UNLIKELY(x) __builtin_expect(!!(x), 0)
+#else
+  #define DSMC_INLINE static inline
+  #define DSMC_UNLIKELY(x) (x)
+#endif
+
+#define DSMC_MAGIC   "IMMIX-DSMC-STATE-1"
+#define DSMC_NLAGREC(par) (IMMIX_DSMC_NMOM + 3 * ((par)->nlag + 1))
+
+struct _p_ImmixDSMC {
+  ImmixMixture    mix;      /* with x1 = N1/N                                  */
+  ImmixDSMCParams par;
+  PetscInt        replica;
+  PetscInt        N, N1, N2, d, st, ntrack;
+  double          h;        /* 2/N                                             */
+  double          A[4], B[4], K[4]; /* pair p = 2 s_i + s_j (0 = impurity)     */
+  double          m[2];
+  double         *u, *uraw; /* N*st velocities, 64-byte aligned                */
+  double         *r;        /* ntrack*d displacements                          */
+  double         *phil;     /* Phi at the last update of each tracked impurity  */
+  double         *hr, *hc;  /* ring buffers (nlag+1) x ntrack x d               */
+  uint64_t        nhist;    /* lag samples taken                               */
+  gsl_rng        *rng;
+  uint64_t        ncoll, nequil, ntotal;
+  uint64_t        every_imp, every_full, every_lag, every_resc;
+  double          E;                   /* tracked kinetic energy (u units)       */
+  double          Ea, phia;            /* Phi anchor                            */
+  uint64_t        na;
+  double          lnscale;             /* ln E_true = ln E - lnscale            */
+  double          lnE_prev;
+  uint64_t        n_prev;
+  int             have_prev;
+  double         *res;                 /* result record                         */
+};
+
+PetscErrorCode ImmixDSMCParamsSetDefaults(ImmixDSMCParams *p)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(p, sizeof(*p)));
+  p->N          = 100000;
+  p->tau_equil  = -1; /* auto */
+  p->tau_sample = 1000;
+  p->sample_dt  = 0.1;
+  p->full_dt    = 2.0;
+  p->rescale_dt = 10.0;
+  p->lag_max    = -1; /* auto */
+  p->nlag       = 200;
+  p->ntrack     = 100;
+  p->nblocks    = 10;
+  p->seed       = 1;
+  PetscCall(PetscStrncpy(p->rng, "taus2", sizeof(p->rng)));
+  PetscFunctionReturn(0);
+}
+
+PetscInt ImmixDSMCImpurities(const ImmixMixture *mix, PetscInt N)
+{
+  return (PetscInt)llround((double)mix->x1 * (double)N);
+}
+
+PetscInt ImmixDSMCResultSize(const ImmixDSMCParams *par)
+{
+  return par->nblocks * DSMC_NLAGREC(par);
+}
+
+/* splitmix64 finaliser: decorrelates neighbouring (seed, replica) pairs */
+unsigned long ImmixDSMCReplicaSeed(unsigned long seed, PetscInt replica)
+{
+  uint64_t z = (uint64_t)seed * 0x9E3779B97F4A7C15ULL + (uint64_t)replica + 1;
+  z          = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z          = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z          = z ^ (z >> 31);
+  z &= 0xffffffffUL; /* gsl generators use 32 bits of the seed */
+  return (unsigned long)(z ? z : 1);
+}
+
+PetscReal ImmixDSMCCorrelationTime(const ImmixMixture *mix, PetscReal lambda)
+{
+  PetscReal r = (mix->x[0] * (1 + mix->alpha[0][0]) / 2 + mix->x[1] * mix->mred[1][0] * (1 + mix->alpha[0][1])) / mix->d;
+  return 1.0 / (r + lambda / 2);
+}
+
+PetscReal ImmixDSMCSelfDiffusionTheory(const ImmixMixture *mix, PetscReal lambda, PetscReal T1_T)
+{
+  /* docs/dsmc.md: <c(0).c(s)> = <c^2>_1 exp(-(r + lambda/2) s), D/D0 = 4/d^2 int <c.c> ds */
+  return 2.0 * mix->mred[1][0] / mix->d * T1_T * ImmixDSMCCorrelationTime(mix, lambda);
+}
+
+static const gsl_rng_type *RngType(const char name[])
+{
+  if (!strcmp(name, "taus2")) return gsl_rng_taus2;
+  if (!strcmp(name, "taus113")) return gsl_rng_taus113;
+  if (!strcmp(name, "mt19937")) return gsl_rng_mt19937;
+  return NULL;
+}
+
+/* ---------------------------------------------------------------- random numbers */
+typedef unsigned long (*RngGet)(void *);
+
+/* uniform integer in [0, n), n >= 1, without bias (Lemire's multiply-shift with rejection) */
+DSMC_INLINE uint32_t RandBelow(RngGet get, void *st, uint32_t n)
+{
+  uint64_t m = (uint64_t)(uint32_t)get(st) * n;
+  uint32_t l = (uint32_t)m;
+  if (DSMC_UNLIKELY(l < n)) {
+    uint32_t t = (uint32_t)(-n) % n;
+    while (l < t) {
+      m = (uint64_t)(uint32_t)get(st) * n;
+      l = (uint32_t)m;
+    }
+  }
+  return (uint32_t)(m >> 32);
+}
+
+/* uniform in [-1, 1) on a lattice of spacing 2^-31 */
+DSMC_INLINE double RandSym(RngGet get, void *st)
+{
+  return (double)(int32_t)(uint32_t)get(st) * 0x1p-31;
+}
+
+/* uniform direction: d = 3 Marsaglia (1972), d = 2 von Neumann (both what gsl_ran_dir_3d/2d do) */
+DSMC_INLINE void RandSphere(RngGet get, void *st, gsl_rng *rng, const int D, double s[])
+{
+  double x, y, q;
+  if (D == 3) {
+    do {
+      x = RandSym(get, st);
+      y = RandSym(get, st);
+      q = x * x + y * y;
+    } while (q >= 1.0);
+    const double f = 2.0 * sqrt(1.0 - q);
+    s[0]           = f * x;
+    s[1]           = f * y;
+    s[2]           = 1.0 - 2.0 * q;
+  } else if (D == 2) {
+    do {
+      x = RandSym(get, st);
+      y = RandSym(get, st);
+      q = x * x + y * y;
+    } while (q >= 1.0 || q == 0.0);
+    const double iq = 1.0 / q;
+    s[0]            = (x * x - y * y) * iq;
+    s[1]            = 2.0 * x * y * iq;
+  } else gsl_ran_dir_nd(rng, (size_t)D, s);
+}
+
+/* ---------------------------------------------------------------- Phi bookkeeping */
+static inline double InvV0(const ImmixDSMC s, double E)
+{
+  return sqrt((double)s->N * s->d * s->mix.mbar / (4.0 * E));
+}
+
+/* Phi at collision count n with energy E there (from the anchor) */
+static inline double PhiAt(const ImmixDSMC s, uint64_t n, double E)
+{
+  double dt = (double)(n - s->na) * s->h, y, f;
+  if (n == s->na) return s->phia;
+  y = 0.5 * log(s->Ea / E);
+  f = fabs(y) < 1e-5 ? 1.0 + y / 2 + y * y / 6 : expm1(y) / y;
+  return s->phia + dt * InvV0(s, s->Ea) * f;
+}
+
+static inline void Anchor(ImmixDSMC s, uint64_t n, double E, double phi)
+{
+  s->na   = n;
+  s->Ea   = E;
+  s->phia = phi;
+}
+
+static inline void Flush(ImmixDSMC s, PetscInt p, double phi)
+{
+  const double  dphi = phi - s->phil[p];
+  const double *up   = s->u + (size_t)p * s->st;
+  for (PetscInt k = 0; k < s->d; k++) s->r[p * s->d + k] += up[k] * dphi;
+  s->phil[p] = phi;
+}
+
+/* ---------------------------------------------------------------- the collision loop */
+/* returns nothing; advances s->ncoll by n (no sample/rescale event inside) */
+DSMC_INLINE void CollideLoop(ImmixDSMC s, uint64_t n, const int D, const int ST)
+{
+  RngGet         get = (RngGet)s->rng->type->get;
+  void          *st  = s->rng->state;
+  double        *u   = s->u;
+  const uint32_t N = (uint32_t)s->N, Nm1 = N - 1, N1 = (uint32_t)s->N1, ntr = (uint32_t)s->ntrack;
+  const double   A[4] = {s->A[0], s->A[1], s->A[2], s->A[3]}, B[4] = {s->B[0], s->B[1], s->B[2], s->B[3]}, K[4] = {s->K[0], s->K[1], s->K[2], s->K[3]};
+  double         E    = s->E;
+  const uint64_t n0   = s->ncoll;
+
+  for (uint64_t c = 0; c < n; c++) {
+    uint32_t i = RandBelow(get, st, N);
+    uint32_t j = RandBelow(get, st, Nm1);
+    double   sg[8], g = 0;
+    j += (j >= i);
+    RandSphere(get, st, s->rng, D, sg);
+    const int p     = (int)(((i >= N1) << 1) | (j >= N1));
+    double   *ui    = u + (size_t)i * ST, *uj = u + (size_t)j * ST;
+    const int event = (i < ntr) | (j < ntr);
+    double    phi   = 0;
+    if (DSMC_UNLIKELY(event)) { /* a tracked impurity: bring its displacement up to tau_n */
+      phi = PhiAt(s, n0 + c + 1, E);
+      if (i < ntr) Flush(s, (PetscInt)i, phi);
+      if (j < ntr) Flush(s, (PetscInt)j, phi);
+    }
+    for (int k = 0; k < D; k++) g += sg[k] * (ui[k] - uj[k]);
+    const double ai = A[p] * g, aj = B[p] * g;
+    for (int k = 0; k < D; k++) {
+      ui[k] -= ai * sg[k]; /* eq. 2.4 (direct form) */
+      uj[k] += aj * sg[k];
+    }
+    E += K[p] * g * g; /* Delta E = -(m_i m_j/(2(m_i+m_j)))(1-alpha_ij^2)(sigma.g)^2 */
+    if (DSMC_UNLIKELY(event)) Anchor(s, n0 + c + 1, E, phi);
+  }
+  s->E = E;
+  s->ncoll += n;
+}
+
+static void CollideN(ImmixDSMC s, uint64_t n)
+{
+  if (s->d == 3 && s->st == 4) CollideLoop(s, n, 3, 4);
+  else if (s->d == 2 && s->st == 2) CollideLoop(s, n, 2, 2);
+  else CollideLoop(s, n, (int)s->d, (int)s->st);
+}
+
+PetscErrorCode ImmixDSMCBoundLoop(ImmixDSMC s, uint64_t n, double *checksum)
+{
+  RngGet         get = (RngGet)s->rng->type->get;
+  void          *st  = s->rng->state;
+  double        *u   = s->u;
+  const uint32_t N = (uint32_t)s->N, Nm1 = N - 1;
+  const int      ST = (int)s->st, D = (int)s->d;
+  double         acc = 0;
+
+  PetscFunctionBegin;
+  /* the same draws (pair + rejection-sampled pair of coordinates per direction) and the
+     same loads/stores of u_i, u_j; no direction transform, no physics */
+  for (uint64_t c = 0; c < n; c++) {
+    uint32_t i = RandBelow(get, st, N);
+    uint32_t j = RandBelow(get, st, Nm1);
+    double   x, y, q;
+    j += (j >= i);
+    if (D == 2 || D == 3) {
+      do {
+        x = RandSym(get, st);
+        y = RandSym(get, st);
+        q = x * x + y * y;
+      } while (q >= 1.0 || (D == 2 && q == 0.0));
+    } else x = y = q = 0;
+    double *ui = u + (size_t)i * ST, *uj = u + (size_t)j * ST;
+    for (int k = 0; k < D; k++) {
+      const double t = ui[k] - uj[k];
+      ui[k] += 1e-300 * x; /* the stores (value unchanged to rounding) */
+      uj[k] += 1e-300 * y;
+      acc += t;
+    }
+    acc += q;
+  }
+  *checksum = acc;
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- events */
+static void ExactTotals(const ImmixDSMC s, double *E, double P[])
+{
+  double e = 0;
+  for (PetscInt k = 0; k < s->d; k++) P[k] = 0;
+  for (PetscInt i = 0; i < s->N; i++) {
+    const double  mi = s->m[i < s->N1 ? 0 : 1];
+    const double *ui = s->u + (size_t)i * s->st;
+    double        u2 = 0;
+    for (PetscInt k = 0; k < s->d; k++) {
+      u2 += ui[k] * ui[k];
+      P[k] += mi * ui[k];
+    }
+    e += 0.5 * mi * u2;
+  }
+  *E = e;
+}
+
+/* flush all displacements, remove the total momentum, rescale to v0_u = 1, reset Phi */
+static void Rescale(ImmixDSMC s)
+{
+  double       P[16], E, M = s->N1 * s->m[0] + s->N2 * s->m[1], Et, f;
+  const double phi = PhiAt(s, s->ncoll, s->E);
+
+  for (PetscInt p = 0; p < s->ntrack; p++) Flush(s, p, phi);
+  ExactTotals(s, &E, P);
+  for (PetscInt i = 0; i < s->N; i++)
+    for (PetscInt k = 0; k < s->d; k++) s->u[(size_t)i * s->st + k] -= P[k] / M;
+  ExactTotals(s, &E, P);
+  Et = (double)s->N * s->d * s->mix.mbar / 4.0; /* v0_u = 1 */
+  f  = sqrt(Et / E);
+  for (size_t i = 0; i < (size_t)s->N * s->st; i++) s->u[i] *= f;
+  s->lnscale += log(f * f * E / s->E); /* keeps ln E_true continuous */
+  s->E = f * f * E;
+  for (PetscInt p = 0; p < s->ntrack; p++) s->phil[p] = 0;
+  Anchor(s, s->ncoll, s->E, 0.0);
+}
+
+static inline double *Block(ImmixDSMC s)
+{
+  const uint64_t ns = s->ntotal - s->nequil;
+  uint64_t       b  = (s->ncoll - s->nequil - 1) * (uint64_t)s->par.nblocks / ns;
+  if (b >= (uint64_t)s->par.nblocks) b = (uint64_t)s->par.nblocks - 1;
+  return s->res + b * (size_t)DSMC_NLAGREC(&s->par);
+}
+
+static void SampleImpurities(ImmixDSMC s)
+{
+  double      *blk = Block(s);
+  double       S1 = 0, Q1 = 0, v02, T, lnE;
+  const double m1  = s->m[0];
+  for (PetscInt i = 0; i < s->N1; i++) {
+    const double *ui = s->u + (size_t)i * s->st;
+    double        u2 = 0;
+    for (PetscInt k = 0; k < s->d; k++) u2 += ui[k] * ui[k];
+    S1 += m1 * u2;
+    Q1 += u2 * u2;
+  }
+  T   = 2.0 * s->E / ((double)s->N * s->d);
+  v02 = 2.0 * T / s->mix.mbar;
+  blk[IMMIX_DSMC_M_T1] += S1 / (s->N1 * s->d) / T;
+  blk[IMMIX_DSMC_M_T2] += (2.0 * s->E - S1) / (s->N2 * s->d) / T;
+  blk[IMMIX_DSMC_M_E1E] += S1 / (2.0 * s->E);
+  blk[IMMIX_DSMC_M_L41] += s->mix.x[0] * (Q1 / s->N1) / (v02 * v02);
+  blk[IMMIX_DSMC_M_NIMP] += 1;
+  lnE = log(s->E) - s->lnscale;
+  if (s->have_prev) {
+    blk[IMMIX_DSMC_M_LNE] += lnE - s->lnE_prev;
+    blk[IMMIX_DSMC_M_DTAU] += (double)(s->ncoll - s->n_prev) * s->h;
+  }
+  s->have_prev = 1;
+  s->lnE_prev  = lnE;
+  s->n_prev    = s->ncoll;
+}
+
+static void SampleFull(ImmixDSMC s)
+{
+  double *blk = Block(s), Q2 = 0, T, v02;
+  for (PetscInt i = s->N1; i < s->N; i++) {
+    const double *ui = s->u + (size_t)i * s->st;
+    double        u2 = 0;
+    for (PetscInt k = 0; k < s->d; k++) u2 += ui[k] * ui[k];
+    Q2 += u2 * u2;
+  }
+  T   = 2.0 * s->E / ((double)s->N * s->d);
+  v02 = 2.0 * T / s->mix.mbar;
+  blk[IMMIX_DSMC_M_L42] += s->mix.x[1] * (Q2 / s->N2) / (v02 * v02);
+  blk[IMMIX_DSMC_M_NFULL] += 1;
+}
+
+static void SampleLag(ImmixDSMC s)
+{
+  const PetscInt d = s->d, nt = s->ntrack, L = s->par.nlag, ring = L + 1;
+  const double   phi = PhiAt(s, s->ncoll, s->E), iv0 = InvV0(s, s->E);
+  double        *blk = Block(s), *msd = blk + IMMIX_DSMC_NMOM, *vacf = msd + ring, *cnt = vacf + ring;
+  const PetscInt slot = (PetscInt)(s->nhist % (uint64_t)ring);
+  const PetscInt kmax = (PetscInt)PetscMin((uint64_t)L, s->nhist);
+
+  Anchor(s, s->ncoll, s->E, phi);
+  for (PetscInt p = 0; p < nt; p++) {
+    double *rn = s->hr + ((size_t)slot * nt + p) * d, *cn = s->hc + ((size_t)slot * nt + p) * d;
+    Flush(s, p, phi);
+    for (PetscInt k = 0; k < d; k++) {
+      rn[k] = s->r[p * d + k];
+      cn[k] = s->u[(size_t)p * s->st + k] * iv0;
+    }
+  }
+  for (PetscInt k = 0; k <= kmax; k++) {
+    const PetscInt sl = (PetscInt)((s->nhist - (uint64_t)k) % (uint64_t)ring);
+    double         a = 0, b = 0;
+    for (PetscInt p = 0; p < nt; p++) {
+      const double *rn = s->hr + ((size_t)slot * nt + p) * d, *cn = s->hc + ((size_t)slot * nt + p) * d;
+      const double *ro = s->hr + ((size_t)sl * nt + p) * d, *co = s->hc + ((size_t)sl * nt + p) * d;
+      for (PetscInt q = 0; q < d; q++) {
+        const double dr = rn[q] - ro[q];
+        a += dr * dr;
+        b += cn[q] * co[q];
+      }
+    }
+    msd[k] += a;
+    vacf[k] += b;
+    cnt[k] += nt;
+  }
+  s->nhist++;
+}
+
+static inline uint64_t NextMultiple(uint64_t n, uint64_t every)
+{
+  return (n / every + 1) * every;
+}
+
+PetscErrorCode ImmixDSMCRun(ImmixDSMC s, uint64_t maxcoll, PetscBool *done)
+{
+  uint64_t stop;
+
+  PetscFunctionBegin;
+  stop = s->ncoll + PetscMin(maxcoll, s->ntotal - s->ncoll);
+  while (s->ncoll < stop) {
+    uint64_t next = stop;
+    next          = PetscMin(next, NextMultiple(s->ncoll, s->every_resc));
+    if (s->ncoll + 1 >= s->nequil) {
+      next = PetscMin(next, NextMultiple(s->ncoll, s->every_imp));
+      next = PetscMin(next, NextMultiple(s->ncoll, s->every_full));
+      if (s->ntrack > 0) next = PetscMin(next, NextMultiple(s->ncoll, s->every_lag));
+    } else next = PetscMin(next, s->nequil);
+    CollideN(s, next - s->ncoll);
+    /* events at s->ncoll, in a fixed order */
+    if (s->ncoll % s->every_resc == 0) Rescale(s);
+    if (s->ncoll > s->nequil) {
+      if (s->ncoll % s->every_imp == 0) SampleImpurities(s);
+      if (s->ncoll % s->every_full == 0) SampleFull(s);
+    }
+    if (s->ntrack > 0 && s->ncoll >= s->nequil && s->ncoll < s->ntotal && s->ncoll % s->every_lag == 0) SampleLag(s);
+  }
+  *done = s->ncoll >= s->ntotal ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCGetProgress(ImmixDSMC s, uint64_t *n, uint64_t *nt, PetscBool *sampling)
+{
+  PetscFunctionBegin;
+  if (n) *n = s->ncoll;
+  if (nt) *nt = s->ntotal;
+  if (sampling) *sampling = s->ncoll >= s->nequil ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCGetResult(ImmixDSMC s, double res[])
+{
+  PetscFunctionBegin;
+  PetscCall(PetscArraycpy(res, s->res, ImmixDSMCResultSize(&s->par)));
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- create / destroy */
+static uint64_t Every(double dt, double h)
+{
+  double n = floor(dt / h + 0.5);
+  return n < 1 ? 1 : (uint64_t)n;
+}
+
+static PetscErrorCode Allocate(ImmixDSMC *out, const ImmixMixture *mix0, const ImmixDSMCParams *par, PetscInt replica)
+{
+  ImmixDSMC           s;
+  const gsl_rng_type *T = RngType(par->rng);
+
+  PetscFunctionBegin;
+  PetscCheck(T, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -dsmc_rng = %s: allowed generators are taus2, taus113, mt19937", par->rng);
+  PetscCall(PetscNew(&s));
+  s->par     = *par;
+  s->replica = replica;
+  s->mix     = *mix0;
+  s->N       = par->N;
+  s->N1      = ImmixDSMCImpurities(mix0, par->N);
+  s->N2      = s->N - s->N1;
+  PetscCheck(s->N1 >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "round(x1 N) = round(%g * %" PetscInt_FMT ") = %" PetscInt_FMT ": no impurity to simulate; raise -N or -x1", (double)mix0->x1, par->N, s->N1);
+  PetscCheck(s->N2 >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "round((1 - x1) N) = 0: no gas particle to simulate; lower -x1 or raise -N");
+  PetscCheck(s->N >= 2 && s->N <= 2147483647, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -N = %" PetscInt_FMT " must be in [2, 2^31-1]", s->N);
+  s->mix.x1 = (PetscReal)s->N1 / (PetscReal)s->N;
+  PetscCall(ImmixMixtureSetUp(&s->mix));
+  s->d      = s->mix.d;
+  PetscCheck(s->d <= 8, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: option -d = %" PetscInt_FMT " is larger than 8", s->d);
+  s->st     = s->d == 3 ? 4 : s->d;
+  s->ntrack = PetscMin(par->ntrack, s->N1);
+  s->h      = 2.0 / (double)s->N;
+  PetscCheck(par->lag_max > 0 && par->nlag >= 2 && par->nblocks >= 1 && par->tau_equil >= 0 && par->tau_sample > 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "dsmc parameters not set up (lag_max, nlag, nblocks, tau_equil, tau_sample)");
+  s->nequil     = (uint64_t)floor(par->tau_equil / s->h + 0.5);
+  s->ntotal     = s->nequil + Every(par->tau_sample, s->h);
+  s->every_imp  = Every(par->sample_dt, s->h);
+  s->every_full = Every(par->full_dt, s->h);
+  s->every_resc = Every(par->rescale_dt, s->h);
+  s->every_lag  = Every(par->lag_max / par->nlag, s->h);
+  s->m[0]       = s->mix.m[0];
+  s->m[1]       = s->mix.m[1];
+  for (int a = 0; a < 2; a++)
+    for (int b = 0; b < 2; b++) {
+      const int    p  = 2 * a + b;
+      const double al = s->mix.alpha[a][b];
+      s->A[p]         = s->mix.mred[b][a] * (1 + al); /* mu_ji (1 + alpha_ij) */
+      s->B[p]         = s->mix.mred[a][b] * (1 + al); /* mu_ij (1 + alpha_ij) */
+      s->K[p]         = -0.5 * s->m[a] * s->m[b] / (s->m[a] + s->m[b]) * (1 - al * al);
+    }
+  PetscCall(PetscMalloc1((size_t)s->N * s->st + 8, &s->uraw));
+  s->u = (double *)(((uintptr_t)s->uraw + 63) & ~(uintptr_t)63);
+  PetscCall(PetscCalloc1((size_t)PetscMax(1, s->ntrack) * s->d, &s->r));
+  PetscCall(PetscCalloc1((size_t)PetscMax(1, s->ntrack), &s->phil));
+  PetscCall(PetscCalloc1((size_t)(par->nlag + 1) * PetscMax(1, s->ntrack) * s->d, &s->hr));
+  PetscCall(PetscCalloc1((size_t)(par->nlag + 1) * PetscMax(1, s->ntrack) * s->d, &s->hc));
+  PetscCall(PetscCalloc1((size_t)ImmixDSMCResultSize(par), &s->res));
+  s->rng = gsl_rng_alloc(T);
+  PetscCheck(s->rng, PETSC_COMM_SELF, PETSC_ERR_MEM, "gsl_rng_alloc failed");
+  PetscCheck(gsl_rng_min(s->rng) == 0 && gsl_rng_max(s->rng) == 0xffffffffUL, PETSC_COMM_SELF, PETSC_ERR_SUP, "generator %s does not give full 32-bit output", par->rng);
+  gsl_rng_set(s->rng, ImmixDSMCReplicaSeed(par->seed, replica));
+  *out = s;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCCreate(const ImmixMixture *mix, const ImmixDSMCParams *par, PetscInt replica, ImmixDSMC *out)
+{
+  ImmixDSMC s;
+
+  PetscFunctionBegin;
+  PetscCall(Allocate(&s, mix, par, replica));
+  /* Maxwellian start at equal temperatures, zero total momentum, v0_u = 1 */
+  for (PetscInt i = 0; i < s->N; i++) {
+    const double sd = 1.0 / sqrt(s->m[i < s->N1 ? 0 : 1]);
+    for (PetscInt k = 0; k < s->st; k++) s->u[(size_t)i * s->st + k] = k < s->d ? gsl_ran_gaussian_ziggurat(s->rng, sd) : 0.0;
+  }
+  {
+    double P[16];
+    ExactTotals(s, &s->E, P);
+  }
+  Anchor(s, 0, s->E, 0.0);
+  Rescale(s);
+  s->lnscale = 0;
+  *out       = s;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCDestroy(ImmixDSMC *ps)
+{
+  ImmixDSMC s = *ps;
+
+  PetscFunctionBegin;
+  if (!s) PetscFunctionReturn(0);
+  if (s->rng) gsl_rng_free(s->rng);
+  PetscCall(PetscFree(s->uraw));
+  PetscCall(PetscFree(s->r));
+  PetscCall(PetscFree(s->phil));
+  PetscCall(PetscFree(s->hr));
+  PetscCall(PetscFree(s->hc));
+  PetscCall(PetscFree(s->res));
+  PetscCall(PetscFree(s));
+  *ps = NULL;
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- checkpoint */
+#define WR(ptr, n) PetscCheck(fwrite((ptr), sizeof(*(ptr)), (size_t)(n), fp) == (size_t)(n), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "dsmc: cannot write the checkpoint")
+#define RD(ptr, n) PetscCheck(fread((ptr), sizeof(*(ptr)), (size_t)(n), fp) == (size_t)(n), PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "dsmc: checkpoint file is truncated or unreadable")
+
+PetscErrorCode ImmixDSMCSave(ImmixDSMC s, FILE *fp)
+{
+  char     magic[32] = DSMC_MAGIC;
+  int64_t  ints[8]   = {s->N, s->N1, s->d, s->ntrack, s->par.nlag, s->par.nblocks, s->replica, (int64_t)gsl_rng_size(s->rng)};
+  uint64_t cnt[12]   = {s->ncoll, s->nequil, s->ntotal, s->every_imp, s->every_full, s->every_lag, s->every_resc, s->nhist, s->na, s->n_prev, (uint64_t)s->have_prev, 0};
+  double   dbl[8]    = {s->E, s->Ea, s->phia, s->lnscale, s->lnE_prev, s->mix.mu, s->mix.alpha[0][0] + 2 * s->mix.alpha[0][1] + 4 * s->mix.alpha[1][1], 0};
+  char     rname[32] = {0};
+  size_t   ring      = (size_t)(s->par.nlag + 1) * PetscMax(1, s->ntrack) * s->d;
+
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(rname, gsl_rng_name(s->rng), sizeof(rname)));
+  WR(magic, 32);
+  WR(ints, 8);
+  WR(cnt, 12);
+  WR(dbl, 8);
+  WR(rname, 32);
+  WR((unsigned char *)gsl_rng_state(s->rng), gsl_rng_size(s->rng));
+  WR(s->u, (size_t)s->N * s->st);
+  WR(s->r, (size_t)PetscMax(1, s->ntrack) * s->d);
+  WR(s->phil, (size_t)PetscMax(1, s->ntrack));
+  WR(s->hr, ring);
+  WR(s->hc, ring);
+  WR(s->res, (size_t)ImmixDSMCResultSize(&s->par));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCLoad(const ImmixMixture *mix, const ImmixDSMCParams *par, FILE *fp, ImmixDSMC *out)
+{
+  ImmixDSMC s;
+  char      magic[32], rname[32];
+  int64_t   ints[8];
+  uint64_t  cnt[12];
+  double    dbl[8];
+  size_t    ring;
+
+  PetscFunctionBegin;
+  RD(magic, 32);
+  PetscCheck(!strncmp(magic, DSMC_MAGIC, 32), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "dsmc: not a DSMC checkpoint (or another version)");
+  RD(ints, 8);
+  RD(cnt, 12);
+  RD(dbl, 8);
+  RD(rname, 32);
+  PetscCall(Allocate(&s, mix, par, (PetscInt)ints[6]));
+  ring = (size_t)(s->par.nlag + 1) * PetscMax(1, s->ntrack) * s->d;
+  if (!(ints[0] == s->N && ints[1] == s->N1 && ints[2] == s->d && ints[3] == s->ntrack && ints[4] == s->par.nlag && ints[5] == s->par.nblocks && ints[7] == (int64_t)gsl_rng_size(s->rng) && !strcmp(rname, gsl_rng_name(s->rng)) && cnt[1] == s->nequil && cnt[2] == s->ntotal &&
+        cnt[3] == s->every_imp && cnt[4] == s->every_full && cnt[5] == s->every_lag && cnt[6] == s->every_resc && dbl[5] == s->mix.mu && dbl[6] == s->mix.alpha[0][0] + 2 * s->mix.alpha[0][1] + 4 * s->mix.alpha[1][1])) {
+    PetscCall(ImmixDSMCDestroy(&s));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the checkpoint was written with other parameters (N, x1, d, mu, alphas, tau lengths, intervals, generator); restart with the options of the original run");
+  }
+  s->ncoll     = cnt[0];
+  s->nhist     = cnt[7];
+  s->na        = cnt[8];
+  s->n_prev    = cnt[9];
+  s->have_prev = (int)cnt[10];
+  s->E         = dbl[0];
+  s->Ea        = dbl[1];
+  s->phia      = dbl[2];
+  s->lnscale   = dbl[3];
+  s->lnE_prev  = dbl[4];
+  RD((unsigned char *)gsl_rng_state(s->rng), gsl_rng_size(s->rng));
+  RD(s->u, (size_t)s->N * s->st);
+  RD(s->r, (size_t)PetscMax(1, s->ntrack) * s->d);
+  RD(s->phil, (size_t)PetscMax(1, s->ntrack));
+  RD(s->hr, ring);
+  RD(s->hc, ring);
+  RD(s->res, (size_t)ImmixDSMCResultSize(&s->par));
+  *out = s;
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- kernel access for tests */
+PetscErrorCode ImmixDSMCGetTotals(ImmixDSMC s, double *E, double P[], double *Pscale)
+{
+  double e;
+
+  PetscFunctionBegin;
+  ExactTotals(s, &e, P);
+  if (E) *E = e;
+  /* momentum scale: sum of |m u| */
+  if (Pscale) {
+    double a = 0;
+    for (PetscInt i = 0; i < s->N; i++)
+      for (PetscInt k = 0; k < s->d; k++) a += s->m[i < s->N1 ? 0 : 1] * fabs(s->u[(size_t)i * s->st + k]);
+    *Pscale = a;
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCCollide(ImmixDSMC s, PetscInt i, PetscInt j, const double sigma[], double *dE_direct, double *dE_formula, double *dP)
+{
+  const int p  = ((i >= s->N1) << 1) | (j >= s->N1);
+  double   *ui = s->u + (size_t)i * s->st, *uj = s->u + (size_t)j * s->st, g = 0, mi = s->m[i >= s->N1], mj = s->m[j >= s->N1];
+  double    e0 = 0, e1 = 0, P0[8], P1[8], dmax = 0;
+
+  PetscFunctionBegin;
+  PetscCheck(i != j && i >= 0 && j >= 0 && i < s->N && j < s->N, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "bad pair");
+  for (PetscInt k = 0; k < s->d; k++) {
+    e0 += 0.5 * (mi * ui[k] * ui[k] + mj * uj[k] * uj[k]);
+    P0[k] = mi * ui[k] + mj * uj[k];
+    g += sigma[k] * (ui[k] - uj[k]);
+  }
+  for (PetscInt k = 0; k < s->d; k++) {
+    ui[k] -= s->A[p] * g * sigma[k];
+    uj[k] += s->B[p] * g * sigma[k];
+  }
+  for (PetscInt k = 0; k < s->d; k++) {
+    e1 += 0.5 * (mi * ui[k] * ui[k] + mj * uj[k] * uj[k]);
+    P1[k] = mi * ui[k] + mj * uj[k];
+    dmax  = PetscMax(dmax, fabs(P1[k] - P0[k]));
+  }
+  s->E += s->K[p] * g * g;
+  *dE_direct  = e1 - e0;
+  *dE_formula = s->K[p] * g * g;
+  *dP         = dmax;
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- statistics */
+PetscErrorCode ImmixDSMCDiffusion(const ImmixMixture *mix, const ImmixDSMCParams *par, const double msd[], const double vacf[], const double cnt[], double *D_msd, double *D_vacf)
+{
+  const PetscInt L  = par->nlag, k0 = L / 2, n = L - k0 + 1;
+  const double   dt = (double)Every(par->lag_max / par->nlag, 2.0 / par->N) * 2.0 / par->N, d = mix->d;
+  double        *x, *y, c0, c1, cov00, cov01, cov11, sumsq, integral = 0;
+
+  PetscFunctionBegin;
+  *D_msd = *D_vacf = 0;
+  for (PetscInt k = 0; k <= L; k++)
+    if (!(cnt[k] > 0)) PetscFunctionReturn(0);
+  PetscCall(PetscMalloc2(n, &x, n, &y));
+  for (PetscInt k = k0; k <= L; k++) {
+    x[k - k0] = k * dt;
+    y[k - k0] = msd[k] / cnt[k];
+  }
+  gsl_fit_linear(x, 1, y, 1, (size_t)n, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  *D_msd = 2.0 * c1 / (d * d); /* D/D0 = (4/d) slope/(2d) */
+  for (PetscInt k = 0; k < L; k++) integral += 0.5 * dt * (vacf[k] / cnt[k] + vacf[k + 1] / cnt[k + 1]);
+  *D_vacf = 4.0 * integral / (d * d); /* D/D0 = (4/d)(1/d) int <c(0).c(s)> ds */
+  PetscCall(PetscFree2(x, y));
+  PetscFunctionReturn(0);
+}
+
+static void MeanErr(const double *v, size_t n, PetscReal *mean, PetscReal *err)
+{
+  *mean = gsl_stats_mean(v, 1, n);
+  *err  = n >= 2 ? gsl_stats_sd_m(v, 1, n, *mean) / sqrt((double)n) : (PetscReal)INFINITY;
+}
+
+PetscErrorCode ImmixDSMCStatistics(const ImmixMixture *mix0, const ImmixDSMCParams *par, PetscInt nrep, const double *res, ImmixDSMCStats *st)
+{
+  const PetscInt B = par->nblocks, rec = DSMC_NLAGREC(par), L = par->nlag, size = ImmixDSMCResultSize(par);
+  PetscInt       nu, N1 = ImmixDSMCImpurities(mix0, par->N);
+  double        *unit, *g, *e1, *t1, *l41, *l42, *lam, *dm, *dv, *drift, *driftL;
+  ImmixMixture   mix = *mix0;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(st, sizeof(*st)));
+  mix.x1 = (PetscReal)N1 / par->N;
+  PetscCall(ImmixMixtureSetUp(&mix));
+  st->by_replicas = nrep >= 2 ? PETSC_TRUE : PETSC_FALSE;
+  nu              = st->by_replicas ? nrep : B;
+  st->nunits      = nu;
+  PetscCall(PetscCalloc1((size_t)nu * rec, &unit));
+  PetscCall(PetscMalloc5(nu, &g, nu, &e1, nu, &t1, nu, &l41, nu, &l42));
+  PetscCall(PetscMalloc5(nu, &lam, nu, &dm, nu, &dv, PetscMax(nrep, 1), &drift, PetscMax(nrep, 1), &driftL));
+  if (st->by_replicas) {
+    for (PetscInt r = 0; r < nrep; r++)
+      for (PetscInt b = 0; b < B; b++)
+        for (PetscInt k = 0; k < rec; k++) unit[r * rec + k] += res[(size_t)r * size + b * rec + k];
+  } else PetscCall(PetscArraycpy(unit, res, (size_t)B * rec));
+  st->have_D = PETSC_TRUE;
+  for (PetscInt u = 0; u < nu; u++) {
+    const double *m = unit + (size_t)u * rec;
+    g[u]            = m[IMMIX_DSMC_M_T1] / m[IMMIX_DSMC_M_T2];
+    t1[u]           = m[IMMIX_DSMC_M_T1] / m[IMMIX_DSMC_M_NIMP];
+    e1[u]           = m[IMMIX_DSMC_M_E1E] / m[IMMIX_DSMC_M_NIMP];
+    l41[u]          = m[IMMIX_DSMC_M_L41] / m[IMMIX_DSMC_M_NIMP];
+    l42[u]          = m[IMMIX_DSMC_M_NFULL] > 0 ? m[IMMIX_DSMC_M_L42] / m[IMMIX_DSMC_M_NFULL] : 0;
+    lam[u]          = m[IMMIX_DSMC_M_DTAU] > 0 ? m[IMMIX_DSMC_M_LNE] / m[IMMIX_DSMC_M_DTAU] : 0;
+    PetscCall(ImmixDSMCDiffusion(&mix, par, m + IMMIX_DSMC_NMOM, m + IMMIX_DSMC_NMOM + L + 1, m + IMMIX_DSMC_NMOM + 2 * (L + 1), &dm[u], &dv[u]));
+    if (!(m[IMMIX_DSMC_NMOM + 2 * (L + 1) + L] > 0)) st->have_D = PETSC_FALSE;
+  }
+  MeanErr(g, nu, &st->gamma, &st->gamma_err);
+  MeanErr(t1, nu, &st->T1, &st->T1_err);
+  MeanErr(e1, nu, &st->E1_E, &st->E1_E_err);
+  MeanErr(l41, nu, &st->Lambda4[0], &st->Lambda4_err[0]);
+  MeanErr(l42, nu, &st->Lambda4[1], &st->Lambda4_err[1]);
+  MeanErr(lam, nu, &st->lambda, &st->lambda_err);
+  MeanErr(dm, nu, &st->D_msd, &st->D_msd_err);
+  MeanErr(dv, nu, &st->D_vacf, &st->D_vacf_err);
+  /* relaxation check: T1/T (and Lambda4^(1)) in the second half of the sampling minus the first */
+  if (B >= 2) {
+    const PetscInt h = B / 2;
+    if (st->by_replicas) {
+      for (PetscInt r = 0; r < nrep; r++) {
+        double a[2] = {0, 0}, na[2] = {0, 0}, l[2] = {0, 0};
+        for (PetscInt b = 0; b < B; b++) {
+          const double *m = res + (size_t)r * size + b * rec;
+          a[b >= h] += m[IMMIX_DSMC_M_T1];
+          l[b >= h] += m[IMMIX_DSMC_M_L41];
+          na[b >= h] += m[IMMIX_DSMC_M_NIMP];
+        }
+        drift[r]  = a[1] / na[1] - a[0] / na[0];
+        driftL[r] = l[1] / na[1] - l[0] / na[0];
+      }
+      {
+        PetscReal mm, ee;
+        MeanErr(drift, nrep, &mm, &ee);
+        st->drift_z = ee > 0 ? mm / ee : 0;
+        MeanErr(driftL, nrep, &mm, &ee);
+        st->drift_L4_z = ee > 0 ? mm / ee : 0;
+      }
+    } else if (B >= 4) {
+      PetscReal m0, e0, m1, e1v;
+      MeanErr(t1, h, &m0, &e0);
+      MeanErr(t1 + h, B - h, &m1, &e1v);
+      st->drift_z = (m1 - m0) / sqrt(e0 * e0 + e1v * e1v);
+      MeanErr(l41, h, &m0, &e0);
+      MeanErr(l41 + h, B - h, &m1, &e1v);
+      st->drift_L4_z = (m1 - m0) / sqrt(e0 * e0 + e1v * e1v);
+    }
+    if (!isfinite(st->drift_z)) st->drift_z = 0;
+    if (!isfinite(st->drift_L4_z)) st->drift_L4_z = 0;
+  }
+  PetscCall(PetscFree(unit));
+  PetscCall(PetscFree5(g, e1, t1, l41, l42));
+  PetscCall(PetscFree5(lam, dm, dv, drift, driftL));
+  PetscFunctionReturn(0);
+}
