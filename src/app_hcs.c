@@ -77,7 +77,8 @@ static PetscErrorCode AddRow(ImmixTable t, const ImmixMixture *mix, const ImmixH
   PetscCall(ImmixTableSetReal(t, "lambda", h->lambda));
   PetscCall(ImmixTableSetReal(t, "p1", h->p[0]));
   PetscCall(ImmixTableSetReal(t, "p2", h->p[1]));
-  PetscCall(ImmixTableSetReal(t, "gamma", h->dist_critical < o->near && mix->tracer ? IMMIX_INF : h->gamma));
+  /* at a critical point the tracer gamma (eq. 3.22) is 1/0: print inf, never rounding noise */
+  PetscCall(ImmixTableSetReal(t, "gamma", mix->tracer && PetscAbsReal(h->lambda0[0] - h->lambda0[1]) <= 1e-10 * PetscAbsReal(h->lambda0[1]) ? IMMIX_INF : h->gamma));
   PetscCall(ImmixTableSetReal(t, "E1_E", h->E1_E));
   PetscCall(ImmixTableSetReal(t, "Lambda4_1", h->Lambda4[0]));
   PetscCall(ImmixTableSetReal(t, "Lambda4_2", h->Lambda4[1]));
