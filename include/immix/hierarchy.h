@@ -1,0 +1,45 @@
+#ifndef IMMIX_HIERARCHY_H
+#define IMMIX_HIERARCHY_H
+/*
+   Isotropic moment hierarchy of the homogeneous cooling state, any degree (issue 5,
+   item 2), built only from the collisional moment engine (include/immix/moments.h).
+
+   Scaled moments (per unit total density, velocities in units of v0 = sqrt(2T/mbar)):
+     M_n^(i) = (1/n) int dv (V/v0)^(2n) f_i(V),   M_0^(i) = x_i,
+   so M_1^(i) = d mbar p_i* / (2 m_i) and M_2^(i) = Lambda4^(i) of the HCS module.
+   With C^{ij}[k] = ImmixCollisionMomentIsotropic(d, a_ij, n) the scaled Boltzmann
+   equation gives, exactly (omega_ij = x_j nu, eq. 2.21):
+     d M_n^(i)/d tau = sum_j sum_{k=0}^{n} C^{ij}[k] M_k^(i) M_{n-k}^(j) - n lambda M_n^(i)
+                     = sum_j (L_n)_{ij} M_n^(j) + D_n^(i),
+     (L_n)_ii = sum_j x_j C^{ij}[n] + x_i C^{ii}[0] - n lambda,  (L_n)_ij = x_i C^{ij}[0],
+     D_n^(i)  = sum_j sum_{k=1}^{n-1} C^{ij}[k] M_k^(i) M_{n-k}^(j),
+   (n = 1: lambda is the largest eigenvalue of L_1 + lambda, eq. 3.7, and M_1 its
+   eigenvector normalised by sum_i m_i M_1^(i) = d mbar/2, i.e. T = 1; n = 2: eqs.
+   3.10-3.17).  The steady value M_n = -L_n^{-1} D_n exists (is an attractor) iff every
+   lower one does and the largest eigenvalue xi_n of L_n is negative (xi_2 = xi of
+   eq. 3.20).  Otherwise M_n and all higher moments are set to +inf.
+*/
+#include <immix/mixture.h>
+
+#define IMMIX_HIERARCHY_MAXN 7 /* degree 2n <= 14: the engine handles degree < 16 */
+
+typedef struct {
+  PetscInt  nmax;                             /* moments computed for n = 0..nmax     */
+  PetscReal lambda;                           /* T ∝ exp(lambda tau), eq. 3.7          */
+  PetscReal kappa2;                           /* other eigenvalue of the unscaled second-degree matrix L_1 + lambda */
+  PetscReal M[2][IMMIX_HIERARCHY_MAXN + 1];   /* M_n^(i); +inf where no steady value  */
+  PetscReal L[IMMIX_HIERARCHY_MAXN + 1][2][2];/* L_n (n >= 1), including -n lambda     */
+  PetscReal D[IMMIX_HIERARCHY_MAXN + 1][2];   /* D_n (n >= 2; inf once M_{<n} diverge)   */
+  PetscReal xi[IMMIX_HIERARCHY_MAXN + 1];     /* largest eigenvalue of L_n (n >= 1)     */
+  PetscInt  nexist;                           /* M_n steady for n <= nexist (>= 1)      */
+  PetscReal p[2];                             /* p_i* = 2 m_i M_1^(i)/(d mbar)          */
+} ImmixHierarchy;
+
+/* a = mu_ji (1 + alpha_ij) of the collision rule (eq. 2.4) */
+PetscReal ImmixMomentumFactor(const ImmixMixture *, PetscInt i, PetscInt j);
+/* the HCS moments for n = 0..nmax (nmax <= IMMIX_HIERARCHY_MAXN); x1 = 0 is allowed */
+PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *, PetscInt nmax, ImmixHierarchy *);
+/* eigenvalues of a real 2x2 matrix, e[0] >= e[1] in real part; im = |imag| (0 if real) */
+PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im);
+
+#endif
