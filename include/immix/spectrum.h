@@ -1,0 +1,78 @@
+#ifndef IMMIX_SPECTRUM_H
+#define IMMIX_SPECTRUM_H
+/*
+   Spectrum of the linearised, scaled, homogeneous Boltzmann equation of the binary IMM
+   mixture about its homogeneous cooling state, on polynomial moments up to degree N
+   (issue 5, items 3-5).  The operator is defined in docs/spectrum.md, "The operator":
+
+     d(delta m)/d tau = A delta m,   delta m_i[psi] = (1/n) int dv psi(V/v0) delta f_i,
+     A = (linearised collision moments, engine) - (q/2) lambda   on degree-q moments
+         + (1/2)(delta T/T) x (HCS collision moment)             (nu = A n sqrt(T) is perturbed)
+
+   with v0, tau and T of the reference HCS.  A is block lower-triangular in the degree q
+   and block-diagonal in the rotational sector ell, so its eigenvalues are those of the
+   2x2 diagonal blocks (q, ell), q = ell, ell+2, ...; three assemblies are offered:
+     block      one 2x2 matrix per (q, ell)                   (default; cheapest)
+     sector     one lower-triangular matrix per ell, all q <= N (eigenvectors complete)
+     cartesian  every Cartesian monomial of degree <= N, both species, no reduction
+   Each is a PETSc Mat diagonalised by a SLEPc EPS (nonsymmetric, default all eigenvalues
+   with EPSLAPACK; -eps_* options apply).  Rates are in units of nu (tau counts collisions).
+   Hydrodynamic modes (exact values): densities 0 (x2, q = 0), momentum -lambda/2
+   (q = ell = 1), temperature lambda/2 (q = 2, ell = 0); every other mode is kinetic.
+*/
+#include <immix/mixture.h>
+#include <immix/hierarchy.h>
+#include <slepceps.h>
+
+#define IMMIX_SPECTRUM_MAXDEGREE 15 /* the engine handles degree < 16 */
+
+typedef enum { IMMIX_ASSEMBLY_BLOCK, IMMIX_ASSEMBLY_SECTOR, IMMIX_ASSEMBLY_CARTESIAN } ImmixSpectrumAssembly;
+extern const char *const ImmixSpectrumAssemblies[];
+
+typedef struct {
+  PetscInt  degree, ell;  /* block of the mode; ell = -1: not resolved (cartesian)      */
+  PetscReal re, im;       /* eigenvalue of A, units nu                                  */
+  PetscBool hydrodynamic; /* density, momentum or temperature mode                     */
+  char      name[24];     /* density|momentum|temperature|mass-flux|temperature-ratio|shear|heat-flux|kinetic */
+  PetscInt  multiplicity; /* dimension of the harmonic space of degree ell in d dims (cartesian: 1) */
+} ImmixMode;
+
+typedef struct {
+  PetscInt  degree, ell;
+  PetscBool has_hydro, has_kinetic;
+  PetscReal hydro;   /* the block's hydrodynamic rate (slowest one if several)       */
+  PetscReal kinetic; /* slowest kinetic rate: largest real part                      */
+} ImmixBlockSummary;
+
+typedef struct _p_ImmixSpectrum *ImmixSpectrum;
+
+PetscErrorCode ImmixSpectrumCreate(MPI_Comm, ImmixSpectrum *);
+PetscErrorCode ImmixSpectrumDestroy(ImmixSpectrum *);
+PetscErrorCode ImmixSpectrumSetDegree(ImmixSpectrum, PetscInt N);
+PetscErrorCode ImmixSpectrumSetAssembly(ImmixSpectrum, ImmixSpectrumAssembly);
+/* -degree N, -spectrum_assembly block|sector|cartesian; the EPS objects read -eps_* */
+PetscErrorCode ImmixSpectrumSetFromOptions(ImmixSpectrum);
+/* creates the Mat/EPS objects once (called by Compute when needed); d fixed afterwards */
+PetscErrorCode ImmixSpectrumSetUp(ImmixSpectrum, PetscInt d);
+/* assemble and diagonalise at this state point; objects are reused across calls */
+PetscErrorCode ImmixSpectrumCompute(ImmixSpectrum, const ImmixMixture *);
+PetscErrorCode ImmixSpectrumGetModes(ImmixSpectrum, PetscInt *n, const ImmixMode **);
+PetscErrorCode ImmixSpectrumGetBlocks(ImmixSpectrum, PetscInt *n, const ImmixBlockSummary **);
+PetscErrorCode ImmixSpectrumGetHierarchy(ImmixSpectrum, const ImmixHierarchy **);
+PetscErrorCode ImmixSpectrumGetDegree(ImmixSpectrum, PetscInt *);
+PetscErrorCode ImmixSpectrumGetAssembly(ImmixSpectrum, ImmixSpectrumAssembly *);
+
+/* building blocks (also used by the tests) */
+/* diagonal block (q, ell) of A in the basis delta m_i[Y_ell c^(q-ell)], i = species 1, 2 */
+PetscErrorCode ImmixSpectrumDiagonalBlock(const ImmixMixture *, const ImmixHierarchy *, PetscInt q, PetscInt ell, PetscReal A[2][2]);
+/* full sector matrix (all q = ell + 2k <= N, both species; row/col index 2k + i); needs
+   the HCS moments up to degree N - ell */
+PetscErrorCode ImmixSpectrumSectorMatrix(const ImmixMixture *, const ImmixHierarchy *, PetscInt ell, PetscInt N, Mat);
+PetscInt       ImmixSpectrumSectorSize(PetscInt ell, PetscInt N);
+/* unreduced Cartesian matrix: all monomials c^e, |e| <= N, both species */
+PetscErrorCode ImmixSpectrumCartesianSize(PetscInt d, PetscInt N, PetscInt *size);
+PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *, const ImmixHierarchy *, PetscInt N, Mat, PetscInt degree_of_row[]);
+/* dimension of the space of harmonic polynomials of degree ell in d dimensions */
+PetscInt       ImmixHarmonicDimension(PetscInt d, PetscInt ell);
+
+#endif

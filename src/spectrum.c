@@ -1,0 +1,687 @@
+/*
+   Spectrum of the linearised scaled homogeneous Boltzmann equation about the HCS
+   (include/immix/spectrum.h; the operator and its derivation: docs/spectrum.md).
+
+   Notation.  delta m_i[psi] = (1/n) int dv psi(c) delta f_i, c = V/v0, v0^2 = 2T/mbar,
+   with T, v0, nu and tau of the reference HCS (T ∝ exp(lambda tau), eq. 3.8).  For a
+   homogeneous polynomial psi of degree q the scaled Boltzmann equation (eq. 3.1 with
+   omega_ij = x_j nu, eq. 2.21) gives, to first order,
+     d delta m_i[psi]/d tau = sum_j Jlin_ij[psi] - (q/2) lambda delta m_i[psi]
+                              + (1/2) (delta T/T) (q/2) lambda M_i[psi],                 (S.1)
+   where Jlin_ij is the linearisation of the engine's bilinear form (moments.h),
+   M_i[psi] = m_i[psi] of the HCS, and the last term is the change of the collision
+   frequency nu = A n sqrt(T) (the HCS collision moment of psi equals (q/2) lambda M_i[psi]),
+     delta T/T = (2/(d mbar)) sum_i m_i delta m_i[c^2] - sum_i delta m_i[1].            (S.2)
+*/
+#include <immix/spectrum.h>
+#include <immix/moments.h>
+#include <immix/options.h>
+
+const char *const ImmixSpectrumAssemblies[] = {"block", "sector", "cartesian", "ImmixSpectrumAssembly", "IMMIX_ASSEMBLY_", NULL};
+
+struct _p_ImmixSpectrum {
+  MPI_Comm              comm;
+  PetscInt              N;
+  ImmixSpectrumAssembly assembly;
+  PetscInt              d; /* dimension the objects were set up for (0: not set up) */
+  /* block assembly: one 2x2 Mat and one EPS reused for every block and state point */
+  Mat                   Ablock;
+  EPS                   epsblock;
+  /* sector assembly: one Mat/EPS per ell */
+  PetscInt              nsector;
+  Mat                  *Asec;
+  EPS                  *epssec;
+  /* cartesian assembly */
+  PetscInt              csize;
+  Mat                   Acart;
+  EPS                   epscart;
+  Vec                   cxr, cxi;
+  PetscInt             *cdeg;
+  /* results */
+  ImmixHierarchy        H;
+  ImmixMode            *modes;
+  PetscInt              nmodes, maxmodes;
+  ImmixBlockSummary    *blocks;
+  PetscInt              nblocks, maxblocks;
+};
+
+static PetscReal Binom(PetscInt n, PetscInt k)
+{
+  PetscReal r = 1;
+  if (k < 0 || n < 0 || k > n) return 0;
+  for (PetscInt i = 1; i <= k; i++) r = r * (PetscReal)(n - k + i) / (PetscReal)i;
+  return r;
+}
+
+PetscInt ImmixHarmonicDimension(PetscInt d, PetscInt ell)
+{
+  if (d == 1) return ell <= 1 ? 1 : 0;
+  return (PetscInt)(Binom(ell + d - 1, d - 1) - Binom(ell + d - 3, d - 1) + 0.5);
+}
+
+/* HCS moments with +inf replaced by 0: for coefficients that cannot involve them */
+static void FiniteMoments(const ImmixHierarchy *H, PetscInt i, PetscReal out[])
+{
+  for (PetscInt n = 0; n <= IMMIX_HIERARCHY_MAXN; n++) out[n] = (n <= H->nmax && !PetscIsInfOrNanReal(H->M[i][n])) ? H->M[i][n] : 0;
+}
+
+/* scaled linearised collision moments of Y_ell c^(2k) for species i (row), S.1:
+   R[k'][j] = coefficient of delta m_j[Y_ell c^(2k')], k' <= k */
+static PetscErrorCode LinearRow(const ImmixMixture *mix, const PetscReal Mi[2][IMMIX_HIERARCHY_MAXN + 1], PetscInt i, PetscInt ell, PetscInt k, PetscReal R[][2])
+{
+  PetscReal P[IMMIX_HIERARCHY_MAXN + 9], Q[IMMIX_HIERARCHY_MAXN + 9];
+
+  PetscFunctionBegin;
+  for (PetscInt kp = 0; kp <= k; kp++) R[kp][0] = R[kp][1] = 0;
+  for (PetscInt j = 0; j < 2; j++) {
+    /* iso arrays are the total-normalised HCS moments: iso[0] = x, so the factors
+       omega_ij n_i/(n nu) = x_i x_j of the scaled equation are absorbed exactly */
+    PetscCall(ImmixCollisionMomentLinear(mix->d, ImmixMomentumFactor(mix, i, j), ell, k, Mi[i], Mi[j], P, Q));
+    for (PetscInt kp = 0; kp <= k; kp++) {
+      R[kp][i] += P[kp];
+      R[kp][j] += Q[kp]; /* j == i: same species, P + Q */
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumDiagonalBlock(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt q, PetscInt ell, PetscReal A[2][2])
+{
+  PetscReal M[2][IMMIX_HIERARCHY_MAXN + 1];
+  PetscReal R[IMMIX_SPECTRUM_MAXDEGREE + 1][2];
+  PetscInt  k = (q - ell) / 2;
+
+  PetscFunctionBegin;
+  PetscCheck(q >= 0 && q <= IMMIX_SPECTRUM_MAXDEGREE && ell >= 0 && ell <= q && (q - ell) % 2 == 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "no block (q, ell) = (%" PetscInt_FMT ", %" PetscInt_FMT ")", q, ell);
+  PetscCheck(mix->d >= 2 || ell <= 1, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "sector ell = %" PetscInt_FMT " needs d >= 2", ell);
+  for (int i = 0; i < 2; i++) FiniteMoments(H, i, M[i]); /* the diagonal block needs only M_0 = x */
+  for (int i = 0; i < 2; i++) {
+    PetscCall(LinearRow(mix, (const PetscReal(*)[IMMIX_HIERARCHY_MAXN + 1])M, i, ell, k, R));
+    for (int j = 0; j < 2; j++) A[i][j] = R[k][j];
+    A[i][i] -= 0.5 * q * H->lambda; /* scaling by v0(tau)^q, S.1 */
+  }
+  if (q == 2 && ell == 0) /* nu perturbation, S.1-S.2: (lambda/2) M_1^(i) (2 m_j/(d mbar)) */
+    for (int i = 0; i < 2; i++)
+      for (int j = 0; j < 2; j++) A[i][j] += 0.5 * H->lambda * H->M[i][1] * 2.0 * mix->m[j] / (mix->d * mix->mbar);
+  PetscFunctionReturn(0);
+}
+
+PetscInt ImmixSpectrumSectorSize(PetscInt ell, PetscInt N)
+{
+  return N < ell ? 0 : 2 * ((N - ell) / 2 + 1);
+}
+
+PetscErrorCode ImmixSpectrumSectorMatrix(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt ell, PetscInt N, Mat A)
+{
+  PetscInt  K = (N - ell) / 2;
+  PetscReal R[IMMIX_SPECTRUM_MAXDEGREE + 1][2];
+
+  PetscFunctionBegin;
+  PetscCheck(N >= ell && N <= IMMIX_SPECTRUM_MAXDEGREE, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "sector ell = %" PetscInt_FMT " needs ell <= N <= %d", ell, IMMIX_SPECTRUM_MAXDEGREE);
+  PetscCheck(K <= H->nexist && K <= H->nmax, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "sector ell = %" PetscInt_FMT " up to degree %" PetscInt_FMT " needs the HCS moments of degree %" PetscInt_FMT ", which do not exist here (steady only up to degree %" PetscInt_FMT "); use -spectrum_assembly block", ell, N, 2 * K, 2 * H->nexist);
+  PetscCall(MatZeroEntries(A));
+  for (PetscInt k = 0; k <= K; k++) {
+    PetscInt q = ell + 2 * k;
+    for (PetscInt i = 0; i < 2; i++) {
+      PetscInt row = 2 * k + i;
+      PetscCall(LinearRow(mix, (const PetscReal(*)[IMMIX_HIERARCHY_MAXN + 1])H->M, i, ell, k, R));
+      for (PetscInt kp = 0; kp <= k; kp++)
+        for (PetscInt j = 0; j < 2; j++) {
+          PetscInt    col = 2 * kp + j;
+          PetscScalar v   = R[kp][j] - (kp == k && j == i ? 0.5 * q * H->lambda : 0);
+          PetscCall(MatSetValues(A, 1, &row, 1, &col, &v, ADD_VALUES));
+        }
+      if (ell == 0 && k >= 1) /* nu perturbation, S.1-S.2 */
+        for (PetscInt j = 0; j < 2; j++) {
+          PetscReal   f  = 0.5 * k * H->lambda * H->M[i][k];
+          PetscInt    c1 = 2 + j, c0 = j;
+          PetscScalar v1 = f * 2.0 * mix->m[j] / (mix->d * mix->mbar), v0 = -f;
+          PetscCall(MatSetValues(A, 1, &row, 1, &c1, &v1, ADD_VALUES));
+          PetscCall(MatSetValues(A, 1, &row, 1, &c0, &v0, ADD_VALUES));
+        }
+    }
+  }
+  PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+  PetscFunctionReturn(0);
+}
+
+/* ---- unreduced Cartesian basis ---- */
+typedef struct {
+  PetscInt  d, N, n, base, nkey;
+  PetscInt *exps;  /* n x d */
+  PetscInt *index; /* key -> index, -1 if degree > N */
+} MonomialList;
+
+static PetscInt MonoKey(const MonomialList *L, const PetscInt e[])
+{
+  PetscInt key = 0;
+  for (PetscInt k = L->d - 1; k >= 0; k--) key = key * L->base + e[k];
+  return key;
+}
+
+static PetscErrorCode MonomialListCreate(PetscInt d, PetscInt N, MonomialList *L)
+{
+  PetscInt e[IMMIX_MAXD] = {0};
+
+  PetscFunctionBegin;
+  L->d    = d;
+  L->N    = N;
+  L->base = N + 1;
+  L->nkey = 1;
+  for (PetscInt k = 0; k < d; k++) {
+    PetscCheck(L->nkey <= 100000000 / L->base, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "cartesian assembly: (N+1)^d too large");
+    L->nkey *= L->base;
+  }
+  L->n = (PetscInt)(Binom(N + d, d) + 0.5);
+  PetscCall(PetscMalloc1(L->n * d, &L->exps));
+  PetscCall(PetscMalloc1(L->nkey, &L->index));
+  for (PetscInt t = 0; t < L->nkey; t++) L->index[t] = -1;
+  {
+    PetscInt cnt = 0;
+    for (PetscInt q = 0; q <= N; q++) { /* ordered by degree */
+      for (PetscInt t = 0; t < L->nkey; t++) {
+        PetscInt s = 0, r = t;
+        for (PetscInt k = 0; k < d; k++) {
+          e[k] = r % L->base;
+          r /= L->base;
+          s += e[k];
+        }
+        if (s != q) continue;
+        for (PetscInt k = 0; k < d; k++) L->exps[cnt * d + k] = e[k];
+        L->index[t] = cnt++;
+      }
+    }
+    PetscCheck(cnt == L->n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "monomial count");
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode MonomialListDestroy(MonomialList *L)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(L->exps));
+  PetscCall(PetscFree(L->index));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumCartesianSize(PetscInt d, PetscInt N, PetscInt *size)
+{
+  PetscFunctionBegin;
+  *size = 2 * (PetscInt)(Binom(N + d, d) + 0.5);
+  PetscFunctionReturn(0);
+}
+
+/* HCS moment of the monomial c^e: w(e) M_{|e|/2} */
+static PetscErrorCode HCSMonomial(const ImmixHierarchy *H, PetscInt d, PetscInt i, const PetscInt e[], PetscReal *v)
+{
+  PetscReal w;
+  PetscInt  q = 0;
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < d; k++) q += e[k];
+  PetscCall(ImmixIsotropicWeight(d, e, &w));
+  *v = w == 0 ? 0 : w * H->M[i][q / 2];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt N, Mat A, PetscInt degree_of_row[])
+{
+  MonomialList L;
+  PetscInt     d = mix->d;
+
+  PetscFunctionBegin;
+  PetscCheck(N / 2 <= H->nexist && N / 2 <= H->nmax, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "cartesian assembly up to degree %" PetscInt_FMT " needs HCS moments of degree %" PetscInt_FMT ", which do not exist here (steady only up to degree %" PetscInt_FMT "); use -spectrum_assembly block", N, 2 * (N / 2), 2 * H->nexist);
+  PetscCall(MonomialListCreate(d, N, &L));
+  PetscCall(MatZeroEntries(A));
+  for (PetscInt r = 0; r < L.n; r++) {
+    const PetscInt *e = &L.exps[r * d];
+    PetscInt        q = 0;
+    for (PetscInt k = 0; k < d; k++) q += e[k];
+    for (PetscInt i = 0; i < 2; i++) {
+      PetscInt row = 2 * r + i;
+      if (degree_of_row) degree_of_row[row] = q;
+      for (PetscInt j = 0; j < 2; j++) {
+        ImmixBilinear B;
+        PetscCall(ImmixCollisionMomentMonomial(d, ImmixMomentumFactor(mix, i, j), e, &B));
+        for (PetscInt t = 0; t < B.nterms; t++) {
+          const PetscInt *b = &B.b[t * d], *c = &B.c[t * d];
+          PetscReal       Hj, Hi;
+          PetscInt        cb = 2 * L.index[MonoKey(&L, b)] + i, cc = 2 * L.index[MonoKey(&L, c)] + j;
+          PetscScalar     v;
+          /* coef <c^b>_i <c^c>_j, linearised: delta m_i[b] M_j[c] + M_i[b] delta m_j[c] */
+          PetscCall(HCSMonomial(H, d, j, c, &Hj));
+          PetscCall(HCSMonomial(H, d, i, b, &Hi));
+          if (Hj != 0) {
+            v = B.coef[t] * Hj;
+            PetscCall(MatSetValues(A, 1, &row, 1, &cb, &v, ADD_VALUES));
+          }
+          if (Hi != 0) {
+            v = B.coef[t] * Hi;
+            PetscCall(MatSetValues(A, 1, &row, 1, &cc, &v, ADD_VALUES));
+          }
+        }
+        PetscCall(ImmixBilinearDestroy(&B));
+      }
+      {
+        PetscScalar v = -0.5 * q * H->lambda; /* scaling, S.1 */
+        PetscReal   Me;
+        PetscCall(MatSetValues(A, 1, &row, 1, &row, &v, ADD_VALUES));
+        PetscCall(HCSMonomial(H, d, i, e, &Me));
+        if (q > 0 && Me != 0) { /* nu perturbation, S.1-S.2 */
+          PetscReal f = 0.5 * 0.5 * q * H->lambda * Me;
+          for (PetscInt j = 0; j < 2; j++) {
+            PetscInt    e2[IMMIX_MAXD] = {0}, col;
+            PetscScalar w              = -f;
+            col                        = 2 * L.index[MonoKey(&L, e2)] + j;
+            PetscCall(MatSetValues(A, 1, &row, 1, &col, &w, ADD_VALUES));
+            w = f * 2.0 * mix->m[j] / (d * mix->mbar);
+            for (PetscInt k = 0; k < d; k++) {
+              e2[k] = 2;
+              col   = 2 * L.index[MonoKey(&L, e2)] + j;
+              e2[k] = 0;
+              PetscCall(MatSetValues(A, 1, &row, 1, &col, &w, ADD_VALUES));
+            }
+          }
+        }
+      }
+    }
+  }
+  PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+  PetscCall(MonomialListDestroy(&L));
+  PetscFunctionReturn(0);
+}
+
+/* ---- object ---- */
+PetscErrorCode ImmixSpectrumCreate(MPI_Comm comm, ImmixSpectrum *sp)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscNew(sp));
+  (*sp)->comm     = comm;
+  (*sp)->N        = 4;
+  (*sp)->assembly = IMMIX_ASSEMBLY_BLOCK;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode DestroyObjects(ImmixSpectrum sp)
+{
+  PetscFunctionBegin;
+  PetscCall(MatDestroy(&sp->Ablock));
+  PetscCall(EPSDestroy(&sp->epsblock));
+  for (PetscInt l = 0; l < sp->nsector; l++) {
+    PetscCall(MatDestroy(&sp->Asec[l]));
+    PetscCall(EPSDestroy(&sp->epssec[l]));
+  }
+  PetscCall(PetscFree(sp->Asec));
+  PetscCall(PetscFree(sp->epssec));
+  sp->nsector = 0;
+  PetscCall(MatDestroy(&sp->Acart));
+  PetscCall(EPSDestroy(&sp->epscart));
+  PetscCall(VecDestroy(&sp->cxr));
+  PetscCall(VecDestroy(&sp->cxi));
+  PetscCall(PetscFree(sp->cdeg));
+  sp->d = 0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumDestroy(ImmixSpectrum *sp)
+{
+  PetscFunctionBegin;
+  if (!*sp) PetscFunctionReturn(0);
+  PetscCall(DestroyObjects(*sp));
+  PetscCall(PetscFree((*sp)->modes));
+  PetscCall(PetscFree((*sp)->blocks));
+  PetscCall(PetscFree(*sp));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumSetDegree(ImmixSpectrum sp, PetscInt N)
+{
+  PetscFunctionBegin;
+  PetscCheck(N >= 0 && N <= IMMIX_SPECTRUM_MAXDEGREE, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "degree N = %" PetscInt_FMT " outside [0, %d]", N, IMMIX_SPECTRUM_MAXDEGREE);
+  if (N != sp->N) PetscCall(DestroyObjects(sp));
+  sp->N = N;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumSetAssembly(ImmixSpectrum sp, ImmixSpectrumAssembly a)
+{
+  PetscFunctionBegin;
+  if (a != sp->assembly) PetscCall(DestroyObjects(sp));
+  sp->assembly = a;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumGetDegree(ImmixSpectrum sp, PetscInt *N)
+{
+  PetscFunctionBegin;
+  *N = sp->N;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumGetAssembly(ImmixSpectrum sp, ImmixSpectrumAssembly *a)
+{
+  PetscFunctionBegin;
+  *a = sp->assembly;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumSetFromOptions(ImmixSpectrum sp)
+{
+  PetscInt              N = sp->N;
+  ImmixSpectrumAssembly a = sp->assembly;
+
+  PetscFunctionBegin;
+  PetscOptionsBegin(sp->comm, NULL, "immix spectrum: linearised operator about the HCS", NULL);
+  PetscCall(ImmixOptionsIntMacro("-degree", "Truncation: moments of degree <= N (both species)", 0, IMMIX_SPECTRUM_MAXDEGREE, &N, NULL));
+  PetscCall(PetscOptionsEnum("-spectrum_assembly", "block: 2x2 diagonal blocks (q, ell); sector: one matrix per ell; cartesian: unreduced monomial basis", "ImmixSpectrumSetAssembly", ImmixSpectrumAssemblies, (PetscEnum)a, (PetscEnum *)&a, NULL));
+  PetscOptionsEnd();
+  PetscCall(ImmixSpectrumSetDegree(sp, N));
+  PetscCall(ImmixSpectrumSetAssembly(sp, a));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode CreateEPS(Mat A, PetscInt n, EPS *eps)
+{
+  PetscFunctionBegin;
+  PetscCall(EPSCreate(PETSC_COMM_SELF, eps));
+  PetscCall(EPSSetOperators(*eps, A, NULL));
+  PetscCall(EPSSetProblemType(*eps, EPS_NHEP));
+  PetscCall(EPSSetType(*eps, EPSLAPACK));
+  PetscCall(EPSSetDimensions(*eps, n, PETSC_DEFAULT, PETSC_DEFAULT));
+  PetscCall(EPSSetWhichEigenpairs(*eps, EPS_LARGEST_REAL));
+  PetscCall(EPSSetFromOptions(*eps));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumSetUp(ImmixSpectrum sp, PetscInt d)
+{
+  PetscFunctionBegin;
+  if (sp->d == d) PetscFunctionReturn(0);
+  PetscCall(DestroyObjects(sp));
+  PetscCheck(d >= 1 && d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spectrum: d = %" PetscInt_FMT " outside [1, %d] (moment engine)", d, IMMIX_MAXD);
+  switch (sp->assembly) {
+  case IMMIX_ASSEMBLY_BLOCK:
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, 2, 2, NULL, &sp->Ablock));
+    PetscCall(MatAssemblyBegin(sp->Ablock, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(sp->Ablock, MAT_FINAL_ASSEMBLY));
+    PetscCall(CreateEPS(sp->Ablock, 2, &sp->epsblock));
+    break;
+  case IMMIX_ASSEMBLY_SECTOR:
+    sp->nsector = PetscMin(sp->N, d == 1 ? 1 : sp->N) + 1;
+    PetscCall(PetscCalloc1(sp->nsector, &sp->Asec));
+    PetscCall(PetscCalloc1(sp->nsector, &sp->epssec));
+    for (PetscInt l = 0; l < sp->nsector; l++) {
+      PetscInt n = ImmixSpectrumSectorSize(l, sp->N);
+      PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, n, n, NULL, &sp->Asec[l]));
+      PetscCall(MatAssemblyBegin(sp->Asec[l], MAT_FINAL_ASSEMBLY));
+      PetscCall(MatAssemblyEnd(sp->Asec[l], MAT_FINAL_ASSEMBLY));
+      PetscCall(CreateEPS(sp->Asec[l], n, &sp->epssec[l]));
+    }
+    break;
+  case IMMIX_ASSEMBLY_CARTESIAN:
+    PetscCall(ImmixSpectrumCartesianSize(d, sp->N, &sp->csize));
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, sp->csize, sp->csize, NULL, &sp->Acart));
+    PetscCall(MatAssemblyBegin(sp->Acart, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(sp->Acart, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatCreateVecs(sp->Acart, &sp->cxr, &sp->cxi));
+    PetscCall(PetscMalloc1(sp->csize, &sp->cdeg));
+    PetscCall(CreateEPS(sp->Acart, sp->csize, &sp->epscart));
+    break;
+  }
+  sp->d = d;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode PushMode(ImmixSpectrum sp, PetscInt q, PetscInt ell, PetscReal re, PetscReal im, PetscInt mult)
+{
+  ImmixMode *m;
+
+  PetscFunctionBegin;
+  if (sp->nmodes == sp->maxmodes) {
+    sp->maxmodes = PetscMax(64, 2 * sp->maxmodes);
+    PetscCall(PetscRealloc(sizeof(ImmixMode) * sp->maxmodes, &sp->modes));
+  }
+  m = &sp->modes[sp->nmodes++];
+  PetscCall(PetscMemzero(m, sizeof(*m)));
+  m->degree       = q;
+  m->ell          = ell;
+  m->re           = re;
+  m->im           = im;
+  m->multiplicity = mult;
+  PetscCall(PetscStrcpy(m->name, "kinetic"));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SolveEPS(EPS eps, ImmixSpectrum sp, PetscInt q, PetscInt ell, PetscInt mult)
+{
+  PetscInt nconv;
+
+  PetscFunctionBegin;
+  PetscCall(EPSSolve(eps));
+  PetscCall(EPSGetConverged(eps, &nconv));
+  for (PetscInt k = 0; k < nconv; k++) {
+    PetscScalar kr, ki;
+    PetscCall(EPSGetEigenvalue(eps, k, &kr, &ki));
+    PetscCall(PushMode(sp, q, ell, PetscRealPart(kr), PetscRealPart(ki), mult));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* exact hydrodynamic values of block (q, ell) (docs/spectrum.md, "Hydrodynamic modes") */
+static PetscInt HydroValues(PetscReal lambda, PetscInt q, PetscInt ell, PetscInt d, PetscReal h[], const char *name[], PetscInt count[])
+{
+  if (q == 0) {
+    h[0]     = 0;
+    name[0]  = "density";
+    count[0] = 2;
+    return 1;
+  }
+  if (q == 1 && ell == 1) {
+    h[0]     = -0.5 * lambda;
+    name[0]  = "momentum";
+    count[0] = 1;
+    return 1;
+  }
+  if (q == 2 && ell == 0) {
+    h[0]     = 0.5 * lambda;
+    name[0]  = "temperature";
+    count[0] = 1;
+    return 1;
+  }
+  return 0;
+}
+
+static const char *KineticName(PetscInt q, PetscInt ell)
+{
+  if (q == 1 && ell == 1) return "mass-flux";
+  if (q == 2 && ell == 0) return "temperature-ratio";
+  if (q == 2 && ell == 2) return "shear";
+  if (q == 3 && ell == 1) return "heat-flux";
+  return "kinetic";
+}
+
+/* label modes [first, last) of one block; count[] scales with multiplicity in cartesian */
+static PetscErrorCode LabelBlock(ImmixSpectrum sp, PetscInt first, PetscInt last, PetscInt q, PetscInt ell, PetscInt copies)
+{
+  PetscReal   h[2];
+  const char *nm[2];
+  PetscInt    cnt[2], nh = HydroValues(sp->H.lambda, q, ell, sp->d, h, nm, cnt);
+
+  PetscFunctionBegin;
+  for (PetscInt t = first; t < last; t++) PetscCall(PetscStrcpy(sp->modes[t].name, KineticName(q, ell)));
+  for (PetscInt s = 0; s < nh; s++)
+    for (PetscInt c = 0; c < cnt[s] * copies; c++) {
+      PetscInt  best = -1;
+      PetscReal bd   = PETSC_MAX_REAL;
+      for (PetscInt t = first; t < last; t++) {
+        PetscReal dist = PetscAbsReal(sp->modes[t].re - h[s]) + PetscAbsReal(sp->modes[t].im);
+        if (!sp->modes[t].hydrodynamic && dist < bd) {
+          bd   = dist;
+          best = t;
+        }
+      }
+      if (best >= 0) {
+        sp->modes[best].hydrodynamic = PETSC_TRUE;
+        PetscCall(PetscStrcpy(sp->modes[best].name, nm[s]));
+      }
+    }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Summarise(ImmixSpectrum sp)
+{
+  PetscFunctionBegin;
+  sp->nblocks = 0;
+  for (PetscInt t = 0; t < sp->nmodes; t++) {
+    ImmixMode         *m = &sp->modes[t];
+    ImmixBlockSummary *b = NULL;
+    for (PetscInt s = 0; s < sp->nblocks; s++)
+      if (sp->blocks[s].degree == m->degree && sp->blocks[s].ell == m->ell) b = &sp->blocks[s];
+    if (!b) {
+      if (sp->nblocks == sp->maxblocks) {
+        sp->maxblocks = PetscMax(32, 2 * sp->maxblocks);
+        PetscCall(PetscRealloc(sizeof(ImmixBlockSummary) * sp->maxblocks, &sp->blocks));
+      }
+      b = &sp->blocks[sp->nblocks++];
+      PetscCall(PetscMemzero(b, sizeof(*b)));
+      b->degree = m->degree;
+      b->ell    = m->ell;
+    }
+    if (m->hydrodynamic) {
+      b->hydro     = b->has_hydro ? PetscMax(b->hydro, m->re) : m->re;
+      b->has_hydro = PETSC_TRUE;
+    } else {
+      b->kinetic     = b->has_kinetic ? PetscMax(b->kinetic, m->re) : m->re;
+      b->has_kinetic = PETSC_TRUE;
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumCompute(ImmixSpectrum sp, const ImmixMixture *mix)
+{
+  PetscInt nmax = PetscMin(IMMIX_HIERARCHY_MAXN, PetscMax(1, sp->N / 2)), lmax = mix->d == 1 ? PetscMin(1, sp->N) : sp->N;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixSpectrumSetUp(sp, mix->d));
+  PetscCall(ImmixHierarchyCompute(mix, nmax, &sp->H));
+  sp->nmodes = 0;
+  switch (sp->assembly) {
+  case IMMIX_ASSEMBLY_BLOCK:
+    for (PetscInt q = 0; q <= sp->N; q++)
+      for (PetscInt ell = q % 2; ell <= PetscMin(q, lmax); ell += 2) {
+        PetscReal A[2][2];
+        PetscInt  rows[2] = {0, 1}, first = sp->nmodes;
+        PetscCall(ImmixSpectrumDiagonalBlock(mix, &sp->H, q, ell, A));
+        PetscCall(MatSetValues(sp->Ablock, 2, rows, 2, rows, &A[0][0], INSERT_VALUES));
+        PetscCall(MatAssemblyBegin(sp->Ablock, MAT_FINAL_ASSEMBLY));
+        PetscCall(MatAssemblyEnd(sp->Ablock, MAT_FINAL_ASSEMBLY));
+        PetscCall(EPSSetOperators(sp->epsblock, sp->Ablock, NULL));
+        PetscCall(SolveEPS(sp->epsblock, sp, q, ell, ImmixHarmonicDimension(mix->d, ell)));
+        PetscCall(LabelBlock(sp, first, sp->nmodes, q, ell, 1));
+      }
+    break;
+  case IMMIX_ASSEMBLY_SECTOR:
+    for (PetscInt ell = 0; ell <= lmax; ell++) {
+      PetscInt first = sp->nmodes;
+      PetscCall(ImmixSpectrumSectorMatrix(mix, &sp->H, ell, sp->N, sp->Asec[ell]));
+      PetscCall(EPSSetOperators(sp->epssec[ell], sp->Asec[ell], NULL));
+      PetscCall(SolveEPS(sp->epssec[ell], sp, -1, ell, ImmixHarmonicDimension(mix->d, ell)));
+      /* the degree of an eigenvalue: the lowest degree present in its eigenvector (the
+         matrix is lower triangular by degree); found by matching with the diagonal blocks */
+      for (PetscInt t = first; t < sp->nmodes; t++) {
+        PetscReal bd = PETSC_MAX_REAL;
+        for (PetscInt q = ell; q <= sp->N; q += 2) {
+          PetscReal A[2][2], ev[2], im;
+          PetscCall(ImmixSpectrumDiagonalBlock(mix, &sp->H, q, ell, A));
+          PetscCall(ImmixEig2(A, ev, &im));
+          for (int s = 0; s < 2; s++) {
+            PetscReal dist = PetscAbsReal(ev[s] - sp->modes[t].re) + PetscAbsReal(im - PetscAbsReal(sp->modes[t].im));
+            if (dist < bd) {
+              bd                    = dist;
+              sp->modes[t].degree = q;
+            }
+          }
+        }
+      }
+      /* sort the sector's modes by degree (stable) so each block is contiguous */
+      for (PetscInt t = first + 1; t < sp->nmodes; t++)
+        for (PetscInt u = t; u > first && sp->modes[u - 1].degree > sp->modes[u].degree; u--) {
+          ImmixMode tmp     = sp->modes[u];
+          sp->modes[u]      = sp->modes[u - 1];
+          sp->modes[u - 1]  = tmp;
+        }
+      for (PetscInt t = first; t < sp->nmodes;) {
+        PetscInt u = t;
+        while (u < sp->nmodes && sp->modes[u].degree == sp->modes[t].degree) u++;
+        PetscCall(LabelBlock(sp, t, u, sp->modes[t].degree, ell, 1));
+        t = u;
+      }
+    }
+    break;
+  case IMMIX_ASSEMBLY_CARTESIAN: {
+    PetscInt nconv, first = 0;
+    PetscCall(ImmixSpectrumCartesianMatrix(mix, &sp->H, sp->N, sp->Acart, sp->cdeg));
+    PetscCall(EPSSetOperators(sp->epscart, sp->Acart, NULL));
+    PetscCall(EPSSolve(sp->epscart));
+    PetscCall(EPSGetConverged(sp->epscart, &nconv));
+    for (PetscInt k = 0; k < nconv; k++) {
+      PetscScalar        kr, ki;
+      const PetscScalar *xr, *xi;
+      PetscReal          vmax = 0;
+      PetscInt           q    = sp->N;
+      PetscCall(EPSGetEigenpair(sp->epscart, k, &kr, &ki, sp->cxr, sp->cxi));
+      PetscCall(VecGetArrayRead(sp->cxr, &xr));
+      PetscCall(VecGetArrayRead(sp->cxi, &xi));
+      for (PetscInt r = 0; r < sp->csize; r++) vmax = PetscMax(vmax, PetscAbsScalar(xr[r]) + PetscAbsScalar(xi[r]));
+      for (PetscInt r = 0; r < sp->csize; r++) /* lowest degree present in the eigenvector */
+        if (PetscAbsScalar(xr[r]) + PetscAbsScalar(xi[r]) > 1e-8 * vmax) q = PetscMin(q, sp->cdeg[r]);
+      PetscCall(VecRestoreArrayRead(sp->cxr, &xr));
+      PetscCall(VecRestoreArrayRead(sp->cxi, &xi));
+      PetscCall(PushMode(sp, q, -1, PetscRealPart(kr), PetscRealPart(ki), 1));
+    }
+    /* sort by degree, label per degree (momentum: d copies; ell unresolved) */
+    for (PetscInt t = 1; t < sp->nmodes; t++)
+      for (PetscInt u = t; u > 0 && sp->modes[u - 1].degree > sp->modes[u].degree; u--) {
+        ImmixMode tmp    = sp->modes[u];
+        sp->modes[u]     = sp->modes[u - 1];
+        sp->modes[u - 1] = tmp;
+      }
+    for (PetscInt t = first; t < sp->nmodes;) {
+      PetscInt u = t, q = sp->modes[t].degree;
+      while (u < sp->nmodes && sp->modes[u].degree == q) u++;
+      PetscCall(LabelBlock(sp, t, u, q, q == 2 ? 0 : q % 2, q == 1 ? mix->d : 1));
+      for (PetscInt s = t; s < u; s++)
+        if (!sp->modes[s].hydrodynamic) PetscCall(PetscStrcpy(sp->modes[s].name, "kinetic"));
+      t = u;
+    }
+  } break;
+  }
+  PetscCall(Summarise(sp));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumGetModes(ImmixSpectrum sp, PetscInt *n, const ImmixMode **m)
+{
+  PetscFunctionBegin;
+  *n = sp->nmodes;
+  *m = sp->modes;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumGetBlocks(ImmixSpectrum sp, PetscInt *n, const ImmixBlockSummary **b)
+{
+  PetscFunctionBegin;
+  *n = sp->nblocks;
+  *b = sp->blocks;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumGetHierarchy(ImmixSpectrum sp, const ImmixHierarchy **H)
+{
+  PetscFunctionBegin;
+  *H = &sp->H;
+  PetscFunctionReturn(0);
+}
