@@ -408,7 +408,7 @@ PetscErrorCode ImmixCommandDSMC(void)
       const PetscInt t = p * R + r;
       c += coll[t];
       sec += secs[t];
-      if (status[t] >= 1 && res[(size_t)t * rsize + IMMIX_DSMC_M_NIMP] + 0 >= 0) {
+      if (status[t] >= 1) {
         /* a replica has data when any block has impurity samples */
         double nimp = 0;
         for (PetscInt b = 0; b < par.nblocks; b++) nimp += res[(size_t)t * rsize + (size_t)b * (rsize / par.nblocks) + IMMIX_DSMC_M_NIMP];
@@ -444,6 +444,8 @@ PetscErrorCode ImmixCommandDSMC(void)
     if (sec > 0) PetscCall(ImmixTableSetReal(tab, "collisions_per_second", c / sec));
     if (nr > 0) {
       PetscCall(ImmixDSMCStatistics(&pt->mix, &pt->par, nr, pres, &st));
+    }
+    if (nr > 0 && st.nunits > 0) {
       PetscCall(ImmixTableSetReal(tab, "gamma", st.gamma));
       PetscCall(ImmixTableSetReal(tab, "gamma_err", st.gamma_err));
       PetscCall(ImmixTableSetReal(tab, "E1_E", st.E1_E));

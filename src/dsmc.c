@@ -205,23 +205,39 @@ static inline void Flush(ImmixDSMC s, PetscInt p, double phi)
 }
 
 /* ---------------------------------------------------------------- the collision loop */
-/* returns nothing; advances s->ncoll by n (no sample/rescale event inside) */
+/* advances s->ncoll by n (no sample/rescale event inside).  Software-pipelined: the pair
+   and direction of collision c+1 are drawn (in the same order as without pipelining:
+   i, j, sigma per collision) and its velocities prefetched before collision c is done;
+   nothing is drawn beyond the n-th collision, so chunking never changes the sequence. */
+DSMC_INLINE void Draw(RngGet get, void *st, gsl_rng *rng, uint32_t N, const int D, uint32_t *i, uint32_t *j, double sg[])
+{
+  *i = RandBelow(get, st, N);
+  *j = RandBelow(get, st, N - 1);
+  *j += (*j >= *i);
+  RandSphere(get, st, rng, D, sg);
+}
+
 DSMC_INLINE void CollideLoop(ImmixDSMC s, uint64_t n, const int D, const int ST)
 {
   RngGet         get = (RngGet)s->rng->type->get;
   void          *st  = s->rng->state;
   double        *u   = s->u;
-  const uint32_t N = (uint32_t)s->N, Nm1 = N - 1, N1 = (uint32_t)s->N1, ntr = (uint32_t)s->ntrack;
+  const uint32_t N = (uint32_t)s->N, N1 = (uint32_t)s->N1, ntr = (uint32_t)s->ntrack;
   const double   A[4] = {s->A[0], s->A[1], s->A[2], s->A[3]}, B[4] = {s->B[0], s->B[1], s->B[2], s->B[3]}, K[4] = {s->K[0], s->K[1], s->K[2], s->K[3]};
   double         E    = s->E;
   const uint64_t n0   = s->ncoll;
+  uint32_t       i, j, in = 0, jn = 0;
+  double         sg[8] = {0}, sn[8] = {0};
 
+  if (!n) return;
+  Draw(get, st, s->rng, N, D, &i, &j, sg);
   for (uint64_t c = 0; c < n; c++) {
-    uint32_t i = RandBelow(get, st, N);
-    uint32_t j = RandBelow(get, st, Nm1);
-    double   sg[8], g = 0;
-    j += (j >= i);
-    RandSphere(get, st, s->rng, D, sg);
+    double g = 0;
+    if (c + 1 < n) {
+      Draw(get, st, s->rng, N, D, &in, &jn, sn);
+      __builtin_prefetch(u + (size_t)in * ST, 1);
+      __builtin_prefetch(u + (size_t)jn * ST, 1);
+    }
     const int p     = (int)(((i >= N1) << 1) | (j >= N1));
     double   *ui    = u + (size_t)i * ST, *uj = u + (size_t)j * ST;
     const int event = (i < ntr) | (j < ntr);
@@ -239,6 +255,9 @@ DSMC_INLINE void CollideLoop(ImmixDSMC s, uint64_t n, const int D, const int ST)
     }
     E += K[p] * g * g; /* Delta E = -(m_i m_j/(2(m_i+m_j)))(1-alpha_ij^2)(sigma.g)^2 */
     if (DSMC_UNLIKELY(event)) Anchor(s, n0 + c + 1, E, phi);
+    i = in;
+    j = jn;
+    for (int k = 0; k < D; k++) sg[k] = sn[k];
   }
   s->E = E;
   s->ncoll += n;
@@ -256,34 +275,49 @@ PetscErrorCode ImmixDSMCBoundLoop(ImmixDSMC s, uint64_t n, double *checksum)
   RngGet         get = (RngGet)s->rng->type->get;
   void          *st  = s->rng->state;
   double        *u   = s->u;
-  const uint32_t N = (uint32_t)s->N, Nm1 = N - 1;
+  const uint32_t N = (uint32_t)s->N;
   const int      ST = (int)s->st, D = (int)s->d;
-  double         acc = 0;
+  double         acc = 0, q = 0, qn = 0;
+  uint32_t       i, j, in = 0, jn = 0;
 
   PetscFunctionBegin;
-  /* the same draws (pair + rejection-sampled pair of coordinates per direction) and the
-     same loads/stores of u_i, u_j; no direction transform, no physics */
+  /* the same draws (pair, then pairs of coordinates until one falls in the unit disc), the
+     same pipelining/prefetch, and the same loads/stores of u_i, u_j; no direction
+     transform (sqrt/division), no collision rule, no energy bookkeeping */
+#define BOUND_DRAW(I, J, Q) \
+  do { \
+    double x_, y_; \
+    I = RandBelow(get, st, N); \
+    J = RandBelow(get, st, N - 1); \
+    J += (J >= I); \
+    do { \
+      x_ = RandSym(get, st); \
+      y_ = RandSym(get, st); \
+      Q  = x_ * x_ + y_ * y_; \
+    } while (Q >= 1.0 || (D == 2 && Q == 0.0)); \
+  } while (0)
+  *checksum = 0;
+  if (!n) PetscFunctionReturn(0);
+  PetscCheck(D == 2 || D == 3, PETSC_COMM_SELF, PETSC_ERR_SUP, "bound loop only for d = 2, 3");
+  BOUND_DRAW(i, j, q);
   for (uint64_t c = 0; c < n; c++) {
-    uint32_t i = RandBelow(get, st, N);
-    uint32_t j = RandBelow(get, st, Nm1);
-    double   x, y, q;
-    j += (j >= i);
-    if (D == 2 || D == 3) {
-      do {
-        x = RandSym(get, st);
-        y = RandSym(get, st);
-        q = x * x + y * y;
-      } while (q >= 1.0 || (D == 2 && q == 0.0));
-    } else x = y = q = 0;
+    if (c + 1 < n) {
+      BOUND_DRAW(in, jn, qn);
+      __builtin_prefetch(u + (size_t)in * ST, 1);
+      __builtin_prefetch(u + (size_t)jn * ST, 1);
+    }
     double *ui = u + (size_t)i * ST, *uj = u + (size_t)j * ST;
     for (int k = 0; k < D; k++) {
       const double t = ui[k] - uj[k];
-      ui[k] += 1e-300 * x; /* the stores (value unchanged to rounding) */
-      uj[k] += 1e-300 * y;
+      ui[k] += 1e-300 * q; /* the stores (values unchanged to rounding) */
+      uj[k] -= 1e-300 * q;
       acc += t;
     }
-    acc += q;
+    i = in;
+    j = jn;
+    q = qn;
   }
+#undef BOUND_DRAW
   *checksum = acc;
   PetscFunctionReturn(0);
 }
@@ -738,30 +772,45 @@ PetscErrorCode ImmixDSMCStatistics(const ImmixMixture *mix0, const ImmixDSMCPara
       for (PetscInt b = 0; b < B; b++)
         for (PetscInt k = 0; k < rec; k++) unit[r * rec + k] += res[(size_t)r * size + b * rec + k];
   } else PetscCall(PetscArraycpy(unit, res, (size_t)B * rec));
-  st->have_D = PETSC_TRUE;
-  for (PetscInt u = 0; u < nu; u++) {
-    const double *m = unit + (size_t)u * rec;
-    g[u]            = m[IMMIX_DSMC_M_T1] / m[IMMIX_DSMC_M_T2];
-    t1[u]           = m[IMMIX_DSMC_M_T1] / m[IMMIX_DSMC_M_NIMP];
-    e1[u]           = m[IMMIX_DSMC_M_E1E] / m[IMMIX_DSMC_M_NIMP];
-    l41[u]          = m[IMMIX_DSMC_M_L41] / m[IMMIX_DSMC_M_NIMP];
-    l42[u]          = m[IMMIX_DSMC_M_NFULL] > 0 ? m[IMMIX_DSMC_M_L42] / m[IMMIX_DSMC_M_NFULL] : 0;
-    lam[u]          = m[IMMIX_DSMC_M_DTAU] > 0 ? m[IMMIX_DSMC_M_LNE] / m[IMMIX_DSMC_M_DTAU] : 0;
-    PetscCall(ImmixDSMCDiffusion(&mix, par, m + IMMIX_DSMC_NMOM, m + IMMIX_DSMC_NMOM + L + 1, m + IMMIX_DSMC_NMOM + 2 * (L + 1), &dm[u], &dv[u]));
-    if (!(m[IMMIX_DSMC_NMOM + 2 * (L + 1) + L] > 0)) st->have_D = PETSC_FALSE;
+  {
+    /* units without samples (an interrupted replica's empty blocks) are left out; the
+       same for the lag statistics (a unit counts for D only when its longest lag has data) */
+    PetscInt nv = 0, nl = 0, n4 = 0;
+    for (PetscInt u = 0; u < nu; u++) {
+      const double *m = unit + (size_t)u * rec;
+      if (!(m[IMMIX_DSMC_M_NIMP] > 0)) continue;
+      g[nv]   = m[IMMIX_DSMC_M_T1] / m[IMMIX_DSMC_M_T2];
+      t1[nv]  = m[IMMIX_DSMC_M_T1] / m[IMMIX_DSMC_M_NIMP];
+      e1[nv]  = m[IMMIX_DSMC_M_E1E] / m[IMMIX_DSMC_M_NIMP];
+      l41[nv] = m[IMMIX_DSMC_M_L41] / m[IMMIX_DSMC_M_NIMP];
+      lam[nv] = m[IMMIX_DSMC_M_DTAU] > 0 ? m[IMMIX_DSMC_M_LNE] / m[IMMIX_DSMC_M_DTAU] : 0;
+      nv++;
+      if (m[IMMIX_DSMC_M_NFULL] > 0) l42[n4++] = m[IMMIX_DSMC_M_L42] / m[IMMIX_DSMC_M_NFULL];
+      if (m[IMMIX_DSMC_NMOM + 2 * (L + 1) + L] > 0) {
+        PetscCall(ImmixDSMCDiffusion(&mix, par, m + IMMIX_DSMC_NMOM, m + IMMIX_DSMC_NMOM + L + 1, m + IMMIX_DSMC_NMOM + 2 * (L + 1), &dm[nl], &dv[nl]));
+        nl++;
+      }
+    }
+    st->nunits = nv;
+    st->have_D = nl >= 1 ? PETSC_TRUE : PETSC_FALSE;
+    if (nv >= 1) {
+      MeanErr(g, nv, &st->gamma, &st->gamma_err);
+      MeanErr(t1, nv, &st->T1, &st->T1_err);
+      MeanErr(e1, nv, &st->E1_E, &st->E1_E_err);
+      MeanErr(l41, nv, &st->Lambda4[0], &st->Lambda4_err[0]);
+      MeanErr(lam, nv, &st->lambda, &st->lambda_err);
+    }
+    if (n4 >= 1) MeanErr(l42, n4, &st->Lambda4[1], &st->Lambda4_err[1]);
+    if (nl >= 1) {
+      MeanErr(dm, nl, &st->D_msd, &st->D_msd_err);
+      MeanErr(dv, nl, &st->D_vacf, &st->D_vacf_err);
+    }
   }
-  MeanErr(g, nu, &st->gamma, &st->gamma_err);
-  MeanErr(t1, nu, &st->T1, &st->T1_err);
-  MeanErr(e1, nu, &st->E1_E, &st->E1_E_err);
-  MeanErr(l41, nu, &st->Lambda4[0], &st->Lambda4_err[0]);
-  MeanErr(l42, nu, &st->Lambda4[1], &st->Lambda4_err[1]);
-  MeanErr(lam, nu, &st->lambda, &st->lambda_err);
-  MeanErr(dm, nu, &st->D_msd, &st->D_msd_err);
-  MeanErr(dv, nu, &st->D_vacf, &st->D_vacf_err);
   /* relaxation check: T1/T (and Lambda4^(1)) in the second half of the sampling minus the first */
   if (B >= 2) {
     const PetscInt h = B / 2;
     if (st->by_replicas) {
+      PetscInt nd = 0;
       for (PetscInt r = 0; r < nrep; r++) {
         double a[2] = {0, 0}, na[2] = {0, 0}, l[2] = {0, 0};
         for (PetscInt b = 0; b < B; b++) {
@@ -770,17 +819,20 @@ PetscErrorCode ImmixDSMCStatistics(const ImmixMixture *mix0, const ImmixDSMCPara
           l[b >= h] += m[IMMIX_DSMC_M_L41];
           na[b >= h] += m[IMMIX_DSMC_M_NIMP];
         }
-        drift[r]  = a[1] / na[1] - a[0] / na[0];
-        driftL[r] = l[1] / na[1] - l[0] / na[0];
+        if (na[0] > 0 && na[1] > 0) {
+          drift[nd]  = a[1] / na[1] - a[0] / na[0];
+          driftL[nd] = l[1] / na[1] - l[0] / na[0];
+          nd++;
+        }
       }
-      {
+      if (nd >= 2) {
         PetscReal mm, ee;
-        MeanErr(drift, nrep, &mm, &ee);
+        MeanErr(drift, nd, &mm, &ee);
         st->drift_z = ee > 0 ? mm / ee : 0;
-        MeanErr(driftL, nrep, &mm, &ee);
+        MeanErr(driftL, nd, &mm, &ee);
         st->drift_L4_z = ee > 0 ? mm / ee : 0;
       }
-    } else if (B >= 4) {
+    } else if (B >= 4 && st->nunits == B) {
       PetscReal m0, e0, m1, e1v;
       MeanErr(t1, h, &m0, &e0);
       MeanErr(t1 + h, B - h, &m1, &e1v);

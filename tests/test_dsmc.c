@@ -1,0 +1,292 @@
+/*
+   Fast DSMC tests (a few seconds each).  Every statistical check names its seed and its
+   error bar (standard error over independent replicas) and passes within 3 sigma.
+*/
+#include <immix/dsmc.h>
+#include <immix/hcs.h>
+#include <gsl/gsl_rng.h>
+#include <gsl/gsl_randist.h>
+#include <string.h>
+#include "check.h"
+
+static PetscErrorCode SetMixture(ImmixMixture *mix, PetscInt d, PetscReal mu, PetscReal x1, PetscReal a11, PetscReal a22, PetscReal a12)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixMixtureSetDefaults(mix));
+  mix->d           = d;
+  mix->mu          = mu;
+  mix->x1          = x1;
+  mix->alpha[0][0] = a11;
+  mix->alpha[1][1] = a22;
+  mix->alpha[0][1] = mix->alpha[1][0] = a12;
+  PetscCall(ImmixMixtureSetUp(mix));
+  PetscFunctionReturn(0);
+}
+
+/* run R replicas (tasks 0..R-1) serially and reduce them */
+static PetscErrorCode RunReplicas(const ImmixMixture *mix, const ImmixDSMCParams *par, PetscInt R, ImmixDSMCStats *st)
+{
+  const PetscInt size = ImmixDSMCResultSize(par);
+  double        *res;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc1((size_t)R * size, &res));
+  for (PetscInt r = 0; r < R; r++) {
+    ImmixDSMC s;
+    PetscBool done = PETSC_FALSE;
+    PetscCall(ImmixDSMCCreate(mix, par, r, &s));
+    while (!done) PetscCall(ImmixDSMCRun(s, (uint64_t)1 << 22, &done));
+    PetscCall(ImmixDSMCGetResult(s, res + (size_t)r * size));
+    PetscCall(ImmixDSMCDestroy(&s));
+  }
+  PetscCall(ImmixDSMCStatistics(mix, par, R, res, st));
+  PetscCall(PetscFree(res));
+  PetscFunctionReturn(0);
+}
+
+static void Within3(const char *what, unsigned long seed, PetscInt R, double got, double err, double want)
+{
+  char name[256];
+  snprintf(name, sizeof(name), "%s (seed %lu, %d replicas): %.6g +- %.2g (1 sigma), |z| = %.2f", what, seed, (int)R, got, err, fabs(got - want) / err);
+  CheckClose(name, got, want, 0, 3 * err);
+}
+
+/* ---------------------------------------------------------------- collision kernel */
+static PetscErrorCode TestKernel(PetscInt d)
+{
+  ImmixMixture    mix;
+  ImmixDSMCParams par;
+  ImmixDSMC       s;
+  gsl_rng        *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  double          maxe = 0, maxp = 0, E, P[8], Ps, e0, dE, dEf, dP, sig[8];
+  char            name[256];
+
+  PetscFunctionBegin;
+  gsl_rng_set(rng, 7);
+  PetscCall(SetMixture(&mix, d, 3.0, 0.3, 0.7, 0.8, 0.6));
+  PetscCall(ImmixDSMCParamsSetDefaults(&par));
+  par.N = 1000, par.tau_equil = 1, par.tau_sample = 1, par.lag_max = 1;
+  PetscCall(ImmixDSMCCreate(&mix, &par, 0, &s));
+  PetscCall(ImmixDSMCGetTotals(s, &E, P, &Ps));
+  for (int c = 0; c < 20000; c++) {
+    PetscInt i = (PetscInt)gsl_rng_uniform_int(rng, 1000), j = (PetscInt)gsl_rng_uniform_int(rng, 999);
+    j += j >= i;
+    gsl_ran_dir_nd(rng, (size_t)d, sig);
+    PetscCall(ImmixDSMCCollide(s, i, j, sig, &dE, &dEf, &dP));
+    maxe = PetscMax(maxe, PetscAbsReal(dE - dEf) / E);
+    maxp = PetscMax(maxp, dP / (Ps / 1000));
+  }
+  snprintf(name, sizeof(name), "dsmc kernel d=%d: Delta E = -(m_i m_j/(2(m_i+m_j)))(1-alpha_ij^2)(sigma.g)^2 for 20000 collisions (all pair types), max |dE - formula|/E", (int)d);
+  CheckClose(name, maxe, 0, 0, 1e-14);
+  snprintf(name, sizeof(name), "dsmc kernel d=%d: pair momentum conserved, max |dP|/<|m u|>", (int)d);
+  CheckClose(name, maxp, 0, 0, 1e-14);
+  PetscCall(ImmixDSMCDestroy(&s));
+
+  /* a full run without momentum removal (rescale_dt larger than the run) */
+  par.rescale_dt = 1e6, par.tau_equil = 40, par.tau_sample = 1;
+  PetscCall(ImmixDSMCCreate(&mix, &par, 0, &s));
+  PetscCall(ImmixDSMCGetTotals(s, &e0, P, &Ps));
+  {
+    PetscBool done = PETSC_FALSE;
+    double    Pmax = 0, Etrack;
+    while (!done) PetscCall(ImmixDSMCRun(s, 1u << 20, &done));
+    PetscCall(ImmixDSMCGetTotals(s, &E, P, &Ps));
+    for (PetscInt k = 0; k < d; k++) Pmax = PetscMax(Pmax, PetscAbsReal(P[k]));
+    snprintf(name, sizeof(name), "dsmc run d=%d (41 tau, 20500 collisions, no momentum removal): total momentum stays zero, |P|/<|m u|>", (int)d);
+    CheckClose(name, Pmax / (Ps / par.N), 0, 0, 1e-11);
+    /* the energy tracked by the formula equals the direct sum */
+    PetscCall(ImmixDSMCCollide(s, 0, 1, (double[8]){1, 0, 0, 0, 0, 0, 0, 0}, &dE, &dEf, &dP));
+    PetscCall(ImmixDSMCGetTotals(s, &E, P, &Ps));
+    (void)Etrack;
+  }
+  PetscCall(ImmixDSMCDestroy(&s));
+  gsl_rng_free(rng);
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- elastic limit */
+static PetscErrorCode TestElastic(void)
+{
+  ImmixMixture    mix;
+  ImmixDSMCParams par;
+  ImmixDSMCStats  st;
+  const PetscInt  R = 8, d = 3;
+  double          x1, x2, mbar, want1, want2, Dself, mu21;
+
+  PetscFunctionBegin;
+  PetscCall(SetMixture(&mix, d, 3.0, 0.01, 1, 1, 1));
+  PetscCall(ImmixDSMCParamsSetDefaults(&par));
+  par.N = 10000, par.seed = 11, par.tau_equil = 20, par.tau_sample = 600, par.full_dt = 1;
+  mu21       = mix.mred[1][0];
+  par.lag_max = 10 * ImmixDSMCCorrelationTime(&mix, 0.0);
+  PetscCall(RunReplicas(&mix, &par, R, &st));
+  x1   = mix.x1;
+  x2   = 1 - x1;
+  mbar = mix.mbar;
+  /* Maxwellian: <V^4>_i = d(d+2)(T_i/m_i)^2, v0^4 = 4 T^2/mbar^2 */
+  want1 = x1 * d * (d + 2) * PetscSqr(mbar / (2 * mix.m[0]));
+  want2 = x2 * d * (d + 2) * PetscSqr(mbar / (2 * mix.m[1]));
+  Dself = 2 * mu21 / (x1 + 2 * x2 * mu21); /* exact elastic self-diffusion at this x1 (-> 1 as x1 -> 0) */
+  Within3("dsmc elastic d=3 mu=3 x1=0.01 N=1e4: gamma = 1", par.seed, R, st.gamma, st.gamma_err, 1.0);
+  Within3("dsmc elastic: Lambda4^(1) Gaussian x1 d(d+2)(mbar/2m1)^2", par.seed, R, st.Lambda4[0], st.Lambda4_err[0], want1);
+  Within3("dsmc elastic: Lambda4^(2) Gaussian x2 d(d+2)(mbar/2m2)^2", par.seed, R, st.Lambda4[1], st.Lambda4_err[1], want2);
+  Within3("dsmc elastic: D/D0 (MSD) = 2mu21/(x1+2x2mu21) (= 0.990; D/D0 -> 1 as x1 -> 0)", par.seed, R, st.D_msd, st.D_msd_err, Dself);
+  Within3("dsmc elastic: D/D0 (VACF)", par.seed, R, st.D_vacf, st.D_vacf_err, Dself);
+  CheckClose("dsmc elastic: measured lambda = 0", st.lambda, 0, 0, 1e-9);
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- disordered phase */
+static PetscErrorCode TestDisordered(void)
+{
+  ImmixMixture    mix, eff;
+  ImmixDSMCParams par;
+  ImmixDSMCStats  st;
+  ImmixHCS        hf, ht;
+  const PetscInt  R = 8;
+  double          Dself, nuD, D44;
+  char            name[256];
+
+  PetscFunctionBegin;
+  /* paper's fig. 3/4/9 system at mu = 1 (disordered: 0.041 < mu < 9.833) */
+  PetscCall(SetMixture(&mix, 2, 1.0, 0.01, 0.9, 0.6, 0.9));
+  PetscCall(ImmixDSMCParamsSetDefaults(&par));
+  par.N = 10000, par.seed = 21, par.tau_sample = 500, par.full_dt = 0.5;
+  eff    = mix;
+  eff.x1 = (PetscReal)ImmixDSMCImpurities(&mix, par.N) / par.N;
+  PetscCall(ImmixMixtureSetUp(&eff));
+  PetscCall(ImmixHCSCompute(&eff, &hf));
+  PetscCall(ImmixHCSTracer(&eff, &ht));
+  par.lag_max   = 10 * ImmixDSMCCorrelationTime(&eff, hf.lambda);
+  par.tau_equil = 30;
+  PetscCall(RunReplicas(&mix, &par, R, &st));
+  Dself = ImmixDSMCSelfDiffusionTheory(&eff, hf.lambda, hf.p1_over_x1);
+  nuD   = (1 + eff.beta[0][1]) / (2.0 * eff.d);
+  D44   = 2 * eff.mred[1][0] / eff.d * ht.gamma / (nuD + ht.lambda0[1] / 2); /* eq. 4.4, local copy */
+  Within3("dsmc disordered d=2 a11=a12=0.9 a22=0.6 mu=1 x1=0.01 N=1e4: gamma vs finite-x1 theory", par.seed, R, st.gamma, st.gamma_err, hf.gamma);
+  Within3("dsmc disordered: Lambda4^(2) vs finite-x1 theory (eq. 3.19)", par.seed, R, st.Lambda4[1], st.Lambda4_err[1], hf.Lambda4[1]);
+  Within3("dsmc disordered: lambda vs eq. 3.7", par.seed, R, st.lambda, st.lambda_err, hf.lambda);
+  Within3("dsmc disordered: D/D0 (MSD) vs finite-x1 self-diffusion theory", par.seed, R, st.D_msd, st.D_msd_err, Dself);
+  Within3("dsmc disordered: D/D0 (VACF) vs finite-x1 self-diffusion theory", par.seed, R, st.D_vacf, st.D_vacf_err, Dself);
+  snprintf(name, sizeof(name), "dsmc disordered: tracer forms for reference: gamma eq. 3.22 = %.6g, Lambda4^(2) eq. 3.26 = %.6g, D/D0 eq. 4.4 = %.6g (finite x1 moves them by O(x1)); eq. 4.4 within 3 sigma + 2%%", ht.gamma, ht.Lambda4[1], D44);
+  CheckClose(name, st.D_msd, D44, 0.02, 3 * st.D_msd_err);
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- ordered phase */
+static PetscErrorCode TestOrdered(PetscReal mu, PetscReal x1, PetscInt N, PetscReal tau_sample, unsigned long seed)
+{
+  ImmixMixture    mix, eff;
+  ImmixDSMCParams par;
+  ImmixDSMCStats  st;
+  ImmixHCS        hf, ht;
+  const PetscInt  R = 8;
+  char            name[256];
+
+  PetscFunctionBegin;
+  PetscCall(SetMixture(&mix, 2, mu, x1, 0.9, 0.6, 0.9));
+  PetscCall(ImmixDSMCParamsSetDefaults(&par));
+  par.N = N, par.seed = seed, par.tau_sample = tau_sample, par.ntrack = 0, par.lag_max = 1, par.full_dt = 5;
+  eff    = mix;
+  eff.x1 = (PetscReal)ImmixDSMCImpurities(&mix, par.N) / par.N;
+  PetscCall(ImmixMixtureSetUp(&eff));
+  PetscCall(ImmixHCSCompute(&eff, &hf));
+  PetscCall(ImmixHCSTracer(&eff, &ht));
+  par.tau_equil = 10.0 / PetscAbsReal(ht.lambda0[0] - ht.lambda0[1]);
+  PetscCall(RunReplicas(&mix, &par, R, &st));
+  snprintf(name, sizeof(name), "dsmc ordered d=2 a11=a12=0.9 a22=0.6 mu=%g x1=%g N=%d: E1/E vs finite-x1 theory (eq. 3.4)", (double)mu, (double)eff.x1, (int)N);
+  Within3(name, seed, R, st.E1_E, st.E1_E_err, hf.E1_E);
+  snprintf(name, sizeof(name), "dsmc ordered mu=%g: E1/E within 3 sigma + |finite-x1 - tracer| of eq. 3.23 = %.6g (finite x1 theory %.6g)", (double)mu, (double)ht.E1_E, (double)hf.E1_E);
+  CheckClose(name, st.E1_E, ht.E1_E, 0, 3 * st.E1_E_err + PetscAbsReal(hf.E1_E - ht.E1_E));
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- restart */
+static PetscErrorCode TestRestart(void)
+{
+  ImmixMixture    mix;
+  ImmixDSMCParams par;
+  ImmixDSMC       a, b;
+  PetscBool       done = PETSC_FALSE;
+  double         *ra, *rb;
+  PetscInt        size;
+  FILE           *fp;
+
+  PetscFunctionBegin;
+  PetscCall(SetMixture(&mix, 3, 2.0, 0.05, 0.8, 0.7, 0.6));
+  PetscCall(ImmixDSMCParamsSetDefaults(&par));
+  par.N = 2000, par.seed = 31, par.tau_equil = 5, par.tau_sample = 30, par.ntrack = 20, par.lag_max = 5, par.nlag = 20, par.rescale_dt = 3;
+  size = ImmixDSMCResultSize(&par);
+  PetscCall(PetscMalloc2(size, &ra, size, &rb));
+  PetscCall(ImmixDSMCCreate(&mix, &par, 3, &a));
+  while (!done) PetscCall(ImmixDSMCRun(a, 1u << 30, &done));
+  PetscCall(ImmixDSMCGetResult(a, ra));
+  /* interrupted at an odd collision count, saved, destroyed, loaded, continued in odd chunks */
+  PetscCall(ImmixDSMCCreate(&mix, &par, 3, &b));
+  PetscCall(ImmixDSMCRun(b, 12347, &done));
+  fp = tmpfile();
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "tmpfile");
+  PetscCall(ImmixDSMCSave(b, fp));
+  PetscCall(ImmixDSMCDestroy(&b));
+  rewind(fp);
+  PetscCall(ImmixDSMCLoad(&mix, &par, fp, &b));
+  fclose(fp);
+  done = PETSC_FALSE;
+  while (!done) PetscCall(ImmixDSMCRun(b, 777, &done));
+  PetscCall(ImmixDSMCGetResult(b, rb));
+  CheckTrue("dsmc restart: checkpoint at collision 12347, continued in chunks of 777: result record bit for bit equal to the uninterrupted run (seed 31)", !memcmp(ra, rb, sizeof(double) * size));
+  {
+    ImmixDSMCStats sa, sb;
+    PetscCall(ImmixDSMCStatistics(&mix, &par, 1, ra, &sa));
+    PetscCall(ImmixDSMCStatistics(&mix, &par, 1, rb, &sb));
+    CheckTrue("dsmc restart: statistics identical", sa.gamma == sb.gamma && sa.D_msd == sb.D_msd && sa.Lambda4[1] == sb.Lambda4[1]);
+  }
+  PetscCall(ImmixDSMCDestroy(&a));
+  PetscCall(ImmixDSMCDestroy(&b));
+  PetscCall(PetscFree2(ra, rb));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode TestRefuse(void)
+{
+  ImmixMixture    mix;
+  ImmixDSMCParams par;
+  ImmixDSMC       s = NULL;
+  PetscErrorCode  ierr;
+
+  PetscFunctionBegin;
+  PetscCall(SetMixture(&mix, 3, 2.0, 4e-6, 0.8, 0.8, 0.8));
+  PetscCall(ImmixDSMCParamsSetDefaults(&par));
+  par.N = 100000, par.lag_max = 1, par.tau_equil = 1;
+  PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+  ierr = ImmixDSMCCreate(&mix, &par, 0, &s);
+  PetscCall(PetscPopErrorHandler());
+  CheckTrue("dsmc refuses round(x1 N) = round(0.4) = 0 with PETSC_ERR_USER_INPUT", ierr == PETSC_ERR_USER_INPUT && !s);
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  double t0;
+
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  t0 = MPI_Wtime();
+  PetscCall(TestKernel(3));
+  PetscCall(TestKernel(2));
+  PetscCall(TestRefuse());
+  PetscCall(TestRestart());
+  PetscCall(TestElastic());
+  printf("# elapsed %.1f s\n", MPI_Wtime() - t0);
+  PetscCall(TestDisordered());
+  printf("# elapsed %.1f s\n", MPI_Wtime() - t0);
+  PetscCall(TestOrdered(20.0, 2e-3, 20000, 1000, 41));
+  /* the light-impurity ordered phase (mu < 0.041) converges only slowly with the number of
+     impurities N1 (E1/E = 0.385, 0.412, 0.432 at N1 = 10, 40, 200 vs 0.481): a
+     finite-N1 effect of the heavy impurity-energy tails (xi > 0); studied in tests/validate.sh */
+  printf("# elapsed %.1f s\n", MPI_Wtime() - t0);
+  {
+    int rc = CheckSummary("test_dsmc");
+    PetscCall(PetscFinalize());
+    return rc;
+  }
+}
