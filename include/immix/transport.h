@@ -1,0 +1,121 @@
+#ifndef IMMIX_TRANSPORT_H
+#define IMMIX_TRANSPORT_H
+/*
+   Navier-Stokes transport coefficients of the binary IMM mixture (seed sect. 4 and
+   appendix; derivation of every system in docs/transport.md, cited there as "T.n").
+
+   Units: n = T = m2 = nu = 1 (so p = 1, rho = x1 mu + x2).  Constitutive relations
+   (seed eqs. 4.1-4.3):
+     j1 = -(m1 m2 n/rho) D grad x1 - (rho/p) Dp grad p - (rho/T) D' grad T,   j2 = -j1
+     P  = p I - eta (grad u + grad u^T - (2/d) I div u),  eta = eta1 + eta2
+     q  = -T^2 D'' grad x1 - L grad p - kappa grad T,   D'' = D''_1 + D''_2, ...
+   Three linear systems per state point (docs/transport.md, T.3-T.5):
+     mass  (3x3):  X = (D, Dp, D'),
+     visc  (2x2):  X = (eta1, eta2),
+     heat  (6x6):  Sigma X = Y, X = (D''_1, D''_2, L_1, L_2, kappa_1, kappa_2),
+                   Y of seed eqs. b16-b18 (exactly, for -hcs_cumulant gaussian).
+   Every collisional coefficient comes from the moment engine (moments.h); the paper's
+   closed forms (b4, b7-b8, b19, 4.23, 4.25.0, 4.26, ...) are tests.
+*/
+#include <petscksp.h>
+#include <immix/mixture.h>
+#include <immix/hcs.h>
+
+typedef enum {
+  IMMIX_CUMULANT_GAUSSIAN = 0, /* Y without the HCS fourth cumulant (paper, b16-b18) */
+  IMMIX_CUMULANT_EXACT    = 1  /* Y with the exact HCS fourth moments (need xi < 0)  */
+} ImmixCumulant;
+
+/* per-coefficient status */
+typedef enum {
+  IMMIX_COEF_OK        = 0,
+  IMMIX_COEF_DIVERGES  = 1, /* singular system / vanishing denominator / critical point / ordered tracer limit */
+  IMMIX_COEF_NOT_EXIST = 2  /* exact cumulant requested where the HCS fourth moments do not exist (xi >= 0) */
+} ImmixCoefStatus;
+
+/* Exact first x1-derivatives of the HCS (docs T.6), at constant p, T. */
+typedef struct {
+  PetscReal dp1_dx1;      /* (d p1^* / d x1)_{p,T}                                       */
+  PetscReal dlambda_dx1;  /* (d lambda/d x1)_{p,T}                                    */
+  PetscReal W[2];         /* W_i = (m_i/2d) int V^4 f_i^(0) (T.9), gaussian or exact   */
+  PetscReal dW_dx1[2];    /* d W_i / d x1                                              */
+  PetscBool fourth_exists;
+} ImmixHCSDerivs;
+
+/* All matrices and right-hand sides of one state point (row-major, units above). */
+typedef struct {
+  ImmixHCS       hcs;
+  ImmixHCSDerivs der;
+  PetscReal      T[2];         /* partial temperatures T_i = p_i^* / x_i                     */
+  /* engine-built collision matrices: int psi_i L f^(1) = nu sum_j M_ij <psi_j> (T.2)       */
+  PetscReal      Lmass[2][2];  /* psi = m_i V (acting on j_1, j_2)                          */
+  PetscReal      nuD;          /* Lmass[0][0] - Lmass[0][1]  (seed b4)                       */
+  PetscReal      tau[2][2];    /* psi = m_i V1 V2 (acting on P_{12,j}): seed b7-b8           */
+  PetscReal      chi[2][2];    /* psi = m_i V^2 V/2 (acting on q_j)                          */
+  PetscReal      Bmass[2][2];  /* psi = m_i V^2 V/2 (acting on j_j)                          */
+  PetscReal      B[2];         /* B_12 = Bmass[0][0]-Bmass[0][1], B_21 = Bmass[1][1]-Bmass[1][0] (seed b19) */
+  /* systems */
+  PetscReal      mass[3][3], massY[3];
+  PetscReal      visc[2][2], viscY[2];
+  PetscReal      heat[6][6], heatY0[6]; /* heatY = heatY0 - (B j) terms, see ImmixTransportHeatRHS */
+  ImmixCumulant  cumulant;
+} ImmixTransportSystems;
+
+typedef struct {
+  PetscReal       D, Dp, Dprime, eta, eta1, eta2;
+  PetscReal       Dpp, Dpp1, Dpp2, L, L1, L2, kappa, kappa1, kappa2;
+  PetscReal       D_D0, Dp_Dp0, eta_etadis; /* reduced: D0 eq. 5.1, Dp0 = d(1-mu^2)T/(2 m2 nu), eta_dis eq. 4.16 */
+  ImmixCoefStatus mass_status, visc_status, heat_status;
+  PetscBool       ordered;                  /* tracer-limit phase of this mass ratio */
+  PetscReal       lambda, p1, dp1_dx1, dlambda_dx1; /* HCS inputs: eq. 3.7, p1*, exact x1-derivatives (T.6) */
+  PetscReal       cond[3], resid[3];        /* condition estimate (1-norm) and relative residual of mass, visc, heat */
+  char            note[256];                /* human-readable status ("" when all fine) */
+} ImmixTransport;
+
+/* ---- building blocks (docs/transport.md) ---- */
+PetscErrorCode ImmixTransportHCSDerivs(const ImmixMixture *, const ImmixHCS *, ImmixCumulant, ImmixHCSDerivs *);
+PetscErrorCode ImmixTransportAssemble(const ImmixMixture *, ImmixCumulant, ImmixTransportSystems *);
+/* Y of the heat system from the mass-flux solution (D, Dp, D') */
+PetscErrorCode ImmixTransportHeatRHS(const ImmixMixture *, const ImmixTransportSystems *, const PetscReal Xmass[3], PetscReal Y[6]);
+/* fills totals, reduced forms from (D,Dp,D'), (eta1,eta2), (D''_i, L_i, kappa_i) */
+PetscErrorCode ImmixTransportFinish(const ImmixMixture *, const PetscReal Xm[3], const PetscReal Xv[2], const PetscReal Xh[6], ImmixTransport *);
+PetscErrorCode ImmixTransportReduced(const ImmixMixture *, ImmixTransport *);
+
+/* status, +inf for diverging coefficients, note; failed[k]: LU of system k failed */
+#define IMMIX_TRANSPORT_COND_MAX (1e-3 / PETSC_MACHINE_EPSILON)
+PetscErrorCode ImmixTransportSetStatus(const ImmixTransportSystems *, const PetscBool failed[3], ImmixTransport *);
+
+/* ---- direct path: same assembly, plain GSL dense LU solves ---- */
+PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *, ImmixCumulant, ImmixTransport *);
+
+/* ---- PETSc path: one Mat/Vec/KSP per system, created once, reused over a sweep ----
+   Options: -hcs_cumulant gaussian|exact, -transport_monitor; KSPs are configured from
+   the plain options (-ksp_type, -pc_type, ...; apply to all three systems) and then
+   from the prefixed ones (-mass_, -visc_, -heat_), which take precedence.  Default:
+   -ksp_type preonly -pc_type lu. */
+typedef struct _p_ImmixTransportSolver *ImmixTransportSolver;
+PetscErrorCode ImmixTransportSolverCreate(MPI_Comm, ImmixTransportSolver *);
+PetscErrorCode ImmixTransportSolverSetFromOptions(ImmixTransportSolver);
+PetscErrorCode ImmixTransportSolverSetCumulant(ImmixTransportSolver, ImmixCumulant);
+PetscErrorCode ImmixTransportSolverGetCumulant(ImmixTransportSolver, ImmixCumulant *);
+PetscErrorCode ImmixTransportSolverSetMonitor(ImmixTransportSolver, PetscBool);
+PetscErrorCode ImmixTransportSolverGetMonitor(ImmixTransportSolver, PetscBool *);
+PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver, const ImmixMixture *, ImmixTransport *);
+PetscErrorCode ImmixTransportSolverDestroy(ImmixTransportSolver *);
+
+/* ---- tracer limit x1 -> 0: closed forms of seed sect. 4 (corrected, docs sect. 8) ----
+   crit_tol: points with |ln(mu/mu_pm)| < crit_tol are reported as diverging (D, D''). */
+PetscErrorCode ImmixTransportTracer(const ImmixMixture *, PetscReal crit_tol, ImmixTransport *);
+/* tracer D/D0: eq. 4.4 (disordered), eq. 4.13 (ordered), D0 = d p/(2 mbar nu) (eq. 5.1);
+   +inf at the critical mass ratios */
+PetscErrorCode ImmixTransportTracerDiffusion(const ImmixMixture *, PetscReal *D_D0);
+
+/* elastic and reference values (units n = T = m2 = nu = 1) */
+PetscReal ImmixTransportD0(const ImmixMixture *);     /* eq. 5.1                       */
+PetscReal ImmixTransportDp0(const ImmixMixture *);    /* d (1 - mu^2)/2, sect. 4 text  */
+PetscReal ImmixTransportEtaDis(const ImmixMixture *); /* eq. 4.16 (gas species 2)      */
+
+/* small dense solve with partial pivoting (GSL LU); returns 1-norm condition estimate */
+PetscErrorCode ImmixDenseSolve(PetscInt n, const PetscReal A[], const PetscReal b[], PetscReal x[], PetscReal *cond, PetscBool *singular);
+
+#endif

@@ -1,0 +1,194 @@
+/*
+   PETSc path for the three transport systems (docs/transport.md T.3-T.5): one dense Mat,
+   two Vecs and one KSP per system, created once and reused over a sweep (the Mat is
+   refilled in place; its state change makes the PC refactor).
+
+   KSP configuration: KSPSetType(preonly) + PCSetType(lu) first (the defaults), then
+   KSPSetFromOptions twice: without prefix (so plain -ksp_type gmres -pc_type none,
+   -ksp_monitor, ... apply to all three systems) and with the system's prefix mass_,
+   visc_ or heat_ (e.g. -heat_ksp_type gmres), which takes precedence.  -ksp_view
+   (plain) views every system after each solve; -mass_ksp_view etc. are handled by
+   PETSc itself.
+*/
+#include <immix/transport.h>
+
+static const char *const prefixes[3] = {"mass_", "visc_", "heat_"};
+static const PetscInt    sizes[3]    = {3, 2, 6};
+
+struct _p_ImmixTransportSolver {
+  MPI_Comm      comm;
+  Mat           A[3];
+  Vec           b[3], x[3], r[3];
+  KSP           ksp[3];
+  ImmixCumulant cum;
+  PetscBool     monitor, plain_view;
+  PetscInt      npoints;
+};
+
+PetscErrorCode ImmixTransportSolverCreate(MPI_Comm comm, ImmixTransportSolver *out)
+{
+  ImmixTransportSolver s;
+
+  PetscFunctionBegin;
+  PetscCall(PetscNew(&s));
+  s->comm = comm;
+  s->cum  = IMMIX_CUMULANT_GAUSSIAN;
+  for (int k = 0; k < 3; k++) {
+    PC pc;
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, sizes[k], sizes[k], NULL, &s->A[k]));
+    PetscCall(MatAssemblyBegin(s->A[k], MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(s->A[k], MAT_FINAL_ASSEMBLY));
+    PetscCall(MatCreateVecs(s->A[k], &s->x[k], &s->b[k]));
+    PetscCall(VecDuplicate(s->b[k], &s->r[k]));
+    PetscCall(KSPCreate(PETSC_COMM_SELF, &s->ksp[k]));
+    PetscCall(KSPSetOperators(s->ksp[k], s->A[k], s->A[k]));
+    PetscCall(KSPSetType(s->ksp[k], KSPPREONLY));
+    PetscCall(KSPGetPC(s->ksp[k], &pc));
+    PetscCall(PCSetType(pc, PCLU));
+    PetscCall(KSPSetOptionsPrefix(s->ksp[k], prefixes[k]));
+  }
+  *out = s;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportSolverSetCumulant(ImmixTransportSolver s, ImmixCumulant c)
+{
+  PetscFunctionBegin;
+  s->cum = c;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportSolverGetCumulant(ImmixTransportSolver s, ImmixCumulant *c)
+{
+  PetscFunctionBegin;
+  *c = s->cum;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportSolverSetMonitor(ImmixTransportSolver s, PetscBool flg)
+{
+  PetscFunctionBegin;
+  s->monitor = flg;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportSolverGetMonitor(ImmixTransportSolver s, PetscBool *flg)
+{
+  PetscFunctionBegin;
+  *flg = s->monitor;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportSolverSetFromOptions(ImmixTransportSolver s)
+{
+  const char *cums[] = {"gaussian", "exact"};
+  PetscInt    which  = (PetscInt)s->cum;
+
+  PetscFunctionBegin;
+  PetscOptionsBegin(s->comm, NULL, "immix transport: Navier-Stokes coefficients (docs/transport.md)", NULL);
+  PetscCall(PetscOptionsEList("-hcs_cumulant", "HCS fourth moments in the heat-flux Y: gaussian (paper, b16-b18) or exact (needs xi < 0)", NULL, cums, 2, cums[which], &which, NULL));
+  PetscCall(PetscOptionsBool("-transport_monitor", "Print condition estimate and relative residual of each system at each point (as '#' lines)", NULL, s->monitor, &s->monitor, NULL));
+  PetscCall(PetscOptionsBool("-ksp_view", "View the three KSPs after each solve (prefixed: -mass_ksp_view, -visc_ksp_view, -heat_ksp_view)", NULL, s->plain_view, &s->plain_view, NULL));
+  PetscOptionsEnd();
+  s->cum = (ImmixCumulant)which;
+  for (int k = 0; k < 3; k++) {
+    PetscCall(KSPSetOptionsPrefix(s->ksp[k], NULL));
+    PetscCall(KSPSetFromOptions(s->ksp[k]));
+    PetscCall(KSPSetOptionsPrefix(s->ksp[k], prefixes[k]));
+    PetscCall(KSPSetFromOptions(s->ksp[k]));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* fill the dense Mat (column-major storage) and the rhs from row-major arrays */
+static PetscErrorCode Load(ImmixTransportSolver s, int k, const PetscReal A[], const PetscReal b[])
+{
+  PetscScalar *a, *v;
+  PetscInt     n = sizes[k], lda;
+
+  PetscFunctionBegin;
+  PetscCall(MatDenseGetLDA(s->A[k], &lda));
+  PetscCall(MatDenseGetArrayWrite(s->A[k], &a));
+  for (PetscInt r = 0; r < n; r++)
+    for (PetscInt c = 0; c < n; c++) a[c * lda + r] = A[r * n + c];
+  PetscCall(MatDenseRestoreArrayWrite(s->A[k], &a));
+  PetscCall(VecGetArrayWrite(s->b[k], &v));
+  for (PetscInt r = 0; r < n; r++) v[r] = b[r];
+  PetscCall(VecRestoreArrayWrite(s->b[k], &v));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SolveOne(ImmixTransportSolver s, int k, const PetscReal A[], const PetscReal b[], PetscReal x[], PetscReal *cond, PetscReal *resid, PetscBool *failed)
+{
+  KSPConvergedReason reason;
+  const PetscScalar *xv;
+  PetscReal          dummy[6];
+  PetscBool          sing;
+
+  PetscFunctionBegin;
+  PetscCall(Load(s, k, A, b));
+  PetscCall(KSPSolve(s->ksp[k], s->b[k], s->x[k]));
+  PetscCall(KSPGetConvergedReason(s->ksp[k], &reason));
+  *failed = reason < 0 ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(VecGetArrayRead(s->x[k], &xv));
+  for (PetscInt r = 0; r < sizes[k]; r++) x[r] = PetscRealPart(xv[r]);
+  PetscCall(VecRestoreArrayRead(s->x[k], &xv));
+  /* condition estimate of the assembled matrix (cheap for n <= 6) */
+  PetscCall(ImmixDenseSolve(sizes[k], A, b, dummy, cond, &sing));
+  if (sing) *failed = PETSC_TRUE;
+  *resid = 0;
+  if (s->monitor) { /* relative residual ||b - A x|| / ||b|| with PETSc's Mat */
+    PetscReal nb, nr;
+    PetscCall(MatMult(s->A[k], s->x[k], s->r[k]));
+    PetscCall(VecAYPX(s->r[k], -1.0, s->b[k]));
+    PetscCall(VecNorm(s->r[k], NORM_2, &nr));
+    PetscCall(VecNorm(s->b[k], NORM_2, &nb));
+    *resid = nb > 0 ? nr / nb : nr;
+  }
+  if (s->plain_view) PetscCall(KSPView(s->ksp[k], PETSC_VIEWER_STDOUT_SELF));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver s, const ImmixMixture *mix, ImmixTransport *t)
+{
+  ImmixTransportSystems sys;
+  PetscReal             Xm[3], Xv[2], Xh[6], Y[6];
+  PetscBool             failed[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE};
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(t, sizeof(*t)));
+  PetscCall(ImmixTransportAssemble(mix, s->cum, &sys));
+  PetscCall(SolveOne(s, 0, &sys.mass[0][0], sys.massY, Xm, &t->cond[0], &t->resid[0], &failed[0]));
+  PetscCall(SolveOne(s, 1, &sys.visc[0][0], sys.viscY, Xv, &t->cond[1], &t->resid[1], &failed[1]));
+  if (s->cum == IMMIX_CUMULANT_EXACT && !sys.der.fourth_exists) {
+    for (int k = 0; k < 6; k++) Xh[k] = IMMIX_INF;
+    t->cond[2] = 1;
+  } else {
+    PetscCall(ImmixTransportHeatRHS(mix, &sys, Xm, Y));
+    PetscCall(SolveOne(s, 2, &sys.heat[0][0], Y, Xh, &t->cond[2], &t->resid[2], &failed[2]));
+  }
+  PetscCall(ImmixTransportFinish(mix, Xm, Xv, Xh, t));
+  PetscCall(ImmixTransportSetStatus(&sys, failed, t));
+  if (s->monitor)
+    PetscCall(PetscPrintf(s->comm, "# transport_monitor point %" PetscInt_FMT ": mass cond %.3e resid %.3e | visc cond %.3e resid %.3e | heat cond %.3e resid %.3e%s%s\n", s->npoints, (double)t->cond[0], (double)t->resid[0], (double)t->cond[1], (double)t->resid[1], (double)t->cond[2], (double)t->resid[2], t->note[0] ? " | " : "", t->note));
+  s->npoints++;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportSolverDestroy(ImmixTransportSolver *ps)
+{
+  ImmixTransportSolver s = *ps;
+
+  PetscFunctionBegin;
+  if (!s) PetscFunctionReturn(0);
+  for (int k = 0; k < 3; k++) {
+    PetscCall(KSPDestroy(&s->ksp[k]));
+    PetscCall(MatDestroy(&s->A[k]));
+    PetscCall(VecDestroy(&s->b[k]));
+    PetscCall(VecDestroy(&s->x[k]));
+    PetscCall(VecDestroy(&s->r[k]));
+  }
+  PetscCall(PetscFree(s));
+  *ps = NULL;
+  PetscFunctionReturn(0);
+}
