@@ -16,6 +16,7 @@
 #include <immix/options.h>
 #include <immix/spectrum.h>
 #include <immix/sweep.h>
+#include <string.h>
 
 typedef enum { TABLE_MODES, TABLE_BLOCKS, TABLE_MOMENTS } TableKind;
 static const char *const TableKinds[] = {"modes", "blocks", "moments", "TableKind", "TABLE_", NULL};
@@ -62,7 +63,7 @@ static PetscErrorCode ModesColumns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "kind", "hydrodynamic (densities, momentum, temperature) or kinetic"));
   PetscCall(ImmixTableAddColumn(t, "mode", "density|momentum|temperature|mass-flux|temperature-ratio|shear|heat-flux|kinetic"));
   PetscCall(ImmixTableAddColumn(t, "multiplicity", "copies in the full Cartesian basis: dimension of the harmonic space of degree ell"));
-  PetscCall(ImmixTableAddColumn(t, "unscaled", "re + (degree/2) lambda: rate of the unscaled moment at frozen nu (temperature mode: lambda, the HCS cooling)"));
+  PetscCall(ImmixTableAddColumn(t, "frozen", "eigenvalue of the unscaled operator at frozen nu: re + (degree/2) lambda; temperature mode: lambda (the HCS cooling rate); in the tracer limit the (2,0) kinetic value is the other cooling rate and crosses lambda at mu_pm (eq. 3.21)"));
   PetscCall(ImmixTableAddColumn(t, "hydro_min", "smallest hydrodynamic rate at this point (lambda/2, temperature mode, for N >= 2)"));
   PetscCall(ImmixTableAddColumn(t, "kinetic_max", "slowest kinetic rate at this point (largest real part)"));
   PetscCall(ImmixTableAddColumn(t, "gap", "hydro_min - kinetic_max: < 0 where a kinetic mode outlives a hydrodynamic one"));
@@ -78,6 +79,8 @@ static PetscErrorCode BlocksColumns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "hydro_mode", "density|momentum|temperature|-"));
   PetscCall(ImmixTableAddColumn(t, "kinetic", "slowest kinetic rate of the block (- if none), units nu"));
   PetscCall(ImmixTableAddColumn(t, "separation", "hydro - kinetic within the block (> 0: hydrodynamic mode slower)"));
+  PetscCall(ImmixTableAddColumn(t, "driver", "hydrodynamic field whose gradient drives this flux at Navier-Stokes order (docs/spectrum.md): (1,1) density [D], (2,2) momentum [eta], (3,1) temperature [kappa], (2,0) temperature"));
+  PetscCall(ImmixTableAddColumn(t, "sep_driver", "rate(driver) - kinetic: the denominator of the Chapman-Enskog coefficient; <= 0: that coefficient does not exist"));
   PetscCall(ImmixTableAddColumn(t, "sep_hydro_min", "hydro_min - kinetic: separation from the smallest hydrodynamic rate (temperature mode lambda/2)"));
   PetscFunctionReturn(0);
 }
@@ -129,7 +132,7 @@ static PetscErrorCode AddPoint(ImmixTable t, TableKind kind, ImmixSpectrum sp, c
       PetscCall(ImmixTableSetString(t, "kind", m[k].hydrodynamic ? "hydrodynamic" : "kinetic"));
       PetscCall(ImmixTableSetString(t, "mode", m[k].name));
       PetscCall(ImmixTableSetInt(t, "multiplicity", m[k].multiplicity));
-      PetscCall(ImmixTableSetReal(t, "unscaled", m[k].re + 0.5 * m[k].degree * H->lambda));
+      PetscCall(ImmixTableSetReal(t, "frozen", !strcmp(m[k].name, "temperature") ? H->lambda : m[k].re + 0.5 * m[k].degree * H->lambda));
       if (hh) PetscCall(ImmixTableSetReal(t, "hydro_min", hmin));
       if (hk) PetscCall(ImmixTableSetReal(t, "kinetic_max", kmax));
       if (hh && hk) PetscCall(ImmixTableSetReal(t, "gap", hmin - kmax));
@@ -149,6 +152,15 @@ static PetscErrorCode AddPoint(ImmixTable t, TableKind kind, ImmixSpectrum sp, c
       if (b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "kinetic", b[k].kinetic));
       if (b[k].has_hydro && b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "separation", b[k].hydro - b[k].kinetic));
       if (hh && b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "sep_hydro_min", hmin - b[k].kinetic));
+      {
+        const char *drv = "-";
+        PetscReal   rate = 0;
+        if (b[k].degree == 1 && b[k].ell == 1) drv = "density", rate = 0;
+        if (b[k].degree == 2 && b[k].ell == 2) drv = "momentum", rate = -0.5 * H->lambda;
+        if ((b[k].degree == 3 && b[k].ell == 1) || (b[k].degree == 2 && b[k].ell == 0)) drv = "temperature", rate = 0.5 * H->lambda;
+        PetscCall(ImmixTableSetString(t, "driver", drv));
+        if (drv[0] != '-' && b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "sep_driver", rate - b[k].kinetic));
+      }
       PetscCall(ImmixTableEndRow(t));
     }
   else {
