@@ -17,7 +17,8 @@
      Dp eq. 4.14, D' eq. 4.15;
      eta1 eq. 4.17 (= 2 E1/E/(lambda1^(0) + 2 tau11): the denominator factorises),
      eta2 eq. 4.18 with tau22 of eq. 4.20 CORRECTED to (1+alpha22)(d+1-alpha22)/(d(d+2));
-     D'', L, kappa diverge (Y ∝ p1^(0)2/x1): reported as +inf with status DIVERGES.
+     D'', L, kappa diverge (Y_3..Y_6 ∝ p1^(0)2/x1, Y_1 ∝ (p1^(0)/x1)^2, so D'' ~ 1/x1^2):
+     reported as +inf with status DIVERGES.
    At the critical mass ratios (|ln(mu/mu_pm)| < crit_tol) gamma diverges and with it D
    (and D''): reported as +inf.
 */
@@ -99,7 +100,7 @@ PetscErrorCode ImmixTransportTracer(const ImmixMixture *mix, PetscReal crit_tol,
   t->kappa       = t->kappa1 + t->kappa2;
   PetscCall(ImmixTransportReduced(mix, t));
   if (critical) PetscCall(PetscSNPrintf(t->note, sizeof(t->note), "critical mass ratio mu_HCS^(%s): gamma, D and D'' diverge", PetscAbsReal(PetscLogReal(mu / h.mu_plus)) < crit_tol ? "+" : "-"));
-  else if (h.ordered) PetscCall(PetscSNPrintf(t->note, sizeof(t->note), "ordered phase: D'', L, kappa diverge as 1/x1 in the tracer limit"));
+  else if (h.ordered) PetscCall(PetscSNPrintf(t->note, sizeof(t->note), "ordered phase: D'' diverges as 1/x1^2, L and kappa as 1/x1 in the tracer limit"));
   PetscFunctionReturn(0);
 }
 
