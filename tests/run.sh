@@ -15,8 +15,8 @@ for t in build/tests/test_* tests/cli_*.sh; do
   rc=$?
   grep -E '^(FAIL|SKIP)' "$log"
   line=$(grep -E '[0-9]+ passed, [0-9]+ failed' "$log" | tail -n 1)
-  p=$(echo "$line" | sed -E 's/.* ([0-9]+) passed, ([0-9]+) failed.*/\1/')
-  f=$(echo "$line" | sed -E 's/.* ([0-9]+) passed, ([0-9]+) failed.*/\2/')
+  p=$(echo "$line" | sed -E 's/^(.*[^0-9])?([0-9]+) passed, ([0-9]+) failed.*$/\2/')
+  f=$(echo "$line" | sed -E 's/^(.*[^0-9])?([0-9]+) passed, ([0-9]+) failed.*$/\3/')
   [ -n "$line" ] || { p=0; f=1; echo "FAIL $name: no summary line (exit $rc)"; tail -n 20 "$log"; }
   if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then f=1; echo "FAIL $name: exit status $rc"; tail -n 20 "$log"; fi
   echo "$name: $p passed, $f failed ($(( $(date +%s) - start )) s)"
