@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <math.h>
+#include <gsl/gsl_fit.h>
 
 #define CKPT_MAGIC "IMMIX-DSMC-CHECKPOINT-1"
 
@@ -30,7 +31,7 @@ typedef struct {
   ImmixMixture    mix;   /* with x1 = N1/N */
   ImmixDSMCParams par;
   ImmixHCS        hf, ht; /* finite-x1 and tracer-limit theory */
-  PetscReal       t_relax, t_corr;
+  PetscReal       t_relax, t_corr, t_equil_need;
 } Point;
 
 typedef struct {
@@ -66,7 +67,11 @@ static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams
   pt->t_corr  = ImmixDSMCCorrelationTime(&pt->mix, pt->hf.lambda);
   if (!(pt->t_corr > 0) || !isfinite(pt->t_corr)) pt->t_corr = 10;
   if (pt->par.lag_max <= 0) pt->par.lag_max = 10 * pt->t_corr;
-  if (pt->par.tau_equil < 0) pt->par.tau_equil = PetscMin(2e4, PetscMax(20.0, PetscMax(10 * pt->t_relax, 5 * pt->t_corr)));
+  /* the impurity energy relaxes at the rate |lambda1^(0) - lambda2^(0)|; in the ordered phase it
+     must grow from x1 (equal temperatures at the start) to E1/E: ln(E1/E / x1) more e-foldings */
+  pt->t_equil_need = 5 * pt->t_relax;
+  if (pt->hf.E1_E > pt->mix.x1) pt->t_equil_need += PetscLogReal(pt->hf.E1_E / pt->mix.x1) * pt->t_relax;
+  if (pt->par.tau_equil < 0) pt->par.tau_equil = PetscMin(2e4, PetscMax(20.0, PetscMax(2 * pt->t_equil_need, 5 * pt->t_corr)));
   PetscFunctionReturn(0);
 }
 
@@ -166,7 +171,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   ImmixDSMCParams  par;
   Point           *pts  = NULL;
   TaskInfo        *info = NULL;
-  double          *res = NULL, *coll = NULL, *secs = NULL;
+  double          *res = NULL, *coll = NULL, *secs = NULL, *fitD = NULL;
   PetscInt        *status = NULL, npts, R = 4, ntasks, rsize, cur = -1;
   PetscMPIInt      size, rank;
   char             out[PETSC_MAX_PATH_LEN], ckpt[PETSC_MAX_PATH_LEN] = "", restart[PETSC_MAX_PATH_LEN] = "", sweepc[256];
@@ -193,7 +198,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "DSMC of the homogeneous mixture (immix dsmc)", NULL);
   PetscCall(ImmixOptionsIntMacro("-N", "Number of particles", 2, 2147483647, &par.N, NULL));
   PetscCall(ImmixOptionsIntMacro("-seed", "Base seed of the random numbers (replica seeds are hashed from it)", 0, 2147483647, &seed, NULL));
-  PetscCall(ImmixOptionsRealMacro("-tau_equil", "Equilibration length in tau (-1: auto = max(20, 10/|lambda1^(0)-lambda2^(0)|, 5 t_corr), at most 2e4)", -1, PETSC_FALSE, 1e12, &par.tau_equil, NULL));
+  PetscCall(ImmixOptionsRealMacro("-tau_equil", "Equilibration length in tau (-1: auto = max(20, 2 (5 + ln(max(1, E1/E / x1)))/|lambda1^(0)-lambda2^(0)|, 5 t_corr), at most 2e4)", -1, PETSC_FALSE, 1e12, &par.tau_equil, NULL));
   PetscCall(ImmixOptionsRealMacro("-tau_sample", "Sampling length in tau (per replica)", 0, PETSC_TRUE, 1e12, &par.tau_sample, NULL));
   PetscCall(ImmixOptionsIntMacro("-replicas", "Independent replicas per state point (error bars from their spread; 1: batch means over blocks)", 1, 1000000, &R, NULL));
   PetscCall(ImmixOptionsRealMacro("-dsmc_sample_dt", "Interval (tau) of the impurity samples (T1, E1/E, Lambda4^(1))", 0, PETSC_TRUE, 1e12, &par.sample_dt, NULL));
@@ -215,6 +220,11 @@ PetscErrorCode ImmixCommandDSMC(void)
   par.seed = (unsigned long)seed;
   PetscCall(PetscStrncpy(par.rng, rngs[rngi], sizeof(par.rng)));
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
+  {
+    PetscBool help;
+    PetscCall(PetscOptionsHasHelp(NULL, &help));
+    if (help) PetscFunctionReturn(0); /* -help lists the options; no simulation */
+  }
   PetscCall(ImmixOptionsCheckUnused());
   if (restart[0] && !ckpt[0]) PetscCall(PetscStrncpy(ckpt, restart, sizeof(ckpt)));
 
@@ -290,7 +300,7 @@ PetscErrorCode ImmixCommandDSMC(void)
         double wd   = work_done + (double)n;
         if (rate > 0) rate_est = rate;
         FormatSeconds((work_total - wd) / rate_est, left, sizeof(left));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank 0: replica %" PetscInt_FMT "/%" PetscInt_FMT " of point %" PetscInt_FMT "/%" PetscInt_FMT " at tau %.0f (%s), %.1f%% of this rank's work, %.3g collisions/s, about %s left\n", t % R + 1, R, t / R + 1, npts, (double)n * h - pt->par.tau_equil, n * h < pt->par.tau_equil ? "equilibrating" : "sampling", 100.0 * wd / work_total, rate, left));
+        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank 0: replica %" PetscInt_FMT "/%" PetscInt_FMT " of point %" PetscInt_FMT "/%" PetscInt_FMT ", %s tau %.0f of %.0f, %.1f%% of this rank's work, %.3g collisions/s, about %s left\n", t % R + 1, R, t / R + 1, npts, n * h < pt->par.tau_equil ? "equilibration" : "sampling", n * h < pt->par.tau_equil ? (double)n * h : (double)n * h - pt->par.tau_equil, n * h < pt->par.tau_equil ? (double)pt->par.tau_equil : (double)pt->par.tau_sample, 100.0 * wd / work_total, rate, left));
         t_last_prog = now;
       }
       if (dsmc_signal) {
@@ -346,6 +356,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &global_interrupted, 1, MPIU_INT, MPI_MAX, PETSC_COMM_WORLD));
 
   /* table */
+  PetscCall(PetscCalloc1(2 * npts, &fitD));
   PetscCall(ImmixTableCreate(&tab));
   PetscCall(ImmixAppTableHeader(tab, "dsmc", &base));
   PetscCall(ImmixSweepComment(&sweep, sweepc, sizeof(sweepc)));
@@ -355,7 +366,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   PetscCall(ImmixTableAddComment(tab, "x1 is the simulated round(x1 N)/N; theory columns: *_theory = finite-x1 exact HCS (ImmixHCSCompute) at that x1, *_tracer = tracer-limit closed forms (eqs. 3.22, 3.23, 3.26)"));
   PetscCall(ImmixTableAddComment(tab, "D_D0: MSD slope s in units l = v0/nu, D/D0 = 2 s/d^2; D_D0_vacf = (4/d^2) int <c(0).c(s)> ds (docs/dsmc.md); D_D0_self_theory: exact finite-x1 self-diffusion of the impurities"));
   PetscCall(ImmixTableAddComment(tab, "D_D0_theory: eq. 4.4 (disordered phase, tracer; LOCAL COPY until the transport module provides eqs. 4.4/4.13); D_D0_eq52: eq. 5.2 with the simulated gamma (lambda_1^(0) in the ordered, lambda_2^(0) in the disordered phase)"));
-  PetscCall(ImmixTableAddComment(tab, "flags: ok; L4grow = xi > 0 at this x1: Lambda4 has no steady value, the numbers are the average over the run, not a result; T1drift / L4drift = second half of the sampling differs from the first by > 3 sigma (not relaxed); shortEq = tau_equil < 5/|lambda1^(0)-lambda2^(0)|; shortD = tau_sample < 10 lag_max (D unreliable); noD = no displacement sampled; partial = interrupted, fewer replicas or shorter sampling"));
+  PetscCall(ImmixTableAddComment(tab, "flags: ok; L4grow = xi > 0 at this x1: Lambda4 has no steady value, the numbers are the average over the run, not a result; T1drift / L4drift = T1/T (Lambda4^(1)) in the second half of the sampling differs from the first half (two-sided Student-t p < 0.0027 over the replicas, i.e. 3 sigma): not relaxed; slowL4 = xi < 0 but tau_sample < 20/|xi|: the impurity energy distribution is heavy tailed, sample means of T1, E1/E, D converge slowly and their error bars are underestimated; shortEq = tau_equil < (5 + ln(max(1, E1_E_theory/x1)))/|lambda1^(0)-lambda2^(0)| (impurity energy not relaxed from the equal-temperature start); shortD = tau_sample < 10 lag_max (D unreliable); noD = no displacement sampled; partial = interrupted, fewer replicas or shorter sampling"));
   if (global_interrupted) PetscCall(ImmixTableAddComment(tab, "INTERRUPTED: statistics of the replicas gathered so far (partial replicas included); continue with -restart"));
   PetscCall(ImmixTableAddColumn(tab, "mu", "m1/m2"));
   PetscCall(ImmixTableAddColumn(tab, "x1", "simulated N1/N"));
@@ -457,6 +468,8 @@ PetscErrorCode ImmixCommandDSMC(void)
       PetscCall(ImmixTableSetReal(tab, "lambda", st.lambda));
       PetscCall(ImmixTableSetReal(tab, "lambda_err", st.lambda_err));
       if (st.have_D) {
+        fitD[2 * p]     = st.D_msd;
+        fitD[2 * p + 1] = st.D_msd_err;
         PetscCall(ImmixTableSetReal(tab, "D_D0", st.D_msd));
         PetscCall(ImmixTableSetReal(tab, "D_D0_err", st.D_msd_err));
         PetscCall(ImmixTableSetReal(tab, "D_D0_vacf", st.D_vacf));
@@ -466,12 +479,13 @@ PetscErrorCode ImmixCommandDSMC(void)
       PetscCall(ImmixTableSetReal(tab, "D_D0_eq52", f52 * st.gamma));
       PetscCall(ImmixTableSetReal(tab, "D_D0_eq52_err", f52 * st.gamma_err));
       if (!pt->hf.fourth_exists) PetscCall(PetscStrlcat(flags, "L4grow,", sizeof(flags)));
-      if (PetscAbsReal(st.drift_z) > 3) PetscCall(PetscStrlcat(flags, "T1drift,", sizeof(flags)));
-      if (PetscAbsReal(st.drift_L4_z) > 3) PetscCall(PetscStrlcat(flags, "L4drift,", sizeof(flags)));
-      if (!st.have_D) PetscCall(PetscStrlcat(flags, "noD,", sizeof(flags)));
+      if (st.drift_p < 0.0027) PetscCall(PetscStrlcat(flags, "T1drift,", sizeof(flags)));
+      if (st.drift_L4_p < 0.0027) PetscCall(PetscStrlcat(flags, "L4drift,", sizeof(flags)));
+      if (!st.have_D && par.ntrack > 0) PetscCall(PetscStrlcat(flags, "noD,", sizeof(flags)));
     }
-    if (pt->par.tau_equil < 5 * pt->t_relax) PetscCall(PetscStrlcat(flags, "shortEq,", sizeof(flags)));
-    if (pt->par.tau_sample < 10 * pt->par.lag_max) PetscCall(PetscStrlcat(flags, "shortD,", sizeof(flags)));
+    if (pt->hf.fourth_exists && pt->hf.xi < 0 && pt->par.tau_sample < 20 / PetscAbsReal(pt->hf.xi)) PetscCall(PetscStrlcat(flags, "slowL4,", sizeof(flags)));
+    if (pt->par.tau_equil < pt->t_equil_need) PetscCall(PetscStrlcat(flags, "shortEq,", sizeof(flags)));
+    if (par.ntrack > 0 && pt->par.tau_sample < 10 * pt->par.lag_max) PetscCall(PetscStrlcat(flags, "shortD,", sizeof(flags)));
     if (npart > 0 || nr < R) PetscCall(PetscStrlcat(flags, "partial,", sizeof(flags)));
     if (!flags[0]) PetscCall(PetscStrncpy(flags, "ok", sizeof(flags)));
     else flags[strlen(flags) - 1] = 0;
@@ -480,12 +494,35 @@ PetscErrorCode ImmixCommandDSMC(void)
     PetscCall(ImmixTableEndRow(tab));
     PetscCall(PetscFree(pres));
   }
+  /* scaling study (issue item 7): D ~ x1^(-a) fitted over a sweep of x1 */
+  if (sweep.active && !strcmp(sweep.param, "x1") && npts >= 3) {
+    double  *lx, *ly, *w, *ty;
+    PetscInt n = 0;
+    PetscCall(PetscMalloc4(npts, &lx, npts, &ly, npts, &w, npts, &ty));
+    for (PetscInt p = 0; p < npts; p++) {
+      const Point   *pt = &pts[p];
+      if (!(fitD[2 * p] > 0 && fitD[2 * p + 1] > 0)) continue;
+      lx[n] = log(pt->mix.x1);
+      ly[n] = log(fitD[2 * p]);
+      w[n]  = 1.0 / PetscSqr(fitD[2 * p + 1] / fitD[2 * p]);
+      ty[n] = log(ImmixDSMCSelfDiffusionTheory(&pt->mix, pt->hf.lambda, pt->hf.p1_over_x1));
+      n++;
+    }
+    if (n >= 3) {
+      double c0, c1, c00, c01, c11, chi2, t0, t1, t00, t01, t11, tss;
+      gsl_fit_wlinear(lx, 1, w, 1, ly, 1, (size_t)n, &c0, &c1, &c00, &c01, &c11, &chi2);
+      gsl_fit_linear(lx, 1, ty, 1, (size_t)n, &t0, &t1, &t00, &t01, &t11, &tss);
+      PetscCall(ImmixTableAddComment(tab, "scaling fit (gsl_fit_wlinear, weights 1/sigma_lnD^2, %" PetscInt_FMT " points): D_D0 ~ x1^(-a), a = %.4f +- %.4f (chi2/dof = %.3g); exact finite-x1 self-diffusion theory over the same x1: a = %.4f", n, -c1, sqrt(c11), n > 2 ? chi2 / (n - 2) : 0.0, -t1));
+    } else PetscCall(ImmixTableAddComment(tab, "scaling fit: fewer than 3 points with D_D0 and its error"));
+    PetscCall(PetscFree4(lx, ly, w, ty));
+  }
   {
     double wall = MPI_Wtime() - t_start;
     PetscCall(ImmixTableAddComment(tab, "wall time of this run: %.3f s", wall));
   }
   PetscCall(ImmixTableWrite(tab, out));
   PetscCall(ImmixTableDestroy(&tab));
+  PetscCall(PetscFree(fitD));
   PetscCall(PetscFree3(coll, secs, status));
   PetscCall(PetscFree(res));
   PetscCall(PetscFree(info));

@@ -23,6 +23,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_statistics_double.h>
 #include <gsl/gsl_fit.h>
+#include <gsl/gsl_cdf.h>
 #include <math.h>
 #include <string.h>
 
@@ -759,6 +760,7 @@ PetscErrorCode ImmixDSMCStatistics(const ImmixMixture *mix0, const ImmixDSMCPara
 
   PetscFunctionBegin;
   PetscCall(PetscMemzero(st, sizeof(*st)));
+  st->drift_p = st->drift_L4_p = 1;
   mix.x1 = (PetscReal)N1 / par->N;
   PetscCall(ImmixMixtureSetUp(&mix));
   st->by_replicas = nrep >= 2 ? PETSC_TRUE : PETSC_FALSE;
@@ -831,6 +833,8 @@ PetscErrorCode ImmixDSMCStatistics(const ImmixMixture *mix0, const ImmixDSMCPara
         st->drift_z = ee > 0 ? mm / ee : 0;
         MeanErr(driftL, nd, &mm, &ee);
         st->drift_L4_z = ee > 0 ? mm / ee : 0;
+        st->drift_p    = 2 * gsl_cdf_tdist_Q(fabs(st->drift_z), (double)(nd - 1));
+        st->drift_L4_p = 2 * gsl_cdf_tdist_Q(fabs(st->drift_L4_z), (double)(nd - 1));
       }
     } else if (B >= 4 && st->nunits == B) {
       PetscReal m0, e0, m1, e1v;
@@ -840,9 +844,11 @@ PetscErrorCode ImmixDSMCStatistics(const ImmixMixture *mix0, const ImmixDSMCPara
       MeanErr(l41, h, &m0, &e0);
       MeanErr(l41 + h, B - h, &m1, &e1v);
       st->drift_L4_z = (m1 - m0) / sqrt(e0 * e0 + e1v * e1v);
+      st->drift_p    = 2 * gsl_cdf_tdist_Q(fabs(st->drift_z), (double)(B - 2));
+      st->drift_L4_p = 2 * gsl_cdf_tdist_Q(fabs(st->drift_L4_z), (double)(B - 2));
     }
-    if (!isfinite(st->drift_z)) st->drift_z = 0;
-    if (!isfinite(st->drift_L4_z)) st->drift_L4_z = 0;
+    if (!isfinite(st->drift_z)) st->drift_z = 0, st->drift_p = 1;
+    if (!isfinite(st->drift_L4_z)) st->drift_L4_z = 0, st->drift_L4_p = 1;
   }
   PetscCall(PetscFree(unit));
   PetscCall(PetscFree5(g, e1, t1, l41, l42));

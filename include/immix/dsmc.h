@@ -93,6 +93,7 @@ typedef struct {
   PetscReal D_vacf, D_vacf_err;        /* D/D0 from the velocity autocorrelation           */
   PetscReal drift_z;                   /* (second half - first half) of T1/T in sigma units */
   PetscReal drift_L4_z;                /* same for Lambda4^(1)                             */
+  PetscReal drift_p, drift_L4_p;       /* two-sided p-values of these (Student t, n-1 dof)  */
   PetscBool have_D;                    /* MSD/VACF were sampled (ntrack >= 1)              */
 } ImmixDSMCStats;
 
