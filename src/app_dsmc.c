@@ -48,12 +48,18 @@ static PetscReal LocalDdisD0(const ImmixMixture *mix, PetscReal gamma, PetscReal
   return 2.0 * mix->mred[1][0] / mix->d * gamma / (nuD + lambda / 2);
 }
 
-static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams *par0, Point *pt)
+static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams *par_in, PetscInt N1fixed, Point *pt)
 {
-  PetscInt  N1 = ImmixDSMCImpurities(mix0, par0->N);
-  PetscReal gap;
+  ImmixDSMCParams par1 = *par_in, *par0 = &par1;
+  PetscInt        N1;
+  PetscReal       gap;
 
   PetscFunctionBegin;
+  if (N1fixed > 0) { /* -dsmc_N1: N = round(N1/x1) at every point */
+    PetscCheck(mix0->x1 > 0 && N1fixed / mix0->x1 < 2147483647.0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -dsmc_N1 = %" PetscInt_FMT " with x1 = %g needs N = N1/x1 in [2, 2^31-1]", N1fixed, (double)mix0->x1);
+    par0->N = (PetscInt)llround(N1fixed / mix0->x1);
+  }
+  N1 = ImmixDSMCImpurities(mix0, par0->N);
   PetscCheck(N1 >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "round(x1 N) = round(%g * %" PetscInt_FMT ") = 0: no impurity to simulate; raise -N or -x1", (double)mix0->x1, par0->N);
   PetscCheck(par0->N - N1 >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "round((1 - x1) N) = 0: no gas particle to simulate; lower -x1");
   pt->mix    = *mix0;
@@ -177,7 +183,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   char             out[PETSC_MAX_PATH_LEN], ckpt[PETSC_MAX_PATH_LEN] = "", restart[PETSC_MAX_PATH_LEN] = "", sweepc[256];
   PetscBool        progress = PETSC_FALSE, progress_set, interrupted = PETSC_FALSE;
   PetscReal        ckpt_interval = 600, ckpt_tau = 0, interrupt_tau = 0, progress_dt = 10;
-  PetscInt         seed = 1;
+  PetscInt         seed = 1, N1fixed = 0;
   ImmixDSMC        sim = NULL;
   ImmixTable       tab;
   struct sigaction sa, old_int, old_term;
@@ -197,6 +203,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   PetscCall(ImmixDSMCParamsSetDefaults(&par));
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "DSMC of the homogeneous mixture (immix dsmc)", NULL);
   PetscCall(ImmixOptionsIntMacro("-N", "Number of particles", 2, 2147483647, &par.N, NULL));
+  PetscCall(ImmixOptionsIntMacro("-dsmc_N1", "Fix the number of impurities instead: N = round(N1/x1) at every point (0: use -N)", 0, 2147483647, &N1fixed, NULL));
   PetscCall(ImmixOptionsIntMacro("-seed", "Base seed of the random numbers (replica seeds are hashed from it)", 0, 2147483647, &seed, NULL));
   PetscCall(ImmixOptionsRealMacro("-tau_equil", "Equilibration length in tau (-1: auto = max(20, 2 (5 + ln(max(1, E1/E / x1)))/|lambda1^(0)-lambda2^(0)|, 5 t_corr), at most 2e4)", -1, PETSC_FALSE, 1e12, &par.tau_equil, NULL));
   PetscCall(ImmixOptionsRealMacro("-tau_sample", "Sampling length in tau (per replica)", 0, PETSC_TRUE, 1e12, &par.tau_sample, NULL));
@@ -234,7 +241,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   for (PetscInt p = 0; p < npts; p++) {
     ImmixMixture m;
     PetscCall(ImmixSweepGetPoint(&sweep, &base, p, &m));
-    PetscCall(SetUpPoint(&m, &par, &pts[p]));
+    PetscCall(SetUpPoint(&m, &par, N1fixed, &pts[p]));
   }
   ntasks = npts * R;
   rsize  = ImmixDSMCResultSize(&par);
@@ -361,7 +368,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   PetscCall(ImmixAppTableHeader(tab, "dsmc", &base));
   PetscCall(ImmixSweepComment(&sweep, sweepc, sizeof(sweepc)));
   PetscCall(ImmixTableAddComment(tab, "%s", sweepc));
-  PetscCall(ImmixTableAddComment(tab, "DSMC: N = %" PetscInt_FMT " particles, %" PetscInt_FMT " replicas per point on %d MPI ranks, generator gsl_rng_%s, base seed %" PetscInt_FMT " (replica seeds: splitmix64 hash of (seed, task))", par.N, R, (int)size, par.rng, seed));
+  PetscCall(ImmixTableAddComment(tab, "DSMC: N = %" PetscInt_FMT " particles (column N when -dsmc_N1 fixes the impurity count), %" PetscInt_FMT " replicas per point on %d MPI ranks, generator gsl_rng_%s, base seed %" PetscInt_FMT " (replica seeds: splitmix64 hash of (seed, task))", par.N, R, (int)size, par.rng, seed));
   PetscCall(ImmixTableAddComment(tab, "error bars (*_err): %s", R >= 2 ? "standard error of the mean over the independent replicas (sd/sqrt(R)); each replica contributes its time average" : "batch means over the sampling blocks of the single replica (sd/sqrt(B)); blocks may be correlated: use -replicas >= 2 for reliable errors"));
   PetscCall(ImmixTableAddComment(tab, "x1 is the simulated round(x1 N)/N; theory columns: *_theory = finite-x1 exact HCS (ImmixHCSCompute) at that x1, *_tracer = tracer-limit closed forms (eqs. 3.22, 3.23, 3.26)"));
   PetscCall(ImmixTableAddComment(tab, "D_D0: MSD slope s in units l = v0/nu, D/D0 = 2 s/d^2; D_D0_vacf = (4/d^2) int <c(0).c(s)> ds (docs/dsmc.md); D_D0_self_theory: exact finite-x1 self-diffusion of the impurities"));
@@ -370,6 +377,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   if (global_interrupted) PetscCall(ImmixTableAddComment(tab, "INTERRUPTED: statistics of the replicas gathered so far (partial replicas included); continue with -restart"));
   PetscCall(ImmixTableAddColumn(tab, "mu", "m1/m2"));
   PetscCall(ImmixTableAddColumn(tab, "x1", "simulated N1/N"));
+  PetscCall(ImmixTableAddColumn(tab, "N", "particles"));
   PetscCall(ImmixTableAddColumn(tab, "N1", "impurities"));
   PetscCall(ImmixTableAddColumn(tab, "replicas", "replicas with data"));
   PetscCall(ImmixTableAddColumn(tab, "phase", "tracer-limit phase (eq. 3.21)"));
@@ -433,7 +441,8 @@ PetscErrorCode ImmixCommandDSMC(void)
     PetscCall(ImmixTableBeginRow(tab));
     PetscCall(ImmixTableSetReal(tab, "mu", pt->mix.mu));
     PetscCall(ImmixTableSetReal(tab, "x1", pt->mix.x1));
-    PetscCall(ImmixTableSetInt(tab, "N1", ImmixDSMCImpurities(&pt->mix, par.N)));
+    PetscCall(ImmixTableSetInt(tab, "N", pt->par.N));
+    PetscCall(ImmixTableSetInt(tab, "N1", ImmixDSMCImpurities(&pt->mix, pt->par.N)));
     PetscCall(ImmixTableSetInt(tab, "replicas", nr));
     PetscCall(ImmixTableSetString(tab, "phase", pt->ht.ordered ? "ordered" : "disordered"));
     PetscCall(ImmixTableSetReal(tab, "gamma_theory", pt->hf.gamma));

@@ -1,0 +1,73 @@
+#!/bin/sh
+# make validate: long statistical DSMC validation (hours on 2 cores for the full set).
+#   QUICK=1 sh tests/validate.sh   a shortened version (about 10-15 minutes on 2 cores)
+#   NP=4 sh tests/validate.sh      MPI ranks (default 2)
+# Tables go to ${VALIDATE_OUT:-validate-results}/; a summary is printed at the end.
+# Checks (each "PASS/FAIL" line names the seed and the error bar):
+#   1. elastic limit d = 2, 3 at x1 = 1e-3: gamma = 1, Gaussian Lambda4, D/D0 = 1 (to O(x1))
+#   2. disordered phase vs the finite-x1 theory (fig. 3 system, mu = 0.2, 1, 5)
+#   3. ordered phase E1/E vs the finite-x1 theory and eq. 3.23, light impurities as a
+#      function of the number of impurities N1 (slow finite-N1 convergence, docs/dsmc.md)
+#   4. scaling study (issue item 7): D/D0 at x1 = 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, two mass
+#      ratios in each ordered region, fitted exponent a of D ~ x1^(-a) with its error
+cd "$(dirname "$0")/.." || exit 1
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+NP=${NP:-2}
+out=${VALIDATE_OUT:-validate-results}
+mkdir -p "$out"
+if [ -z "$VALIDATE_INNER" ]; then
+  VALIDATE_INNER=1 sh "$0" "$@" 2>&1 | tee "$out/validate.log"
+  p=$(grep -c '^PASS' "$out/validate.log"); f=$(grep -c '^FAIL' "$out/validate.log")
+  echo "validate: $p passed, $f failed (light-impurity ordered E1/E at small N1 is expected to fail: docs/dsmc.md)"
+  exit 0
+fi
+run() { name=$1; shift; echo "  running $name: immix dsmc $*" >&2; mpiexec -n "$NP" bin/immix dsmc "$@" -o "$out/$name.tsv" 2> "$out/$name.log"; }
+# col FILE NAME: the column NAME of every data row
+col() { grep -v '^#' "$1" | awk -F'\t' -v n="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i; next } { print $c }'; }
+# z-test of column pairs: within FILE, |A - B| <= 3 A_err (+ extra absolute tolerance)
+zcheck() {
+  f=$1; a=$2; b=$3; extra=${4:-0}; label=$5
+  paste "$(mktemp_col "$f" "$a")" "$(mktemp_col "$f" "${a}_err")" "$(mktemp_col "$f" "$b")" "$(mktemp_col "$f" mu)" "$(mktemp_col "$f" x1)" |
+  while IFS="$(printf '\t')" read -r v e w mu x1; do
+    r=$(awk -v v="$v" -v e="$e" -v w="$w" -v x="$extra" 'BEGIN { d = v - w; if (d < 0) d = -d; print (d <= 3 * e + x) ? "PASS" : "FAIL" }')
+    echo "$r $label mu=$mu x1=$x1: $a = $v +- $e vs $b = $w (|z| = $(awk -v v="$v" -v e="$e" -v w="$w" 'BEGIN { d = v - w; if (d < 0) d = -d; printf "%.2f", d / e }'))"
+  done
+}
+mktemp_col() { t="$out/.col.$(basename "$1").$2"; col "$1" "$2" > "$t"; echo "$t"; }
+
+if [ -n "$QUICK" ]; then R=4; TS=2000; NBIG=100000; XS_N=3; XMIN=1e-4; else R=16; TS=20000; NBIG=100000; XS_N=5; XMIN=1e-5; fi
+FIG="-d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6"
+
+# 1. elastic limit
+run elastic-d3 -d 3 -alpha 1 -mu 3 -x1 1e-3 -N $NBIG -replicas $R -tau_sample $TS -seed 101
+run elastic-d2 -d 2 -alpha 1 -mu 0.3 -x1 1e-3 -N $NBIG -replicas $R -tau_sample $TS -seed 102
+for f in elastic-d3 elastic-d2; do
+  zcheck "$out/$f.tsv" gamma gamma_theory 0 "$f (seeds 101/102, $R replicas)"
+  zcheck "$out/$f.tsv" Lambda4_2 Lambda4_2_theory 0 "$f"
+  zcheck "$out/$f.tsv" D_D0 D_D0_self_theory 0 "$f"
+  zcheck "$out/$f.tsv" D_D0_vacf D_D0_self_theory 0 "$f"
+done
+
+# 2. disordered phase vs finite-x1 theory
+run disordered $FIG -x1 1e-3 -N 20000 -sweep mu -sweep_min 0.2 -sweep_max 5 -sweep_n 3 -sweep_log -replicas $R -tau_sample $TS -seed 201
+zcheck "$out/disordered.tsv" gamma gamma_theory 0 "disordered (seed 201, $R replicas)"
+zcheck "$out/disordered.tsv" Lambda4_2 Lambda4_2_theory 0 "disordered"
+zcheck "$out/disordered.tsv" D_D0 D_D0_self_theory 0 "disordered"
+zcheck "$out/disordered.tsv" lambda lambda_theory 0 "disordered"
+
+# 3. ordered phase: heavy (mu = 20) and light (mu = 0.02) impurities, E1/E vs N1 at x1 = 2e-3
+for N in 5000 20000 100000; do
+  run ordered-N$N $FIG -x1 2e-3 -N $N -sweep mu -sweep_min 0.02 -sweep_max 20 -sweep_n 2 -sweep_log -replicas $R -tau_sample $TS -dsmc_track 0 -seed 301
+  zcheck "$out/ordered-N$N.tsv" E1_E E1_E_theory 0 "ordered N1=$((N / 500)) (seed 301, $R replicas; light impurities expected to FAIL at small N1)"
+done
+
+# 4. scaling study in the ordered phase: N1 = 10 impurities at every x1 (-dsmc_N1), the
+#    command fits D ~ x1^(-a) over the x1 sweep (gsl_fit_wlinear) and writes it as a comment
+for mu in 0.01 0.02 12 20; do
+  case $mu in 0.0*) ts=$TS; xmin=$XMIN; n=$XS_N;; *) ts=$((TS * 25)); if [ -n "$QUICK" ]; then xmin=3e-4; n=2; else xmin=$XMIN; n=$XS_N; fi;; esac
+  run scaling-mu$mu $FIG -mu $mu -sweep x1 -sweep_min 1e-3 -sweep_max $xmin -sweep_n $n -sweep_log -dsmc_N1 10 -replicas $R -tau_sample $ts -seed 401
+  echo "RESULT mu=$mu: $(grep '^# scaling fit' "$out/scaling-mu$mu.tsv" | sed 's/^# //')"
+  grep -v '^#' "$out/scaling-mu$mu.tsv" | awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i } { printf "   %s %s %s %s %s %s %s\n", $c["x1"], $c["N"], $c["E1_E"], $c["D_D0"], $c["D_D0_err"], $c["D_D0_self_theory"], $c["flags"] }'
+done
+
+echo "tables in $out/"
