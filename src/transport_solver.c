@@ -85,10 +85,10 @@ PetscErrorCode ImmixTransportSolverSetFromOptions(ImmixTransportSolver s)
   PetscInt    which  = (PetscInt)s->cum;
 
   PetscFunctionBegin;
-  PetscOptionsBegin(s->comm, NULL, "immix transport: Navier-Stokes coefficients (docs/transport.md)", NULL);
+  PetscOptionsBegin(s->comm, NULL, "immix transport: Navier-Stokes coefficients (docs/transport.md); KSP/PC options: plain -ksp_* -pc_* apply to all three systems, prefixes -mass_ -visc_ -heat_ override (default -ksp_type preonly -pc_type lu)", NULL);
   PetscCall(PetscOptionsEList("-hcs_cumulant", "HCS fourth moments in the heat-flux Y: gaussian (paper, b16-b18) or exact (needs xi < 0)", NULL, cums, 2, cums[which], &which, NULL));
   PetscCall(PetscOptionsBool("-transport_monitor", "Print condition estimate and relative residual of each system at each point (as '#' lines)", NULL, s->monitor, &s->monitor, NULL));
-  PetscCall(PetscOptionsBool("-ksp_view", "View the three KSPs after each solve (prefixed: -mass_ksp_view, -visc_ksp_view, -heat_ksp_view)", NULL, s->plain_view, &s->plain_view, NULL));
+  PetscCall(PetscOptionsName("-ksp_view", "View the three KSPs (ASCII, stdout) after each solve; per system: -mass_ksp_view, -visc_ksp_view, -heat_ksp_view", NULL, &s->plain_view));
   PetscOptionsEnd();
   s->cum = (ImmixCumulant)which;
   for (int k = 0; k < 3; k++) {
