@@ -168,7 +168,7 @@ PetscErrorCode ImmixTransportReduced(const ImmixMixture *mix, ImmixTransport *t)
 
   PetscFunctionBegin;
   t->D_D0       = t->D / ImmixTransportD0(mix);
-  t->Dp_Dp0     = Dp0 != 0 ? t->Dp / Dp0 : (t->Dp == 0 ? 0 : (t->Dp > 0 ? IMMIX_INF : -IMMIX_INF));
+  t->Dp_Dp0     = t->Dp == 0 ? 0 : (Dp0 != 0 ? t->Dp / Dp0 : (t->Dp > 0 ? IMMIX_INF : -IMMIX_INF));
   t->eta_etadis = t->eta / ImmixTransportEtaDis(mix);
   PetscFunctionReturn(0);
 }
