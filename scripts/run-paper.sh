@@ -18,11 +18,16 @@ for f in options/paper/*.opts; do
     echo "FAILED: bin/immix $cmd -options_file $f  (see $out/$name.log)"; status=1
   fi
 done
-for g in scripts/plots/fig*.gp scripts/plots/spectrum*.gp; do
-  [ -e "$g" ] || continue
-  if gnuplot -e "dir='$out'" "$g" 2> "$out/$(basename "$g" .gp)-plot.log"; then :; else
-    echo "FAILED: gnuplot $g (see $out/$(basename "$g" .gp)-plot.log)"; status=1
+plot() { # plot SCRIPT LOGNAME [gnuplot -e assignments]
+  if gnuplot -e "dir='$out'; $3" "$1" 2> "$out/$2-plot.log"; then :; else
+    echo "FAILED: gnuplot $1 (see $out/$2-plot.log)"; status=1
   fi
+}
+for g in scripts/plots/fig*.gp; do
+  [ -e "$g" ] && plot "$g" "$(basename "$g" .gp)"
+done
+for name in spectrum-fig2 spectrum-fig3; do
+  [ -s "$out/$name.tsv" ] && plot scripts/plots/spectrum.gp "$name" "name='$name'"
 done
 echo "immix: results in $out/:"
 ls "$out"/*.png 2>/dev/null | sed 's/^/  /'

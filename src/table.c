@@ -3,7 +3,7 @@
 #include <stdarg.h>
 #include <string.h>
 
-#define CELL_LEN 40
+#define NUM_LEN 32 /* enough for "%.12g" */
 
 struct _p_ImmixTable {
   PetscInt ncomments, maxcomments;
@@ -11,7 +11,7 @@ struct _p_ImmixTable {
   PetscInt ncols, maxcols;
   char   **names, **units;
   PetscInt nrows, maxrows;
-  char    *cells;   /* nrows x ncols cells of CELL_LEN chars */
+  char   **cells;   /* nrows x ncols strings (NULL: empty cell, written "-") */
   PetscBool inrow;
 };
 
@@ -31,6 +31,7 @@ PetscErrorCode ImmixTableDestroy(ImmixTable *t)
     PetscCall(PetscFree((*t)->names[i]));
     PetscCall(PetscFree((*t)->units[i]));
   }
+  for (size_t i = 0; i < (size_t)(*t)->nrows * (*t)->ncols; i++) PetscCall(PetscFree((*t)->cells[i]));
   PetscCall(PetscFree((*t)->comments));
   PetscCall(PetscFree((*t)->names));
   PetscCall(PetscFree((*t)->units));
@@ -82,14 +83,14 @@ PetscErrorCode ImmixTableBeginRow(ImmixTable t)
   PetscCheck(!t->inrow, PETSC_COMM_SELF, PETSC_ERR_ORDER, "Row already begun");
   if (t->nrows >= t->maxrows) {
     t->maxrows = PetscMax(64, 2 * t->maxrows);
-    PetscCall(PetscRealloc((size_t)t->maxrows * t->ncols * CELL_LEN, &t->cells));
+    PetscCall(PetscRealloc(sizeof(char *) * (size_t)t->maxrows * t->ncols, &t->cells));
   }
-  for (PetscInt c = 0; c < t->ncols; c++) PetscCall(PetscStrcpy(&t->cells[((size_t)t->nrows * t->ncols + c) * CELL_LEN], "-"));
+  for (PetscInt c = 0; c < t->ncols; c++) t->cells[(size_t)t->nrows * t->ncols + c] = NULL;
   t->inrow = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode CellFor(ImmixTable t, const char name[], char **cell)
+static PetscErrorCode CellFor(ImmixTable t, const char name[], char ***cell)
 {
   PetscBool match;
 
@@ -98,7 +99,8 @@ static PetscErrorCode CellFor(ImmixTable t, const char name[], char **cell)
   for (PetscInt c = 0; c < t->ncols; c++) {
     PetscCall(PetscStrcmp(t->names[c], name, &match));
     if (match) {
-      *cell = &t->cells[((size_t)t->nrows * t->ncols + c) * CELL_LEN];
+      *cell = &t->cells[(size_t)t->nrows * t->ncols + c];
+      PetscCall(PetscFree(**cell));
       PetscFunctionReturn(0);
     }
   }
@@ -107,33 +109,33 @@ static PetscErrorCode CellFor(ImmixTable t, const char name[], char **cell)
 
 PetscErrorCode ImmixTableSetReal(ImmixTable t, const char name[], PetscReal v)
 {
-  char *cell;
+  char buf[NUM_LEN];
 
   PetscFunctionBegin;
-  PetscCall(CellFor(t, name, &cell));
   PetscCheck(!PetscIsNanReal(v), PETSC_COMM_SELF, PETSC_ERR_FP, "Column %s received NaN: refusing to print a meaningless number", name);
-  if (PetscIsInfReal(v)) PetscCall(PetscStrcpy(cell, v > 0 ? "inf" : "-inf"));
-  else PetscCall(PetscSNPrintf(cell, CELL_LEN, "%.12g", (double)v));
+  if (PetscIsInfReal(v)) PetscCall(PetscStrcpy(buf, v > 0 ? "inf" : "-inf"));
+  else snprintf(buf, sizeof(buf), "%.12g", (double)v); /* C formatting: PETSc's adds a '.' to integers */
+  PetscCall(ImmixTableSetString(t, name, buf));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixTableSetInt(ImmixTable t, const char name[], PetscInt v)
 {
-  char *cell;
+  char buf[NUM_LEN];
 
   PetscFunctionBegin;
-  PetscCall(CellFor(t, name, &cell));
-  PetscCall(PetscSNPrintf(cell, CELL_LEN, "%" PetscInt_FMT, v));
+  PetscCall(PetscSNPrintf(buf, sizeof(buf), "%" PetscInt_FMT, v));
+  PetscCall(ImmixTableSetString(t, name, buf));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixTableSetString(ImmixTable t, const char name[], const char v[])
 {
-  char *cell;
+  char **cell = NULL;
 
   PetscFunctionBegin;
   PetscCall(CellFor(t, name, &cell));
-  PetscCall(PetscStrncpy(cell, v, CELL_LEN));
+  PetscCall(PetscStrallocpy(v, cell));
   PetscFunctionReturn(0);
 }
 
@@ -172,7 +174,10 @@ PetscErrorCode ImmixTableWrite(ImmixTable t, const char name[])
   for (PetscInt c = 0; c < t->ncols; c++) fprintf(fp, "%s%s", c ? "\t" : "", t->names[c]);
   fprintf(fp, "\n");
   for (PetscInt r = 0; r < t->nrows; r++) {
-    for (PetscInt c = 0; c < t->ncols; c++) fprintf(fp, "%s%s", c ? "\t" : "", &t->cells[((size_t)r * t->ncols + c) * CELL_LEN]);
+    for (PetscInt c = 0; c < t->ncols; c++) {
+      const char *cell = t->cells[(size_t)r * t->ncols + c];
+      fprintf(fp, "%s%s", c ? "\t" : "", cell ? cell : "-");
+    }
     fprintf(fp, "\n");
   }
   if (!tostdout) fclose(fp);

@@ -48,7 +48,8 @@ PetscErrorCode ImmixCollisionMomentIsotropic(PetscInt d, PetscReal a, PetscInt n
 PetscErrorCode ImmixHarmonic(PetscInt d, PetscInt ell, PetscInt *nmono, PetscReal coef[], PetscInt exps[]);
 
 /* Linearisation about isotropic f_i^(0), f_j^(0) with moments iso_i[k] = <V^(2k)>_i,
-   iso_j[k] = <V^(2k)>_j (k = 0..n; iso[0] = 1), for perturbations delta f of the form
+   iso_j[k] = <V^(2k)>_j (k = 0..n; iso[0] = 1; the result is linear in
+   each iso array, so moments normalised to another density, iso[0] = x_i, also work), for perturbations delta f of the form
    Y_ell(V) phi(|V|):
      int dv Y_ell V^(2n) (J_ij[df_i, f_j] + J_ij[f_i, df_j])
         = omega_ij n_i sum_{k=0}^{n} ( P[k] <Y_ell V^(2k)>^(1)_i + Q[k] <Y_ell V^(2k)>^(1)_j ),

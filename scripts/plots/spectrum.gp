@@ -1,5 +1,5 @@
 # Spectrum of the linearised operator about the HCS against the mass ratio mu.
-#   gnuplot -e "in='results/spectrum-fig3.tsv'; out='results/spectrum-fig3.png'" scripts/plot-spectrum.gp
+#   gnuplot -e "in='results/spectrum-fig3.tsv'; out='results/spectrum-fig3.png'" scripts/plots/spectrum.gp
 # (or -e "dir='results'": then in = dir/spectrum-fig3.tsv, out = dir/spectrum-fig3.png; add
 #  name='spectrum-fig2' for another table).  The input is a modes table of `immix spectrum`
 # (one row per eigenvalue, a -sweep mu).  Top: every eigenvalue, hydrodynamic modes in
@@ -8,7 +8,7 @@
 if (!exists("name")) name = "spectrum-fig3"
 if (exists("dir") && !exists("in")) in = dir."/".name.".tsv"
 if (exists("dir") && !exists("out")) out = dir."/".name.".png"
-if (!exists("in") || !exists("out")) { print "usage: gnuplot -e \"in='table.tsv'; out='figure.png'\" scripts/plot-spectrum.gp"; exit status 1 }
+if (!exists("in") || !exists("out")) { print "usage: gnuplot -e \"in='table.tsv'; out='figure.png'\" scripts/plots/spectrum.gp"; exit status 1 }
 
 set terminal pngcairo size 1000,1100 enhanced font "Sans,12"
 set output out
