@@ -1,0 +1,28 @@
+load "scripts/plots/common.gp"
+set output dir."/fig9.png"
+set terminal pngcairo size 900,1000 enhanced font "Sans,12"
+set multiplot layout 2,1
+set title "Fig. 9: tracer diffusion, d = 2, {/Symbol a}_{11} = {/Symbol a}_{12} = 0.9, {/Symbol a}_{22} = 0.6"
+set xlabel "{/Symbol m} = m_1/m_2"
+set ylabel "D/D_0"
+set logscale x
+set yrange [-2:12]
+set key top center
+mum = system("grep -v '^#' ".dir."/fig3-tracer.tsv | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i==\"mu_minus\") c=i} NR==2{print $c}'") + 0
+mup = system("grep -v '^#' ".dir."/fig3-tracer.tsv | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i==\"mu_plus\") c=i} NR==2{print $c}'") + 0
+eval mark(mum, "{/Symbol m}^{(-)}")
+eval mark(mup, "{/Symbol m}^{(+)}")
+dsmc = dir."/dsmc-fig9.tsv"
+plot dir."/fig9.tsv" using "mu":"D_D0" with lines lw 2 lc rgb "black" title "tracer limit, eqs. (4.4), (4.13)", \
+     dir."/fig9-x1e-4.tsv" using "mu":"D_D0" with lines dt 3 lc rgb "blue" title "exact, x_1 = 10^{-4}", \
+     (fexists(dsmc) ? dsmc : dir."/fig9.tsv") using "mu":(fexists(dsmc) ? column("D_D0") : NaN):(fexists(dsmc) ? column("D_D0_err") : NaN) with yerrorbars pt 7 lc rgb "red" title (fexists(dsmc) ? "DSMC (mean-square displacement)" : ""), \
+     (fexists(dsmc) ? dsmc : dir."/fig9.tsv") using "mu":(fexists(dsmc) ? column("D_D0_eq52") : NaN):(fexists(dsmc) ? column("D_D0_eq52_err") : NaN) with yerrorbars pt 6 lc rgb "dark-green" title (fexists(dsmc) ? "eq. (5.2) with simulated {/Symbol g}" : "")
+set title "same, logarithmic axis: in the ordered phases the simulated D grows as x_1 decreases (sect. 5)"
+set logscale y
+set yrange [0.5:*]
+set key top center
+plot dir."/fig9.tsv" using "mu":"D_D0" with lines lw 2 lc rgb "black" title "tracer limit, eqs. (4.4), (4.13)", \
+     dir."/fig9-x1e-4.tsv" using "mu":"D_D0" with lines dt 3 lc rgb "blue" title "exact, x_1 = 10^{-4}", \
+     (fexists(dsmc) ? dsmc : dir."/fig9.tsv") using "mu":(fexists(dsmc) ? column("D_D0") : NaN):(fexists(dsmc) ? column("D_D0_err") : NaN) with yerrorbars pt 7 lc rgb "red" title (fexists(dsmc) ? "DSMC (mean-square displacement)" : ""), \
+     (fexists(dsmc) ? dsmc : dir."/fig9.tsv") using "mu":(fexists(dsmc) ? column("D_D0_eq52") : NaN):(fexists(dsmc) ? column("D_D0_eq52_err") : NaN) with yerrorbars pt 6 lc rgb "dark-green" title (fexists(dsmc) ? "eq. (5.2) with simulated {/Symbol g}" : "")
+unset multiplot
