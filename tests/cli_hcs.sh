@@ -2,36 +2,25 @@
 # Command-line behaviour of bin/immix hcs: bad input gives a one-line error naming the
 # option, nonzero exit and no table; option files and -o work; tables are well formed.
 cd "$(dirname "$0")/.." || exit 1
-B=bin/immix
-pass=0; fail=0
-ok()  { pass=$((pass + 1)); echo "PASS $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; }
-tmp=$(mktemp -d)
+. tests/cli_lib.sh
 
-# expect_error "options" "text the message must contain"
-expect_error() {
-  $B hcs $1 > "$tmp/out" 2> "$tmp/err"; rc=$?
-  lines=$(wc -l < "$tmp/err"); outl=$(wc -l < "$tmp/out")
-  if [ $rc -ne 0 ] && [ "$lines" -eq 1 ] && [ "$outl" -eq 0 ] && grep -q -- "$2" "$tmp/err"; then ok "bad input '$1' -> $(cat "$tmp/err")"
-  else bad "bad input '$1' (exit $rc, $lines stderr lines, $outl stdout lines): $(head -c 300 "$tmp/err")"; fi
-}
-expect_error "-alpha 1.5" "option -alpha "
-expect_error "-alpha12 -0.2" "option -alpha12 "
-expect_error "-alpha22 2" "option -alpha22 "
-expect_error "-mu 0" "option -mu "
-expect_error "-mu -3" "option -mu "
-expect_error "-mu abc" "option -mu: 'abc' is not a number"
-expect_error "-x1 1.5" "option -x1 "
-expect_error "-x1 -1e-3" "option -x1 "
-expect_error "-d 2.5" "option -d: '2.5' is not an integer"
-expect_error "-d 0" "option -d "
-expect_error "-d x" "option -d"
-expect_error "-muu 2" "unknown option -muu"
-expect_error "-sweep mu -sweep_n 0" "option -sweep_n"
-expect_error "-sweep foo" "Unknown option foo for -sweep"
-expect_error "-sweep mu -sweep_log -sweep_min 0" "sweep_log"
-expect_error "-series mu" "series_values"
-expect_error "-o /nonexistent-dir/x.tsv" "option -o"
+expect_error hcs "-alpha 1.5" "option -alpha "
+expect_error hcs "-alpha12 -0.2" "option -alpha12 "
+expect_error hcs "-alpha22 2" "option -alpha22 "
+expect_error hcs "-mu 0" "option -mu "
+expect_error hcs "-mu -3" "option -mu "
+expect_error hcs "-mu abc" "option -mu: 'abc' is not a number"
+expect_error hcs "-x1 1.5" "option -x1 "
+expect_error hcs "-x1 -1e-3" "option -x1 "
+expect_error hcs "-d 2.5" "option -d: '2.5' is not an integer"
+expect_error hcs "-d 0" "option -d "
+expect_error hcs "-d x" "option -d"
+expect_error hcs "-muu 2" "unknown option -muu"
+expect_error hcs "-sweep mu -sweep_n 0" "option -sweep_n"
+expect_error hcs "-sweep foo" "Unknown option foo for -sweep"
+expect_error hcs "-sweep mu -sweep_log -sweep_min 0" "sweep_log"
+expect_error hcs "-series mu" "series_values"
+expect_error hcs "-o /nonexistent-dir/x.tsv" "option -o"
 
 # a good run: comment lines, one header, rows with the same number of fields, >= 10 digits
 $B hcs -d 2 -mu 3.3 -x1 0.01 -alpha 0.7 -sweep mu -sweep_min 0.1 -sweep_max 5 -sweep_n 7 -o "$tmp/t.tsv" 2> "$tmp/err"
@@ -45,13 +34,7 @@ printf -- '-d 2\n-mu 3.3\n# a comment\n-x1 0.01\n-alpha 0.7\n' > "$tmp/o.opts"
 $B hcs -options_file "$tmp/o.opts" | grep -v '^#' > "$tmp/a"
 $B hcs -d 2 -mu 3.3 -x1 0.01 -alpha 0.7 | grep -v '^#' > "$tmp/b"
 if cmp -s "$tmp/a" "$tmp/b"; then ok "-options_file gives the same table as the command line"; else bad "-options_file differs"; fi
-# -help lists every option with its default
-$B hcs -help > "$tmp/h" 2>&1
-missing=""
-for o in -d -mu -x1 -alpha -alpha11 -alpha22 -alpha12 -tracer -sweep -sweep_min -sweep_max -sweep_n -sweep_log -series -series_values -relax -relax_tau_max -relax_n -relax_M0 -near_critical -o; do
-  grep -q -- "^ *$o[ :<]" "$tmp/h" || missing="$missing $o"
-done
-if [ -z "$missing" ]; then ok "-help lists every hcs option"; else bad "-help misses:$missing"; fi
+help_lists hcs -d -mu -x1 -alpha -alpha11 -alpha22 -alpha12 -tracer -sweep -sweep_min -sweep_max -sweep_n -sweep_log -series -series_values -relax -relax_tau_max -relax_n -relax_M0 -near_critical -o
 # ordered tracer: gamma is inf, not a huge number; phase column present
 $B hcs -d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 20 -tracer | grep -v '^#' | tail -1 > "$tmp/r"
 if cut -f 10 "$tmp/r" | grep -qx inf && grep -q ordered "$tmp/r"; then ok "ordered tracer limit: gamma = inf, phase ordered"; else bad "ordered tracer row: $(cat "$tmp/r")"; fi
@@ -59,6 +42,4 @@ if cut -f 10 "$tmp/r" | grep -qx inf && grep -q ordered "$tmp/r"; then ok "order
 if [ "$($B hcs -relax -relax_n 11 | grep -vc '^#')" -eq 12 ]; then ok "-relax table"; else bad "-relax table"; fi
 # unknown command
 $B nosuch > /dev/null 2>&1 && bad "unknown command accepted" || ok "unknown command rejected"
-rm -rf "$tmp"
-echo "cli_hcs: $pass passed, $fail failed"
-[ $fail -eq 0 ]
+finish cli_hcs

@@ -7,6 +7,7 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 log=$(mktemp)
 pass=0; fail=0
 for t in build/tests/test_* tests/cli_*.sh; do
+  case "$t" in */cli_lib.sh) continue;; esac
   [ -e "$t" ] || continue
   case "$t" in *.sh) cmd="sh $t";; *) cmd="$t";; esac
   name=$(basename "$t")
