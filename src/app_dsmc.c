@@ -504,7 +504,7 @@ PetscErrorCode ImmixCommandDSMC(void)
     PetscCall(PetscFree(pres));
   }
   /* scaling study (issue item 7): D ~ x1^(-a) fitted over a sweep of x1 */
-  if (sweep.active && !strcmp(sweep.param, "x1") && npts >= 3) {
+  if (sweep.active && !strcmp(sweep.param, "x1") && npts >= 2) {
     double  *lx, *ly, *w, *ty;
     PetscInt n = 0;
     PetscCall(PetscMalloc4(npts, &lx, npts, &ly, npts, &w, npts, &ty));
@@ -517,12 +517,12 @@ PetscErrorCode ImmixCommandDSMC(void)
       ty[n] = log(ImmixDSMCSelfDiffusionTheory(&pt->mix, pt->hf.lambda, pt->hf.p1_over_x1));
       n++;
     }
-    if (n >= 3) {
+    if (n >= 2) {
       double c0, c1, c00, c01, c11, chi2, t0, t1, t00, t01, t11, tss;
       gsl_fit_wlinear(lx, 1, w, 1, ly, 1, (size_t)n, &c0, &c1, &c00, &c01, &c11, &chi2);
       gsl_fit_linear(lx, 1, ty, 1, (size_t)n, &t0, &t1, &t00, &t01, &t11, &tss);
       PetscCall(ImmixTableAddComment(tab, "scaling fit (gsl_fit_wlinear, weights 1/sigma_lnD^2, %" PetscInt_FMT " points): D_D0 ~ x1^(-a), a = %.4f +- %.4f (chi2/dof = %.3g); exact finite-x1 self-diffusion theory over the same x1: a = %.4f", n, -c1, sqrt(c11), n > 2 ? chi2 / (n - 2) : 0.0, -t1));
-    } else PetscCall(ImmixTableAddComment(tab, "scaling fit: fewer than 3 points with D_D0 and its error"));
+    } else PetscCall(ImmixTableAddComment(tab, "scaling fit: fewer than 2 points with D_D0 and its error"));
     PetscCall(PetscFree4(lx, ly, w, ty));
   }
   {

@@ -1,6 +1,7 @@
 #!/bin/sh
 # make validate: long statistical DSMC validation (hours on 2 cores for the full set).
-#   QUICK=1 sh tests/validate.sh   a shortened version (about 10-15 minutes on 2 cores)
+#   QUICK=1 sh tests/validate.sh   a shortened version (about 10 minutes on 2 cores; 4 replicas,
+#                                  so a "3 sigma" check has a ~6% false-failure rate (Student t, 3 dof))
 #   NP=4 sh tests/validate.sh      MPI ranks (default 2)
 # Tables go to ${VALIDATE_OUT:-validate-results}/; a summary is printed at the end.
 # Checks (each "PASS/FAIL" line names the seed and the error bar):
@@ -26,11 +27,11 @@ run() { name=$1; shift; echo "  running $name: immix dsmc $*" >&2; mpiexec -n "$
 col() { grep -v '^#' "$1" | awk -F'\t' -v n="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i; next } { print $c }'; }
 # z-test of column pairs: within FILE, |A - B| <= 3 A_err (+ extra absolute tolerance)
 zcheck() {
-  f=$1; a=$2; b=$3; extra=${4:-0}; label=$5
-  paste "$(mktemp_col "$f" "$a")" "$(mktemp_col "$f" "${a}_err")" "$(mktemp_col "$f" "$b")" "$(mktemp_col "$f" mu)" "$(mktemp_col "$f" x1)" |
+  zf=$1; za=$2; zb=$3; extra=${4:-0}; label=$5
+  paste "$(mktemp_col "$zf" "$za")" "$(mktemp_col "$zf" "${za}_err")" "$(mktemp_col "$zf" "$zb")" "$(mktemp_col "$zf" mu)" "$(mktemp_col "$zf" x1)" |
   while IFS="$(printf '\t')" read -r v e w mu x1; do
     r=$(awk -v v="$v" -v e="$e" -v w="$w" -v x="$extra" 'BEGIN { d = v - w; if (d < 0) d = -d; print (d <= 3 * e + x) ? "PASS" : "FAIL" }')
-    echo "$r $label mu=$mu x1=$x1: $a = $v +- $e vs $b = $w (|z| = $(awk -v v="$v" -v e="$e" -v w="$w" 'BEGIN { d = v - w; if (d < 0) d = -d; printf "%.2f", d / e }'))"
+    echo "$r $label mu=$mu x1=$x1: $za = $v +- $e vs $zb = $w (|z| = $(awk -v v="$v" -v e="$e" -v w="$w" 'BEGIN { d = v - w; if (d < 0) d = -d; printf "%.2f", d / e }'))"
   done
 }
 mktemp_col() { t="$out/.col.$(basename "$1").$2"; col "$1" "$2" > "$t"; echo "$t"; }
