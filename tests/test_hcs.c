@@ -19,19 +19,20 @@
 static ImmixMixture Mix(PetscInt d, PetscReal mu, PetscReal x1, PetscReal a11, PetscReal a22, PetscReal a12)
 {
   ImmixMixture m;
-  ImmixMixtureSetDefaults(&m);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetDefaults(&m));
   m.d           = d;
   m.mu          = mu;
   m.x1          = x1;
   m.alpha[0][0] = a11;
   m.alpha[1][1] = a22;
   m.alpha[0][1] = m.alpha[1][0] = a12;
-  ImmixMixtureSetUp(&m);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetUp(&m));
   return m;
 }
 
-/* engine route at x1 = 0: lambda1^(0) - lambda2^(0) = Q11 - Q22, read off the exact solver:
-   at x1 = 0 lambda = max(Q11, Q22), and E1/E > 0 iff Q11 > Q22. */
+/* engine route at x1 = 0: lambda1^(0) - lambda2^(0) = Q11 - Q22 with Q from the engine's
+   second-degree coefficients (see src/hcs.c): at x1 = 0 the impurity cools through
+   collisions with the gas only, Q11 = C^{12}_1, and the gas by itself, Q22 = C^{22}_1 + C^{22}_0. */
 typedef struct {
   ImmixMixture base;
 } RootCtx;
@@ -40,16 +41,12 @@ static double PhaseFunction(double lnmu, void *ctx)
 {
   RootCtx     *c = (RootCtx *)ctx;
   ImmixMixture m = c->base;
-  ImmixHCS     h;
-  PetscReal    C11[2], C12[2], C22[2];
+  PetscReal    C12[2], C22[2];
   m.mu = exp(lnmu);
   m.x1 = 0;
-  ImmixMixtureSetUp(&m);
-  ImmixHCSCompute(&m, &h);
-  /* Q11 at x1 = 0 is the impurity cooling rate through collisions with the gas only */
-  ImmixCollisionMomentIsotropic(m.d, m.mred[1][0] * (1 + m.alpha[0][1]), 1, C12);
-  ImmixCollisionMomentIsotropic(m.d, 0.5 * (1 + m.alpha[1][1]), 1, C22);
-  (void)C11;
+  PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetUp(&m));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixCollisionMomentIsotropic(m.d, m.mred[1][0] * (1 + m.alpha[0][1]), 1, C12));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixCollisionMomentIsotropic(m.d, 0.5 * (1 + m.alpha[1][1]), 1, C22));
   return C12[1] - (C22[1] + C22[0]);
 }
 
@@ -73,8 +70,8 @@ static void TestCritical(void)
 {
   ImmixMixture m2 = Mix(2, 1, 0, 0.9, 0.6, 0.9), m3 = Mix(3, 1, 0, 0.8, 0.8, 0.8);
   ImmixHCS     h2, h3;
-  ImmixHCSTracer(&m2, &h2);
-  ImmixHCSTracer(&m3, &h3);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSTracer(&m2, &h2));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSTracer(&m3, &h3));
   CheckClose("mu_minus (alpha12=0.9, alpha22=0.6) vs paper 0.041", h2.mu_minus, 0.041, 1e-2, 0);
   CheckClose("mu_plus (alpha12=0.9, alpha22=0.6) vs paper 9.833", h2.mu_plus, 9.833, 1e-4, 0);
   CheckClose("mu_plus (alpha=0.8) vs paper 18.05", h3.mu_plus, 18.05, 1e-3, 0);
@@ -96,7 +93,7 @@ static void TestPaperFiniteX1(PetscInt d, PetscReal mu, PetscReal x1, PetscReal 
   PetscReal    p1 = A12 / (A12 - A11 - D * lam), p2 = 1 - p1;
   PetscReal    nu11, nu12, nu22, nu21, D1, D2;
   char         name[160];
-  ImmixHCSCompute(&m, &h);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&m, &h));
   PetscSNPrintf(name, sizeof(name), "eq 3.7 lambda d=%d mu=%g x1=%g", (int)d, (double)mu, (double)x1);
   CheckClose(name, h.lambda, lam, 1e-12, 1e-14);
   PetscSNPrintf(name, sizeof(name), "eq 3.4 p1* d=%d mu=%g x1=%g", (int)d, (double)mu, (double)x1);
@@ -135,12 +132,12 @@ static void TestTracerContinuity(const char *label, ImmixMixture m, Getter get, 
   double    lx[5], le[5], c0, c1, cov00, cov01, cov11, sumsq;
   char      name[200];
   PetscReal qt;
-  ImmixHCSTracer(&m, &ht);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSTracer(&m, &ht));
   qt = get(&ht);
   for (int k = 0; k < 5; k++) {
     m.x1 = pow(10.0, -3 - k);
-    ImmixMixtureSetUp(&m);
-    ImmixHCSCompute(&m, &h);
+    PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetUp(&m));
+    PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&m, &h));
     lx[k] = log10(m.x1);
     le[k] = log10(fabs(get(&h) - qt));
   }
@@ -148,8 +145,8 @@ static void TestTracerContinuity(const char *label, ImmixMixture m, Getter get, 
   PetscSNPrintf(name, sizeof(name), "tracer continuity %s %s: convergence order (fit x1 = 1e-3..1e-7)", label, qname);
   CheckClose(name, c1, 1.0, 0.02, 0);
   m.x1 = 1e-12;
-  ImmixMixtureSetUp(&m);
-  ImmixHCSCompute(&m, &h);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetUp(&m));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&m, &h));
   PetscSNPrintf(name, sizeof(name), "tracer continuity %s %s at x1 = 1e-12 (error ~ x1, no cancellation)", label, qname);
   CheckClose(name, get(&h), qt, 1e-10, 1e-13);
 }
@@ -160,7 +157,7 @@ static void TestXiOrdered(ImmixMixture m)
   ImmixHCS  h;
   PetscReal D = (PetscReal)m.d, b = m.beta[0][1];
   char      name[160];
-  ImmixHCSTracer(&m, &h);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSTracer(&m, &h));
   PetscSNPrintf(name, sizeof(name), "eq 3.25 ordered xi closed form d=%d mu=%g (phase %s)", (int)m.d, (double)m.mu, h.ordered ? "ordered" : "disordered");
   CheckClose(name, h.xi, 3 * pow(1 + b, 2) * pow(3 - b, 2) / (16 * D * (D + 2)), 1e-12, 0);
 }
@@ -171,8 +168,8 @@ static double TracerXi(double lnmu, void *ctx)
   ImmixMixture m = *(ImmixMixture *)ctx;
   ImmixHCS     h;
   m.mu = exp(lnmu);
-  ImmixMixtureSetUp(&m);
-  ImmixHCSTracer(&m, &h);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetUp(&m));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSTracer(&m, &h));
   return h.xi;
 }
 
@@ -183,8 +180,8 @@ static void TestDisorderedFourthDivergence(void)
   gsl_function      F = {TracerXi, &t};
   gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   double            lo[2] = {0.045, 7.5}, hi[2] = {0.08, 9.8};
-  ImmixHCSCompute(&m, &h);
-  ImmixHCSTracer(&m, &ht);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&m, &h));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSTracer(&m, &ht));
   CheckTrue("mu = 9 (fig 3 system) is disordered in the tracer limit", !ht.ordered);
   CheckTrue("mu = 9, x1 = 1e-9: xi > 0 (finite x1) although disordered", h.xi > 0);
   CheckClose("mu = 9: finite-x1 xi -> tracer xi = omega_4|0^(11)", h.xi, ht.xi, 1e-5, 0);
@@ -212,7 +209,7 @@ static void TestEquivalentSpecies(PetscInt d, PetscReal alpha)
     PetscReal    D = (PetscReal)d, a2 = 6 * pow(1 - alpha, 2) / (4 * D - 7 + 6 * alpha - 3 * alpha * alpha);
     PetscReal    gauss = D * (D + 2) / 16; /* d(d+2)/4 mu12^2, mu12 = 1/2: Gaussian Lambda4 of the whole gas */
     char         name[160];
-    ImmixHCSCompute(&m, &h);
+    PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&m, &h));
     PetscSNPrintf(name, sizeof(name), "equivalent species d=%d alpha=%g x1=%g: gamma = 1", (int)d, (double)alpha, (double)xs[k]);
     CheckClose(name, h.gamma, 1, 1e-12, 0);
     PetscSNPrintf(name, sizeof(name), "equivalent species d=%d alpha=%g x1=%g: lambda = -(1-alpha^2)/(2d)", (int)d, (double)alpha, (double)xs[k]);
@@ -227,7 +224,7 @@ static void TestElastic(PetscInt d, PetscReal mu, PetscReal x1)
   ImmixMixture m = Mix(d, mu, x1, 1, 1, 1);
   ImmixHCS     h;
   char         name[160];
-  ImmixHCSCompute(&m, &h);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&m, &h));
   PetscSNPrintf(name, sizeof(name), "elastic d=%d mu=%g x1=%g: lambda = 0", (int)d, (double)mu, (double)x1);
   CheckClose(name, h.lambda, 0, 0, 1e-14);
   PetscSNPrintf(name, sizeof(name), "elastic d=%d mu=%g x1=%g: gamma = 1", (int)d, (double)mu, (double)x1);
@@ -244,9 +241,9 @@ static void TestRelabel(ImmixMixture m)
   ImmixMixture s;
   ImmixHCS     h, hs;
   char         name[160];
-  ImmixMixtureSwapSpecies(&m, &s);
-  ImmixHCSCompute(&m, &h);
-  ImmixHCSCompute(&s, &hs);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSwapSpecies(&m, &s));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&m, &h));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&s, &hs));
   PetscSNPrintf(name, sizeof(name), "relabelling mu=%g x1=%g: lambda", (double)m.mu, (double)m.x1);
   CheckClose(name, hs.lambda, h.lambda, 1e-12, 1e-15);
   PetscSNPrintf(name, sizeof(name), "relabelling mu=%g x1=%g: p1* <-> p2*", (double)m.mu, (double)m.x1);
@@ -275,15 +272,15 @@ static void TestRelaxation(ImmixMixture m)
   gsl_odeiv2_driver *drv;
   double            y[2] = {0.3, 1.7}, t = 0;
   PetscReal         M0[2] = {0.3, 1.7}, M[2];
-  ImmixHCSCompute(&m, &h);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&m, &h));
   drv = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-13, 1e-13);
   gsl_odeiv2_driver_apply(drv, &t, 7.5, y);
   gsl_odeiv2_driver_free(drv);
-  ImmixHCSFourthRelax(&h, M0, 7.5, M);
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSFourthRelax(&h, M0, 7.5, M));
   CheckClose("eq 3.18 relaxation vs GSL rk8pd integration: Lambda4_1(7.5)", M[0], y[0], 1e-9, 1e-12);
   CheckClose("eq 3.18 relaxation vs GSL rk8pd integration: Lambda4_2(7.5)", M[1], y[1], 1e-9, 1e-12);
   if (h.fourth_exists) {
-    ImmixHCSFourthRelax(&h, M0, 2000, M);
+    PetscCallAbort(PETSC_COMM_SELF, ImmixHCSFourthRelax(&h, M0, 2000, M));
     CheckClose("eq 3.18 relaxation tends to the steady Lambda4_2", M[1], h.Lambda4[1], 1e-10, 0);
   }
 }
