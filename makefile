@@ -56,7 +56,7 @@ $(BIN): src/immix.c $(LIB) $(HEADERS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
 
-build/tests/%: tests/%.c tests/check.h $(LIB) $(HEADERS)
+build/tests/%: tests/%.c $(wildcard tests/*.h) $(LIB) $(HEADERS)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -Itests $< $(LIB) $(LDLIBS) -o $@
 

@@ -16,6 +16,20 @@ PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *mix)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode ImmixMixtureSetValues(ImmixMixture *mix, PetscInt d, PetscReal mu, PetscReal x1, PetscReal alpha11, PetscReal alpha22, PetscReal alpha12)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixMixtureSetDefaults(mix));
+  mix->d           = d;
+  mix->mu          = mu;
+  mix->x1          = x1;
+  mix->alpha[0][0] = alpha11;
+  mix->alpha[1][1] = alpha22;
+  mix->alpha[0][1] = mix->alpha[1][0] = alpha12;
+  PetscCall(ImmixMixtureSetUp(mix));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixMixtureSetFromOptions(ImmixMixture *mix)
 {
   PetscReal a = mix->alpha[0][1];

@@ -15,20 +15,7 @@
 #include <gsl/gsl_odeiv2.h>
 #include <gsl/gsl_fit.h>
 #include "check.h"
-
-static ImmixMixture Mix(PetscInt d, PetscReal mu, PetscReal x1, PetscReal a11, PetscReal a22, PetscReal a12)
-{
-  ImmixMixture m;
-  PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetDefaults(&m));
-  m.d           = d;
-  m.mu          = mu;
-  m.x1          = x1;
-  m.alpha[0][0] = a11;
-  m.alpha[1][1] = a22;
-  m.alpha[0][1] = m.alpha[1][0] = a12;
-  PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetUp(&m));
-  return m;
-}
+#include "fixtures.h"
 
 /* engine route at x1 = 0: lambda1^(0) - lambda2^(0) = Q11 - Q22 with Q from the engine's
    second-degree coefficients (see src/hcs.c): at x1 = 0 the impurity cools through

@@ -11,20 +11,7 @@
 #include <immix/hcs.h>
 #include <immix/moments.h>
 #include "check.h"
-
-static ImmixMixture Mix(PetscInt d, PetscReal mu, PetscReal x1, PetscReal a11, PetscReal a22, PetscReal a12)
-{
-  ImmixMixture m;
-  ImmixMixtureSetDefaults(&m);
-  m.d           = d;
-  m.mu          = mu;
-  m.x1          = x1;
-  m.alpha[0][0] = a11;
-  m.alpha[1][1] = a22;
-  m.alpha[0][1] = m.alpha[1][0] = a12;
-  ImmixMixtureSetUp(&m);
-  return m;
-}
+#include "fixtures.h"
 
 /* eqs. 3.5-3.7 and 3.4 (with p2* = 1 - p1*) */
 static void PaperSecond(const ImmixMixture *m, double *lambda, double *p1)

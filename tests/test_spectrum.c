@@ -23,20 +23,7 @@
 #include <immix/transport.h>
 #include <slepcsys.h>
 #include "check.h"
-
-static ImmixMixture Mix(PetscInt d, PetscReal mu, PetscReal x1, PetscReal a11, PetscReal a22, PetscReal a12)
-{
-  ImmixMixture m;
-  ImmixMixtureSetDefaults(&m);
-  m.d           = d;
-  m.mu          = mu;
-  m.x1          = x1;
-  m.alpha[0][0] = a11;
-  m.alpha[1][1] = a22;
-  m.alpha[0][1] = m.alpha[1][0] = a12;
-  ImmixMixtureSetUp(&m);
-  return m;
-}
+#include "fixtures.h"
 
 /* ---- closed form of the elastic single gas (docs/spectrum.md, "Elastic closed form") ---- */
 static double Tmoment(int d, int m) /* <t^(2m)> over the sphere, t = sigma.e */

@@ -14,20 +14,7 @@
 */
 #include <immix/transport.h>
 #include "check.h"
-
-static ImmixMixture Mix(PetscInt d, PetscReal mu, PetscReal x1, PetscReal a11, PetscReal a22, PetscReal a12)
-{
-  ImmixMixture m;
-  ImmixMixtureSetDefaults(&m);
-  m.d           = d;
-  m.mu          = mu;
-  m.x1          = x1;
-  m.alpha[0][0] = a11;
-  m.alpha[1][1] = a22;
-  m.alpha[0][1] = m.alpha[1][0] = a12;
-  ImmixMixtureSetUp(&m);
-  return m;
-}
+#include "fixtures.h"
 
 /* b7 (first term as printed; second term with the factor 2 removed: see docs) and b8 */
 static void TauPaper(const ImmixMixture *m, int i, PetscBool printed, double *tii, double *tij)

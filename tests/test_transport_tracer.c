@@ -17,20 +17,7 @@
 */
 #include <immix/transport.h>
 #include "check.h"
-
-static ImmixMixture Mix(PetscInt d, PetscReal mu, PetscReal x1, PetscReal a11, PetscReal a22, PetscReal a12)
-{
-  ImmixMixture m;
-  ImmixMixtureSetDefaults(&m);
-  m.d           = d;
-  m.mu          = mu;
-  m.x1          = x1;
-  m.alpha[0][0] = a11;
-  m.alpha[1][1] = a22;
-  m.alpha[0][1] = m.alpha[1][0] = a12;
-  ImmixMixtureSetUp(&m);
-  return m;
-}
+#include "fixtures.h"
 
 #define NC 11
 static const char *cname[NC] = {"D", "Dp", "D'", "eta1", "eta2", "D''_1", "D''_2", "L1", "L2", "kappa1", "kappa2"};

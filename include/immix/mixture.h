@@ -32,6 +32,8 @@ typedef struct {
 PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *);
 PetscErrorCode ImmixMixtureSetFromOptions(ImmixMixture *);
 PetscErrorCode ImmixMixtureSetUp(ImmixMixture *);
+/* defaults, then the given parameters (alpha12 = alpha21), then ImmixMixtureSetUp() */
+PetscErrorCode ImmixMixtureSetValues(ImmixMixture *, PetscInt d, PetscReal mu, PetscReal x1, PetscReal alpha11, PetscReal alpha22, PetscReal alpha12);
 PetscErrorCode ImmixMixtureSwapSpecies(const ImmixMixture *, ImmixMixture *);
 PetscErrorCode ImmixMixtureSetParameter(ImmixMixture *, const char name[], PetscReal value);
 PetscErrorCode ImmixMixtureGetParameter(const ImmixMixture *, const char name[], PetscReal *value);
