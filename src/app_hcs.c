@@ -41,12 +41,7 @@ static PetscErrorCode HCSOptionsSetFromOptions(HCSOptions *o)
 static PetscErrorCode AddColumns(ImmixTable t)
 {
   PetscFunctionBegin;
-  PetscCall(ImmixTableAddColumn(t, "mu", "mass ratio m1/m2"));
-  PetscCall(ImmixTableAddColumn(t, "x1", "mole fraction of species 1"));
-  PetscCall(ImmixTableAddColumn(t, "alpha11", "restitution coefficient 1-1"));
-  PetscCall(ImmixTableAddColumn(t, "alpha22", "restitution coefficient 2-2"));
-  PetscCall(ImmixTableAddColumn(t, "alpha12", "restitution coefficient 1-2"));
-  PetscCall(ImmixTableAddColumn(t, "d", "dimension"));
+  PetscCall(ImmixAppAddStateColumns(t));
   PetscCall(ImmixTableAddColumn(t, "lambda", "T ∝ exp(lambda tau); lambda = -zeta/nu (eq. 3.7), units nu"));
   PetscCall(ImmixTableAddColumn(t, "p1", "p1* = n1 T1/p (dimensionless)"));
   PetscCall(ImmixTableAddColumn(t, "p2", "p2* = n2 T2/p = 1 - p1*"));
@@ -68,12 +63,7 @@ static PetscErrorCode AddRow(ImmixTable t, const ImmixMixture *mix, const ImmixH
 {
   PetscFunctionBegin;
   PetscCall(ImmixTableBeginRow(t));
-  PetscCall(ImmixTableSetReal(t, "mu", mix->mu));
-  PetscCall(ImmixTableSetReal(t, "x1", mix->tracer ? 0.0 : mix->x1));
-  PetscCall(ImmixTableSetReal(t, "alpha11", mix->alpha[0][0]));
-  PetscCall(ImmixTableSetReal(t, "alpha22", mix->alpha[1][1]));
-  PetscCall(ImmixTableSetReal(t, "alpha12", mix->alpha[0][1]));
-  PetscCall(ImmixTableSetInt(t, "d", mix->d));
+  PetscCall(ImmixAppSetStateValues(t, mix));
   PetscCall(ImmixTableSetReal(t, "lambda", h->lambda));
   PetscCall(ImmixTableSetReal(t, "p1", h->p[0]));
   PetscCall(ImmixTableSetReal(t, "p2", h->p[1]));

@@ -24,12 +24,7 @@ static const char *const TableKinds[] = {"modes", "blocks", "moments", "TableKin
 static PetscErrorCode CommonColumns(ImmixTable t)
 {
   PetscFunctionBegin;
-  PetscCall(ImmixTableAddColumn(t, "mu", "mass ratio m1/m2"));
-  PetscCall(ImmixTableAddColumn(t, "x1", "mole fraction of species 1 (0: tracer limit)"));
-  PetscCall(ImmixTableAddColumn(t, "alpha11", "restitution coefficient 1-1"));
-  PetscCall(ImmixTableAddColumn(t, "alpha22", "restitution coefficient 2-2"));
-  PetscCall(ImmixTableAddColumn(t, "alpha12", "restitution coefficient 1-2"));
-  PetscCall(ImmixTableAddColumn(t, "d", "dimension"));
+  PetscCall(ImmixAppAddStateColumns(t));
   PetscCall(ImmixTableAddColumn(t, "lambda", "T ∝ exp(lambda tau) (eq. 3.7), units nu"));
   PetscCall(ImmixTableAddColumn(t, "phase", "tracer-limit phase of this mass ratio (eq. 3.21): ordered iff lambda1^(0) > lambda2^(0)"));
   PetscCall(ImmixTableAddColumn(t, "mu_minus", "critical mass ratio mu_HCS^(-) (eq. 3.21; <= 0: none)"));
@@ -40,12 +35,7 @@ static PetscErrorCode CommonColumns(ImmixTable t)
 static PetscErrorCode CommonValues(ImmixTable t, const ImmixMixture *mix, PetscReal lambda, const ImmixHCS *h)
 {
   PetscFunctionBegin;
-  PetscCall(ImmixTableSetReal(t, "mu", mix->mu));
-  PetscCall(ImmixTableSetReal(t, "x1", mix->x1));
-  PetscCall(ImmixTableSetReal(t, "alpha11", mix->alpha[0][0]));
-  PetscCall(ImmixTableSetReal(t, "alpha22", mix->alpha[1][1]));
-  PetscCall(ImmixTableSetReal(t, "alpha12", mix->alpha[0][1]));
-  PetscCall(ImmixTableSetInt(t, "d", mix->d));
+  PetscCall(ImmixAppSetStateValues(t, mix));
   PetscCall(ImmixTableSetReal(t, "lambda", lambda));
   PetscCall(ImmixTableSetString(t, "phase", h->ordered ? "ordered" : "disordered"));
   PetscCall(ImmixTableSetReal(t, "mu_minus", h->mu_minus));

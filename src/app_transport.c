@@ -30,12 +30,7 @@ static PetscErrorCode TransportOptionsSetFromOptions(TransportOptions *o)
 static PetscErrorCode AddColumns(ImmixTable t, PetscBool monitor, PetscBool eref)
 {
   PetscFunctionBegin;
-  PetscCall(ImmixTableAddColumn(t, "mu", "mass ratio m1/m2"));
-  PetscCall(ImmixTableAddColumn(t, "x1", "mole fraction of species 1 (0: tracer limit)"));
-  PetscCall(ImmixTableAddColumn(t, "alpha11", "restitution coefficient 1-1"));
-  PetscCall(ImmixTableAddColumn(t, "alpha22", "restitution coefficient 2-2"));
-  PetscCall(ImmixTableAddColumn(t, "alpha12", "restitution coefficient 1-2"));
-  PetscCall(ImmixTableAddColumn(t, "d", "dimension"));
+  PetscCall(ImmixAppAddStateColumns(t));
   PetscCall(ImmixTableAddColumn(t, "lambda", "HCS: T ∝ exp(lambda tau), lambda = -zeta/nu (eq. 3.7)"));
   PetscCall(ImmixTableAddColumn(t, "p1", "HCS p1* = n1 T1/p"));
   PetscCall(ImmixTableAddColumn(t, "dp1_dx1", "(d p1*/d x1)_{p,T}, exact (implicit differentiation; tracer: gamma or p1^(1) of eq. 4.7)"));
@@ -89,12 +84,7 @@ static PetscErrorCode AddRow(ImmixTable tab, const ImmixMixture *mix, const Immi
 
   PetscFunctionBegin;
   PetscCall(ImmixTableBeginRow(tab));
-  PetscCall(ImmixTableSetReal(tab, "mu", mix->mu));
-  PetscCall(ImmixTableSetReal(tab, "x1", mix->tracer ? 0.0 : mix->x1));
-  PetscCall(ImmixTableSetReal(tab, "alpha11", mix->alpha[0][0]));
-  PetscCall(ImmixTableSetReal(tab, "alpha22", mix->alpha[1][1]));
-  PetscCall(ImmixTableSetReal(tab, "alpha12", mix->alpha[0][1]));
-  PetscCall(ImmixTableSetInt(tab, "d", mix->d));
+  PetscCall(ImmixAppSetStateValues(tab, mix));
   PetscCall(ImmixTableSetReal(tab, "lambda", t->lambda));
   PetscCall(ImmixTableSetReal(tab, "p1", t->p1));
   PetscCall(ImmixTableSetReal(tab, "dp1_dx1", t->dp1_dx1));

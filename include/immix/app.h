@@ -15,6 +15,9 @@ PetscErrorCode ImmixCommandSpectrum(void);
 
 /* shared by the commands: -o FILE */
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
+/* the state columns every table starts with: mu x1 alpha11 alpha22 alpha12 d */
+PetscErrorCode ImmixAppAddStateColumns(ImmixTable);
+PetscErrorCode ImmixAppSetStateValues(ImmixTable, const ImmixMixture *);
 /* comment lines every table carries: command line, mixture, units */
 PetscErrorCode ImmixAppTableHeader(ImmixTable, const char command[], const ImmixMixture *);
 
