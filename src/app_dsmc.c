@@ -9,6 +9,7 @@
    a single owner), so the reduction is exact.
 */
 #include <immix/app.h>
+#include <immix/transport.h>
 #include <immix/dsmc.h>
 #include <immix/hcs.h>
 #include <immix/options.h>
@@ -38,15 +39,6 @@ typedef struct {
   PetscInt  status; /* 0 not started, 1 running (state in the checkpoint), 2 done */
   double    coll, seconds;
 } TaskInfo;
-
-/* -------------------------------------------------------------- local theory copies */
-/* LOCAL COPY, to be replaced by the transport module: eq. 4.4 (disordered phase, tracer)
-   D_dis/D0 = (2 mu_21/d) gamma / (nu_D + lambda_2^(0)/2), nu_D = (1 + beta_12)/(2d). */
-static PetscReal LocalDdisD0(const ImmixMixture *mix, PetscReal gamma, PetscReal lambda)
-{
-  const PetscReal nuD = (1 + mix->beta[0][1]) / (2.0 * mix->d);
-  return 2.0 * mix->mred[1][0] / mix->d * gamma / (nuD + lambda / 2);
-}
 
 static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams *par_in, PetscInt N1fixed, Point *pt)
 {
@@ -372,7 +364,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   PetscCall(ImmixTableAddComment(tab, "error bars (*_err): %s", R >= 2 ? "standard error of the mean over the independent replicas (sd/sqrt(R)); each replica contributes its time average" : "batch means over the sampling blocks of the single replica (sd/sqrt(B)); blocks may be correlated: use -replicas >= 2 for reliable errors"));
   PetscCall(ImmixTableAddComment(tab, "x1 is the simulated round(x1 N)/N; theory columns: *_theory = finite-x1 exact HCS (ImmixHCSCompute) at that x1, *_tracer = tracer-limit closed forms (eqs. 3.22, 3.23, 3.26)"));
   PetscCall(ImmixTableAddComment(tab, "D_D0: MSD slope s in units l = v0/nu, D/D0 = 2 s/d^2; D_D0_vacf = (4/d^2) int <c(0).c(s)> ds (docs/dsmc.md); D_D0_self_theory: exact finite-x1 self-diffusion of the impurities"));
-  PetscCall(ImmixTableAddComment(tab, "D_D0_theory: eq. 4.4 (disordered phase, tracer; LOCAL COPY until the transport module provides eqs. 4.4/4.13); D_D0_eq52: eq. 5.2 with the simulated gamma (lambda_1^(0) in the ordered, lambda_2^(0) in the disordered phase)"));
+  PetscCall(ImmixTableAddComment(tab, "D_D0_theory: Chapman-Enskog (mutual) diffusion coefficient in the tracer limit, eq. 4.4 (disordered) / 4.13 (ordered); D_D0_self_theory: exact self-diffusion of a tagged impurity at this x1 (docs/dsmc.md), what the mean-square displacement measures; D_D0_eq52: eq. 5.2 with the simulated gamma (lambda_1^(0) in the ordered, lambda_2^(0) in the disordered phase)"));
   PetscCall(ImmixTableAddComment(tab, "flags: ok; L4grow = xi > 0 at this x1: Lambda4 has no steady value, the numbers are the average over the run, not a result; T1drift / L4drift = T1/T (Lambda4^(1)) in the second half of the sampling differs from the first half (two-sided Student-t p < 0.0027 over the replicas, i.e. 3 sigma): not relaxed; slowL4 = xi < 0 but tau_sample < 20/|xi|: the impurity energy distribution is heavy tailed, sample means of T1, E1/E, D converge slowly and their error bars are underestimated; shortEq = tau_equil < (5 + ln(max(1, E1_E_theory/x1)))/|lambda1^(0)-lambda2^(0)| (impurity energy not relaxed from the equal-temperature start); shortD = tau_sample < 10 lag_max (D unreliable); noD = no displacement sampled; partial = interrupted, fewer replicas or shorter sampling"));
   if (global_interrupted) PetscCall(ImmixTableAddComment(tab, "INTERRUPTED: statistics of the replicas gathered so far (partial replicas included); continue with -restart"));
   PetscCall(ImmixTableAddColumn(tab, "mu", "m1/m2"));
@@ -405,7 +397,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   PetscCall(ImmixTableAddColumn(tab, "D_D0_vacf", "Green-Kubo"));
   PetscCall(ImmixTableAddColumn(tab, "D_D0_vacf_err", ""));
   PetscCall(ImmixTableAddColumn(tab, "D_D0_self_theory", "finite x1 self-diffusion"));
-  PetscCall(ImmixTableAddColumn(tab, "D_D0_theory", "eq. 4.4 (disordered)"));
+  PetscCall(ImmixTableAddColumn(tab, "D_D0_theory", "tracer-limit Chapman-Enskog D/D0, eqs. 4.4, 4.13 (inf at mu_pm)"));
   PetscCall(ImmixTableAddColumn(tab, "D_D0_eq52", "eq. 5.2 with simulated gamma"));
   PetscCall(ImmixTableAddColumn(tab, "D_D0_eq52_err", ""));
   PetscCall(ImmixTableAddColumn(tab, "tau_equil", "tau"));
@@ -457,7 +449,11 @@ PetscErrorCode ImmixCommandDSMC(void)
     PetscCall(ImmixTableSetReal(tab, "xi", pt->hf.xi));
     PetscCall(ImmixTableSetReal(tab, "lambda_theory", pt->hf.lambda));
     PetscCall(ImmixTableSetReal(tab, "D_D0_self_theory", ImmixDSMCSelfDiffusionTheory(&pt->mix, pt->hf.lambda, pt->hf.p1_over_x1)));
-    if (!pt->ht.ordered) PetscCall(ImmixTableSetReal(tab, "D_D0_theory", LocalDdisD0(&pt->mix, pt->ht.gamma, pt->ht.lambda0[1])));
+    {
+      PetscReal DD0;
+      PetscCall(ImmixTransportTracerDiffusion(&pt->mix, &DD0)); /* eqs. 4.4, 4.13 */
+      PetscCall(ImmixTableSetReal(tab, "D_D0_theory", DD0));
+    }
     PetscCall(ImmixTableSetReal(tab, "tau_equil", pt->par.tau_equil));
     PetscCall(ImmixTableSetReal(tab, "tau_sample", pt->par.tau_sample));
     PetscCall(ImmixTableSetReal(tab, "lag_max", pt->par.lag_max));
