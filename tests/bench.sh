@@ -8,5 +8,6 @@ for b in build/tests/bench_*; do
   [ -x "$b" ] || continue
   echo "== $(basename "$b")"
   "$b" || status=1
+  case "$b" in */bench_dsmc) echo "== bench_dsmc -d 2"; "$b" -d 2 || status=1;; esac
 done
 exit $status
