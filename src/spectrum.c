@@ -212,6 +212,17 @@ PetscErrorCode ImmixSpectrumCartesianSize(PetscInt d, PetscInt N, PetscInt *size
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode ImmixSpectrumCartesianMonomials(PetscInt d, PetscInt N, PetscInt exps[])
+{
+  MonomialList L;
+
+  PetscFunctionBegin;
+  PetscCall(MonomialListCreate(d, N, &L));
+  for (PetscInt t = 0; t < L.n * d; t++) exps[t] = L.exps[t];
+  PetscCall(MonomialListDestroy(&L));
+  PetscFunctionReturn(0);
+}
+
 /* HCS moment of the monomial c^e: w(e) M_{|e|/2} */
 static PetscErrorCode HCSMonomial(const ImmixHierarchy *H, PetscInt d, PetscInt i, const PetscInt e[], PetscReal *v)
 {

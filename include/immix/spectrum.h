@@ -72,6 +72,9 @@ PetscInt       ImmixSpectrumSectorSize(PetscInt ell, PetscInt N);
 /* unreduced Cartesian matrix: all monomials c^e, |e| <= N, both species */
 PetscErrorCode ImmixSpectrumCartesianSize(PetscInt d, PetscInt N, PetscInt *size);
 PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *, const ImmixHierarchy *, PetscInt N, Mat, PetscInt degree_of_row[]);
+/* the monomial of each Cartesian row pair: exps[r*d + k] = exponent of c_k of monomial r,
+   r = 0 .. size/2 - 1 (rows 2r + i, i = species); order of ImmixSpectrumCartesianMatrix */
+PetscErrorCode ImmixSpectrumCartesianMonomials(PetscInt d, PetscInt N, PetscInt exps[]);
 /* dimension of the space of harmonic polynomials of degree ell in d dimensions */
 PetscInt       ImmixHarmonicDimension(PetscInt d, PetscInt ell);
 
