@@ -280,6 +280,11 @@ int main(int argc, char **argv)
   PetscCall(TestDisordered());
   printf("# elapsed %.1f s\n", MPI_Wtime() - t0);
   PetscCall(TestOrdered(20.0, 2e-3, 20000, 1000, 41));
+  /* kernel check far from equipartition with many impurities (N1 = 2000): light and heavy
+     impurities both agree with the finite-x1 theory, so the small-N1 deficit below is a
+     finite-N1 effect, not an error of the algorithm */
+  PetscCall(TestOrdered(0.02, 0.05, 40000, 1000, 43));
+  PetscCall(TestOrdered(20.0, 0.05, 40000, 1000, 44));
   /* the light-impurity ordered phase (mu < 0.041) converges only slowly with the number of
      impurities N1 (E1/E = 0.385, 0.412, 0.432 at N1 = 10, 40, 200 vs 0.481): a
      finite-N1 effect of the heavy impurity-energy tails (xi > 0); studied in tests/validate.sh */
