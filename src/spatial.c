@@ -432,6 +432,9 @@ PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial sp, PetscInt nk, const PetscR
 
   PetscFunctionBegin;
   PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
+  /* in the full sector momentum and the d - 1 shear modes start degenerate at -lambda/2 and
+     cannot be told apart by continuity: labels need a parity sector */
+  PetscCheck(sp->sector != IMMIX_SPATIAL_FULL, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial: hydrodynamic modes are followed per parity sector; use -spatial_sector longitudinal or transverse (the full sector is for the all-eigenvalue table)");
   PetscCall(HydroStart(sp->sector, sp->d, sp->H.lambda, &nh, s0, name));
   for (PetscInt h = 0; h < nh; h++) bre[h] = nre[h] = s0[h], perm[h] = h;
   for (PetscInt t = 0; t < nk; t++) {
