@@ -29,6 +29,9 @@ done
 for name in spectrum-fig2 spectrum-fig3; do
   [ -s "$out/$name.tsv" ] && plot scripts/plots/spectrum.gp "$name" "name='$name'"
 done
+for name in spatial-fig3 spatial-single; do
+  [ -s "$out/$name.tsv" ] && plot scripts/plots/spatial.gp "$name" "name='$name'"
+done
 echo "immix: results in $out/:"
 ls "$out"/*.png 2>/dev/null | sed 's/^/  /'
 exit $status

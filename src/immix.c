@@ -14,7 +14,8 @@ static const char help[] = "immix: exact transport of binary inelastic Maxwell m
                            "  hcs        homogeneous cooling state: lambda, p_i*, gamma, Lambda4, xi, phase\n"
                            "  transport  Navier-Stokes coefficients D, Dp, D', eta, D'', L, kappa\n"
                            "  dsmc       direct simulation Monte Carlo of the homogeneous mixture\n"
-                           "  spectrum   spectrum of the linearised collision operator (SLEPc)\n";
+                           "  spectrum   spectrum of the linearised collision operator (SLEPc)\n"
+                           "  spatial    k-dependent hydrodynamic modes about the HCS vs Navier-Stokes (SLEPc)\n";
 
 typedef struct {
   const char *name;
@@ -26,6 +27,7 @@ static const Command commands[] = {
   {"transport", ImmixCommandTransport},
   {"dsmc",      ImmixCommandDSMC     },
   {"spectrum",  ImmixCommandSpectrum },
+  {"spatial",   ImmixCommandSpatial  },
 };
 
 int main(int argc, char **argv)

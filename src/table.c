@@ -114,7 +114,7 @@ PetscErrorCode ImmixTableSetReal(ImmixTable t, const char name[], PetscReal v)
   PetscFunctionBegin;
   PetscCheck(!PetscIsNanReal(v), PETSC_COMM_SELF, PETSC_ERR_FP, "Column %s received NaN: refusing to print a meaningless number", name);
   if (PetscIsInfReal(v)) PetscCall(PetscStrcpy(buf, v > 0 ? "inf" : "-inf"));
-  else snprintf(buf, sizeof(buf), "%.12g", (double)v); /* C formatting: PETSc's adds a '.' to integers */
+  else snprintf(buf, sizeof(buf), "%.12g", v == 0 ? 0.0 : (double)v); /* no "-0"; C formatting: PETSc's adds a '.' to integers */
   PetscCall(ImmixTableSetString(t, name, buf));
   PetscFunctionReturn(0);
 }

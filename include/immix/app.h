@@ -12,6 +12,7 @@ PetscErrorCode ImmixCommandHCS(void);
 PetscErrorCode ImmixCommandTransport(void);
 PetscErrorCode ImmixCommandDSMC(void);
 PetscErrorCode ImmixCommandSpectrum(void);
+PetscErrorCode ImmixCommandSpatial(void);
 
 /* shared by the commands: -o FILE */
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len);

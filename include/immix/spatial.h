@@ -86,6 +86,5 @@ PetscErrorCode ImmixSpatialNavierStokesMatrix(const ImmixMixture *, const ImmixT
 PetscErrorCode ImmixSpatialEig(PetscInt n, const PetscReal A[], PetscReal re[], PetscReal im[], PetscReal vr[], PetscReal vi[]);
 
 /* bin/immix spatial (src/app_spatial.c) */
-PetscErrorCode ImmixCommandSpatial(void);
 
 #endif
