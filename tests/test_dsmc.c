@@ -9,20 +9,6 @@
 #include <string.h>
 #include "check.h"
 
-static PetscErrorCode SetMixture(ImmixMixture *mix, PetscInt d, PetscReal mu, PetscReal x1, PetscReal a11, PetscReal a22, PetscReal a12)
-{
-  PetscFunctionBegin;
-  PetscCall(ImmixMixtureSetDefaults(mix));
-  mix->d           = d;
-  mix->mu          = mu;
-  mix->x1          = x1;
-  mix->alpha[0][0] = a11;
-  mix->alpha[1][1] = a22;
-  mix->alpha[0][1] = mix->alpha[1][0] = a12;
-  PetscCall(ImmixMixtureSetUp(mix));
-  PetscFunctionReturn(0);
-}
-
 /* run R replicas (tasks 0..R-1) serially and reduce them */
 static PetscErrorCode RunReplicas(const ImmixMixture *mix, const ImmixDSMCParams *par, PetscInt R, ImmixDSMCStats *st)
 {
@@ -63,7 +49,7 @@ static PetscErrorCode TestKernel(PetscInt d)
 
   PetscFunctionBegin;
   gsl_rng_set(rng, 7);
-  PetscCall(SetMixture(&mix, d, 3.0, 0.3, 0.7, 0.8, 0.6));
+  PetscCall(ImmixMixtureSetValues(&mix, d, 3.0, 0.3, 0.7, 0.8, 0.6));
   PetscCall(ImmixDSMCParamsSetDefaults(&par));
   par.N = 1000, par.tau_equil = 1, par.tau_sample = 1, par.lag_max = 1;
   PetscCall(ImmixDSMCCreate(&mix, &par, 0, &s));
@@ -114,7 +100,7 @@ static PetscErrorCode TestElastic(void)
   double          x1, x2, mbar, want1, want2, Dself, mu21;
 
   PetscFunctionBegin;
-  PetscCall(SetMixture(&mix, d, 3.0, 0.01, 1, 1, 1));
+  PetscCall(ImmixMixtureSetValues(&mix, d, 3.0, 0.01, 1, 1, 1));
   PetscCall(ImmixDSMCParamsSetDefaults(&par));
   par.N = 10000, par.seed = 11, par.tau_equil = 20, par.tau_sample = 600, par.full_dt = 1;
   mu21       = mix.mred[1][0];
@@ -149,7 +135,7 @@ static PetscErrorCode TestDisordered(void)
 
   PetscFunctionBegin;
   /* paper's fig. 3/4/9 system at mu = 1 (disordered: 0.041 < mu < 9.833) */
-  PetscCall(SetMixture(&mix, 2, 1.0, 0.01, 0.9, 0.6, 0.9));
+  PetscCall(ImmixMixtureSetValues(&mix, 2, 1.0, 0.01, 0.9, 0.6, 0.9));
   PetscCall(ImmixDSMCParamsSetDefaults(&par));
   par.N = 10000, par.seed = 21, par.tau_sample = 500, par.full_dt = 0.5;
   eff    = mix;
@@ -184,7 +170,7 @@ static PetscErrorCode TestOrdered(PetscReal mu, PetscReal x1, PetscInt N, PetscR
   char            name[256];
 
   PetscFunctionBegin;
-  PetscCall(SetMixture(&mix, 2, mu, x1, 0.9, 0.6, 0.9));
+  PetscCall(ImmixMixtureSetValues(&mix, 2, mu, x1, 0.9, 0.6, 0.9));
   PetscCall(ImmixDSMCParamsSetDefaults(&par));
   par.N = N, par.seed = seed, par.tau_sample = tau_sample, par.ntrack = 0, par.lag_max = 1, par.full_dt = 5;
   eff    = mix;
@@ -213,7 +199,7 @@ static PetscErrorCode TestRestart(void)
   FILE           *fp;
 
   PetscFunctionBegin;
-  PetscCall(SetMixture(&mix, 3, 2.0, 0.05, 0.8, 0.7, 0.6));
+  PetscCall(ImmixMixtureSetValues(&mix, 3, 2.0, 0.05, 0.8, 0.7, 0.6));
   PetscCall(ImmixDSMCParamsSetDefaults(&par));
   par.N = 2000, par.seed = 31, par.tau_equil = 5, par.tau_sample = 30, par.ntrack = 20, par.lag_max = 5, par.nlag = 20, par.rescale_dt = 3;
   size = ImmixDSMCResultSize(&par);
@@ -255,7 +241,7 @@ static PetscErrorCode TestRefuse(void)
   PetscErrorCode  ierr;
 
   PetscFunctionBegin;
-  PetscCall(SetMixture(&mix, 3, 2.0, 4e-6, 0.8, 0.8, 0.8));
+  PetscCall(ImmixMixtureSetValues(&mix, 3, 2.0, 4e-6, 0.8, 0.8, 0.8));
   PetscCall(ImmixDSMCParamsSetDefaults(&par));
   par.N = 100000, par.lag_max = 1, par.tau_equil = 1;
   PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
