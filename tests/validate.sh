@@ -11,6 +11,7 @@
 #      function of the number of impurities N1 (slow finite-N1 convergence, docs/dsmc.md)
 #   4. scaling study (issue item 7): D/D0 at x1 = 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, two mass
 #      ratios in each ordered region, fitted exponent a of D ~ x1^(-a) with its error
+#   5. FIGURES=1: the long DSMC points of figs. 2, 3, 4, 9 (paper's x1 and tenfold smaller)
 cd "$(dirname "$0")/.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 NP=${NP:-2}
@@ -70,5 +71,17 @@ for mu in 0.01 0.02 12 20; do
   echo "RESULT mu=$mu: $(grep '^# scaling fit' "$out/scaling-mu$mu.tsv" | sed 's/^# //')"
   grep -v '^#' "$out/scaling-mu$mu.tsv" | awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i } { printf "   %s %s %s %s %s %s %s\n", $c["x1"], $c["N"], $c["E1_E"], $c["D_D0"], $c["D_D0_err"], $c["D_D0_self_theory"], $c["flags"] }'
 done
+
+# 5. the long versions of the DSMC figure points (FIGURES=1; many hours on 2 cores): the
+#    option files of make run with the overrides named in their "LONG version" comments,
+#    at the paper's x1 and at a tenfold smaller x1 (N scaled to keep N1)
+if [ -n "$FIGURES" ]; then
+  for f in fig2 fig3 fig4 fig9; do
+    long=$(sed -n 's/^# LONG version[^:]*: *\(-[^(,;]*\).*/\1/p' options/paper/dsmc-$f.opts)
+    x1=$(sed -n 's/^-x1 *//p' options/paper/dsmc-$f.opts); N=$(sed -n 's/^-N *//p' options/paper/dsmc-$f.opts)
+    run dsmc-$f-long -options_file options/paper/dsmc-$f.opts $long
+    run dsmc-$f-long-x10 -options_file options/paper/dsmc-$f.opts $long -x1 "$(awk -v x="$x1" 'BEGIN{print x/10}')" -N $((N * 10))
+  done
+fi
 
 echo "tables in $out/"
