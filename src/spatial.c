@@ -297,8 +297,16 @@ PetscErrorCode ImmixSpatialNavierStokesMatrix(const ImmixMixture *mix, const Imm
   PetscReal g = 0.5 * mb * k * k;                 /* k_phys^2/nu in units n = T = nu = 1, X.2 */
   PetscReal shear = -0.5 * lam - tr->eta * 0.5 * mb / rho * k * k;
   PetscInt  nl = 0, nt;
+  PetscReal zetaU = 0, varpi[2];
 
   PetscFunctionBegin;
+  if (s != IMMIX_SPATIAL_TRANSVERSE) {
+    /* first-order cooling rate zeta^(1) = zeta_U div u (docs/transport.md T.10.5; it vanishes
+       identically for IMM, kept so that the energy balance is the complete NS one) */
+    ImmixHCS h;
+    PetscCall(ImmixHCSCompute(mix, &h));
+    PetscCall(ImmixTransportFirstOrderCooling(mix, &h, &zetaU, varpi));
+  }
   nt = (s == IMMIX_SPATIAL_TRANSVERSE) ? 1 : (s == IMMIX_SPATIAL_FULL ? mix->d - 1 : 0);
   if (s != IMMIX_SPATIAL_TRANSVERSE) nl = 4;
   *n = nl + nt;
@@ -319,12 +327,13 @@ PetscErrorCode ImmixSpatialNavierStokesMatrix(const ImmixMixture *mix, const Imm
     NS(1, 1) = -g * c2 * Jr;
     NS(1, 2) = -g * c2 * Jp;
     NS(1, 3) = -k;
-    /* X.7c  d pi/d tau = lambda' x + lambda pi - (lambda/2) theta - ((d+2)/d) k W
-                         - (2 g/d)(D'' x + L pi + kappa theta)                          */
+    /* X.7c  d pi/d tau = lambda' x + lambda pi - (lambda/2) theta - ((d+2)/d + zeta_U) k W
+                         - (2 g/d)(D'' x + L pi + kappa theta)
+       (-zeta^(1)/nu = -zeta_U div u/nu = -zeta_U k W in the scaled frame, T.10.5)        */
     NS(2, 0) = lamp - 2 * g / d * tr->Dpp;
     NS(2, 1) = 0.5 * lam + 2 * g / d * tr->kappa;
     NS(2, 2) = 0.5 * lam - 2 * g / d * (tr->L + tr->kappa);
-    NS(2, 3) = -(d + 2) / d * k;
+    NS(2, 3) = -((d + 2) / d + zetaU) * k;
     /* X.7d  d W/d tau = k (mbar/(2 rho)) pi - (lambda/2) W - eta_l (mbar/(2 rho)) k^2 W   */
     NS(3, 2) = k * a;
     NS(3, 3) = -0.5 * lam - etal * a * k * k;

@@ -115,6 +115,15 @@ PetscReal ImmixTransportD0(const ImmixMixture *);     /* eq. 5.1                
 PetscReal ImmixTransportDp0(const ImmixMixture *);    /* d (1 - mu^2)/2, sect. 4 text  */
 PetscReal ImmixTransportEtaDis(const ImmixMixture *); /* eq. 4.16 (gas species 2)      */
 
+/* ---- scalar (ell = 0) Chapman-Enskog parts (docs/transport.md sect. 10, src/transport_zeta1.c) ----
+   First order: zeta^(1) = zeta_U div u, T_i^(1) = varpi_i div u (x1 varpi_1 + x2 varpi_2 = 0);
+   units nu = T = 1 (zeta_U dimensionless, varpi_i in units T/nu).  Exact, stable as x1 -> 0. */
+PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *, const ImmixHCS *, PetscReal *zetaU, PetscReal varpi[2]);
+/* Second order, linear part: zeta^(2) = Z[0] lap x1 + Z[1] lap p/p + Z[2] lap T/T (units
+   p = T = nu = 1; T.10.9), delta p_1^(2) = y[0] lap x1 + y[1] lap p + y[2] lap T; needs the
+   partial coefficients (D''_1, L_1, kappa_1) and D, Dp, D' of a computed ImmixTransport. */
+PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *, const ImmixTransport *, PetscReal Z[3], PetscReal y[3]);
+
 /* small dense solve with partial pivoting (GSL LU); returns 1-norm condition estimate */
 PetscErrorCode ImmixDenseSolve(PetscInt n, const PetscReal A[], const PetscReal b[], PetscReal x[], PetscReal *cond, PetscBool *singular);
 

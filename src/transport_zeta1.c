@@ -1,0 +1,144 @@
+/*
+   Scalar (ell = 0, degree 2) part of the Chapman-Enskog solution: the first-order cooling
+   rate zeta^(1) = zeta_U div u and first-order partial temperatures T_i^(1) = varpi_i div u
+   (docs/transport.md sect. 10, eqs. T.10.1-T.10.5), and -- as the diagnostic of what the
+   Navier-Stokes energy balance of a mixture misses at O(k^2) -- the linear part of the
+   second-order cooling rate zeta^(2) (eqs. T.10.6-T.10.9).  Units n = T = m2 = nu = 1.
+
+   Both follow from the exact (linearised) partial energy balance of species i, which for
+   IMM is closed in the partial pressures p_i = n_i T_i (engine, n = 1; docs/hcs.md):
+
+     (d/2) d_t p_i + ((d+2)/2) p_i div u + div q_i = (d/2) nu sum_j Q_ij p_j      (T.10.1)
+
+   with Q the second-degree HCS matrix (Q_ii = sum_j x_j C^{ij}[1] + x_i C^{ii}[0],
+   Q_ij = x_i (m_i/m_j) C^{ij}[0], C^{ij} = ImmixCollisionMomentIsotropic(d, a_ij, 1)).
+   Write p_i = p p_i*(x1) + delta_i, sum_i delta_i = 0 (T is fixed by f^(0)); the cooling
+   rate is zeta = -(nu/p) sum_ij Q_ij p_j, so zeta^(r) = -(nu/p) 1^T Q delta^(r) and
+   (d/2) d_t p = ... - (d/2) p zeta.  On the sum-free vectors delta = delta_1 (1, -1)
+   the operator (I - p* 1^T) Q is the scalar
+     K = Q11 - Q12 - p1* s = Q22 - Q21 + p2* s,   s = Q11 + Q21 - Q12 - Q22    (T.10.3)
+   (K = tr Q - lambda, the kinetic eigenvalue of the HCS second-degree block).
+*/
+#include <immix/transport.h>
+#include <immix/moments.h>
+
+static PetscReal MomentumFactor(const ImmixMixture *mix, int i, int j)
+{
+  return mix->mred[j][i] * (1.0 + mix->alpha[i][j]); /* a = mu_ji (1 + alpha_ij), eq. 2.4 */
+}
+
+/* Q of the HCS second-degree system (docs/hcs.md), from the engine */
+static PetscErrorCode SecondDegreeQ(const ImmixMixture *mix, PetscReal Q[2][2])
+{
+  PetscReal C[2][2][2];
+
+  PetscFunctionBegin;
+  for (int i = 0; i < 2; i++)
+    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, MomentumFactor(mix, i, j), 1, C[i][j]));
+  for (int i = 0; i < 2; i++) {
+    Q[i][i] = mix->x[i] * C[i][i][0];
+    for (int j = 0; j < 2; j++) Q[i][i] += mix->x[j] * C[i][j][1];
+  }
+  Q[0][1] = mix->x[0] * (mix->m[0] / mix->m[1]) * C[0][1][0];
+  Q[1][0] = mix->x[1] * (mix->m[1] / mix->m[0]) * C[1][0][0];
+  PetscFunctionReturn(0);
+}
+
+/* s = 1^T Q (1,-1) and K (T.10.3), the latter from the row of the majority species
+   (both rows are equal in exact arithmetic; the majority row has no small differences) */
+static void ScalarOperator(const ImmixMixture *mix, const PetscReal Q[2][2], const PetscReal p[2], PetscReal *s, PetscReal *K)
+{
+  *s = Q[0][0] + Q[1][0] - Q[0][1] - Q[1][1];
+  if (mix->x[0] <= 0.5) *K = Q[1][1] - Q[1][0] + p[1] * (*s);
+  else *K = Q[0][0] - Q[0][1] - p[0] * (*s);
+}
+
+/*
+   First order (T.10.2, T.10.4, T.10.5).  The div u part of (T.10.1) at first order, with
+   d_t^(1) x1 = 0, (d/2) d_t^(1) p = -((d+2)/2) p div u - (d/2) p zeta^(1) (Euler + zeta^(1)),
+   delta^(1) = (x1 varpi_1, x2 varpi_2) div u, and d_t^(0) delta^(1) = (lambda/2) delta^(1)
+   (delta^(1) ∝ p/nu ∝ p^0 T^(1/2), docs/transport.md sect. 1):
+
+     (d/2) (lambda/2 - K) x_i varpi_i = S_i,
+     S_i = -((d+2)/2) [ n_i T_i  -  p_i* p ]                                   (T.10.4)
+
+   The first term of S_i is the compression work on species i (kinetic part of P_i : grad u
+   plus the convected energy), the second the change of the HCS partial pressure p p_i*
+   along the Euler flow.  Because f_i^(0) depends on n and T only through n_i v0^-d
+   Phi_i(V/v0; x1) (nu ∝ n sqrt(T): Phi_i depends on x1 alone), n_i T_i = p p_i* holds at
+   every instant and S_i = 0 identically: varpi_i = 0, zeta_U = -s x1 varpi_1 = 0 (T.10.5)
+   for every IMM mixture, not only for the single gas and elastic collisions.  The code
+   forms both terms independently (n_i T_i from the HCS per-particle moment
+   <V^2>_i = d T_i/m_i, p_i* from the eigenvector), divided by x_i (stable as x_i -> 0).
+*/
+PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *mix, const ImmixHCS *h, PetscReal *zetaU, PetscReal varpi[2])
+{
+  PetscReal Q[2][2], s, K, d = (PetscReal)mix->d, pox[2], Ti[2], den;
+
+  PetscFunctionBegin;
+  PetscCall(SecondDegreeQ(mix, Q));
+  ScalarOperator(mix, Q, h->p, &s, &K);
+  pox[0] = h->p1_over_x1;                                   /* p1* over x1, finite as x1 -> 0 */
+  pox[1] = mix->x[1] > 0 ? h->p[1] / mix->x[1] : 0;          /* p2* over x2 */
+  for (int i = 0; i < 2; i++) {
+    /* partial temperature of the zeroth-order distribution: T_i = m_i <V^2>_i / d, with
+       <V^2>_i = d T p_i* / x_i/m_i the per-particle HCS moment (units T = 1) */
+    PetscReal v2 = d * pox[i] / mix->m[i];
+    Ti[i] = mix->m[i] * v2 / d;
+  }
+  den = 0.5 * d * (0.5 * h->lambda - K); /* (d/2)(lambda/2 - K) > 0 in the disordered phase */
+  PetscCheck(den != 0, PETSC_COMM_SELF, PETSC_ERR_FP, "first-order cooling: lambda/2 = K (singular scalar system)");
+  for (int i = 0; i < 2; i++) {
+    PetscReal Si_over_xi = -0.5 * (d + 2) * (Ti[i] - pox[i]); /* (T.10.4)/x_i */
+    varpi[i] = Si_over_xi / den;
+  }
+  *zetaU = -s * mix->x[0] * varpi[0]; /* (T.10.5): zeta^(1) = -(nu/p) 1^T Q delta^(1) */
+  PetscFunctionReturn(0);
+}
+
+/*
+   Second order, linear part (T.10.6-T.10.9): zeta^(2) = Z[0] lap x1 + Z[1] lap p/p + Z[2] lap T/T
+   (units p = T = nu = 1), delta_1^(2) = y[0] lap x1 + y[1] lap p + y[2] lap T.  The k^2 part of
+   (T.10.1), with d_t^(2) x1 = -(rho/(n^2 m1 m2)) div j1 and the linearised NS fluxes of the
+   transport module (partial q_i, j1):
+
+     (d/2)[(lambda - K) y0 + lambda' (y1 + y2)] = R0
+     (d/2)[(2 lambda - K) y1 + lambda y2]       = R1                             (T.10.8)
+     (d/2)[(lambda/2 - K) y2 - (lambda/2) y1]   = R2
+     R0 = D''_1 - p1* D'' - (d/2) p1*' D
+     R1 = L_1 - p1* L - (d/2) p1*' (rho^2/(m1 m2)) Dp                            (T.10.7)
+     R2 = kappa_1 - p1* kappa - (d/2) p1*' (rho^2/(m1 m2)) D'
+
+   (the shifts lambda, 2 lambda, lambda/2 and the lambda' , lambda, -lambda/2 couplings are
+   d_t^(0) acting on y ∝ p^-1 T^2, p^-2 T^2, p^-1 T and on lap x1, lap p, lap T, exactly as in
+   T.1.3 with k = 2), and Z = -s y (T.10.9).  Needs the partial coefficients of tr.
+*/
+PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *mix, const ImmixTransport *tr, PetscReal Z[3], PetscReal y[3])
+{
+  ImmixHCS  h;
+  PetscReal Q[2][2], s, K, d = (PetscReal)mix->d, lam, lamp, p1, dp1, c, R[3];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixHCSCompute(mix, &h));
+  PetscCall(SecondDegreeQ(mix, Q));
+  ScalarOperator(mix, Q, h.p, &s, &K);
+  lam  = h.lambda;
+  lamp = tr->dlambda_dx1;
+  p1   = h.p[0];
+  dp1  = tr->dp1_dx1;
+  c    = mix->rho * mix->rho / (mix->m[0] * mix->m[1]);
+  R[0] = tr->Dpp1 - p1 * tr->Dpp - 0.5 * d * dp1 * tr->D; /* (T.10.7) */
+  R[1] = tr->L1 - p1 * tr->L - 0.5 * d * dp1 * c * tr->Dp;
+  R[2] = tr->kappa1 - p1 * tr->kappa - 0.5 * d * dp1 * c * tr->Dprime;
+  {
+    /* (T.10.8): p and T rows (2x2), then the x1 row */
+    PetscReal a11 = 2 * lam - K, a12 = lam, a21 = -0.5 * lam, a22 = 0.5 * lam - K, det = a11 * a22 - a12 * a21;
+    PetscReal r1 = R[1] / (0.5 * d), r2 = R[2] / (0.5 * d);
+    PetscCheck(det != 0 && lam - K != 0, PETSC_COMM_SELF, PETSC_ERR_FP, "second-order cooling: singular scalar system");
+    y[1] = (r1 * a22 - a12 * r2) / det;
+    y[2] = (a11 * r2 - a21 * r1) / det;
+    y[0] = (R[0] / (0.5 * d) - lamp * (y[1] + y[2])) / (lam - K);
+  }
+  for (int k = 0; k < 3; k++) Z[k] = -s * y[k]; /* (T.10.9) */
+  PetscFunctionReturn(0);
+}
