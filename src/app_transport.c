@@ -58,6 +58,9 @@ static PetscErrorCode AddColumns(ImmixTable t, PetscBool monitor, PetscBool eref
     PetscCall(ImmixTableAddColumn(t, "Dp_Dpel", "Dp(alpha)/Dp(alpha = 1) (fig. 6)"));
     PetscCall(ImmixTableAddColumn(t, "eta_etael", "eta(alpha)/eta(alpha = 1) (fig. 7)"));
   }
+  PetscCall(ImmixTableAddColumn(t, "zeta_U", "first-order cooling rate zeta^(1) = zeta_U div u (docs/transport.md T.10.5; identically 0 for IMM); dimensionless (div u in units of nu)"));
+  PetscCall(ImmixTableAddColumn(t, "varpi1", "first-order partial temperature T_1^(1) = varpi_1 div u (T.10.4; identically 0 for IMM); units T/nu"));
+  PetscCall(ImmixTableAddColumn(t, "varpi2", "first-order partial temperature T_2^(1) = varpi_2 div u, x1 varpi_1 + x2 varpi_2 = 0; units T/nu"));
   PetscCall(ImmixTableAddColumn(t, "phase", "tracer-limit phase of this mass ratio (ordered iff lambda1^(0) > lambda2^(0))"));
   PetscCall(ImmixTableAddColumn(t, "status", "ok, or which coefficients diverge / do not exist (they are printed as inf)"));
   if (monitor) {
@@ -98,6 +101,15 @@ static PetscErrorCode AddRow(ImmixTable tab, const ImmixMixture *mix, const Immi
     PetscCall(ImmixTableSetReal(tab, "D_Del", Ratio(t->D, el->D)));
     PetscCall(ImmixTableSetReal(tab, "Dp_Dpel", Ratio(t->Dp, el->Dp)));
     PetscCall(ImmixTableSetReal(tab, "eta_etael", Ratio(t->eta, el->eta)));
+  }
+  {
+    ImmixHCS  h;
+    PetscReal zetaU, varpi[2];
+    PetscCall(ImmixHCSCompute(mix, &h));
+    PetscCall(ImmixTransportFirstOrderCooling(mix, &h, &zetaU, varpi)); /* T.10.4-T.10.5 */
+    PetscCall(ImmixTableSetReal(tab, "zeta_U", zetaU));
+    PetscCall(ImmixTableSetReal(tab, "varpi1", varpi[0]));
+    PetscCall(ImmixTableSetReal(tab, "varpi2", varpi[1]));
   }
   PetscCall(ImmixTableSetString(tab, "phase", t->ordered ? "ordered" : "disordered"));
   PetscCall(ImmixTableSetString(tab, "status", t->note[0] ? t->note : "ok"));

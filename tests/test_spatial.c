@@ -14,7 +14,8 @@
    - truncation independence of the k^2 coefficients (N = 3..6) and convergence in N at
      finite k
    - mixtures: the temperature mode differs from NS at O(k^2), by the same amount at every
-     N (the Burnett-order cooling rate zeta^(2), docs/spatial.md sect. 6)
+     N >= 4, and agrees with NS + the second-order cooling rate zeta^(2) (docs/transport.md
+     T.10.9, docs/spatial.md sect. 4) to ~1e-7 at three points; zeta^(1) = 0 (T.10.4)
 */
 #include <immix/spatial.h>
 #include <immix/spectrum.h>
@@ -95,9 +96,38 @@ static PetscErrorCode TestKZero(ImmixMixture m, PetscInt N)
   PetscFunctionReturn(0);
 }
 
+/* k^2 coefficient of the temperature mode of NS + the second-order cooling rate
+   zeta^(2) = Z[0] lap x1 + Z[1] lap p/p + Z[2] lap T/T (docs/transport.md T.10.9): the
+   energy row of X.7 gets d pi/d tau += -zeta^(2)/nu = g (Z[0] x + Z[1] pi + Z[2] theta),
+   theta = pi - rn, g = (mbar/2) k^2; the eigenvalue is the one nearest to s0 + cn k^2 */
+static PetscErrorCode TemperatureZeta2(const ImmixMixture *m, const ImmixTransport *tr, PetscReal h, PetscReal s0, PetscReal cn, PetscReal *c2)
+{
+  PetscReal Z[3], y[3], c[2];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTransportSecondOrderCooling(m, tr, Z, y));
+  for (int t = 0; t < 2; t++) {
+    PetscReal k = (t + 1) * h, g = 0.5 * m->mbar * k * k, A[64], re[8], im[8], vr[64], vi[64], best = PETSC_MAX_REAL, v = 0;
+    PetscInt  n;
+    PetscCall(ImmixSpatialNavierStokesMatrix(m, tr, IMMIX_SPATIAL_LONGITUDINAL, k, &n, A));
+    A[2 * n + 0] += g * Z[0];
+    A[2 * n + 1] -= g * Z[2];
+    A[2 * n + 2] += g * (Z[1] + Z[2]);
+    PetscCall(ImmixSpatialEig(n, A, re, im, vr, vi));
+    for (PetscInt q = 0; q < n; q++) {
+      PetscReal dd = PetscAbsReal(re[q] - (s0 + cn * k * k)) + PetscAbsReal(im[q]);
+      if (dd < best) best = dd, v = re[q];
+    }
+    c[t] = (v - s0) / (k * k);
+  }
+  *c2 = (4 * c[0] - c[1]) / 3;
+  PetscFunctionReturn(0);
+}
+
 /* all hydrodynamic k^2 coefficients against NS; the temperature mode only where
-   temp_exact (mechanically equivalent species); returns the temperature deviation */
-static PetscErrorCode TestNS(const char *label, ImmixMixture m, PetscInt N, PetscBool temp_exact, PetscReal *tdev)
+   temp_exact (mechanically equivalent species); returns the temperature deviation from NS
+   and (tdev2) from NS + zeta^(2); density_pair: assert the two density-origin modes */
+static PetscErrorCode TestNS(const char *label, ImmixMixture m, PetscInt N, PetscBool temp_exact, PetscBool density_pair, PetscReal *tdev, PetscReal *tdev2)
 {
   ImmixSpatial      sp;
   ImmixSpatialHydro o;
@@ -122,7 +152,20 @@ static PetscErrorCode TestNS(const char *label, ImmixMixture m, PetscInt N, Pets
   PetscCall(C2(sp, H1, &o, cb, cn));
   for (PetscInt j = 0; j < o.n; j++) {
     PetscBool temp = (PetscBool)!strcmp(o.name[j], "temperature");
-    if (temp) *tdev = cb[j] - cn[j];
+    PetscBool dens = (PetscBool)(!strcmp(o.name[j], "density") || !strcmp(o.name[j], "diffusion"));
+    if (temp) {
+      PetscReal cz = 0;
+      PetscCall(TemperatureZeta2(&m, tr, H1, o.s0[j], cn[j], &cz));
+      *tdev  = cb[j] - cn[j];
+      *tdev2 = cb[j] - cz;
+      printf("# %s N=%d: temperature-mode c2 Boltzmann %.9f, NS %.9f, NS + zeta^(2) %.9f\n", label, (int)N, cb[j], cn[j], cz);
+      PetscCall(PetscSNPrintf(name, sizeof(name), "%s N=%d: temperature mode k^2 coefficient = NS + zeta^(2) (T.10.9)", label, (int)N));
+      if (N >= 4) CheckClose(name, cb[j], cz, 1e-6, 1e-7); /* exact for N >= q_l + 2 = 4 (sect. 2) */
+    }
+    if (dens && !density_pair) {
+      printf("# %s N=%d: %s mode c2 Boltzmann %.9f, NS %.9f (not asserted)\n", label, (int)N, o.name[j], cb[j], cn[j]);
+      continue;
+    }
     if (temp && !temp_exact) continue;
     PetscCall(PetscSNPrintf(name, sizeof(name), "%s N=%d: %s mode k^2 coefficient = NS (X.7)", label, (int)N, o.name[j]));
     CheckClose(name, cb[j], cn[j], 1e-6, 1e-7);
@@ -237,7 +280,7 @@ static PetscErrorCode TestConvergence(ImmixMixture m, PetscInt N0, PetscInt N1, 
 
 int main(int argc, char **argv)
 {
-  PetscReal tdev[8], t;
+  PetscReal tdev[8], tdev2[8], t, t2;
 
   PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
   PetscCall(TestKZero(Mix(3, 2.0, 0.3, 0.8, 0.8, 0.8), 4));
@@ -246,18 +289,24 @@ int main(int argc, char **argv)
   PetscCall(TestSingleGasShear(3, 0.8));
   PetscCall(TestSingleGasShear(2, 0.6));
   /* single gas (mechanically equivalent species): every mode, also the temperature mode */
-  PetscCall(TestNS("single gas d=3 alpha=0.8 x1=0.5", Mix(3, 1.0, 0.5, 0.8, 0.8, 0.8), 4, PETSC_TRUE, &t));
-  PetscCall(TestNS("single gas d=2 alpha=0.8 x1=0.2", Mix(2, 1.0, 0.2, 0.8, 0.8, 0.8), 4, PETSC_TRUE, &t));
-  /* mixtures in the disordered phase: fig. 3 system at mu = 1, x1 = 0.3; fig. 2-type mu = 2 */
-  PetscCall(TestNS("fig3 mixture d=2 mu=1 x1=0.3", Mix(2, 1.0, 0.3, 0.9, 0.6, 0.9), 4, PETSC_FALSE, &tdev[4]));
-  PetscCall(TestNS("fig3 mixture d=2 mu=1 x1=0.3", Mix(2, 1.0, 0.3, 0.9, 0.6, 0.9), 6, PETSC_FALSE, &tdev[6]));
-  PetscCall(TestNS("mixture d=3 mu=2 x1=0.3 alpha=0.8", Mix(3, 2.0, 0.3, 0.8, 0.8, 0.8), 4, PETSC_FALSE, &tdev[0]));
-  PetscCall(TestNS("fig3 mixture d=2 mu=1 x1=0.3", Mix(2, 1.0, 0.3, 0.9, 0.6, 0.9), 3, PETSC_FALSE, &tdev[3]));
-  printf("# temperature mode k^2 coefficient, Boltzmann - NS: fig3 mixture N=3 %.6e, N=4 %.6e, N=6 %.6e; d=3 mu=2 alpha=0.8 %.6e\n", tdev[3], tdev[4], tdev[6], tdev[0]);
+  PetscCall(TestNS("single gas d=3 alpha=0.8 x1=0.5", Mix(3, 1.0, 0.5, 0.8, 0.8, 0.8), 4, PETSC_TRUE, PETSC_TRUE, &t, &t2));
+  PetscCall(TestNS("single gas d=2 alpha=0.8 x1=0.2", Mix(2, 1.0, 0.2, 0.8, 0.8, 0.8), 4, PETSC_TRUE, PETSC_TRUE, &t, &t2));
+  /* mixtures in the disordered phase: fig. 3 system at mu = 1, x1 = 0.3; fig. 2-type mu = 2;
+     fig. 3 system at mu = 5 (N = 6: docs/spatial.md sect. 6).  The temperature mode agrees
+     with NS + zeta^(2), not with NS (zeta^(1) = 0, T.10.4) */
+  PetscCall(TestNS("fig3 mixture d=2 mu=1 x1=0.3", Mix(2, 1.0, 0.3, 0.9, 0.6, 0.9), 4, PETSC_FALSE, PETSC_TRUE, &tdev[4], &tdev2[4]));
+  PetscCall(TestNS("fig3 mixture d=2 mu=1 x1=0.3", Mix(2, 1.0, 0.3, 0.9, 0.6, 0.9), 6, PETSC_FALSE, PETSC_TRUE, &tdev[6], &tdev2[6]));
+  PetscCall(TestNS("mixture d=3 mu=2 x1=0.3 alpha=0.8", Mix(3, 2.0, 0.3, 0.8, 0.8, 0.8), 4, PETSC_FALSE, PETSC_TRUE, &tdev[0], &tdev2[0]));
+  PetscCall(TestNS("fig3 mixture d=2 mu=5 x1=0.3", Mix(2, 5.0, 0.3, 0.9, 0.6, 0.9), 6, PETSC_FALSE, PETSC_FALSE, &tdev[1], &tdev2[1]));
+  printf("# temperature mode k^2 coefficient, Boltzmann - NS: fig3 mixture N=4 %.6e, N=6 %.6e; d=3 mu=2 alpha=0.8 %.6e; fig3 mu=5 %.6e\n", tdev[4], tdev[6], tdev[0], tdev[1]);
+  printf("# temperature mode k^2 coefficient, Boltzmann - (NS + zeta^(2)): fig3 mixture N=4 %.3e, N=6 %.3e; d=3 mu=2 alpha=0.8 %.3e; fig3 mu=5 %.3e\n", tdev2[4], tdev2[6], tdev2[0], tdev2[1]);
   CheckClose("fig3 mixture: temperature-mode deviation from NS independent of N (4 vs 6)", tdev[6], tdev[4], 1e-5, 1e-8);
+  CheckClose("fig3 mixture: temperature-mode deviation from NS (measured, = zeta^(2) effect)", tdev[4], -2.456414e-2, 1e-4, 0);
+  CheckClose("d=3 mu=2 mixture: temperature-mode deviation from NS (measured, = zeta^(2) effect)", tdev[0], 3.139173e-2, 1e-4, 0);
+  CheckClose("fig3 mu=5 mixture: temperature-mode deviation from NS (measured, = zeta^(2) effect)", tdev[1], 3.752380e-1, 1e-4, 0);
+  /* N = 3 misses the temperature k^2 coefficient (left eigenvector degree 2 + 2) */
+  PetscCall(TestNS("fig3 mixture d=2 mu=1 x1=0.3", Mix(2, 1.0, 0.3, 0.9, 0.6, 0.9), 3, PETSC_FALSE, PETSC_TRUE, &tdev[3], &tdev2[3]));
   CheckTrue("fig3 mixture: N = 3 is not enough for the temperature k^2 coefficient (left eigenvector degree 2 + 2)", PetscAbsReal(tdev[3] - tdev[4]) > 1e-2);
-  CheckTrue("fig3 mixture: temperature-mode deviation from NS is resolved (> 1e-3, zeta^(2))", PetscAbsReal(tdev[4]) > 1e-3);
-  CheckTrue("d=3 mu=2 mixture: temperature-mode deviation from NS is resolved (> 1e-3, zeta^(2))", PetscAbsReal(tdev[0]) > 1e-3);
   PetscCall(TestConvergence(Mix(2, 1.0, 0.3, 0.9, 0.6, 0.9), 3, 7, 0.02));
   PetscCall(TestConvergence(Mix(3, 1.0, 0.5, 0.8, 0.8, 0.8), 3, 7, 0.02));
   PetscCall(SlepcFinalize());
