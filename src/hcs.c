@@ -23,11 +23,6 @@
 #include <immix/hcs.h>
 #include <immix/moments.h>
 
-static PetscReal MomentumFactor(const ImmixMixture *mix, int i, int j)
-{
-  return mix->mred[j][i] * (1.0 + mix->alpha[i][j]); /* a = mu_ji (1 + alpha_ij), eq. 2.4 */
-}
-
 /* Q of the second-degree system; q12 = Q12/x1, q21 = Q21/x2 (finite as x_i -> 0) */
 static PetscErrorCode SecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2][2], PetscReal *q12, PetscReal *q21)
 {
@@ -35,7 +30,7 @@ static PetscErrorCode SecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2]
 
   PetscFunctionBegin;
   for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, MomentumFactor(mix, i, j), 1, C[i][j]));
+    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
   for (int i = 0; i < 2; i++) {
     Q[i][i] = mix->x[i] * C[i][i][0];
     for (int j = 0; j < 2; j++) Q[i][i] += mix->x[j] * C[i][j][1];
@@ -105,7 +100,7 @@ static PetscErrorCode SolveFourthDegree(const ImmixMixture *mix, ImmixHCS *h)
 
   PetscFunctionBegin;
   for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, MomentumFactor(mix, i, j), 2, C[i][j]));
+    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, ImmixMomentumFactor(mix, i, j), 2, C[i][j]));
   for (int i = 0; i < 2; i++) {
     h->L[i][i] = -2 * h->lambda + mix->x[i] * C[i][i][0];
     h->D[i]    = 0;

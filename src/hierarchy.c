@@ -8,12 +8,6 @@
 #include <immix/hierarchy.h>
 #include <immix/moments.h>
 
-PetscReal ImmixMomentumFactor(const ImmixMixture *mix, PetscInt i, PetscInt j)
-{
-  if (i == j) return 0.5 * (1.0 + mix->alpha[i][i]); /* mu_ii = 1/2 */
-  return mix->mred[j][i] * (1.0 + mix->alpha[i][j]); /* a = mu_ji (1 + alpha_ij), eq. 2.4 */
-}
-
 PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im)
 {
   PetscReal h = 0.5 * (A[0][0] - A[1][1]), disc = h * h + A[0][1] * A[1][0], m = 0.5 * (A[0][0] + A[1][1]);

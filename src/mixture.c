@@ -73,6 +73,11 @@ PetscErrorCode ImmixMixtureSetUp(ImmixMixture *mix)
   PetscFunctionReturn(0);
 }
 
+PetscReal ImmixMomentumFactor(const ImmixMixture *mix, PetscInt i, PetscInt j)
+{
+  return mix->mred[j][i] * (1.0 + mix->alpha[i][j]); /* a = mu_ji (1 + alpha_ij), eq. 2.4 */
+}
+
 /* Relabel species 1 <-> 2.  Masses stay in units of the (new) species 2, so the swapped
    mixture has mu' = 1/mu: every quantity of mass dimension must be rescaled by mu when it
    is compared with the original (see tests). */

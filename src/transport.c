@@ -16,11 +16,6 @@
 #include <immix/moments.h>
 #include <gsl/gsl_linalg.h>
 
-static PetscReal MomentumFactor(const ImmixMixture *mix, int i, int j)
-{
-  return mix->mred[j][i] * (1.0 + mix->alpha[i][j]); /* a = mu_ji (1 + alpha_ij), eq. 2.4 */
-}
-
 PetscReal ImmixTransportD0(const ImmixMixture *mix)
 {
   return 0.5 * (PetscReal)mix->d / mix->mbar; /* eq. 5.1, p = nu = 1 */
@@ -55,7 +50,7 @@ static PetscErrorCode SectorMatrix(const ImmixMixture *mix, const PetscReal T[2]
       for (int k = 0; k <= n; k++) M[i][j][k] = 0;
   for (int i = 0; i < 2; i++)
     for (int j = 0; j < 2; j++) {
-      PetscCall(ImmixCollisionMomentLinear(mix->d, MomentumFactor(mix, i, j), ell, n, iso[i], iso[j], P, Q));
+      PetscCall(ImmixCollisionMomentLinear(mix->d, ImmixMomentumFactor(mix, i, j), ell, n, iso[i], iso[j], P, Q));
       for (int k = 0; k <= n; k++) {
         M[i][i][k] -= ratio[k] * mix->x[j] * P[k];                       /* species i perturbed */
         M[i][j][k] -= ratio[k] * mix->x[i] * (mix->m[i] / mix->m[j]) * Q[k]; /* species j perturbed */

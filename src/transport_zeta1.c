@@ -22,11 +22,6 @@
 #include <immix/transport.h>
 #include <immix/moments.h>
 
-static PetscReal MomentumFactor(const ImmixMixture *mix, int i, int j)
-{
-  return mix->mred[j][i] * (1.0 + mix->alpha[i][j]); /* a = mu_ji (1 + alpha_ij), eq. 2.4 */
-}
-
 /* Q of the HCS second-degree system (docs/hcs.md), from the engine */
 static PetscErrorCode SecondDegreeQ(const ImmixMixture *mix, PetscReal Q[2][2])
 {
@@ -34,7 +29,7 @@ static PetscErrorCode SecondDegreeQ(const ImmixMixture *mix, PetscReal Q[2][2])
 
   PetscFunctionBegin;
   for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, MomentumFactor(mix, i, j), 1, C[i][j]));
+    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
   for (int i = 0; i < 2; i++) {
     Q[i][i] = mix->x[i] * C[i][i][0];
     for (int j = 0; j < 2; j++) Q[i][i] += mix->x[j] * C[i][j][1];

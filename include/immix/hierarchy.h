@@ -36,7 +36,6 @@ typedef struct {
 } ImmixHierarchy;
 
 /* a = mu_ji (1 + alpha_ij) of the collision rule (eq. 2.4) */
-PetscReal ImmixMomentumFactor(const ImmixMixture *, PetscInt i, PetscInt j);
 /* the HCS moments for n = 0..nmax (nmax <= IMMIX_HIERARCHY_MAXN); x1 = 0 is allowed */
 PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *, PetscInt nmax, ImmixHierarchy *);
 /* eigenvalues of a real 2x2 matrix, e[0] >= e[1] in real part; im = |imag| (0 if real) */

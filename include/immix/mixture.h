@@ -34,6 +34,9 @@ PetscErrorCode ImmixMixtureSetFromOptions(ImmixMixture *);
 PetscErrorCode ImmixMixtureSetUp(ImmixMixture *);
 /* defaults, then the given parameters (alpha12 = alpha21), then ImmixMixtureSetUp() */
 PetscErrorCode ImmixMixtureSetValues(ImmixMixture *, PetscInt d, PetscReal mu, PetscReal x1, PetscReal alpha11, PetscReal alpha22, PetscReal alpha12);
+/* momentum-transfer factor a = mu_ji (1 + alpha_ij) of the collision rule (eq. 2.4): the
+   engine's parameter for collisions of species i with j (mu_ii = 1/2) */
+PetscReal      ImmixMomentumFactor(const ImmixMixture *, PetscInt i, PetscInt j);
 PetscErrorCode ImmixMixtureSwapSpecies(const ImmixMixture *, ImmixMixture *);
 PetscErrorCode ImmixMixtureSetParameter(ImmixMixture *, const char name[], PetscReal value);
 PetscErrorCode ImmixMixtureGetParameter(const ImmixMixture *, const char name[], PetscReal *value);
