@@ -92,40 +92,52 @@ static uint64_t TermKey(PetscInt d, const PetscInt b[], const PetscInt c[])
 
 typedef struct {
   uint64_t key;
+  PetscInt pow; /* power of a (ExpandMonomial), or 0 */
   PetscInt index;
 } KeyIndex;
 
 static int CompareKey(const void *x, const void *y)
 {
   const KeyIndex *p = (const KeyIndex *)x, *q = (const KeyIndex *)y;
-  return p->key < q->key ? -1 : (p->key > q->key ? 1 : (p->index < q->index ? -1 : 1));
+  if (p->key != q->key) return p->key < q->key ? -1 : 1;
+  if (p->pow != q->pow) return p->pow < q->pow ? -1 : 1;
+  return p->index < q->index ? -1 : 1;
 }
 
-/* merge equal monomials, drop exact zeros */
-static PetscErrorCode BilinearCompress(ImmixBilinear *B)
+/* merge equal monomials (and, with apow, equal powers of a), drop exact zeros */
+static PetscErrorCode BilinearCompress(ImmixBilinear *B, PetscInt **apow)
 {
-  PetscInt      d = B->d, n = B->nterms;
+  PetscInt      d = B->d, n = B->nterms, *pw = NULL;
   KeyIndex     *ki;
   ImmixBilinear C = {0};
 
   PetscFunctionBegin;
   C.d = d;
   PetscCall(PetscMalloc1(n, &ki));
+  if (apow) PetscCall(PetscMalloc1(PetscMax(n, 1), &pw));
   for (PetscInt t = 0; t < n; t++) {
     ki[t].key   = TermKey(d, &B->b[t * d], &B->c[t * d]);
+    ki[t].pow   = apow ? (*apow)[t] : 0;
     ki[t].index = t;
   }
   qsort(ki, (size_t)n, sizeof(KeyIndex), CompareKey);
   for (PetscInt s = 0; s < n;) {
     PetscInt  t   = s;
     PetscReal sum = 0;
-    while (t < n && ki[t].key == ki[s].key) sum += B->coef[ki[t++].index];
-    if (sum != 0) PetscCall(BilinearAdd(&C, sum, &B->b[ki[s].index * d], &B->c[ki[s].index * d]));
+    while (t < n && ki[t].key == ki[s].key && ki[t].pow == ki[s].pow) sum += B->coef[ki[t++].index];
+    if (sum != 0) {
+      if (apow) pw[C.nterms] = ki[s].pow;
+      PetscCall(BilinearAdd(&C, sum, &B->b[ki[s].index * d], &B->c[ki[s].index * d]));
+    }
     s = t;
   }
   PetscCall(PetscFree(ki));
   PetscCall(ImmixBilinearDestroy(B));
   *B = C;
+  if (apow) {
+    PetscCall(PetscFree(*apow));
+    *apow = pw;
+  }
   PetscFunctionReturn(0);
 }
 
@@ -155,16 +167,20 @@ static PetscBool NextComposition(PetscInt d, PetscInt M, PetscInt r[])
   }
 }
 
-PetscErrorCode ImmixCollisionMomentMonomial(PetscInt d, PetscReal a, const PetscInt e[], ImmixBilinear *B)
+/* The expansion of the header, with the factor a^M of each term kept apart: the term t
+   is coef[t] a^apow[t] <V^b>_i <V^c>_j (the sign (-1)^M is in coef).  Every collisional
+   moment is therefore a polynomial in a, which the tables below exploit. */
+static PetscErrorCode ExpandMonomial(PetscInt d, const PetscInt e[], ImmixBilinear *B, PetscInt **apow)
 {
-  PetscInt m[IMMIX_MAXD] = {0}, r[IMMIX_MAXD], q[IMMIX_MAXD], sig[IMMIX_MAXD], b[IMMIX_MAXD], deg = 0;
+  PetscInt m[IMMIX_MAXD] = {0}, r[IMMIX_MAXD], q[IMMIX_MAXD], sig[IMMIX_MAXD], b[IMMIX_MAXD], deg = 0, maxp = 0;
 
   PetscFunctionBegin;
   PetscCheck(d >= 1 && d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "moment engine supports 1 <= d <= %d", IMMIX_MAXD);
   for (PetscInt k = 0; k < d; k++) deg += e[k];
   PetscCheck(deg < 16, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "moment engine supports degree < 16");
   PetscCall(PetscMemzero(B, sizeof(*B)));
-  B->d = d;
+  B->d  = d;
+  *apow = NULL;
   while (NextBounded(d, e, m)) { /* skips m = 0 */
     PetscInt  M  = 0;
     PetscReal c1 = 1;
@@ -172,7 +188,7 @@ PetscErrorCode ImmixCollisionMomentMonomial(PetscInt d, PetscReal a, const Petsc
       M += m[k];
       c1 *= Binomial(e[k], m[k]);
     }
-    c1 *= PetscPowRealInt(-a, M);
+    if (M % 2) c1 = -c1; /* (-a)^M = (-1)^M a^M */
     for (PetscInt k = 0; k < d; k++) r[k] = 0;
     r[0] = M; /* first composition: then iterate (NextComposition visits all others) */
     do {
@@ -192,34 +208,121 @@ PetscErrorCode ImmixCollisionMomentMonomial(PetscInt d, PetscReal a, const Petsc
           c3 *= Binomial(r[k], q[k]) * ((q[k] % 2) ? -1.0 : 1.0);
           b[k] = e[k] - m[k] + r[k] - q[k];
         }
+        if (B->nterms >= maxp) {
+          maxp = PetscMax(64, 2 * maxp);
+          PetscCall(PetscRealloc(sizeof(PetscInt) * maxp, apow));
+        }
+        (*apow)[B->nterms] = M;
         PetscCall(BilinearAdd(B, c1 * multinom * avg * c3, b, q));
       } while (NextBounded(d, r, q));
     } while (NextComposition(d, M, r));
   }
-  PetscCall(BilinearCompress(B));
+  PetscCall(BilinearCompress(B, apow));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixCollisionMomentIsotropic(PetscInt d, PetscReal a, PetscInt n, PetscReal C[])
+PetscErrorCode ImmixCollisionMomentMonomial(PetscInt d, PetscReal a, const PetscInt e[], ImmixBilinear *B)
 {
-  PetscInt      e[IMMIX_MAXD] = {0};
-  PetscReal     we;
+  PetscInt *apow;
+
+  PetscFunctionBegin;
+  PetscCall(ExpandMonomial(d, e, B, &apow));
+  for (PetscInt t = 0; t < B->nterms; t++) B->coef[t] *= PetscPowRealInt(a, apow[t]);
+  PetscCall(PetscFree(apow));
+  PetscCall(BilinearCompress(B, NULL));
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- cached a-polynomials */
+/* Tables of the isotropic and linearised moments as polynomials in a, built once per
+   (d, n) and (d, ell, n) from ExpandMonomial and kept until PetscFinalize(): a sweep
+   evaluates them by Horner's rule instead of re-expanding. */
+#define MAXPOW 16
+
+typedef struct {
+  PetscInt   kind, d, ell, n; /* kind 0: isotropic, 1: linear */
+  PetscReal *tab;             /* isotropic: C[k][p]; linear: P[k][l][p] then Q[k][l][p] */
+} PolyTable;
+
+static PolyTable *tables  = NULL;
+static PetscInt   ntables = 0, maxtables = 0;
+
+static PetscErrorCode DestroyTables(void)
+{
+  PetscFunctionBegin;
+  for (PetscInt t = 0; t < ntables; t++) PetscCall(PetscFree(tables[t].tab));
+  PetscCall(PetscFree(tables));
+  ntables = maxtables = 0;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode FindTable(PetscInt kind, PetscInt d, PetscInt ell, PetscInt n, PolyTable **found)
+{
+  PetscFunctionBegin;
+  *found = NULL;
+  for (PetscInt t = 0; t < ntables; t++)
+    if (tables[t].kind == kind && tables[t].d == d && tables[t].ell == ell && tables[t].n == n) *found = &tables[t];
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode AddTable(PetscInt kind, PetscInt d, PetscInt ell, PetscInt n, PetscReal *tab, PolyTable **added)
+{
+  PetscFunctionBegin;
+  if (!maxtables) PetscCall(PetscRegisterFinalize(DestroyTables));
+  if (ntables == maxtables) {
+    maxtables = PetscMax(16, 2 * maxtables);
+    PetscCall(PetscRealloc(sizeof(PolyTable) * maxtables, &tables));
+  }
+  tables[ntables].kind = kind;
+  tables[ntables].d    = d;
+  tables[ntables].ell  = ell;
+  tables[ntables].n    = n;
+  tables[ntables].tab  = tab;
+  *added               = &tables[ntables++];
+  PetscFunctionReturn(0);
+}
+
+static PetscReal Horner(const PetscReal c[], PetscReal a)
+{
+  PetscReal v = 0;
+  for (PetscInt p = MAXPOW - 1; p >= 0; p--) v = v * a + c[p];
+  return v;
+}
+
+static PetscErrorCode IsotropicTable(PetscInt d, PetscInt n, PolyTable **T)
+{
+  PetscInt      e[IMMIX_MAXD] = {0}, *apow;
+  PetscReal     we, *tab;
   ImmixBilinear B;
 
   PetscFunctionBegin;
+  PetscCall(FindTable(0, d, 0, n, T));
+  if (*T) PetscFunctionReturn(0);
   e[0] = 2 * n;
   PetscCall(ImmixIsotropicWeight(d, e, &we));
-  PetscCall(ImmixCollisionMomentMonomial(d, a, e, &B));
-  for (PetscInt k = 0; k <= n; k++) C[k] = 0;
+  PetscCall(ExpandMonomial(d, e, &B, &apow));
+  PetscCall(PetscCalloc1((n + 1) * MAXPOW, &tab));
   for (PetscInt t = 0; t < B.nterms; t++) {
     PetscReal wb, wc;
     PetscInt  nb = 0;
     PetscCall(ImmixIsotropicWeight(d, &B.b[t * d], &wb));
     PetscCall(ImmixIsotropicWeight(d, &B.c[t * d], &wc));
     for (PetscInt k = 0; k < d; k++) nb += B.b[t * d + k];
-    if (wb * wc != 0) C[nb / 2] += B.coef[t] * wb * wc / we;
+    if (wb * wc != 0) tab[(nb / 2) * MAXPOW + apow[t]] += B.coef[t] * wb * wc / we;
   }
+  PetscCall(PetscFree(apow));
   PetscCall(ImmixBilinearDestroy(&B));
+  PetscCall(AddTable(0, d, 0, n, tab, T));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCollisionMomentIsotropic(PetscInt d, PetscReal a, PetscInt n, PetscReal C[])
+{
+  PolyTable *T;
+
+  PetscFunctionBegin;
+  PetscCall(IsotropicTable(d, n, &T));
+  for (PetscInt k = 0; k <= n; k++) C[k] = Horner(&T->tab[k * MAXPOW], a);
   PetscFunctionReturn(0);
 }
 
@@ -265,12 +368,17 @@ static PetscErrorCode PerturbationWeight(PetscInt d, PetscInt ny, const PetscRea
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixCollisionMomentLinear(PetscInt d, PetscReal a, PetscInt ell, PetscInt n, const PetscReal iso_i[], const PetscReal iso_j[], PetscReal P[], PetscReal Q[])
+/* tab[(k (n+1) + l) MAXPOW + p]: coefficient of a^p iso_j[l] in P[k]; the same block
+   after (n+1)^2 MAXPOW entries: of a^p iso_i[l] in Q[k] */
+static PetscErrorCode LinearTable(PetscInt d, PetscInt ell, PetscInt n, PolyTable **T)
 {
-  PetscInt  ny, ye[16 * IMMIX_MAXD], t[IMMIX_MAXD] = {0}, hi[IMMIX_MAXD], e[IMMIX_MAXD], s[IMMIX_MAXD];
-  PetscReal yc[16], norm = 0;
+  PetscInt   ny, ye[16 * IMMIX_MAXD], t[IMMIX_MAXD] = {0}, hi[IMMIX_MAXD], e[IMMIX_MAXD], s[IMMIX_MAXD];
+  PetscReal  yc[16], norm = 0, *tab, *Ptab, *Qtab;
+  const PetscInt np = n + 1;
 
   PetscFunctionBegin;
+  PetscCall(FindTable(1, d, ell, n, T));
+  if (*T) PetscFunctionReturn(0);
   PetscCall(ImmixHarmonic(d, ell, &ny, yc, ye));
   for (PetscInt u = 0; u < ny; u++) /* norm = avg_sigma Y^2 */
     for (PetscInt v = 0; v < ny; v++) {
@@ -279,7 +387,9 @@ PetscErrorCode ImmixCollisionMomentLinear(PetscInt d, PetscReal a, PetscInt ell,
       PetscCall(ImmixSphereAverage(d, s, &w));
       norm += yc[u] * yc[v] * w;
     }
-  for (PetscInt k = 0; k <= n; k++) P[k] = Q[k] = 0;
+  PetscCall(PetscCalloc1(2 * np * np * MAXPOW, &tab));
+  Ptab = tab;
+  Qtab = tab + np * np * MAXPOW;
   for (PetscInt k = 0; k < d; k++) hi[k] = n;
   /* target Y V^(2n) = sum_u y_u V^(ye_u) sum_{|t| = n} n!/prod t_k! V^(2t) */
   do {
@@ -296,8 +406,9 @@ PetscErrorCode ImmixCollisionMomentLinear(PetscInt d, PetscReal a, PetscInt ell,
     }
     for (PetscInt u = 0; u < ny; u++) {
       ImmixBilinear B;
+      PetscInt     *apow;
       for (PetscInt k = 0; k < d; k++) e[k] = ye[u * d + k] + 2 * t[k];
-      PetscCall(ImmixCollisionMomentMonomial(d, a, e, &B));
+      PetscCall(ExpandMonomial(d, e, &B, &apow));
       for (PetscInt term = 0; term < B.nterms; term++) {
         const PetscInt *b = &B.b[term * d], *c = &B.c[term * d];
         PetscInt        nb = 0, nc = 0;
@@ -310,17 +421,36 @@ PetscErrorCode ImmixCollisionMomentLinear(PetscInt d, PetscReal a, PetscInt ell,
         if (nb >= ell && (nb - ell) % 2 == 0 && nc % 2 == 0) {
           PetscCall(PerturbationWeight(d, ny, yc, ye, norm, b, &w1));
           PetscCall(ImmixIsotropicWeight(d, c, &w0));
-          P[(nb - ell) / 2] += cf * w1 * w0 * iso_j[nc / 2];
+          Ptab[(((nb - ell) / 2) * np + nc / 2) * MAXPOW + apow[term]] += cf * w1 * w0;
         }
         /* species j perturbed, species i isotropic */
         if (nc >= ell && (nc - ell) % 2 == 0 && nb % 2 == 0) {
           PetscCall(PerturbationWeight(d, ny, yc, ye, norm, c, &w1));
           PetscCall(ImmixIsotropicWeight(d, b, &w0));
-          Q[(nc - ell) / 2] += cf * w1 * w0 * iso_i[nb / 2];
+          Qtab[(((nc - ell) / 2) * np + nb / 2) * MAXPOW + apow[term]] += cf * w1 * w0;
         }
       }
+      PetscCall(PetscFree(apow));
       PetscCall(ImmixBilinearDestroy(&B));
     }
   } while (NextBounded(d, hi, t));
+  PetscCall(AddTable(1, d, ell, n, tab, T));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCollisionMomentLinear(PetscInt d, PetscReal a, PetscInt ell, PetscInt n, const PetscReal iso_i[], const PetscReal iso_j[], PetscReal P[], PetscReal Q[])
+{
+  PolyTable     *T;
+  const PetscInt np = n + 1;
+
+  PetscFunctionBegin;
+  PetscCall(LinearTable(d, ell, n, &T));
+  for (PetscInt k = 0; k <= n; k++) {
+    P[k] = Q[k] = 0;
+    for (PetscInt l = 0; l <= n; l++) {
+      P[k] += Horner(&T->tab[(k * np + l) * MAXPOW], a) * iso_j[l];
+      Q[k] += Horner(&T->tab[np * np * MAXPOW + (k * np + l) * MAXPOW], a) * iso_i[l];
+    }
+  }
   PetscFunctionReturn(0);
 }

@@ -16,7 +16,10 @@
    combination of moments <V^b>_i <V^c>_j (per-particle averages), with
    avg_sigma prod_k sigma_k^(2 j_k) = prod_k (2 j_k - 1)!! / [d (d+2) ... (d + 2J - 2)].
 
-   Everything is exact: no truncation and no quadrature.
+   Everything is exact: no truncation and no quadrature.  Each moment is a polynomial in
+   a: the isotropic and linearised coefficients are expanded once per (d, n) and
+   (d, ell, n), cached until PetscFinalize(), and evaluated for each a (a sweep costs no
+   re-expansion).
 */
 #include <petscsys.h>
 
