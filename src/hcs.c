@@ -24,6 +24,17 @@
 #include <immix/moments.h>
 
 /* Q of the second-degree system; q12 = Q12/x1, q21 = Q21/x2 (finite as x_i -> 0) */
+static PetscErrorCode SecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2][2], PetscReal *q12, PetscReal *q21);
+
+PetscErrorCode ImmixHCSSecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2][2])
+{
+  PetscReal q12, q21;
+
+  PetscFunctionBegin;
+  PetscCall(SecondDegreeMatrix(mix, Q, &q12, &q21));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode SecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2][2], PetscReal *q12, PetscReal *q21)
 {
   PetscReal C[2][2][2];

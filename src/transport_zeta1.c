@@ -20,24 +20,8 @@
    (K = tr Q - lambda, the kinetic eigenvalue of the HCS second-degree block).
 */
 #include <immix/transport.h>
+#include <immix/hcs.h>
 #include <immix/moments.h>
-
-/* Q of the HCS second-degree system (docs/hcs.md), from the engine */
-static PetscErrorCode SecondDegreeQ(const ImmixMixture *mix, PetscReal Q[2][2])
-{
-  PetscReal C[2][2][2];
-
-  PetscFunctionBegin;
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
-  for (int i = 0; i < 2; i++) {
-    Q[i][i] = mix->x[i] * C[i][i][0];
-    for (int j = 0; j < 2; j++) Q[i][i] += mix->x[j] * C[i][j][1];
-  }
-  Q[0][1] = mix->x[0] * (mix->m[0] / mix->m[1]) * C[0][1][0];
-  Q[1][0] = mix->x[1] * (mix->m[1] / mix->m[0]) * C[1][0][0];
-  PetscFunctionReturn(0);
-}
 
 /* s = 1^T Q (1,-1) and K (T.10.3), the latter from the row of the majority species
    (both rows are equal in exact arithmetic; the majority row has no small differences) */
@@ -71,7 +55,7 @@ PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *mix, const Im
   PetscReal Q[2][2], s, K, d = (PetscReal)mix->d, pox[2], Ti[2], den;
 
   PetscFunctionBegin;
-  PetscCall(SecondDegreeQ(mix, Q));
+  PetscCall(ImmixHCSSecondDegreeMatrix(mix, Q));
   ScalarOperator(mix, Q, h->p, &s, &K);
   pox[0] = h->p1_over_x1;                                   /* p1* over x1, finite as x1 -> 0 */
   pox[1] = mix->x[1] > 0 ? h->p[1] / mix->x[1] : 0;          /* p2* over x2 */
@@ -115,7 +99,7 @@ PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *mix, const I
 
   PetscFunctionBegin;
   PetscCall(ImmixHCSCompute(mix, &h));
-  PetscCall(SecondDegreeQ(mix, Q));
+  PetscCall(ImmixHCSSecondDegreeMatrix(mix, Q));
   ScalarOperator(mix, Q, h.p, &s, &K);
   lam  = h.lambda;
   lamp = tr->dlambda_dx1;

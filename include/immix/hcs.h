@@ -30,6 +30,8 @@ typedef struct {
 PetscErrorCode ImmixHCSCompute(const ImmixMixture *, ImmixHCS *);
 /* tracer-limit closed forms of seed sect. 3.1 (eqs. 3.20.1-3.26) */
 PetscErrorCode ImmixHCSTracer(const ImmixMixture *, ImmixHCS *);
+/* d p_i/d tau = sum_j Q_ij p_j (docs/hcs.md), assembled from the engine */
+PetscErrorCode ImmixHCSSecondDegreeMatrix(const ImmixMixture *, PetscReal Q[2][2]);
 /* relaxation of eq. 3.18: Lambda4(tau) from Lambda4(0) */
 PetscErrorCode ImmixHCSFourthRelax(const ImmixHCS *, const PetscReal M0[2], PetscReal tau, PetscReal M[2]);
 
