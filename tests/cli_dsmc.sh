@@ -32,9 +32,11 @@ if strip "$tmp/res.tsv" > "$tmp/c" && cmp -s "$tmp/a" "$tmp/c"; then ok "dsmc: -
 # 4. a real SIGINT while running on 2 ranks, then restart on 2 ranks
 LONG="-d 3 -alpha 0.8 -mu 2 -x1 0.01 -N 10000 -tau_equil 10 -tau_sample 12000 -replicas 2 -seed 6 -dsmc_lag_max 20 -dsmc_nlag 40"
 mpiexec -n 2 bin/immix dsmc $LONG -o "$tmp/l0.tsv" 2> /dev/null
-mpiexec -n 2 bin/immix dsmc $LONG -checkpoint "$tmp/ck2" -o "$tmp/l1.tsv" 2> "$tmp/el" &
+mpiexec -n 2 bin/immix dsmc $LONG -checkpoint "$tmp/ck2" -dsmc_progress -dsmc_progress_interval 0.2 -o "$tmp/l1.tsv" 2> "$tmp/el" &
 pid=$!
-sleep 1
+# wait until the run reports progress (handlers installed, collisions running), at most 60 s,
+# so that a slow start on a loaded machine cannot make the signal arrive too early
+for t in $(seq 1 300); do grep -q "collisions/s" "$tmp/el" 2>/dev/null && break; sleep 0.2; done
 kill -INT $pid
 wait $pid; rc=$?
 if [ -s "$tmp/ck2.0" ] && [ -s "$tmp/ck2.1" ]; then
