@@ -148,7 +148,7 @@ static PetscErrorCode TestDisordered(void)
   PetscCall(RunReplicas(&mix, &par, R, &st));
   Dself = ImmixDSMCSelfDiffusionTheory(&eff, hf.lambda, hf.p1_over_x1);
   nuD   = (1 + eff.beta[0][1]) / (2.0 * eff.d);
-  D44   = 2 * eff.mred[1][0] / eff.d * ht.gamma / (nuD + ht.lambda0[1] / 2); /* eq. 4.4, local copy */
+  D44   = 2 * eff.mred[1][0] / eff.d * ht.gamma / (nuD + ht.lambda0[1] / 2); /* eq. 4.4, coded here independently of the transport module */
   Within3("dsmc disordered d=2 a11=a12=0.9 a22=0.6 mu=1 x1=0.01 N=1e4: gamma vs finite-x1 theory", par.seed, R, st.gamma, st.gamma_err, hf.gamma);
   Within3("dsmc disordered: Lambda4^(2) vs finite-x1 theory (eq. 3.19)", par.seed, R, st.Lambda4[1], st.Lambda4_err[1], hf.Lambda4[1]);
   Within3("dsmc disordered: lambda vs eq. 3.7", par.seed, R, st.lambda, st.lambda_err, hf.lambda);
