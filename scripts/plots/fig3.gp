@@ -9,7 +9,8 @@ stats dir."/fig3-tracer.tsv" using "mu_minus" nooutput
 eval mark(STATS_max, "{/Symbol m}^{(-)}")
 stats dir."/fig3-tracer.tsv" using "mu_plus" nooutput
 eval mark(STATS_max, "{/Symbol m}^{(+)}")
-dsmc = dir."/dsmc-fig3.tsv"
+D = dsmcfile(dir."/dsmc-fig3.tsv")
 plot dir."/fig3-tracer.tsv" using "mu":"E1_E" with lines lw 2 lc rgb "black" title "tracer limit, eq. (3.23)", \
      dir."/fig3.tsv" using "mu":"E1_E" with lines lw 1 dt 3 lc rgb "blue" title "exact, x_1 = 10^{-4}", \
-     (fexists(dsmc) ? dsmc : dir."/fig3.tsv") using "mu":(fexists(dsmc) ? column("E1_E") : NaN):(fexists(dsmc) ? column("E1_E_err") : NaN) with yerrorbars pt 7 lc rgb "red" title (fexists(dsmc) ? "DSMC" : "")
+     D using "mu":(good(column("E1_E"), "T")):"E1_E_err" with yerrorbars pt 7 lc rgb "red" title "DSMC", \
+     D using "mu":(flagged(column("E1_E"), "T")):"E1_E_err" with yerrorbars pt 6 lc rgb "gray50" title "DSMC, flagged (see flags)"

@@ -9,10 +9,12 @@ stats dir."/fig4-tracer.tsv" using "mu_minus" nooutput
 eval mark(STATS_max, "{/Symbol m}^{(-)}")
 stats dir."/fig4-tracer.tsv" using "mu_plus" nooutput
 eval mark(STATS_max, "{/Symbol m}^{(+)}")
-set label "steady moments do not exist where {/Symbol x} > 0 (curves end)" at graph 0.02, graph 0.05
-dsmc = dir."/dsmc-fig4.tsv"
-plot dir."/fig4-tracer.tsv" using "mu":(strcol("fourth") eq "steady" ? column("Lambda4_2") : NaN) with lines lw 2 lc rgb "black" title "{/Symbol L}_4^{(2)} tracer, eq. (3.26)", \
+set label "at finite x_1 no steady moments where {/Symbol x} > 0 (dashed curves end)" at graph 0.02, graph 0.05
+D = dsmcfile(dir."/dsmc-fig4.tsv")
+plot dir."/fig4-tracer.tsv" using "mu":(strcol("fourth") ne "diverges" ? column("Lambda4_2") : NaN) with lines lw 2 lc rgb "black" title "{/Symbol L}_4^{(2)} tracer, eq. (3.26) (x_1 -> 0 first)", \
      dir."/fig4.tsv" using "mu":(strcol("fourth") eq "steady" ? column("Lambda4_2") : NaN) with lines dt 3 lw 1 lc rgb "blue" title "{/Symbol L}_4^{(2)} exact, x_1 = 10^{-4}", \
      dir."/fig4.tsv" using "mu":(strcol("fourth") eq "steady" ? column("Lambda4_1") : NaN) with lines dt 2 lw 1 lc rgb "dark-green" title "{/Symbol L}_4^{(1)} exact, x_1 = 10^{-4}", \
-     (fexists(dsmc) ? dsmc : dir."/fig4.tsv") using "mu":(fexists(dsmc) ? column("Lambda4_1") : NaN):(fexists(dsmc) ? column("Lambda4_1_err") : NaN) with yerrorbars pt 7 lc rgb "red" title (fexists(dsmc) ? "DSMC {/Symbol L}_4^{(1)}" : ""), \
-     (fexists(dsmc) ? dsmc : dir."/fig4.tsv") using "mu":(fexists(dsmc) ? column("Lambda4_2") : NaN):(fexists(dsmc) ? column("Lambda4_2_err") : NaN) with yerrorbars pt 9 lc rgb "orange" title (fexists(dsmc) ? "DSMC {/Symbol L}_4^{(2)}" : "")
+     D using "mu":(good(column("Lambda4_1"), "L4")):"Lambda4_1_err" with yerrorbars pt 7 lc rgb "red" title "DSMC {/Symbol L}_4^{(1)}", \
+     D using "mu":(flagged(column("Lambda4_1"), "L4")):"Lambda4_1_err" with yerrorbars pt 6 lc rgb "gray50" title "DSMC {/Symbol L}_4^{(1)}, flagged (see flags)", \
+     D using "mu":(good(column("Lambda4_2"), "L4")):"Lambda4_2_err" with yerrorbars pt 9 lc rgb "orange" title "DSMC {/Symbol L}_4^{(2)}", \
+     D using "mu":(flagged(column("Lambda4_2"), "L4")):"Lambda4_2_err" with yerrorbars pt 8 lc rgb "gray50" title "DSMC {/Symbol L}_4^{(2)}, flagged (see flags)"

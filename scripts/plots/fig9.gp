@@ -12,17 +12,21 @@ mum = system("grep -v '^#' ".dir."/fig3-tracer.tsv | awk -F'\t' 'NR==1{for(i=1;i
 mup = system("grep -v '^#' ".dir."/fig3-tracer.tsv | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i==\"mu_plus\") c=i} NR==2{print $c}'") + 0
 eval mark(mum, "{/Symbol m}^{(-)}")
 eval mark(mup, "{/Symbol m}^{(+)}")
-dsmc = dir."/dsmc-fig9.tsv"
+D = dsmcfile(dir."/dsmc-fig9.tsv")
 plot dir."/fig9.tsv" using "mu":"D_D0" with lines lw 2 lc rgb "black" title "tracer limit, eqs. (4.4), (4.13)", \
      dir."/fig9-x1e-4.tsv" using "mu":"D_D0" with lines dt 3 lc rgb "blue" title "exact, x_1 = 10^{-4}", \
-     (fexists(dsmc) ? dsmc : dir."/fig9.tsv") using "mu":(fexists(dsmc) ? column("D_D0") : NaN):(fexists(dsmc) ? column("D_D0_err") : NaN) with yerrorbars pt 7 lc rgb "red" title (fexists(dsmc) ? "DSMC (mean-square displacement)" : ""), \
-     (fexists(dsmc) ? dsmc : dir."/fig9.tsv") using "mu":(fexists(dsmc) ? column("D_D0_eq52") : NaN):(fexists(dsmc) ? column("D_D0_eq52_err") : NaN) with yerrorbars pt 6 lc rgb "dark-green" title (fexists(dsmc) ? "eq. (5.2) with simulated {/Symbol g}" : "")
+     D using "mu":(good(column("D_D0"), "D")):"D_D0_err" with yerrorbars pt 7 lc rgb "red" title "DSMC (mean-square displacement)", \
+     D using "mu":(flagged(column("D_D0"), "D")):"D_D0_err" with yerrorbars pt 6 lc rgb "gray50" title "DSMC (mean-square displacement), flagged (see flags)", \
+     D using "mu":(good(column("D_D0_eq52"), "T")):"D_D0_eq52_err" with yerrorbars pt 5 lc rgb "dark-green" title "eq. (5.2) with simulated {/Symbol g}", \
+     D using "mu":(flagged(column("D_D0_eq52"), "T")):"D_D0_eq52_err" with yerrorbars pt 4 lc rgb "gray50" title "eq. (5.2) with simulated {/Symbol g}, flagged (see flags)"
 set title "same, logarithmic axis: in the ordered phases the simulated D grows as x_1 decreases (sect. 5)"
 set logscale y
 set yrange [0.5:*]
 set key top center
 plot dir."/fig9.tsv" using "mu":"D_D0" with lines lw 2 lc rgb "black" title "tracer limit, eqs. (4.4), (4.13)", \
      dir."/fig9-x1e-4.tsv" using "mu":"D_D0" with lines dt 3 lc rgb "blue" title "exact, x_1 = 10^{-4}", \
-     (fexists(dsmc) ? dsmc : dir."/fig9.tsv") using "mu":(fexists(dsmc) ? column("D_D0") : NaN):(fexists(dsmc) ? column("D_D0_err") : NaN) with yerrorbars pt 7 lc rgb "red" title (fexists(dsmc) ? "DSMC (mean-square displacement)" : ""), \
-     (fexists(dsmc) ? dsmc : dir."/fig9.tsv") using "mu":(fexists(dsmc) ? column("D_D0_eq52") : NaN):(fexists(dsmc) ? column("D_D0_eq52_err") : NaN) with yerrorbars pt 6 lc rgb "dark-green" title (fexists(dsmc) ? "eq. (5.2) with simulated {/Symbol g}" : "")
+     D using "mu":(good(column("D_D0"), "D")):"D_D0_err" with yerrorbars pt 7 lc rgb "red" title "DSMC (mean-square displacement)", \
+     D using "mu":(flagged(column("D_D0"), "D")):"D_D0_err" with yerrorbars pt 6 lc rgb "gray50" title "DSMC (mean-square displacement), flagged (see flags)", \
+     D using "mu":(good(column("D_D0_eq52"), "T")):"D_D0_eq52_err" with yerrorbars pt 5 lc rgb "dark-green" title "eq. (5.2) with simulated {/Symbol g}", \
+     D using "mu":(flagged(column("D_D0_eq52"), "T")):"D_D0_eq52_err" with yerrorbars pt 4 lc rgb "gray50" title "eq. (5.2) with simulated {/Symbol g}, flagged (see flags)"
 unset multiplot
