@@ -32,7 +32,7 @@ typedef struct {
   ImmixMixture    mix;   /* with x1 = N1/N */
   ImmixDSMCParams par;
   ImmixHCS        hf, ht; /* finite-x1 and tracer-limit theory */
-  PetscReal       t_relax, t_corr, t_equil_need;
+  PetscReal       t_relax, t_corr, t_equil_need, Dself;
 } Point;
 
 typedef struct {
@@ -62,7 +62,7 @@ static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams
   PetscCall(ImmixHCSTracer(&pt->mix, &pt->ht));
   gap         = PetscAbsReal(pt->ht.lambda0[0] - pt->ht.lambda0[1]);
   pt->t_relax = gap > 1e-12 ? 1.0 / gap : 1e12;
-  pt->t_corr  = ImmixDSMCCorrelationTime(&pt->mix, pt->hf.lambda);
+  PetscCall(ImmixTransportSelfDiffusion(&pt->mix, pt->hf.lambda, pt->hf.p1_over_x1, &pt->Dself, &pt->t_corr));
   if (!(pt->t_corr > 0) || !isfinite(pt->t_corr)) pt->t_corr = 10;
   if (pt->par.lag_max <= 0) pt->par.lag_max = 10 * pt->t_corr;
   /* the impurity energy relaxes at the rate |lambda1^(0) - lambda2^(0)|; in the ordered phase it
@@ -448,7 +448,7 @@ PetscErrorCode ImmixCommandDSMC(void)
     if (!pt->ht.ordered && pt->ht.fourth_exists) PetscCall(ImmixTableSetReal(tab, "Lambda4_2_tracer", pt->ht.Lambda4[1]));
     PetscCall(ImmixTableSetReal(tab, "xi", pt->hf.xi));
     PetscCall(ImmixTableSetReal(tab, "lambda_theory", pt->hf.lambda));
-    PetscCall(ImmixTableSetReal(tab, "D_D0_self_theory", ImmixDSMCSelfDiffusionTheory(&pt->mix, pt->hf.lambda, pt->hf.p1_over_x1)));
+    PetscCall(ImmixTableSetReal(tab, "D_D0_self_theory", pt->Dself));
     {
       PetscReal DD0;
       PetscCall(ImmixTransportTracerDiffusion(&pt->mix, &DD0)); /* eqs. 4.4, 4.13 */
@@ -510,7 +510,7 @@ PetscErrorCode ImmixCommandDSMC(void)
       lx[n] = log(pt->mix.x1);
       ly[n] = log(fitD[2 * p]);
       w[n]  = 1.0 / PetscSqr(fitD[2 * p + 1] / fitD[2 * p]);
-      ty[n] = log(ImmixDSMCSelfDiffusionTheory(&pt->mix, pt->hf.lambda, pt->hf.p1_over_x1));
+      ty[n] = log(pt->Dself);
       n++;
     }
     if (n >= 2) {

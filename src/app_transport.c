@@ -58,6 +58,7 @@ static PetscErrorCode AddColumns(ImmixTable t, PetscBool monitor, PetscBool eref
     PetscCall(ImmixTableAddColumn(t, "Dp_Dpel", "Dp(alpha)/Dp(alpha = 1) (fig. 6)"));
     PetscCall(ImmixTableAddColumn(t, "eta_etael", "eta(alpha)/eta(alpha = 1) (fig. 7)"));
   }
+  PetscCall(ImmixTableAddColumn(t, "Dself_D0", "self-diffusion of tagged impurities / D0 (src/transport_self.c): what a mean-square displacement measures; = D_D0 in the disordered tracer limit, inf (~1/x1) in the ordered one"));
   PetscCall(ImmixTableAddColumn(t, "zeta_U", "first-order cooling rate zeta^(1) = zeta_U div u (docs/transport.md T.10.5; identically 0 for IMM); dimensionless (div u in units of nu)"));
   PetscCall(ImmixTableAddColumn(t, "varpi1", "first-order partial temperature T_1^(1) = varpi_1 div u (T.10.4; identically 0 for IMM); units T/nu"));
   PetscCall(ImmixTableAddColumn(t, "varpi2", "first-order partial temperature T_2^(1) = varpi_2 div u, x1 varpi_1 + x2 varpi_2 = 0; units T/nu"));
@@ -103,10 +104,18 @@ static PetscErrorCode AddRow(ImmixTable tab, const ImmixMixture *mix, const Immi
     PetscCall(ImmixTableSetReal(tab, "eta_etael", Ratio(t->eta, el->eta)));
   }
   {
-    ImmixHCS  h;
-    PetscReal zetaU, varpi[2];
-    PetscCall(ImmixHCSCompute(mix, &h));
-    PetscCall(ImmixTransportFirstOrderCooling(mix, &h, &zetaU, varpi)); /* T.10.4-T.10.5 */
+    ImmixMixture hx = *mix; /* the HCS of this row: x1 = 0 exactly in the tracer limit */
+    ImmixHCS     h;
+    PetscReal    zetaU, varpi[2], Dself;
+    if (mix->tracer) {
+      hx.x1 = 0;
+      PetscCall(ImmixMixtureSetUp(&hx));
+    }
+    PetscCall(ImmixHCSCompute(&hx, &h));
+    PetscCall(ImmixTransportSelfDiffusion(&hx, h.lambda, h.p1_over_x1, &Dself, NULL));
+    PetscCall(ImmixTableSetReal(tab, "Dself_D0", Dself));
+    if (mix->tracer) zetaU = varpi[0] = varpi[1] = 0; /* identically 0 at every x1 > 0 (T.10.4): the limit */
+    else PetscCall(ImmixTransportFirstOrderCooling(&hx, &h, &zetaU, varpi)); /* T.10.4-T.10.5 */
     PetscCall(ImmixTableSetReal(tab, "zeta_U", zetaU));
     PetscCall(ImmixTableSetReal(tab, "varpi1", varpi[0]));
     PetscCall(ImmixTableSetReal(tab, "varpi2", varpi[1]));

@@ -104,18 +104,6 @@ unsigned long ImmixDSMCReplicaSeed(unsigned long seed, PetscInt replica)
   return (unsigned long)(z ? z : 1);
 }
 
-PetscReal ImmixDSMCCorrelationTime(const ImmixMixture *mix, PetscReal lambda)
-{
-  PetscReal r = (mix->x[0] * (1 + mix->alpha[0][0]) / 2 + mix->x[1] * mix->mred[1][0] * (1 + mix->alpha[0][1])) / mix->d;
-  return 1.0 / (r + lambda / 2);
-}
-
-PetscReal ImmixDSMCSelfDiffusionTheory(const ImmixMixture *mix, PetscReal lambda, PetscReal T1_T)
-{
-  /* docs/dsmc.md: <c(0).c(s)> = <c^2>_1 exp(-(r + lambda/2) s), D/D0 = 4/d^2 int <c.c> ds */
-  return 2.0 * mix->mred[1][0] / mix->d * T1_T * ImmixDSMCCorrelationTime(mix, lambda);
-}
-
 static const gsl_rng_type *RngType(const char name[])
 {
   if (!strcmp(name, "taus2")) return gsl_rng_taus2;

@@ -3,6 +3,7 @@
    error bar (standard error over independent replicas) and passes within 3 sigma.
 */
 #include <immix/dsmc.h>
+#include <immix/transport.h>
 #include <immix/hcs.h>
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_randist.h>
@@ -104,7 +105,11 @@ static PetscErrorCode TestElastic(void)
   PetscCall(ImmixDSMCParamsSetDefaults(&par));
   par.N = 10000, par.seed = 11, par.tau_equil = 20, par.tau_sample = 600, par.full_dt = 1;
   mu21       = mix.mred[1][0];
-  par.lag_max = 10 * ImmixDSMCCorrelationTime(&mix, 0.0);
+  {
+    PetscReal tc;
+    PetscCall(ImmixTransportSelfDiffusion(&mix, 0.0, 1.0, NULL, &tc));
+    par.lag_max = 10 * tc;
+  }
   PetscCall(RunReplicas(&mix, &par, R, &st));
   x1   = mix.x1;
   x2   = 1 - x1;
@@ -130,7 +135,7 @@ static PetscErrorCode TestDisordered(void)
   ImmixDSMCStats  st;
   ImmixHCS        hf, ht;
   const PetscInt  R = 8;
-  double          Dself, nuD, D44;
+  PetscReal       Dself, tcorr, nuD, D44;
   char            name[256];
 
   PetscFunctionBegin;
@@ -143,10 +148,10 @@ static PetscErrorCode TestDisordered(void)
   PetscCall(ImmixMixtureSetUp(&eff));
   PetscCall(ImmixHCSCompute(&eff, &hf));
   PetscCall(ImmixHCSTracer(&eff, &ht));
-  par.lag_max   = 10 * ImmixDSMCCorrelationTime(&eff, hf.lambda);
+  PetscCall(ImmixTransportSelfDiffusion(&eff, hf.lambda, hf.p1_over_x1, &Dself, &tcorr));
+  par.lag_max   = 10 * tcorr;
   par.tau_equil = 30;
   PetscCall(RunReplicas(&mix, &par, R, &st));
-  Dself = ImmixDSMCSelfDiffusionTheory(&eff, hf.lambda, hf.p1_over_x1);
   nuD   = (1 + eff.beta[0][1]) / (2.0 * eff.d);
   D44   = 2 * eff.mred[1][0] / eff.d * ht.gamma / (nuD + ht.lambda0[1] / 2); /* eq. 4.4, coded here independently of the transport module */
   Within3("dsmc disordered d=2 a11=a12=0.9 a22=0.6 mu=1 x1=0.01 N=1e4: gamma vs finite-x1 theory", par.seed, R, st.gamma, st.gamma_err, hf.gamma);

@@ -101,11 +101,7 @@ PetscErrorCode ImmixDSMCStatistics(const ImmixMixture *, const ImmixDSMCParams *
 /* per-unit D/D0 estimators from one record's (or one block's) lag arrays */
 PetscErrorCode ImmixDSMCDiffusion(const ImmixMixture *, const ImmixDSMCParams *, const double msd[], const double vacf[], const double cnt[], double *D_msd, double *D_vacf);
 
-/* exact self-diffusion of the impurities at finite x1 (Boltzmann level, docs/dsmc.md):
-   D_self/D0 = (2 mu_21 / d) (T1/T) / (r + lambda/2), r = [x1 (1+alpha11)/2 + x2 mu_21 (1+alpha12)]/d;
-   needs lambda and p1* (seed eqs. 3.4, 3.7) */
-PetscReal ImmixDSMCSelfDiffusionTheory(const ImmixMixture *, PetscReal lambda, PetscReal p1);
-/* the impurity velocity correlation time 1/(r + lambda/2) */
-PetscReal ImmixDSMCCorrelationTime(const ImmixMixture *, PetscReal lambda);
+/* the exact self-diffusion coefficient that the MSD measures, and the impurity velocity
+   correlation time that sets the lags: ImmixTransportSelfDiffusion (transport.h) */
 
 #endif
