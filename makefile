@@ -7,6 +7,8 @@
 # honoured when set (their lib/pkgconfig is searched first).
 
 PKGS      := PETSc SLEPc gsl
+# MPI's own pkg-config name (Debian's PETSc.pc lacks MPI's include path)
+MPI_PC    := $(firstword $(shell for p in ompi-c mpich mpi; do pkg-config --exists $$p 2>/dev/null && echo $$p; done))
 DEB_PKGS  := pkg-config petsc-dev slepc-dev libgsl-dev gnuplot-nox
 PKG_CONFIG_PATH := $(if $(PETSC_DIR),$(PETSC_DIR)/lib/pkgconfig:$(PETSC_DIR)/$(PETSC_ARCH)/lib/pkgconfig:)$(if $(SLEPC_DIR),$(SLEPC_DIR)/lib/pkgconfig:$(SLEPC_DIR)/$(PETSC_ARCH)/lib/pkgconfig:)$(PKG_CONFIG_PATH)
 export PKG_CONFIG_PATH
@@ -18,20 +20,29 @@ PKG_CFLAGS:= $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS  := $(shell pkg-config --libs $(PKGS))
 endif
 CFLAGS    ?= -O2 -g
-CFLAGS    += -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wno-unused-parameter -Iinclude $(PKG_CFLAGS)
+CFLAGS    += -std=c99 -D_POSIX_C_SOURCE=200809L -fPIC -Wall -Wextra -Wno-unused-parameter -Iinclude -Isrc $(PKG_CFLAGS)
 LDLIBS    := $(PKG_LIBS) -lm
 
-LIB_SRC   := $(filter-out src/immix.c,$(wildcard src/*.c))
+# The library: one folder per layer (data flow core -> collision -> hcs -> {transport,
+# spectrum}; dsmc beside them).  The program src/app/ uses the public API only.
+LAYERS    := core collision hcs transport spectrum dsmc
+LIB_SRC   := $(foreach l,$(LAYERS),$(wildcard src/$(l)/*.c))
 LIB_OBJ   := $(patsubst src/%.c,build/obj/%.o,$(LIB_SRC))
-LIB       := build/libimmix.a
+APP_SRC   := $(wildcard src/app/*.c)
+APP_OBJ   := $(patsubst src/%.c,build/obj/%.o,$(APP_SRC))
+VERSION   := 0.2.0
+SOVERSION := 0
+LIB       := build/lib/libimmix.a
+SHLIB     := build/lib/libimmix.so.$(VERSION)
 BIN       := bin/immix
 TEST_SRC  := $(wildcard tests/test_*.c)
 TEST_BIN  := $(patsubst tests/%.c,build/tests/%,$(TEST_SRC))
 BENCH_SRC := $(wildcard tests/bench_*.c)
 BENCH_BIN := $(patsubst tests/%.c,build/tests/%,$(BENCH_SRC))
-HEADERS   := $(wildcard include/immix/*.h)
+HEADERS   := $(wildcard include/*.h include/immix/*.h) $(wildcard src/*/*.h)
+PREFIX    ?= /usr/local
 
-.PHONY: all deps build run test check bench validate clean
+.PHONY: all deps build lib run test check bench validate install clean
 all: build
 
 # Install Debian's packages when something is missing (as root, or through sudo).
@@ -42,7 +53,8 @@ deps:
 	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q $(DEB_PKGS) openmpi-bin; \
 	fi
 
-build: $(BIN) $(TEST_BIN) $(BENCH_BIN)
+build: lib $(BIN) $(TEST_BIN) $(BENCH_BIN)
+lib: $(LIB) $(SHLIB)
 
 build/obj/%.o: src/%.c $(HEADERS)
 	@mkdir -p $(@D)
@@ -50,11 +62,17 @@ build/obj/%.o: src/%.c $(HEADERS)
 
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(@D)
-	ar rcs $@ $^
+	rm -f $@ && ar rcs $@ $^
 
-$(BIN): src/immix.c $(LIB) $(HEADERS)
+$(SHLIB): $(LIB_OBJ)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
+	$(CC) -shared -Wl,-soname,libimmix.so.$(SOVERSION) $^ $(LDLIBS) -o $@
+	ln -sf libimmix.so.$(VERSION) build/lib/libimmix.so.$(SOVERSION)
+	ln -sf libimmix.so.$(SOVERSION) build/lib/libimmix.so
+
+$(BIN): $(APP_OBJ) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(APP_OBJ) $(LIB) $(LDLIBS) -o $@
 
 build/tests/%: tests/%.c $(wildcard tests/*.h) $(LIB) $(HEADERS)
 	@mkdir -p $(@D)
@@ -79,6 +97,19 @@ bench: deps
 validate: deps
 	@$(MAKE) --no-print-directory build
 	@sh tests/validate.sh
+
+# make install PREFIX=...: headers, libimmix.a, libimmix.so (soname libimmix.so.$(SOVERSION)),
+# the immix program and pkg-config's immix.pc (Requires: PETSc SLEPc gsl and MPI's C flags).
+install: lib $(BIN)
+	install -d $(DESTDIR)$(PREFIX)/include/immix $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/bin
+	install -m 644 include/immix.h $(DESTDIR)$(PREFIX)/include/
+	install -m 644 include/immix/*.h $(DESTDIR)$(PREFIX)/include/immix/
+	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/
+	install -m 755 $(SHLIB) $(DESTDIR)$(PREFIX)/lib/
+	ln -sf libimmix.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libimmix.so.$(SOVERSION)
+	ln -sf libimmix.so.$(SOVERSION) $(DESTDIR)$(PREFIX)/lib/libimmix.so
+	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' -e 's|@MPI@|$(MPI_PC)|' src/immix.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/immix.pc
 
 clean:
 	rm -rf build bin

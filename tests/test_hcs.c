@@ -18,7 +18,7 @@
 #include "fixtures.h"
 
 /* engine route at x1 = 0: lambda1^(0) - lambda2^(0) = Q11 - Q22 with Q from the engine's
-   second-degree coefficients (see src/hcs.c): at x1 = 0 the impurity cools through
+   second-degree coefficients (see src/hcs/hcs.c): at x1 = 0 the impurity cools through
    collisions with the gas only, Q11 = C^{12}_1, and the gas by itself, Q22 = C^{22}_1 + C^{22}_0. */
 typedef struct {
   ImmixMixture base;

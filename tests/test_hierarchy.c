@@ -1,6 +1,6 @@
 /*
-   HCS moment hierarchy (src/hierarchy.c) against independent routes:
-   - degree 2 and 4 equal the HCS module (src/hcs.c): lambda, p_i*, L (eq. 3.12), xi, Lambda4
+   HCS moment hierarchy (src/hcs/hierarchy.c) against independent routes:
+   - degree 2 and 4 equal the HCS module (src/hcs/hcs.c): lambda, p_i*, L (eq. 3.12), xi, Lambda4
    - the paper's closed forms: eqs. 3.5-3.7 (lambda), 3.4 (p1*), 3.26 (Lambda4^(2), tracer)
    - elastic limit: Gaussian moments of every degree, M_n^(i) = x_i (mbar/m_i)^n (d/2)_n
    - mechanically equivalent species: sum over species = single gas, each species x_i times it

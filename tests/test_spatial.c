@@ -1,8 +1,8 @@
 /*
-   Spatial modes of the linearised Boltzmann equation about the HCS (src/spatial.c,
+   Spatial modes of the linearised Boltzmann equation about the HCS (src/spectrum/spatial.c,
    docs/spatial.md):
    - k = 0: the spectrum of A(0) (all sectors) is the homogeneous Cartesian spectrum of
-     src/spectrum.c, and each sector holds its exact hydrodynamic values
+     src/spectrum/spectrum.c, and each sector holds its exact hydrodynamic values
    - k^2 coefficients (Richardson from k = 1e-3, 2e-3) of the hydrodynamic modes against
      the Navier-Stokes matrix X.7 with the transport module's coefficients: shear (eta),
      diffusion and density (D, Dp, D'), momentum, temperature (L + kappa); single gas

@@ -1,5 +1,5 @@
 /*
-   Spectrum of the linearised operator (src/spectrum.c) against independent routes:
+   Spectrum of the linearised operator (src/spectrum/spectrum.c) against independent routes:
    - elastic, mechanically equivalent species (one gas labelled twice): the eigenvalues on
      Y_ell V^(2n) are the Maxwell-molecule ones of this sigma-isotropic kernel, derived in
      docs/spectrum.md by Funk-Hecke (Gegenbauer), lambda_{n,ell} = c_par + c_perp - 1 -

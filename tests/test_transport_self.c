@@ -1,5 +1,5 @@
 /*
-   Self-diffusion of tagged impurities (src/transport_self.c):
+   Self-diffusion of tagged impurities (src/transport/self_diffusion.c):
    - the engine's relaxation rate r equals its closed form [x1 (1+a11)/2 + x2 mu21 (1+a12)]/d
    - disordered tracer limit: D_self/D0 -> eq. 4.4 (the transport module's tracer D/D0)
    - ordered phase: x1 D_self/D0 tends to a finite limit (D_self ~ 1/x1), while the

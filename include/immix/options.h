@@ -13,10 +13,6 @@
 /* closed interval [lo, hi]; use open = PETSC_TRUE for (lo, hi], lo exclusive */
 PetscErrorCode ImmixOptionsReal(PetscOptionItems *PetscOptionsObject, const char name[], const char text[], PetscReal lo, PetscBool lo_open, PetscReal hi, PetscReal *value, PetscBool *set);
 PetscErrorCode ImmixOptionsInt(PetscOptionItems *PetscOptionsObject, const char name[], const char text[], PetscInt lo, PetscInt hi, PetscInt *value, PetscBool *set);
-/* Fails with a one-line message listing options that were given but never read. */
-PetscErrorCode ImmixOptionsCheckUnused(void);
-/* Error handler that prints user-input errors as one line, others with PETSc's traceback. */
-PetscErrorCode ImmixErrorHandler(MPI_Comm, int, const char *, const char *, PetscErrorCode, PetscErrorType, const char *, void *);
 
 #define ImmixOptionsRealMacro(name, text, lo, lo_open, hi, value, set) ImmixOptionsReal(PetscOptionsObject, name, text, lo, lo_open, hi, value, set)
 #define ImmixOptionsIntMacro(name, text, lo, hi, value, set)           ImmixOptionsInt(PetscOptionsObject, name, text, lo, hi, value, set)

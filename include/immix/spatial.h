@@ -85,6 +85,6 @@ PetscErrorCode ImmixSpatialNavierStokesMatrix(const ImmixMixture *, const ImmixT
    n x n; may be NULL) of a real n x n row-major matrix, n <= 16 (GSL) */
 PetscErrorCode ImmixSpatialEig(PetscInt n, const PetscReal A[], PetscReal re[], PetscReal im[], PetscReal vr[], PetscReal vi[]);
 
-/* bin/immix spatial (src/app_spatial.c) */
+/* bin/immix spatial (src/app/cmd_spatial.c) */
 
 #endif

@@ -115,11 +115,11 @@ PetscReal ImmixTransportD0(const ImmixMixture *);     /* eq. 5.1                
 PetscReal ImmixTransportDp0(const ImmixMixture *);    /* d (1 - mu^2)/2, sect. 4 text  */
 PetscReal ImmixTransportEtaDis(const ImmixMixture *); /* eq. 4.16 (gas species 2)      */
 
-/* ---- scalar (ell = 0) Chapman-Enskog parts (docs/transport.md sect. 10, src/transport_zeta1.c) ----
+/* ---- scalar (ell = 0) Chapman-Enskog parts (docs/transport.md sect. 10, src/transport/cooling.c) ----
    First order: zeta^(1) = zeta_U div u, T_i^(1) = varpi_i div u (x1 varpi_1 + x2 varpi_2 = 0);
    units nu = T = 1 (zeta_U dimensionless, varpi_i in units T/nu).  Exact, stable as x1 -> 0. */
 /* self-diffusion of tagged impurities, D_self/D0, and the velocity correlation time
-   1/(r + lambda/2) (inf where r + lambda/2 <= 0); T1_T = T1/T (src/transport_self.c) */
+   1/(r + lambda/2) (inf where r + lambda/2 <= 0); T1_T = T1/T (src/transport/self_diffusion.c) */
 PetscErrorCode ImmixTransportSelfDiffusion(const ImmixMixture *, PetscReal lambda, PetscReal T1_T, PetscReal *Dself_D0, PetscReal *tcorr);
 PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *, const ImmixHCS *, PetscReal *zetaU, PetscReal varpi[2]);
 /* Second order, linear part: zeta^(2) = Z[0] lap x1 + Z[1] lap p/p + Z[2] lap T/T (units

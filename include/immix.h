@@ -1,0 +1,31 @@
+#ifndef IMMIX_H
+#define IMMIX_H
+/*
+   libimmix: exact kinetic theory of granular mixtures of inelastic Maxwell particles.
+
+   One header for a host program:  #include <immix.h>,  build with
+     cc prog.c $(pkg-config --cflags --libs immix)
+
+   Layers (data flow one way):
+     mixture (species, masses, fractions, restitution)      immix/mixture.h
+     -> collisional moments (the exact Maxwell engine)      immix/moments.h
+     -> homogeneous cooling state                           immix/hcs.h, immix/hierarchy.h
+     -> Navier-Stokes coefficients                          immix/transport.h
+     -> spectrum and spatial modes                          immix/spectrum.h, immix/spatial.h
+     the DSMC beside them as the independent check           immix/dsmc.h
+*/
+#define IMMIX_VERSION_MAJOR 0
+#define IMMIX_VERSION_MINOR 2
+#define IMMIX_VERSION_PATCH 0
+
+#include <immix/options.h>
+#include <immix/mixture.h>
+#include <immix/moments.h>
+#include <immix/hcs.h>
+#include <immix/hierarchy.h>
+#include <immix/transport.h>
+#include <immix/spectrum.h>
+#include <immix/spatial.h>
+#include <immix/dsmc.h>
+
+#endif

@@ -1,0 +1,96 @@
+/* Pieces shared by the commands of bin/immix. */
+#include "app.h"
+#include <immix/options.h>
+#include <string.h>
+
+PetscErrorCode ImmixAppGetOutput(char file[], size_t len)
+{
+  PetscFunctionBegin;
+  file[0] = 0;
+  PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Output", NULL);
+  PetscCall(PetscOptionsString("-o", "Write the table to this file instead of stdout", NULL, file, file, len, NULL));
+  PetscOptionsEnd();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixAppTableHeader(ImmixTable t, const char command[], const ImmixMixture *mix)
+{
+  char *opts;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTableAddComment(t, "immix %s", command));
+  PetscCall(PetscOptionsGetAll(NULL, &opts));
+  PetscCall(ImmixTableAddComment(t, "options: %s", opts));
+  PetscCall(PetscFree(opts));
+  PetscCall(ImmixTableAddComment(t, "base state: d = %" PetscInt_FMT ", mu = m1/m2 = %.12g, x1 = %.12g, alpha11 = %.12g, alpha22 = %.12g, alpha12 = %.12g%s", mix->d, (double)mix->mu, (double)mix->x1, (double)mix->alpha[0][0], (double)mix->alpha[1][1], (double)mix->alpha[0][1], mix->tracer ? " (tracer limit x1 -> 0)" : ""));
+  PetscCall(ImmixTableAddComment(t, "units: n = T = m2 = nu = 1 (so p = 1); nu = A n sqrt(T) (plain vanilla model, seed eq. 2.21); tau counts collisions per particle"));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixAppAddStateColumns(ImmixTable t)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTableAddColumn(t, "mu", "mass ratio m1/m2"));
+  PetscCall(ImmixTableAddColumn(t, "x1", "mole fraction of species 1 (0: tracer limit)"));
+  PetscCall(ImmixTableAddColumn(t, "alpha11", "restitution coefficient 1-1"));
+  PetscCall(ImmixTableAddColumn(t, "alpha22", "restitution coefficient 2-2"));
+  PetscCall(ImmixTableAddColumn(t, "alpha12", "restitution coefficient 1-2"));
+  PetscCall(ImmixTableAddColumn(t, "d", "dimension"));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixAppSetStateValues(ImmixTable t, const ImmixMixture *mix)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTableSetReal(t, "mu", mix->mu));
+  PetscCall(ImmixTableSetReal(t, "x1", mix->tracer ? 0.0 : mix->x1));
+  PetscCall(ImmixTableSetReal(t, "alpha11", mix->alpha[0][0]));
+  PetscCall(ImmixTableSetReal(t, "alpha22", mix->alpha[1][1]));
+  PetscCall(ImmixTableSetReal(t, "alpha12", mix->alpha[0][1]));
+  PetscCall(ImmixTableSetInt(t, "d", mix->d));
+  PetscFunctionReturn(0);
+}
+
+/* options PETSc reads itself outside of any object's SetFromOptions */
+static PetscBool OptionIsPetscInternal(const char name[])
+{
+  static const char *internal[] = {"options_left", "log_view", "malloc_debug", "malloc_dump", "malloc_test", "help", "options_file", "on_error_abort", "check_pointer_intensity", "no_signal_handler", "info", "history", "version", "log_view_memory", NULL};
+  for (int i = 0; internal[i]; i++)
+    if (!strcmp(name, internal[i])) return PETSC_TRUE;
+  return PETSC_FALSE;
+}
+
+PetscErrorCode ImmixOptionsCheckUnused(void)
+{
+  PetscInt N;
+  char   **names, **values;
+  char     list[1024] = "";
+  PetscInt nbad       = 0;
+
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsLeftGet(NULL, &N, &names, &values));
+  for (PetscInt i = 0; i < N; i++) {
+    if (OptionIsPetscInternal(names[i])) continue;
+    if (strlen(list) + strlen(names[i]) + 4 < sizeof(list)) {
+      PetscCall(PetscStrlcat(list, nbad ? ", -" : "-", sizeof(list)));
+      PetscCall(PetscStrlcat(list, names[i], sizeof(list)));
+    }
+    nbad++;
+  }
+  PetscCall(PetscOptionsLeftRestore(NULL, &N, &names, &values));
+  PetscCheck(!nbad, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "unknown option%s %s (see -help for the list of options)", nbad > 1 ? "s" : "", list);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixErrorHandler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
+{
+  if (n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_USER || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_FILE_OPEN) {
+    PetscMPIInt rank = 0;
+    if (p == PETSC_ERROR_INITIAL) {
+      MPI_Comm_rank(comm, &rank);
+      if (!rank) fprintf(stderr, "immix: error: %s\n", mess ? mess : "invalid input");
+    }
+    return n;
+  }
+  return PetscTraceBackErrorHandler(comm, line, fun, file, n, p, mess, ctx);
+}

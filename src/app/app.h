@@ -1,0 +1,31 @@
+#ifndef IMMIX_APP_H
+#define IMMIX_APP_H
+/*
+   Commands of bin/immix.  Each reads its options (SetFromOptions of every object it
+   owns), rejects unknown options, computes, and writes one TSV table (-o FILE or stdout).
+*/
+#include <petscsys.h>
+#include <immix/mixture.h>
+#include "table.h"
+
+PetscErrorCode ImmixCommandHCS(void);
+PetscErrorCode ImmixCommandTransport(void);
+PetscErrorCode ImmixCommandDSMC(void);
+PetscErrorCode ImmixCommandSpectrum(void);
+PetscErrorCode ImmixCommandSpatial(void);
+
+/* shared by the commands: -o FILE */
+PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
+/* the state columns every table starts with: mu x1 alpha11 alpha22 alpha12 d */
+PetscErrorCode ImmixAppAddStateColumns(ImmixTable);
+PetscErrorCode ImmixAppSetStateValues(ImmixTable, const ImmixMixture *);
+/* comment lines every table carries: command line, mixture, units */
+PetscErrorCode ImmixAppTableHeader(ImmixTable, const char command[], const ImmixMixture *);
+
+/* Fails with a one-line message listing options that were given but never read (the
+   program's policy; the library never rejects a host program's options). */
+PetscErrorCode ImmixOptionsCheckUnused(void);
+/* Error handler that prints user-input errors as one line, others with PETSc's traceback. */
+PetscErrorCode ImmixErrorHandler(MPI_Comm, int, const char *, const char *, PetscErrorCode, PetscErrorType, const char *, void *);
+
+#endif

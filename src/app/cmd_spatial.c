@@ -1,0 +1,161 @@
+/*
+   immix spatial: k-dependent modes of the linearised Boltzmann equation about the HCS
+   (include/immix/spatial.h, docs/spatial.md) over a sweep of the wave number k (units of
+   the inverse mean free path 1/l, l = v0/nu; X.2), at one state point.
+
+   Tables (-spatial_table):
+     hydro  one row per hydrodynamic mode and k (default): Boltzmann eigenvalue (moments of
+            degree <= N), the Navier-Stokes eigenvalue (X.7, transport module with the
+            exact HCS fourth moments) and both k^2 coefficients (s - s(0))/k^2
+     all    one row per eigenvalue of A(k) and k (hydrodynamic ones marked)
+*/
+#include "app.h"
+#include <immix/options.h>
+#include <immix/spatial.h>
+#include <string.h>
+
+typedef enum { TABLE_HYDRO, TABLE_ALL } TableKind;
+static const char *const TableKinds[] = {"hydro", "all", "TableKind", "TABLE_", NULL};
+
+static PetscErrorCode Write(ImmixSpatial, ImmixTable, TableKind, const ImmixMixture *, PetscInt, ImmixSpatialSector, const ImmixTransport *, PetscBool, PetscInt, const PetscReal[], ImmixSpatialHydro[], const char[]);
+
+static PetscErrorCode Run(ImmixSpatial sp, ImmixTable t)
+{
+  ImmixMixture       mix;
+  ImmixSpatialHydro *hm = NULL;
+  ImmixSpatialSector sec;
+  TableKind          kind = TABLE_HYDRO;
+  PetscReal          kmin = 0, kmax = 0.5, *k = NULL;
+  PetscInt           nk = 51, N;
+  char               out[PETSC_MAX_PATH_LEN];
+  const ImmixTransport *tr;
+  PetscBool          ns_ok;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixMixtureSetDefaults(&mix));
+  PetscCall(ImmixMixtureSetFromOptions(&mix));
+  PetscCall(ImmixSpatialSetFromOptions(sp));
+  PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "immix spatial: wave-number sweep and output", NULL);
+  PetscCall(ImmixOptionsRealMacro("-k_min", "Smallest wave number k l (units of the inverse mean free path, l = v0/nu)", 0, PETSC_FALSE, 1e3, &kmin, NULL));
+  PetscCall(ImmixOptionsRealMacro("-k_max", "Largest wave number k l", 0, PETSC_FALSE, 1e3, &kmax, NULL));
+  PetscCall(ImmixOptionsIntMacro("-k_n", "Number of wave numbers (linear grid, both ends included)", 1, 100000, &nk, NULL));
+  PetscCall(PetscOptionsEnum("-spatial_table", "Table: hydro (hydrodynamic modes with the Navier-Stokes prediction) or all (every eigenvalue)", NULL, TableKinds, (PetscEnum)kind, (PetscEnum *)&kind, NULL));
+  PetscOptionsEnd();
+  PetscCheck(kmax >= kmin, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-k_max must be >= -k_min");
+  {
+    ImmixSpatialSector s;
+    PetscCall(ImmixSpatialGetSector(sp, &s));
+    PetscCheck(kind == TABLE_ALL || s != IMMIX_SPATIAL_FULL, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-spatial_table hydro needs -spatial_sector longitudinal or transverse (in the full sector momentum and shear start degenerate); use -spatial_table all for the full sector");
+  }
+  PetscCall(ImmixAppGetOutput(out, sizeof(out)));
+  if (mix.tracer) {
+    mix.x1 = 0;
+    PetscCall(ImmixMixtureSetUp(&mix));
+  }
+  PetscCall(ImmixSpatialSetState(sp, &mix)); /* creates the EPS: -eps_* are read here */
+  PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixSpatialGetDegree(sp, &N));
+  PetscCall(ImmixSpatialGetSector(sp, &sec));
+  PetscCall(ImmixSpatialGetTransport(sp, &tr, &ns_ok));
+
+  PetscCall(PetscMalloc2(nk, &k, nk, &hm));
+  for (PetscInt j = 0; j < nk; j++) k[j] = nk == 1 ? kmin : kmin + (kmax - kmin) * j / (nk - 1);
+  {
+    PetscErrorCode ierr = Write(sp, t, kind, &mix, N, sec, tr, ns_ok, nk, k, hm, out);
+    PetscCall(PetscFree2(k, hm)); /* freed also after an error in Write */
+    PetscCall(ierr);
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Write(ImmixSpatial sp, ImmixTable t, TableKind kind, const ImmixMixture *mixp, PetscInt N, ImmixSpatialSector sec, const ImmixTransport *tr, PetscBool ns_ok, PetscInt nk, const PetscReal k[], ImmixSpatialHydro hm[], const char out[])
+{
+  const ImmixMixture mix = *mixp;
+
+  PetscFunctionBegin;
+  if (sec != IMMIX_SPATIAL_FULL) PetscCall(ImmixSpatialHydroModes(sp, nk, k, hm));
+  else
+    for (PetscInt j = 0; j < nk; j++) hm[j].n = 0; /* full sector: eigenvalues only (spatial.h) */
+
+  PetscCall(ImmixAppTableHeader(t, "spatial", &mix));
+  PetscCall(ImmixTableAddComment(t, "operator: A(k) = A0 - i k S (docs/spatial.md X.1), A0 = linearised scaled homogeneous operator about the HCS (docs/spectrum.md), moments of degree <= %" PetscInt_FMT " of both species, sector %s, SLEPc EPS", N, ImmixSpatialSectors[sec]));
+  PetscCall(ImmixTableAddComment(t, "k: wave number in units of 1/l, l = v0/nu = sqrt(2T/mbar)/nu (constant in the HCS); physical k_phys^2/nu^2 = (mbar/2) k^2 in units T = 1"));
+  PetscCall(ImmixTableAddComment(t, "scaled frame: k = 0 values 0 (densities), -lambda/2 (momentum, shear), lambda/2 (temperature); lambda = %.12g", (double)tr->lambda));
+  if (ns_ok) PetscCall(ImmixTableAddComment(t, "Navier-Stokes (X.7): D = %.10g, Dp = %.10g, D' = %.10g, eta = %.10g, D'' = %.10g, L = %.10g, kappa = %.10g, dlambda/dx1 = %.10g (exact HCS fourth moments)", (double)tr->D, (double)tr->Dp, (double)tr->Dprime, (double)tr->eta, (double)tr->Dpp, (double)tr->L, (double)tr->kappa, (double)tr->dlambda_dx1));
+  else PetscCall(ImmixTableAddComment(t, "Navier-Stokes prediction not available here (a transport coefficient diverges or does not exist): %s", tr->note));
+  PetscCall(ImmixAppAddStateColumns(t));
+  PetscCall(ImmixTableAddColumn(t, "N", "truncation degree"));
+  PetscCall(ImmixTableAddColumn(t, "sector", "longitudinal|transverse|full"));
+  PetscCall(ImmixTableAddColumn(t, "k", "wave number k l (units of the inverse mean free path)"));
+  PetscCall(ImmixTableAddColumn(t, "mode", "hydrodynamic mode followed from k = 0 (diffusion|density|momentum|temperature|shear), or kinetic (table all)"));
+  PetscCall(ImmixTableAddColumn(t, "re", "real part of the eigenvalue, units nu (scaled frame)"));
+  PetscCall(ImmixTableAddColumn(t, "im", "imaginary part, units nu"));
+  if (kind == TABLE_HYDRO) {
+    PetscCall(ImmixTableAddColumn(t, "s0", "exact k = 0 value"));
+    PetscCall(ImmixTableAddColumn(t, "c2", "(re - s0)/k^2 (k > 0)"));
+    PetscCall(ImmixTableAddColumn(t, "ns_re", "Navier-Stokes eigenvalue, real part (X.7)"));
+    PetscCall(ImmixTableAddColumn(t, "ns_im", "Navier-Stokes eigenvalue, imaginary part"));
+    PetscCall(ImmixTableAddColumn(t, "ns_c2", "(ns_re - s0)/k^2 (k > 0)"));
+  }
+  for (PetscInt j = 0; j < nk; j++) {
+    if (kind == TABLE_HYDRO)
+      for (PetscInt h = 0; h < hm[j].n; h++) {
+        PetscCall(ImmixTableBeginRow(t));
+        PetscCall(ImmixAppSetStateValues(t, &mix));
+        PetscCall(ImmixTableSetInt(t, "N", N));
+        PetscCall(ImmixTableSetString(t, "sector", ImmixSpatialSectors[sec]));
+        PetscCall(ImmixTableSetReal(t, "k", k[j]));
+        PetscCall(ImmixTableSetString(t, "mode", hm[j].name[h]));
+        PetscCall(ImmixTableSetReal(t, "re", hm[j].re[h]));
+        PetscCall(ImmixTableSetReal(t, "im", hm[j].im[h]));
+        PetscCall(ImmixTableSetReal(t, "s0", hm[j].s0[h]));
+        if (k[j] > 0) PetscCall(ImmixTableSetReal(t, "c2", (hm[j].re[h] - hm[j].s0[h]) / (k[j] * k[j])));
+        if (hm[j].has_ns) {
+          PetscCall(ImmixTableSetReal(t, "ns_re", hm[j].ns_re[h]));
+          PetscCall(ImmixTableSetReal(t, "ns_im", hm[j].ns_im[h]));
+          if (k[j] > 0) PetscCall(ImmixTableSetReal(t, "ns_c2", (hm[j].ns_re[h] - hm[j].s0[h]) / (k[j] * k[j])));
+        }
+        PetscCall(ImmixTableEndRow(t));
+      }
+    else {
+      PetscInt         n;
+      const PetscReal *re, *im;
+      PetscCall(ImmixSpatialSolve(sp, k[j], &n, &re, &im));
+      for (PetscInt e = 0; e < n; e++) {
+        const char *name = "kinetic";
+        for (PetscInt h = 0; h < hm[j].n; h++)
+          if (re[e] == hm[j].re[h] && im[e] == hm[j].im[h]) name = hm[j].name[h];
+        PetscCall(ImmixTableBeginRow(t));
+        PetscCall(ImmixAppSetStateValues(t, &mix));
+        PetscCall(ImmixTableSetInt(t, "N", N));
+        PetscCall(ImmixTableSetString(t, "sector", ImmixSpatialSectors[sec]));
+        PetscCall(ImmixTableSetReal(t, "k", k[j]));
+        PetscCall(ImmixTableSetString(t, "mode", name));
+        PetscCall(ImmixTableSetReal(t, "re", re[e]));
+        PetscCall(ImmixTableSetReal(t, "im", im[e]));
+        PetscCall(ImmixTableEndRow(t));
+      }
+    }
+  }
+  PetscCall(ImmixTableWrite(t, out));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCommandSpatial(void)
+{
+  ImmixSpatial   sp = NULL;
+  ImmixTable     t  = NULL;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(SlepcInitialize(NULL, NULL, NULL, NULL));
+  ierr = ImmixSpatialCreate(PETSC_COMM_SELF, &sp);
+  if (!ierr) ierr = ImmixTableCreate(&t);
+  if (!ierr) ierr = Run(sp, t);
+  /* objects are destroyed on every path, also after an error in Run */
+  PetscCall(ImmixTableDestroy(&t));
+  PetscCall(ImmixSpatialDestroy(&sp));
+  PetscCall(SlepcFinalize());
+  PetscCall(ierr);
+  PetscFunctionReturn(0);
+}

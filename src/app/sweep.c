@@ -1,0 +1,75 @@
+/* One-parameter sweeps, linear or logarithmic. */
+#include "sweep.h"
+#include <immix/options.h>
+
+PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *s)
+{
+  PetscBool   set;
+  const char *names[] = {"mu", "x1", "alpha", "alpha11", "alpha22", "alpha12"};
+  PetscInt    which   = 0;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(s, sizeof(*s)));
+  s->min = 0.1;
+  s->max = 10;
+  s->n   = 50;
+  PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Parameter sweep", NULL);
+  PetscCall(PetscOptionsEList("-sweep", "Parameter to sweep", NULL, names, 6, names[0], &which, &s->active));
+  PetscCall(ImmixOptionsRealMacro("-sweep_min", "First value of the swept parameter", -PETSC_MAX_REAL, PETSC_FALSE, PETSC_MAX_REAL, &s->min, NULL));
+  PetscCall(ImmixOptionsRealMacro("-sweep_max", "Last value of the swept parameter", -PETSC_MAX_REAL, PETSC_FALSE, PETSC_MAX_REAL, &s->max, NULL));
+  PetscCall(ImmixOptionsIntMacro("-sweep_n", "Number of sweep points", 1, 10000000, &s->n, NULL));
+  PetscCall(PetscOptionsBool("-sweep_log", "Logarithmic spacing", NULL, s->log, &s->log, &set));
+  {
+    PetscInt wseries = 0;
+    PetscCall(PetscOptionsEList("-series", "Second parameter: repeat the sweep for each of -series_values", NULL, names, 6, names[0], &wseries, &s->series));
+    PetscCall(PetscStrncpy(s->series_param, names[wseries], sizeof(s->series_param)));
+  }
+  s->nseries = 64;
+  PetscCall(PetscOptionsRealArray("-series_values", "Comma-separated values of the -series parameter", NULL, s->series_values, &s->nseries, &set));
+  if (!set) s->nseries = 0;
+  PetscOptionsEnd();
+  PetscCheck(!s->series || s->nseries > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series needs -series_values v1,v2,...");
+  PetscCheck(s->series || !s->nseries, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series_values needs -series NAME");
+  PetscCall(PetscStrncpy(s->param, names[which], sizeof(s->param)));
+  if (s->log) PetscCheck(s->min > 0 && s->max > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -sweep_log needs -sweep_min > 0 and -sweep_max > 0 (got %g, %g)", (double)s->min, (double)s->max);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSweepGetSize(const ImmixSweep *s, PetscInt *n)
+{
+  PetscFunctionBegin;
+  *n = (s->active ? s->n : 1) * (s->series ? s->nseries : 1);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSweepGetPoint(const ImmixSweep *s, const ImmixMixture *base, PetscInt k, ImmixMixture *out)
+{
+  PetscReal t, v;
+
+  PetscFunctionBegin;
+  *out = *base;
+  if (s->series) {
+    PetscInt per = s->active ? s->n : 1;
+    PetscCall(ImmixMixtureSetParameter(out, s->series_param, s->series_values[k / per]));
+    k = k % per;
+  }
+  if (!s->active) PetscFunctionReturn(0);
+  t = s->n > 1 ? (PetscReal)k / (PetscReal)(s->n - 1) : 0.0;
+  v = s->log ? PetscExpReal(PetscLogReal(s->min) + t * (PetscLogReal(s->max) - PetscLogReal(s->min))) : s->min + t * (s->max - s->min);
+  if (k == s->n - 1) v = s->max; /* exact end point */
+  PetscCall(ImmixMixtureSetParameter(out, s->param, v));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSweepComment(const ImmixSweep *s, char buf[], size_t len)
+{
+  PetscFunctionBegin;
+  if (!s->active) PetscCall(PetscSNPrintf(buf, len, "single state point (no -sweep)"));
+  else PetscCall(PetscSNPrintf(buf, len, "sweep of %s from %.12g to %.12g, %" PetscInt_FMT " points, %s spacing", s->param, (double)s->min, (double)s->max, s->n, s->log ? "logarithmic" : "linear"));
+  if (s->series) {
+    size_t l;
+    PetscCall(PetscStrlen(buf, &l));
+    PetscCall(PetscSNPrintf(buf + l, len - l, "; repeated for %" PetscInt_FMT " values of %s", s->nseries, s->series_param));
+  }
+  PetscFunctionReturn(0);
+}

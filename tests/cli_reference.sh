@@ -1,0 +1,26 @@
+#!/bin/sh
+# Binary results unchanged: every deterministic paper table and a few hundred random
+# state points (tests/reference/points.txt) agree with the tables stored before the
+# N-species rewrite (tests/reference/generate.sh) in every column, to 1e-12 relative or
+# 1e-14 absolute.
+cd "$(dirname "$0")/.." || exit 1
+. tests/cli_lib.sh
+R=tests/reference
+check_ref() { # name command options...
+  n=$1; shift
+  $B "$@" 2> "$tmp/err" | grep -v '^#' > "$tmp/new.tsv"
+  res=$(awk -f $R/compare.awk "$R/$n.tsv" "$tmp/new.tsv")
+  case "$res" in *"ok "*) ok "$n: $(echo "$res" | tail -n 1) values agree ($*)";; *) bad "$n: $(echo "$res" | tr '\n' ';') ($*)";; esac
+}
+for f in options/paper/*.opts; do
+  n=$(basename "$f" .opts); c=$(sed -n '1s/^# command: *//p' "$f")
+  [ "$c" = dsmc ] && continue
+  check_ref "$n" "$c" -options_file "$f"
+done
+i=0
+grep -v '^#' $R/points.txt > "$tmp/points"
+while read -r c opts; do
+  i=$((i + 1))
+  check_ref "point$i" "$c" $opts
+done < "$tmp/points"
+finish cli_reference
