@@ -1,11 +1,12 @@
 #ifndef IMMIX_MIXTURE_H
 #define IMMIX_MIXTURE_H
 /*
-   Binary mixture of inelastic Maxwell particles (seed sect. 2).
+   Mixture of inelastic Maxwell particles (seed sect. 2), any number of species.
 
-   Species index 0 is species 1 of the paper (impurity / tracer), index 1 is species 2
-   (the gas).  Units: m2 = 1, n = 1, T = 1, nu = 1 (so p = 1); the collision rate of a
-   particle of species i with particles of species j is omega_ij = x_j nu (eq. 2.21).
+   Species index 0 is species 1 of the paper (impurity / tracer), index s-1 the last
+   species (for s = 2 the gas, species 2).  Units: m_s = 1, n = 1, T = 1, nu = 1 (so p = 1);
+   the collision rate of a particle of species i with particles of species j is
+   omega_ij = x_j nu (eq. 2.21).
 */
 #include <petscsys.h>
 #include <math.h>
@@ -13,20 +14,34 @@
 /* IEEE infinity: marks a quantity that diverges (PETSC_INFINITY is only a large finite number) */
 #define IMMIX_INF ((PetscReal)INFINITY)
 
+#define IMMIX_MAXD 8  /* largest dimension the moment engine handles */
+#define IMMIX_MAXS 16 /* largest number of species (MFIX-type polydisperse mixtures carry up to 15) */
+
+/*
+   A mixture of s >= 1 species.  Parameters: dimension d, masses m_i, mole fractions x_i
+   (sum 1), the symmetric matrix of restitution coefficients alpha_ij in [0, 1].
+   Mass unit: the last species, m_s = 1 (ImmixMixtureSetUp rescales the masses given), so
+   the binary mixture of the seed keeps m2 = 1.  Units of every output: n = T = m_s = nu = 1.
+
+   Binary parameters: for s = 2 the seed's (mu = m1/m2, x1) are the parameters and
+   m = (mu, 1), x = (x1, 1 - x1) follow from them; for s != 2, m[] and x[] are the
+   parameters and mu = m_1/m_s, x1 = x_1 are only reported.
+*/
 typedef struct {
   /* parameters */
   PetscInt  d;           /* spatial dimension, d >= 1                                  */
-  PetscReal mu;          /* mass ratio m1/m2 > 0                                       */
-  PetscReal x1;          /* mole fraction of species 1, in [0,1]                       */
-  PetscReal alpha[2][2]; /* restitution coefficients, alpha[0][1] = alpha[1][0] = alpha12 */
+  PetscInt  s;           /* number of species, 1 <= s <= IMMIX_MAXS                     */
+  PetscReal mu;          /* s = 2: mass ratio m1/m2 > 0 (parameter); else m_1/m_s       */
+  PetscReal x1;          /* s = 2: mole fraction of species 1 (parameter); else x_1     */
+  PetscReal m[IMMIX_MAXS];                /* masses (s != 2: parameters; rescaled to m_s = 1) */
+  PetscReal x[IMMIX_MAXS];                /* mole fractions (s != 2: parameters)        */
+  PetscReal alpha[IMMIX_MAXS][IMMIX_MAXS];/* restitution coefficients, symmetric        */
   PetscBool tracer;      /* use the x1 -> 0 closed forms where a module offers them    */
   /* derived by ImmixMixtureSetUp() */
-  PetscReal m[2];        /* masses in units of m2: m[0] = mu, m[1] = 1                 */
-  PetscReal x[2];        /* mole fractions x1, x2 = 1 - x1                             */
-  PetscReal mred[2][2];  /* mu_ij = m_i/(m_i+m_j)                                      */
-  PetscReal beta[2][2];  /* beta_ij = 2 mu_ji (1 + alpha_ij) - 1          (eq. 2.20)   */
-  PetscReal mbar;        /* reduced mass m1 m2/(m1+m2)                                 */
-  PetscReal rho;         /* mass density x1 m1 + x2 m2 (n = 1)                          */
+  PetscReal mred[IMMIX_MAXS][IMMIX_MAXS]; /* mu_ij = m_i/(m_i+m_j)                      */
+  PetscReal beta[IMMIX_MAXS][IMMIX_MAXS]; /* beta_ij = 2 mu_ji (1 + alpha_ij) - 1 (eq. 2.20) */
+  PetscReal mbar;        /* velocity unit mass: m_1 m_s/(m_1 + m_s) (the binary reduced mass; m/2 for s = 1) */
+  PetscReal rho;         /* mass density sum_i x_i m_i (n = 1)                          */
 } ImmixMixture;
 
 PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *);
@@ -37,6 +52,11 @@ PetscErrorCode ImmixMixtureSetValues(ImmixMixture *, PetscInt d, PetscReal mu, P
 /* momentum-transfer factor a = mu_ji (1 + alpha_ij) of the collision rule (eq. 2.4): the
    engine's parameter for collisions of species i with j (mu_ii = 1/2) */
 PetscReal      ImmixMomentumFactor(const ImmixMixture *, PetscInt i, PetscInt j);
+/* any s: masses (any positive unit; rescaled to m_s = 1), fractions (sum 1), the
+   upper triangle of alpha row by row (a11, a12, ..., a1s, a22, ..., ass) */
+PetscErrorCode ImmixMixtureSetSpecies(ImmixMixture *, PetscInt d, PetscInt s, const PetscReal m[], const PetscReal x[], const PetscReal alpha_upper[]);
+/* error (one line, naming the module) unless the mixture has exactly two species */
+PetscErrorCode ImmixMixtureCheckBinary(const ImmixMixture *, const char module[]);
 PetscErrorCode ImmixMixtureSwapSpecies(const ImmixMixture *, ImmixMixture *);
 PetscErrorCode ImmixMixtureSetParameter(ImmixMixture *, const char name[], PetscReal value);
 PetscErrorCode ImmixMixtureGetParameter(const ImmixMixture *, const char name[], PetscReal *value);

@@ -23,7 +23,7 @@
 */
 #include <petscsys.h>
 
-#define IMMIX_MAXD 8
+#include <immix/mixture.h> /* IMMIX_MAXD */
 
 /* one term coef * <V^b>_i <V^c>_j; the exponent vectors have d entries */
 typedef struct {

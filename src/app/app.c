@@ -84,7 +84,7 @@ PetscErrorCode ImmixOptionsCheckUnused(void)
 
 PetscErrorCode ImmixErrorHandler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
 {
-  if (n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_USER || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_FILE_OPEN) {
+  if (n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_USER || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_SUP) {
     PetscMPIInt rank = 0;
     if (p == PETSC_ERROR_INITIAL) {
       MPI_Comm_rank(comm, &rank);

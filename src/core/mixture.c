@@ -1,16 +1,19 @@
 /* Mixture parameters, their validation and derived quantities (seed sect. 2). */
 #include <immix/mixture.h>
 #include <immix/options.h>
+#include <errno.h>
+#include <stdlib.h>
 
 PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *mix)
 {
   PetscFunctionBegin;
   PetscCall(PetscMemzero(mix, sizeof(*mix)));
   mix->d  = 3;
+  mix->s  = 2;
   mix->mu = 1.0;
   mix->x1 = 0.5;
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) mix->alpha[i][j] = 0.9;
+  for (int i = 0; i < IMMIX_MAXS; i++)
+    for (int j = 0; j < IMMIX_MAXS; j++) mix->alpha[i][j] = 0.9;
   mix->tracer = PETSC_FALSE;
   PetscCall(ImmixMixtureSetUp(mix));
   PetscFunctionReturn(0);
@@ -30,22 +33,117 @@ PetscErrorCode ImmixMixtureSetValues(ImmixMixture *mix, PetscInt d, PetscReal mu
   PetscFunctionReturn(0);
 }
 
+/* the s (s+1)/2 entries a11, a12, ..., a1s, a22, ..., ass into the symmetric matrix */
+static void SetRestitutionUpper(ImmixMixture *mix, const PetscReal a[])
+{
+  PetscInt k = 0;
+  for (PetscInt i = 0; i < mix->s; i++)
+    for (PetscInt j = i; j < mix->s; j++, k++) mix->alpha[i][j] = mix->alpha[j][i] = a[k];
+}
+
+PetscErrorCode ImmixMixtureSetSpecies(ImmixMixture *mix, PetscInt d, PetscInt s, const PetscReal m[], const PetscReal x[], const PetscReal alpha_upper[])
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixMixtureSetDefaults(mix));
+  PetscCheck(s >= 1 && s <= IMMIX_MAXS, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "number of species s = %" PetscInt_FMT " must be in [1, %d]", s, IMMIX_MAXS);
+  mix->d = d;
+  mix->s = s;
+  for (PetscInt i = 0; i < s; i++) {
+    mix->m[i] = m[i];
+    mix->x[i] = x[i];
+  }
+  SetRestitutionUpper(mix, alpha_upper);
+  if (s == 2) { /* the binary parameters are (mu, x1): derive them from the masses given */
+    PetscCheck(m[0] > 0 && m[1] > 0 && PetscIsNormalReal(m[0] / m[1]), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "masses must be positive numbers, got m_1 = %g, m_2 = %g", (double)m[0], (double)m[1]);
+    PetscCheck(PetscAbsReal(x[0] + x[1] - 1) <= 1e-12, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "mole fractions must sum to 1, got %.15g", (double)(x[0] + x[1]));
+    mix->mu = m[0] / m[1];
+    mix->x1 = x[0];
+  }
+  PetscCall(ImmixMixtureSetUp(mix));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixMixtureCheckBinary(const ImmixMixture *mix, const char module[])
+{
+  PetscFunctionBegin;
+  PetscCheck(mix->s == 2, PETSC_COMM_SELF, PETSC_ERR_SUP, "%s supports binary mixtures only (this mixture has s = %" PetscInt_FMT " species)", module, mix->s);
+  PetscFunctionReturn(0);
+}
+
+/* a comma-separated list of exactly n reals, each in [lo, hi] (lo exclusive if lo_open);
+   parsed here for one-line errors, then registered with PETSc so that -help lists it */
+static PetscErrorCode OptionsRealList(PetscOptionItems *PetscOptionsObject, const char name[], const char text[], PetscInt n, PetscReal lo, PetscBool lo_open, PetscReal hi, PetscReal v[], PetscBool *set)
+{
+  char      raw[4096], *p, *end;
+  PetscInt  got = 0, nmax = IMMIX_MAXS * (IMMIX_MAXS + 1) / 2;
+  PetscReal buf[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
+
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsGetString(NULL, PetscOptionsObject->prefix, name, raw, sizeof(raw), set));
+  if (*set) {
+    for (p = raw; *p && got < nmax; got++) {
+      errno     = 0;
+      buf[got]  = strtod(p, &end);
+      PetscCheck(end != p && (*end == ',' || *end == 0) && errno == 0 && isfinite(buf[got]), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: '%s' is not a comma-separated list of numbers", name, raw);
+      PetscCheck((lo_open ? buf[got] > lo : buf[got] >= lo) && buf[got] <= hi, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: value %" PetscInt_FMT " = %g is outside the allowed range %s%g, %s]", name, got + 1, (double)buf[got], lo_open ? "(" : "[", (double)lo, hi >= PETSC_MAX_REAL ? "inf" : (hi == 1.0 ? "1" : "hi"));
+      p = *end ? end + 1 : end;
+    }
+    PetscCheck(got == n, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: %" PetscInt_FMT " values given, a mixture of %" PetscInt_FMT " species needs %" PetscInt_FMT, name, got, v == NULL ? 0 : n, n);
+    for (PetscInt k = 0; k < n; k++) v[k] = buf[k];
+  }
+  got = nmax;
+  PetscCall(PetscOptionsRealArray(name, text, NULL, buf, &got, NULL));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixMixtureSetFromOptions(ImmixMixture *mix)
 {
   PetscReal a = mix->alpha[0][1];
-  PetscBool set;
+  PetscBool set, setm, setx, seta;
+  PetscInt  s = mix->s;
 
   PetscFunctionBegin;
-  PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Binary inelastic Maxwell mixture (species 1 = impurity, 2 = gas)", NULL);
-  PetscCall(ImmixOptionsIntMacro("-d", "Spatial dimension", 1, 16, &mix->d, NULL));
-  PetscCall(ImmixOptionsRealMacro("-mu", "Mass ratio m1/m2", 0.0, PETSC_TRUE, PETSC_MAX_REAL, &mix->mu, NULL));
-  PetscCall(ImmixOptionsRealMacro("-x1", "Mole fraction of species 1", 0.0, PETSC_FALSE, 1.0, &mix->x1, NULL));
-  PetscCall(ImmixOptionsRealMacro("-alpha", "Common restitution coefficient (sets alpha11, alpha22, alpha12)", 0.0, PETSC_FALSE, 1.0, &a, &set));
-  if (set) mix->alpha[0][0] = mix->alpha[1][1] = mix->alpha[0][1] = mix->alpha[1][0] = a;
-  PetscCall(ImmixOptionsRealMacro("-alpha11", "Restitution coefficient 1-1", 0.0, PETSC_FALSE, 1.0, &mix->alpha[0][0], NULL));
-  PetscCall(ImmixOptionsRealMacro("-alpha22", "Restitution coefficient 2-2", 0.0, PETSC_FALSE, 1.0, &mix->alpha[1][1], NULL));
-  PetscCall(ImmixOptionsRealMacro("-alpha12", "Restitution coefficient 1-2", 0.0, PETSC_FALSE, 1.0, &mix->alpha[0][1], NULL));
-  mix->alpha[1][0] = mix->alpha[0][1];
+  PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Mixture of inelastic Maxwell particles (species 1 = impurity, s = last species = gas, m_s = 1)", NULL);
+  PetscCall(ImmixOptionsIntMacro("-d", "Spatial dimension", 1, IMMIX_MAXD, &mix->d, NULL));
+  PetscCall(ImmixOptionsIntMacro("-species", "Number of species s (binary options -mu -x1 -alpha11 -alpha22 -alpha12 need s = 2)", 1, IMMIX_MAXS, &s, NULL));
+  PetscCall(ImmixOptionsRealMacro("-alpha", "Common restitution coefficient (sets every alpha_ij)", 0.0, PETSC_FALSE, 1.0, &a, &set));
+  if (set)
+    for (int i = 0; i < IMMIX_MAXS; i++)
+      for (int j = 0; j < IMMIX_MAXS; j++) mix->alpha[i][j] = a;
+  if (s != mix->s) { /* a new number of species: equal masses and fractions unless given */
+    mix->s = s;
+    for (PetscInt i = 0; i < s; i++) {
+      mix->m[i] = 1.0;
+      mix->x[i] = 1.0 / s;
+    }
+    if (s == 2) { mix->mu = 1.0; mix->x1 = 0.5; }
+  }
+  {
+    PetscReal m[IMMIX_MAXS], x[IMMIX_MAXS], al[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
+    PetscCall(OptionsRealList(PetscOptionsObject, "-masses", "Masses m_1,...,m_s (any unit; rescaled to m_s = 1)", s, 0.0, PETSC_TRUE, PETSC_MAX_REAL, m, &setm));
+    PetscCall(OptionsRealList(PetscOptionsObject, "-x", "Mole fractions x_1,...,x_s (sum 1)", s, 0.0, PETSC_FALSE, 1.0, x, &setx));
+    PetscCall(OptionsRealList(PetscOptionsObject, "-restitution", "Restitution coefficients a11,a12,...,a1s,a22,...,ass in [0, 1]", s * (s + 1) / 2, 0.0, PETSC_FALSE, 1.0, al, &seta));
+    if (setm) {
+      for (PetscInt i = 0; i < s; i++) mix->m[i] = m[i];
+      if (s == 2) mix->mu = m[0] / m[1];
+    }
+    if (setx) {
+      PetscReal sum = 0;
+      for (PetscInt i = 0; i < s; i++) sum += x[i];
+      PetscCheck(PetscAbsReal(sum - 1) <= 1e-12, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -x: mole fractions must sum to 1, got %.15g", (double)sum);
+      for (PetscInt i = 0; i < s; i++) mix->x[i] = x[i];
+      if (s == 2) mix->x1 = x[0];
+    }
+    if (seta) SetRestitutionUpper(mix, al);
+  }
+  if (s == 2) {
+    PetscCall(ImmixOptionsRealMacro("-mu", "Mass ratio m1/m2 (binary)", 0.0, PETSC_TRUE, PETSC_MAX_REAL, &mix->mu, NULL));
+    PetscCall(ImmixOptionsRealMacro("-x1", "Mole fraction of species 1 (binary)", 0.0, PETSC_FALSE, 1.0, &mix->x1, NULL));
+    PetscCall(ImmixOptionsRealMacro("-alpha11", "Restitution coefficient 1-1 (binary)", 0.0, PETSC_FALSE, 1.0, &mix->alpha[0][0], NULL));
+    PetscCall(ImmixOptionsRealMacro("-alpha22", "Restitution coefficient 2-2 (binary)", 0.0, PETSC_FALSE, 1.0, &mix->alpha[1][1], NULL));
+    PetscCall(ImmixOptionsRealMacro("-alpha12", "Restitution coefficient 1-2 (binary)", 0.0, PETSC_FALSE, 1.0, &mix->alpha[0][1], NULL));
+    mix->alpha[1][0] = mix->alpha[0][1];
+  }
   PetscCall(PetscOptionsBool("-tracer", "Use the tracer-limit (x1 -> 0) closed forms", NULL, mix->tracer, &mix->tracer, NULL));
   PetscOptionsEnd();
   PetscCall(ImmixMixtureSetUp(mix));
@@ -54,22 +152,44 @@ PetscErrorCode ImmixMixtureSetFromOptions(ImmixMixture *mix)
 
 PetscErrorCode ImmixMixtureSetUp(ImmixMixture *mix)
 {
+  const PetscInt s = mix->s;
+  PetscReal      sum = 0, mref;
+
   PetscFunctionBegin;
-  PetscCheck(mix->d >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -d = %" PetscInt_FMT " must be a positive integer", mix->d);
-  PetscCheck(mix->mu > 0 && PetscIsNormalReal(mix->mu), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -mu = %g must be a positive number", (double)mix->mu);
-  PetscCheck(mix->x1 >= 0 && mix->x1 <= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -x1 = %g is outside the allowed range [0, 1]", (double)mix->x1);
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCheck(mix->alpha[i][j] >= 0 && mix->alpha[i][j] <= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -alpha%d%d = %g is outside the allowed range [0, 1]", PetscMin(i, j) + 1, PetscMax(i, j) + 1, (double)mix->alpha[i][j]);
-  mix->m[0] = mix->mu;
-  mix->m[1] = 1.0;
-  mix->x[0] = mix->x1;
-  mix->x[1] = 1.0 - mix->x1;
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) mix->mred[i][j] = mix->m[i] / (mix->m[i] + mix->m[j]);
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) mix->beta[i][j] = 2.0 * mix->mred[j][i] * (1.0 + mix->alpha[i][j]) - 1.0; /* eq. 2.20 */
-  mix->mbar = mix->m[0] * mix->m[1] / (mix->m[0] + mix->m[1]);
-  mix->rho  = mix->x[0] * mix->m[0] + mix->x[1] * mix->m[1];
+  PetscCheck(mix->d >= 1 && mix->d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dimension d = %" PetscInt_FMT " must be an integer in [1, %d]", mix->d, IMMIX_MAXD);
+  PetscCheck(s >= 1 && s <= IMMIX_MAXS, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "number of species s = %" PetscInt_FMT " must be in [1, %d]", s, IMMIX_MAXS);
+  if (s == 2) {
+    PetscCheck(mix->mu > 0 && PetscIsNormalReal(mix->mu), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "mass ratio mu = m1/m2 = %g must be a positive number", (double)mix->mu);
+    PetscCheck(mix->x1 >= 0 && mix->x1 <= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "mole fraction x1 = %g is outside [0, 1]", (double)mix->x1);
+    mix->m[0] = mix->mu;
+    mix->m[1] = 1.0;
+    mix->x[0] = mix->x1;
+    mix->x[1] = 1.0 - mix->x1;
+  }
+  for (PetscInt i = 0; i < s; i++) {
+    PetscCheck(mix->m[i] > 0 && PetscIsNormalReal(mix->m[i]), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "mass m_%" PetscInt_FMT " = %g must be a positive number", i + 1, (double)mix->m[i]);
+    PetscCheck(mix->x[i] >= 0 && mix->x[i] <= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "mole fraction x_%" PetscInt_FMT " = %g is outside [0, 1]", i + 1, (double)mix->x[i]);
+    sum += mix->x[i];
+  }
+  PetscCheck(PetscAbsReal(sum - 1) <= 1e-12, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "mole fractions must sum to 1, got %.15g", (double)sum);
+  for (PetscInt i = 0; i < s; i++)
+    for (PetscInt j = 0; j < s; j++) {
+      PetscCheck(mix->alpha[i][j] == mix->alpha[j][i], PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "restitution coefficients must be symmetric: alpha_%" PetscInt_FMT "%" PetscInt_FMT " = %g, alpha_%" PetscInt_FMT "%" PetscInt_FMT " = %g", i + 1, j + 1, (double)mix->alpha[i][j], j + 1, i + 1, (double)mix->alpha[j][i]);
+      PetscCheck(mix->alpha[i][j] >= 0 && mix->alpha[i][j] <= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "restitution coefficient alpha_%" PetscInt_FMT "%" PetscInt_FMT " = %g is outside [0, 1]", PetscMin(i, j) + 1, PetscMax(i, j) + 1, (double)mix->alpha[i][j]);
+    }
+  mref = mix->m[s - 1]; /* mass unit: the last species */
+  for (PetscInt i = 0; i < s; i++) mix->m[i] /= mref;
+  if (s != 2) {
+    mix->mu = mix->m[0];
+    mix->x1 = mix->x[0];
+  }
+  for (PetscInt i = 0; i < s; i++)
+    for (PetscInt j = 0; j < s; j++) mix->mred[i][j] = mix->m[i] / (mix->m[i] + mix->m[j]);
+  for (PetscInt i = 0; i < s; i++)
+    for (PetscInt j = 0; j < s; j++) mix->beta[i][j] = 2.0 * mix->mred[j][i] * (1.0 + mix->alpha[i][j]) - 1.0; /* eq. 2.20 */
+  mix->mbar = mix->m[0] * mix->m[s - 1] / (mix->m[0] + mix->m[s - 1]);
+  mix->rho  = 0;
+  for (PetscInt i = 0; i < s; i++) mix->rho += mix->x[i] * mix->m[i];
   PetscFunctionReturn(0);
 }
 
@@ -84,6 +204,7 @@ PetscReal ImmixMomentumFactor(const ImmixMixture *mix, PetscInt i, PetscInt j)
 PetscErrorCode ImmixMixtureSwapSpecies(const ImmixMixture *in, ImmixMixture *out)
 {
   PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(in, "swapping species 1 and 2"));
   *out             = *in;
   out->mu          = 1.0 / in->mu;
   out->x1          = 1.0 - in->x1;
@@ -137,6 +258,17 @@ PetscErrorCode ImmixMixtureGetParameter(const ImmixMixture *mix, const char name
 PetscErrorCode ImmixMixtureView(const ImmixMixture *mix, FILE *fp, const char prefix[])
 {
   PetscFunctionBegin;
+  if (mix->s != 2) {
+    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%sd = %" PetscInt_FMT ", s = %" PetscInt_FMT " species, masses (m_s = 1)", prefix, mix->d, mix->s));
+    for (PetscInt i = 0; i < mix->s; i++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%s%.12g", i ? "," : " ", (double)mix->m[i]));
+    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, ", x"));
+    for (PetscInt i = 0; i < mix->s; i++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%s%.12g", i ? "," : " ", (double)mix->x[i]));
+    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, ", alpha_ij (upper triangle)"));
+    for (PetscInt i = 0, k = 0; i < mix->s; i++)
+      for (PetscInt j = i; j < mix->s; j++, k++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%s%.12g", k ? "," : " ", (double)mix->alpha[i][j]));
+    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "\n"));
+    PetscFunctionReturn(0);
+  }
   PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%sd = %" PetscInt_FMT ", mu = m1/m2 = %.12g, x1 = %.12g, alpha11 = %.12g, alpha22 = %.12g, alpha12 = %.12g%s\n", prefix, mix->d, (double)mix->mu, (double)mix->x1, (double)mix->alpha[0][0], (double)mix->alpha[1][1], (double)mix->alpha[0][1], mix->tracer ? ", tracer limit (x1 -> 0)" : ""));
   PetscFunctionReturn(0);
 }

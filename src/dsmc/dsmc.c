@@ -553,6 +553,7 @@ PetscErrorCode ImmixDSMCCreate(const ImmixMixture *mix, const ImmixDSMCParams *p
   ImmixDSMC s;
 
   PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the DSMC"));
   PetscCall(Allocate(&s, mix, par, replica));
   /* Maxwellian start at equal temperatures, zero total momentum, v0_u = 1 */
   for (PetscInt i = 0; i < s->N; i++) {
@@ -628,6 +629,7 @@ PetscErrorCode ImmixDSMCLoad(const ImmixMixture *mix, const ImmixDSMCParams *par
   size_t    ring;
 
   PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the DSMC"));
   RD(magic, 32);
   PetscCheck(!strncmp(magic, DSMC_MAGIC, 32), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "dsmc: not a DSMC checkpoint (or another version)");
   RD(ints, 8);

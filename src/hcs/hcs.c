@@ -151,6 +151,7 @@ static void TracerPhase(const ImmixMixture *mix, ImmixHCS *h)
 PetscErrorCode ImmixHCSCompute(const ImmixMixture *mix, ImmixHCS *h)
 {
   PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the binary HCS solver"));
   PetscCall(PetscMemzero(h, sizeof(*h)));
   PetscCall(SolveSecondDegree(mix, h));
   PetscCall(SolveFourthDegree(mix, h));
@@ -172,6 +173,7 @@ PetscErrorCode ImmixHCSTracer(const ImmixMixture *mix, ImmixHCS *h)
   PetscReal nu11, nu22, om11, om22;
 
   PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the tracer-limit closed forms"));
   PetscCall(PetscMemzero(h, sizeof(*h)));
   TracerPhase(mix, h);
   h->lambda = h->ordered ? h->lambda0[0] : h->lambda0[1];

@@ -52,6 +52,7 @@ PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, Imm
   PetscInt         d = mix->d;
 
   PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the moment hierarchy (spectrum, spatial modes)"));
   PetscCheck(nmax >= 1 && nmax <= IMMIX_HIERARCHY_MAXN, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "HCS hierarchy: isotropic index n = %" PetscInt_FMT " outside [1, %d] (degree 2n < 16)", nmax, IMMIX_HIERARCHY_MAXN);
   PetscCall(PetscMemzero(H, sizeof(*H)));
   H->nmax = nmax;

@@ -65,6 +65,7 @@ PetscErrorCode ImmixTransportAssemble(const ImmixMixture *mix, ImmixCumulant cum
   PetscReal lam, dlam, rho = mix->rho, d = (PetscReal)mix->d, p1, p1x1;
 
   PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the binary transport systems"));
   PetscCheck(mix->x1 > 0 && mix->x1 < 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "the finite-concentration transport systems need 0 < x1 < 1 (got x1 = %g); use -tracer for the x1 -> 0 closed forms", (double)mix->x1);
   PetscCall(PetscMemzero(s, sizeof(*s)));
   s->cumulant = cum;

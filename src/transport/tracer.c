@@ -33,6 +33,7 @@ PetscErrorCode ImmixTransportTracer(const ImmixMixture *mix, PetscReal crit_tol,
   PetscBool critical;
 
   PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the tracer-limit transport closed forms"));
   PetscCall(PetscMemzero(t, sizeof(*t)));
   PetscCall(ImmixHCSTracer(mix, &h));
   l1       = h.lambda0[0];
