@@ -32,8 +32,8 @@ static double PhaseFunction(double lnmu, void *ctx)
   m.mu = exp(lnmu);
   m.x1 = 0;
   PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetUp(&m));
-  PetscCallAbort(PETSC_COMM_SELF, ImmixCollisionMomentIsotropic(m.d, m.mred[1][0] * (1 + m.alpha[0][1]), 1, C12));
-  PetscCallAbort(PETSC_COMM_SELF, ImmixCollisionMomentIsotropic(m.d, 0.5 * (1 + m.alpha[1][1]), 1, C22));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixCollisionMomentIsotropic(m.ctx, m.d, m.mred[1][0] * (1 + m.alpha[0][1]), 1, C12));
+  PetscCallAbort(PETSC_COMM_SELF, ImmixCollisionMomentIsotropic(m.ctx, m.d, 0.5 * (1 + m.alpha[1][1]), 1, C22));
   return C12[1] - (C22[1] + C22[0]);
 }
 

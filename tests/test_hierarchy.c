@@ -77,7 +77,7 @@ static PetscErrorCode FixedPoint(const ImmixMixture *m, PetscInt nmax, const cha
       double r = -n * H.lambda * H.M[i][n], scale = fabs(n * H.lambda * H.M[i][n]);
       for (int j = 0; j < 2; j++) {
         PetscReal C[IMMIX_HIERARCHY_MAXN + 1];
-        PetscCall(ImmixCollisionMomentIsotropic(m->d, ImmixMomentumFactor(m, i, j), n, C));
+        PetscCall(ImmixCollisionMomentIsotropic(m->ctx, m->d, ImmixMomentumFactor(m, i, j), n, C));
         for (PetscInt k = 0; k <= n; k++) {
           r += C[k] * H.M[i][k] * H.M[j][n - k];
           scale += fabs(C[k] * H.M[i][k] * H.M[j][n - k]);

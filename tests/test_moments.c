@@ -84,8 +84,8 @@ static PetscErrorCode CheckClosedForms(int d, double mi, double mj, double alpha
   char      name[128];
 
   PetscFunctionBegin;
-  PetscCall(ImmixCollisionMomentIsotropic(d, a, 1, C1));
-  PetscCall(ImmixCollisionMomentIsotropic(d, a, 2, C2));
+  PetscCall(ImmixCollisionMomentIsotropic(NULL, d, a, 1, C1));
+  PetscCall(ImmixCollisionMomentIsotropic(NULL, d, a, 2, C2));
   {
     /* engine: int m_i V^2 J = m_i omega n_i (C1[1] <V^2>_i + C1[0] <V^2>_j), <V^2>_k = d T_k/m_k */
     double engine = mi * omega * ni * (C1[1] * d * Ti / mi + C1[0] * d * Tj / mj);
@@ -157,8 +157,8 @@ int main(int argc, char **argv)
   {
     PetscReal iso_i[3] = {1, 3.0 * 0.8, 15.0 * 0.64 * 1.2}, iso_j[3] = {1, 3.0 * 1.1, 15.0 * 1.21 * 0.9};
     PetscReal P[3], Q[3], C[3];
-    PetscCall(ImmixCollisionMomentLinear(3, 0.85, 0, 2, iso_i, iso_j, P, Q));
-    PetscCall(ImmixCollisionMomentIsotropic(3, 0.85, 2, C));
+    PetscCall(ImmixCollisionMomentLinear(NULL, 3, 0.85, 0, 2, iso_i, iso_j, P, Q));
+    PetscCall(ImmixCollisionMomentIsotropic(NULL, 3, 0.85, 2, C));
     /* bilinear: d/deps of sum_k C[k] (iso_i + eps di)[k] (iso_j)[2-k] with di = delta_k */
     CheckClose("linear ell=0: P[2] = C[2]", P[2], C[2], 1e-13, 1e-15);
     CheckClose("linear ell=0: P[1] = C[1] <V^2>_j", P[1], C[1] * iso_j[1], 1e-13, 1e-15);

@@ -9,6 +9,7 @@
    omega_ij = x_j nu (eq. 2.21).
 */
 #include <petscsys.h>
+#include <immix/context.h>
 #include <math.h>
 
 /* IEEE infinity: marks a quantity that diverges (PETSC_INFINITY is only a large finite number) */
@@ -37,6 +38,7 @@ typedef struct {
   PetscReal x[IMMIX_MAXS];                /* mole fractions (s != 2: parameters)        */
   PetscReal alpha[IMMIX_MAXS][IMMIX_MAXS];/* restitution coefficients, symmetric        */
   PetscBool tracer;      /* use the x1 -> 0 closed forms where a module offers them    */
+  ImmixContext ctx;      /* caches (borrowed, may be NULL): ImmixMixtureSetContext      */
   /* derived by ImmixMixtureSetUp() */
   PetscReal mred[IMMIX_MAXS][IMMIX_MAXS]; /* mu_ij = m_i/(m_i+m_j)                      */
   PetscReal beta[IMMIX_MAXS][IMMIX_MAXS]; /* beta_ij = 2 mu_ji (1 + alpha_ij) - 1 (eq. 2.20) */
@@ -47,6 +49,8 @@ typedef struct {
 PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *);
 PetscErrorCode ImmixMixtureSetFromOptions(ImmixMixture *);
 PetscErrorCode ImmixMixtureSetUp(ImmixMixture *);
+/* the context whose caches the computations on this mixture use (not owned) */
+PetscErrorCode ImmixMixtureSetContext(ImmixMixture *, ImmixContext);
 /* defaults, then the given parameters (alpha12 = alpha21), then ImmixMixtureSetUp() */
 PetscErrorCode ImmixMixtureSetValues(ImmixMixture *, PetscInt d, PetscReal mu, PetscReal x1, PetscReal alpha11, PetscReal alpha22, PetscReal alpha12);
 /* momentum-transfer factor a = mu_ji (1 + alpha_ij) of the collision rule (eq. 2.4): the

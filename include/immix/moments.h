@@ -18,10 +18,11 @@
 
    Everything is exact: no truncation and no quadrature.  Each moment is a polynomial in
    a: the isotropic and linearised coefficients are expanded once per (d, n) and
-   (d, ell, n), cached until PetscFinalize(), and evaluated for each a (a sweep costs no
-   re-expansion).
+   (d, ell, n), cached in the ImmixContext given (immix/context.h; NULL: no cache), and
+   evaluated for each a (a sweep costs no re-expansion).
 */
 #include <petscsys.h>
+#include <immix/context.h>
 
 #include <immix/mixture.h> /* IMMIX_MAXD */
 
@@ -44,7 +45,7 @@ PetscErrorCode ImmixIsotropicWeight(PetscInt d, const PetscInt e[], PetscReal *w
 PetscErrorCode ImmixCollisionMomentMonomial(PetscInt d, PetscReal a, const PetscInt e[], ImmixBilinear *B);
 
 /* Isotropic f_i, f_j: int dv V^(2n) J_ij = omega_ij n_i sum_{k=0}^{n} C[k] <V^(2k)>_i <V^(2(n-k))>_j */
-PetscErrorCode ImmixCollisionMomentIsotropic(PetscInt d, PetscReal a, PetscInt n, PetscReal C[]);
+PetscErrorCode ImmixCollisionMomentIsotropic(ImmixContext ctx, PetscInt d, PetscReal a, PetscInt n, PetscReal C[]);
 
 /* Rotational sector ell: the harmonic polynomial Y_ell(V) = 1, V_1, V_1 V_2, and
    Re (V_1 + i V_2)^ell for ell >= 3 (harmonic in any d >= 2). */
@@ -58,6 +59,6 @@ PetscErrorCode ImmixHarmonic(PetscInt d, PetscInt ell, PetscInt *nmono, PetscRea
         = omega_ij n_i sum_{k=0}^{n} ( P[k] <Y_ell V^(2k)>^(1)_i + Q[k] <Y_ell V^(2k)>^(1)_j ),
    with <psi>^(1)_i = (1/n_i) int psi df_i.  For i = j (same species, a = (1+alpha_ii)/2)
    the caller adds P and Q. */
-PetscErrorCode ImmixCollisionMomentLinear(PetscInt d, PetscReal a, PetscInt ell, PetscInt n, const PetscReal iso_i[], const PetscReal iso_j[], PetscReal P[], PetscReal Q[]);
+PetscErrorCode ImmixCollisionMomentLinear(ImmixContext ctx, PetscInt d, PetscReal a, PetscInt ell, PetscInt n, const PetscReal iso_i[], const PetscReal iso_j[], PetscReal P[], PetscReal Q[]);
 
 #endif

@@ -3,6 +3,20 @@
 #include <immix/options.h>
 #include <string.h>
 
+static ImmixContext app_ctx = NULL;
+
+ImmixContext ImmixAppContext(void)
+{
+  return app_ctx;
+}
+
+PetscErrorCode ImmixAppSetContext(ImmixContext ctx)
+{
+  PetscFunctionBegin;
+  app_ctx = ctx;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len)
 {
   PetscFunctionBegin;

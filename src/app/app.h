@@ -14,6 +14,10 @@ PetscErrorCode ImmixCommandDSMC(void);
 PetscErrorCode ImmixCommandSpectrum(void);
 PetscErrorCode ImmixCommandSpatial(void);
 
+/* the program's ImmixContext (moment caches), created in main() before the command runs
+   and destroyed after it: the one piece of state of the program, never of the library */
+ImmixContext   ImmixAppContext(void);
+PetscErrorCode ImmixAppSetContext(ImmixContext);
 /* shared by the commands: -o FILE */
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
 /* the state columns every table starts with: mu x1 alpha11 alpha22 alpha12 d */

@@ -188,6 +188,7 @@ PetscErrorCode ImmixCommandDSMC(void)
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   PetscCall(ImmixMixtureSetDefaults(&base));
+  PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   base.x1 = 1e-3;
   PetscCall(ImmixMixtureSetUp(&base));
   PetscCall(ImmixMixtureSetFromOptions(&base));

@@ -127,6 +127,7 @@ PetscErrorCode ImmixCommandHCS(void)
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
+  PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(HCSOptionsSetFromOptions(&o));

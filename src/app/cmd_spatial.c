@@ -33,6 +33,7 @@ static PetscErrorCode Run(ImmixSpatial sp, ImmixTable t)
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&mix));
+  PetscCall(ImmixMixtureSetContext(&mix, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&mix));
   PetscCall(ImmixSpatialSetFromOptions(sp));
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "immix spatial: wave-number sweep and output", NULL);

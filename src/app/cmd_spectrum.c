@@ -184,6 +184,7 @@ static PetscErrorCode Run(ImmixSpectrum sp, ImmixTable t)
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
+  PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(ImmixSpectrumSetFromOptions(sp));

@@ -186,6 +186,7 @@ PetscErrorCode ImmixCommandTransport(void)
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
+  PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(TransportOptionsSetFromOptions(&o));

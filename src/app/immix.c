@@ -49,7 +49,14 @@ int main(int argc, char **argv)
   argv++;
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
   PetscCall(PetscPushErrorHandler(ImmixErrorHandler, NULL));
-  ierr = cmd->run();
+  {
+    ImmixContext ctx;
+    PetscCall(ImmixContextCreate(PETSC_COMM_WORLD, &ctx));
+    PetscCall(ImmixAppSetContext(ctx));
+    ierr = cmd->run();
+    PetscCall(ImmixAppSetContext(NULL));
+    PetscCall(ImmixContextDestroy(&ctx));
+  }
   PetscCall(PetscPopErrorHandler());
   if (ierr) {
     PetscFinalize();

@@ -244,41 +244,86 @@ typedef struct {
   PetscReal *tab;             /* isotropic: C[k][p]; linear: P[k][l][p] then Q[k][l][p] */
 } PolyTable;
 
-static PolyTable *tables  = NULL;
-static PetscInt   ntables = 0, maxtables = 0;
+/* the engine's cache, kept in an ImmixContext (slot IMMIX_CACHE_MOMENTS) */
+typedef struct {
+  PolyTable *tables;
+  PetscInt   ntables, maxtables;
+} PolyCache;
 
-static PetscErrorCode DestroyTables(void)
+static PetscErrorCode PolyCacheDestroy(void *p)
 {
+  PolyCache *cache = (PolyCache *)p;
+
   PetscFunctionBegin;
-  for (PetscInt t = 0; t < ntables; t++) PetscCall(PetscFree(tables[t].tab));
-  PetscCall(PetscFree(tables));
-  ntables = maxtables = 0;
+  for (PetscInt t = 0; t < cache->ntables; t++) PetscCall(PetscFree(cache->tables[t].tab));
+  PetscCall(PetscFree(cache->tables));
+  PetscCall(PetscFree(cache));
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode FindTable(PetscInt kind, PetscInt d, PetscInt ell, PetscInt n, PolyTable **found)
+static PetscErrorCode PolyCacheView(void *p, PetscViewer v)
 {
+  PolyCache *cache = (PolyCache *)p;
+  size_t     bytes = 0;
+
+  PetscFunctionBegin;
+  for (PetscInt t = 0; t < cache->ntables; t++) {
+    const PolyTable *T  = &cache->tables[t];
+    const PetscInt   np = T->n + 1;
+    bytes += sizeof(PetscReal) * MAXPOW * (T->kind ? 2 * np * np : np);
+  }
+  PetscCall(PetscViewerASCIIPrintf(v, "collisional moment engine: %" PetscInt_FMT " polynomial tables, %.3g kB\n", cache->ntables, bytes / 1024.0));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode FindTable(ImmixContext ctx, PetscInt kind, PetscInt d, PetscInt ell, PetscInt n, PolyTable **found)
+{
+  PolyCache *cache;
+
   PetscFunctionBegin;
   *found = NULL;
-  for (PetscInt t = 0; t < ntables; t++)
-    if (tables[t].kind == kind && tables[t].d == d && tables[t].ell == ell && tables[t].n == n) *found = &tables[t];
+  PetscCall(ImmixContextGetCache(ctx, IMMIX_CACHE_MOMENTS, (void **)&cache));
+  if (!cache) PetscFunctionReturn(0);
+  for (PetscInt t = 0; t < cache->ntables; t++)
+    if (cache->tables[t].kind == kind && cache->tables[t].d == d && cache->tables[t].ell == ell && cache->tables[t].n == n) *found = &cache->tables[t];
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode AddTable(PetscInt kind, PetscInt d, PetscInt ell, PetscInt n, PetscReal *tab, PolyTable **added)
+/* stores tab in the context's cache (which owns it from then on); without a context the
+   table is returned in *scratch and the caller frees it with ReleaseTable */
+static PetscErrorCode AddTable(ImmixContext ctx, PetscInt kind, PetscInt d, PetscInt ell, PetscInt n, PetscReal *tab, PolyTable *scratch, PolyTable **added)
+{
+  PolyCache *cache;
+  PolyTable *T;
+
+  PetscFunctionBegin;
+  if (!ctx) {
+    T = scratch;
+  } else {
+    PetscCall(ImmixContextGetCache(ctx, IMMIX_CACHE_MOMENTS, (void **)&cache));
+    if (!cache) {
+      PetscCall(PetscNew(&cache));
+      PetscCall(ImmixContextSetCache(ctx, IMMIX_CACHE_MOMENTS, cache, PolyCacheDestroy, PolyCacheView));
+    }
+    if (cache->ntables == cache->maxtables) {
+      cache->maxtables = PetscMax(16, 2 * cache->maxtables);
+      PetscCall(PetscRealloc(sizeof(PolyTable) * cache->maxtables, &cache->tables));
+    }
+    T = &cache->tables[cache->ntables++];
+  }
+  T->kind = kind;
+  T->d    = d;
+  T->ell  = ell;
+  T->n    = n;
+  T->tab  = tab;
+  *added  = T;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode ReleaseTable(ImmixContext ctx, PolyTable *T)
 {
   PetscFunctionBegin;
-  if (!maxtables) PetscCall(PetscRegisterFinalize(DestroyTables));
-  if (ntables == maxtables) {
-    maxtables = PetscMax(16, 2 * maxtables);
-    PetscCall(PetscRealloc(sizeof(PolyTable) * maxtables, &tables));
-  }
-  tables[ntables].kind = kind;
-  tables[ntables].d    = d;
-  tables[ntables].ell  = ell;
-  tables[ntables].n    = n;
-  tables[ntables].tab  = tab;
-  *added               = &tables[ntables++];
+  if (!ctx) PetscCall(PetscFree(T->tab));
   PetscFunctionReturn(0);
 }
 
@@ -289,14 +334,14 @@ static PetscReal Horner(const PetscReal c[], PetscReal a)
   return v;
 }
 
-static PetscErrorCode IsotropicTable(PetscInt d, PetscInt n, PolyTable **T)
+static PetscErrorCode IsotropicTable(ImmixContext ctx, PetscInt d, PetscInt n, PolyTable *scratch, PolyTable **T)
 {
   PetscInt      e[IMMIX_MAXD] = {0}, *apow;
   PetscReal     we, *tab;
   ImmixBilinear B;
 
   PetscFunctionBegin;
-  PetscCall(FindTable(0, d, 0, n, T));
+  PetscCall(FindTable(ctx, 0, d, 0, n, T));
   if (*T) PetscFunctionReturn(0);
   e[0] = 2 * n;
   PetscCall(ImmixIsotropicWeight(d, e, &we));
@@ -312,17 +357,18 @@ static PetscErrorCode IsotropicTable(PetscInt d, PetscInt n, PolyTable **T)
   }
   PetscCall(PetscFree(apow));
   PetscCall(ImmixBilinearDestroy(&B));
-  PetscCall(AddTable(0, d, 0, n, tab, T));
+  PetscCall(AddTable(ctx, 0, d, 0, n, tab, scratch, T));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixCollisionMomentIsotropic(PetscInt d, PetscReal a, PetscInt n, PetscReal C[])
+PetscErrorCode ImmixCollisionMomentIsotropic(ImmixContext ctx, PetscInt d, PetscReal a, PetscInt n, PetscReal C[])
 {
-  PolyTable *T;
+  PolyTable *T, scratch;
 
   PetscFunctionBegin;
-  PetscCall(IsotropicTable(d, n, &T));
+  PetscCall(IsotropicTable(ctx, d, n, &scratch, &T));
   for (PetscInt k = 0; k <= n; k++) C[k] = Horner(&T->tab[k * MAXPOW], a);
+  PetscCall(ReleaseTable(ctx, T));
   PetscFunctionReturn(0);
 }
 
@@ -370,14 +416,14 @@ static PetscErrorCode PerturbationWeight(PetscInt d, PetscInt ny, const PetscRea
 
 /* tab[(k (n+1) + l) MAXPOW + p]: coefficient of a^p iso_j[l] in P[k]; the same block
    after (n+1)^2 MAXPOW entries: of a^p iso_i[l] in Q[k] */
-static PetscErrorCode LinearTable(PetscInt d, PetscInt ell, PetscInt n, PolyTable **T)
+static PetscErrorCode LinearTable(ImmixContext ctx, PetscInt d, PetscInt ell, PetscInt n, PolyTable *scratch, PolyTable **T)
 {
   PetscInt   ny, ye[16 * IMMIX_MAXD], t[IMMIX_MAXD] = {0}, hi[IMMIX_MAXD], e[IMMIX_MAXD], s[IMMIX_MAXD];
   PetscReal  yc[16], norm = 0, *tab, *Ptab, *Qtab;
   const PetscInt np = n + 1;
 
   PetscFunctionBegin;
-  PetscCall(FindTable(1, d, ell, n, T));
+  PetscCall(FindTable(ctx, 1, d, ell, n, T));
   if (*T) PetscFunctionReturn(0);
   PetscCall(ImmixHarmonic(d, ell, &ny, yc, ye));
   for (PetscInt u = 0; u < ny; u++) /* norm = avg_sigma Y^2 */
@@ -434,17 +480,17 @@ static PetscErrorCode LinearTable(PetscInt d, PetscInt ell, PetscInt n, PolyTabl
       PetscCall(ImmixBilinearDestroy(&B));
     }
   } while (NextBounded(d, hi, t));
-  PetscCall(AddTable(1, d, ell, n, tab, T));
+  PetscCall(AddTable(ctx, 1, d, ell, n, tab, scratch, T));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixCollisionMomentLinear(PetscInt d, PetscReal a, PetscInt ell, PetscInt n, const PetscReal iso_i[], const PetscReal iso_j[], PetscReal P[], PetscReal Q[])
+PetscErrorCode ImmixCollisionMomentLinear(ImmixContext ctx, PetscInt d, PetscReal a, PetscInt ell, PetscInt n, const PetscReal iso_i[], const PetscReal iso_j[], PetscReal P[], PetscReal Q[])
 {
-  PolyTable     *T;
+  PolyTable     *T, scratch;
   const PetscInt np = n + 1;
 
   PetscFunctionBegin;
-  PetscCall(LinearTable(d, ell, n, &T));
+  PetscCall(LinearTable(ctx, d, ell, n, &scratch, &T));
   for (PetscInt k = 0; k <= n; k++) {
     P[k] = Q[k] = 0;
     for (PetscInt l = 0; l <= n; l++) {
@@ -452,5 +498,6 @@ PetscErrorCode ImmixCollisionMomentLinear(PetscInt d, PetscReal a, PetscInt ell,
       Q[k] += Horner(&T->tab[np * np * MAXPOW + (k * np + l) * MAXPOW], a) * iso_i[l];
     }
   }
+  PetscCall(ReleaseTable(ctx, T));
   PetscFunctionReturn(0);
 }

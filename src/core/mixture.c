@@ -7,7 +7,7 @@
 PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *mix)
 {
   PetscFunctionBegin;
-  PetscCall(PetscMemzero(mix, sizeof(*mix)));
+  PetscCall(PetscMemzero(mix, sizeof(*mix))); /* no context: ImmixMixtureSetContext afterwards */
   mix->d  = 3;
   mix->s  = 2;
   mix->mu = 1.0;
@@ -60,6 +60,13 @@ PetscErrorCode ImmixMixtureSetSpecies(ImmixMixture *mix, PetscInt d, PetscInt s,
     mix->x1 = x[0];
   }
   PetscCall(ImmixMixtureSetUp(mix));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixMixtureSetContext(ImmixMixture *mix, ImmixContext ctx)
+{
+  PetscFunctionBegin;
+  mix->ctx = ctx;
   PetscFunctionReturn(0);
 }
 

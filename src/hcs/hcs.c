@@ -41,7 +41,7 @@ static PetscErrorCode SecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2]
 
   PetscFunctionBegin;
   for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
+    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
   for (int i = 0; i < 2; i++) {
     Q[i][i] = mix->x[i] * C[i][i][0];
     for (int j = 0; j < 2; j++) Q[i][i] += mix->x[j] * C[i][j][1];
@@ -111,7 +111,7 @@ static PetscErrorCode SolveFourthDegree(const ImmixMixture *mix, ImmixHCS *h)
 
   PetscFunctionBegin;
   for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, ImmixMomentumFactor(mix, i, j), 2, C[i][j]));
+    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), 2, C[i][j]));
   for (int i = 0; i < 2; i++) {
     h->L[i][i] = -2 * h->lambda + mix->x[i] * C[i][i][0];
     h->D[i]    = 0;

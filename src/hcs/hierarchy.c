@@ -59,7 +59,7 @@ PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, Imm
   for (int i = 0; i < 2; i++) H->M[i][0] = x[i];
   /* n = 1: d M_1/d tau = K M_1 (unscaled, eq. 2.18), M_1 = dominant eigenvector */
   for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
+    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
   {
     PetscReal K[2][2];
     for (int i = 0; i < 2; i++) {
@@ -82,7 +82,7 @@ PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, Imm
   for (PetscInt n = 2; n <= nmax; n++) {
     PetscReal im, ev[2];
     for (int i = 0; i < 2; i++)
-      for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(d, ImmixMomentumFactor(mix, i, j), n, C[i][j]));
+      for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, d, ImmixMomentumFactor(mix, i, j), n, C[i][j]));
     for (int i = 0; i < 2; i++) {
       H->L[n][i][i] = x[i] * C[i][i][0] - n * H->lambda;
       for (int j = 0; j < 2; j++) H->L[n][i][i] += x[j] * C[i][j][n];

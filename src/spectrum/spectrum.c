@@ -76,7 +76,7 @@ static PetscErrorCode LinearRow(const ImmixMixture *mix, const PetscReal Mi[2][I
   for (PetscInt j = 0; j < 2; j++) {
     /* iso arrays are the total-normalised HCS moments: iso[0] = x, so the factors
        omega_ij n_i/(n nu) = x_i x_j of the scaled equation are absorbed exactly */
-    PetscCall(ImmixCollisionMomentLinear(mix->d, ImmixMomentumFactor(mix, i, j), ell, k, Mi[i], Mi[j], P, Q));
+    PetscCall(ImmixCollisionMomentLinear(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), ell, k, Mi[i], Mi[j], P, Q));
     for (PetscInt kp = 0; kp <= k; kp++) {
       R[kp][i] += P[kp];
       R[kp][j] += Q[kp]; /* j == i: same species, P + Q */

@@ -50,7 +50,7 @@ static PetscErrorCode SectorMatrix(const ImmixMixture *mix, const PetscReal T[2]
       for (int k = 0; k <= n; k++) M[i][j][k] = 0;
   for (int i = 0; i < 2; i++)
     for (int j = 0; j < 2; j++) {
-      PetscCall(ImmixCollisionMomentLinear(mix->d, ImmixMomentumFactor(mix, i, j), ell, n, iso[i], iso[j], P, Q));
+      PetscCall(ImmixCollisionMomentLinear(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), ell, n, iso[i], iso[j], P, Q));
       for (int k = 0; k <= n; k++) {
         M[i][i][k] -= ratio[k] * mix->x[j] * P[k];                       /* species i perturbed */
         M[i][j][k] -= ratio[k] * mix->x[i] * (mix->m[i] / mix->m[j]) * Q[k]; /* species j perturbed */

@@ -66,7 +66,7 @@ PetscErrorCode ImmixTransportHCSDerivs(const ImmixMixture *mix, const ImmixHCS *
   PetscFunctionBegin;
   PetscCall(PetscMemzero(der, sizeof(*der)));
   for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
+    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
   /* Q and dQ/dx1 (x2 = 1 - x1) */
   Q[0][0]  = x[0] * (C[0][0][1] + C[0][0][0]) + x[1] * C[0][1][1];
   Q[1][1]  = x[1] * (C[1][1][1] + C[1][1][0]) + x[0] * C[1][0][1];
@@ -112,7 +112,7 @@ PetscErrorCode ImmixTransportHCSDerivs(const ImmixMixture *mix, const ImmixHCS *
       PetscFunctionReturn(0);
     }
     for (int i = 0; i < 2; i++)
-      for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->d, ImmixMomentumFactor(mix, i, j), 2, C4[i][j]));
+      for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), 2, C4[i][j]));
     /* L_ii = -2 lambda + x_i C^{ii}[0] + sum_j x_j C^{ij}[2],  L_ij = x_i C^{ij}[0] */
     dL[0][0] = -2 * der->dlambda_dx1 + C4[0][0][0] + C4[0][0][2] - C4[0][1][2];
     dL[1][1] = -2 * der->dlambda_dx1 - C4[1][1][0] - C4[1][1][2] + C4[1][0][2];

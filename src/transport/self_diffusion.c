@@ -26,7 +26,7 @@ PetscErrorCode ImmixTransportSelfDiffusion(const ImmixMixture *mix, PetscReal la
   PetscFunctionBegin;
   for (PetscInt j = 0; j < 2; j++) {
     PetscReal P[1], Q[1];
-    PetscCall(ImmixCollisionMomentLinear(mix->d, ImmixMomentumFactor(mix, 0, j), 1, 0, one, one, P, Q));
+    PetscCall(ImmixCollisionMomentLinear(mix->ctx, mix->d, ImmixMomentumFactor(mix, 0, j), 1, 0, one, one, P, Q));
     r -= mix->x[j] * P[0];
   }
   rate = r + lambda / 2;
