@@ -18,6 +18,8 @@
 #define IMMIX_VERSION_MINOR 2
 #define IMMIX_VERSION_PATCH 0
 
+#include <immix/sys.h>
+#include <immix/context.h>
 #include <immix/options.h>
 #include <immix/mixture.h>
 #include <immix/moments.h>

@@ -1,0 +1,41 @@
+#!/bin/sh
+# The library as a user gets it: `make install PREFIX=tmp`, then every examples/*.c
+# compiled with plain `cc` and nothing but `pkg-config --cflags --libs immix`, linked
+# against the installed shared library, run, and its output checked against an
+# independent route (elastic limit, exact HCS rates, the DSMC's error bar).
+cd "$(dirname "$0")/.." || exit 1
+. tests/cli_lib.sh
+pfx="$tmp/prefix"
+if make -s install PREFIX="$pfx" > "$tmp/install.log" 2>&1; then ok "make install PREFIX=tmp"; else bad "make install: $(tail -n 3 "$tmp/install.log")"; fi
+for f in include/immix.h lib/libimmix.a lib/libimmix.so lib/libimmix.so.0 lib/pkgconfig/immix.pc bin/immix; do
+  [ -e "$pfx/$f" ] && ok "installed $f" || bad "not installed: $f"
+done
+soname=$(objdump -p "$pfx/lib/libimmix.so" 2>/dev/null | awk '$1=="SONAME"{print $2}')
+[ "$soname" = libimmix.so.0 ] && ok "soname $soname" || bad "soname '$soname'"
+export PKG_CONFIG_PATH="$pfx/lib/pkgconfig${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
+pkg-config --print-requires immix | grep -q PETSc && ok "immix.pc requires PETSc" || bad "immix.pc does not list PETSc"
+for src in examples/*.c; do
+  e=$(basename "$src" .c)
+  if cc "$src" $(pkg-config --cflags --libs immix) -o "$tmp/$e" 2> "$tmp/$e.cc"; then ok "$e builds with cc and pkg-config only"
+  else bad "$e does not build: $(head -c 300 "$tmp/$e.cc")"; fi
+done
+# value of "key value" lines: val FILE KEY
+val() { awk -v k="$2" '$1==k{print $2; exit}' "$1"; }
+ldd "$tmp/ex2_transport" 2>/dev/null | grep -q "$pfx/lib/libimmix.so.0" && ok "ex2 links the installed shared library" || bad "ex2 does not use $pfx/lib/libimmix.so.0"
+# ex2: elastic mixture D = D0 exactly (seed eq. 5.1); equivalent species: Dp = 0
+"$tmp/ex2_transport" -d 3 -mu 3 -x1 0.3 -alpha 1 > "$tmp/ex2a" 2>&1
+close "$(val "$tmp/ex2a" D_D0)" 1 1e-10 && ok "ex2: elastic D/D0 = $(val "$tmp/ex2a" D_D0)" || bad "ex2: elastic D/D0 = '$(val "$tmp/ex2a" D_D0)' (want 1)"
+"$tmp/ex2_transport" -d 2 -mu 1 -x1 0.4 -alpha 0.7 > "$tmp/ex2b" 2>&1
+awk -v v="$(val "$tmp/ex2b" Dp)" 'BEGIN{exit !(v != "" && v+0 < 1e-12 && v+0 > -1e-12)}' && ok "ex2: equivalent species Dp = $(val "$tmp/ex2b" Dp)" || bad "ex2: equivalent species Dp = '$(val "$tmp/ex2b" Dp)' (want 0)"
+grep -q "^status mass 0 visc 0 heat 0" "$tmp/ex2b" && ok "ex2: status ok" || bad "ex2: status line: $(grep status "$tmp/ex2b")"
+# ex3: the temperature mode equals lambda/2 of the HCS (from bin/immix hcs)
+opts="-d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -x1 1e-3 -mu 2"
+"$tmp/ex3_spectrum" $opts -degree 4 > "$tmp/ex3" 2>&1
+lam=$(bin/immix hcs $opts | grep -v '^#' | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i=="lambda") c=i} NR==2{print $c}')
+close "$(val "$tmp/ex3" temperature)" "$(awk -v l="$lam" 'BEGIN{printf "%.15g", l/2}')" 1e-10 && ok "ex3: temperature mode $(val "$tmp/ex3" temperature) = lambda/2" || bad "ex3: temperature mode '$(val "$tmp/ex3" temperature)' vs lambda/2 = $lam/2"
+[ "$(val "$tmp/ex3" scale_separation)" = yes ] && ok "ex3: kinetic modes faster than the temperature mode at mu = 2 (disordered)" || bad "ex3: scale_separation '$(val "$tmp/ex3" scale_separation)'"
+# ex4: DSMC temperature ratio within 3 sigma of the exact HCS value (seed 7, N = 20000)
+"$tmp/ex4_dsmc" -d 3 -mu 2 -x1 0.2 -alpha 0.8 -N 20000 -tau 80 -seed 7 > "$tmp/ex4" 2>&1
+g=$(val "$tmp/ex4" gamma_dsmc); ge=$(val "$tmp/ex4" gamma_err); gt=$(val "$tmp/ex4" gamma_theory)
+awk -v g="$g" -v e="$ge" -v t="$gt" 'BEGIN{d=g-t; if(d<0)d=-d; exit !(g != "" && e > 0 && d <= 3*e)}' && ok "ex4: DSMC gamma $g +- $ge vs exact $gt (3 sigma, seed 7)" || bad "ex4: DSMC gamma '$g' +- '$ge' vs exact '$gt'"
+finish cli_examples
