@@ -13,6 +13,7 @@
      -> Navier-Stokes coefficients                          immix/transport.h
      -> spectrum and spatial modes                          immix/spectrum.h, immix/spatial.h
      the DSMC beside them as the independent check           immix/dsmc.h
+     a flat interface for other languages (Python)          immix/flat.h
 */
 #define IMMIX_VERSION_MAJOR 0
 #define IMMIX_VERSION_MINOR 2
@@ -29,5 +30,6 @@
 #include <immix/spectrum.h>
 #include <immix/spatial.h>
 #include <immix/dsmc.h>
+#include <immix/flat.h>
 
 #endif

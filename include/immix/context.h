@@ -19,7 +19,7 @@ PetscErrorCode ImmixContextDestroy(ImmixContext *);
 PetscErrorCode ImmixContextView(ImmixContext, PetscViewer);
 
 /* for the layers that keep a cache in the context: one slot per client key */
-typedef enum { IMMIX_CACHE_MOMENTS = 0, IMMIX_CACHE_NSLOTS } ImmixCacheSlot;
+typedef enum { IMMIX_CACHE_MOMENTS = 0, IMMIX_CACHE_ERRORS, IMMIX_CACHE_NSLOTS } ImmixCacheSlot;
 PetscErrorCode ImmixContextGetCache(ImmixContext, ImmixCacheSlot, void **cache);
 PetscErrorCode ImmixContextSetCache(ImmixContext, ImmixCacheSlot, void *cache, PetscErrorCode (*destroy)(void *), PetscErrorCode (*view)(void *, PetscViewer));
 

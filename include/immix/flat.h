@@ -1,0 +1,37 @@
+#ifndef IMMIX_FLAT_H
+#define IMMIX_FLAT_H
+/*
+   A flat C interface for other languages (python/immix calls it through ctypes): plain
+   ints, doubles and arrays, one call per state point, errors as return codes with a
+   one-line message.  C programs should use the object interface (immix.h) instead.
+
+   Mixture of s species: masses m[s] (any unit; rescaled to m_s = 1), mole fractions x[s]
+   (sum 1), restitution coefficients alpha_upper[s (s+1)/2] = a11, a12, ..., a1s, a22, ...
+   Units of every output: n = T = m_s = nu = 1.
+*/
+#include <immix/context.h>
+
+/* the layouts of the output arrays (index names for the bindings) */
+enum {
+  IMMIX_FLAT_HCS_LAMBDA = 0, /* T ∝ exp(lambda tau)                                   */
+  IMMIX_FLAT_HCS_XI,         /* largest eigenvalue of the fourth-degree matrix         */
+  IMMIX_FLAT_HCS_FOURTH,     /* 1: steady fourth moments exist, 0: they diverge        */
+  IMMIX_FLAT_HCS_NSCALAR     /* then p_i* (s), T_i/T (s), Lambda4_i (s)                 */
+};
+enum {
+  IMMIX_FLAT_TR_D = 0, IMMIX_FLAT_TR_DP, IMMIX_FLAT_TR_DPRIME, IMMIX_FLAT_TR_ETA, IMMIX_FLAT_TR_DPP, IMMIX_FLAT_TR_L, IMMIX_FLAT_TR_KAPPA,
+  IMMIX_FLAT_TR_NBINARY /* binary: these seven (units of docs/transport.md), status per system */
+};
+
+/* initialise PETSc/SLEPc (no command line) and create a context; *ctx is an opaque handle */
+int ImmixFlatInitialize(ImmixContext *ctx);
+int ImmixFlatFinalize(ImmixContext *ctx);
+/* the message of the last failed call on this context ("" if none) */
+const char *ImmixFlatLastError(ImmixContext ctx);
+/* HCS: out[IMMIX_FLAT_HCS_NSCALAR + 3 s] */
+int ImmixFlatHCS(ImmixContext ctx, int d, int s, const double m[], const double x[], const double alpha_upper[], double out[]);
+/* binary transport (s = 2, 0 < x_1 < 1): out[IMMIX_FLAT_TR_NBINARY] (inf where a coefficient
+   diverges), status[3] = mass, viscosity, heat system (0 ok, 1 diverges, 2 does not exist) */
+int ImmixFlatTransport(ImmixContext ctx, int d, int s, const double m[], const double x[], const double alpha_upper[], double out[], int status[]);
+
+#endif

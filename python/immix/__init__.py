@@ -1,0 +1,138 @@
+"""immix: exact kinetic theory of granular mixtures of inelastic Maxwell particles.
+
+A thin ctypes binding over libimmix.so (include/immix/flat.h); numpy arrays in and out.
+
+    import numpy as np, immix
+    hcs = immix.hcs(d=3, masses=[1, 2, 5], x=[0.2, 0.3, 0.5], alpha=0.9)
+    hcs["lambda"], hcs["T"]                      # cooling exponent, T_i/T per species
+    tr = immix.transport(d=3, masses=[4, 1], x=np.linspace(0.1, 0.9, 9), alpha=0.8)
+    tr["D"], tr["eta"], tr["kappa"]              # one value per state point
+
+Units of every output: n = T = m_s = nu = 1 (m_s: mass of the last species).
+The library is found through $IMMIX_LIBRARY, then next to this package in a build tree
+(build/lib), then in the installed prefix (lib/), then by the system's loader.
+"""
+import ctypes
+import ctypes.util
+import os
+
+import numpy as np
+
+__all__ = ["hcs", "transport", "ImmixError", "library_path"]
+
+
+class ImmixError(RuntimeError):
+    """A computation refused its input or failed; the message is immix's one line."""
+
+
+def _candidates():
+    env = os.environ.get("IMMIX_LIBRARY")
+    if env:
+        yield env
+    here = os.path.dirname(os.path.abspath(__file__))
+    for rel in ("../../build/lib/libimmix.so", "../../../libimmix.so", "../../libimmix.so"):
+        yield os.path.normpath(os.path.join(here, rel))
+    found = ctypes.util.find_library("immix")
+    if found:
+        yield found
+
+
+def _load():
+    for mpi in ("libmpi.so", ctypes.util.find_library("mpi")):
+        if mpi:
+            try:  # Open MPI's plugins need libmpi's symbols global
+                ctypes.CDLL(mpi, mode=ctypes.RTLD_GLOBAL)
+                break
+            except OSError:
+                pass
+    for path in _candidates():
+        if path and (os.path.exists(path) or not os.path.dirname(path)):
+            try:
+                return ctypes.CDLL(path, mode=ctypes.RTLD_GLOBAL), path
+            except OSError:
+                continue
+    raise ImmixError("libimmix.so not found: build immix (make) or set IMMIX_LIBRARY")
+
+
+_lib, library_path = _load()
+_dp = ctypes.POINTER(ctypes.c_double)
+_ip = ctypes.POINTER(ctypes.c_int)
+_lib.ImmixFlatInitialize.argtypes = [ctypes.POINTER(ctypes.c_void_p)]
+_lib.ImmixFlatLastError.argtypes = [ctypes.c_void_p]
+_lib.ImmixFlatLastError.restype = ctypes.c_char_p
+_lib.ImmixFlatHCS.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp]
+_lib.ImmixFlatTransport.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _ip]
+
+_ctx = ctypes.c_void_p()
+if _lib.ImmixFlatInitialize(ctypes.byref(_ctx)):
+    raise ImmixError("ImmixFlatInitialize failed")
+
+HCS_NSCALAR = 3          # lambda, xi, fourth (include/immix/flat.h)
+TRANSPORT_NAMES = ("D", "Dp", "Dprime", "eta", "Dpp", "L", "kappa")
+STATUS = {0: "ok", 1: "diverges", 2: "does not exist"}
+
+
+def _upper(alpha, s):
+    """alpha: a number, the s(s+1)/2 upper-triangle entries, or an s x s matrix."""
+    a = np.asarray(alpha, dtype=float)
+    if a.ndim == 0:
+        return np.full(s * (s + 1) // 2, float(a))
+    if a.ndim == 2:
+        if a.shape != (s, s):
+            raise ImmixError("restitution matrix must be %d x %d, got %s" % (s, s, a.shape))
+        return a[np.triu_indices(s)].copy()
+    if a.size != s * (s + 1) // 2:
+        raise ImmixError("restitution: %d values given, %d species need %d" % (a.size, s, s * (s + 1) // 2))
+    return a.astype(float).copy()
+
+
+def _points(masses, x, alpha):
+    """Broadcast masses (s), fractions (s, or npoints x s; a 1-d x of a binary mixture is x_1)
+    and restitution to arrays of state points."""
+    m = np.atleast_1d(np.asarray(masses, dtype=float))
+    s = m.size
+    xs = np.asarray(x, dtype=float)
+    if s == 2 and xs.ndim <= 1 and (xs.ndim == 0 or xs.size != 2):
+        xs = np.stack([np.atleast_1d(xs), 1 - np.atleast_1d(xs)], axis=-1)
+    xs = np.atleast_2d(xs)
+    if xs.shape[-1] != s:
+        raise ImmixError("mole fractions: %d per point given, %d species" % (xs.shape[-1], s))
+    return s, m, xs, _upper(alpha, s)
+
+
+def _ptr(a):
+    return a.ctypes.data_as(_dp)
+
+
+def _check(rc):
+    if rc:
+        raise ImmixError(_lib.ImmixFlatLastError(_ctx).decode() or "immix error %d" % rc)
+
+
+def hcs(d, masses, x, alpha):
+    """Homogeneous cooling state at each state point: dict of arrays
+    lambda, xi, fourth_exists (npoints), p, T, Lambda4 (npoints x s)."""
+    s, m, xs, a = _points(masses, x, alpha)
+    n = xs.shape[0]
+    out = np.empty((n, HCS_NSCALAR + 3 * s))
+    for k in range(n):
+        xk = np.ascontiguousarray(xs[k])
+        _check(_lib.ImmixFlatHCS(_ctx, int(d), s, _ptr(m), _ptr(xk), _ptr(a), _ptr(out[k])))
+    return {"lambda": out[:, 0], "xi": out[:, 1], "fourth_exists": out[:, 2] > 0,
+            "p": out[:, 3:3 + s], "T": out[:, 3 + s:3 + 2 * s], "Lambda4": out[:, 3 + 2 * s:]}
+
+
+def transport(d, masses, x, alpha):
+    """Navier-Stokes coefficients at each state point (binary mixtures: D, Dp, Dprime, eta,
+    Dpp, L, kappa as in docs/transport.md), with the status of each system."""
+    s, m, xs, a = _points(masses, x, alpha)
+    n = xs.shape[0]
+    out = np.empty((n, len(TRANSPORT_NAMES)))
+    st = np.zeros((n, 3), dtype=np.intc)
+    for k in range(n):
+        xk = np.ascontiguousarray(xs[k])
+        _check(_lib.ImmixFlatTransport(_ctx, int(d), s, _ptr(m), _ptr(xk), _ptr(a), _ptr(out[k]),
+                                       st[k].ctypes.data_as(_ip)))
+    res = {name: out[:, i] for i, name in enumerate(TRANSPORT_NAMES)}
+    res["status"] = [tuple(STATUS[v] for v in row) for row in st]
+    return res

@@ -1,0 +1,65 @@
+"""Checks of the Python binding (run by tests/cli_python.sh): values against bin/immix's
+tables (the C path), exact limits, vectorisation, and errors as ImmixError."""
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+import immix  # noqa: E402
+
+npass = nfail = 0
+
+
+def check(name, cond, detail=""):
+    global npass, nfail
+    if cond:
+        npass += 1
+    else:
+        nfail += 1
+    print("%s %s%s" % ("PASS" if cond else "FAIL", name, (": " + detail) if detail else ""))
+
+
+def table(cmd, opts):
+    out = subprocess.run(["bin/immix", cmd] + opts.split(), capture_output=True, text=True, check=True).stdout
+    rows = [l.split("\t") for l in out.splitlines() if not l.startswith("#")]
+    return [dict(zip(rows[0], r)) for r in rows[1:]]
+
+
+# HCS and transport at a sweep of x1 equal bin/immix's tables (12 digits printed)
+x1 = np.linspace(0.05, 0.95, 7)
+rows = table("hcs", "-d 2 -mu 3.5 -alpha11 0.7 -alpha22 0.9 -alpha12 0.8 -sweep x1 -sweep_min 0.05 -sweep_max 0.95 -sweep_n 7")
+h = immix.hcs(2, [3.5, 1.0], x1, [[0.7, 0.8], [0.8, 0.9]])
+dl = max(abs(h["lambda"][k] - float(rows[k]["lambda"])) / abs(float(rows[k]["lambda"])) for k in range(7))
+check("hcs lambda = bin/immix hcs over 7 points", dl < 1e-10, "max rel diff %.2e" % dl)
+dg = max(abs(h["T"][k, 0] / h["T"][k, 1] - float(rows[k]["gamma"])) / float(rows[k]["gamma"]) for k in range(7))
+check("hcs T1/T2 = gamma of bin/immix hcs", dg < 1e-10, "max rel diff %.2e" % dg)
+check("hcs p1* + p2* = 1", np.allclose(h["p"].sum(axis=1), 1, atol=1e-14, rtol=0))
+check("hcs: x_i T_i/T sum to 1", np.allclose((h["T"] * np.stack([x1, 1 - x1], 1)).sum(axis=1), 1, atol=1e-13, rtol=0))
+rows = table("transport", "-d 3 -mu 4 -alpha 0.8 -sweep x1 -sweep_min 0.1 -sweep_max 0.9 -sweep_n 5")
+t = immix.transport(3, [4, 1], np.linspace(0.1, 0.9, 5), 0.8)
+for name in ("D", "Dp", "Dprime", "eta", "Dpp", "L", "kappa"):
+    diff = max(abs(t[name][k] - float(rows[k][name])) / max(abs(float(rows[k][name])), 1e-300) for k in range(5))
+    check("transport %s = bin/immix transport over 5 points" % name, diff < 1e-10, "max rel diff %.2e" % diff)
+check("transport status ok", all(s == ("ok", "ok", "ok") for s in t["status"]))
+# elastic limit: D = D0 = d p/(2 mbar nu) exactly (seed eq. 5.1), no cooling
+mu = 2.5
+t = immix.transport(3, [mu, 1], 0.3, 1.0)
+D0 = 3 / (2 * mu / (1 + mu))
+check("elastic D = D0", abs(t["D"][0] / D0 - 1) < 1e-12, "D/D0 = %.15g" % (t["D"][0] / D0))
+h = immix.hcs(3, [mu, 1], 0.3, 1.0)
+check("elastic lambda = 0 and T_i = T", abs(h["lambda"][0]) < 1e-14 and np.allclose(h["T"], 1, atol=1e-13, rtol=0))
+# masses in any unit: rescaled to m_s = 1
+h2 = immix.hcs(3, [5.0, 2.0], 0.3, 1.0)
+check("masses (5, 2) = (2.5, 1)", np.allclose(h2["T"], h["T"], rtol=1e-14, atol=0))
+# bad input: one-line errors as ImmixError
+for args, text in (((3, [2, 1], [0.3, 0.6], 0.9), "sum to 1"), ((3, [2, -1], 0.3, 0.9), "mass"),
+                   ((3, [2, 1], 0.3, 1.5), "restitution"), ((9, [2, 1], 0.3, 0.9), "dimension")):
+    try:
+        immix.hcs(*args)
+        check("bad input %s refused" % (args,), False, "no error")
+    except immix.ImmixError as e:
+        check("bad input refused: %s" % e, text in str(e) and "\n" not in str(e))
+print("python_check: %d passed, %d failed" % (npass, nfail))
+sys.exit(1 if nfail else 0)
