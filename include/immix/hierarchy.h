@@ -1,8 +1,8 @@
 #ifndef IMMIX_HIERARCHY_H
 #define IMMIX_HIERARCHY_H
 /*
-   Isotropic moment hierarchy of the homogeneous cooling state, any degree (issue 5,
-   item 2), built only from the collisional moment engine (include/immix/moments.h).
+   Isotropic moment hierarchy of the homogeneous cooling state, any degree, any number of
+   species s, built only from the collisional moment engine (include/immix/moments.h).
 
    Scaled moments (per unit total density, velocities in units of v0 = sqrt(2T/mbar)):
      M_n^(i) = (1/n) int dv (V/v0)^(2n) f_i(V),   M_0^(i) = x_i,
@@ -20,25 +20,28 @@
    eq. 3.20).  Otherwise M_n and all higher moments are set to +inf.
 */
 #include <immix/mixture.h>
+#include <immix/dense.h>
 
 #define IMMIX_HIERARCHY_MAXN 7 /* degree 2n <= 14: the engine handles degree < 16 */
 
 typedef struct {
+  PetscInt  s;                                /* number of species                      */
   PetscInt  nmax;                             /* moments computed for n = 0..nmax     */
   PetscReal lambda;                           /* T ∝ exp(lambda tau), eq. 3.7          */
-  PetscReal kappa2;                           /* other eigenvalue of the unscaled second-degree matrix L_1 + lambda */
-  PetscReal M[2][IMMIX_HIERARCHY_MAXN + 1];   /* M_n^(i); +inf where no steady value  */
-  PetscReal L[IMMIX_HIERARCHY_MAXN + 1][2][2];/* L_n (n >= 1), including -n lambda     */
-  PetscReal D[IMMIX_HIERARCHY_MAXN + 1][2];   /* D_n (n >= 2; inf once M_{<n} diverge)   */
-  PetscReal xi[IMMIX_HIERARCHY_MAXN + 1];     /* largest eigenvalue of L_n (n >= 1)     */
+  PetscReal kappa2;                           /* next eigenvalue (largest real part) of the unscaled second-degree matrix L_1 + lambda */
+  PetscReal M[IMMIX_MAXS][IMMIX_HIERARCHY_MAXN + 1];   /* M_n^(i); +inf where no steady value  */
+  PetscReal L[IMMIX_HIERARCHY_MAXN + 1][IMMIX_MAXS][IMMIX_MAXS]; /* L_n (n >= 1), including -n lambda */
+  PetscReal D[IMMIX_HIERARCHY_MAXN + 1][IMMIX_MAXS];  /* D_n (n >= 2; inf once M_{<n} diverge) */
+  PetscReal xi[IMMIX_HIERARCHY_MAXN + 1];     /* largest real part of the eigenvalues of L_n (n >= 1) */
   PetscInt  nexist;                           /* M_n steady for n <= nexist (>= 1)      */
-  PetscReal p[2];                             /* p_i* = 2 m_i M_1^(i)/(d mbar)          */
+  PetscReal p[IMMIX_MAXS];                    /* p_i* = 2 m_i M_1^(i)/(d mbar)          */
 } ImmixHierarchy;
 
 /* a = mu_ji (1 + alpha_ij) of the collision rule (eq. 2.4) */
+/* the general s-species route also for s = 2 (tests compare it with the binary one) */
+PetscErrorCode ImmixHierarchyComputeGeneral(const ImmixMixture *, PetscInt nmax, ImmixHierarchy *);
 /* the HCS moments for n = 0..nmax (nmax <= IMMIX_HIERARCHY_MAXN); x1 = 0 is allowed */
 PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *, PetscInt nmax, ImmixHierarchy *);
-/* eigenvalues of a real 2x2 matrix, e[0] >= e[1] in real part; im = |imag| (0 if real) */
-PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im);
+
 
 #endif

@@ -7,23 +7,7 @@
 */
 #include <immix/hierarchy.h>
 #include <immix/moments.h>
-
-PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im)
-{
-  PetscReal h = 0.5 * (A[0][0] - A[1][1]), disc = h * h + A[0][1] * A[1][0], m = 0.5 * (A[0][0] + A[1][1]);
-
-  PetscFunctionBegin;
-  if (disc >= 0) {
-    PetscReal s = PetscSqrtReal(disc);
-    re[0] = m + s;
-    re[1] = m - s;
-    *im   = 0;
-  } else {
-    re[0] = re[1] = m;
-    *im           = PetscSqrtReal(-disc);
-  }
-  PetscFunctionReturn(0);
-}
+#include <immix/dense.h>
 
 /* dominant eigenpair of the second-degree matrix K (K01 = x1 q01 may vanish): the
    eigenvector is formed without cancellation (see docs/spectrum.md, "HCS moments") */
@@ -45,17 +29,15 @@ static PetscErrorCode DominantPair(const PetscReal K[2][2], PetscReal *lam, Pets
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, ImmixHierarchy *H)
+/* binary mixtures: the closed-form 2x2 path (eigenvector without cancellation, Cramer's
+   rule), which keeps full relative accuracy of the impurity moments down to x1 = 0 */
+static PetscErrorCode HierarchyBinary(const ImmixMixture *mix, PetscInt nmax, ImmixHierarchy *H)
 {
   const PetscReal *x = mix->x;
   PetscReal        C[2][2][IMMIX_HIERARCHY_MAXN + 1], v[2], norm;
   PetscInt         d = mix->d;
 
   PetscFunctionBegin;
-  PetscCall(ImmixMixtureCheckBinary(mix, "the moment hierarchy (spectrum, spatial modes)"));
-  PetscCheck(nmax >= 1 && nmax <= IMMIX_HIERARCHY_MAXN, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "HCS hierarchy: isotropic index n = %" PetscInt_FMT " outside [1, %d] (degree 2n < 16)", nmax, IMMIX_HIERARCHY_MAXN);
-  PetscCall(PetscMemzero(H, sizeof(*H)));
-  H->nmax = nmax;
   for (int i = 0; i < 2; i++) H->M[i][0] = x[i];
   /* n = 1: d M_1/d tau = K M_1 (unscaled, eq. 2.18), M_1 = dominant eigenvector */
   for (int i = 0; i < 2; i++)
@@ -80,7 +62,7 @@ PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, Imm
   H->nexist = 1;
   /* n >= 2: linear systems (L_n) M_n = -D_n */
   for (PetscInt n = 2; n <= nmax; n++) {
-    PetscReal im, ev[2];
+    PetscReal im, ev[2], Ln[2][2];
     for (int i = 0; i < 2; i++)
       for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, d, ImmixMomentumFactor(mix, i, j), n, C[i][j]));
     for (int i = 0; i < 2; i++) {
@@ -88,7 +70,9 @@ PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, Imm
       for (int j = 0; j < 2; j++) H->L[n][i][i] += x[j] * C[i][j][n];
       H->L[n][i][1 - i] = x[i] * C[i][1 - i][0];
     }
-    PetscCall(ImmixEig2(H->L[n], ev, &im));
+    for (int i = 0; i < 2; i++)
+      for (int j = 0; j < 2; j++) Ln[i][j] = H->L[n][i][j];
+    PetscCall(ImmixEig2(Ln, ev, &im));
     H->xi[n] = ev[0];
     if (H->nexist == n - 1 && H->xi[n] < 0) {
       PetscReal det;
@@ -97,9 +81,9 @@ PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, Imm
         for (int j = 0; j < 2; j++)
           for (PetscInt k = 1; k < n; k++) H->D[n][i] += C[i][j][k] * H->M[i][k] * H->M[j][n - k];
       }
-      det        = H->L[n][0][0] * H->L[n][1][1] - H->L[n][0][1] * H->L[n][1][0];
-      H->M[0][n] = -(H->L[n][1][1] * H->D[n][0] - H->L[n][0][1] * H->D[n][1]) / det;
-      H->M[1][n] = -(H->L[n][0][0] * H->D[n][1] - H->L[n][1][0] * H->D[n][0]) / det;
+      det        = Ln[0][0] * Ln[1][1] - Ln[0][1] * Ln[1][0];
+      H->M[0][n] = -(Ln[1][1] * H->D[n][0] - Ln[0][1] * H->D[n][1]) / det;
+      H->M[1][n] = -(Ln[0][0] * H->D[n][1] - Ln[1][0] * H->D[n][0]) / det;
       H->nexist  = n;
     } else {
       for (int i = 0; i < 2; i++) {
@@ -112,5 +96,142 @@ PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, Imm
             for (PetscInt k = 1; k < n; k++) H->D[n][i] += C[i][j][k] * H->M[i][k] * H->M[j][n - k];
     }
   }
+  PetscFunctionReturn(0);
+}
+
+/* Solve B w = b for per-particle unknowns w twice: the second time with the diagonal
+   scaling w = T z, T = diag(|w_i| of the first solve), i.e. (T^-1 B T) z = T^-1 b, so that
+   every component of w has the same relative accuracy whatever the spread of |w_i| (in the
+   ordered phase an impurity's per-particle moment is O(1/x_i)).  bordered: the last row and
+   column (index n - 1) are a normalisation border, scaled with the unknowns' columns only. */
+static PetscErrorCode ScaledSolve(PetscInt n, PetscInt lda, const PetscReal B[], const PetscReal b[], PetscBool bordered, PetscReal w[], PetscBool *singular)
+{
+  PetscReal      A[(IMMIX_MAXS + 1) * (IMMIX_MAXS + 1)], rhs[IMMIX_MAXS + 1], t[IMMIX_MAXS + 1];
+  const PetscInt m = bordered ? n - 1 : n;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDenseLUSolve(n, lda, B, b, w, singular));
+  if (*singular) PetscFunctionReturn(0);
+  for (PetscInt i = 0; i < n; i++) t[i] = (i < m && w[i] != 0 && PetscIsNormalReal(w[i])) ? PetscAbsReal(w[i]) : 1;
+  for (PetscInt i = 0; i < n; i++) {
+    for (PetscInt j = 0; j < n; j++) A[i * n + j] = B[i * lda + j] * t[j] / t[i];
+    rhs[i] = b[i] / t[i];
+  }
+  if (bordered) /* the border column u is arbitrary (not orthogonal to the left null vector) */
+    for (PetscInt i = 0; i < m; i++) A[i * n + m] = 1;
+  PetscCall(ImmixDenseLUSolve(n, n, A, rhs, w, singular));
+  for (PetscInt i = 0; i < m; i++) w[i] *= t[i];
+  PetscFunctionReturn(0);
+}
+
+/* any s.  Per-particle moments W_n^(i) = M_n^(i)/x_i are the unknowns: dividing row i of
+   (L_n) M_n = -D_n by x_i gives B_n W_n = -D_n/x with B_ij = (L_n)_ij x_j/x_i, i.e.
+   B_ii = (L_n)_ii, B_ij = C^{ij}[0] x_j (i != j) and (D_n/x)_i = sum_j sum_k C^{ij}[k]
+   W_k^(i) M_{n-k}^(j): every entry stays O(1) as x_i -> 0, so a species of small (or zero)
+   fraction keeps full relative accuracy.  n = 1: the dominant eigenpair of B_1 + lambda
+   (same eigenvalues as L_1 + lambda), W_1 normalised by sum_i x_i m_i W_1^(i) = d mbar/2
+   (T = 1), solved as a bordered system (H.1). */
+static PetscErrorCode HierarchyGeneral(const ImmixMixture *mix, PetscInt nmax, ImmixHierarchy *H)
+{
+  const PetscInt   s = mix->s, d = mix->d, nb = s + 1;
+  const PetscReal *x = mix->x;
+  PetscReal       *C, W[IMMIX_MAXS][IMMIX_HIERARCHY_MAXN + 1], B[(IMMIX_MAXS + 1) * (IMMIX_MAXS + 1)], re[IMMIX_MAXS + 1], im[IMMIX_MAXS + 1], rhs[IMMIX_MAXS + 1], sol[IMMIX_MAXS + 1];
+  PetscBool        singular;
+#define CC(i, j, k) C[((i) * s + (j)) * (IMMIX_HIERARCHY_MAXN + 1) + (k)]
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc1(s * s * (IMMIX_HIERARCHY_MAXN + 1), &C));
+  for (PetscInt i = 0; i < s; i++) {
+    H->M[i][0] = x[i];
+    W[i][0]    = 1;
+  }
+  for (PetscInt n = 1; n <= nmax; n++) {
+    for (PetscInt i = 0; i < s; i++)
+      for (PetscInt j = 0; j < s; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, d, ImmixMomentumFactor(mix, i, j), n, &CC(i, j, 0)));
+    /* B_n without the -n lambda shift */
+    for (PetscInt i = 0; i < s; i++)
+      for (PetscInt j = 0; j < s; j++) {
+        B[i * nb + j] = i == j ? x[i] * CC(i, i, 0) : CC(i, j, 0) * x[j];
+        if (i == j)
+          for (PetscInt l = 0; l < s; l++) B[i * nb + j] += x[l] * CC(i, l, n);
+      }
+    if (n == 1) {
+      PetscCall(ImmixEigenvalues(s, nb, B, re, im));
+      H->lambda = re[0];
+      H->kappa2 = s > 1 ? re[1] : -PETSC_INFINITY;
+      PetscCheck(PetscAbsReal(im[0]) <= 1e-12 * PetscAbsReal(re[0]) && (s == 1 || re[1] < re[0]), PETSC_COMM_SELF, PETSC_ERR_PLIB, "the second-degree HCS matrix has no simple dominant real eigenvalue");
+      /* bordered system (H.1): (B_1 - lambda) W + t u = 0, sum_i x_i m_i W_i = d mbar/2 */
+      for (PetscInt i = 0; i < s; i++) {
+        B[i * nb + i] -= H->lambda;
+        B[i * nb + s] = 1; /* u: not orthogonal to the positive left null vector */
+        B[s * nb + i] = x[i] * mix->m[i];
+        rhs[i]        = 0;
+      }
+      B[s * nb + s] = 0;
+      rhs[s]        = 0.5 * d * mix->mbar;
+      PetscCall(ScaledSolve(nb, nb, B, rhs, PETSC_TRUE, sol, &singular));
+      for (PetscInt i = 0; i < s && singular; i++) /* x_i = 0 and the impurity carries the cooling mode */
+        PetscCheck(x[i] > 0, PETSC_COMM_SELF, PETSC_ERR_SUP, "species %" PetscInt_FMT " has zero mole fraction and is in the ordered phase: its per-particle moments diverge (give it a finite fraction)", i + 1);
+      PetscCheck(!singular, PETSC_COMM_SELF, PETSC_ERR_PLIB, "the HCS second-degree eigenvector system is singular");
+      for (PetscInt i = 0; i < s; i++) {
+        W[i][1]    = sol[i];
+        H->M[i][1] = x[i] * sol[i];
+        H->p[i]    = 2.0 * mix->m[i] * H->M[i][1] / (d * mix->mbar);
+        for (PetscInt j = 0; j < s; j++) H->L[1][i][j] = (i == j ? B[i * nb + i] : x[i] * CC(i, j, 0));
+      }
+      H->xi[1]  = 0;
+      H->nexist = 1;
+      continue;
+    }
+    for (PetscInt i = 0; i < s; i++) {
+      B[i * nb + i] -= n * H->lambda;
+      for (PetscInt j = 0; j < s; j++) H->L[n][i][j] = i == j ? B[i * nb + i] : x[i] * CC(i, j, 0);
+    }
+    PetscCall(ImmixEigenvalues(s, nb, B, re, im));
+    H->xi[n] = re[0];
+    for (PetscInt i = 0; i < s; i++) { /* D_n/x (per particle) */
+      rhs[i] = 0;
+      if (H->nexist == n - 1)
+        for (PetscInt j = 0; j < s; j++)
+          for (PetscInt k = 1; k < n; k++) rhs[i] += CC(i, j, k) * W[i][k] * H->M[j][n - k];
+      H->D[n][i] = H->nexist == n - 1 ? x[i] * rhs[i] : PETSC_INFINITY;
+      rhs[i]     = -rhs[i];
+    }
+    if (H->nexist == n - 1 && H->xi[n] < 0) {
+      PetscCall(ScaledSolve(s, nb, B, rhs, PETSC_FALSE, sol, &singular));
+      PetscCheck(!singular, PETSC_COMM_SELF, PETSC_ERR_PLIB, "singular degree-%" PetscInt_FMT " HCS system", 2 * n);
+      for (PetscInt i = 0; i < s; i++) {
+        W[i][n]    = sol[i];
+        H->M[i][n] = x[i] * sol[i];
+      }
+      H->nexist = n;
+    } else
+      for (PetscInt i = 0; i < s; i++) H->M[i][n] = W[i][n] = PETSC_INFINITY;
+  }
+  PetscCall(PetscFree(C));
+#undef CC
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, ImmixHierarchy *H)
+{
+  PetscFunctionBegin;
+  PetscCheck(nmax >= 1 && nmax <= IMMIX_HIERARCHY_MAXN, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "HCS hierarchy: isotropic index n = %" PetscInt_FMT " outside [1, %d] (degree 2n < 16)", nmax, IMMIX_HIERARCHY_MAXN);
+  PetscCall(PetscMemzero(H, sizeof(*H)));
+  H->s    = mix->s;
+  H->nmax = nmax;
+  if (mix->s == 2) PetscCall(HierarchyBinary(mix, nmax, H));
+  else PetscCall(HierarchyGeneral(mix, nmax, H));
+  PetscFunctionReturn(0);
+}
+
+/* for tests: the general path also for s = 2 (against the binary closed forms) */
+PetscErrorCode ImmixHierarchyComputeGeneral(const ImmixMixture *mix, PetscInt nmax, ImmixHierarchy *H)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(H, sizeof(*H)));
+  H->s    = mix->s;
+  H->nmax = nmax;
+  PetscCall(HierarchyGeneral(mix, nmax, H));
   PetscFunctionReturn(0);
 }
