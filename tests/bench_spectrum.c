@@ -31,8 +31,8 @@ static PetscErrorCode TimeOne(const ImmixMixture *m, PetscInt N, ImmixSpectrumAs
   for (PetscInt k = 0; k < n; k++)
     if (!md[k].hydrodynamic) *kmax = PetscMax(*kmax, md[k].re);
   if (a == IMMIX_ASSEMBLY_BLOCK) *size = 2;
-  else if (a == IMMIX_ASSEMBLY_SECTOR) *size = ImmixSpectrumSectorSize(N % 2, N);
-  else PetscCall(ImmixSpectrumCartesianSize(m->d, N, size));
+  else if (a == IMMIX_ASSEMBLY_SECTOR) *size = ImmixSpectrumSectorSize(m->s, N % 2, N);
+  else PetscCall(ImmixSpectrumCartesianSize(m->s, m->d, N, size));
   *sec = t1 - t0;
   PetscCall(ImmixSpectrumDestroy(&sp));
   PetscFunctionReturn(0);

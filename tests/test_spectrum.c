@@ -81,10 +81,12 @@ static void ElasticClosedForm(int d, int n, int ell, double *gas, double *label)
 
 static PetscErrorCode BlockEig(const ImmixMixture *m, const ImmixHierarchy *H, PetscInt q, PetscInt ell, PetscReal ev[2], PetscReal *im)
 {
-  PetscReal A[2][2];
+  PetscReal A[IMMIX_MAXS][IMMIX_MAXS], B[2][2];
   PetscFunctionBegin;
   PetscCall(ImmixSpectrumDiagonalBlock(m, H, q, ell, A));
-  PetscCall(ImmixEig2(A, ev, im));
+  for (int i = 0; i < 2; i++)
+    for (int j = 0; j < 2; j++) B[i][j] = A[i][j];
+  PetscCall(ImmixEig2(B, ev, im));
   PetscFunctionReturn(0);
 }
 
@@ -155,7 +157,7 @@ static PetscErrorCode ExactEigenvectors(const ImmixMixture *m, PetscInt N, const
   PetscFunctionBegin;
   PetscCall(ImmixHierarchyCompute(m, N / 2, &H));
   for (PetscInt ell = 0; ell <= 1; ell++) {
-    PetscInt  n = ImmixSpectrumSectorSize(ell, N);
+    PetscInt  n = ImmixSpectrumSectorSize(2, ell, N);
     Mat       A;
     Vec       r, Ar;
     PetscReal ev = ell == 0 ? 0.5 * H.lambda : -0.5 * H.lambda, nr, nres;

@@ -37,7 +37,7 @@
 typedef enum { IMMIX_SPATIAL_LONGITUDINAL, IMMIX_SPATIAL_TRANSVERSE, IMMIX_SPATIAL_FULL } ImmixSpatialSector;
 extern const char *const ImmixSpatialSectors[];
 
-#define IMMIX_SPATIAL_MAXHYDRO (IMMIX_MAXD + 3) /* 2 densities, d momenta, temperature */
+#define IMMIX_SPATIAL_MAXHYDRO (IMMIX_MAXS + IMMIX_MAXD + 1) /* s densities, d momenta, temperature */
 
 /* the hydrodynamic modes of one sector at one wave number, followed by continuity in k
    from their exact k = 0 values (docs/spatial.md, "Labels") */

@@ -63,17 +63,17 @@ PetscErrorCode ImmixSpectrumGetDegree(ImmixSpectrum, PetscInt *);
 PetscErrorCode ImmixSpectrumGetAssembly(ImmixSpectrum, ImmixSpectrumAssembly *);
 
 /* building blocks (also used by the tests) */
-/* diagonal block (q, ell) of A in the basis delta m_i[Y_ell c^(q-ell)], i = species 1, 2 */
-PetscErrorCode ImmixSpectrumDiagonalBlock(const ImmixMixture *, const ImmixHierarchy *, PetscInt q, PetscInt ell, PetscReal A[2][2]);
-/* full sector matrix (all q = ell + 2k <= N, both species; row/col index 2k + i); needs
+/* diagonal block (q, ell) of A in the basis delta m_i[Y_ell c^(q-ell)], i = species 1..s (s x s in A) */
+PetscErrorCode ImmixSpectrumDiagonalBlock(const ImmixMixture *, const ImmixHierarchy *, PetscInt q, PetscInt ell, PetscReal A[IMMIX_MAXS][IMMIX_MAXS]);
+/* full sector matrix (all q = ell + 2k <= N, all species; row/col index s k + i); needs
    the HCS moments up to degree N - ell */
 PetscErrorCode ImmixSpectrumSectorMatrix(const ImmixMixture *, const ImmixHierarchy *, PetscInt ell, PetscInt N, Mat);
-PetscInt       ImmixSpectrumSectorSize(PetscInt ell, PetscInt N);
-/* unreduced Cartesian matrix: all monomials c^e, |e| <= N, both species */
-PetscErrorCode ImmixSpectrumCartesianSize(PetscInt d, PetscInt N, PetscInt *size);
+PetscInt       ImmixSpectrumSectorSize(PetscInt s, PetscInt ell, PetscInt N);
+/* unreduced Cartesian matrix: all monomials c^e, |e| <= N, all species (row s r + i) */
+PetscErrorCode ImmixSpectrumCartesianSize(PetscInt s, PetscInt d, PetscInt N, PetscInt *size);
 PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *, const ImmixHierarchy *, PetscInt N, Mat, PetscInt degree_of_row[]);
 /* the monomial of each Cartesian row pair: exps[r*d + k] = exponent of c_k of monomial r,
-   r = 0 .. size/2 - 1 (rows 2r + i, i = species); order of ImmixSpectrumCartesianMatrix */
+   r = 0 .. size/2 - 1 (rows s r + i, i = species); order of ImmixSpectrumCartesianMatrix */
 PetscErrorCode ImmixSpectrumCartesianMonomials(PetscInt d, PetscInt N, PetscInt exps[]);
 /* dimension of the space of harmonic polynomials of degree ell in d dimensions */
 PetscInt       ImmixHarmonicDimension(PetscInt d, PetscInt ell);

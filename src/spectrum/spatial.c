@@ -25,6 +25,7 @@ struct _p_ImmixSpatial {
   PetscReal          track_dk;
   /* objects for (d, N, sector) */
   PetscInt           d;     /* 0: not set up */
+  PetscInt           s;     /* number of species the objects were set up for */
   PetscInt           csize; /* full Cartesian size 2 C(N+d, d)  */
   Mat                Acart; /* full homogeneous operator A0 (spectrum.c) */
   PetscInt           n;     /* sector size */
@@ -152,35 +153,36 @@ static PetscBool InSector(ImmixSpatialSector s, PetscInt d, const PetscInt e[])
 }
 
 /* objects for (d, N, sector): sector basis, streaming map (X.3), Mat, EPS */
-static PetscErrorCode SetUpObjects(ImmixSpatial sp, PetscInt d)
+static PetscErrorCode SetUpObjects(ImmixSpatial sp, PetscInt d, PetscInt s)
 {
   PetscInt *exps, nmono, cnt = 0;
 
   PetscFunctionBegin;
-  if (sp->d == d) PetscFunctionReturn(0);
+  if (sp->d == d && sp->s == s) PetscFunctionReturn(0);
   PetscCall(DestroyObjects(sp));
+  sp->s = s;
   PetscCheck(d >= 1 && d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial: d = %" PetscInt_FMT " outside [1, %d]", d, IMMIX_MAXD);
   PetscCheck(sp->sector != IMMIX_SPATIAL_TRANSVERSE || d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial: the transverse sector needs d >= 2");
-  PetscCall(ImmixSpectrumCartesianSize(d, sp->N, &sp->csize));
-  nmono = sp->csize / 2;
+  PetscCall(ImmixSpectrumCartesianSize(s, d, sp->N, &sp->csize));
+  nmono = sp->csize / s;
   PetscCall(PetscMalloc1(nmono * d, &exps));
   PetscCall(ImmixSpectrumCartesianMonomials(d, sp->N, exps));
   PetscCall(PetscMalloc1(sp->csize, &sp->rows));
   for (PetscInt r = 0; r < nmono; r++)
     if (InSector(sp->sector, d, &exps[r * d]))
-      for (PetscInt i = 0; i < 2; i++) sp->rows[cnt++] = 2 * r + i;
+      for (PetscInt i = 0; i < s; i++) sp->rows[cnt++] = s * r + i;
   sp->n = cnt;
   PetscCall(PetscMalloc1(sp->n, &sp->scol));
   PetscCall(PetscMalloc1(sp->n, &sp->ssign));
   for (PetscInt a = 0; a < sp->n; a++) {
-    PetscInt        r = sp->rows[a] / 2, i = sp->rows[a] % 2, q = 0;
+    PetscInt        r = sp->rows[a] / s, i = sp->rows[a] % s, q = 0;
     const PetscInt *e = &exps[r * d];
     for (PetscInt j = 0; j < d; j++) q += e[j];
     sp->scol[a]  = -1;
     sp->ssign[a] = (e[0] % 2) ? 1.0 : -1.0;
     if (q == sp->N) continue; /* c_1 c^e has degree N + 1: truncated */
     for (PetscInt b = 0; b < sp->n; b++) {
-      PetscInt        rb = sp->rows[b] / 2, ib = sp->rows[b] % 2;
+      PetscInt        rb = sp->rows[b] / s, ib = sp->rows[b] % s;
       const PetscInt *f  = &exps[rb * d];
       PetscBool       eq = (PetscBool)(ib == i && f[0] == e[0] + 1);
       for (PetscInt j = 1; j < d && eq; j++) eq = (PetscBool)(f[j] == e[j]);
@@ -215,7 +217,7 @@ PetscErrorCode ImmixSpatialSetState(ImmixSpatial sp, const ImmixMixture *mix)
   const PetscScalar *a;
 
   PetscFunctionBegin;
-  PetscCall(SetUpObjects(sp, mix->d));
+  PetscCall(SetUpObjects(sp, mix->d, mix->s));
   sp->mix = *mix;
   PetscCall(ImmixHierarchyCompute(mix, PetscMin(IMMIX_HIERARCHY_MAXN, PetscMax(1, sp->N / 2)), &sp->H));
   /* A0 exactly as the homogeneous spectrum defines it (S.1-S.2) */
@@ -226,8 +228,10 @@ PetscErrorCode ImmixSpatialSetState(ImmixSpatial sp, const ImmixMixture *mix)
   PetscCall(MatDenseRestoreArrayRead(sp->Acart, &a));
   /* Navier-Stokes coefficients with the exact HCS fourth moments (the Boltzmann operator
      uses the exact HCS moments; docs/spatial.md, "Navier-Stokes") */
-  PetscCall(ImmixTransportComputeDirect(mix, IMMIX_CUMULANT_EXACT, &sp->tr));
-  sp->ns_ok      = (PetscBool)(sp->tr.mass_status == IMMIX_COEF_OK && sp->tr.visc_status == IMMIX_COEF_OK && sp->tr.heat_status == IMMIX_COEF_OK);
+  if (mix->s == 2) {
+    PetscCall(ImmixTransportComputeDirect(mix, IMMIX_CUMULANT_EXACT, &sp->tr));
+    sp->ns_ok = (PetscBool)(sp->tr.mass_status == IMMIX_COEF_OK && sp->tr.visc_status == IMMIX_COEF_OK && sp->tr.heat_status == IMMIX_COEF_OK);
+  } else sp->ns_ok = PETSC_FALSE; /* the Navier-Stokes comparison is binary for now */
   sp->have_state = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
@@ -410,16 +414,14 @@ static PetscErrorCode Follow(PetscInt nh, PetscReal tre[], PetscReal tim[], Pets
 }
 
 /* exact k = 0 hydrodynamic values of the sector (docs/spectrum.md, "Hydrodynamic modes") */
-static PetscErrorCode HydroStart(ImmixSpatialSector s, PetscInt d, PetscReal lambda, PetscInt *n, PetscReal s0[], char name[][16])
+static PetscErrorCode HydroStart(ImmixSpatialSector s, PetscInt d, PetscInt ns, PetscReal lambda, PetscInt *n, PetscReal s0[], char name[][16])
 {
   PetscFunctionBegin;
   *n = 0;
-  if (s != IMMIX_SPATIAL_TRANSVERSE) {
-    const PetscReal v[4]  = {0, 0, -0.5 * lambda, 0.5 * lambda};
-    const char     *nm[4] = {"density", "density", "momentum", "temperature"};
-    for (PetscInt t = 0; t < 4; t++) {
-      s0[*n] = v[t];
-      PetscCall(PetscStrcpy(name[(*n)++], nm[t]));
+  if (s != IMMIX_SPATIAL_TRANSVERSE) { /* one density per species, momentum, temperature */
+    for (PetscInt t = 0; t < ns + 2; t++) {
+      s0[*n] = t < ns ? 0 : (t == ns ? -0.5 * lambda : 0.5 * lambda);
+      PetscCall(PetscStrcpy(name[(*n)++], t < ns ? "density" : (t == ns ? "momentum" : "temperature")));
     }
   }
   if (s != IMMIX_SPATIAL_LONGITUDINAL)
@@ -444,7 +446,7 @@ PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial sp, PetscInt nk, const PetscR
   /* in the full sector momentum and the d - 1 shear modes start degenerate at -lambda/2 and
      cannot be told apart by continuity: labels need a parity sector */
   PetscCheck(sp->sector != IMMIX_SPATIAL_FULL, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial: hydrodynamic modes are followed per parity sector; use -spatial_sector longitudinal or transverse (the full sector is for the all-eigenvalue table)");
-  PetscCall(HydroStart(sp->sector, sp->d, sp->H.lambda, &nh, s0, name));
+  PetscCall(HydroStart(sp->sector, sp->d, sp->s, sp->H.lambda, &nh, s0, name));
   for (PetscInt h = 0; h < nh; h++) bre[h] = nre[h] = s0[h], perm[h] = h;
   for (PetscInt t = 0; t < nk; t++) {
     PetscInt nsub;

@@ -24,7 +24,8 @@ struct _p_ImmixSpectrum {
   PetscInt              N;
   ImmixSpectrumAssembly assembly;
   PetscInt              d; /* dimension the objects were set up for (0: not set up) */
-  /* block assembly: one 2x2 Mat and one EPS reused for every block and state point */
+  PetscInt              s; /* number of species they were set up for                */
+  /* block assembly: one s x s Mat and one EPS reused for every block and state point */
   Mat                   Ablock;
   EPS                   epsblock;
   /* sector assembly: one Mat/EPS per ell */
@@ -67,13 +68,14 @@ static void FiniteMoments(const ImmixHierarchy *H, PetscInt i, PetscReal out[])
 
 /* scaled linearised collision moments of Y_ell c^(2k) for species i (row), S.1:
    R[k'][j] = coefficient of delta m_j[Y_ell c^(2k')], k' <= k */
-static PetscErrorCode LinearRow(const ImmixMixture *mix, const PetscReal Mi[2][IMMIX_HIERARCHY_MAXN + 1], PetscInt i, PetscInt ell, PetscInt k, PetscReal R[][2])
+static PetscErrorCode LinearRow(const ImmixMixture *mix, const PetscReal Mi[IMMIX_MAXS][IMMIX_HIERARCHY_MAXN + 1], PetscInt i, PetscInt ell, PetscInt k, PetscReal R[][IMMIX_MAXS])
 {
   PetscReal P[IMMIX_HIERARCHY_MAXN + 9], Q[IMMIX_HIERARCHY_MAXN + 9];
 
   PetscFunctionBegin;
-  for (PetscInt kp = 0; kp <= k; kp++) R[kp][0] = R[kp][1] = 0;
-  for (PetscInt j = 0; j < 2; j++) {
+  for (PetscInt kp = 0; kp <= k; kp++)
+    for (PetscInt j = 0; j < mix->s; j++) R[kp][j] = 0;
+  for (PetscInt j = 0; j < mix->s; j++) {
     /* iso arrays are the total-normalised HCS moments: iso[0] = x, so the factors
        omega_ij n_i/(n nu) = x_i x_j of the scaled equation are absorbed exactly */
     PetscCall(ImmixCollisionMomentLinear(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), ell, k, Mi[i], Mi[j], P, Q));
@@ -85,36 +87,38 @@ static PetscErrorCode LinearRow(const ImmixMixture *mix, const PetscReal Mi[2][I
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixSpectrumDiagonalBlock(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt q, PetscInt ell, PetscReal A[2][2])
+PetscErrorCode ImmixSpectrumDiagonalBlock(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt q, PetscInt ell, PetscReal A[IMMIX_MAXS][IMMIX_MAXS])
 {
-  PetscReal M[2][IMMIX_HIERARCHY_MAXN + 1];
-  PetscReal R[IMMIX_SPECTRUM_MAXDEGREE + 1][2];
+  PetscReal      M[IMMIX_MAXS][IMMIX_HIERARCHY_MAXN + 1];
+  PetscReal      R[IMMIX_SPECTRUM_MAXDEGREE + 1][IMMIX_MAXS];
+  const PetscInt s = mix->s;
   PetscInt  k = (q - ell) / 2;
 
   PetscFunctionBegin;
   PetscCheck(q >= 0 && q <= IMMIX_SPECTRUM_MAXDEGREE && ell >= 0 && ell <= q && (q - ell) % 2 == 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "no block (q, ell) = (%" PetscInt_FMT ", %" PetscInt_FMT ")", q, ell);
   PetscCheck(mix->d >= 2 || ell <= 1, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "sector ell = %" PetscInt_FMT " needs d >= 2", ell);
-  for (int i = 0; i < 2; i++) FiniteMoments(H, i, M[i]); /* the diagonal block needs only M_0 = x */
-  for (int i = 0; i < 2; i++) {
+  for (PetscInt i = 0; i < s; i++) FiniteMoments(H, i, M[i]); /* the diagonal block needs only M_0 = x */
+  for (PetscInt i = 0; i < s; i++) {
     PetscCall(LinearRow(mix, (const PetscReal(*)[IMMIX_HIERARCHY_MAXN + 1])M, i, ell, k, R));
-    for (int j = 0; j < 2; j++) A[i][j] = R[k][j];
+    for (PetscInt j = 0; j < s; j++) A[i][j] = R[k][j];
     A[i][i] -= 0.5 * q * H->lambda; /* scaling by v0(tau)^q, S.1 */
   }
   if (q == 2 && ell == 0) /* nu perturbation, S.1-S.2: (lambda/2) M_1^(i) (2 m_j/(d mbar)) */
-    for (int i = 0; i < 2; i++)
-      for (int j = 0; j < 2; j++) A[i][j] += 0.5 * H->lambda * H->M[i][1] * 2.0 * mix->m[j] / (mix->d * mix->mbar);
+    for (PetscInt i = 0; i < s; i++)
+      for (PetscInt j = 0; j < s; j++) A[i][j] += 0.5 * H->lambda * H->M[i][1] * 2.0 * mix->m[j] / (mix->d * mix->mbar);
   PetscFunctionReturn(0);
 }
 
-PetscInt ImmixSpectrumSectorSize(PetscInt ell, PetscInt N)
+PetscInt ImmixSpectrumSectorSize(PetscInt s, PetscInt ell, PetscInt N)
 {
-  return N < ell ? 0 : 2 * ((N - ell) / 2 + 1);
+  return N < ell ? 0 : s * ((N - ell) / 2 + 1);
 }
 
 PetscErrorCode ImmixSpectrumSectorMatrix(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt ell, PetscInt N, Mat A)
 {
-  PetscInt  K = (N - ell) / 2;
-  PetscReal R[IMMIX_SPECTRUM_MAXDEGREE + 1][2];
+  PetscInt       K = (N - ell) / 2;
+  PetscReal      R[IMMIX_SPECTRUM_MAXDEGREE + 1][IMMIX_MAXS];
+  const PetscInt s = mix->s;
 
   PetscFunctionBegin;
   PetscCheck(N >= ell && N <= IMMIX_SPECTRUM_MAXDEGREE, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "sector ell = %" PetscInt_FMT " needs ell <= N <= %d", ell, IMMIX_SPECTRUM_MAXDEGREE);
@@ -122,19 +126,19 @@ PetscErrorCode ImmixSpectrumSectorMatrix(const ImmixMixture *mix, const ImmixHie
   PetscCall(MatZeroEntries(A));
   for (PetscInt k = 0; k <= K; k++) {
     PetscInt q = ell + 2 * k;
-    for (PetscInt i = 0; i < 2; i++) {
-      PetscInt row = 2 * k + i;
+    for (PetscInt i = 0; i < s; i++) {
+      PetscInt row = s * k + i;
       PetscCall(LinearRow(mix, (const PetscReal(*)[IMMIX_HIERARCHY_MAXN + 1])H->M, i, ell, k, R));
       for (PetscInt kp = 0; kp <= k; kp++)
-        for (PetscInt j = 0; j < 2; j++) {
-          PetscInt    col = 2 * kp + j;
+        for (PetscInt j = 0; j < s; j++) {
+          PetscInt    col = s * kp + j;
           PetscScalar v   = R[kp][j] - (kp == k && j == i ? 0.5 * q * H->lambda : 0);
           PetscCall(MatSetValues(A, 1, &row, 1, &col, &v, ADD_VALUES));
         }
       if (ell == 0 && k >= 1) /* nu perturbation, S.1-S.2 */
-        for (PetscInt j = 0; j < 2; j++) {
+        for (PetscInt j = 0; j < s; j++) {
           PetscReal   f  = 0.5 * k * H->lambda * H->M[i][k];
-          PetscInt    c1 = 2 + j, c0 = j;
+          PetscInt    c1 = s + j, c0 = j;
           PetscScalar v1 = f * 2.0 * mix->m[j] / (mix->d * mix->mbar), v0 = -f;
           PetscCall(MatSetValues(A, 1, &row, 1, &c1, &v1, ADD_VALUES));
           PetscCall(MatSetValues(A, 1, &row, 1, &c0, &v0, ADD_VALUES));
@@ -205,10 +209,10 @@ static PetscErrorCode MonomialListDestroy(MonomialList *L)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixSpectrumCartesianSize(PetscInt d, PetscInt N, PetscInt *size)
+PetscErrorCode ImmixSpectrumCartesianSize(PetscInt s, PetscInt d, PetscInt N, PetscInt *size)
 {
   PetscFunctionBegin;
-  *size = 2 * (PetscInt)(Binom(N + d, d) + 0.5);
+  *size = s * (PetscInt)(Binom(N + d, d) + 0.5);
   PetscFunctionReturn(0);
 }
 
@@ -238,8 +242,9 @@ static PetscErrorCode HCSMonomial(const ImmixHierarchy *H, PetscInt d, PetscInt 
 
 PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt N, Mat A, PetscInt degree_of_row[])
 {
-  MonomialList L;
-  PetscInt     d = mix->d;
+  MonomialList   L;
+  PetscInt       d = mix->d;
+  const PetscInt s = mix->s;
 
   PetscFunctionBegin;
   PetscCheck(N / 2 <= H->nexist && N / 2 <= H->nmax, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "cartesian assembly up to degree %" PetscInt_FMT " needs HCS moments of degree %" PetscInt_FMT ", which do not exist here (steady only up to degree %" PetscInt_FMT "); use -spectrum_assembly block", N, 2 * (N / 2), 2 * H->nexist);
@@ -249,16 +254,16 @@ PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const Immix
     const PetscInt *e = &L.exps[r * d];
     PetscInt        q = 0;
     for (PetscInt k = 0; k < d; k++) q += e[k];
-    for (PetscInt i = 0; i < 2; i++) {
-      PetscInt row = 2 * r + i;
+    for (PetscInt i = 0; i < s; i++) {
+      PetscInt row = s * r + i;
       if (degree_of_row) degree_of_row[row] = q;
-      for (PetscInt j = 0; j < 2; j++) {
+      for (PetscInt j = 0; j < s; j++) {
         ImmixBilinear B;
         PetscCall(ImmixCollisionMomentMonomial(d, ImmixMomentumFactor(mix, i, j), e, &B));
         for (PetscInt t = 0; t < B.nterms; t++) {
           const PetscInt *b = &B.b[t * d], *c = &B.c[t * d];
           PetscReal       Hj, Hi;
-          PetscInt        cb = 2 * L.index[MonoKey(&L, b)] + i, cc = 2 * L.index[MonoKey(&L, c)] + j;
+          PetscInt        cb = s * L.index[MonoKey(&L, b)] + i, cc = s * L.index[MonoKey(&L, c)] + j;
           PetscScalar     v;
           /* coef <c^b>_i <c^c>_j, linearised: delta m_i[b] M_j[c] + M_i[b] delta m_j[c] */
           PetscCall(HCSMonomial(H, d, j, c, &Hj));
@@ -281,15 +286,15 @@ PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const Immix
         PetscCall(HCSMonomial(H, d, i, e, &Me));
         if (q > 0 && Me != 0) { /* nu perturbation, S.1-S.2 */
           PetscReal f = 0.5 * 0.5 * q * H->lambda * Me;
-          for (PetscInt j = 0; j < 2; j++) {
+          for (PetscInt j = 0; j < s; j++) {
             PetscInt    e2[IMMIX_MAXD] = {0}, col;
             PetscScalar w              = -f;
-            col                        = 2 * L.index[MonoKey(&L, e2)] + j;
+            col                        = s * L.index[MonoKey(&L, e2)] + j;
             PetscCall(MatSetValues(A, 1, &row, 1, &col, &w, ADD_VALUES));
             w = f * 2.0 * mix->m[j] / (d * mix->mbar);
             for (PetscInt k = 0; k < d; k++) {
               e2[k] = 2;
-              col   = 2 * L.index[MonoKey(&L, e2)] + j;
+              col   = s * L.index[MonoKey(&L, e2)] + j;
               e2[k] = 0;
               PetscCall(MatSetValues(A, 1, &row, 1, &col, &w, ADD_VALUES));
             }
@@ -312,6 +317,7 @@ PetscErrorCode ImmixSpectrumCreate(MPI_Comm comm, ImmixSpectrum *sp)
   (*sp)->comm     = comm;
   (*sp)->N        = 4;
   (*sp)->assembly = IMMIX_ASSEMBLY_BLOCK;
+  (*sp)->s        = 2;
   PetscFunctionReturn(0);
 }
 
@@ -406,25 +412,27 @@ static PetscErrorCode CreateEPS(Mat A, PetscInt n, EPS *eps)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixSpectrumSetUp(ImmixSpectrum sp, PetscInt d)
+/* the objects for dimension d and s species (recreated when either changes) */
+static PetscErrorCode SpectrumSetUp(ImmixSpectrum sp, PetscInt d, PetscInt s)
 {
   PetscFunctionBegin;
-  if (sp->d == d) PetscFunctionReturn(0);
+  if (sp->d == d && sp->s == s) PetscFunctionReturn(0);
   PetscCall(DestroyObjects(sp));
+  sp->s = s;
   PetscCheck(d >= 1 && d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spectrum: d = %" PetscInt_FMT " outside [1, %d] (moment engine)", d, IMMIX_MAXD);
   switch (sp->assembly) {
   case IMMIX_ASSEMBLY_BLOCK:
-    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, 2, 2, NULL, &sp->Ablock));
+    PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, s, s, NULL, &sp->Ablock));
     PetscCall(MatAssemblyBegin(sp->Ablock, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(sp->Ablock, MAT_FINAL_ASSEMBLY));
-    PetscCall(CreateEPS(sp->Ablock, 2, &sp->epsblock));
+    PetscCall(CreateEPS(sp->Ablock, s, &sp->epsblock));
     break;
   case IMMIX_ASSEMBLY_SECTOR:
     sp->nsector = PetscMin(sp->N, d == 1 ? 1 : sp->N) + 1;
     PetscCall(PetscCalloc1(sp->nsector, &sp->Asec));
     PetscCall(PetscCalloc1(sp->nsector, &sp->epssec));
     for (PetscInt l = 0; l < sp->nsector; l++) {
-      PetscInt n = ImmixSpectrumSectorSize(l, sp->N);
+      PetscInt n = ImmixSpectrumSectorSize(s, l, sp->N);
       PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, n, n, NULL, &sp->Asec[l]));
       PetscCall(MatAssemblyBegin(sp->Asec[l], MAT_FINAL_ASSEMBLY));
       PetscCall(MatAssemblyEnd(sp->Asec[l], MAT_FINAL_ASSEMBLY));
@@ -432,7 +440,7 @@ PetscErrorCode ImmixSpectrumSetUp(ImmixSpectrum sp, PetscInt d)
     }
     break;
   case IMMIX_ASSEMBLY_CARTESIAN:
-    PetscCall(ImmixSpectrumCartesianSize(d, sp->N, &sp->csize));
+    PetscCall(ImmixSpectrumCartesianSize(s, d, sp->N, &sp->csize));
     PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, sp->csize, sp->csize, NULL, &sp->Acart));
     PetscCall(MatAssemblyBegin(sp->Acart, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(sp->Acart, MAT_FINAL_ASSEMBLY));
@@ -442,6 +450,13 @@ PetscErrorCode ImmixSpectrumSetUp(ImmixSpectrum sp, PetscInt d)
     break;
   }
   sp->d = d;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpectrumSetUp(ImmixSpectrum sp, PetscInt d)
+{
+  PetscFunctionBegin;
+  PetscCall(SpectrumSetUp(sp, d, sp->s));
   PetscFunctionReturn(0);
 }
 
@@ -481,12 +496,12 @@ static PetscErrorCode SolveEPS(EPS eps, ImmixSpectrum sp, PetscInt q, PetscInt e
 }
 
 /* exact hydrodynamic values of block (q, ell) (docs/spectrum.md, "Hydrodynamic modes") */
-static PetscInt HydroValues(PetscReal lambda, PetscInt q, PetscInt ell, PetscInt d, PetscReal h[], const char *name[], PetscInt count[])
+static PetscInt HydroValues(PetscReal lambda, PetscInt s, PetscInt q, PetscInt ell, PetscInt d, PetscReal h[], const char *name[], PetscInt count[])
 {
-  if (q == 0) {
+  if (q == 0) { /* one density per species */
     h[0]     = 0;
     name[0]  = "density";
-    count[0] = 2;
+    count[0] = s;
     return 1;
   }
   if (q == 1 && ell == 1) {
@@ -518,7 +533,7 @@ static PetscErrorCode LabelBlock(ImmixSpectrum sp, PetscInt first, PetscInt last
 {
   PetscReal   h[2];
   const char *nm[2];
-  PetscInt    cnt[2], nh = HydroValues(sp->H.lambda, q, ell, sp->d, h, nm, cnt);
+  PetscInt    cnt[2], nh = HydroValues(sp->H.lambda, sp->s, q, ell, sp->d, h, nm, cnt);
 
   PetscFunctionBegin;
   for (PetscInt t = first; t < last; t++) PetscCall(PetscStrcpy(sp->modes[t].name, KineticName(q, ell)));
@@ -576,17 +591,18 @@ PetscErrorCode ImmixSpectrumCompute(ImmixSpectrum sp, const ImmixMixture *mix)
   PetscInt nmax = PetscMin(IMMIX_HIERARCHY_MAXN, PetscMax(1, sp->N / 2)), lmax = mix->d == 1 ? PetscMin(1, sp->N) : sp->N;
 
   PetscFunctionBegin;
-  PetscCall(ImmixSpectrumSetUp(sp, mix->d));
+  PetscCall(SpectrumSetUp(sp, mix->d, mix->s));
   PetscCall(ImmixHierarchyCompute(mix, nmax, &sp->H));
   sp->nmodes = 0;
   switch (sp->assembly) {
   case IMMIX_ASSEMBLY_BLOCK:
     for (PetscInt q = 0; q <= sp->N; q++)
       for (PetscInt ell = q % 2; ell <= PetscMin(q, lmax); ell += 2) {
-        PetscReal A[2][2];
-        PetscInt  rows[2] = {0, 1}, first = sp->nmodes;
+        PetscReal A[IMMIX_MAXS][IMMIX_MAXS];
+        PetscInt  first = sp->nmodes;
         PetscCall(ImmixSpectrumDiagonalBlock(mix, &sp->H, q, ell, A));
-        PetscCall(MatSetValues(sp->Ablock, 2, rows, 2, rows, &A[0][0], INSERT_VALUES));
+        for (PetscInt i = 0; i < mix->s; i++)
+          for (PetscInt j = 0; j < mix->s; j++) PetscCall(MatSetValue(sp->Ablock, i, j, A[i][j], INSERT_VALUES));
         PetscCall(MatAssemblyBegin(sp->Ablock, MAT_FINAL_ASSEMBLY));
         PetscCall(MatAssemblyEnd(sp->Ablock, MAT_FINAL_ASSEMBLY));
         PetscCall(EPSSetOperators(sp->epsblock, sp->Ablock, NULL));
@@ -605,11 +621,11 @@ PetscErrorCode ImmixSpectrumCompute(ImmixSpectrum sp, const ImmixMixture *mix)
       for (PetscInt t = first; t < sp->nmodes; t++) {
         PetscReal bd = PETSC_MAX_REAL;
         for (PetscInt q = ell; q <= sp->N; q += 2) {
-          PetscReal A[2][2], ev[2], im;
+          PetscReal A[IMMIX_MAXS][IMMIX_MAXS], ev[IMMIX_MAXS], im[IMMIX_MAXS];
           PetscCall(ImmixSpectrumDiagonalBlock(mix, &sp->H, q, ell, A));
-          PetscCall(ImmixEig2(A, ev, &im));
-          for (int s = 0; s < 2; s++) {
-            PetscReal dist = PetscAbsReal(ev[s] - sp->modes[t].re) + PetscAbsReal(im - PetscAbsReal(sp->modes[t].im));
+          PetscCall(ImmixEigenvalues(mix->s, IMMIX_MAXS, &A[0][0], ev, im));
+          for (PetscInt s = 0; s < mix->s; s++) {
+            PetscReal dist = PetscAbsReal(ev[s] - sp->modes[t].re) + PetscAbsReal(PetscAbsReal(im[s]) - PetscAbsReal(sp->modes[t].im));
             if (dist < bd) {
               bd                    = dist;
               sp->modes[t].degree = q;
