@@ -7,6 +7,8 @@
 */
 #include <petscsys.h>
 
+/* binomial coefficient C(n, k) as a real; 0 unless 0 <= k <= n */
+PetscReal      ImmixBinomial(PetscInt n, PetscInt k);
 /* eigenvalues of a real 2x2 matrix, re[0] >= re[1] in real part; im = |imag| (0 if real) */
 PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im);
 /* eigenvalues of a real n x n matrix, sorted by decreasing real part (n = 2: ImmixEig2) */

@@ -9,16 +9,9 @@
    The m = 0 term is psi(V1) itself and cancels the loss term exactly, so it is skipped.
 */
 #include <immix/moments.h>
+#include <immix/dense.h>
 #include <stdint.h>
 #include <stdlib.h>
-
-static PetscReal Binomial(PetscInt n, PetscInt k)
-{
-  PetscReal r = 1;
-  if (k < 0 || k > n) return 0;
-  for (PetscInt i = 1; i <= k; i++) r = r * (PetscReal)(n - k + i) / (PetscReal)i;
-  return r;
-}
 
 static PetscReal DoubleFactorialOdd(PetscInt n) /* n!! for odd n >= -1 */
 {
@@ -186,7 +179,7 @@ static PetscErrorCode ExpandMonomial(PetscInt d, const PetscInt e[], ImmixBiline
     PetscReal c1 = 1;
     for (PetscInt k = 0; k < d; k++) {
       M += m[k];
-      c1 *= Binomial(e[k], m[k]);
+      c1 *= ImmixBinomial(e[k], m[k]);
     }
     if (M % 2) c1 = -c1; /* (-a)^M = (-1)^M a^M */
     for (PetscInt k = 0; k < d; k++) r[k] = 0;
@@ -195,7 +188,7 @@ static PetscErrorCode ExpandMonomial(PetscInt d, const PetscInt e[], ImmixBiline
       PetscReal multinom = 1, avg;
       PetscInt  rest     = M;
       for (PetscInt k = 0; k < d; k++) {
-        multinom *= Binomial(rest, r[k]);
+        multinom *= ImmixBinomial(rest, r[k]);
         rest -= r[k];
         sig[k] = m[k] + r[k];
       }
@@ -205,7 +198,7 @@ static PetscErrorCode ExpandMonomial(PetscInt d, const PetscInt e[], ImmixBiline
       do {
         PetscReal c3 = 1;
         for (PetscInt k = 0; k < d; k++) {
-          c3 *= Binomial(r[k], q[k]) * ((q[k] % 2) ? -1.0 : 1.0);
+          c3 *= ImmixBinomial(r[k], q[k]) * ((q[k] % 2) ? -1.0 : 1.0);
           b[k] = e[k] - m[k] + r[k] - q[k];
         }
         if (B->nterms >= maxp) {
@@ -391,7 +384,7 @@ PetscErrorCode ImmixHarmonic(PetscInt d, PetscInt ell, PetscInt *nmono, PetscRea
     for (PetscInt k = 0; k < d; k++) x[k] = 0;
     x[0]            = ell - j;
     if (d > 1) x[1] = j;
-    coef[*nmono]    = Binomial(ell, j) * ((j / 2) % 2 ? -1.0 : 1.0);
+    coef[*nmono]    = ImmixBinomial(ell, j) * ((j / 2) % 2 ? -1.0 : 1.0);
     (*nmono)++;
   }
   PetscFunctionReturn(0);
@@ -446,7 +439,7 @@ static PetscErrorCode LinearTable(ImmixContext ctx, PetscInt d, PetscInt ell, Pe
     {
       PetscInt rest = n;
       for (PetscInt k = 0; k < d; k++) {
-        multinom *= Binomial(rest, t[k]);
+        multinom *= ImmixBinomial(rest, t[k]);
         rest -= t[k];
       }
     }

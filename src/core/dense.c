@@ -5,6 +5,14 @@
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_errno.h>
 
+PetscReal ImmixBinomial(PetscInt n, PetscInt k)
+{
+  PetscReal r = 1;
+  if (k < 0 || n < 0 || k > n) return 0;
+  for (PetscInt i = 1; i <= k; i++) r = r * (PetscReal)(n - k + i) / (PetscReal)i;
+  return r;
+}
+
 PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im)
 {
   PetscReal h = 0.5 * (A[0][0] - A[1][1]), disc = h * h + A[0][1] * A[1][0], m = 0.5 * (A[0][0] + A[1][1]);

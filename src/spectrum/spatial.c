@@ -10,6 +10,7 @@
 */
 #include <immix/spatial.h>
 #include <immix/spectrum.h>
+#include "eps.h"
 #include <immix/options.h>
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_matrix.h>
@@ -201,13 +202,7 @@ static PetscErrorCode SetUpObjects(ImmixSpatial sp, PetscInt d, PetscInt s)
   PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, sp->n, sp->n, NULL, &sp->A));
   PetscCall(MatAssemblyBegin(sp->A, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(sp->A, MAT_FINAL_ASSEMBLY));
-  PetscCall(EPSCreate(PETSC_COMM_SELF, &sp->eps));
-  PetscCall(EPSSetOperators(sp->eps, sp->A, NULL));
-  PetscCall(EPSSetProblemType(sp->eps, EPS_NHEP));
-  PetscCall(EPSSetType(sp->eps, EPSLAPACK));
-  PetscCall(EPSSetDimensions(sp->eps, sp->n, PETSC_DEFAULT, PETSC_DEFAULT));
-  PetscCall(EPSSetWhichEigenpairs(sp->eps, EPS_LARGEST_REAL));
-  PetscCall(EPSSetFromOptions(sp->eps));
+  PetscCall(ImmixEPSCreateDense(sp->A, sp->n, &sp->eps));
   sp->d = d;
   PetscFunctionReturn(0);
 }

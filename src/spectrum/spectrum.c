@@ -16,6 +16,7 @@
 #include <immix/spectrum.h>
 #include <immix/moments.h>
 #include <immix/options.h>
+#include "eps.h"
 
 const char *const ImmixSpectrumAssemblies[] = {"block", "sector", "cartesian", "ImmixSpectrumAssembly", "IMMIX_ASSEMBLY_", NULL};
 
@@ -46,18 +47,10 @@ struct _p_ImmixSpectrum {
   PetscInt              nblocks, maxblocks;
 };
 
-static PetscReal Binom(PetscInt n, PetscInt k)
-{
-  PetscReal r = 1;
-  if (k < 0 || n < 0 || k > n) return 0;
-  for (PetscInt i = 1; i <= k; i++) r = r * (PetscReal)(n - k + i) / (PetscReal)i;
-  return r;
-}
-
 PetscInt ImmixHarmonicDimension(PetscInt d, PetscInt ell)
 {
   if (d == 1) return ell <= 1 ? 1 : 0;
-  return (PetscInt)(Binom(ell + d - 1, d - 1) - Binom(ell + d - 3, d - 1) + 0.5);
+  return (PetscInt)(ImmixBinomial(ell + d - 1, d - 1) - ImmixBinomial(ell + d - 3, d - 1) + 0.5);
 }
 
 /* HCS moments with +inf replaced by 0: for coefficients that cannot involve them */
@@ -177,7 +170,7 @@ static PetscErrorCode MonomialListCreate(PetscInt d, PetscInt N, MonomialList *L
     PetscCheck(L->nkey <= 100000000 / L->base, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "cartesian assembly: (N+1)^d too large");
     L->nkey *= L->base;
   }
-  L->n = (PetscInt)(Binom(N + d, d) + 0.5);
+  L->n = (PetscInt)(ImmixBinomial(N + d, d) + 0.5);
   PetscCall(PetscMalloc1(L->n * d, &L->exps));
   PetscCall(PetscMalloc1(L->nkey, &L->index));
   for (PetscInt t = 0; t < L->nkey; t++) L->index[t] = -1;
@@ -212,7 +205,7 @@ static PetscErrorCode MonomialListDestroy(MonomialList *L)
 PetscErrorCode ImmixSpectrumCartesianSize(PetscInt s, PetscInt d, PetscInt N, PetscInt *size)
 {
   PetscFunctionBegin;
-  *size = s * (PetscInt)(Binom(N + d, d) + 0.5);
+  *size = s * (PetscInt)(ImmixBinomial(N + d, d) + 0.5);
   PetscFunctionReturn(0);
 }
 
@@ -399,7 +392,7 @@ PetscErrorCode ImmixSpectrumSetFromOptions(ImmixSpectrum sp)
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode CreateEPS(Mat A, PetscInt n, EPS *eps)
+PetscErrorCode ImmixEPSCreateDense(Mat A, PetscInt n, EPS *eps)
 {
   PetscFunctionBegin;
   PetscCall(EPSCreate(PETSC_COMM_SELF, eps));
@@ -425,7 +418,7 @@ static PetscErrorCode SpectrumSetUp(ImmixSpectrum sp, PetscInt d, PetscInt s)
     PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, s, s, NULL, &sp->Ablock));
     PetscCall(MatAssemblyBegin(sp->Ablock, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(sp->Ablock, MAT_FINAL_ASSEMBLY));
-    PetscCall(CreateEPS(sp->Ablock, s, &sp->epsblock));
+    PetscCall(ImmixEPSCreateDense(sp->Ablock, s, &sp->epsblock));
     break;
   case IMMIX_ASSEMBLY_SECTOR:
     sp->nsector = PetscMin(sp->N, d == 1 ? 1 : sp->N) + 1;
@@ -436,7 +429,7 @@ static PetscErrorCode SpectrumSetUp(ImmixSpectrum sp, PetscInt d, PetscInt s)
       PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, n, n, NULL, &sp->Asec[l]));
       PetscCall(MatAssemblyBegin(sp->Asec[l], MAT_FINAL_ASSEMBLY));
       PetscCall(MatAssemblyEnd(sp->Asec[l], MAT_FINAL_ASSEMBLY));
-      PetscCall(CreateEPS(sp->Asec[l], n, &sp->epssec[l]));
+      PetscCall(ImmixEPSCreateDense(sp->Asec[l], n, &sp->epssec[l]));
     }
     break;
   case IMMIX_ASSEMBLY_CARTESIAN:
@@ -446,7 +439,7 @@ static PetscErrorCode SpectrumSetUp(ImmixSpectrum sp, PetscInt d, PetscInt s)
     PetscCall(MatAssemblyEnd(sp->Acart, MAT_FINAL_ASSEMBLY));
     PetscCall(MatCreateVecs(sp->Acart, &sp->cxr, &sp->cxi));
     PetscCall(PetscMalloc1(sp->csize, &sp->cdeg));
-    PetscCall(CreateEPS(sp->Acart, sp->csize, &sp->epscart));
+    PetscCall(ImmixEPSCreateDense(sp->Acart, sp->csize, &sp->epscart));
     break;
   }
   sp->d = d;
