@@ -24,6 +24,7 @@
 #include <immix/hcs.h>
 #include <immix/hierarchy.h>
 #include <immix/transport.h>
+#include <immix/multi.h>
 #include <immix/spectrum.h>
 #include <immix/spatial.h>
 #include <immix/dsmc.h>

@@ -1,0 +1,138 @@
+#ifndef IMMIX_MULTI_H
+#define IMMIX_MULTI_H
+/*
+   Mixtures of s species (1 <= s <= IMMIX_MAXS): homogeneous cooling state and
+   Navier-Stokes transport of the plain IMM (omega_ij = x_j nu, nu = A n sqrt(T)).
+   Derivation: docs/multicomponent.md (labels M.n).  Units of every output:
+   n = T = m_s = nu = 1 (so p = 1, rho = sum_i x_i m_i); species index 0 = species 1.
+
+   Independent hydrodynamic fields: x_1, ..., x_{s-1} (x_s = 1 - sum), p, T, u.  Every
+   x-derivative is taken at constant p, T and the other independent fractions, i.e.
+   along the direction e_j - e_s of the simplex (M.4).
+
+   Constitutive relations (M.7, M.11, M.14), i = 1..s, j = 1..s-1:
+     j_i = -sum_j (m_i m_j n/rho) D_ij grad x_j - (rho/p) Dp_i grad p - (rho/T) DT_i grad T
+           (sum_i j_i = 0:  sum_i m_i D_ij = 0, sum_i Dp_i = sum_i DT_i = 0)
+     P   = p I - eta (grad u + grad u^T - (2/d) I div u),   eta = sum_i eta_i
+     q   = -T^2 sum_j Dpp_j grad x_j - L grad p - kappa grad T,  q = sum_i q_i,
+           Dpp_j = sum_i Dpp_ij, L = sum_i L_i, kappa = sum_i kappa_i.
+   Binary (s = 2) map to immix/transport.h: D = mu D_11 = -D_21, Dp = Dp_1, D' = DT_1,
+   D''_i = Dpp_i1, L_i, kappa_i, eta_i.
+*/
+#include <petscksp.h>
+#include <immix/mixture.h>
+#include <immix/transport.h> /* ImmixCumulant, ImmixCoefStatus */
+
+/* ---------------- homogeneous cooling state (src/hcs/multi.c) ---------------- */
+typedef struct {
+  PetscInt  s;
+  PetscReal lambda;                     /* T ∝ exp(lambda tau): largest eigenvalue of Q (M.2)   */
+  PetscReal Q[IMMIX_MAXS][IMMIX_MAXS];  /* second-degree matrix, d p_i/d tau = sum_j Q_ij p_j      */
+  PetscReal p[IMMIX_MAXS];              /* p_i* = n_i T_i/p, sum 1                                */
+  PetscReal T[IMMIX_MAXS];              /* T_i/T (+inf: ordered impurity)                         */
+  PetscReal lambda_own[IMMIX_MAXS];     /* Q_ii: eigenvalue of species i as an impurity (x_i = 0) */
+  PetscReal lambda_gas;                 /* largest eigenvalue of the block of species with x_i > 0 */
+  PetscBool impurity[IMMIX_MAXS];       /* x_i = 0                                                */
+  PetscBool ordered[IMMIX_MAXS];        /* impurity whose own eigenvalue is lambda: p_i* > 0      */
+  PetscBool degenerate;                 /* lambda is not simple (critical point, or ties)         */
+  /* fourth degree (M.3) */
+  PetscReal L[IMMIX_MAXS][IMMIX_MAXS];  /* d Lambda_i/d tau = sum_j L_ij Lambda_j + D_i           */
+  PetscReal D[IMMIX_MAXS];
+  PetscReal xi;                         /* largest real part of the eigenvalues of L              */
+  PetscBool fourth_exists;              /* xi < 0: steady fourth moments                          */
+  PetscReal Lambda4[IMMIX_MAXS];        /* x_i <V^4>_i/v0^4, v0^2 = 2T/mbar (+inf if !exists)     */
+  PetscReal V4[IMMIX_MAXS];             /* per particle <V^4>_i/v0^4 (finite for disordered impurities) */
+} ImmixMultiHCS;
+
+/* exact x_j-derivatives at constant p, T along e_j - e_s, j = 0..s-2 (M.4) */
+typedef struct {
+  PetscInt  s;
+  PetscReal dp[IMMIX_MAXS][IMMIX_MAXS]; /* dp[j][i] = d p_i^* / d x_j                               */
+  PetscReal dlambda[IMMIX_MAXS];        /* d lambda/d x_j                                        */
+  PetscReal W[IMMIX_MAXS];              /* W_i = (m_i/2d) int V^4 f_i^(0) (Gaussian or exact)    */
+  PetscReal dW[IMMIX_MAXS][IMMIX_MAXS]; /* dW[j][i] = d W_i/d x_j                                */
+  PetscBool fourth_exists;              /* always true for the Gaussian cumulant                 */
+} ImmixMultiHCSDerivs;
+
+/* any s, any d, any x_i in [0, 1] (zero fractions = impurities) */
+PetscErrorCode ImmixMultiHCSCompute(const ImmixMixture *, ImmixMultiHCS *);
+PetscErrorCode ImmixMultiHCSDerivatives(const ImmixMixture *, const ImmixMultiHCS *, ImmixCumulant, ImmixMultiHCSDerivs *);
+PetscErrorCode ImmixMultiHCSView(const ImmixMixture *, const ImmixMultiHCS *, PetscViewer);
+
+/* isotropic HCS moments of any degree: M[i][n] = (1/n) int (V/v0)^(2n) f_i, n = 0..nmax
+   (M_0 = x_i, M_2 = Lambda4); +inf from the first degree without steady moments on;
+   xi[n] = largest real eigenvalue of L_n (M.3.1); nexist: steady for n <= nexist */
+#define IMMIX_MULTI_MAXN 7
+typedef struct {
+  PetscInt  s, nmax, nexist;
+  PetscReal lambda;
+  PetscReal M[IMMIX_MAXS][IMMIX_MULTI_MAXN + 1];
+  PetscReal xi[IMMIX_MULTI_MAXN + 1];
+} ImmixMultiHierarchy;
+PetscErrorCode ImmixMultiHierarchyCompute(const ImmixMixture *, PetscInt nmax, ImmixMultiHierarchy *);
+
+/* small dense helpers (GSL): largest real part of the eigenvalues of a row-major n x n
+   matrix; LU solve of nrhs right-hand sides stored one after the other (B[r*n + k]),
+   cond = ||A||_1 ||A^-1||_1 when cond != NULL, singular flags an exactly zero pivot */
+PetscErrorCode ImmixMultiEigenMax(PetscInt n, const PetscReal A[], PetscReal *re, PetscReal *im);
+PetscErrorCode ImmixMultiDenseSolve(PetscInt n, const PetscReal A[], PetscInt nrhs, const PetscReal B[], PetscReal X[], PetscReal *cond, PetscBool *singular);
+
+/* ---------------- Navier-Stokes coefficients (src/transport/multi_*.c) ---------------- */
+typedef struct {
+  PetscInt        s;
+  PetscReal       D[IMMIX_MAXS][IMMIX_MAXS];   /* D_ij, i < s, j < s-1                        */
+  PetscReal       Dp[IMMIX_MAXS], DT[IMMIX_MAXS]; /* pressure and thermal diffusion           */
+  PetscReal       eta, eta_i[IMMIX_MAXS];       /* shear viscosity and partial eta_i           */
+  PetscReal       Dpp[IMMIX_MAXS];              /* Dufour D''_j, j < s-1                       */
+  PetscReal       Dpp_i[IMMIX_MAXS][IMMIX_MAXS];/* partial D''_ij (species i, gradient j)      */
+  PetscReal       L, L_i[IMMIX_MAXS];           /* pressure-energy coefficient                 */
+  PetscReal       kappa, kappa_i[IMMIX_MAXS];   /* thermal conductivity                        */
+  ImmixCoefStatus mass_status, visc_status, heat_status;
+  PetscReal       cond[3];                      /* 1-norm condition of mass, visc, heat        */
+  PetscReal       lambda;
+  char            note[256];
+} ImmixMultiCoefficients;
+
+/* All systems of one state point, row-major, sizes nm = (s+1)(s-1), nv = s, nh = s(s+1) (M.8-M.13) */
+typedef struct {
+  PetscInt            s, nm, nv, nh;
+  ImmixMultiHCS       hcs;
+  ImmixMultiHCSDerivs der;
+  PetscReal           Lmass[IMMIX_MAXS][IMMIX_MAXS]; /* ell = 1, n = 0: on j_k           */
+  PetscReal           tau[IMMIX_MAXS][IMMIX_MAXS];   /* ell = 2, n = 0: on P_xy,k        */
+  PetscReal           chi[IMMIX_MAXS][IMMIX_MAXS];   /* ell = 1, n = 1: on q_k           */
+  PetscReal           Bmass[IMMIX_MAXS][IMMIX_MAXS]; /* ell = 1, n = 1: on j_k           */
+  PetscReal          *mass, *massY;                  /* nm x nm, nm; unknowns: fluxes j   */
+  PetscReal          *visc, *viscY;                  /* nv x nv                          */
+  PetscReal          *heat, *heatY0;                 /* nh x nh; Y = Y0 - Bmass j        */
+  PetscBool           heat_defined;                  /* false: ordered impurity (T_i = inf) or no steady moments */
+  ImmixCumulant       cumulant;
+} ImmixMultiSystems;
+
+PetscErrorCode ImmixMultiSystemsCreate(PetscInt smax, ImmixMultiSystems *);
+PetscErrorCode ImmixMultiSystemsDestroy(ImmixMultiSystems *);
+PetscErrorCode ImmixMultiAssemble(const ImmixMixture *, ImmixCumulant, ImmixMultiSystems *);
+/* Y of the heat system from the flux solution Xm (layout of the mass system) */
+PetscErrorCode ImmixMultiHeatRHS(const ImmixMixture *, const ImmixMultiSystems *, const PetscReal Xm[], PetscReal Y[]);
+/* coefficients from the three solutions (flux moments), M.7, M.11, M.14 */
+PetscErrorCode ImmixMultiFinish(const ImmixMixture *, const ImmixMultiSystems *, const PetscReal Xm[], const PetscReal Xv[], const PetscReal Xh[], ImmixMultiCoefficients *);
+
+/* the PETSc object: Mat (MATSEQDENSE) + KSP per system, created once, reused; options
+   prefixes multi_mass_, multi_visc_, multi_heat_ (after the object's own prefix);
+   -multi_cumulant gaussian|exact.  Default KSP preonly, PC lu. */
+typedef struct _p_ImmixMultiTransport *ImmixMultiTransport;
+PetscErrorCode ImmixMultiTransportCreate(MPI_Comm, ImmixMultiTransport *);
+PetscErrorCode ImmixMultiTransportSetOptionsPrefix(ImmixMultiTransport, const char[]);
+PetscErrorCode ImmixMultiTransportSetCumulant(ImmixMultiTransport, ImmixCumulant);
+PetscErrorCode ImmixMultiTransportSetFromOptions(ImmixMultiTransport);
+PetscErrorCode ImmixMultiTransportSolve(ImmixMultiTransport, const ImmixMixture *);
+PetscErrorCode ImmixMultiTransportGetCoefficients(ImmixMultiTransport, ImmixMultiCoefficients *);
+PetscErrorCode ImmixMultiTransportGetHCS(ImmixMultiTransport, ImmixMultiHCS *);
+/* arrays: D row-major s x (s-1), Dp, DT length s; eta_i length s; Dpp_i row-major s x (s-1), L_i, kappa_i length s (NULL: skip) */
+PetscErrorCode ImmixMultiTransportGetDiffusion(ImmixMultiTransport, PetscReal D[], PetscReal Dp[], PetscReal DT[], ImmixCoefStatus *);
+PetscErrorCode ImmixMultiTransportGetViscosity(ImmixMultiTransport, PetscReal *eta, PetscReal eta_i[], ImmixCoefStatus *);
+PetscErrorCode ImmixMultiTransportGetHeat(ImmixMultiTransport, PetscReal Dpp[], PetscReal *L, PetscReal *kappa, PetscReal Dpp_i[], PetscReal L_i[], PetscReal kappa_i[], ImmixCoefStatus *);
+PetscErrorCode ImmixMultiTransportView(ImmixMultiTransport, PetscViewer);
+PetscErrorCode ImmixMultiTransportDestroy(ImmixMultiTransport *);
+
+#endif
