@@ -105,6 +105,7 @@ typedef struct {
   PetscReal          *mass, *massY;                  /* nm x nm, nm; unknowns: fluxes j   */
   PetscReal          *visc, *viscY;                  /* nv x nv                          */
   PetscReal          *heat, *heatY0;                 /* nh x nh; Y = Y0 - Bmass j        */
+  PetscBool           mass_defined;                  /* false: degenerate lambda (critical impurity) */
   PetscBool           heat_defined;                  /* false: ordered impurity (T_i = inf) or no steady moments */
   ImmixCumulant       cumulant;
 } ImmixMultiSystems;
