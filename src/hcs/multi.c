@@ -23,15 +23,14 @@
 #include <immix/multi.h>
 #include <immix/moments.h>
 #include <gsl/gsl_eigen.h>
-#include <gsl/gsl_linalg.h>
 
 #define NS IMMIX_MAXS
 
 PetscErrorCode ImmixMultiEigenMax(PetscInt n, const PetscReal A[], PetscReal *re, PetscReal *im)
 {
-  double                   a[NS * NS], *buf = a;
+  double                       a[NS * NS], *buf = a;
   gsl_eigen_nonsymm_workspace *w;
-  gsl_vector_complex      *ev;
+  gsl_vector_complex          *ev;
 
   PetscFunctionBegin;
   if (n == 1) {
@@ -46,7 +45,7 @@ PetscErrorCode ImmixMultiEigenMax(PetscInt n, const PetscReal A[], PetscReal *re
     w  = gsl_eigen_nonsymm_alloc((size_t)n);
     ev = gsl_vector_complex_alloc((size_t)n);
     PetscCheck(w && ev, PETSC_COMM_SELF, PETSC_ERR_MEM, "eigenvalue workspace of size %" PetscInt_FMT, n);
-    gsl_eigen_nonsymm_params(0, 1, w); /* balance */
+    gsl_eigen_nonsymm_params(0, 1, w); /* eigenvalues only, balanced */
     PetscCheck(gsl_eigen_nonsymm(&M.matrix, ev, w) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "eigenvalues of a %" PetscInt_FMT " x %" PetscInt_FMT " matrix did not converge", n, n);
     *re = -PETSC_MAX_REAL;
     *im = 0;
@@ -64,50 +63,128 @@ PetscErrorCode ImmixMultiEigenMax(PetscInt n, const PetscReal A[], PetscReal *re
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixMultiDenseSolve(PetscInt n, const PetscReal A[], PetscInt nrhs, const PetscReal B[], PetscReal X[], PetscReal *cond, PetscBool *singular)
+/* in-place LU with partial pivoting of a row-major n x n matrix (plain loops: the systems
+   are small); returns PETSC_TRUE on an exactly zero pivot */
+static PetscBool LUFactor(PetscInt n, PetscReal LU[], PetscInt piv[])
 {
-  double *LU, *col;
-  size_t *perm;
-  int     signum;
-
-  PetscFunctionBegin;
-  PetscCall(PetscMalloc3(n * n, &LU, n, &col, n, &perm));
-  for (PetscInt k = 0; k < n * n; k++) LU[k] = A[k];
-  {
-    gsl_matrix_view M = gsl_matrix_view_array(LU, (size_t)n, (size_t)n);
-    gsl_permutation P = {(size_t)n, perm};
-    gsl_linalg_LU_decomp(&M.matrix, &P, &signum);
-    *singular = PETSC_FALSE;
-    for (PetscInt k = 0; k < n; k++)
-      if (LU[k * n + k] == 0) *singular = PETSC_TRUE;
-    if (*singular) {
-      for (PetscInt k = 0; k < n * nrhs; k++) X[k] = IMMIX_INF;
-      if (cond) *cond = IMMIX_INF;
-    } else {
-      for (PetscInt r = 0; r < nrhs; r++) {
-        gsl_vector_const_view bv = gsl_vector_const_view_array(B + r * n, (size_t)n);
-        gsl_vector_view       xv = gsl_vector_view_array(X + r * n, (size_t)n);
-        gsl_linalg_LU_solve(&M.matrix, &P, &bv.vector, &xv.vector);
+  for (PetscInt k = 0; k < n; k++) {
+    PetscInt  p = k;
+    PetscReal big = PetscAbsReal(LU[k * n + k]);
+    for (PetscInt r = k + 1; r < n; r++)
+      if (PetscAbsReal(LU[r * n + k]) > big) {
+        big = PetscAbsReal(LU[r * n + k]);
+        p   = r;
       }
-      if (cond) { /* exact 1-norm condition through the inverse's columns */
-        PetscReal na = 0, ni = 0;
-        for (PetscInt c = 0; c < n; c++) {
-          gsl_vector_view cv = gsl_vector_view_array(col, (size_t)n);
-          PetscReal       sa = 0, si = 0;
-          for (PetscInt r = 0; r < n; r++) col[r] = (r == c);
-          gsl_linalg_LU_svx(&M.matrix, &P, &cv.vector);
-          for (PetscInt r = 0; r < n; r++) {
-            sa += PetscAbsReal(A[r * n + c]);
-            si += PetscAbsReal(col[r]);
-          }
-          na = PetscMax(na, sa);
-          ni = PetscMax(ni, si);
-        }
-        *cond = na * ni;
+    piv[k] = p;
+    if (big == 0) return PETSC_TRUE;
+    if (p != k)
+      for (PetscInt c = 0; c < n; c++) {
+        PetscReal t  = LU[k * n + c];
+        LU[k * n + c] = LU[p * n + c];
+        LU[p * n + c] = t;
       }
+    for (PetscInt r = k + 1; r < n; r++) {
+      PetscReal f = LU[r * n + k] / LU[k * n + k];
+      LU[r * n + k] = f;
+      if (f != 0)
+        for (PetscInt c = k + 1; c < n; c++) LU[r * n + c] -= f * LU[k * n + c];
     }
   }
-  PetscCall(PetscFree3(LU, col, perm));
+  return PETSC_FALSE;
+}
+
+static void LUSolve(PetscInt n, const PetscReal LU[], const PetscInt piv[], PetscReal x[])
+{
+  for (PetscInt k = 0; k < n; k++) {
+    PetscReal t = x[k];
+    x[k]        = x[piv[k]];
+    x[piv[k]]   = t;
+  }
+  for (PetscInt r = 1; r < n; r++)
+    for (PetscInt c = 0; c < r; c++) x[r] -= LU[r * n + c] * x[c];
+  for (PetscInt r = n - 1; r >= 0; r--) {
+    for (PetscInt c = r + 1; c < n; c++) x[r] -= LU[r * n + c] * x[c];
+    x[r] /= LU[r * n + r];
+  }
+}
+
+/* solve A^T x = b with the factors of LUFactor: U^T w = b, L^T v = w, x = P^T v */
+static void LUSolveTranspose(PetscInt n, const PetscReal LU[], const PetscInt piv[], PetscReal x[])
+{
+  for (PetscInt r = 0; r < n; r++) {
+    for (PetscInt c = 0; c < r; c++) x[r] -= LU[c * n + r] * x[c];
+    x[r] /= LU[r * n + r];
+  }
+  for (PetscInt r = n - 1; r >= 0; r--)
+    for (PetscInt c = r + 1; c < n; c++) x[r] -= LU[c * n + r] * x[c];
+  for (PetscInt k = n - 1; k >= 0; k--) {
+    PetscReal t = x[k];
+    x[k]        = x[piv[k]];
+    x[piv[k]]   = t;
+  }
+}
+
+/* Hager-Higham estimate of ||A^-1||_1 (LAPACK's dlacon): a lower bound, exact in most
+   cases, with a few solves instead of n */
+static PetscReal InverseNorm1(PetscInt n, const PetscReal LU[], const PetscInt piv[], PetscReal x[], PetscReal y[])
+{
+  PetscReal est = 0;
+  PetscInt  jlast = -1;
+
+  for (PetscInt k = 0; k < n; k++) x[k] = 1.0 / n;
+  for (int it = 0; it < 5; it++) {
+    PetscReal zmax = -1, ztx = 0, e = 0;
+    PetscInt  j = 0;
+    for (PetscInt k = 0; k < n; k++) y[k] = x[k];
+    LUSolve(n, LU, piv, y); /* y = A^-1 x */
+    for (PetscInt k = 0; k < n; k++) e += PetscAbsReal(y[k]);
+    if (it > 0 && e <= est) break;
+    est = e;
+    for (PetscInt k = 0; k < n; k++) y[k] = y[k] >= 0 ? 1 : -1;
+    LUSolveTranspose(n, LU, piv, y); /* z = A^-T sign(y) */
+    for (PetscInt k = 0; k < n; k++) {
+      ztx += y[k] * x[k];
+      if (PetscAbsReal(y[k]) > zmax) {
+        zmax = PetscAbsReal(y[k]);
+        j    = k;
+      }
+    }
+    if (zmax <= ztx || j == jlast) break;
+    jlast = j;
+    for (PetscInt k = 0; k < n; k++) x[k] = (k == j);
+  }
+  return est;
+}
+
+PetscErrorCode ImmixMultiDenseSolve(PetscInt n, const PetscReal A[], PetscInt nrhs, const PetscReal B[], PetscReal X[], PetscReal *cond, PetscBool *singular)
+{
+  PetscReal lus[24 * 24], cols[2 * 24], *LU = lus, *col = cols, *col2;
+  PetscInt  pivs[24], *piv = pivs;
+
+  PetscFunctionBegin;
+  if (n > 24) PetscCall(PetscMalloc3(n * n, &LU, 2 * n, &col, n, &piv));
+  col2 = col + n;
+  for (PetscInt k = 0; k < n * n; k++) LU[k] = A[k];
+  *singular = LUFactor(n, LU, piv);
+  if (*singular) {
+    for (PetscInt k = 0; k < n * nrhs; k++) X[k] = IMMIX_INF;
+    if (cond) *cond = IMMIX_INF;
+  } else {
+    for (PetscInt r = 0; r < nrhs; r++) {
+      for (PetscInt k = 0; k < n; k++) X[r * n + k] = B[r * n + k];
+      LUSolve(n, LU, piv, X + r * n);
+    }
+    if (cond) { /* 1-norm condition: ||A||_1 exactly, ||A^-1||_1 estimated */
+      PetscReal na = 0;
+      for (PetscInt c = 0; c < n; c++) {
+        PetscReal sa = 0;
+        for (PetscInt r = 0; r < n; r++) sa += PetscAbsReal(A[r * n + c]);
+        na = PetscMax(na, sa);
+      }
+      *cond = na * InverseNorm1(n, LU, piv, col, col2);
+    }
+  }
+  if (LU != lus) PetscCall(PetscFree3(LU, col, piv));
   PetscFunctionReturn(0);
 }
 
@@ -206,7 +283,7 @@ static PetscErrorCode PerronVector(const ImmixMixture *mix, ImmixMultiHCS *h)
   for (PetscInt i = 0; i < s; i++)
     if (h->impurity[i] && !h->ordered[i]) h->p[i] = 0; /* exact: row i is diagonal */
   if (h->degenerate) PetscFunctionReturn(0);
-  for (int it = 0; it < 3; it++) {
+  for (int it = 0; it < 3; it++) { /* quadratic convergence: two steps reach rounding */
     Bordered(s, h->Q, lam, h->p, J);
     for (PetscInt i = 0; i < s; i++) {
       F[i] = -(h->Q[i][i] - lam) * h->p[i];
@@ -217,8 +294,15 @@ static PetscErrorCode PerronVector(const ImmixMixture *mix, ImmixMultiHCS *h)
     for (PetscInt i = 0; i < s; i++) F[s] -= h->p[i];
     PetscCall(ImmixMultiDenseSolve(s + 1, J, 1, F, dx, NULL, &sing));
     if (sing) break;
-    for (PetscInt i = 0; i < s; i++) h->p[i] += dx[i];
-    lam += dx[s];
+    {
+      PetscReal change = PetscAbsReal(dx[s]);
+      for (PetscInt i = 0; i < s; i++) {
+        h->p[i] += dx[i];
+        change = PetscMax(change, PetscAbsReal(dx[i]));
+      }
+      lam += dx[s];
+      if (change <= 1e-15 * (1 + scale)) break;
+    }
   }
   /* keep the exactly known root of the reducible case (ordered impurity) */
   if (PetscAbsReal(lam - h->lambda) <= 1e-10 * (scale + PetscAbsReal(h->lambda))) {
