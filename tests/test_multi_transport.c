@@ -139,12 +139,14 @@ static PetscErrorCode Solve(const ImmixMixture *mix, ImmixCumulant cum, ImmixMul
 
 static PetscErrorCode BinaryUnchanged(void)
 {
-  Acc         acc[2][11];
-  const char *names[11] = {"D = mu D_11 = -D_21", "Dp = Dp_1 = -Dp_2", "D' = DT_1 = -DT_2", "eta_1, eta_2", "eta", "D'' = Dpp_1 and partials D''_i = Dpp_i1 (normwise)", "partial L_i (normwise over i)", "partial kappa_i (normwise over i)", "status (mass, visc, heat) identical", "L", "kappa"};
+  Acc         acc[2][13];
+  const char *names[13] = {"D = mu D_11 = -D_21", "Dp = Dp_1 = -Dp_2", "D' = DT_1 = -DT_2", "eta_1, eta_2", "eta", "D'' = Dpp_1 and partials D''_i = Dpp_i1 (normwise)", "partial L_i (normwise over i)", "partial kappa_i (normwise over i)", "status (mass, visc, heat) identical", "L", "kappa", "condition estimate (Hager-Higham) within [1/3, 1] of the exact 1-norm condition (ImmixDenseSolve)", "plain-loop LU = GSL LU (ImmixDenseSolve) on the assembled systems"};
   int         n[2] = {0, 0};
+  ImmixMultiSystems sys;
 
   PetscFunctionBegin;
   PetscCall(PetscMemzero(acc, sizeof(acc)));
+  PetscCall(ImmixMultiSystemsCreate(2, &sys));
   for (int k = 0; k < 400; k++) {
     ImmixMixture mix = RandomBinary();
     for (int c = 0; c < 2; c++) {
@@ -157,6 +159,21 @@ static PetscErrorCode BinaryUnchanged(void)
       n[c]++;
       if (b.mass_status != m.mass_status || b.visc_status != m.visc_status || b.heat_status != m.heat_status) a[8].nonfinite++;
       a[8].n++;
+      if (c == 0) { /* the estimator against the binary module's exact 1-norm condition of the same matrices */
+        PetscReal  *A[3] = {sys.mass, sys.visc, sys.heat}, *y[3] = {sys.massY, sys.viscY, sys.heatY0}, x1[6], x2[6], ce, cx;
+        PetscInt    nn[3];
+        PetscBool   s1, s2;
+        PetscCall(ImmixMultiAssemble(&mix, cum, &sys));
+        nn[0] = sys.nm, nn[1] = sys.nv, nn[2] = sys.nh;
+        for (int q = 0; q < 3; q++) {
+          if (q == 2 && !sys.heat_defined) continue;
+          PetscCall(ImmixMultiDenseSolve(nn[q], A[q], 1, y[q], x1, &ce, &s1));
+          PetscCall(ImmixDenseSolve(nn[q], A[q], y[q], x2, &cx, &s2));
+          a[11].n++;
+          if (s1 != s2 || !(ce <= cx * (1 + 1e-10) && ce >= cx / 3)) a[11].nonfinite++;
+          for (PetscInt r = 0; r < nn[q]; r++) AccAdd(&a[12], x1[r], x2[r], 1e-12, 1e-14 * (1 + PetscAbsReal(x2[0])));
+        }
+      }
       if (!b.mass_status && !m.mass_status) {
         AccAdd(&a[0], mix.mu * m.D[0][0], b.D, 1e-12, 1e-14);
         AccAdd(&a[0], -m.D[1][0], b.D, 1e-12, 1e-14);
@@ -187,11 +204,369 @@ static PetscErrorCode BinaryUnchanged(void)
     }
   }
   for (int c = 0; c < 2; c++)
-    for (int q = 0; q < 11; q++) {
+    for (int q = 0; q < 13; q++) {
+      if (c == 1 && q >= 11) continue;
       char nm[200];
       snprintf(nm, sizeof nm, "binary unchanged, 400 random points, %s cumulant: %s", c ? "exact" : "Gaussian", names[q]);
       AccCheck(nm, &acc[c][q]);
     }
+  PetscCall(ImmixMultiSystemsDestroy(&sys));
+  PetscFunctionReturn(0);
+}
+
+
+/* flux responses of the mass and heat fluxes to a fraction-gradient vector G (sum 0, all
+   s species): J_i = -sum_{j<s} (m_i m_j n/rho) D_ij G_j, Q_i = -T^2 sum_{j<s} D''_ij G_j */
+static void Responses(const ImmixMixture *mix, const ImmixMultiCoefficients *c, const PetscReal G[], PetscReal J[], PetscReal Q[])
+{
+  for (PetscInt i = 0; i < mix->s; i++) {
+    J[i] = Q[i] = 0;
+    for (PetscInt j = 0; j + 1 < mix->s; j++) {
+      J[i] -= mix->m[i] * mix->m[j] / mix->rho * c->D[i][j] * G[j];
+      Q[i] -= c->Dpp_i[i][j] * G[j];
+    }
+  }
+}
+
+static PetscErrorCode Splitting(void)
+{
+  Acc acc[8];
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(acc, sizeof(acc)));
+  for (int t = 0; t < 48; t++) {
+    PetscInt               so = 2 + t % 2, last = (t % 6 == 5), k = last ? so - 1 : (PetscInt)(Rand() * (so - 1));
+    ImmixMixture           o = RandomMixture(so, 2 + t % 3), n;
+    PetscReal              f = t % 4 < 2 ? 0.5 : Uniform(0.1, 0.9);
+    ImmixMultiCoefficients co, cn;
+    ImmixCumulant          cum = t % 3 == 2 ? IMMIX_CUMULANT_EXACT : IMMIX_CUMULANT_GAUSSIAN;
+    n = Split(&o, k, f);
+    PetscCall(Solve(&o, cum, &co));
+    PetscCall(Solve(&n, cum, &cn));
+    if (co.heat_status || cn.heat_status) continue; /* exact cumulant without steady fourth moments */
+    AccAdd(&acc[0], cn.lambda, co.lambda, 1e-12, 1e-14);
+    AccAdd(&acc[0], cn.eta, co.eta, 1e-12, 1e-14);
+    AccAdd(&acc[0], cn.L, co.L, 1e-12, 1e-14);
+    AccAdd(&acc[0], cn.kappa, co.kappa, 1e-12, 1e-14);
+    for (PetscInt i = 0; i < so; i++) { /* gradient-convention-free partials */
+      PetscInt  in = i <= k ? i : i + 1;
+      PetscReal vo[5] = {co.eta_i[i], co.L_i[i], co.kappa_i[i], co.Dp[i], co.DT[i]};
+      PetscReal vn[5] = {cn.eta_i[in], cn.L_i[in], cn.kappa_i[in], cn.Dp[in], cn.DT[in]};
+      if (i == k) {
+        PetscReal v2[5] = {cn.eta_i[k + 1], cn.L_i[k + 1], cn.kappa_i[k + 1], cn.Dp[k + 1], cn.DT[k + 1]};
+        for (int q = 0; q < 5; q++) {
+          AccAdd(&acc[1], vn[q] + v2[q], vo[q], 1e-12, 1e-14);
+          if (f == 0.5) AccAdd(&acc[2], vn[q], v2[q], 1e-12, 1e-14);
+        }
+      } else
+        for (int q = 0; q < 5; q++) AccAdd(&acc[1], vn[q], vo[q], 1e-12, 1e-14);
+    }
+    if (!last) { /* diffusion and Dufour: responses to each original gradient */
+      for (PetscInt j = 0; j + 1 < so; j++) {
+        PetscReal G[IMMIX_MAXS] = {0}, Gn[IMMIX_MAXS] = {0}, Jo[IMMIX_MAXS], Qo[IMMIX_MAXS], Jn[IMMIX_MAXS], Qn[IMMIX_MAXS], qo = 0, qn = 0;
+        G[j] = 1;
+        G[so - 1] = -1;
+        for (PetscInt i = 0; i < so; i++) {
+          PetscInt in = i <= k ? i : i + 1;
+          if (i == k) {
+            Gn[k]     = f * G[k];
+            Gn[k + 1] = (1 - f) * G[k];
+          } else Gn[in] = G[i];
+        }
+        Responses(&o, &co, G, Jo, Qo);
+        Responses(&n, &cn, Gn, Jn, Qn);
+        for (PetscInt i = 0; i < so; i++) {
+          PetscInt in = i <= k ? i : i + 1;
+          AccAdd(&acc[3], i == k ? Jn[k] + Jn[k + 1] : Jn[in], Jo[i], 1e-12, 1e-14);
+          AccAdd(&acc[4], i == k ? Qn[k] + Qn[k + 1] : Qn[in], Qo[i], 1e-12, 1e-14);
+          qo += Qo[i];
+        }
+        for (PetscInt i = 0; i <= so; i++) qn += Qn[i];
+        AccAdd(&acc[5], qn, qo, 1e-12, 1e-14);
+      }
+      if (f == 0.5) { /* the halves diffuse alike: D_{k,j} = D_{k+1,j} (j != k, k+1), D_kk = D_{k+1,k+1}, D_{k,k+1} = D_{k+1,k} */
+        for (PetscInt j = 0; j + 1 < n.s; j++)
+          if (j != k && j != k + 1) {
+            AccAdd(&acc[6], cn.D[k][j], cn.D[k + 1][j], 1e-12, 1e-14);
+            AccAdd(&acc[6], cn.Dpp_i[k][j], cn.Dpp_i[k + 1][j], 1e-12, 1e-14);
+          }
+        if (k + 1 < n.s - 1) {
+          AccAdd(&acc[6], cn.D[k][k], cn.D[k + 1][k + 1], 1e-12, 1e-14);
+          AccAdd(&acc[6], cn.D[k][k + 1], cn.D[k + 1][k], 1e-12, 1e-14);
+          AccAdd(&acc[6], cn.Dpp_i[k][k], cn.Dpp_i[k + 1][k + 1], 1e-12, 1e-14);
+        }
+      }
+    }
+  }
+  AccCheck("splitting 2->3, 3->4 (48 mixtures, both cumulants, also the last species): lambda, eta, L, kappa unchanged", &acc[0]);
+  AccCheck("splitting: eta_i, L_i, kappa_i, Dp_i, DT_i of the others unchanged, the halves sum to the original", &acc[1]);
+  AccCheck("splitting into equal halves: eta_i, L_i, kappa_i, Dp_i, DT_i of the halves identical", &acc[2]);
+  AccCheck("splitting: mass-flux response to every original grad x_j unchanged (halves sum)", &acc[3]);
+  AccCheck("splitting: partial heat-flux response to every grad x_j unchanged (halves sum)", &acc[4]);
+  AccCheck("splitting: Dufour (total heat-flux response) unchanged", &acc[5]);
+  AccCheck("splitting into equal halves: D_ij, D''_ij of the halves identical", &acc[6]);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Permutations(void)
+{
+  Acc acc[5];
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(acc, sizeof(acc)));
+  for (int t = 0; t < 40; t++) {
+    PetscInt               s = 3 + t % 2, perm[IMMIX_MAXS];
+    ImmixMixture           o = RandomMixture(s, 2 + t % 3), n;
+    ImmixMultiCoefficients co, cn;
+    PetscReal              c, G[IMMIX_MAXS], Gn[IMMIX_MAXS], Jo[IMMIX_MAXS], Qo[IMMIX_MAXS], Jn[IMMIX_MAXS], Qn[IMMIX_MAXS], sum = 0;
+    for (PetscInt i = 0; i < s; i++) perm[i] = i;
+    for (PetscInt i = s - 1; i > 0; i--) {
+      PetscInt j = (PetscInt)(Rand() * (i + 1)), tmp = perm[i];
+      perm[i] = perm[j];
+      perm[j] = tmp;
+    }
+    n = Permute(&o, perm);
+    c = o.m[perm[s - 1]]; /* new mass unit in old units: a quantity ~ 1/m is multiplied by c */
+    PetscCall(Solve(&o, IMMIX_CUMULANT_GAUSSIAN, &co));
+    PetscCall(Solve(&n, IMMIX_CUMULANT_GAUSSIAN, &cn));
+    AccAdd(&acc[0], cn.lambda, co.lambda, 1e-12, 1e-14);
+    AccAdd(&acc[0], cn.eta, co.eta, 1e-12, 1e-14);
+    AccAdd(&acc[0], cn.L, c * co.L, 1e-12, 1e-14);
+    AccAdd(&acc[0], cn.kappa, c * co.kappa, 1e-12, 1e-14);
+    for (PetscInt i = 0; i < s; i++) {
+      AccAdd(&acc[1], cn.eta_i[i], co.eta_i[perm[i]], 1e-12, 1e-14);
+      AccAdd(&acc[1], cn.L_i[i], c * co.L_i[perm[i]], 1e-12, 1e-14);
+      AccAdd(&acc[1], cn.kappa_i[i], c * co.kappa_i[perm[i]], 1e-12, 1e-14);
+      AccAdd(&acc[2], n.rho * cn.Dp[i], o.rho * co.Dp[perm[i]], 1e-12, 1e-14); /* rho Dp_i: mass flux per grad p */
+      AccAdd(&acc[2], n.rho * cn.DT[i], o.rho * co.DT[perm[i]], 1e-12, 1e-14);
+    }
+    for (PetscInt i = 0; i < s; i++) {
+      G[i] = Uniform(-1, 1);
+      sum += G[i];
+    }
+    for (PetscInt i = 0; i < s; i++) G[i] -= sum / s;
+    for (PetscInt i = 0; i < s; i++) Gn[i] = G[perm[i]];
+    Responses(&o, &co, G, Jo, Qo);
+    Responses(&n, &cn, Gn, Jn, Qn);
+    for (PetscInt i = 0; i < s; i++) {
+      AccAdd(&acc[3], Jn[i], Jo[perm[i]], 1e-12, 1e-14);
+      AccAdd(&acc[4], Qn[i], c * Qo[perm[i]], 1e-12, 1e-14);
+    }
+  }
+  AccCheck("permutation of labels s = 3, 4 (40 mixtures, mass unit rescaled): lambda, eta, L, kappa", &acc[0]);
+  AccCheck("permutation: partial eta_i, L_i, kappa_i follow the labels", &acc[1]);
+  AccCheck("permutation: pressure and thermal diffusion rho Dp_i, rho DT_i follow the labels", &acc[2]);
+  AccCheck("permutation: mass-flux response to a random fraction gradient (all D_ij) follows the labels", &acc[3]);
+  AccCheck("permutation: partial heat-flux response to a random fraction gradient (all D''_ij) follows the labels", &acc[4]);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SingleGas(void)
+{
+  PetscFunctionBegin;
+  for (PetscInt d = 2; d <= 5; d++)
+    for (int c = 0; c < 2; c++) {
+      PetscReal              m[1] = {1}, x[1] = {1}, a[1] = {0.3 + 0.1 * d}, mb[2] = {1, 1}, xb[2] = {0.3, 0.7}, ab[3];
+      ImmixMixture           one = Species(d, 1, m, x, a), two;
+      ImmixMultiCoefficients m1;
+      ImmixTransport         b;
+      ImmixCumulant          cum = c ? IMMIX_CUMULANT_EXACT : IMMIX_CUMULANT_GAUSSIAN;
+      char                   nm[200];
+      ab[0] = ab[1] = ab[2] = a[0];
+      two = Species(d, 2, mb, xb, ab);
+      PetscCall(Solve(&one, cum, &m1));
+      PetscCall(ImmixTransportComputeDirect(&two, cum, &b));
+      snprintf(nm, sizeof nm, "s = 1, d = %d, %s: eta = eq. 4.16", (int)d, c ? "exact" : "Gaussian");
+      CheckClose(nm, m1.eta, ImmixTransportEtaDis(&two), 1e-12, 0);
+      snprintf(nm, sizeof nm, "s = 1, d = %d, %s: kappa = binary with equivalent species", (int)d, c ? "exact" : "Gaussian");
+      CheckClose(nm, m1.kappa, b.kappa, 1e-12, 0);
+      snprintf(nm, sizeof nm, "s = 1, d = %d, %s: L = binary with equivalent species", (int)d, c ? "exact" : "Gaussian");
+      CheckClose(nm, m1.L, b.L, 1e-12, 1e-15);
+      snprintf(nm, sizeof nm, "s = 1, d = %d, %s: statuses ok, Dp = DT = 0", (int)d, c ? "exact" : "Gaussian");
+      CheckTrue(nm, !m1.mass_status && !m1.visc_status && !m1.heat_status && m1.Dp[0] == 0 && m1.DT[0] == 0);
+    }
+  PetscFunctionReturn(0);
+}
+
+/* elastic: Onsager reciprocity (M.16), no thermal diffusion, barodiffusion and the
+   reduced heat flux q - (d+2)/2 T sum_i j_i/m_i without grad x and grad p terms */
+static PetscErrorCode Elastic(void)
+{
+  Acc acc[5];
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(acc, sizeof(acc)));
+  for (int t = 0; t < 24; t++) {
+    PetscInt               s = 2 + t % 4, r = s - 1;
+    ImmixMixture           mix = RandomMixture(s, 2 + t % 3);
+    ImmixMultiCoefficients c;
+    PetscReal              G[IMMIX_MAXS][IMMIX_MAXS], A[IMMIX_MAXS][IMMIX_MAXS], GA[IMMIX_MAXS][IMMIX_MAXS], big = 0, d = (PetscReal)mix.d, Dscale = 0;
+    for (PetscInt i = 0; i < s; i++)
+      for (PetscInt j = 0; j < s; j++) mix.alpha[i][j] = 1;
+    PetscCall(ImmixMixtureSetUp(&mix));
+    PetscCall(Solve(&mix, t % 2 ? IMMIX_CUMULANT_EXACT : IMMIX_CUMULANT_GAUSSIAN, &c));
+    AccAdd(&acc[0], c.lambda, 0, 0, 1e-14);
+    for (PetscInt i = 0; i < s; i++)
+      for (PetscInt j = 0; j < r; j++) Dscale = PetscMax(Dscale, PetscAbsReal(mix.m[i] * mix.m[j] * c.D[i][j]));
+    for (PetscInt i = 0; i < s; i++) AccAdd(&acc[0], c.DT[i] * mix.rho, 0, 0, 1e-13 * Dscale);
+    /* Onsager: G A symmetric, A_il = m_i m_l D_il, G_kl = delta_kl/(m_k x_k) + 1/(m_s x_s) (i, k, l < s) */
+    for (PetscInt k = 0; k < r; k++)
+      for (PetscInt l = 0; l < r; l++) {
+        G[k][l] = (k == l ? 1 / (mix.m[k] * mix.x[k]) : 0) + 1 / (mix.m[s - 1] * mix.x[s - 1]);
+        A[k][l] = mix.m[k] * mix.m[l] * c.D[k][l];
+      }
+    for (PetscInt k = 0; k < r; k++)
+      for (PetscInt l = 0; l < r; l++) {
+        GA[k][l] = 0;
+        for (PetscInt q = 0; q < r; q++) GA[k][l] += G[k][q] * A[q][l];
+        big = PetscMax(big, PetscAbsReal(GA[k][l]));
+      }
+    for (PetscInt k = 0; k < r; k++)
+      for (PetscInt l = k + 1; l < r; l++) AccAdd(&acc[1], GA[k][l], GA[l][k], 0, 1e-12 * big);
+    /* barodiffusion: (rho/p) Dp_i = sum_j (m_i m_j n/rho) D_ij x_j (1 - m_j/rho) */
+    for (PetscInt i = 0; i < s; i++) {
+      PetscReal want = 0;
+      for (PetscInt j = 0; j < r; j++) want += mix.m[i] * mix.m[j] / mix.rho * c.D[i][j] * mix.x[j] * (1 - mix.m[j] / mix.rho);
+      AccAdd(&acc[2], mix.rho * c.Dp[i], want, 1e-11, 1e-13 * Dscale);
+    }
+    /* Dufour: D''_j = (d+2)/2 (m_j/rho) sum_i D_ij;  L = (d+2)/2 sum_i (rho/m_i) Dp_i */
+    for (PetscInt j = 0; j < r; j++) {
+      PetscReal want = 0;
+      for (PetscInt i = 0; i < s; i++) want += 0.5 * (d + 2) * mix.m[j] / mix.rho * c.D[i][j];
+      AccAdd(&acc[3], c.Dpp[j], want, 1e-11, 1e-13 * Dscale);
+    }
+    {
+      PetscReal want = 0;
+      for (PetscInt i = 0; i < s; i++) want += 0.5 * (d + 2) * mix.rho / mix.m[i] * c.Dp[i];
+      AccAdd(&acc[4], c.L, want, 1e-11, 1e-13 * Dscale);
+    }
+  }
+  AccCheck("elastic s = 2..5 (24 mixtures): lambda = 0, no thermal diffusion DT_i = 0", &acc[0]);
+  AccCheck("elastic: Onsager reciprocity, G A symmetric (A_il = m_i m_l D_il, G_kl = delta_kl/(m_k x_k) + 1/(m_s x_s))", &acc[1]);
+  AccCheck("elastic: barodiffusion (rho/p) Dp_i = sum_j (m_i m_j n/rho) D_ij x_j (1 - m_j/rho)", &acc[2]);
+  AccCheck("elastic: Dufour D''_j = (d+2)/2 (m_j/rho) sum_i D_ij (reduced heat flux has no grad x)", &acc[3]);
+  AccCheck("elastic: L = (d+2)/2 sum_i (rho/m_i) Dp_i (reduced heat flux has no grad p)", &acc[4]);
+  PetscFunctionReturn(0);
+}
+
+/* binary impurity x1 = 0 exactly against the tracer closed forms of sect. 4 */
+static PetscErrorCode BinaryImpurity(void)
+{
+  const double mus[] = {0.5, 3.0, 30.0}; /* d = 3, alpha = 0.8: ordered above mu_+ = 18.05 */
+
+  PetscFunctionBegin;
+  for (int k = 0; k < 3; k++) {
+    PetscReal              m[2] = {mus[k], 1}, x[2] = {0, 1}, a[3] = {0.8, 0.8, 0.8};
+    ImmixMixture           mix  = Species(3, 2, m, x, a);
+    ImmixTransport         t;
+    ImmixMultiCoefficients c;
+    char                   nm[200];
+    PetscCall(ImmixTransportTracer(&mix, 1e-6, &t));
+    PetscCall(Solve(&mix, IMMIX_CUMULANT_GAUSSIAN, &c));
+    snprintf(nm, sizeof nm, "binary impurity x1 = 0, mu = %g (%s): D = mu D_11 = eq. 4.4/4.13", mus[k], t.ordered ? "ordered" : "disordered");
+    CheckClose(nm, mix.mu * c.D[0][0], t.D, 1e-10, 0);
+    snprintf(nm, sizeof nm, "binary impurity x1 = 0, mu = %g: Dp_1, DT_1 = 0 or eqs. 4.14-4.15", mus[k]);
+    CheckClose(nm, PetscAbsReal(c.Dp[0] - t.Dp) + PetscAbsReal(c.DT[0] - t.Dprime), 0, 0, 1e-10 * (1 + PetscAbsReal(t.Dp)));
+    snprintf(nm, sizeof nm, "binary impurity x1 = 0, mu = %g: eta_1, eta_2 = eqs. 4.16-4.18", mus[k]);
+    CheckClose(nm, PetscAbsReal(c.eta_i[0] - t.eta1) + PetscAbsReal(c.eta_i[1] - t.eta2), 0, 0, 1e-10 * t.eta2);
+    if (!t.ordered) {
+      snprintf(nm, sizeof nm, "binary impurity x1 = 0, mu = %g: L, kappa = eqs. 4.21, 4.22", mus[k]);
+      CheckClose(nm, PetscAbsReal(c.L - t.L) + PetscAbsReal(c.kappa - t.kappa), 0, 0, 1e-10 * t.kappa);
+      snprintf(nm, sizeof nm, "binary impurity x1 = 0, mu = %g: D''_1, D''_2 = eq. 4.24, corrected 4.25", mus[k]);
+      CheckClose(nm, PetscAbsReal(c.Dpp_i[0][0] - t.Dpp1) + PetscAbsReal(c.Dpp_i[1][0] - t.Dpp2), 0, 0, 1e-10 * (PetscAbsReal(t.Dpp1) + PetscAbsReal(t.Dpp2)));
+    } else {
+      snprintf(nm, sizeof nm, "binary impurity x1 = 0, mu = %g: heat coefficients diverge (status, inf)", mus[k]);
+      CheckTrue(nm, c.heat_status == IMMIX_COEF_DIVERGES && PetscIsInfReal(c.kappa) && c.mass_status == IMMIX_COEF_OK);
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+/* ternary gas (2, 3) with impurity 1: finite-x values converge linearly to the x_1 = 0 values */
+static PetscErrorCode TracerContinuity(void)
+{
+  const double m1s[] = {2.0, 60.0};
+
+  PetscFunctionBegin;
+  for (int k = 0; k < 2; k++) {
+    PetscReal              m[3] = {m1s[k], 2.0, 1.0}, x0[3] = {0, 0.4, 0.6}, a[6] = {0.9, 0.8, 0.8, 0.7, 0.75, 0.8};
+    ImmixMixture           mix0 = Species(3, 3, m, x0, a);
+    ImmixMultiCoefficients c0, ce[3];
+    ImmixMultiHCS          h0;
+    double                 eps[3] = {1e-6, 1e-7, 1e-8};
+    PetscBool              ordered;
+    PetscCall(Solve(&mix0, IMMIX_CUMULANT_GAUSSIAN, &c0));
+    PetscCall(ImmixMultiTransportGetHCS(tr, &h0));
+    ordered = h0.ordered[0];
+    for (int e = 0; e < 3; e++) {
+      PetscReal    x[3] = {eps[e], 0.4 * (1 - eps[e]), 0.6 * (1 - eps[e])};
+      ImmixMixture mix  = Species(3, 3, m, x, a);
+      PetscCall(Solve(&mix, IMMIX_CUMULANT_GAUSSIAN, &ce[e]));
+    }
+    {
+      char        nm[240];
+      const int   nq = ordered ? 7 : 14;
+      const char *qn[14] = {"D_11", "D_21", "D_22", "Dp_1", "DT_2", "eta", "eta_1", "D_32", "Dp_2", "L", "kappa", "D''_1", "D''_2", "kappa_2"};
+#define QV(c) {(c).D[0][0], (c).D[1][0], (c).D[1][1], (c).Dp[0], (c).DT[1], (c).eta, (c).eta_i[0], (c).D[2][1], (c).Dp[1], (c).L, (c).kappa, (c).Dpp[0], (c).Dpp[1], (c).kappa_i[1]}
+      double v0[14] = QV(c0), v[3][14] = {QV(ce[0]), QV(ce[1]), QV(ce[2])};
+#undef QV
+      for (int q = 0; q < nq; q++) {
+        double err[3], order, scale = PetscMax(1e-300, fabs(v0[q]));
+        for (int e = 0; e < 3; e++) err[e] = fabs(v[e][q] - v0[q]);
+        order = log10(err[1] / err[2]);
+        snprintf(nm, sizeof nm, "ternary impurity (%s, m1 = %g): %s(x1) -> %s(0) linearly, order %.4f, %.4f (%s err at 1e-8: %.2e)", ordered ? "ordered" : "disordered", m1s[k], qn[q], qn[q], log10(err[0] / err[1]), order, v0[q] == 0 ? "abs." : "rel.", v0[q] == 0 ? err[2] : err[2] / scale);
+        if (err[1] <= 1e-13 * scale) CheckTrue(nm, err[2] <= 1e-13 * scale); /* independent of x1 */
+        else CheckTrue(nm, isfinite(v0[q]) && fabs(order - 1) < 0.02 && fabs(log10(err[0] / err[1]) - 1) < 0.1);
+      }
+      snprintf(nm, sizeof nm, "ternary impurity m1 = %g: phase %s, statuses at x1 = 0 (heat %s)", m1s[k], k ? "ordered" : "disordered", ordered ? "diverges" : "ok");
+      CheckTrue(nm, ordered == (k == 1) && !c0.mass_status && !c0.visc_status && c0.heat_status == (ordered ? IMMIX_COEF_DIVERGES : IMMIX_COEF_OK) && !ce[2].heat_status);
+      if (ordered) { /* D''_j ~ 1/x1^2, L, kappa ~ 1/x1 */
+        snprintf(nm, sizeof nm, "ternary ordered impurity: x1^2 D''_1 and x1 L_1, x1 kappa_1 approach finite limits (ratios %.4f %.4f %.4f)", eps[1] * eps[1] * ce[1].Dpp[0] / (eps[2] * eps[2] * ce[2].Dpp[0]), eps[1] * ce[1].L_i[0] / (eps[2] * ce[2].L_i[0]), eps[1] * ce[1].kappa_i[0] / (eps[2] * ce[2].kappa_i[0]));
+        CheckTrue(nm, fabs(eps[1] * eps[1] * ce[1].Dpp[0] / (eps[2] * eps[2] * ce[2].Dpp[0]) - 1) < 1e-3 && fabs(eps[1] * ce[1].L_i[0] / (eps[2] * ce[2].L_i[0]) - 1) < 1e-3 && fabs(eps[1] * ce[1].kappa_i[0] / (eps[2] * ce[2].kappa_i[0]) - 1) < 1e-3);
+      }
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+/* KSP options through the prefixes; the object reused over changing s */
+static PetscErrorCode Options(void)
+{
+  ImmixMultiTransport    alt;
+  ImmixMultiCoefficients a, b, c;
+  ImmixMixture           mix = RandomMixture(3, 3), m4 = RandomMixture(4, 2);
+  double                 dev = 0;
+
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_mass_ksp_type", "gmres"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_mass_pc_type", "jacobi"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_mass_ksp_rtol", "1e-14"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_heat_ksp_type", "gmres"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_heat_pc_type", "none"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_heat_ksp_rtol", "1e-14"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_cumulant", "exact"));
+  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &alt));
+  PetscCall(ImmixMultiTransportSetOptionsPrefix(alt, "alt_"));
+  PetscCall(ImmixMultiTransportSetFromOptions(alt));
+  PetscCall(ImmixMultiTransportSolve(alt, &mix));
+  PetscCall(ImmixMultiTransportGetCoefficients(alt, &a));
+  PetscCall(Solve(&mix, IMMIX_CUMULANT_EXACT, &b));
+  {
+    double va[] = {a.D[0][0], a.D[0][1], a.D[2][1], a.Dp[0], a.DT[1], a.eta, a.Dpp[0], a.Dpp[1], a.L, a.kappa};
+    double vb[] = {b.D[0][0], b.D[0][1], b.D[2][1], b.Dp[0], b.DT[1], b.eta, b.Dpp[0], b.Dpp[1], b.L, b.kappa};
+    for (int q = 0; q < 10; q++) dev = PetscMax(dev, fabs(va[q] - vb[q]) / fabs(vb[q]));
+  }
+  PetscCall(ImmixMultiTransportDestroy(&alt));
+  {
+    char nm[200];
+    snprintf(nm, sizeof nm, "-alt_multi_mass_ksp_type gmres -alt_multi_heat_ksp_type gmres (prefix alt_), -alt_multi_cumulant exact = LU values (max rel. dev. %.1e)", dev);
+    CheckTrue(nm, a.heat_status == b.heat_status && (a.heat_status || dev < 1e-10));
+  }
+  /* reuse over s: s = 3, then s = 4, then s = 3 again gives identical values */
+  PetscCall(Solve(&mix, IMMIX_CUMULANT_GAUSSIAN, &a));
+  PetscCall(Solve(&m4, IMMIX_CUMULANT_GAUSSIAN, &c));
+  PetscCall(Solve(&mix, IMMIX_CUMULANT_GAUSSIAN, &b));
+  CheckTrue("one ImmixMultiTransport reused over s = 3, 4, 3: identical coefficients", a.eta == b.eta && a.kappa == b.kappa && a.L == b.L && a.D[0][0] == b.D[0][0] && a.D[2][1] == b.D[2][1] && a.Dpp[1] == b.Dpp[1] && c.s == 4);
   PetscFunctionReturn(0);
 }
 
@@ -202,6 +577,13 @@ int main(int argc, char **argv)
   PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
   PetscCall(ImmixMultiTransportSetFromOptions(tr));
   PetscCall(BinaryUnchanged());
+  PetscCall(BinaryImpurity());
+  PetscCall(Splitting());
+  PetscCall(Permutations());
+  PetscCall(SingleGas());
+  PetscCall(Elastic());
+  PetscCall(TracerContinuity());
+  PetscCall(Options());
   PetscCall(ImmixMultiTransportDestroy(&tr));
   PetscCall(ImmixContextDestroy(&ctx));
   {
