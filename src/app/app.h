@@ -13,6 +13,9 @@ PetscErrorCode ImmixCommandTransport(void);
 PetscErrorCode ImmixCommandDSMC(void);
 PetscErrorCode ImmixCommandSpectrum(void);
 PetscErrorCode ImmixCommandSpatial(void);
+/* hcs and transport for s != 2 species (cmd_species.c), called by the binary commands */
+PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *);
+PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *);
 
 /* the program's ImmixContext (moment caches), created in main() before the command runs
    and destroyed after it: the one piece of state of the program, never of the library */

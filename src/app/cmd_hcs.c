@@ -129,6 +129,10 @@ PetscErrorCode ImmixCommandHCS(void)
   PetscCall(ImmixMixtureSetDefaults(&base));
   PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
+  if (base.s != 2) { /* s species: the general command */
+    PetscCall(ImmixCommandHCSSpecies(&base));
+    PetscFunctionReturn(0);
+  }
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(HCSOptionsSetFromOptions(&o));
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));

@@ -188,6 +188,10 @@ PetscErrorCode ImmixCommandTransport(void)
   PetscCall(ImmixMixtureSetDefaults(&base));
   PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
+  if (base.s != 2) { /* s species: the general command */
+    PetscCall(ImmixCommandTransportSpecies(&base));
+    PetscFunctionReturn(0);
+  }
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(TransportOptionsSetFromOptions(&o));
   PetscCall(ImmixTransportSolverCreate(PETSC_COMM_WORLD, &solver));

@@ -226,12 +226,29 @@ PetscErrorCode ImmixMixtureSetParameter(ImmixMixture *mix, const char name[], Pe
   PetscBool match;
 
   PetscFunctionBegin;
+  if (mix->s != 2) { /* s species: mu = m_1 (m_s = 1), x1 = x_1 (the last species takes the difference) */
+    PetscCall(PetscStrcmp(name, "mu", &match));
+    if (match) { mix->m[0] = v; goto done; }
+    PetscCall(PetscStrcmp(name, "x1", &match));
+    if (match) {
+      PetscCheck(mix->s > 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "a single gas has no fraction x1 to vary");
+      mix->x[mix->s - 1] += mix->x[0] - v;
+      mix->x[0] = v;
+      PetscCheck(mix->x[mix->s - 1] >= -1e-14, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "x_1 = %g leaves the last species a negative fraction %g", (double)v, (double)mix->x[mix->s - 1]);
+      mix->x[mix->s - 1] = PetscMax(mix->x[mix->s - 1], 0);
+      goto done;
+    }
+  }
   PetscCall(PetscStrcmp(name, "mu", &match));
   if (match) { mix->mu = v; goto done; }
   PetscCall(PetscStrcmp(name, "x1", &match));
   if (match) { mix->x1 = v; goto done; }
   PetscCall(PetscStrcmp(name, "alpha", &match));
-  if (match) { mix->alpha[0][0] = mix->alpha[1][1] = mix->alpha[0][1] = mix->alpha[1][0] = v; goto done; }
+  if (match) {
+    for (PetscInt i = 0; i < IMMIX_MAXS; i++)
+      for (PetscInt j = 0; j < IMMIX_MAXS; j++) mix->alpha[i][j] = v;
+    goto done;
+  }
   PetscCall(PetscStrcmp(name, "alpha11", &match));
   if (match) { mix->alpha[0][0] = v; goto done; }
   PetscCall(PetscStrcmp(name, "alpha22", &match));

@@ -1,0 +1,187 @@
+/*
+   immix hcs / immix transport for mixtures of s != 2 species (-species s -masses ...
+   -x ... -restitution ...): one row per state point, per-species columns named by index
+   (T_1 ... T_s), per-pair columns D_ij.  The binary commands (cmd_hcs.c, cmd_transport.c)
+   hand over here when the mixture does not have two species.  Units n = T = m_s = nu = 1.
+*/
+#include "app.h"
+#include "sweep.h"
+#include <immix/multi.h>
+#include <immix/options.h>
+
+static PetscErrorCode Column(ImmixTable t, const char fmt[], PetscInt i, PetscInt j, const char unit[])
+{
+  char name[32];
+
+  PetscFunctionBegin;
+  if (j >= 0) PetscCall(PetscSNPrintf(name, sizeof(name), fmt, i + 1, j + 1));
+  else PetscCall(PetscSNPrintf(name, sizeof(name), fmt, i + 1));
+  PetscCall(ImmixTableAddColumn(t, name, unit));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SetColumn(ImmixTable t, const char fmt[], PetscInt i, PetscInt j, PetscReal v)
+{
+  char name[32];
+
+  PetscFunctionBegin;
+  if (j >= 0) PetscCall(PetscSNPrintf(name, sizeof(name), fmt, i + 1, j + 1));
+  else PetscCall(PetscSNPrintf(name, sizeof(name), fmt, i + 1));
+  PetscCall(ImmixTableSetReal(t, name, v));
+  PetscFunctionReturn(0);
+}
+
+/* state columns of an s-species mixture: d, m_i, x_i, alpha_ij (upper triangle) */
+static PetscErrorCode StateColumns(ImmixTable t, PetscInt s)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTableAddColumn(t, "d", "dimension"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "m_%d", i, -1, "mass of species i, units m_s"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "x_%d", i, -1, "mole fraction of species i (0: impurity)"));
+  for (PetscInt i = 0; i < s; i++)
+    for (PetscInt j = i; j < s; j++) PetscCall(Column(t, "alpha_%d%d", i, j, "restitution coefficient i-j"));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode StateValues(ImmixTable t, const ImmixMixture *mix)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTableSetInt(t, "d", mix->d));
+  for (PetscInt i = 0; i < mix->s; i++) PetscCall(SetColumn(t, "m_%d", i, -1, mix->m[i]));
+  for (PetscInt i = 0; i < mix->s; i++) PetscCall(SetColumn(t, "x_%d", i, -1, mix->x[i]));
+  for (PetscInt i = 0; i < mix->s; i++)
+    for (PetscInt j = i; j < mix->s; j++) PetscCall(SetColumn(t, "alpha_%d%d", i, j, mix->alpha[i][j]));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Header(ImmixTable t, const char command[], const ImmixMixture *mix, const ImmixSweep *sweep)
+{
+  char *opts, sw[256];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTableAddComment(t, "immix %s (s = %" PetscInt_FMT " species)", command, mix->s));
+  PetscCall(PetscOptionsGetAll(NULL, &opts));
+  PetscCall(ImmixTableAddComment(t, "options: %s", opts));
+  PetscCall(PetscFree(opts));
+  PetscCall(ImmixSweepComment(sweep, sw, sizeof(sw)));
+  PetscCall(ImmixTableAddComment(t, "%s", sw));
+  PetscCall(ImmixTableAddComment(t, "units: n = T = m_s = nu = 1 (so p = 1; m_s: mass of the last species); nu = A n sqrt(T) (plain vanilla model, seed eq. 2.21); tau counts collisions per particle"));
+  PetscFunctionReturn(0);
+}
+
+static const char *CoefStatus(ImmixCoefStatus st)
+{
+  return st == IMMIX_COEF_OK ? "ok" : (st == IMMIX_COEF_DIVERGES ? "diverges" : "does_not_exist");
+}
+
+PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base)
+{
+  ImmixSweep sweep;
+  ImmixTable t;
+  char       out[PETSC_MAX_PATH_LEN];
+  PetscInt   n, s = base->s;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixSweepSetFromOptions(&sweep));
+  PetscCall(ImmixAppGetOutput(out, sizeof(out)));
+  PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixTableCreate(&t));
+  PetscCall(Header(t, "hcs", base, &sweep));
+  PetscCall(ImmixTableAddComment(t, "exact HCS of s species (docs/multicomponent.md M.2-M.3): Perron pair of the second-degree matrix, fourth moments -L^{-1} D where xi < 0"));
+  PetscCall(StateColumns(t, s));
+  PetscCall(ImmixTableAddColumn(t, "lambda", "T ∝ exp(lambda tau), lambda = -zeta/nu"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "p_%d", i, -1, "p_i* = n_i T_i/p (sum 1) = energy fraction of species i"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "T_%d", i, -1, "T_i/T (inf: ordered impurity, x_i = 0)"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "Lambda4_%d", i, -1, "x_i <V^4>_i/v0^4, v0^2 = 2T/mbar, mbar = m_1 m_s/(m_1+m_s); inf where no steady value"));
+  PetscCall(ImmixTableAddColumn(t, "xi", "largest real part of the eigenvalues of the fourth-degree matrix (steady fourth moments iff < 0)"));
+  PetscCall(ImmixTableAddColumn(t, "fourth", "steady | diverges"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "phase_%d", i, -1, "species with x_i = 0: ordered | disordered (tracer-limit phase); '-' for x_i > 0"));
+  PetscCall(ImmixSweepGetSize(&sweep, &n));
+  for (PetscInt k = 0; k < n; k++) {
+    ImmixMixture  mix;
+    ImmixMultiHCS h;
+    PetscCall(ImmixSweepGetPoint(&sweep, base, k, &mix));
+    PetscCall(ImmixMultiHCSCompute(&mix, &h));
+    PetscCall(ImmixTableBeginRow(t));
+    PetscCall(StateValues(t, &mix));
+    PetscCall(ImmixTableSetReal(t, "lambda", h.lambda));
+    for (PetscInt i = 0; i < s; i++) {
+      char nm[32];
+      PetscCall(SetColumn(t, "p_%d", i, -1, h.p[i]));
+      PetscCall(SetColumn(t, "T_%d", i, -1, h.T[i]));
+      PetscCall(SetColumn(t, "Lambda4_%d", i, -1, h.fourth_exists ? h.Lambda4[i] : IMMIX_INF));
+      PetscCall(PetscSNPrintf(nm, sizeof(nm), "phase_%d", (int)i + 1));
+      PetscCall(ImmixTableSetString(t, nm, h.impurity[i] ? (h.ordered[i] ? "ordered" : "disordered") : "-"));
+    }
+    PetscCall(ImmixTableSetReal(t, "xi", h.xi));
+    PetscCall(ImmixTableSetString(t, "fourth", h.fourth_exists ? "steady" : "diverges"));
+    PetscCall(ImmixTableEndRow(t));
+  }
+  PetscCall(ImmixTableWrite(t, out));
+  PetscCall(ImmixTableDestroy(&t));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base)
+{
+  ImmixSweep          sweep;
+  ImmixTable          t;
+  ImmixMultiTransport tr;
+  char                out[PETSC_MAX_PATH_LEN];
+  PetscInt            n, s = base->s;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixSweepSetFromOptions(&sweep));
+  PetscCall(ImmixAppGetOutput(out, sizeof(out)));
+  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
+  PetscCall(ImmixMultiTransportSetFromOptions(tr));
+  PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixTableCreate(&t));
+  PetscCall(Header(t, "transport", base, &sweep));
+  PetscCall(ImmixTableAddComment(t, "j_i = -sum_j (m_i m_j n/rho) D_ij grad x_j - (rho/p) Dp_i grad p - (rho/T) DT_i grad T (j = 1..s-1, x_s = 1 - sum); q = -T^2 sum_j Dpp_j grad x_j - L grad p - kappa grad T (docs/multicomponent.md)"));
+  PetscCall(StateColumns(t, s));
+  PetscCall(ImmixTableAddColumn(t, "lambda", "HCS: T ∝ exp(lambda tau)"));
+  for (PetscInt i = 0; i < s; i++)
+    for (PetscInt j = 0; j < s - 1; j++) PetscCall(Column(t, "D_%d%d", i, j, "diffusion matrix D_ij, units T/(m_s nu)"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "Dp_%d", i, -1, "pressure diffusion Dp_i, units T/(m_s nu)"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "DT_%d", i, -1, "thermal diffusion DT_i, units T/(m_s nu)"));
+  PetscCall(ImmixTableAddColumn(t, "eta", "shear viscosity sum_i eta_i, units p/nu"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "eta_%d", i, -1, "partial shear viscosity, units p/nu"));
+  for (PetscInt j = 0; j < s - 1; j++) PetscCall(Column(t, "Dpp_%d", j, -1, "Dufour coefficient of grad x_j, units n/(m_s nu)"));
+  PetscCall(ImmixTableAddColumn(t, "L", "pressure-energy coefficient, units T/(m_s nu)"));
+  PetscCall(ImmixTableAddColumn(t, "kappa", "thermal conductivity, units p/(m_s nu)"));
+  for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "kappa_%d", i, -1, "partial thermal conductivity, units p/(m_s nu)"));
+  PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist"));
+  PetscCall(ImmixTableAddColumn(t, "visc_status", "ok | diverges | does_not_exist"));
+  PetscCall(ImmixTableAddColumn(t, "heat_status", "ok | diverges | does_not_exist"));
+  PetscCall(ImmixSweepGetSize(&sweep, &n));
+  for (PetscInt k = 0; k < n; k++) {
+    ImmixMixture           mix;
+    ImmixMultiCoefficients c;
+    PetscCall(ImmixSweepGetPoint(&sweep, base, k, &mix));
+    PetscCall(ImmixMultiTransportSolve(tr, &mix));
+    PetscCall(ImmixMultiTransportGetCoefficients(tr, &c));
+    PetscCall(ImmixTableBeginRow(t));
+    PetscCall(StateValues(t, &mix));
+    PetscCall(ImmixTableSetReal(t, "lambda", c.lambda));
+    for (PetscInt i = 0; i < s; i++) {
+      for (PetscInt j = 0; j < s - 1; j++) PetscCall(SetColumn(t, "D_%d%d", i, j, c.D[i][j]));
+      PetscCall(SetColumn(t, "Dp_%d", i, -1, c.Dp[i]));
+      PetscCall(SetColumn(t, "DT_%d", i, -1, c.DT[i]));
+      PetscCall(SetColumn(t, "eta_%d", i, -1, c.eta_i[i]));
+      PetscCall(SetColumn(t, "kappa_%d", i, -1, c.kappa_i[i]));
+    }
+    for (PetscInt j = 0; j < s - 1; j++) PetscCall(SetColumn(t, "Dpp_%d", j, -1, c.Dpp[j]));
+    PetscCall(ImmixTableSetReal(t, "eta", c.eta));
+    PetscCall(ImmixTableSetReal(t, "L", c.L));
+    PetscCall(ImmixTableSetReal(t, "kappa", c.kappa));
+    PetscCall(ImmixTableSetString(t, "mass_status", CoefStatus(c.mass_status)));
+    PetscCall(ImmixTableSetString(t, "visc_status", CoefStatus(c.visc_status)));
+    PetscCall(ImmixTableSetString(t, "heat_status", CoefStatus(c.heat_status)));
+    PetscCall(ImmixTableEndRow(t));
+  }
+  PetscCall(ImmixTableWrite(t, out));
+  PetscCall(ImmixTableDestroy(&t));
+  PetscCall(ImmixMultiTransportDestroy(&tr));
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,36 @@
+#!/bin/sh
+# bin/immix hcs/transport for s species (-species -masses -x -restitution): bad input in
+# one line, per-species columns, and the binary mixture reached through the s-species
+# options equals the binary command (same numbers from -mu -x1 ...).
+cd "$(dirname "$0")/.." || exit 1
+. tests/cli_lib.sh
+T3="-species 3 -masses 1,2,5 -x 0.2,0.3,0.5"
+expect_error hcs "-species 0" "option -species"
+expect_error hcs "-species 17" "option -species"
+expect_error hcs "-species 3 -masses 1,2" "needs 3"
+expect_error hcs "-species 3 -x 0.2,0.3,0.4" "sum to 1, got 0.9"
+expect_error hcs "-species 3 -masses 1,-2,5" "option -masses"
+expect_error hcs "-species 3 -masses 1,0,5" "option -masses"
+expect_error hcs "$T3 -restitution 0.9,0.9,0.9,1.2,0.9,0.9" "option -restitution"
+expect_error hcs "$T3 -restitution 0.9,0.9" "needs 6"
+expect_error hcs "-species 3 -x 0,0,1 -masses 1,2,x" "not a comma-separated list"
+expect_error transport "$T3 -mu 2" "unknown option -mu"
+for c in hcs transport; do
+  $B $c $T3 -alpha 0.8 -o "$tmp/$c.tsv" 2> "$tmp/err" && ok "$c: ternary table" || bad "$c: ternary run failed: $(cat "$tmp/err")"
+  grep -qi nan "$tmp/$c.tsv" && bad "$c: NaN printed" || ok "$c: no NaN"
+  grep -q "^# units: n = T = m_s = nu = 1" "$tmp/$c.tsv" && ok "$c: units in the header" || bad "$c: no units line"
+done
+m=""; for c in T_1 T_2 T_3 p_1 p_2 p_3 Lambda4_3 xi phase_1; do grep -v '^#' "$tmp/hcs.tsv" | head -1 | tr '\t' '\n' | grep -qx "$c" || m="$m $c"; done
+[ -z "$m" ] && ok "hcs: per-species columns T_i, p_i, Lambda4_i, phase_i" || bad "hcs: missing$m"
+m=""; for c in D_11 D_32 Dp_3 DT_1 eta eta_3 Dpp_2 L kappa kappa_2 heat_status; do grep -v '^#' "$tmp/transport.tsv" | head -1 | tr '\t' '\n' | grep -qx "$c" || m="$m $c"; done
+[ -z "$m" ] && ok "transport: per-species and per-pair columns" || bad "transport: missing$m"
+# p_1 + p_2 + p_3 = 1 and x-weighted T_i sum to 1
+awk -F'\t' '!/^#/ && NR>0 {if (h==0) {for(i=1;i<=NF;i++) c[$i]=i; h=1; next} s=$c["p_1"]+$c["p_2"]+$c["p_3"]; t=$c["x_1"]*$c["T_1"]+$c["x_2"]*$c["T_2"]+$c["x_3"]*$c["T_3"]; if (s<1-1e-10||s>1+1e-10||t<1-1e-10||t>1+1e-10) bad=1} END{exit bad}' "$tmp/hcs.tsv" && ok "hcs: sum p_i* = 1, sum x_i T_i/T = 1" || bad "hcs: sum rules fail"
+# -species 2 through the lists = the binary options (masses in any unit)
+$B transport -species 2 -masses 6,2 -x 0.25,0.75 -alpha 0.8 | grep -v '^#' > "$tmp/a"
+$B transport -mu 3 -x1 0.25 -alpha 0.8 | grep -v '^#' > "$tmp/b"
+[ "$(col "$tmp/a" kappa)" = "$(col "$tmp/b" kappa)" ] && [ -n "$(col "$tmp/a" kappa)" ] && ok "-species 2 -masses 6,2 = -mu 3 (kappa $(col "$tmp/a" kappa))" || bad "-species 2 lists differ from the binary options"
+# an impurity in the ordered phase at x_1 = 0: T_1 = inf with phase ordered, never a finite T_1
+$B hcs -species 3 -masses 40,0.4,1 -x 0,0.5,0.5 -alpha 0.9 | grep -v '^#' > "$tmp/o"
+[ "$(col "$tmp/o" T_1)" = inf ] && [ "$(col "$tmp/o" phase_1)" = ordered ] && ok "ordered impurity: T_1 = inf, phase ordered" || bad "ordered impurity: T_1 $(col "$tmp/o" T_1) phase $(col "$tmp/o" phase_1)"
+finish cli_species
