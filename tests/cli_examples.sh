@@ -22,6 +22,13 @@ done
 # value of "key value" lines: val FILE KEY
 val() { awk -v k="$2" '$1==k{print $2; exit}' "$1"; }
 ldd "$tmp/ex2_transport" 2>/dev/null | grep -q "$pfx/lib/libimmix.so.0" && ok "ex2 links the installed shared library" || bad "ex2 does not use $pfx/lib/libimmix.so.0"
+# ex1: ternary HCS: lambda equals bin/immix hcs -species 3; sum_i x_i T_i/T = 1; elastic: lambda = 0
+"$tmp/ex1_hcs" -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.9 > "$tmp/ex1" 2>&1
+lam3=$(bin/immix hcs -species 3 -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.9 | grep -v '^#' | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i=="lambda") c=i} NR==2{print $c}')
+close "$(val "$tmp/ex1" lambda)" "$lam3" 1e-10 && ok "ex1: ternary lambda $(val "$tmp/ex1" lambda) = bin/immix hcs -species 3" || bad "ex1: lambda '$(val "$tmp/ex1" lambda)' vs '$lam3'"
+close "$(val "$tmp/ex1" sum_x_T)" 1 1e-12 && ok "ex1: sum x_i T_i/T = 1" || bad "ex1: sum x_i T_i/T = '$(val "$tmp/ex1" sum_x_T)'"
+"$tmp/ex1_hcs" -masses 40,0.4,1 -x 0,0.5,0.5 -alpha 0.9 > "$tmp/ex1o" 2>&1
+grep -q "species 1: .* impurity ordered" "$tmp/ex1o" && ok "ex1: heavy impurity at x_1 = 0 reported ordered" || bad "ex1: no ordered impurity line: $(grep 'species 1' "$tmp/ex1o")"
 # ex2: elastic mixture D = D0 exactly (seed eq. 5.1); equivalent species: Dp = 0
 "$tmp/ex2_transport" -d 3 -mu 3 -x1 0.3 -alpha 1 > "$tmp/ex2a" 2>&1
 close "$(val "$tmp/ex2a" D_D0)" 1 1e-10 && ok "ex2: elastic D/D0 = $(val "$tmp/ex2a" D_D0)" || bad "ex2: elastic D/D0 = '$(val "$tmp/ex2a" D_D0)' (want 1)"

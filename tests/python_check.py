@@ -53,6 +53,20 @@ check("elastic lambda = 0 and T_i = T", abs(h["lambda"][0]) < 1e-14 and np.allcl
 # masses in any unit: rescaled to m_s = 1
 h2 = immix.hcs(3, [5.0, 2.0], 0.3, 1.0)
 check("masses (5, 2) = (2.5, 1)", np.allclose(h2["T"], h["T"], rtol=1e-14, atol=0))
+# three species: the table of bin/immix (-species 3) and the splitting symmetry
+rows = table("transport", "-species 3 -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.9")
+t3 = immix.transport(3, [1, 2, 5], [0.2, 0.3, 0.5], 0.9)
+diff = max(abs(t3["D_ij"][0, i, j] - float(rows[0]["D_%d%d" % (i + 1, j + 1)])) / abs(float(rows[0]["D_%d%d" % (i + 1, j + 1)]))
+           for i in range(3) for j in range(2))
+check("ternary D_ij = bin/immix transport -species 3", diff < 1e-10, "max rel diff %.2e" % diff)
+check("ternary kappa = bin/immix", abs(t3["kappa"][0] / float(rows[0]["kappa"]) - 1) < 1e-10)
+h3 = immix.hcs(3, [1, 2, 5], [[0.2, 0.3, 0.5], [0.0, 0.5, 0.5]], 0.9)
+check("ternary hcs: two points, sum p = 1", h3["p"].shape == (2, 3) and np.allclose(h3["p"].sum(axis=1), 1, atol=1e-14, rtol=0))
+# splitting: species 1 of a binary mixture into two identical halves leaves kappa, eta, lambda
+tb = immix.transport(3, [2.5, 1], 0.3, [[0.7, 0.8], [0.8, 0.9]])
+ts = immix.transport(3, [2.5, 2.5, 1], [0.1, 0.2, 0.7], [0.7, 0.7, 0.8, 0.7, 0.8, 0.9])
+for name in ("eta", "kappa", "L"):
+    check("splitting 2 -> 3 leaves %s" % name, abs(ts[name][0] / tb[name][0] - 1) < 1e-12, "%.15g vs %.15g" % (ts[name][0], tb[name][0]))
 # bad input: one-line errors as ImmixError
 for args, text in (((3, [2, 1], [0.3, 0.6], 0.9), "sum to 1"), ((3, [2, -1], 0.3, 0.9), "mass"),
                    ((3, [2, 1], 0.3, 1.5), "restitution"), ((9, [2, 1], 0.3, 0.9), "dimension")):

@@ -18,10 +18,10 @@ enum {
   IMMIX_FLAT_HCS_FOURTH,     /* 1: steady fourth moments exist, 0: they diverge        */
   IMMIX_FLAT_HCS_NSCALAR     /* then p_i* (s), T_i/T (s), Lambda4_i (s)                 */
 };
-enum {
-  IMMIX_FLAT_TR_D = 0, IMMIX_FLAT_TR_DP, IMMIX_FLAT_TR_DPRIME, IMMIX_FLAT_TR_ETA, IMMIX_FLAT_TR_DPP, IMMIX_FLAT_TR_L, IMMIX_FLAT_TR_KAPPA,
-  IMMIX_FLAT_TR_NBINARY /* binary: these seven (units of docs/transport.md), status per system */
-};
+/* transport output of s species, in this order (immix/multi.h, docs/multicomponent.md):
+   D_ij (s x (s-1), row-major), Dp_i (s), DT_i (s), eta, eta_i (s), Dpp_j (s-1), L, kappa,
+   kappa_i (s): ImmixFlatTransportSize(s) doubles */
+int ImmixFlatTransportSize(int s);
 
 /* initialise PETSc/SLEPc (no command line) and create a context; *ctx is an opaque handle */
 int ImmixFlatInitialize(ImmixContext *ctx);
@@ -30,8 +30,8 @@ int ImmixFlatFinalize(ImmixContext *ctx);
 const char *ImmixFlatLastError(ImmixContext ctx);
 /* HCS: out[IMMIX_FLAT_HCS_NSCALAR + 3 s] */
 int ImmixFlatHCS(ImmixContext ctx, int d, int s, const double m[], const double x[], const double alpha_upper[], double out[]);
-/* binary transport (s = 2, 0 < x_1 < 1): out[IMMIX_FLAT_TR_NBINARY] (inf where a coefficient
-   diverges), status[3] = mass, viscosity, heat system (0 ok, 1 diverges, 2 does not exist) */
+/* Navier-Stokes coefficients (inf where a coefficient diverges): out[ImmixFlatTransportSize(s)],
+   status[3] = mass, viscosity, heat system (0 ok, 1 diverges, 2 does not exist) */
 int ImmixFlatTransport(ImmixContext ctx, int d, int s, const double m[], const double x[], const double alpha_upper[], double out[], int status[]);
 
 #endif

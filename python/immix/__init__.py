@@ -5,8 +5,8 @@ A thin ctypes binding over libimmix.so (include/immix/flat.h); numpy arrays in a
     import numpy as np, immix
     hcs = immix.hcs(d=3, masses=[1, 2, 5], x=[0.2, 0.3, 0.5], alpha=0.9)
     hcs["lambda"], hcs["T"]                      # cooling exponent, T_i/T per species
-    tr = immix.transport(d=3, masses=[4, 1], x=np.linspace(0.1, 0.9, 9), alpha=0.8)
-    tr["D"], tr["eta"], tr["kappa"]              # one value per state point
+    tr = immix.transport(d=3, masses=[1, 2, 5], x=[[0.2, 0.3, 0.5], [0.1, 0.3, 0.6]], alpha=0.9)
+    tr["D_ij"], tr["eta"], tr["kappa"]           # arrays over the state points
 
 Units of every output: n = T = m_s = nu = 1 (m_s: mass of the last species).
 The library is found through $IMMIX_LIBRARY, then next to this package in a build tree
@@ -62,13 +62,13 @@ _lib.ImmixFlatLastError.argtypes = [ctypes.c_void_p]
 _lib.ImmixFlatLastError.restype = ctypes.c_char_p
 _lib.ImmixFlatHCS.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp]
 _lib.ImmixFlatTransport.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _ip]
+_lib.ImmixFlatTransportSize.argtypes = [ctypes.c_int]
 
 _ctx = ctypes.c_void_p()
 if _lib.ImmixFlatInitialize(ctypes.byref(_ctx)):
     raise ImmixError("ImmixFlatInitialize failed")
 
 HCS_NSCALAR = 3          # lambda, xi, fourth (include/immix/flat.h)
-TRANSPORT_NAMES = ("D", "Dp", "Dprime", "eta", "Dpp", "L", "kappa")
 STATUS = {0: "ok", 1: "diverges", 2: "does not exist"}
 
 
@@ -122,17 +122,34 @@ def hcs(d, masses, x, alpha):
             "p": out[:, 3:3 + s], "T": out[:, 3 + s:3 + 2 * s], "Lambda4": out[:, 3 + 2 * s:]}
 
 
+def _transport_layout(s):
+    """(name, shape) of the flat transport record (include/immix/flat.h)."""
+    return (("D_ij", (s, s - 1)), ("Dp_i", (s,)), ("DT_i", (s,)), ("eta", ()), ("eta_i", (s,)),
+            ("Dpp_j", (s - 1,)), ("L", ()), ("kappa", ()), ("kappa_i", (s,)))
+
+
 def transport(d, masses, x, alpha):
-    """Navier-Stokes coefficients at each state point (binary mixtures: D, Dp, Dprime, eta,
-    Dpp, L, kappa as in docs/transport.md), with the status of each system."""
+    """Navier-Stokes coefficients at each state point, any number of species s
+    (docs/multicomponent.md): D_ij (npoints x s x (s-1)), Dp_i, DT_i, eta_i, kappa_i
+    (npoints x s), Dpp_j (npoints x (s-1)), eta, L, kappa (npoints), status per point
+    (mass, viscosity, heat).  Binary mixtures also get the seed's names D, Dp, Dprime,
+    Dpp (docs/transport.md: D = mu D_11, Dp = Dp_1, D' = DT_1, D'' = Dpp_1)."""
     s, m, xs, a = _points(masses, x, alpha)
     n = xs.shape[0]
-    out = np.empty((n, len(TRANSPORT_NAMES)))
+    size = _lib.ImmixFlatTransportSize(s)
+    out = np.empty((n, size))
     st = np.zeros((n, 3), dtype=np.intc)
     for k in range(n):
         xk = np.ascontiguousarray(xs[k])
         _check(_lib.ImmixFlatTransport(_ctx, int(d), s, _ptr(m), _ptr(xk), _ptr(a), _ptr(out[k]),
                                        st[k].ctypes.data_as(_ip)))
-    res = {name: out[:, i] for i, name in enumerate(TRANSPORT_NAMES)}
+    res, off = {}, 0
+    for name, shape in _transport_layout(s):
+        w = int(np.prod(shape)) if shape else 1
+        res[name] = out[:, off:off + w].reshape((n,) + shape)
+        off += w
     res["status"] = [tuple(STATUS[v] for v in row) for row in st]
+    if s == 2:
+        mu = m[0] / m[1]
+        res.update(D=mu * res["D_ij"][:, 0, 0], Dp=res["Dp_i"][:, 0], Dprime=res["DT_i"][:, 0], Dpp=res["Dpp_j"][:, 0])
     return res

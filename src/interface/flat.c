@@ -1,16 +1,22 @@
 /* The flat interface for other languages (include/immix/flat.h). */
 #include <immix.h>
 #include <immix/flat.h>
+#include <immix/multi.h>
 #include <string.h>
 
-/* the error message of the last failure, per context (the handler's ctx argument) */
+/* the flat layer's state, kept in the context: the message of the last failure (the
+   error handler's ctx argument) and one transport solver reused over all calls */
 typedef struct {
-  char message[512];
+  char                message[512];
+  ImmixMultiTransport tr;
 } FlatErrors;
 
 static PetscErrorCode FlatErrorsDestroy(void *p)
 {
+  FlatErrors *e = (FlatErrors *)p;
+
   PetscFunctionBegin;
+  PetscCall(ImmixMultiTransportDestroy(&e->tr));
   PetscCall(PetscFree(p));
   PetscFunctionReturn(0);
 }
@@ -78,19 +84,19 @@ static PetscErrorCode FlatMixture(ImmixContext ctx, int d, int s, const double m
 
 static PetscErrorCode FlatHCS(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], double out[])
 {
-  ImmixMixture mix;
-  ImmixHCS     h;
+  ImmixMixture  mix;
+  ImmixMultiHCS h;
 
   PetscFunctionBegin;
   PetscCall(FlatMixture(ctx, d, s, m, x, a, &mix));
-  PetscCall(ImmixHCSCompute(&mix, &h));
+  PetscCall(ImmixMultiHCSCompute(&mix, &h));
   out[IMMIX_FLAT_HCS_LAMBDA] = h.lambda;
   out[IMMIX_FLAT_HCS_XI]     = h.xi;
   out[IMMIX_FLAT_HCS_FOURTH] = h.fourth_exists ? 1 : 0;
   for (int i = 0; i < s; i++) {
     out[IMMIX_FLAT_HCS_NSCALAR + i]         = h.p[i];
-    out[IMMIX_FLAT_HCS_NSCALAR + s + i]     = mix.x[i] > 0 ? h.p[i] / mix.x[i] : (i == 0 ? h.p1_over_x1 : IMMIX_INF);
-    out[IMMIX_FLAT_HCS_NSCALAR + 2 * s + i] = h.Lambda4[i];
+    out[IMMIX_FLAT_HCS_NSCALAR + s + i]     = h.T[i];
+    out[IMMIX_FLAT_HCS_NSCALAR + 2 * s + i] = h.fourth_exists ? h.Lambda4[i] : IMMIX_INF;
   }
   PetscFunctionReturn(0);
 }
@@ -106,25 +112,38 @@ int ImmixFlatHCS(ImmixContext ctx, int d, int s, const double m[], const double 
   return (int)ierr;
 }
 
+int ImmixFlatTransportSize(int s)
+{
+  return s * (s - 1) + 2 * s + 1 + s + (s - 1) + 2 + s;
+}
+
 static PetscErrorCode FlatTransport(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], double out[], int status[])
 {
-  ImmixMixture   mix;
-  ImmixTransport t;
+  ImmixMixture           mix;
+  FlatErrors            *e;
+  ImmixMultiCoefficients c;
+  int                    k = 0;
 
   PetscFunctionBegin;
   PetscCall(FlatMixture(ctx, d, s, m, x, a, &mix));
-  PetscCall(ImmixMixtureCheckBinary(&mix, "ImmixFlatTransport"));
-  PetscCall(ImmixTransportComputeDirect(&mix, IMMIX_CUMULANT_GAUSSIAN, &t));
-  out[IMMIX_FLAT_TR_D]      = t.D;
-  out[IMMIX_FLAT_TR_DP]     = t.Dp;
-  out[IMMIX_FLAT_TR_DPRIME] = t.Dprime;
-  out[IMMIX_FLAT_TR_ETA]    = t.eta;
-  out[IMMIX_FLAT_TR_DPP]    = t.Dpp;
-  out[IMMIX_FLAT_TR_L]      = t.L;
-  out[IMMIX_FLAT_TR_KAPPA]  = t.kappa;
-  status[0]                 = (int)t.mass_status;
-  status[1]                 = (int)t.visc_status;
-  status[2]                 = (int)t.heat_status;
+  PetscCall(ImmixContextGetCache(ctx, IMMIX_CACHE_ERRORS, (void **)&e));
+  PetscCheck(e, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONGSTATE, "context not created by ImmixFlatInitialize");
+  if (!e->tr) PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &e->tr));
+  PetscCall(ImmixMultiTransportSolve(e->tr, &mix));
+  PetscCall(ImmixMultiTransportGetCoefficients(e->tr, &c));
+  for (int i = 0; i < s; i++)
+    for (int j = 0; j < s - 1; j++) out[k++] = c.D[i][j];
+  for (int i = 0; i < s; i++) out[k++] = c.Dp[i];
+  for (int i = 0; i < s; i++) out[k++] = c.DT[i];
+  out[k++] = c.eta;
+  for (int i = 0; i < s; i++) out[k++] = c.eta_i[i];
+  for (int j = 0; j < s - 1; j++) out[k++] = c.Dpp[j];
+  out[k++] = c.L;
+  out[k++] = c.kappa;
+  for (int i = 0; i < s; i++) out[k++] = c.kappa_i[i];
+  status[0] = (int)c.mass_status;
+  status[1] = (int)c.visc_status;
+  status[2] = (int)c.heat_status;
   PetscFunctionReturn(0);
 }
 
