@@ -40,15 +40,18 @@ static PetscErrorCode TimeOne(const ImmixMixture *m, PetscInt N, ImmixSpectrumAs
 
 int main(int argc, char **argv)
 {
-  PetscInt nmax = 8, cmax = 6;
+  PetscInt     nmax = 8, cmax = 6;
+  ImmixContext ctx;
 
   PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-nmax", &nmax, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-cartesian_nmax", &cmax, NULL));
+  PetscCall(ImmixContextCreate(PETSC_COMM_SELF, &ctx));
   printf("d\tN\tassembly\tlargest_matrix\tseconds\tslowest_kinetic\n");
   for (PetscInt d = 2; d <= 3; d++) {
     ImmixMixture m;
     PetscCall(ImmixMixtureSetDefaults(&m));
+    PetscCall(ImmixMixtureSetContext(&m, ctx));
     m.d  = d;
     m.mu = 2.0;
     m.x1 = 0.3;
@@ -75,6 +78,7 @@ int main(int argc, char **argv)
       fflush(stdout);
     }
   }
+  PetscCall(ImmixContextDestroy(&ctx));
   PetscCall(SlepcFinalize());
   return CheckSummary("bench_spectrum");
 }

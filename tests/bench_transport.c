@@ -13,6 +13,7 @@
 int main(int argc, char **argv)
 {
   ImmixTransportSolver sol;
+  ImmixContext         ctx;
   ImmixMixture         m;
   PetscInt             n = 20000;
   PetscLogDouble       t0, t1, tp = 0, td = 0, ta = 0;
@@ -20,7 +21,9 @@ int main(int argc, char **argv)
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-n", &n, NULL));
+  PetscCall(ImmixContextCreate(PETSC_COMM_SELF, &ctx)); /* the engine's cache */
   PetscCall(ImmixMixtureSetDefaults(&m));
+  PetscCall(ImmixMixtureSetContext(&m, ctx));
   m.d = 3;
   m.x1 = 0.2;
   m.alpha[0][0] = m.alpha[1][1] = m.alpha[0][1] = m.alpha[1][0] = 0.8;
@@ -62,6 +65,7 @@ int main(int argc, char **argv)
   CheckTrue("PETSc path within 5x of the direct path", tp / td <= 5);
   CheckTrue("PETSc path >= 1e4 state points per second", n / tp >= 1e4);
   PetscCall(ImmixTransportSolverDestroy(&sol));
+  PetscCall(ImmixContextDestroy(&ctx));
   PetscCall(PetscFinalize());
   return CheckSummary("bench_transport");
 }
