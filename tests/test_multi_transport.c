@@ -325,6 +325,13 @@ static PetscErrorCode Permutations(void)
       perm[i] = perm[j];
       perm[j] = tmp;
     }
+    if (t % 5 == 4) { /* one impurity (x = 0, disordered phase for these masses), anywhere after relabelling */
+      PetscInt  z  = (PetscInt)(Rand() * s);
+      PetscReal xz = o.x[z];
+      for (PetscInt i = 0; i < s; i++) o.x[i] = i == z ? 0 : o.x[i] / (1 - xz);
+      o.m[z] = o.m[s - 1] * Uniform(0.5, 2);
+      PetscCall(ImmixMixtureSetUp(&o));
+    }
     n = Permute(&o, perm);
     c = o.m[perm[s - 1]]; /* new mass unit in old units: a quantity ~ 1/m is multiplied by c */
     PetscCall(Solve(&o, IMMIX_CUMULANT_GAUSSIAN, &co));
@@ -348,12 +355,13 @@ static PetscErrorCode Permutations(void)
     for (PetscInt i = 0; i < s; i++) Gn[i] = G[perm[i]];
     Responses(&o, &co, G, Jo, Qo);
     Responses(&n, &cn, Gn, Jn, Qn);
+    if (co.heat_status != cn.heat_status || co.mass_status != cn.mass_status) acc[0].nonfinite++;
     for (PetscInt i = 0; i < s; i++) {
       AccAdd(&acc[3], Jn[i], Jo[perm[i]], 1e-12, 1e-14);
-      AccAdd(&acc[4], Qn[i], c * Qo[perm[i]], 1e-12, 1e-14);
+      if (!co.heat_status) AccAdd(&acc[4], Qn[i], c * Qo[perm[i]], 1e-12, 1e-14); /* an ordered impurity: heat diverges in both */
     }
   }
-  AccCheck("permutation of labels s = 3, 4 (40 mixtures, mass unit rescaled): lambda, eta, L, kappa", &acc[0]);
+  AccCheck("permutation of labels s = 3, 4 (40 mixtures, 8 with an impurity x_i = 0, mass unit rescaled): lambda, eta, L, kappa", &acc[0]);
   AccCheck("permutation: partial eta_i, L_i, kappa_i follow the labels", &acc[1]);
   AccCheck("permutation: pressure and thermal diffusion rho Dp_i, rho DT_i follow the labels", &acc[2]);
   AccCheck("permutation: mass-flux response to a random fraction gradient (all D_ij) follows the labels", &acc[3]);
@@ -550,6 +558,7 @@ static PetscErrorCode Options(void)
   PetscCall(ImmixMultiTransportSetFromOptions(alt));
   PetscCall(ImmixMultiTransportSolve(alt, &mix));
   PetscCall(ImmixMultiTransportGetCoefficients(alt, &a));
+  PetscCall(ImmixMultiTransportView(alt, PETSC_VIEWER_STDOUT_SELF));
   PetscCall(Solve(&mix, IMMIX_CUMULANT_EXACT, &b));
   {
     double va[] = {a.D[0][0], a.D[0][1], a.D[2][1], a.Dp[0], a.DT[1], a.eta, a.Dpp[0], a.Dpp[1], a.L, a.kappa};

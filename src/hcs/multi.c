@@ -44,9 +44,16 @@ PetscErrorCode ImmixMultiEigenMax(PetscInt n, const PetscReal A[], PetscReal *re
     gsl_matrix_view M = gsl_matrix_view_array(buf, (size_t)n, (size_t)n);
     w  = gsl_eigen_nonsymm_alloc((size_t)n);
     ev = gsl_vector_complex_alloc((size_t)n);
-    PetscCheck(w && ev, PETSC_COMM_SELF, PETSC_ERR_MEM, "eigenvalue workspace of size %" PetscInt_FMT, n);
+    PetscCheck(w && ev, PETSC_COMM_SELF, PETSC_ERR_MEM, "out of memory for the eigenvalues of a %" PetscInt_FMT " x %" PetscInt_FMT " matrix", n, n);
+    int status;
     gsl_eigen_nonsymm_params(0, 1, w); /* eigenvalues only, balanced */
-    PetscCheck(gsl_eigen_nonsymm(&M.matrix, ev, w) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "eigenvalues of a %" PetscInt_FMT " x %" PetscInt_FMT " matrix did not converge", n, n);
+    status = gsl_eigen_nonsymm(&M.matrix, ev, w);
+    if (status) {
+      gsl_vector_complex_free(ev);
+      gsl_eigen_nonsymm_free(w);
+      if (buf != a) PetscCall(PetscFree(buf));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "eigenvalues of a %" PetscInt_FMT " x %" PetscInt_FMT " matrix did not converge", n, n);
+    }
     *re = -PETSC_MAX_REAL;
     *im = 0;
     for (PetscInt k = 0; k < n; k++) {

@@ -187,7 +187,8 @@ static PetscErrorCode SetStatus(ImmixMultiTransport t, const PetscBool failed[3]
     SetInf(s, c->kappa_i);
     c->L = c->kappa = IMMIX_INF;
     if (c->heat_status == IMMIX_COEF_NOT_EXIST) PetscCall(PetscStrlcat(c->note, "heat: HCS fourth moments do not exist (xi >= 0), D'' L kappa undefined with the exact cumulant; ", sizeof(c->note)));
-    else if (failed[2] && !t->sys.heat_defined) PetscCall(PetscStrlcat(c->note, "heat: ordered impurity (x_i = 0, T_i infinite), D'' L kappa diverge; ", sizeof(c->note)));
+    else if (!t->sys.mass_defined) PetscCall(PetscStrlcat(c->note, "HCS eigenvalue lambda degenerate (impurity at its critical point): D'' L kappa diverge; ", sizeof(c->note)));
+    else if (!t->sys.heat_defined) PetscCall(PetscStrlcat(c->note, "heat: ordered impurity (x_i = 0, T_i infinite), D'' L kappa diverge; ", sizeof(c->note)));
     else PetscCall(PetscStrlcat(c->note, "heat: singular system, D'' L kappa diverge; ", sizeof(c->note)));
   }
   PetscFunctionReturn(0);
