@@ -14,6 +14,7 @@
 #include <immix/multi.h>
 #include <immix/transport.h>
 #include "check.h"
+#include <stdlib.h>
 
 static ImmixContext ctx;
 
@@ -96,6 +97,7 @@ static ImmixMixture Split(const ImmixMixture *o, PetscInt k, PetscReal f)
 {
   PetscInt  s = o->s + 1, map[IMMIX_MAXS];
   PetscReal m[IMMIX_MAXS], x[IMMIX_MAXS], a[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
+  if (s > IMMIX_MAXS || k + 1 >= s) abort(); /* a test bug */
   for (PetscInt i = 0; i < s; i++) map[i] = i <= k ? i : i - 1;
   for (PetscInt i = 0; i < s; i++) {
     m[i] = o->m[map[i]];
@@ -308,6 +310,28 @@ static PetscErrorCode Splitting(void)
   PetscFunctionReturn(0);
 }
 
+/* the largest mixture, s = 16 (systems 255, 16, 272): species 1 of a 15-species mixture split in two */
+static PetscErrorCode Largest(void)
+{
+  ImmixMixture           o = RandomMixture(IMMIX_MAXS - 1, 3), n = Split(&o, 0, 0.5);
+  ImmixMultiCoefficients co, cn;
+  Acc                    acc = {0};
+
+  PetscFunctionBegin;
+  PetscCall(Solve(&o, IMMIX_CUMULANT_GAUSSIAN, &co));
+  PetscCall(Solve(&n, IMMIX_CUMULANT_GAUSSIAN, &cn));
+  AccAdd(&acc, cn.lambda, co.lambda, 1e-11, 1e-14);
+  AccAdd(&acc, cn.eta, co.eta, 1e-11, 1e-14);
+  AccAdd(&acc, cn.L, co.L, 1e-11, 1e-14);
+  AccAdd(&acc, cn.kappa, co.kappa, 1e-11, 1e-14);
+  AccAdd(&acc, cn.Dp[0] + cn.Dp[1], co.Dp[0], 1e-11, 1e-14);
+  AccAdd(&acc, cn.kappa_i[0], cn.kappa_i[1], 1e-11, 1e-14);
+  for (PetscInt i = 1; i < o.s; i++) AccAdd(&acc, cn.eta_i[i + 1], co.eta_i[i], 1e-11, 1e-14);
+  AccCheck("s = 15 -> 16 (the largest mixture: systems 255, 16, 272): lambda, eta, L, kappa, Dp, partials unchanged, halves identical (1e-11)", &acc);
+  CheckTrue("s = 16: every status ok", !cn.mass_status && !cn.visc_status && !cn.heat_status);
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Permutations(void)
 {
   Acc acc[5];
@@ -390,6 +414,14 @@ static PetscErrorCode SingleGas(void)
       CheckClose(nm, m1.kappa, b.kappa, 1e-12, 0);
       snprintf(nm, sizeof nm, "s = 1, d = %d, %s: L = binary with equivalent species", (int)d, c ? "exact" : "Gaussian");
       CheckClose(nm, m1.L, b.L, 1e-12, 1e-15);
+      if (!c) { /* closed forms of the single gas (Gaussian cumulant): eqs. 4.21, 4.22 with chi22 of eq. 4.23 */
+        double al = a[0], lam = -(1 - al * al) / (2.0 * d), chi = -(1 + al) / (4.0 * d * (d + 2)) * ((d + 8) * al - 5.0 * d - 4);
+        double den = (lam + chi) * (2.5 * lam + chi) + 0.5 * lam * lam;
+        snprintf(nm, sizeof nm, "s = 1, d = %d: L = eq. 4.21", (int)d);
+        CheckClose(nm, m1.L, -0.5 * (d + 2) * lam / den, 1e-12, 1e-15);
+        snprintf(nm, sizeof nm, "s = 1, d = %d: kappa = eq. 4.22", (int)d);
+        CheckClose(nm, m1.kappa, 0.5 * (d + 2) * (2.5 * lam + chi) / den, 1e-12, 0);
+      }
       snprintf(nm, sizeof nm, "s = 1, d = %d, %s: statuses ok, Dp = DT = 0", (int)d, c ? "exact" : "Gaussian");
       CheckTrue(nm, !m1.mass_status && !m1.visc_status && !m1.heat_status && m1.Dp[0] == 0 && m1.DT[0] == 0);
     }
@@ -589,6 +621,7 @@ int main(int argc, char **argv)
   PetscCall(BinaryImpurity());
   PetscCall(Splitting());
   PetscCall(Permutations());
+  PetscCall(Largest());
   PetscCall(SingleGas());
   PetscCall(Elastic());
   PetscCall(TracerContinuity());
