@@ -96,7 +96,7 @@ static ImmixMixture RandomMixture(PetscInt s, PetscInt d)
 static ImmixMixture Split(const ImmixMixture *o, PetscInt k, PetscReal f)
 {
   PetscInt  s = o->s + 1, map[IMMIX_MAXS];
-  PetscReal m[IMMIX_MAXS], x[IMMIX_MAXS], a[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
+  PetscReal m[IMMIX_MAXS] = {0}, x[IMMIX_MAXS] = {0}, a[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
   if (s > IMMIX_MAXS || k + 1 >= s) abort(); /* a test bug */
   for (PetscInt i = 0; i < s; i++) map[i] = i <= k ? i : i - 1;
   for (PetscInt i = 0; i < s; i++) {
