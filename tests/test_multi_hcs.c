@@ -383,6 +383,40 @@ static PetscErrorCode TracerContinuity(void)
 }
 
 /* exact x-derivatives vs central differences of the HCS (tests only) */
+/* two impurities in one gas: species 1 heavy (ordered), species 2 light (disordered, its
+   temperature set by collisions with the gas and with the ordered impurity) */
+static PetscErrorCode TwoImpurities(void)
+{
+  PetscReal     m[3] = {60.0, 2.0, 1.0}, x0[3] = {0, 0, 1}, a[6] = {0.9, 0.8, 0.8, 0.7, 0.75, 0.8};
+  ImmixMixture  mix0 = Species(3, 3, m, x0, a);
+  ImmixMultiHCS h0, he[3];
+  double        eps[3] = {1e-5, 1e-6, 1e-7};
+  char          nm[200];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixMultiHCSCompute(&mix0, &h0));
+  CheckTrue("two impurities x_1 = x_2 = 0: species 1 ordered (p_1* > 0, T_1 = inf), species 2 disordered (p_2* = 0, T_2 finite)", h0.ordered[0] && !h0.ordered[1] && h0.impurity[1] && h0.p[0] > 0 && h0.p[1] == 0 && PetscIsInfReal(h0.T[0]) && isfinite(h0.T[1]) && !h0.degenerate);
+  for (int e = 0; e < 3; e++) {
+    PetscReal    x[3] = {eps[e], eps[e], 1 - 2 * eps[e]};
+    ImmixMixture mix  = Species(3, 3, m, x, a);
+    PetscCall(ImmixMultiHCSCompute(&mix, &he[e]));
+  }
+  {
+    const char *qn[3] = {"lambda", "p_1*", "T_2/T"};
+    double      v0[3] = {h0.lambda, h0.p[0], h0.T[1]};
+    for (int q = 0; q < 3; q++) {
+      double err[3];
+      for (int e = 0; e < 3; e++) {
+        double vv[3] = {he[e].lambda, he[e].p[0], he[e].T[1]};
+        err[e]       = fabs(vv[q] - v0[q]);
+      }
+      snprintf(nm, sizeof nm, "two impurities: %s(x1 = x2 = eps) -> %s(0) linearly, order %.4f, %.4f", qn[q], qn[q], log10(err[0] / err[1]), log10(err[1] / err[2]));
+      CheckTrue(nm, fabs(log10(err[1] / err[2]) - 1) < 0.01 && fabs(log10(err[0] / err[1]) - 1) < 0.05);
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode DerivativesFD(void)
 {
   Acc acc[3] = {{0}};
@@ -465,6 +499,7 @@ int main(int argc, char **argv)
   PetscCall(SingleGas());
   PetscCall(Elastic());
   PetscCall(TracerContinuity());
+  PetscCall(TwoImpurities());
   PetscCall(DerivativesFD());
   PetscCall(Hierarchy());
   PetscCall(ImmixContextDestroy(&ctx));
