@@ -468,23 +468,22 @@ static PetscErrorCode Hierarchy(void)
   PetscFunctionBegin;
   for (int t = 0; t < 30; t++) {
     ImmixMixture        mix = RandomBinary();
-    ImmixMultiHierarchy H;
-    ImmixHierarchy      B;
-    ImmixMultiHCS       h;
-    PetscCall(ImmixMultiHierarchyCompute(&mix, 5, &H));
+    ImmixHierarchy H, B;
+    ImmixMultiHCS  h;
+    PetscCall(ImmixHierarchyComputeGeneral(&mix, 5, &H));
     PetscCall(ImmixHierarchyCompute(&mix, 5, &B));
     for (PetscInt n = 1; n <= 5; n++)
       for (int i = 0; i < 2; i++)
         if (n <= B.nexist && n <= H.nexist && H.xi[n] < -0.02) AccAdd(&acc[0], H.M[i][n], B.M[i][n], 1e-10, 1e-13 * PetscMax(fabs(B.M[0][n]), fabs(B.M[1][n]))); /* well-conditioned L_n */
     if (H.nexist != B.nexist) acc[0].nonfinite++;
     mix = RandomMixture(3 + t % 3, 2 + t % 3);
-    PetscCall(ImmixMultiHierarchyCompute(&mix, 2, &H));
+    PetscCall(ImmixHierarchyCompute(&mix, 2, &H));
     PetscCall(ImmixMultiHCSCompute(&mix, &h));
     if (h.fourth_exists)
       for (PetscInt i = 0; i < mix.s; i++) AccAdd(&acc[1], H.M[i][2], h.Lambda4[i], 1e-12, 1e-14);
   }
-  AccCheck("hierarchy s = 2 = binary hierarchy, degrees 2..10 where xi_n < -0.02 (30 random points; atol 1e-13 max_i M_n)", &acc[0]);
-  AccCheck("hierarchy s = 3..5: M_2 = Lambda4 of the fourth-degree solution", &acc[1]);
+  AccCheck("general hierarchy route at s = 2 = binary closed forms, degrees 2..10 where xi_n < -0.02 (30 random points; atol 1e-13 max_i M_n)", &acc[0]);
+  AccCheck("hierarchy (hierarchy.c) s = 3..5: M_2 = Lambda4 of the fourth-degree solution (multi.c), two implementations", &acc[1]);
   PetscFunctionReturn(0);
 }
 

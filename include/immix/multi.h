@@ -59,17 +59,7 @@ PetscErrorCode ImmixMultiHCSCompute(const ImmixMixture *, ImmixMultiHCS *);
 PetscErrorCode ImmixMultiHCSDerivatives(const ImmixMixture *, const ImmixMultiHCS *, ImmixCumulant, ImmixMultiHCSDerivs *);
 PetscErrorCode ImmixMultiHCSView(const ImmixMixture *, const ImmixMultiHCS *, PetscViewer);
 
-/* isotropic HCS moments of any degree: M[i][n] = (1/n) int (V/v0)^(2n) f_i, n = 0..nmax
-   (M_0 = x_i, M_2 = Lambda4); +inf from the first degree without steady moments on;
-   xi[n] = largest real eigenvalue of L_n (M.3.1); nexist: steady for n <= nexist */
-#define IMMIX_MULTI_MAXN 7
-typedef struct {
-  PetscInt  s, nmax, nexist;
-  PetscReal lambda;
-  PetscReal M[IMMIX_MAXS][IMMIX_MULTI_MAXN + 1];
-  PetscReal xi[IMMIX_MULTI_MAXN + 1];
-} ImmixMultiHierarchy;
-PetscErrorCode ImmixMultiHierarchyCompute(const ImmixMixture *, PetscInt nmax, ImmixMultiHierarchy *);
+/* isotropic HCS moments of any degree for s species: ImmixHierarchyCompute (immix/hierarchy.h) */
 
 /* small dense helpers (GSL): largest real part of the eigenvalues of a row-major n x n
    matrix; LU solve of nrhs right-hand sides stored one after the other (B[r*n + k]),
