@@ -6,6 +6,7 @@
 */
 #include <petscsys.h>
 #include <immix/mixture.h>
+#include <immix/spectrum.h>
 #include "table.h"
 
 PetscErrorCode ImmixCommandHCS(void);
@@ -16,6 +17,7 @@ PetscErrorCode ImmixCommandSpatial(void);
 /* hcs and transport for s != 2 species (cmd_species.c), called by the binary commands */
 PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *);
 PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *);
+PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *, ImmixSpectrum);
 
 /* the program's ImmixContext (moment caches), created in main() before the command runs
    and destroyed after it: the one piece of state of the program, never of the library */

@@ -185,3 +185,57 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base)
   PetscCall(ImmixMultiTransportDestroy(&tr));
   PetscFunctionReturn(0);
 }
+
+/* immix spectrum for s != 2: one row per eigenvalue of the linearised operator */
+PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *base, ImmixSpectrum sp)
+{
+  ImmixSweep sweep;
+  ImmixTable t;
+  char       out[PETSC_MAX_PATH_LEN];
+  PetscInt   n, s = base->s;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixSweepSetFromOptions(&sweep));
+  PetscCall(ImmixSpectrumSetFromOptions(sp));
+  PetscCall(ImmixAppGetOutput(out, sizeof(out)));
+  PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixTableCreate(&t));
+  PetscCall(Header(t, "spectrum", base, &sweep));
+  PetscCall(ImmixTableAddComment(t, "eigenvalues of the linearised scaled Boltzmann operator about the HCS (docs/spectrum.md), s species: s density modes (0), momentum (-lambda/2), temperature (lambda/2)"));
+  PetscCall(StateColumns(t, s));
+  PetscCall(ImmixTableAddColumn(t, "lambda", "HCS: T ∝ exp(lambda tau)"));
+  PetscCall(ImmixTableAddColumn(t, "degree", "polynomial degree q of the block"));
+  PetscCall(ImmixTableAddColumn(t, "ell", "rotational sector (-1: cartesian, not resolved)"));
+  PetscCall(ImmixTableAddColumn(t, "re", "real part of the eigenvalue, units nu"));
+  PetscCall(ImmixTableAddColumn(t, "im", "imaginary part, units nu"));
+  PetscCall(ImmixTableAddColumn(t, "kind", "hydrodynamic | kinetic"));
+  PetscCall(ImmixTableAddColumn(t, "mode", "density | momentum | temperature | mass-flux | temperature-ratio | shear | heat-flux | kinetic"));
+  PetscCall(ImmixTableAddColumn(t, "multiplicity", "dimension of the harmonic space of degree ell"));
+  PetscCall(ImmixSweepGetSize(&sweep, &n));
+  for (PetscInt k = 0; k < n; k++) {
+    ImmixMixture          mix;
+    const ImmixMode      *m;
+    const ImmixHierarchy *H;
+    PetscInt              nm;
+    PetscCall(ImmixSweepGetPoint(&sweep, base, k, &mix));
+    PetscCall(ImmixSpectrumCompute(sp, &mix));
+    PetscCall(ImmixSpectrumGetModes(sp, &nm, &m));
+    PetscCall(ImmixSpectrumGetHierarchy(sp, &H));
+    for (PetscInt r = 0; r < nm; r++) {
+      PetscCall(ImmixTableBeginRow(t));
+      PetscCall(StateValues(t, &mix));
+      PetscCall(ImmixTableSetReal(t, "lambda", H->lambda));
+      PetscCall(ImmixTableSetInt(t, "degree", m[r].degree));
+      PetscCall(ImmixTableSetInt(t, "ell", m[r].ell));
+      PetscCall(ImmixTableSetReal(t, "re", m[r].re));
+      PetscCall(ImmixTableSetReal(t, "im", m[r].im));
+      PetscCall(ImmixTableSetString(t, "kind", m[r].hydrodynamic ? "hydrodynamic" : "kinetic"));
+      PetscCall(ImmixTableSetString(t, "mode", m[r].name));
+      PetscCall(ImmixTableSetInt(t, "multiplicity", m[r].multiplicity));
+      PetscCall(ImmixTableEndRow(t));
+    }
+  }
+  PetscCall(ImmixTableWrite(t, out));
+  PetscCall(ImmixTableDestroy(&t));
+  PetscFunctionReturn(0);
+}

@@ -186,6 +186,10 @@ static PetscErrorCode Run(ImmixSpectrum sp, ImmixTable t)
   PetscCall(ImmixMixtureSetDefaults(&base));
   PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
+  if (base.s != 2) { /* s species: the general table */
+    PetscCall(ImmixCommandSpectrumSpecies(&base, sp));
+    PetscFunctionReturn(0);
+  }
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(ImmixSpectrumSetFromOptions(sp));
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "immix spectrum: output", NULL);
