@@ -34,7 +34,7 @@ $B transport -mu 3 -x1 0.25 -alpha 0.8 | grep -v '^#' > "$tmp/b"
 $B hcs -species 3 -masses 40,0.4,1 -x 0,0.5,0.5 -alpha 0.9 | grep -v '^#' > "$tmp/o"
 [ "$(col "$tmp/o" T_1)" = inf ] && [ "$(col "$tmp/o" phase_1)" = ordered ] && ok "ordered impurity: T_1 = inf, phase ordered" || bad "ordered impurity: T_1 $(col "$tmp/o" T_1) phase $(col "$tmp/o" phase_1)"
 # spectrum of s = 3: three density modes at 0, the temperature mode at lambda/2 of the HCS
-$B spectrum $T3 -alpha 0.9 -degree 2 -o "$tmp/sp.tsv" 2> "$tmp/err" || bad "spectrum -species 3 failed: $(cat "$tmp/err")"
+$B spectrum $T3 -alpha 0.8 -degree 2 -o "$tmp/sp.tsv" 2> "$tmp/err" || bad "spectrum -species 3 failed: $(cat "$tmp/err")"
 nd=$(grep -v '^#' "$tmp/sp.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["mode"]=="density"' | wc -l)
 [ "$nd" -eq 3 ] && ok "spectrum s = 3: 3 density modes" || bad "spectrum s = 3: $nd density modes"
 lt=$(grep -v '^#' "$tmp/sp.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["mode"]=="temperature"{print $c["re"]}')
