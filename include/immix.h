@@ -31,6 +31,7 @@
 #include <immix/spectrum.h>
 #include <immix/spatial.h>
 #include <immix/dsmc.h>
+#include <immix/dsmc_multi.h>
 #include <immix/flat.h>
 
 #endif
