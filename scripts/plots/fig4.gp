@@ -1,15 +1,18 @@
 load "scripts/plots/common.gp"
 set output dir."/fig4.png"
-set title "Fig. 4: scaled fourth moments, system of fig. 3"
+set terminal pngcairo size 900,800 enhanced font "Sans,12"
+set output dir."/fig4.png"
+set title "Fig. 4: scaled fourth moments, system of fig. 3\n{/*0.8 at finite x_1 no steady moments where {/Symbol x} > 0 (the dashed curves end there)}"
 set xlabel "{/Symbol m} = m_1/m_2"
 set ylabel "{/Symbol L}_4^{(i)}"
 set logscale xy
-set key bottom right
+set format y "10^{%L}"
+set format x "10^{%L}"
+set key outside below box opaque
 stats dir."/fig4-tracer.tsv" using "mu_minus" nooutput
 eval mark(STATS_max, "{/Symbol m}^{(-)}")
 stats dir."/fig4-tracer.tsv" using "mu_plus" nooutput
 eval mark(STATS_max, "{/Symbol m}^{(+)}")
-set label "at finite x_1 no steady moments where {/Symbol x} > 0 (dashed curves end)" at graph 0.02, graph 0.05
 D = dsmcfile(dir."/dsmc-fig4.tsv")
 plot dir."/fig4-tracer.tsv" using "mu":(strcol("fourth") ne "diverges" ? column("Lambda4_2") : NaN) with lines lw 2 lc rgb "black" title "{/Symbol L}_4^{(2)} tracer, eq. (3.26) (x_1 -> 0 first)", \
      dir."/fig4.tsv" using "mu":(strcol("fourth") eq "steady" ? column("Lambda4_2") : NaN) with lines dt 3 lw 1 lc rgb "blue" title "{/Symbol L}_4^{(2)} exact, x_1 = 10^{-4}", \
