@@ -30,8 +30,47 @@ typedef enum {
 typedef enum {
   IMMIX_COEF_OK        = 0,
   IMMIX_COEF_DIVERGES  = 1, /* singular system / vanishing denominator / critical point / ordered tracer limit */
-  IMMIX_COEF_NOT_EXIST = 2  /* exact cumulant requested where the HCS fourth moments do not exist (xi >= 0) */
+  IMMIX_COEF_NOT_EXIST = 2, /* exact cumulant requested where the HCS fourth moments do not exist (xi >= 0) */
+  IMMIX_COEF_POLE      = 3  /* within the pole tolerance of a zero of an analytic determinant factor (docs sect. 11) */
 } ImmixCoefStatus;
+
+/*
+   Poles (docs/transport.md sect. 11).  Every system is block triangular with blocks that
+   are polynomials in one 2x2 collision matrix, so its determinant factorises into the
+   real factors below (c_min <= c_max the eigenvalues of tau or chi; K = tr Q - lambda,
+   the second eigenvalue of the HCS second-degree matrix):
+     det T.3    = (m1 rho) (nu_D + lambda/2)^2 (nu_D + lambda)
+     det T.4    = (tau_min + lambda/2)(tau_max + lambda/2)
+     det T.5    = det(chi + 3 lambda/2)^2 det(chi + 2 lambda)
+     det T.10.8 = (d/2)^3 (lambda - K)^2 (3 lambda/2 - K)
+   The relative distance of a factor a + b is |a + b|/(|a| + |b|) (complex eigenvalues:
+   moduli).  A coefficient whose denominator contains a factor within the pole tolerance
+   is printed +inf with status IMMIX_COEF_POLE (the other coefficients of the system stay
+   finite, with the same status).
+*/
+typedef enum {
+  IMMIX_POLE_MASS_HALF = 0, /* nu_D + lambda/2      T.3: D (and D'' through Y_1,2)                 */
+  IMMIX_POLE_MASS_FULL,     /* nu_D + lambda        T.3: D, Dp, D' (and all heat coefficients)     */
+  IMMIX_POLE_VISC_MIN,      /* tau_min + lambda/2   T.4: eta1, eta2                                */
+  IMMIX_POLE_VISC_MAX,      /* tau_max + lambda/2                                                  */
+  IMMIX_POLE_HEAT32_MIN,    /* chi_min + 3lambda/2  T.5: D'', L, kappa                             */
+  IMMIX_POLE_HEAT32_MAX,    /* chi_max + 3lambda/2                                                 */
+  IMMIX_POLE_HEAT2_MIN,     /* chi_min + 2 lambda   T.5: D'', L, kappa                             */
+  IMMIX_POLE_HEAT2_MAX,     /* chi_max + 2 lambda                                                  */
+  IMMIX_POLE_COOL1,         /* lambda - K           T.10.8: zeta^(2) (zero only at lambda degenerate) */
+  IMMIX_POLE_COOL32,        /* 3 lambda/2 - K       T.10.8: zeta^(2)                               */
+  IMMIX_POLE_NFACTORS
+} ImmixPoleFactor;
+
+/* the systems whose coefficients a pole makes diverge (index of pole_dist[] below) */
+typedef enum { IMMIX_POLESYS_MASS = 0, IMMIX_POLESYS_VISC, IMMIX_POLESYS_HEAT, IMMIX_POLESYS_COOLING2, IMMIX_POLESYS_N } ImmixPoleSystem;
+
+#define IMMIX_TRANSPORT_POLE_TOL 1e-6 /* default relative pole tolerance (-pole_tol) */
+
+typedef struct {
+  PetscReal value[IMMIX_POLE_NFACTORS]; /* signed factor (real part if the eigenvalues are complex) */
+  PetscReal dist[IMMIX_POLE_NFACTORS];  /* relative distance |a + b|/(|a| + |b|); inf if absent */
+} ImmixTransportPoles;
 
 /* Exact first x1-derivatives of the HCS (docs T.6), at constant p, T. */
 typedef struct {
@@ -69,7 +108,11 @@ typedef struct {
   PetscBool       ordered;                  /* tracer-limit phase of this mass ratio */
   PetscReal       lambda, p1, dp1_dx1, dlambda_dx1; /* HCS inputs: eq. 3.7, p1*, exact x1-derivatives (T.6) */
   PetscReal       cond[3], resid[3];        /* condition estimate (1-norm) and relative residual of mass, visc, heat */
-  char            note[256];                /* human-readable status ("" when all fine) */
+  ImmixCoefStatus cool2_status;             /* of zeta^(2) computed from this result (T.10.8): POLE near 3 lambda/2 = K */
+  ImmixTransportPoles poles;                /* every analytic factor (sect. 11)                              */
+  PetscReal       pole_dist;                /* min over the factors of the relative distance: nearest pole   */
+  ImmixPoleFactor pole_nearest;             /* which factor                                                   */
+  char            note[384];                /* human-readable status ("" when all fine); starts with pole:<system> at a pole */
 } ImmixTransport;
 
 /* ---- building blocks (docs/transport.md) ---- */
@@ -81,12 +124,30 @@ PetscErrorCode ImmixTransportHeatRHS(const ImmixMixture *, const ImmixTransportS
 PetscErrorCode ImmixTransportFinish(const ImmixMixture *, const PetscReal Xm[3], const PetscReal Xv[2], const PetscReal Xh[6], ImmixTransport *);
 PetscErrorCode ImmixTransportReduced(const ImmixMixture *, ImmixTransport *);
 
-/* status, +inf for diverging coefficients, note; failed[k]: LU of system k failed */
+/* status, +inf for diverging coefficients, note; failed[k]: LU of system k failed;
+   pole_tol: relative pole tolerance (sect. 11; 0 disables the pole flags) */
 #define IMMIX_TRANSPORT_COND_MAX (1e-3 / PETSC_MACHINE_EPSILON)
-PetscErrorCode ImmixTransportSetStatus(const ImmixTransportSystems *, const PetscBool failed[3], ImmixTransport *);
+PetscErrorCode ImmixTransportSetStatus(const ImmixMixture *, const ImmixTransportSystems *, const PetscBool failed[3], PetscReal pole_tol, ImmixTransport *);
+
+/* ---- poles (sect. 11, src/transport/poles.c) ---- */
+/* every factor of the finite-x1 systems (needs K: ImmixTransportScalarOperator) */
+PetscErrorCode ImmixTransportPolesCompute(const ImmixMixture *, const ImmixTransportSystems *, ImmixTransportPoles *);
+/* the factors of the tracer closed forms (absent factors: dist = inf) */
+PetscErrorCode ImmixTransportTracerPolesCompute(const ImmixMixture *, const ImmixHCS *, ImmixTransportPoles *);
+/* flag the factors of t->poles within pole_tol: statuses POLE, +inf where the factor is a
+   denominator, note "pole:<system> ..."; fills pole_dist, pole_nearest */
+PetscErrorCode  ImmixTransportFlagPoles(PetscReal pole_tol, ImmixTransport *);
+const char     *ImmixTransportPoleName(ImmixPoleFactor);     /* e.g. "nu_D+lambda"           */
+ImmixPoleSystem ImmixTransportPoleSystem(ImmixPoleFactor);   /* the system whose determinant has it */
+const char     *ImmixTransportPoleSystemName(ImmixPoleSystem); /* "mass", "visc", "heat", "cooling2" */
+/* eigenvalues of a real 2x2 matrix: c[0] <= c[1] if real (*complex = FALSE), else c[0] +- i c[1] */
+void            ImmixTransportEig2(const PetscReal A[2][2], PetscReal c[2], PetscBool *complex_pair);
+/* s = 1^T Q (1,-1) and K = tr Q - lambda of the HCS second-degree matrix (T.10.3) */
+PetscErrorCode ImmixTransportScalarOperator(const ImmixMixture *, const ImmixHCS *, PetscReal *s, PetscReal *K);
 
 /* ---- direct path: same assembly, plain GSL dense LU solves ---- */
-PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *, ImmixCumulant, ImmixTransport *);
+PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *, ImmixCumulant, ImmixTransport *); /* pole tol IMMIX_TRANSPORT_POLE_TOL */
+PetscErrorCode ImmixTransportComputeDirectTol(const ImmixMixture *, ImmixCumulant, PetscReal pole_tol, ImmixTransport *);
 
 /* ---- PETSc path: one Mat/Vec/KSP per system, created once, reused over a sweep ----
    Options: -hcs_cumulant gaussian|exact, -transport_monitor; KSPs are configured from
@@ -100,12 +161,16 @@ PetscErrorCode ImmixTransportSolverSetCumulant(ImmixTransportSolver, ImmixCumula
 PetscErrorCode ImmixTransportSolverGetCumulant(ImmixTransportSolver, ImmixCumulant *);
 PetscErrorCode ImmixTransportSolverSetMonitor(ImmixTransportSolver, PetscBool);
 PetscErrorCode ImmixTransportSolverGetMonitor(ImmixTransportSolver, PetscBool *);
+PetscErrorCode ImmixTransportSolverSetPoleTolerance(ImmixTransportSolver, PetscReal); /* default IMMIX_TRANSPORT_POLE_TOL */
+PetscErrorCode ImmixTransportSolverGetPoleTolerance(ImmixTransportSolver, PetscReal *);
 PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver, const ImmixMixture *, ImmixTransport *);
 PetscErrorCode ImmixTransportSolverDestroy(ImmixTransportSolver *);
 
 /* ---- tracer limit x1 -> 0: closed forms of seed sect. 4 (corrected, docs sect. 8) ----
-   crit_tol: points with |ln(mu/mu_pm)| < crit_tol are reported as diverging (D, D''). */
-PetscErrorCode ImmixTransportTracer(const ImmixMixture *, PetscReal crit_tol, ImmixTransport *);
+   crit_tol: points with |ln(mu/mu_pm)| < crit_tol are reported as diverging (D, D'');
+   pole_tol: relative distance to a zero of a denominator of the closed forms (sect. 11). */
+PetscErrorCode ImmixTransportTracer(const ImmixMixture *, PetscReal crit_tol, ImmixTransport *); /* pole tol IMMIX_TRANSPORT_POLE_TOL */
+PetscErrorCode ImmixTransportTracerTol(const ImmixMixture *, PetscReal crit_tol, PetscReal pole_tol, ImmixTransport *);
 /* tracer D/D0: eq. 4.4 (disordered), eq. 4.13 (ordered), D0 = d p/(2 mbar nu) (eq. 5.1);
    +inf at the critical mass ratios */
 PetscErrorCode ImmixTransportTracerDiffusion(const ImmixMixture *, PetscReal *D_D0);
@@ -126,6 +191,9 @@ PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *, const Immix
    p = T = nu = 1; T.10.9), delta p_1^(2) = y[0] lap x1 + y[1] lap p + y[2] lap T; needs the
    partial coefficients (D''_1, L_1, kappa_1) and D, Dp, D' of a computed ImmixTransport. */
 PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *, const ImmixTransport *, PetscReal Z[3], PetscReal y[3]);
+/* the same with a pole tolerance: within pole_tol of 3 lambda/2 = K or lambda = K (T.10.8),
+   or where tr's coefficients are not ok, Z = y = +inf and *status is not ok */
+PetscErrorCode ImmixTransportSecondOrderCoolingTol(const ImmixMixture *, const ImmixTransport *, PetscReal pole_tol, PetscReal Z[3], PetscReal y[3], ImmixCoefStatus *status);
 
 /* small dense solve with partial pivoting (GSL LU); returns 1-norm condition estimate */
 PetscErrorCode ImmixDenseSolve(PetscInt n, const PetscReal A[], const PetscReal b[], PetscReal x[], PetscReal *cond, PetscBool *singular);

@@ -11,7 +11,7 @@
 #include <immix/transport.h>
 
 typedef struct {
-  PetscReal crit_tol;
+  PetscReal crit_tol, pole_tol;
   PetscBool elastic_ref;
 } TransportOptions;
 
@@ -19,9 +19,11 @@ static PetscErrorCode TransportOptionsSetFromOptions(TransportOptions *o)
 {
   PetscFunctionBegin;
   o->crit_tol    = 1e-6;
+  o->pole_tol    = IMMIX_TRANSPORT_POLE_TOL;
   o->elastic_ref = PETSC_FALSE;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "immix transport: output options", NULL);
   PetscCall(ImmixOptionsRealMacro("-transport_critical_tol", "Tracer closed forms: |ln(mu/mu_pm)| below this is reported as the critical point (D, D'' = inf)", 0.0, PETSC_FALSE, PETSC_MAX_REAL, &o->crit_tol, NULL));
+  PetscCall(ImmixOptionsRealMacro("-pole_tol", "Relative distance |a+b|/(|a|+|b|) to a zero of a denominator factor a+b (docs/transport.md sect. 11) below which the coefficients it makes diverge are printed inf with status pole:<system>; 0 disables", 0.0, PETSC_FALSE, PETSC_MAX_REAL, &o->pole_tol, NULL));
   PetscCall(PetscOptionsBool("-elastic_reference", "Add columns D_Del, Dp_Dpel, eta_etael: ratios to the same mixture with all alpha = 1 (figs. 5-7)", NULL, o->elastic_ref, &o->elastic_ref, NULL));
   PetscOptionsEnd();
   PetscFunctionReturn(0);
@@ -63,7 +65,9 @@ static PetscErrorCode AddColumns(ImmixTable t, PetscBool monitor, PetscBool eref
   PetscCall(ImmixTableAddColumn(t, "varpi1", "first-order partial temperature T_1^(1) = varpi_1 div u (T.10.4; identically 0 for IMM); units T/nu"));
   PetscCall(ImmixTableAddColumn(t, "varpi2", "first-order partial temperature T_2^(1) = varpi_2 div u, x1 varpi_1 + x2 varpi_2 = 0; units T/nu"));
   PetscCall(ImmixTableAddColumn(t, "phase", "tracer-limit phase of this mass ratio (ordered iff lambda1^(0) > lambda2^(0))"));
-  PetscCall(ImmixTableAddColumn(t, "status", "ok, or which coefficients diverge / do not exist (they are printed as inf)"));
+  PetscCall(ImmixTableAddColumn(t, "status", "ok, or which coefficients diverge / do not exist / are at a pole (pole:mass, pole:visc, pole:heat, pole:cooling2; printed as inf)"));
+  PetscCall(ImmixTableAddColumn(t, "pole_dist", "relative distance |a+b|/(|a|+|b|) to the nearest zero of a denominator factor a+b (docs/transport.md sect. 11); flagged below -pole_tol"));
+  PetscCall(ImmixTableAddColumn(t, "pole_factor", "the nearest factor: nu_D+lambda/2, nu_D+lambda (mass), tau_*+lambda/2 (visc), chi_*+3lambda/2, chi_*+2lambda (heat), lambda-K, 3lambda/2-K (zeta^(2))"));
   if (monitor) {
     PetscCall(ImmixTableAddColumn(t, "cond_mass", "1-norm condition number of the 3x3 mass-flux matrix"));
     PetscCall(ImmixTableAddColumn(t, "cond_visc", "1-norm condition number of the 2x2 viscosity matrix"));
@@ -122,6 +126,8 @@ static PetscErrorCode AddRow(ImmixTable tab, const ImmixMixture *mix, const Immi
   }
   PetscCall(ImmixTableSetString(tab, "phase", t->ordered ? "ordered" : "disordered"));
   PetscCall(ImmixTableSetString(tab, "status", t->note[0] ? t->note : "ok"));
+  PetscCall(ImmixTableSetReal(tab, "pole_dist", t->pole_dist));
+  PetscCall(ImmixTableSetString(tab, "pole_factor", ImmixTransportPoleName(t->pole_nearest)));
   if (monitor) {
     PetscCall(ImmixTableSetReal(tab, "cond_mass", t->cond[0]));
     PetscCall(ImmixTableSetReal(tab, "cond_visc", t->cond[1]));
@@ -158,14 +164,14 @@ static PetscErrorCode Run(ImmixTransportSolver solver, ImmixTable tab, const Imm
   for (PetscInt k = 0; k < n; k++) {
     ImmixTransport t, el, *pel = NULL;
     PetscCall(ImmixSweepGetPoint(sweep, base, k, &mix));
-    if (mix.tracer) PetscCall(ImmixTransportTracer(&mix, o->crit_tol, &t));
+    if (mix.tracer) PetscCall(ImmixTransportTracerTol(&mix, o->crit_tol, o->pole_tol, &t));
     else PetscCall(ImmixTransportSolverSolve(solver, &mix, &t));
     if (o->elastic_ref) {
       ImmixMixture e = mix;
       e.alpha[0][0] = e.alpha[1][1] = e.alpha[0][1] = e.alpha[1][0] = 1;
       PetscCall(ImmixMixtureSetUp(&e));
-      if (e.tracer) PetscCall(ImmixTransportTracer(&e, o->crit_tol, &el));
-      else PetscCall(ImmixTransportComputeDirect(&e, cum, &el));
+      if (e.tracer) PetscCall(ImmixTransportTracerTol(&e, o->crit_tol, o->pole_tol, &el));
+      else PetscCall(ImmixTransportComputeDirectTol(&e, cum, o->pole_tol, &el));
       pel = &el;
     }
     PetscCall(AddRow(tab, &mix, &t, monitor, pel));
@@ -191,6 +197,7 @@ PetscErrorCode ImmixCommandTransport(void)
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(TransportOptionsSetFromOptions(&o));
   PetscCall(ImmixTransportSolverCreate(PETSC_COMM_WORLD, &solver));
+  PetscCall(ImmixTransportSolverSetPoleTolerance(solver, o.pole_tol));
   ierr = ImmixTransportSolverSetFromOptions(solver);
   if (!ierr) ierr = ImmixAppGetOutput(out, sizeof(out));
   if (!ierr) ierr = ImmixOptionsCheckUnused();

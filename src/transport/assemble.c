@@ -244,21 +244,35 @@ PetscErrorCode ImmixDenseSolve(PetscInt n, const PetscReal A[], const PetscReal 
   PetscFunctionReturn(0);
 }
 
+/* a finite (or zero) value: anything else in an ok system is a divergence */
+static PetscBool AllFinite(PetscInt n, const PetscReal v[])
+{
+  for (PetscInt k = 0; k < n; k++)
+    if (!PetscIsNormalReal(v[k]) && v[k] != 0) return PETSC_FALSE;
+  return PETSC_TRUE;
+}
+
 /*
    Status of one state point from the three solves: a system whose LU fails or whose
    1-norm condition estimate exceeds IMMIX_TRANSPORT_COND_MAX is reported as diverging
    (its coefficients become +inf), since the physical coefficient then has a vanishing
    denominator; non-finite results likewise.  The heat system inherits a diverging mass
    system (Y contains D, Dp, D').  With -hcs_cumulant exact and xi >= 0 the heat
-   coefficients do not exist (no steady HCS fourth moments).
+   coefficients do not exist (no steady HCS fourth moments).  Then the poles (sect. 11):
+   the analytic determinant factors (T.11.1-T.11.4) within pole_tol flag their
+   coefficients as IMMIX_COEF_POLE (ImmixTransportFlagPoles) -- the condition number
+   cannot see them.
 */
-PetscErrorCode ImmixTransportSetStatus(const ImmixTransportSystems *s, const PetscBool failed[3], ImmixTransport *t)
+PetscErrorCode ImmixTransportSetStatus(const ImmixMixture *mix, const ImmixTransportSystems *s, const PetscBool failed[3], PetscReal pole_tol, ImmixTransport *t)
 {
   PetscBool bad[3];
+  PetscReal Xm[3] = {t->D, t->Dp, t->Dprime}, Xv[2] = {t->eta1, t->eta2}, Xh[6] = {t->Dpp1, t->Dpp2, t->L1, t->L2, t->kappa1, t->kappa2};
 
   PetscFunctionBegin;
   for (int k = 0; k < 3; k++) bad[k] = (failed[k] || !(t->cond[k] <= IMMIX_TRANSPORT_COND_MAX)) ? PETSC_TRUE : PETSC_FALSE;
-  if (!bad[0] && !(PetscIsNormalReal(t->D) || t->D == 0) ) bad[0] = PETSC_TRUE;
+  if (!AllFinite(3, Xm)) bad[0] = PETSC_TRUE;
+  if (!AllFinite(2, Xv)) bad[1] = PETSC_TRUE;
+  if (!AllFinite(6, Xh)) bad[2] = PETSC_TRUE;
   t->ordered     = s->hcs.ordered;
   t->lambda      = s->hcs.lambda;
   t->p1          = s->hcs.p[0];
@@ -268,22 +282,32 @@ PetscErrorCode ImmixTransportSetStatus(const ImmixTransportSystems *s, const Pet
   t->visc_status = bad[1] ? IMMIX_COEF_DIVERGES : IMMIX_COEF_OK;
   t->heat_status = (bad[0] || bad[2]) ? IMMIX_COEF_DIVERGES : IMMIX_COEF_OK;
   if (s->cumulant == IMMIX_CUMULANT_EXACT && !s->der.fourth_exists) t->heat_status = IMMIX_COEF_NOT_EXIST;
+  t->cool2_status = t->mass_status ? t->mass_status : t->heat_status; /* zeta^(2) needs D, Dp, D', D'', L, kappa (T.10.7) */
   if (t->mass_status) t->D = t->Dp = t->Dprime = IMMIX_INF;
   if (t->visc_status) t->eta1 = t->eta2 = IMMIX_INF;
   if (t->heat_status) t->Dpp1 = t->Dpp2 = t->L1 = t->L2 = t->kappa1 = t->kappa2 = IMMIX_INF;
   if (t->mass_status || t->visc_status || t->heat_status) {
-    PetscReal Xm[3] = {t->D, t->Dp, t->Dprime}, Xv[2] = {t->eta1, t->eta2}, Xh[6] = {t->Dpp1, t->Dpp2, t->L1, t->L2, t->kappa1, t->kappa2};
-    PetscCall(ImmixTransportFinish(NULL, Xm, Xv, Xh, t));
+    PetscReal Ym[3] = {t->D, t->Dp, t->Dprime}, Yv[2] = {t->eta1, t->eta2}, Yh[6] = {t->Dpp1, t->Dpp2, t->L1, t->L2, t->kappa1, t->kappa2};
+    PetscCall(ImmixTransportFinish(NULL, Ym, Yv, Yh, t));
   }
   t->note[0] = 0;
   if (t->heat_status == IMMIX_COEF_NOT_EXIST) PetscCall(PetscStrlcat(t->note, "heat: HCS fourth moments do not exist (xi >= 0), D'' L kappa undefined with -hcs_cumulant exact; ", sizeof(t->note)));
   if (bad[0]) PetscCall(PetscStrlcat(t->note, "mass: singular system, D Dp D' diverge; ", sizeof(t->note)));
   if (bad[1]) PetscCall(PetscStrlcat(t->note, "visc: singular system, eta diverges; ", sizeof(t->note)));
   if (bad[2] && t->heat_status != IMMIX_COEF_NOT_EXIST) PetscCall(PetscStrlcat(t->note, "heat: singular system, D'' L kappa diverge; ", sizeof(t->note)));
+  PetscCall(ImmixTransportPolesCompute(mix, s, &t->poles));
+  PetscCall(ImmixTransportFlagPoles(pole_tol, t));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *mix, ImmixCumulant cum, ImmixTransport *t)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTransportComputeDirectTol(mix, cum, IMMIX_TRANSPORT_POLE_TOL, t));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportComputeDirectTol(const ImmixMixture *mix, ImmixCumulant cum, PetscReal pole_tol, ImmixTransport *t)
 {
   ImmixTransportSystems s;
   PetscReal             Xm[3], Xv[2], Xh[6], Y[6];
@@ -302,6 +326,6 @@ PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *mix, ImmixCumulan
     PetscCall(ImmixDenseSolve(6, &s.heat[0][0], Y, Xh, &t->cond[2], &sing[2]));
   }
   PetscCall(ImmixTransportFinish(mix, Xm, Xv, Xh, t));
-  PetscCall(ImmixTransportSetStatus(&s, sing, t));
+  PetscCall(ImmixTransportSetStatus(mix, &s, sing, pole_tol, t));
   PetscFunctionReturn(0);
 }

@@ -32,6 +32,16 @@ static void ScalarOperator(const ImmixMixture *mix, const PetscReal Q[2][2], con
   else *K = Q[0][0] - Q[0][1] - p[0] * (*s);
 }
 
+PetscErrorCode ImmixTransportScalarOperator(const ImmixMixture *mix, const ImmixHCS *h, PetscReal *s, PetscReal *K)
+{
+  PetscReal Q[2][2];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixHCSSecondDegreeMatrix(mix, Q));
+  ScalarOperator(mix, Q, h->p, s, K);
+  PetscFunctionReturn(0);
+}
+
 /*
    First order (T.10.2, T.10.4, T.10.5).  The div u part of (T.10.1) at first order, with
    d_t^(1) x1 = 0, (d/2) d_t^(1) p = -((d+2)/2) p div u - (d/2) p zeta^(1) (Euler + zeta^(1)),
@@ -94,14 +104,40 @@ PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *mix, const Im
 */
 PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *mix, const ImmixTransport *tr, PetscReal Z[3], PetscReal y[3])
 {
+  ImmixCoefStatus st;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTransportSecondOrderCoolingTol(mix, tr, IMMIX_TRANSPORT_POLE_TOL, Z, y, &st));
+  PetscFunctionReturn(0);
+}
+
+/*
+   (T.10.8) is block triangular like T.3: det = (d/2)^3 (lambda - K)^2 (3 lambda/2 - K)
+   (T.11.4).  lambda - K vanishes only where lambda is degenerate (the tracer critical
+   points); 3 lambda/2 = K is a genuine pole of zeta^(2) (sect. 11).  Within pole_tol of
+   either, or where tr is not ok (its inputs diverge or do not exist), Z = y = +inf and
+   *status says why.
+*/
+PetscErrorCode ImmixTransportSecondOrderCoolingTol(const ImmixMixture *mix, const ImmixTransport *tr, PetscReal pole_tol, PetscReal Z[3], PetscReal y[3], ImmixCoefStatus *status)
+{
   ImmixHCS  h;
-  PetscReal Q[2][2], s, K, d = (PetscReal)mix->d, lam, lamp, p1, dp1, c, R[3];
+  PetscReal s, K, d = (PetscReal)mix->d, lam, lamp, p1, dp1, c, R[3];
 
   PetscFunctionBegin;
   PetscCall(ImmixHCSCompute(mix, &h));
-  PetscCall(ImmixHCSSecondDegreeMatrix(mix, Q));
-  ScalarOperator(mix, Q, h.p, &s, &K);
-  lam  = h.lambda;
+  PetscCall(ImmixTransportScalarOperator(mix, &h, &s, &K));
+  lam = h.lambda;
+  *status = tr->mass_status ? tr->mass_status : tr->heat_status;
+  {
+    PetscReal f1 = lam - K, f32 = 1.5 * lam - K; /* (T.11.4) */
+    if (!(PetscAbsReal(f1) >= pole_tol * (PetscAbsReal(lam) + PetscAbsReal(K))) || !(PetscAbsReal(f32) >= pole_tol * (1.5 * PetscAbsReal(lam) + PetscAbsReal(K))) || f1 == 0 || f32 == 0) {
+      if (*status == IMMIX_COEF_OK) *status = IMMIX_COEF_POLE;
+    }
+  }
+  if (*status != IMMIX_COEF_OK) {
+    for (int k = 0; k < 3; k++) Z[k] = y[k] = IMMIX_INF;
+    PetscFunctionReturn(0);
+  }
   lamp = tr->dlambda_dx1;
   p1   = h.p[0];
   dp1  = tr->dp1_dx1;
@@ -110,10 +146,9 @@ PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *mix, const I
   R[1] = tr->L1 - p1 * tr->L - 0.5 * d * dp1 * c * tr->Dp;
   R[2] = tr->kappa1 - p1 * tr->kappa - 0.5 * d * dp1 * c * tr->Dprime;
   {
-    /* (T.10.8): p and T rows (2x2), then the x1 row */
+    /* (T.10.8): p and T rows (2x2, det = (lambda - K)(3 lambda/2 - K)), then the x1 row */
     PetscReal a11 = 2 * lam - K, a12 = lam, a21 = -0.5 * lam, a22 = 0.5 * lam - K, det = a11 * a22 - a12 * a21;
     PetscReal r1 = R[1] / (0.5 * d), r2 = R[2] / (0.5 * d);
-    PetscCheck(det != 0 && lam - K != 0, PETSC_COMM_SELF, PETSC_ERR_FP, "second-order cooling: singular scalar system");
     y[1] = (r1 * a22 - a12 * r2) / det;
     y[2] = (a11 * r2 - a21 * r1) / det;
     y[0] = (R[0] / (0.5 * d) - lamp * (y[1] + y[2])) / (lam - K);

@@ -22,6 +22,7 @@ struct _p_ImmixTransportSolver {
   KSP           ksp[3];
   ImmixCumulant cum;
   PetscBool     monitor, plain_view;
+  PetscReal     pole_tol;
   PetscInt      npoints;
 };
 
@@ -32,7 +33,8 @@ PetscErrorCode ImmixTransportSolverCreate(MPI_Comm comm, ImmixTransportSolver *o
   PetscFunctionBegin;
   PetscCall(PetscNew(&s));
   s->comm = comm;
-  s->cum  = IMMIX_CUMULANT_GAUSSIAN;
+  s->cum      = IMMIX_CUMULANT_GAUSSIAN;
+  s->pole_tol = IMMIX_TRANSPORT_POLE_TOL;
   for (int k = 0; k < 3; k++) {
     PC pc;
     PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, sizes[k], sizes[k], NULL, &s->A[k]));
@@ -76,6 +78,21 @@ PetscErrorCode ImmixTransportSolverGetMonitor(ImmixTransportSolver s, PetscBool 
 {
   PetscFunctionBegin;
   *flg = s->monitor;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportSolverSetPoleTolerance(ImmixTransportSolver s, PetscReal tol)
+{
+  PetscFunctionBegin;
+  PetscCheck(tol >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "pole tolerance must be >= 0 (got %g)", (double)tol);
+  s->pole_tol = tol;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportSolverGetPoleTolerance(ImmixTransportSolver s, PetscReal *tol)
+{
+  PetscFunctionBegin;
+  *tol = s->pole_tol;
   PetscFunctionReturn(0);
 }
 
@@ -168,7 +185,7 @@ PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver s, const ImmixMixt
     PetscCall(SolveOne(s, 2, &sys.heat[0][0], Y, Xh, &t->cond[2], &t->resid[2], &failed[2]));
   }
   PetscCall(ImmixTransportFinish(mix, Xm, Xv, Xh, t));
-  PetscCall(ImmixTransportSetStatus(&sys, failed, t));
+  PetscCall(ImmixTransportSetStatus(mix, &sys, failed, s->pole_tol, t));
   if (s->monitor)
     PetscCall(PetscPrintf(s->comm, "# transport_monitor point %" PetscInt_FMT ": mass cond %.3e resid %.3e | visc cond %.3e resid %.3e | heat cond %.3e resid %.3e%s%s\n", s->npoints, (double)t->cond[0], (double)t->resid[0], (double)t->cond[1], (double)t->resid[1], (double)t->cond[2], (double)t->resid[2], t->note[0] ? " | " : "", t->note));
   s->npoints++;

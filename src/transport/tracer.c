@@ -26,6 +26,50 @@
 
 PetscErrorCode ImmixTransportTracer(const ImmixMixture *mix, PetscReal crit_tol, ImmixTransport *t)
 {
+  PetscFunctionBegin;
+  PetscCall(ImmixTransportTracerTol(mix, crit_tol, IMMIX_TRANSPORT_POLE_TOL, t));
+  PetscFunctionReturn(0);
+}
+
+static PetscBool Finite(int n, const PetscReal v[])
+{
+  for (int k = 0; k < n; k++)
+    if (!PetscIsNormalReal(v[k]) && v[k] != 0) return PETSC_FALSE;
+  return PETSC_TRUE;
+}
+
+static PetscErrorCode AppendNote(ImmixTransport *t, const char text[])
+{
+  PetscFunctionBegin;
+  if (t->note[0]) PetscCall(PetscStrlcat(t->note, "; ", sizeof(t->note)));
+  PetscCall(PetscStrlcat(t->note, text, sizeof(t->note)));
+  PetscFunctionReturn(0);
+}
+
+/* a system whose closed form produced a non-finite value without a status: DIVERGES */
+static PetscErrorCode GuardNonFinite(ImmixTransport *t)
+{
+  const PetscReal m[] = {t->D, t->Dp, t->Dprime}, v[] = {t->eta1, t->eta2}, h[] = {t->Dpp1, t->Dpp2, t->L1, t->L2, t->kappa1, t->kappa2};
+  PetscBool       fm = Finite(3, m), fv = Finite(2, v), fh = Finite(6, h);
+
+  PetscFunctionBegin;
+  if (!fm && t->mass_status == IMMIX_COEF_OK) {
+    t->mass_status = IMMIX_COEF_DIVERGES;
+    PetscCall(AppendNote(t, "mass: vanishing denominator, D Dp D' diverge"));
+  }
+  if (!fv && t->visc_status == IMMIX_COEF_OK) {
+    t->visc_status = IMMIX_COEF_DIVERGES;
+    PetscCall(AppendNote(t, "visc: vanishing denominator, eta diverges"));
+  }
+  if (!fh && t->heat_status == IMMIX_COEF_OK) {
+    t->heat_status = IMMIX_COEF_DIVERGES;
+    PetscCall(AppendNote(t, "heat: vanishing denominator, D'' L kappa diverge"));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixTransportTracerTol(const ImmixMixture *mix, PetscReal crit_tol, PetscReal pole_tol, ImmixTransport *t)
+{
   ImmixHCS  h;
   PetscReal d = (PetscReal)mix->d, mu = mix->mu, a11 = mix->alpha[0][0], a22 = mix->alpha[1][1], a12 = mix->alpha[0][1];
   PetscReal b12 = mix->beta[0][1], b21 = mix->beta[1][0], m1 = mix->m[0];
@@ -102,6 +146,9 @@ PetscErrorCode ImmixTransportTracer(const ImmixMixture *mix, PetscReal crit_tol,
   PetscCall(ImmixTransportReduced(mix, t));
   if (critical) PetscCall(PetscSNPrintf(t->note, sizeof(t->note), "critical mass ratio mu_HCS^(%s): gamma, D and D'' diverge", PetscAbsReal(PetscLogReal(mu / h.mu_plus)) < crit_tol ? "+" : "-"));
   else if (h.ordered) PetscCall(PetscSNPrintf(t->note, sizeof(t->note), "ordered phase: D'' diverges as 1/x1^2, L and kappa as 1/x1 in the tracer limit"));
+  PetscCall(GuardNonFinite(t));
+  PetscCall(ImmixTransportTracerPolesCompute(mix, &h, &t->poles)); /* sect. 11 */
+  PetscCall(ImmixTransportFlagPoles(pole_tol, t));
   PetscFunctionReturn(0);
 }
 
