@@ -137,6 +137,8 @@ PetscErrorCode ImmixTransportTracerPolesCompute(const ImmixMixture *, const Immi
 /* flag the factors of t->poles within pole_tol: statuses POLE, +inf where the factor is a
    denominator, note "pole:<system> ..."; fills pole_dist, pole_nearest */
 PetscErrorCode  ImmixTransportFlagPoles(PetscReal pole_tol, ImmixTransport *);
+/* reach[sys]: a factor within tol makes a coefficient of that system diverge */
+void            ImmixTransportPolesReach(const ImmixTransportPoles *, PetscReal tol, PetscBool reach[IMMIX_POLESYS_N]);
 const char     *ImmixTransportPoleName(ImmixPoleFactor);     /* e.g. "nu_D+lambda"           */
 ImmixPoleSystem ImmixTransportPoleSystem(ImmixPoleFactor);   /* the system whose determinant has it */
 const char     *ImmixTransportPoleSystemName(ImmixPoleSystem); /* "mass", "visc", "heat", "cooling2" */

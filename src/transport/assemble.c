@@ -265,7 +265,7 @@ static PetscBool AllFinite(PetscInt n, const PetscReal v[])
 */
 PetscErrorCode ImmixTransportSetStatus(const ImmixMixture *mix, const ImmixTransportSystems *s, const PetscBool failed[3], PetscReal pole_tol, ImmixTransport *t)
 {
-  PetscBool bad[3];
+  PetscBool bad[3], reach[IMMIX_POLESYS_N];
   PetscReal Xm[3] = {t->D, t->Dp, t->Dprime}, Xv[2] = {t->eta1, t->eta2}, Xh[6] = {t->Dpp1, t->Dpp2, t->L1, t->L2, t->kappa1, t->kappa2};
 
   PetscFunctionBegin;
@@ -273,6 +273,11 @@ PetscErrorCode ImmixTransportSetStatus(const ImmixMixture *mix, const ImmixTrans
   if (!AllFinite(3, Xm)) bad[0] = PETSC_TRUE;
   if (!AllFinite(2, Xv)) bad[1] = PETSC_TRUE;
   if (!AllFinite(6, Xh)) bad[2] = PETSC_TRUE;
+  /* a pole within pole_tol explains a singular / ill-conditioned system: reported as the pole */
+  PetscCall(ImmixTransportPolesCompute(mix, s, &t->poles));
+  ImmixTransportPolesReach(&t->poles, pole_tol, reach);
+  for (int k = 0; k < 3; k++)
+    if (reach[k]) bad[k] = PETSC_FALSE;
   t->ordered     = s->hcs.ordered;
   t->lambda      = s->hcs.lambda;
   t->p1          = s->hcs.p[0];
@@ -295,7 +300,6 @@ PetscErrorCode ImmixTransportSetStatus(const ImmixMixture *mix, const ImmixTrans
   if (bad[0]) PetscCall(PetscStrlcat(t->note, "mass: singular system, D Dp D' diverge; ", sizeof(t->note)));
   if (bad[1]) PetscCall(PetscStrlcat(t->note, "visc: singular system, eta diverges; ", sizeof(t->note)));
   if (bad[2] && t->heat_status != IMMIX_COEF_NOT_EXIST) PetscCall(PetscStrlcat(t->note, "heat: singular system, D'' L kappa diverge; ", sizeof(t->note)));
-  PetscCall(ImmixTransportPolesCompute(mix, s, &t->poles));
   PetscCall(ImmixTransportFlagPoles(pole_tol, t));
   PetscFunctionReturn(0);
 }

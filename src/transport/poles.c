@@ -171,6 +171,21 @@ static PoleReach Reach(ImmixPoleFactor f)
   return r;
 }
 
+/* which systems (IMMIX_POLESYS_*) have a coefficient reached by a factor within tol */
+void ImmixTransportPolesReach(const ImmixTransportPoles *P, PetscReal tol, PetscBool reach[IMMIX_POLESYS_N])
+{
+  for (int k = 0; k < IMMIX_POLESYS_N; k++) reach[k] = PETSC_FALSE;
+  for (int f = 0; f < IMMIX_POLE_NFACTORS; f++) {
+    PoleReach r;
+    if (!(P->dist[f] < tol)) continue;
+    r = Reach((ImmixPoleFactor)f);
+    reach[IMMIX_POLESYS_MASS] |= (PetscBool)(r.D || r.DpDprime);
+    reach[IMMIX_POLESYS_VISC] |= r.eta;
+    reach[IMMIX_POLESYS_HEAT] |= (PetscBool)(r.Dpp || r.Lkappa);
+    reach[IMMIX_POLESYS_COOLING2] |= r.cool2;
+  }
+}
+
 static void Raise(ImmixCoefStatus *st)
 {
   if (*st == IMMIX_COEF_OK) *st = IMMIX_COEF_POLE;

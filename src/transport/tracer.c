@@ -146,9 +146,9 @@ PetscErrorCode ImmixTransportTracerTol(const ImmixMixture *mix, PetscReal crit_t
   PetscCall(ImmixTransportReduced(mix, t));
   if (critical) PetscCall(PetscSNPrintf(t->note, sizeof(t->note), "critical mass ratio mu_HCS^(%s): gamma, D and D'' diverge", PetscAbsReal(PetscLogReal(mu / h.mu_plus)) < crit_tol ? "+" : "-"));
   else if (h.ordered) PetscCall(PetscSNPrintf(t->note, sizeof(t->note), "ordered phase: D'' diverges as 1/x1^2, L and kappa as 1/x1 in the tracer limit"));
-  PetscCall(GuardNonFinite(t));
   PetscCall(ImmixTransportTracerPolesCompute(mix, &h, &t->poles)); /* sect. 11 */
   PetscCall(ImmixTransportFlagPoles(pole_tol, t));
+  PetscCall(GuardNonFinite(t)); /* any other inf: a vanishing denominator not at a known factor */
   PetscFunctionReturn(0);
 }
 
