@@ -8,6 +8,8 @@
    - flags: rows with relative factor distance < pole_tol carry status POLE and the
      coefficient is +inf; rows outside are ok and finite; a 1e-9-wide sweep around the
      fig. 3 pole at x1 = 1e-4 has no finite |D| > 1e6 marked ok
+   - the tolerance is honoured by the PETSc and the direct path, and never changes a value
+     outside it
    - fuzz: random tracer and finite-x1 parameter sets: every non-finite value carries a
      non-ok status; d = 1 tracer: chi22 + 3 lambda2/2 = 0 identically (pole:heat)
    - x2 -> 0 (x1 = 1 - 1e-9, light species 2 in its ordered phase): the huge D'', L, kappa
@@ -209,7 +211,7 @@ static PetscErrorCode CheckPole(Family F, PetscReal lo, PetscReal hi, Coef c, Pe
   printf("# pole %s\n", tag);
   if (expect > 0) {
     PetscCall(PetscSNPrintf(nm, sizeof(nm), "%s: Brent root at the measured location", tag));
-    CheckClose(nm, *root, expect, 1e-9, 0);
+    CheckClose(nm, *root, expect, 1e-10, 0);
   }
   PetscCall(CheckBlowUp(&F, *root, c, tag));
   PetscCall(CheckFlags(&F, *root, c, tag));
@@ -232,6 +234,28 @@ static PetscErrorCode CheckIssueSweep(void)
   }
   printf("# fig. 3, x1 = 1e-4, mu in 4.94138384834 -+ 5e-10: %d of %d rows pole:mass\n", (int)nflag, (int)n);
   CheckTrue("fig. 3 x1 = 1e-4, 301 rows 1e-9 wide around mu = 4.94138384834: all pole:mass, none ok with finite |D| > 1e6", nflag == n && nbad == 0 && nbig == 0);
+  PetscFunctionReturn(0);
+}
+
+/* the tolerance is honoured by both paths: PETSc solver (SetPoleTolerance) = direct path */
+static PetscErrorCode CheckTolerance(PetscReal mu0)
+{
+  ImmixTransportSolver solver;
+  ImmixMixture         m = Mix(2, mu0 * (1 + 1e-5), 1e-4, 0.9, 0.6, 0.9);
+  ImmixTransport       a, b, c, e;
+  char                 nm[200];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &solver));
+  PetscCall(ImmixTransportSolverSolve(solver, &m, &a)); /* default 1e-6 */
+  PetscCall(ImmixTransportSolverSetPoleTolerance(solver, 1e-3));
+  PetscCall(ImmixTransportSolverSolve(solver, &m, &b));
+  PetscCall(ImmixTransportSolverDestroy(&solver));
+  PetscCall(ImmixTransportComputeDirectTol(&m, IMMIX_CUMULANT_GAUSSIAN, 1e-3, &c));
+  PetscCall(ImmixTransportComputeDirectTol(&m, IMMIX_CUMULANT_GAUSSIAN, 0, &e));
+  PetscCall(PetscSNPrintf(nm, sizeof(nm), "fig. 3 x1 = 1e-4, mu = mu0(1 + 1e-5) (pole_dist %.2e): ok at pole_tol 1e-6, pole:mass at 1e-3 (PETSc and direct paths)", (double)a.pole_dist));
+  CheckTrue(nm, a.pole_dist > 1e-6 && a.pole_dist < 1e-3 && a.mass_status == IMMIX_COEF_OK && PetscIsNormalReal(a.D) && b.mass_status == IMMIX_COEF_POLE && PetscIsInfReal(b.D) && c.mass_status == IMMIX_COEF_POLE && PetscIsInfReal(c.Dp) && b.visc_status == IMMIX_COEF_OK);
+  CheckClose("  ... the unflagged value is the same at pole_tol 1e-6 and 0 (flags never change a value outside the tolerance)", a.D, e.D, 1e-12, 0);
   PetscFunctionReturn(0);
 }
 
@@ -360,11 +384,11 @@ static PetscErrorCode CheckLightTracerLimit(void)
     W  = 0.5 * (d + 2) * p2 * p2;
     printf("# x2 = %.3g: D'' = %.6g, L = %.6g, kappa = %.6g, pole_dist %.3g (%s), status '%s'\n", (double)x2, (double)t.Dpp, (double)t.L, (double)t.kappa, (double)t.pole_dist, ImmixTransportPoleName(t.pole_nearest), t.note);
     PetscCall(PetscSNPrintf(nm, sizeof(nm), "x2 = %g, light ordered species 2: x2^2 D''_2 -> (d+2)/2 p2s^2/(chi22 + 3lambda/2)", (double)x2s[k]));
-    CheckClose(nm, x2 * x2 * t.Dpp2, W / (c + 1.5 * l), 1e3 * x2s[k], 0);
+    CheckClose(nm, x2 * x2 * t.Dpp2, W / (c + 1.5 * l), 2 * x2s[k], 0);
     PetscCall(PetscSNPrintf(nm, sizeof(nm), "x2 = %g: x2 L_2 -> (d+2)/2 p2s^2 chi22/((chi22 + 3lambda/2)(chi22 + 2lambda))", (double)x2s[k]));
-    CheckClose(nm, x2 * t.L2, W * c / ((c + 1.5 * l) * (c + 2 * l)), 1e3 * x2s[k], 0);
+    CheckClose(nm, x2 * t.L2, W * c / ((c + 1.5 * l) * (c + 2 * l)), 2 * x2s[k], 0);
     PetscCall(PetscSNPrintf(nm, sizeof(nm), "x2 = %g: x2 kappa_2 -> (d+2)/2 p2s^2 (chi22 + 3lambda)/((chi22 + 3lambda/2)(chi22 + 2lambda))", (double)x2s[k]));
-    CheckClose(nm, x2 * t.kappa2, W * (c + 3 * l) / ((c + 1.5 * l) * (c + 2 * l)), 1e3 * x2s[k], 0);
+    CheckClose(nm, x2 * t.kappa2, W * (c + 3 * l) / ((c + 1.5 * l) * (c + 2 * l)), 2 * x2s[k], 0);
     PetscCall(PetscSNPrintf(nm, sizeof(nm), "x2 = %g: not a pole (nearest factor at relative distance > 1e-2), status ok", (double)x2s[k]));
     CheckTrue(nm, t.pole_dist > 1e-2 && t.heat_status == IMMIX_COEF_OK && t.note[0] == 0);
   }
@@ -383,6 +407,7 @@ int main(int argc, char **argv)
   }
   /* mass: nu_D + lambda (fig. 3 system, the issue's point; fig. 2 system) */
   PetscCall(CheckPole((Family){2, 1e-4, 0.9, 0.6, 0.9, IMMIX_POLE_MASS_FULL}, 4.5, 5.5, COEF_D, 4.94138384834, &r));
+  PetscCall(CheckTolerance(r));
   PetscCall(CheckPole((Family){2, 1e-4, 0.9, 0.6, 0.9, IMMIX_POLE_MASS_FULL}, 4.5, 5.5, COEF_DP, 0, &r));
   PetscCall(CheckPole((Family){2, 1e-3, 0.9, 0.6, 0.9, IMMIX_POLE_MASS_FULL}, 4.5, 5.5, COEF_D, 0, &r));
   PetscCall(CheckPole((Family){3, 1e-3, 0.8, 0.8, 0.8, IMMIX_POLE_MASS_FULL}, 8.5, 9.5, COEF_D, 0, &r));
