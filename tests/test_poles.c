@@ -86,7 +86,7 @@ static PetscErrorCode CheckFactorisation(ImmixMixture m)
   ImmixTransportSystems s;
   ImmixTransportPoles   P;
   ImmixHCS              h;
-  PetscReal             sQ, K, lam, d = (PetscReal)m.d, C[9], *v;
+  PetscReal             sQ, K, lam, d = (PetscReal)m.d, C[9], Q[2][2], *v;
   char                  nm[200], tag[120];
 
   PetscFunctionBegin;
@@ -102,7 +102,8 @@ static PetscErrorCode CheckFactorisation(ImmixMixture m)
   PetscCall(PetscSNPrintf(nm, sizeof(nm), "T.11.3 det(Sigma) = det(chi + 3lambda/2)^2 det(chi + 2lambda) %s", tag));
   CheckClose(nm, LUDet(6, &s.heat[0][0]), PetscSqr(v[IMMIX_POLE_HEAT32_MIN] * v[IMMIX_POLE_HEAT32_MAX]) * v[IMMIX_POLE_HEAT2_MIN] * v[IMMIX_POLE_HEAT2_MAX], 1e-10, 0);
   PetscCall(ImmixHCSCompute(&m, &h));
-  PetscCall(ImmixTransportScalarOperator(&m, &h, &sQ, &K));
+  PetscCall(ImmixHCSSecondDegreeMatrix(&m, Q));
+  ImmixTransportScalarOperator(&m, Q, h.p, &sQ, &K);
   /* T.10.8 matrix (cooling.c) */
   C[0] = 0.5 * d * (lam - K), C[1] = 0.5 * d * s.der.dlambda_dx1, C[2] = C[1];
   C[3] = 0, C[4] = 0.5 * d * (2 * lam - K), C[5] = 0.5 * d * lam;

@@ -79,6 +79,7 @@ typedef struct {
   PetscReal W[2];         /* W_i = (m_i/2d) int V^4 f_i^(0) (T.9), gaussian or exact   */
   PetscReal dW_dx1[2];    /* d W_i / d x1                                              */
   PetscBool fourth_exists;
+  PetscReal Q[2][2];      /* the HCS second-degree matrix (T.6.2), kept for K (T.10.3, T.11.4) */
 } ImmixHCSDerivs;
 
 /* All matrices and right-hand sides of one state point (row-major, units above). */
@@ -144,8 +145,8 @@ ImmixPoleSystem ImmixTransportPoleSystem(ImmixPoleFactor);   /* the system whose
 const char     *ImmixTransportPoleSystemName(ImmixPoleSystem); /* "mass", "visc", "heat", "cooling2" */
 /* eigenvalues of a real 2x2 matrix: c[0] <= c[1] if real (*complex = FALSE), else c[0] +- i c[1] */
 void            ImmixTransportEig2(const PetscReal A[2][2], PetscReal c[2], PetscBool *complex_pair);
-/* s = 1^T Q (1,-1) and K = tr Q - lambda of the HCS second-degree matrix (T.10.3) */
-PetscErrorCode ImmixTransportScalarOperator(const ImmixMixture *, const ImmixHCS *, PetscReal *s, PetscReal *K);
+/* s = 1^T Q (1,-1) and K = tr Q - lambda of the HCS second-degree matrix Q with HCS p* (T.10.3) */
+void            ImmixTransportScalarOperator(const ImmixMixture *, const PetscReal Q[2][2], const PetscReal p[2], PetscReal *s, PetscReal *K);
 
 /* ---- direct path: same assembly, plain GSL dense LU solves ---- */
 PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *, ImmixCumulant, ImmixTransport *); /* pole tol IMMIX_TRANSPORT_POLE_TOL */

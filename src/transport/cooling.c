@@ -25,21 +25,11 @@
 
 /* s = 1^T Q (1,-1) and K (T.10.3), the latter from the row of the majority species
    (both rows are equal in exact arithmetic; the majority row has no small differences) */
-static void ScalarOperator(const ImmixMixture *mix, const PetscReal Q[2][2], const PetscReal p[2], PetscReal *s, PetscReal *K)
+void ImmixTransportScalarOperator(const ImmixMixture *mix, const PetscReal Q[2][2], const PetscReal p[2], PetscReal *s, PetscReal *K)
 {
   *s = Q[0][0] + Q[1][0] - Q[0][1] - Q[1][1];
   if (mix->x[0] <= 0.5) *K = Q[1][1] - Q[1][0] + p[1] * (*s);
   else *K = Q[0][0] - Q[0][1] - p[0] * (*s);
-}
-
-PetscErrorCode ImmixTransportScalarOperator(const ImmixMixture *mix, const ImmixHCS *h, PetscReal *s, PetscReal *K)
-{
-  PetscReal Q[2][2];
-
-  PetscFunctionBegin;
-  PetscCall(ImmixHCSSecondDegreeMatrix(mix, Q));
-  ScalarOperator(mix, Q, h->p, s, K);
-  PetscFunctionReturn(0);
 }
 
 /*
@@ -66,7 +56,7 @@ PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *mix, const Im
 
   PetscFunctionBegin;
   PetscCall(ImmixHCSSecondDegreeMatrix(mix, Q));
-  ScalarOperator(mix, Q, h->p, &s, &K);
+  ImmixTransportScalarOperator(mix, Q, h->p, &s, &K);
   pox[0] = h->p1_over_x1;                                   /* p1* over x1, finite as x1 -> 0 */
   pox[1] = mix->x[1] > 0 ? h->p[1] / mix->x[1] : 0;          /* p2* over x2 */
   for (int i = 0; i < 2; i++) {
@@ -111,6 +101,12 @@ PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *mix, const I
   PetscFunctionReturn(0);
 }
 
+/* factor a + b within tol (relative distance |a + b|/(|a| + |b|), docs sect. 11) or exactly zero */
+static PetscBool AtPole(PetscReal a, PetscReal b, PetscReal tol)
+{
+  return (PetscBool)(a + b == 0 || PetscAbsReal(a + b) < tol * (PetscAbsReal(a) + PetscAbsReal(b)));
+}
+
 /*
    (T.10.8) is block triangular like T.3: det = (d/2)^3 (lambda - K)^2 (3 lambda/2 - K)
    (T.11.4).  lambda - K vanishes only where lambda is degenerate (the tracer critical
@@ -121,19 +117,15 @@ PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *mix, const I
 PetscErrorCode ImmixTransportSecondOrderCoolingTol(const ImmixMixture *mix, const ImmixTransport *tr, PetscReal pole_tol, PetscReal Z[3], PetscReal y[3], ImmixCoefStatus *status)
 {
   ImmixHCS  h;
-  PetscReal s, K, d = (PetscReal)mix->d, lam, lamp, p1, dp1, c, R[3];
+  PetscReal Q[2][2], s, K, d = (PetscReal)mix->d, lam, lamp, p1, dp1, c, R[3];
 
   PetscFunctionBegin;
   PetscCall(ImmixHCSCompute(mix, &h));
-  PetscCall(ImmixTransportScalarOperator(mix, &h, &s, &K));
+  PetscCall(ImmixHCSSecondDegreeMatrix(mix, Q));
+  ImmixTransportScalarOperator(mix, Q, h.p, &s, &K);
   lam = h.lambda;
   *status = tr->mass_status ? tr->mass_status : tr->heat_status;
-  {
-    PetscReal f1 = lam - K, f32 = 1.5 * lam - K; /* (T.11.4) */
-    if (!(PetscAbsReal(f1) >= pole_tol * (PetscAbsReal(lam) + PetscAbsReal(K))) || !(PetscAbsReal(f32) >= pole_tol * (1.5 * PetscAbsReal(lam) + PetscAbsReal(K))) || f1 == 0 || f32 == 0) {
-      if (*status == IMMIX_COEF_OK) *status = IMMIX_COEF_POLE;
-    }
-  }
+  if (*status == IMMIX_COEF_OK && (AtPole(lam, -K, pole_tol) || AtPole(1.5 * lam, -K, pole_tol))) *status = IMMIX_COEF_POLE; /* (T.11.4) */
   if (*status != IMMIX_COEF_OK) {
     for (int k = 0; k < 3; k++) Z[k] = y[k] = IMMIX_INF;
     PetscFunctionReturn(0);

@@ -72,6 +72,8 @@ PetscErrorCode ImmixTransportHCSDerivs(const ImmixMixture *mix, const ImmixHCS *
   Q[1][1]  = x[1] * (C[1][1][1] + C[1][1][0]) + x[0] * C[1][0][1];
   Q[0][1]  = x[0] * (m[0] / m[1]) * C[0][1][0];
   Q[1][0]  = x[1] * (m[1] / m[0]) * C[1][0][0];
+  for (int i = 0; i < 2; i++)
+    for (int j = 0; j < 2; j++) der->Q[i][j] = Q[i][j];
   dQ[0][0] = C[0][0][1] + C[0][0][0] - C[0][1][1];
   dQ[1][1] = -(C[1][1][1] + C[1][1][0]) + C[1][0][1];
   dQ[0][1] = (m[0] / m[1]) * C[0][1][0];

@@ -105,7 +105,7 @@ PetscErrorCode ImmixTransportPolesCompute(const ImmixMixture *mix, const ImmixTr
   SetShifted(P, IMMIX_POLE_VISC_MIN, IMMIX_POLE_VISC_MAX, s->tau, 0.5 * lam);      /* (T.11.2) */
   SetShifted(P, IMMIX_POLE_HEAT32_MIN, IMMIX_POLE_HEAT32_MAX, s->chi, 1.5 * lam);  /* (T.11.3) */
   SetShifted(P, IMMIX_POLE_HEAT2_MIN, IMMIX_POLE_HEAT2_MAX, s->chi, 2 * lam);
-  PetscCall(ImmixTransportScalarOperator(mix, &s->hcs, &sQ, &K));
+  ImmixTransportScalarOperator(mix, s->der.Q, s->hcs.p, &sQ, &K); /* Q kept by ImmixTransportHCSDerivs */
   SetScalar(P, IMMIX_POLE_COOL1, lam, -K);                                         /* (T.11.4) */
   SetScalar(P, IMMIX_POLE_COOL32, 1.5 * lam, -K);
   PetscFunctionReturn(0);
