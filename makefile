@@ -113,3 +113,46 @@ install: lib $(BIN)
 
 clean:
 	rm -rf build bin
+
+# ---------------------------------------------------------------- sanitizer build
+# make sanitize: the library, the program and the tests with AddressSanitizer (LeakSanitizer
+# included) and UndefinedBehaviorSanitizer into build-san/ and bin-san/ (the normal build/
+# and bin/ are not touched), then tests/run.sh against them.  Any finding fails the run;
+# tests/lsan.supp suppresses only the leaks of MPI/PETSc/OpenMPI start-up (not immix code).
+SAN_FLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+SAN_OBJ   := $(patsubst src/%.c,build-san/obj/%.o,$(LIB_SRC))
+SAN_AOBJ  := $(patsubst src/%.c,build-san/obj/%.o,$(APP_SRC))
+SAN_LIB   := build-san/lib/libimmix.a
+SAN_BIN   := bin-san/immix
+SAN_TESTS := $(patsubst tests/%.c,build-san/tests/%,$(TEST_SRC))
+# fast_unwind_on_malloc=0: full allocation stacks through MPI's frame-pointer-less code (the
+# suppressions match on them); disable_dlclose keeps OpenMPI's components' symbols for LSan.
+SAN_ENV   := ASAN_OPTIONS=detect_leaks=1:exitcode=99:fast_unwind_on_malloc=0 \
+             OMPI_MCA_mca_base_component_disable_dlclose=1 \
+             LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0:exitcode=98 \
+             UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=97 \
+             IMMIX_BIN=$(SAN_BIN) IMMIX_TESTS=build-san/tests
+.PHONY: sanitize sanitize-build sanitize-clean
+sanitize: sanitize-build
+	@$(SAN_ENV) sh tests/run.sh
+
+sanitize-build: $(SAN_LIB) $(SAN_BIN) $(SAN_TESTS)
+
+build-san/obj/%.o: src/%.c $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(SAN_FLAGS) -c $< -o $@
+
+$(SAN_LIB): $(SAN_OBJ)
+	@mkdir -p $(@D)
+	rm -f $@ && ar rcs $@ $^
+
+$(SAN_BIN): $(SAN_AOBJ) $(SAN_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(SAN_FLAGS) $(SAN_AOBJ) $(SAN_LIB) $(LDLIBS) -o $@
+
+build-san/tests/%: tests/%.c $(wildcard tests/*.h) $(SAN_LIB) $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(SAN_FLAGS) -Itests $< $(SAN_LIB) $(LDLIBS) -o $@
+
+sanitize-clean:
+	rm -rf build-san bin-san

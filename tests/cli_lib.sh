@@ -1,5 +1,5 @@
 # Shared helpers for the CLI tests (sourced by tests/cli_*.sh; tests/run.sh skips it).
-B=bin/immix
+B=${IMMIX_BIN:-bin/immix} # make sanitize: IMMIX_BIN=bin-san/immix
 pass=0; fail=0
 ok()  { pass=$((pass + 1)); echo "PASS $1"; }
 bad() { fail=$((fail + 1)); echo "FAIL $1"; }

@@ -120,7 +120,7 @@ static PetscErrorCode BilinearCompress(ImmixBilinear *B, PetscInt **apow)
     ki[t].pow   = apow ? (*apow)[t] : 0;
     ki[t].index = t;
   }
-  qsort(ki, (size_t)n, sizeof(KeyIndex), CompareKey);
+  if (n > 1) qsort(ki, (size_t)n, sizeof(KeyIndex), CompareKey); /* qsort(NULL, 0) is undefined */
   for (PetscInt s = 0; s < n;) {
     PetscInt  t   = s;
     PetscReal sum = 0;
