@@ -202,6 +202,7 @@ static PetscErrorCode TestRestart(void)
   double         *ra, *rb;
   PetscInt        size;
   FILE           *fp;
+  ImmixDSMCStream ws, rs;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetValues(&mix, 3, 2.0, 0.05, 0.8, 0.7, 0.6));
@@ -217,10 +218,26 @@ static PetscErrorCode TestRestart(void)
   PetscCall(ImmixDSMCRun(b, 12347, &done));
   fp = tmpfile();
   PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "tmpfile");
-  PetscCall(ImmixDSMCSave(b, fp));
+  PetscCall(ImmixDSMCStreamInit(&ws, fp, "tmpfile"));
+  PetscCall(ImmixDSMCSave(b, &ws));
   PetscCall(ImmixDSMCDestroy(&b));
   rewind(fp);
-  PetscCall(ImmixDSMCLoad(&mix, &par, fp, &b));
+  PetscCall(ImmixDSMCStreamInit(&rs, fp, "tmpfile"));
+  PetscCall(ImmixDSMCLoad(&mix, &par, 3, &rs, &b));
+  CheckTrue("dsmc checkpoint: the load reads exactly the bytes the save wrote, with the same checksum", rs.nbytes == ws.nbytes && ImmixDSMCStreamChecksum(&rs) == ImmixDSMCStreamChecksum(&ws) && fgetc(fp) == EOF);
+  /* a state loaded with other parameters is refused (the library's own check) */
+  {
+    ImmixDSMCParams par2 = par;
+    ImmixDSMC       c    = NULL;
+    PetscErrorCode  ierr;
+    par2.seed = 32;
+    rewind(fp);
+    PetscCall(ImmixDSMCStreamInit(&rs, fp, "tmpfile"));
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = ImmixDSMCLoad(&mix, &par2, 3, &rs, &c);
+    PetscCall(PetscPopErrorHandler());
+    CheckTrue("dsmc checkpoint: a state loaded with another seed is refused (PETSC_ERR_USER_INPUT), nothing allocated", ierr == PETSC_ERR_USER_INPUT && c == NULL);
+  }
   fclose(fp);
   done = PETSC_FALSE;
   while (!done) PetscCall(ImmixDSMCRun(b, 777, &done));

@@ -70,9 +70,31 @@ PetscErrorCode ImmixDSMCRun(ImmixDSMC, uint64_t maxcoll, PetscBool *done);
 PetscErrorCode ImmixDSMCGetProgress(ImmixDSMC, uint64_t *ncoll, uint64_t *ntotal, PetscBool *sampling);
 /* copy the accumulated result record (ImmixDSMCResultSize doubles) */
 PetscErrorCode ImmixDSMCGetResult(ImmixDSMC, double res[]);
-/* binary state (everything needed to continue bit for bit) */
-PetscErrorCode ImmixDSMCSave(ImmixDSMC, FILE *);
-PetscErrorCode ImmixDSMCLoad(const ImmixMixture *, const ImmixDSMCParams *, FILE *, ImmixDSMC *);
+/* Checkpoint streams: sequential binary I/O on a FILE with a running 64-bit checksum
+   (FNV-1a over 64-bit words, then the byte count).  Every fwrite/fread is checked; a failed
+   write is a one-line PETSC_ERR_FILE_OPEN error naming the file and strerror(errno), a short
+   read a one-line PETSC_ERR_USER_INPUT error. */
+typedef struct {
+  FILE         *fp;
+  const char   *name;   /* for messages                                */
+  uint64_t      hash;   /* FNV-1a state over the complete 64-bit words */
+  uint64_t      nbytes; /* bytes through the stream                    */
+  unsigned char tail[8];
+  int           ntail;
+} ImmixDSMCStream;
+PetscErrorCode ImmixDSMCStreamInit(ImmixDSMCStream *, FILE *, const char name[]);
+PetscErrorCode ImmixDSMCStreamWrite(ImmixDSMCStream *, const void *, size_t);
+PetscErrorCode ImmixDSMCStreamRead(ImmixDSMCStream *, void *, size_t);
+void           ImmixDSMCStreamHash(ImmixDSMCStream *, const void *, size_t); /* no I/O */
+uint64_t       ImmixDSMCStreamChecksum(const ImmixDSMCStream *);
+
+/* binary state (everything needed to continue bit for bit).  Load refuses, naming the
+   quantity, a state written with other parameters (N, N1, d, seed, mu, x1, alphas, replica,
+   tau lengths, sampling intervals, lag and block layout, generator) */
+PetscErrorCode ImmixDSMCSave(ImmixDSMC, ImmixDSMCStream *);
+PetscErrorCode ImmixDSMCLoad(const ImmixMixture *, const ImmixDSMCParams *, PetscInt replica, ImmixDSMCStream *, ImmixDSMC *);
+/* memory one replica allocates (bytes), for the up-front estimate of the command */
+PetscErrorCode ImmixDSMCMemory(const ImmixMixture *, const ImmixDSMCParams *, double *bytes);
 
 /* low level, for tests: one collision of particles i, j with direction sigma; returns the
    energy change computed from the stored velocities (before - after, direct sums) and

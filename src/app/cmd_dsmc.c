@@ -7,6 +7,20 @@
    runs it, with the seed ImmixDSMCReplicaSeed(seed, t): the statistics do not depend on
    the number of ranks.  Result records are summed over ranks slot by slot (each slot has
    a single owner), so the reduction is exact.
+
+   Checkpoint file (rank k of a parallel run: FILE.k), version 2:
+     magic[32] "IMMIX-DSMC-CHECKPOINT-2", uint64 file length,
+     payload: int64 {ranks, rank, tasks, record size, option-table signature},
+              the options that change the results (opt_fields[], values, not a hash),
+              per task of this rank: int64 status, double collisions, double seconds,
+              the record of a finished task, the state of the running one (ImmixDSMCSave),
+     uint64 checksum (ImmixDSMCStreamChecksum of the payload, then of magic and length).
+   Written to FILE.tmp in the same folder, fsync'd, renamed over FILE, the folder fsync'd.
+   A run with -checkpoint holds an fcntl lock on FILE.lock (the kernel drops it when the
+   process dies, so a killed run never blocks its restart; the file records the pid for the
+   message of a second run).  Set-up steps that can fail on some ranks only (memory, lock,
+   restart file, first checkpoint) are collective: every rank fails with the message of the
+   lowest failing rank, printed once.
 */
 #include "app.h"
 #include <immix/transport.h>
@@ -16,17 +30,87 @@
 #include "sweep.h"
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <math.h>
+#include <errno.h>
+#include <stddef.h>
+#include <fcntl.h>
+#include <unistd.h>
+#include <sys/stat.h>
 #include <gsl/gsl_fit.h>
 
-#define CKPT_MAGIC "IMMIX-DSMC-CHECKPOINT-1"
+#define CKPT_MAGIC "IMMIX-DSMC-CHECKPOINT-2"
 
 static volatile sig_atomic_t dsmc_signal = 0;
 static void                  DSMCOnSignal(int sig)
 {
   dsmc_signal = sig;
 }
+
+/* every option that changes the results (stored in the checkpoint, compared on -restart) and
+   the I/O and timing options (not stored) */
+typedef struct {
+  ImmixMixture    base;
+  ImmixSweep      sweep;
+  ImmixDSMCParams par;
+  PetscInt        R, N1fixed, seed;
+  /* I/O, progress and checkpoint timing: a restart may change them */
+  char      out[PETSC_MAX_PATH_LEN], ckpt[PETSC_MAX_PATH_LEN], restart[PETSC_MAX_PATH_LEN];
+  PetscBool progress, progress_set, help;
+  PetscReal ckpt_interval, ckpt_tau, interrupt_tau, progress_dt;
+} Options;
+
+/* The stored options: one table for save and load.  n > 1: an array of n elements. */
+typedef enum {
+  OPT_PINT,
+  OPT_REAL,
+  OPT_BOOL,
+  OPT_STR32
+} OptType;
+typedef struct {
+  const char *option; /* how the user sets it (the refusal names it) */
+  OptType     type;
+  size_t      off;
+  PetscInt    n;
+} OptField;
+#define OFIELD(opt, type, member, n) {opt, type, offsetof(Options, member), n}
+static const OptField opt_fields[] = {
+  OFIELD("-d", OPT_PINT, base.d, 1),
+  OFIELD("-species", OPT_PINT, base.s, 1),
+  OFIELD("-mu", OPT_REAL, base.mu, 1),
+  OFIELD("-x1", OPT_REAL, base.x1, 1),
+  OFIELD("-alpha11 (or -alpha)", OPT_REAL, base.alpha[0][0], 1),
+  OFIELD("-alpha12 (or -alpha)", OPT_REAL, base.alpha[0][1], 1),
+  OFIELD("-alpha22 (or -alpha)", OPT_REAL, base.alpha[1][1], 1),
+  OFIELD("-tracer", OPT_BOOL, base.tracer, 1),
+  OFIELD("-sweep", OPT_BOOL, sweep.active, 1),
+  OFIELD("-sweep (parameter)", OPT_STR32, sweep.param, 1),
+  OFIELD("-sweep_min", OPT_REAL, sweep.min, 1),
+  OFIELD("-sweep_max", OPT_REAL, sweep.max, 1),
+  OFIELD("-sweep_n", OPT_PINT, sweep.n, 1),
+  OFIELD("-sweep_log", OPT_BOOL, sweep.log, 1),
+  OFIELD("-series", OPT_BOOL, sweep.series, 1),
+  OFIELD("-series (parameter)", OPT_STR32, sweep.series_param, 1),
+  OFIELD("-series_values (count)", OPT_PINT, sweep.nseries, 1),
+  OFIELD("-series_values", OPT_REAL, sweep.series_values, 64),
+  OFIELD("-N", OPT_PINT, par.N, 1),
+  OFIELD("-dsmc_N1", OPT_PINT, N1fixed, 1),
+  OFIELD("-seed", OPT_PINT, seed, 1),
+  OFIELD("-dsmc_rng", OPT_STR32, par.rng, 1),
+  OFIELD("-replicas", OPT_PINT, R, 1),
+  OFIELD("-tau_equil", OPT_REAL, par.tau_equil, 1),
+  OFIELD("-tau_sample", OPT_REAL, par.tau_sample, 1),
+  OFIELD("-dsmc_sample_dt", OPT_REAL, par.sample_dt, 1),
+  OFIELD("-dsmc_full_dt", OPT_REAL, par.full_dt, 1),
+  OFIELD("-dsmc_rescale_dt", OPT_REAL, par.rescale_dt, 1),
+  OFIELD("-dsmc_lag_max", OPT_REAL, par.lag_max, 1),
+  OFIELD("-dsmc_nlag", OPT_PINT, par.nlag, 1),
+  OFIELD("-dsmc_track", OPT_PINT, par.ntrack, 1),
+  OFIELD("-dsmc_blocks", OPT_PINT, par.nblocks, 1),
+};
+#undef OFIELD
+#define NOPT ((PetscInt)(sizeof(opt_fields) / sizeof(opt_fields[0])))
 
 typedef struct {
   ImmixMixture    mix;   /* with x1 = N1/N */
@@ -36,10 +120,235 @@ typedef struct {
 } Point;
 
 typedef struct {
-  PetscInt  status; /* 0 not started, 1 running (state in the checkpoint), 2 done */
-  double    coll, seconds;
+  PetscInt status; /* 0 not started, 1 running (state in the checkpoint), 2 done */
+  double   coll, seconds;
 } TaskInfo;
 
+/* everything the command owns; RunDestroy frees it on every path */
+typedef struct {
+  Options          o;
+  PetscMPIInt      size, rank;
+  PetscInt         npts, ntasks, rsize, cur;
+  Point           *pts;
+  TaskInfo        *info;
+  double          *res, *coll, *secs, *pres, *fitD, *lx, *ly, *w, *ty;
+  PetscInt        *status;
+  ImmixDSMC        sim;
+  int              lock_fd; /* -1: no lock held */
+  char             lock_name[PETSC_MAX_PATH_LEN + 16];
+  PetscBool        handlers, interrupted;
+  PetscInt         global_interrupted;
+  struct sigaction old_int, old_term;
+  double           t_start, work_total, work_done;
+} Run;
+
+/* -------------------------------------------------------------- collective error handling */
+typedef struct {
+  PetscErrorCode code;
+  char           msg[1024];
+} Capture;
+
+static PetscBool OneLineCode(PetscErrorCode n)
+{
+  return n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_USER || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_SUP ? PETSC_TRUE : PETSC_FALSE;
+}
+
+/* records the first error instead of printing it (other errors also get PETSc's traceback) */
+static PetscErrorCode CaptureHandler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
+{
+  Capture *c = (Capture *)ctx;
+  if (p == PETSC_ERROR_INITIAL && !c->code) {
+    c->code = n;
+    snprintf(c->msg, sizeof(c->msg), "%s", mess ? mess : "error");
+  }
+  if (!OneLineCode(n)) return PetscTraceBackErrorHandler(comm, line, fun, file, n, p, mess, NULL);
+  return n;
+}
+
+/* runs step(r) on every rank; if it fails anywhere, every rank fails with the message of the
+   lowest failing rank (one line, printed once by ImmixErrorHandler on rank 0) */
+static PetscErrorCode Collective(Run *r, PetscErrorCode (*step)(Run *))
+{
+  Capture        c = {0, ""};
+  PetscErrorCode ierr;
+  PetscMPIInt    bad;
+
+  PetscFunctionBegin;
+  PetscCall(PetscPushErrorHandler(CaptureHandler, &c));
+  ierr = step(r);
+  PetscCall(PetscPopErrorHandler());
+  if (ierr && !c.code) {
+    c.code = ierr;
+    snprintf(c.msg, sizeof(c.msg), "dsmc: error %d", (int)ierr);
+  }
+  bad = ierr ? r->rank : r->size;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MIN, PETSC_COMM_WORLD));
+  if (bad == r->size) PetscFunctionReturn(0);
+  PetscCallMPI(MPI_Bcast(&c, (PetscMPIInt)sizeof(c), MPI_BYTE, bad, PETSC_COMM_WORLD));
+  c.msg[sizeof(c.msg) - 1] = 0;
+  SETERRQ(PETSC_COMM_WORLD, c.code, "%s", c.msg);
+}
+
+/* shortest %g that reads back as the same double */
+static void FormatReal(double x, char buf[], size_t len)
+{
+  for (int p = 6; p <= 17; p++) {
+    snprintf(buf, len, "%.*g", p, x);
+    if (strtod(buf, NULL) == x) return;
+  }
+}
+
+static void FormatBytes(double b, char buf[], size_t len)
+{
+  if (b >= 1e9) snprintf(buf, len, "%.1f GB", b / 1e9);
+  else if (b >= 1e6) snprintf(buf, len, "%.1f MB", b / 1e6);
+  else snprintf(buf, len, "%.0f kB", b / 1e3);
+}
+
+static void FormatSeconds(double s, char buf[], size_t len)
+{
+  if (!(s >= 0) || !isfinite(s)) snprintf(buf, len, "?");
+  else if (s < 120) snprintf(buf, len, "%.0f s", s);
+  else if (s < 7200) snprintf(buf, len, "%.0f min %02.0f s", floor(s / 60), fmod(s, 60));
+  else snprintf(buf, len, "%.1f h", s / 3600);
+}
+
+/* -------------------------------------------------------------- options */
+static PetscErrorCode ParseOptions(Options *o)
+{
+  const char *rngs[] = {"taus2", "taus113", "mt19937"};
+  PetscInt    rngi   = 0;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(o, sizeof(*o)));
+  o->R             = 4;
+  o->seed          = 1;
+  o->ckpt_interval = 600;
+  o->progress_dt   = 10;
+  PetscCall(ImmixMixtureSetDefaults(&o->base));
+  o->base.x1 = 1e-3;
+  PetscCall(ImmixMixtureSetUp(&o->base));
+  PetscCall(ImmixMixtureSetFromOptions(&o->base));
+  PetscCall(ImmixSweepSetFromOptions(&o->sweep));
+  PetscCall(ImmixDSMCParamsSetDefaults(&o->par));
+  PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "DSMC of the homogeneous mixture (immix dsmc)", NULL);
+  PetscCall(ImmixOptionsIntMacro("-N", "Number of particles", 2, 2147483647, &o->par.N, NULL));
+  PetscCall(ImmixOptionsIntMacro("-dsmc_N1", "Fix the number of impurities instead: N = round(N1/x1) at every point (0: use -N)", 0, 2147483647, &o->N1fixed, NULL));
+  PetscCall(ImmixOptionsIntMacro("-seed", "Base seed of the random numbers (replica seeds are hashed from it)", 0, 2147483647, &o->seed, NULL));
+  PetscCall(ImmixOptionsRealMacro("-tau_equil", "Equilibration length in tau (-1: auto = max(20, 2 (5 + ln(max(1, E1/E / x1)))/|lambda1^(0)-lambda2^(0)|, 5 t_corr), at most 2e4)", -1, PETSC_FALSE, 1e12, &o->par.tau_equil, NULL));
+  PetscCall(ImmixOptionsRealMacro("-tau_sample", "Sampling length in tau (per replica)", 0, PETSC_TRUE, 1e12, &o->par.tau_sample, NULL));
+  PetscCall(ImmixOptionsIntMacro("-replicas", "Independent replicas per state point (error bars from their spread; 1: batch means over blocks)", 1, 1000000, &o->R, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmc_sample_dt", "Interval (tau) of the impurity samples (T1, E1/E, Lambda4^(1))", 0, PETSC_TRUE, 1e12, &o->par.sample_dt, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmc_full_dt", "Interval (tau) of the full samples (Lambda4^(2), O(N) each)", 0, PETSC_TRUE, 1e12, &o->par.full_dt, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmc_rescale_dt", "Interval (tau) of rescaling to v0 = 1 and removal of the total momentum", 0, PETSC_TRUE, 1e6, &o->par.rescale_dt, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmc_lag_max", "Longest lag (tau) of MSD and VACF (-1: auto = 10 t_corr, t_corr = 1/(r + lambda/2))", -1, PETSC_FALSE, 1e12, &o->par.lag_max, NULL));
+  PetscCall(ImmixOptionsIntMacro("-dsmc_nlag", "Lag steps in [0, lag_max]", 2, 100000, &o->par.nlag, NULL));
+  PetscCall(ImmixOptionsIntMacro("-dsmc_track", "Impurities whose displacement is followed (at most N1)", 0, 1000000000, &o->par.ntrack, NULL));
+  PetscCall(ImmixOptionsIntMacro("-dsmc_blocks", "Sampling blocks per replica (relaxation check; batch means when -replicas 1)", 1, 10000, &o->par.nblocks, NULL));
+  PetscCall(PetscOptionsEList("-dsmc_rng", "GSL generator (taus2: fastest of GSL's good generators; see docs/dsmc.md)", NULL, rngs, 3, rngs[0], &rngi, NULL));
+  PetscCall(PetscOptionsBool("-dsmc_progress", "Progress lines on stderr (default: on when the run is estimated to take more than 30 s)", NULL, o->progress, &o->progress, &o->progress_set));
+  PetscCall(ImmixOptionsRealMacro("-dsmc_progress_interval", "Seconds between progress lines", 0, PETSC_TRUE, 1e9, &o->progress_dt, NULL));
+  PetscCall(PetscOptionsString("-checkpoint", "Checkpoint file (rank k of a parallel run writes FILE.k; FILE.lock keeps a second run off)", NULL, o->ckpt, o->ckpt, sizeof(o->ckpt), NULL));
+  PetscCall(ImmixOptionsRealMacro("-checkpoint_interval", "Seconds of wall time between checkpoints", 0, PETSC_TRUE, 1e12, &o->ckpt_interval, NULL));
+  PetscCall(ImmixOptionsRealMacro("-checkpoint_tau", "Also checkpoint every this many tau of the running replica (0: off)", 0, PETSC_FALSE, 1e12, &o->ckpt_tau, NULL));
+  PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint file (the options that change the results must be those of the original run)", NULL, o->restart, o->restart, sizeof(o->restart), NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmc_interrupt_tau", "Testing: act as on SIGINT when the running replica reaches this tau (0: off)", 0, PETSC_FALSE, 1e12, &o->interrupt_tau, NULL));
+  PetscOptionsEnd();
+  o->par.seed = (unsigned long)o->seed;
+  PetscCall(PetscStrncpy(o->par.rng, rngs[rngi], sizeof(o->par.rng)));
+  PetscCall(ImmixAppGetOutput(o->out, sizeof(o->out)));
+  PetscCall(PetscOptionsHasHelp(NULL, &o->help));
+  if (o->help) PetscFunctionReturn(0); /* -help lists the options; no simulation */
+  PetscCall(ImmixOptionsCheckUnused());
+  if (o->restart[0] && !o->ckpt[0]) PetscCall(PetscStrncpy(o->ckpt, o->restart, sizeof(o->ckpt)));
+  PetscFunctionReturn(0);
+}
+
+/* option k, element e as 32 bytes (numbers: 8 bytes, zero padded) */
+static void OptEncode(const Options *o, PetscInt k, PetscInt e, unsigned char v[32])
+{
+  const OptField *f = &opt_fields[k];
+  const char     *p = (const char *)o + f->off;
+  int64_t         i;
+  double          x;
+  memset(v, 0, 32);
+  switch (f->type) {
+  case OPT_PINT: i = ((const PetscInt *)p)[e], memcpy(v, &i, 8); break;
+  case OPT_BOOL: i = ((const PetscBool *)p)[e] ? 1 : 0, memcpy(v, &i, 8); break;
+  case OPT_REAL: x = (double)((const PetscReal *)p)[e], memcpy(v, &x, 8); break;
+  case OPT_STR32: memcpy(v, p + 32 * e, 31); break;
+  }
+}
+
+static void OptFormat(PetscInt k, const unsigned char v[32], char buf[], size_t len)
+{
+  int64_t i;
+  double  x;
+  switch (opt_fields[k].type) {
+  case OPT_PINT: memcpy(&i, v, 8), snprintf(buf, len, "%lld", (long long)i); break;
+  case OPT_BOOL: memcpy(&i, v, 8), snprintf(buf, len, "%s", i ? "true" : "false"); break;
+  case OPT_REAL: memcpy(&x, v, 8), FormatReal(x, buf, len); break;
+  case OPT_STR32: snprintf(buf, len, "%.31s", (const char *)v); break;
+  }
+}
+
+static size_t OptSize(PetscInt k)
+{
+  return opt_fields[k].type == OPT_STR32 ? 32 : 8;
+}
+
+/* a signature of the table (names, types, lengths): another layout is another version */
+static PetscErrorCode OptSignature(int64_t *sig)
+{
+  ImmixDSMCStream h;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCStreamInit(&h, NULL, NULL));
+  for (PetscInt k = 0; k < NOPT; k++) {
+    int64_t tn[2] = {opt_fields[k].type, opt_fields[k].n};
+    ImmixDSMCStreamHash(&h, opt_fields[k].option, strlen(opt_fields[k].option));
+    ImmixDSMCStreamHash(&h, tn, sizeof(tn));
+  }
+  *sig = (int64_t)ImmixDSMCStreamChecksum(&h);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode OptWrite(const Options *o, ImmixDSMCStream *st)
+{
+  unsigned char v[32];
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < NOPT; k++)
+    for (PetscInt e = 0; e < opt_fields[k].n; e++) {
+      OptEncode(o, k, e, v);
+      PetscCall(ImmixDSMCStreamWrite(st, v, OptSize(k)));
+    }
+  PetscFunctionReturn(0);
+}
+
+/* reads the stored options and refuses the first that differs from this run's, naming it */
+static PetscErrorCode OptCompare(const Options *o, ImmixDSMCStream *st, const char file[])
+{
+  unsigned char v[32], w[32];
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < NOPT; k++)
+    for (PetscInt e = 0; e < opt_fields[k].n; e++) {
+      memset(v, 0, sizeof(v));
+      PetscCall(ImmixDSMCStreamRead(st, v, OptSize(k)));
+      OptEncode(o, k, e, w);
+      if (memcmp(v, w, OptSize(k))) {
+        char a[64], b[64], el[32] = "";
+        OptFormat(k, v, a, sizeof(a));
+        OptFormat(k, w, b, sizeof(b));
+        if (opt_fields[k].n > 1) snprintf(el, sizeof(el), " (value %d)", (int)e + 1);
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written with %s%s = %s, this run has %s; a restart must use the options of the original run", file, opt_fields[k].option, el, a, b);
+      }
+    }
+  PetscFunctionReturn(0);
+}
+
+/* -------------------------------------------------------------- state points */
 static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams *par_in, PetscInt N1fixed, Point *pt)
 {
   ImmixDSMCParams par1 = *par_in, *par0 = &par1;
@@ -73,205 +382,441 @@ static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams
   PetscFunctionReturn(0);
 }
 
-/* -------------------------------------------------------------- checkpoint files */
-static PetscErrorCode CheckpointName(const char base[], char name[], size_t len)
+/* sizes in PetscInt/PetscMPIInt range, the points, the result records */
+static PetscErrorCode SetUpPoints(Run *r)
 {
-  PetscMPIInt size, rank;
+  const Options *o  = &r->o;
+  const double   rs = (double)o->par.nblocks * (IMMIX_DSMC_NMOM + 3.0 * ((double)o->par.nlag + 1));
 
   PetscFunctionBegin;
-  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
-  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
-  if (size == 1) PetscCall(PetscStrncpy(name, base, len));
+  PetscCall(ImmixSweepGetSize(&o->sweep, &r->npts));
+  PetscCheck(rs * o->R * r->npts <= 2147483647.0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the result records would hold %.3g doubles (-replicas %" PetscInt_FMT " x %" PetscInt_FMT " points x -dsmc_blocks %" PetscInt_FMT " x (-dsmc_nlag %" PetscInt_FMT " + 1) x 3), more than the 32-bit index range 2^31-1; lower -dsmc_nlag, -dsmc_blocks or -replicas",
+             rs * o->R * r->npts, o->R, r->npts, o->par.nblocks, o->par.nlag);
+  r->ntasks = r->npts * o->R;
+  r->rsize  = ImmixDSMCResultSize(&o->par);
+  PetscCall(PetscCalloc1(r->npts, &r->pts));
+  for (PetscInt p = 0; p < r->npts; p++) {
+    ImmixMixture m;
+    PetscCall(ImmixSweepGetPoint(&o->sweep, &o->base, p, &m));
+    PetscCall(SetUpPoint(&m, &o->par, o->N1fixed, &r->pts[p]));
+  }
+  for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
+    const Point *pt = &r->pts[t / o->R];
+    r->work_total += (pt->par.tau_equil + pt->par.tau_sample) * pt->par.N / 2;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* -------------------------------------------------------------- memory estimate */
+/* bytes this machine can give: MemAvailable (else sysconf _SC_AVPHYS_PAGES), at most the
+   physical memory and the cgroup limit */
+static void MachineMemory(double *avail, double *phys)
+{
+  const double pg = (double)sysconf(_SC_PAGESIZE), np = (double)sysconf(_SC_PHYS_PAGES), av = (double)sysconf(_SC_AVPHYS_PAGES);
+  FILE        *fp;
+  char         line[256];
+  double       kb, lim, cur;
+
+  *phys  = np > 0 && pg > 0 ? np * pg : INFINITY;
+  *avail = av > 0 && pg > 0 ? av * pg : *phys;
+  if ((fp = fopen("/proc/meminfo", "r"))) {
+    while (fgets(line, sizeof(line), fp))
+      if (sscanf(line, "MemAvailable: %lf kB", &kb) == 1) *avail = kb * 1024;
+    fclose(fp);
+  }
+  if ((fp = fopen("/sys/fs/cgroup/memory.max", "r"))) { /* cgroup v2 limit ("max": none) */
+    if (fscanf(fp, "%lf", &lim) == 1) {
+      FILE *fc = fopen("/sys/fs/cgroup/memory.current", "r");
+      cur      = 0;
+      if (fc) {
+        if (fscanf(fc, "%lf", &cur) != 1) cur = 0;
+        fclose(fc);
+      }
+      *avail = PetscMin(*avail, lim - cur);
+    }
+    fclose(fp);
+  }
+  *avail = PetscMin(*avail, *phys);
+}
+
+/* the estimate of this rank (its largest replica + the result records), summed over the ranks
+   of this node, against the node's memory */
+static PetscErrorCode CheckMemory(Run *r)
+{
+  double   sim = 0, records, mine, node_total, avail, phys, per_particle = 0, Nmax = 0;
+  MPI_Comm node;
+  int      nranks;
+  char     a[32], b[32], c[32], d[32];
+
+  PetscFunctionBegin;
+  for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
+    const Point *pt = &r->pts[t / r->o.R];
+    double       m;
+    PetscCall(ImmixDSMCMemory(&pt->mix, &pt->par, &m));
+    if (m > sim) sim = m, Nmax = (double)pt->par.N, per_particle = sizeof(double) * (pt->mix.d == 3 ? 4 : pt->mix.d);
+  }
+  /* res (all tasks), the per-point copy for the statistics, the per-task counters */
+  records = sizeof(double) * ((double)r->ntasks + r->o.R) * r->rsize + (sizeof(TaskInfo) + 3 * sizeof(double)) * r->ntasks;
+  mine    = sim + records;
+  PetscCallMPI(MPI_Comm_split_type(PETSC_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node));
+  PetscCallMPI(MPI_Allreduce(&mine, &node_total, 1, MPI_DOUBLE, MPI_SUM, node));
+  PetscCallMPI(MPI_Comm_size(node, &nranks));
+  PetscCallMPI(MPI_Comm_free(&node));
+  MachineMemory(&avail, &phys);
+  FormatBytes(node_total, a, sizeof(a));
+  FormatBytes(records, b, sizeof(b));
+  FormatBytes(avail, c, sizeof(c));
+  FormatBytes(phys, d, sizeof(d));
+  PetscCheck(node_total <= avail, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the run needs about %s of memory (%.0f bytes per particle x N = %.4g, + %s of result records, %d rank%s on this node), more than the %s available (%s physical); lower -N or -dsmc_N1", a, per_particle, Nmax, b, nranks, nranks > 1 ? "s" : "", c, d);
+  PetscFunctionReturn(0);
+}
+
+/* -------------------------------------------------------------- checkpoint files */
+static PetscErrorCode CheckpointName(const Run *r, const char base[], PetscMPIInt rank, char name[], size_t len)
+{
+  PetscFunctionBegin;
+  if (r->size == 1) PetscCall(PetscStrncpy(name, base, len));
   else PetscCall(PetscSNPrintf(name, len, "%s.%d", base, (int)rank));
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode WriteCheckpoint(const char base[], PetscInt ntasks, PetscInt rsize, const TaskInfo *info, const double *res, PetscInt cur, ImmixDSMC sim)
+/* an fcntl write lock on FILE.lock, held until RunDestroy (dropped by the kernel if the
+   process dies); the file records the holder's pid for the message of a second run */
+static PetscErrorCode LockAcquire(Run *r)
 {
-  char        name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 8], magic[32] = CKPT_MAGIC;
-  FILE       *fp;
-  PetscMPIInt size, rank;
-  int64_t     hdr[5];
+  char        name[PETSC_MAX_PATH_LEN], buf[64];
+  struct stat sb, sl;
 
   PetscFunctionBegin;
-  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
-  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
-  hdr[0] = size;
-  hdr[1] = rank;
-  hdr[2] = ntasks;
-  hdr[3] = rsize;
-  hdr[4] = cur;
-  PetscCall(CheckpointName(base, name, sizeof(name)));
-  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", name));
-  fp = fopen(tmp, "wb");
-  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc: cannot open the checkpoint file %s for writing", tmp);
-  PetscCheck(fwrite(magic, 1, 32, fp) == 32 && fwrite(hdr, sizeof(hdr[0]), 5, fp) == 5, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "dsmc: cannot write %s", tmp);
-  for (PetscInt t = rank; t < ntasks; t += size) {
-    int64_t st = info[t].status;
-    PetscCheck(fwrite(&st, sizeof(st), 1, fp) == 1 && fwrite(&info[t].coll, sizeof(double), 1, fp) == 1 && fwrite(&info[t].seconds, sizeof(double), 1, fp) == 1, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "dsmc: cannot write %s", tmp);
-    if (st == 2) PetscCheck(fwrite(res + (size_t)t * rsize, sizeof(double), (size_t)rsize, fp) == (size_t)rsize, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "dsmc: cannot write %s", tmp);
-    if (st == 1) {
+  if (!r->o.ckpt[0]) PetscFunctionReturn(0);
+  PetscCall(CheckpointName(r, r->o.ckpt, r->rank, name, sizeof(name)));
+  PetscCheck(lstat(name, &sb) != 0 || S_ISREG(sb.st_mode), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -checkpoint: %s exists and is not a regular file", name);
+  PetscCall(PetscSNPrintf(r->lock_name, sizeof(r->lock_name), "%s.lock", name));
+  for (int attempt = 0; attempt < 10; attempt++) {
+    struct flock fl;
+    int          fd = open(r->lock_name, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: cannot create the lock file %s: %s", r->lock_name, strerror(errno));
+    memset(&fl, 0, sizeof(fl));
+    fl.l_type   = F_WRLCK;
+    fl.l_whence = SEEK_SET;
+    if (fcntl(fd, F_SETLK, &fl) == -1) {
+      const int err = errno;
+      ssize_t   n   = pread(fd, buf, sizeof(buf) - 1, 0);
+      long      pid = 0;
+      close(fd);
+      buf[n > 0 ? n : 0] = 0;
+      if (sscanf(buf, "%ld", &pid) != 1) pid = 0;
+      PetscCheck(!(err == EACCES || err == EAGAIN), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -checkpoint: %s is in use by another run (process %ld holds %s); wait for it or choose another file", name, pid, r->lock_name);
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: cannot lock %s: %s", r->lock_name, strerror(err));
+    }
+    /* the holder before us may have removed the file after we opened it: lock what the name is */
+    if (fstat(fd, &sb) == 0 && stat(r->lock_name, &sl) == 0 && sb.st_ino == sl.st_ino && sb.st_dev == sl.st_dev) {
+      int len = snprintf(buf, sizeof(buf), "%ld\n", (long)getpid());
+      PetscCheck(ftruncate(fd, 0) == 0 && pwrite(fd, buf, (size_t)len, 0) == len, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: cannot write the lock file %s: %s", r->lock_name, strerror(errno));
+      r->lock_fd = fd;
+      PetscFunctionReturn(0);
+    }
+    close(fd);
+  }
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: cannot lock %s (it keeps being replaced)", r->lock_name);
+}
+
+static void LockRelease(Run *r)
+{
+  if (r->lock_fd < 0) return;
+  unlink(r->lock_name); /* while still holding the lock */
+  close(r->lock_fd);
+  r->lock_fd = -1;
+}
+
+static PetscErrorCode WriteBody(const Run *r, ImmixDSMCStream *st, PetscInt cur, ImmixDSMC sim)
+{
+  int64_t hdr[5] = {r->size, r->rank, r->ntasks, r->rsize, 0};
+
+  PetscFunctionBegin;
+  PetscCall(OptSignature(&hdr[4]));
+  PetscCall(ImmixDSMCStreamWrite(st, hdr, sizeof(hdr)));
+  PetscCall(OptWrite(&r->o, st));
+  for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
+    const int64_t status = r->info[t].status;
+    PetscCall(ImmixDSMCStreamWrite(st, &status, sizeof(status)));
+    PetscCall(ImmixDSMCStreamWrite(st, &r->info[t].coll, sizeof(double)));
+    PetscCall(ImmixDSMCStreamWrite(st, &r->info[t].seconds, sizeof(double)));
+    if (status == 2) PetscCall(ImmixDSMCStreamWrite(st, r->res + (size_t)t * r->rsize, sizeof(double) * (size_t)r->rsize));
+    if (status == 1) {
       PetscCheck(t == cur && sim, PETSC_COMM_SELF, PETSC_ERR_PLIB, "dsmc: inconsistent task state");
-      PetscCall(ImmixDSMCSave(sim, fp));
+      PetscCall(ImmixDSMCSave(sim, st));
     }
   }
-  PetscCheck(fclose(fp) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "dsmc: cannot write %s", tmp);
-  PetscCheck(rename(tmp, name) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "dsmc: cannot rename %s to %s", tmp, name);
   PetscFunctionReturn(0);
 }
 
-/* reads this rank's file; fills info/res for done tasks and returns the running task's state */
-static PetscErrorCode ReadCheckpoint(const char base[], PetscInt ntasks, PetscInt rsize, const Point *pts, PetscInt R, TaskInfo *info, double *res, PetscInt *cur, ImmixDSMC *sim)
+/* writes the file tmp (opened as fp): magic, length, payload, checksum; fsync */
+static PetscErrorCode WriteFile(const Run *r, FILE *fp, const char tmp[], PetscInt cur, ImmixDSMC sim)
 {
-  char        name[PETSC_MAX_PATH_LEN], magic[32];
-  FILE       *fp;
-  PetscMPIInt size, rank;
-  int64_t     hdr[5];
+  char            magic[32] = CKPT_MAGIC;
+  uint64_t        len       = 0, sum;
+  ImmixDSMCStream st, head;
 
   PetscFunctionBegin;
-  *cur = -1;
-  *sim = NULL;
-  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
-  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
-  PetscCall(CheckpointName(base, name, sizeof(name)));
-  fp = fopen(name, "rb");
-  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot open %s", name);
-  PetscCheck(fread(magic, 1, 32, fp) == 32 && !strncmp(magic, CKPT_MAGIC, 32) && fread(hdr, sizeof(hdr[0]), 5, fp) == 5, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is not an immix dsmc checkpoint", name);
-  PetscCheck(hdr[0] == size && hdr[1] == rank, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by rank %d of %d ranks; restart with %d ranks", name, (int)hdr[1], (int)hdr[0], (int)hdr[0]);
-  PetscCheck(hdr[2] == ntasks && hdr[3] == rsize, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written with other options (sweep points x replicas or lag/block layout differ)", name);
-  for (PetscInt t = rank; t < ntasks; t += size) {
-    int64_t st;
-    PetscCheck(fread(&st, sizeof(st), 1, fp) == 1 && fread(&info[t].coll, sizeof(double), 1, fp) == 1 && fread(&info[t].seconds, sizeof(double), 1, fp) == 1, PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "option -restart: %s is truncated", name);
-    info[t].status = (PetscInt)st;
-    if (st == 2) PetscCheck(fread(res + (size_t)t * rsize, sizeof(double), (size_t)rsize, fp) == (size_t)rsize, PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "option -restart: %s is truncated", name);
-    if (st == 1) {
-      PetscCall(ImmixDSMCLoad(&pts[t / R].mix, &pts[t / R].par, fp, sim));
-      *cur = t;
-    }
-  }
-  PetscCheck(fclose(fp) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "option -restart: cannot read %s", name);
+  PetscCall(ImmixDSMCStreamInit(&head, fp, tmp));
+  PetscCall(ImmixDSMCStreamWrite(&head, magic, sizeof(magic)));
+  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
+  PetscCall(ImmixDSMCStreamInit(&st, fp, tmp));
+  PetscCall(WriteBody(r, &st, cur, sim));
+  len = sizeof(magic) + sizeof(len) + st.nbytes + sizeof(sum);
+  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
+  ImmixDSMCStreamHash(&st, &len, sizeof(len));
+  sum = ImmixDSMCStreamChecksum(&st);
+  PetscCall(ImmixDSMCStreamWrite(&head, &sum, sizeof(sum)));
+  errno = 0;
+  PetscCheck(fseek(fp, (long)sizeof(magic), SEEK_SET) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", tmp, strerror(errno));
+  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
+  PetscCheck(fflush(fp) == 0 && fsync(fileno(fp)) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", tmp, strerror(errno));
   PetscFunctionReturn(0);
 }
 
-static void FormatSeconds(double s, char buf[], size_t len)
+/* the file of this rank: written to FILE.tmp in the same folder, fsync'd, renamed */
+static PetscErrorCode WriteCheckpoint(const Run *r, PetscInt cur, ImmixDSMC sim)
 {
-  if (!(s >= 0) || !isfinite(s)) snprintf(buf, len, "?");
-  else if (s < 120) snprintf(buf, len, "%.0f s", s);
-  else if (s < 7200) snprintf(buf, len, "%.0f min %02.0f s", floor(s / 60), fmod(s, 60));
-  else snprintf(buf, len, "%.1f h", s / 3600);
-}
-
-/* -------------------------------------------------------------- the command */
-PetscErrorCode ImmixCommandDSMC(void)
-{
-  ImmixMixture     base;
-  ImmixSweep       sweep;
-  ImmixDSMCParams  par;
-  Point           *pts  = NULL;
-  TaskInfo        *info = NULL;
-  double          *res = NULL, *coll = NULL, *secs = NULL, *fitD = NULL;
-  PetscInt        *status = NULL, npts, R = 4, ntasks, rsize, cur = -1;
-  PetscMPIInt      size, rank;
-  char             out[PETSC_MAX_PATH_LEN], ckpt[PETSC_MAX_PATH_LEN] = "", restart[PETSC_MAX_PATH_LEN] = "", sweepc[256];
-  PetscBool        progress = PETSC_FALSE, progress_set, interrupted = PETSC_FALSE;
-  PetscReal        ckpt_interval = 600, ckpt_tau = 0, interrupt_tau = 0, progress_dt = 10;
-  PetscInt         seed = 1, N1fixed = 0;
-  ImmixDSMC        sim = NULL;
-  ImmixTable       tab;
-  struct sigaction sa, old_int, old_term;
-  double           t_start, t_last_ckpt, t_last_prog, work_total = 0, work_done = 0, rate_est = 3e7;
-  const char      *rngs[] = {"taus2", "taus113", "mt19937"};
-  PetscInt         rngi   = 0;
-  PetscInt         global_interrupted;
+  char           name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 8], dir[PETSC_MAX_PATH_LEN], *slash;
+  FILE          *fp;
+  int            fd, err;
+  PetscErrorCode ierr;
 
   PetscFunctionBegin;
-  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
-  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
-  PetscCall(ImmixMixtureSetDefaults(&base));
-  base.x1 = 1e-3;
-  PetscCall(ImmixMixtureSetUp(&base));
-  PetscCall(ImmixMixtureSetFromOptions(&base));
-  PetscCall(ImmixSweepSetFromOptions(&sweep));
-  PetscCall(ImmixDSMCParamsSetDefaults(&par));
-  PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "DSMC of the homogeneous mixture (immix dsmc)", NULL);
-  PetscCall(ImmixOptionsIntMacro("-N", "Number of particles", 2, 2147483647, &par.N, NULL));
-  PetscCall(ImmixOptionsIntMacro("-dsmc_N1", "Fix the number of impurities instead: N = round(N1/x1) at every point (0: use -N)", 0, 2147483647, &N1fixed, NULL));
-  PetscCall(ImmixOptionsIntMacro("-seed", "Base seed of the random numbers (replica seeds are hashed from it)", 0, 2147483647, &seed, NULL));
-  PetscCall(ImmixOptionsRealMacro("-tau_equil", "Equilibration length in tau (-1: auto = max(20, 2 (5 + ln(max(1, E1/E / x1)))/|lambda1^(0)-lambda2^(0)|, 5 t_corr), at most 2e4)", -1, PETSC_FALSE, 1e12, &par.tau_equil, NULL));
-  PetscCall(ImmixOptionsRealMacro("-tau_sample", "Sampling length in tau (per replica)", 0, PETSC_TRUE, 1e12, &par.tau_sample, NULL));
-  PetscCall(ImmixOptionsIntMacro("-replicas", "Independent replicas per state point (error bars from their spread; 1: batch means over blocks)", 1, 1000000, &R, NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmc_sample_dt", "Interval (tau) of the impurity samples (T1, E1/E, Lambda4^(1))", 0, PETSC_TRUE, 1e12, &par.sample_dt, NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmc_full_dt", "Interval (tau) of the full samples (Lambda4^(2), O(N) each)", 0, PETSC_TRUE, 1e12, &par.full_dt, NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmc_rescale_dt", "Interval (tau) of rescaling to v0 = 1 and removal of the total momentum", 0, PETSC_TRUE, 1e6, &par.rescale_dt, NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmc_lag_max", "Longest lag (tau) of MSD and VACF (-1: auto = 10 t_corr, t_corr = 1/(r + lambda/2))", -1, PETSC_FALSE, 1e12, &par.lag_max, NULL));
-  PetscCall(ImmixOptionsIntMacro("-dsmc_nlag", "Lag steps in [0, lag_max]", 2, 100000, &par.nlag, NULL));
-  PetscCall(ImmixOptionsIntMacro("-dsmc_track", "Impurities whose displacement is followed (at most N1)", 0, 1000000000, &par.ntrack, NULL));
-  PetscCall(ImmixOptionsIntMacro("-dsmc_blocks", "Sampling blocks per replica (relaxation check; batch means when -replicas 1)", 1, 10000, &par.nblocks, NULL));
-  PetscCall(PetscOptionsEList("-dsmc_rng", "GSL generator (taus2: fastest of GSL's good generators; see docs/dsmc.md)", NULL, rngs, 3, rngs[0], &rngi, NULL));
-  PetscCall(PetscOptionsBool("-dsmc_progress", "Progress lines on stderr (default: on when the run is estimated to take more than 30 s)", NULL, progress, &progress, &progress_set));
-  PetscCall(ImmixOptionsRealMacro("-dsmc_progress_interval", "Seconds between progress lines", 0, PETSC_TRUE, 1e9, &progress_dt, NULL));
-  PetscCall(PetscOptionsString("-checkpoint", "Checkpoint file (rank k of a parallel run writes FILE.k)", NULL, ckpt, ckpt, sizeof(ckpt), NULL));
-  PetscCall(ImmixOptionsRealMacro("-checkpoint_interval", "Seconds of wall time between checkpoints", 0, PETSC_TRUE, 1e12, &ckpt_interval, NULL));
-  PetscCall(ImmixOptionsRealMacro("-checkpoint_tau", "Also checkpoint every this many tau of the running replica (0: off)", 0, PETSC_FALSE, 1e12, &ckpt_tau, NULL));
-  PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint file (same options as the original run)", NULL, restart, restart, sizeof(restart), NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmc_interrupt_tau", "Testing: act as on SIGINT when the running replica reaches this tau (0: off)", 0, PETSC_FALSE, 1e12, &interrupt_tau, NULL));
-  PetscOptionsEnd();
-  par.seed = (unsigned long)seed;
-  PetscCall(PetscStrncpy(par.rng, rngs[rngi], sizeof(par.rng)));
-  PetscCall(ImmixAppGetOutput(out, sizeof(out)));
+  PetscCall(CheckpointName(r, r->o.ckpt, r->rank, name, sizeof(name)));
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", name));
+  fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(errno));
+  fp = fdopen(fd, "wb");
+  if (!fp) {
+    err = errno;
+    close(fd);
+    unlink(tmp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
+  }
+  ierr = WriteFile(r, fp, tmp, cur, sim);
+  err  = fclose(fp) ? errno : 0;
+  if (ierr || err) unlink(tmp); /* the last good checkpoint stays */
+  PetscCall(ierr);
+  PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", tmp, strerror(err));
+  PetscCheck(rename(tmp, name) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot rename the checkpoint %s to %s: %s", tmp, name, strerror(errno));
+  /* the rename itself reaches the disk with the folder */
+  PetscCall(PetscStrncpy(dir, name, sizeof(dir)));
+  slash = strrchr(dir, '/');
+  if (slash) *(slash == dir ? slash + 1 : slash) = 0;
+  else PetscCall(PetscStrncpy(dir, ".", sizeof(dir)));
+  fd = open(dir, O_RDONLY | O_CLOEXEC);
+  if (fd >= 0) {
+    err = fsync(fd) ? errno : 0;
+    close(fd);
+    PetscCheck(!err || err == EINVAL || err == EROFS, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot sync the folder %s of the checkpoint: %s", dir, strerror(err));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* ranks that wrote FILE (from its header), -1 if it is not a readable checkpoint */
+static int ProbeRanks(const char file[])
+{
+  char    magic[32];
+  int64_t v[2];
+  FILE   *fp = fopen(file, "rb");
+  int     n  = -1;
+  if (!fp) return -1;
+  if (fread(magic, 1, 32, fp) == 32 && !strncmp(magic, CKPT_MAGIC, 32) && fread(v, sizeof(int64_t), 2, fp) == 2 && v[1] >= 1 && v[1] < 1000000) n = (int)v[1];
+  fclose(fp);
+  return n;
+}
+
+/* FILE cannot be opened: say what the checkpoints that are there need */
+static PetscErrorCode MissingFile(const Run *r, const char name[], int err)
+{
+  char other[PETSC_MAX_PATH_LEN + 16];
+  int  n;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(other, sizeof(other), "%s.0", r->o.restart));
+  n = ProbeRanks(other);
+  if (n < 0 && r->size > 1) n = ProbeRanks(r->o.restart) == 1 ? 1 : -1;
+  if (n >= 1 && n != r->size) {
+    if (n == 1) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by 1 rank: restart without mpiexec (or with mpiexec -n 1)", r->o.restart);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by %d ranks (%s.0 ... %s.%d): restart with mpiexec -n %d", r->o.restart, n, r->o.restart, r->o.restart, n - 1, n);
+  }
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot open %s: %s", name, strerror(err));
+}
+
+/* first pass: length and checksum, before anything in the file is believed */
+static PetscErrorCode VerifyFile(FILE *fp, const char name[])
+{
+  char            magic[32];
+  unsigned char   buf[65536];
+  uint64_t        len, sum, left;
+  struct stat     sb;
+  ImmixDSMCStream st;
+
+  PetscFunctionBegin;
+  PetscCheck(fstat(fileno(fp), &sb) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot read %s: %s", name, strerror(errno));
+  PetscCheck((uint64_t)sb.st_size >= sizeof(magic) + 3 * sizeof(len), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated (%lld bytes)", name, (long long)sb.st_size);
+  PetscCheck(fread(magic, 1, sizeof(magic), fp) == sizeof(magic) && !strncmp(magic, CKPT_MAGIC, sizeof(magic)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is not an immix dsmc checkpoint (or one of another version)", name);
+  PetscCheck(fread(&len, sizeof(len), 1, fp) == 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated (%lld bytes)", name, (long long)sb.st_size);
+  PetscCheck(len == (uint64_t)sb.st_size, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated or damaged (%lld bytes, its header says %llu)", name, (long long)sb.st_size, (unsigned long long)len);
+  PetscCall(ImmixDSMCStreamInit(&st, fp, name));
+  for (left = len - sizeof(magic) - 2 * sizeof(len); left > 0;) {
+    const size_t n = (size_t)PetscMin((uint64_t)sizeof(buf), left);
+    PetscCall(ImmixDSMCStreamRead(&st, buf, n));
+    left -= n;
+  }
+  PetscCheck(fread(&sum, sizeof(sum), 1, fp) == 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated", name);
+  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
+  ImmixDSMCStreamHash(&st, &len, sizeof(len));
+  PetscCheck(ImmixDSMCStreamChecksum(&st) == sum, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is corrupted (checksum mismatch)", name);
+  PetscFunctionReturn(0);
+}
+
+/* second pass: header, options, tasks */
+static PetscErrorCode ParseFile(Run *r, FILE *fp, const char name[])
+{
+  int64_t         hdr[5], sig;
+  ImmixDSMCStream st;
+  PetscInt        nrun = 0;
+
+  PetscFunctionBegin;
+  PetscCheck(fseek(fp, 40, SEEK_SET) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot read %s: %s", name, strerror(errno));
+  PetscCall(ImmixDSMCStreamInit(&st, fp, name));
+  PetscCall(ImmixDSMCStreamRead(&st, hdr, sizeof(hdr)));
+  if (hdr[0] != r->size) {
+    if (hdr[0] == 1) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by 1 rank: restart without mpiexec (or with mpiexec -n 1)", name);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by %d ranks: restart with mpiexec -n %d", name, (int)hdr[0], (int)hdr[0]);
+  }
+  PetscCheck(hdr[1] == r->rank, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by rank %d, not %d (renamed files?)", name, (int)hdr[1], (int)r->rank);
+  PetscCall(OptSignature(&sig));
+  PetscCheck(hdr[4] == sig, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by another version of immix (other stored options)", name);
+  PetscCall(OptCompare(&r->o, &st, name));
+  PetscCheck(hdr[2] == r->ntasks && hdr[3] == r->rsize, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s holds %d tasks of %d doubles, this run has %d of %d", name, (int)hdr[2], (int)hdr[3], (int)r->ntasks, (int)r->rsize);
+  for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
+    int64_t status;
+    PetscCall(ImmixDSMCStreamRead(&st, &status, sizeof(status)));
+    PetscCall(ImmixDSMCStreamRead(&st, &r->info[t].coll, sizeof(double)));
+    PetscCall(ImmixDSMCStreamRead(&st, &r->info[t].seconds, sizeof(double)));
+    PetscCheck(status >= 0 && status <= 2 && (status != 1 || nrun == 0), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is inconsistent (task %d has status %d)", name, (int)t, (int)status);
+    r->info[t].status = (PetscInt)status;
+    if (status == 2) PetscCall(ImmixDSMCStreamRead(&st, r->res + (size_t)t * r->rsize, sizeof(double) * (size_t)r->rsize));
+    if (status == 1) {
+      const Point *pt = &r->pts[t / r->o.R];
+      PetscCall(ImmixDSMCLoad(&pt->mix, &pt->par, t, &st, &r->sim));
+      r->cur = t;
+      nrun++;
+    }
+  }
   {
-    PetscBool help;
-    PetscCall(PetscOptionsHasHelp(NULL, &help));
-    if (help) PetscFunctionReturn(0); /* -help lists the options; no simulation */
+    uint64_t sum;
+    PetscCheck(fread(&sum, sizeof(sum), 1, fp) == 1 && fgetc(fp) == EOF, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s has an unexpected layout (another version?)", name);
   }
-  PetscCall(ImmixOptionsCheckUnused());
-  if (restart[0] && !ckpt[0]) PetscCall(PetscStrncpy(ckpt, restart, sizeof(ckpt)));
+  PetscFunctionReturn(0);
+}
 
-  /* state points */
-  PetscCall(ImmixSweepGetSize(&sweep, &npts));
-  PetscCall(PetscCalloc1(npts, &pts));
-  for (PetscInt p = 0; p < npts; p++) {
-    ImmixMixture m;
-    PetscCall(ImmixSweepGetPoint(&sweep, &base, p, &m));
-    PetscCall(SetUpPoint(&m, &par, N1fixed, &pts[p]));
-  }
-  ntasks = npts * R;
-  rsize  = ImmixDSMCResultSize(&par);
-  PetscCall(PetscCalloc1((size_t)ntasks * rsize, &res));
-  PetscCall(PetscCalloc1(ntasks, &info));
-  for (PetscInt t = rank; t < ntasks; t += size) {
-    const Point *pt = &pts[t / R];
-    work_total += (pt->par.tau_equil + pt->par.tau_sample) * pt->par.N / 2;
-  }
-  if (restart[0]) PetscCall(ReadCheckpoint(restart, ntasks, rsize, pts, R, info, res, &cur, &sim));
+static PetscErrorCode ReadCheckpoint(Run *r)
+{
+  char           name[PETSC_MAX_PATH_LEN];
+  FILE          *fp;
+  PetscErrorCode ierr;
 
-  /* signals: a last checkpoint and the statistics so far */
+  PetscFunctionBegin;
+  if (!r->o.restart[0]) PetscFunctionReturn(0);
+  PetscCall(CheckpointName(r, r->o.restart, r->rank, name, sizeof(name)));
+  fp = fopen(name, "rb");
+  if (!fp) PetscCall(MissingFile(r, name, errno));
+  ierr = VerifyFile(fp, name);
+  if (!ierr) ierr = ParseFile(r, fp, name);
+  fclose(fp);
+  PetscCall(ierr);
+  PetscFunctionReturn(0);
+}
+
+/* the first checkpoint, before any work: a checkpoint that cannot be written fails now, on
+   every rank, not after hours (skipped when it would rewrite the file just read) */
+static PetscErrorCode FirstCheckpoint(Run *r)
+{
+  PetscFunctionBegin;
+  if (!r->o.ckpt[0] || (r->o.restart[0] && !strcmp(r->o.restart, r->o.ckpt))) PetscFunctionReturn(0);
+  PetscCall(WriteCheckpoint(r, r->cur, r->sim));
+  PetscFunctionReturn(0);
+}
+
+/* a checkpoint during the run: on one rank of several a failure cannot be agreed on without
+   waiting for the others, so that rank prints its one-line error and aborts the job */
+static PetscErrorCode RunCheckpoint(Run *r, PetscInt cur)
+{
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  if (!r->o.ckpt[0]) PetscFunctionReturn(0);
+  ierr = WriteCheckpoint(r, cur, cur >= 0 ? r->sim : NULL);
+  if (ierr && r->size > 1) {
+    LockRelease(r);
+    MPI_Abort(PETSC_COMM_WORLD, 1);
+  }
+  PetscCall(ierr);
+  PetscFunctionReturn(0);
+}
+
+/* -------------------------------------------------------------- signals */
+static PetscErrorCode SignalsInstall(Run *r)
+{
+  struct sigaction sa;
+
+  PetscFunctionBegin;
   dsmc_signal = 0;
   memset(&sa, 0, sizeof(sa));
   sa.sa_handler = DSMCOnSignal;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
+  PetscCheck(sigaction(SIGINT, &sa, &r->old_int) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+  if (sigaction(SIGTERM, &sa, &r->old_term) != 0) {
+    sigaction(SIGINT, &r->old_int, NULL);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+  }
+  r->handlers = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
 
-  t_start = t_last_ckpt = t_last_prog = MPI_Wtime();
-  for (PetscInt t = rank; t < ntasks && !interrupted; t += size) {
-    const Point *pt = &pts[t / R];
+static void SignalsRestore(Run *r)
+{
+  if (!r->handlers) return;
+  sigaction(SIGINT, &r->old_int, NULL);
+  sigaction(SIGTERM, &r->old_term, NULL);
+  r->handlers = PETSC_FALSE;
+}
+
+/* -------------------------------------------------------------- the run */
+static PetscErrorCode RunTasks(Run *r)
+{
+  const Options *o = &r->o;
+  const PetscInt R = o->R;
+  double         t_last_ckpt, t_last_prog, rate_est = 3e7;
+  PetscReal      interrupt_tau = o->interrupt_tau;
+  PetscBool      progress      = o->progress;
+
+  PetscFunctionBegin;
+  t_last_ckpt = t_last_prog = r->t_start;
+  for (PetscInt t = r->rank; t < r->ntasks && !r->interrupted; t += r->size) {
+    const Point *pt   = &r->pts[t / R];
     PetscBool    done = PETSC_FALSE;
     uint64_t     n0, ntot, nlast_ckpt;
     double       t0;
     const double h = 2.0 / pt->par.N;
 
-    if (info[t].status == 2) {
-      work_done += (pt->par.tau_equil + pt->par.tau_sample) * pt->par.N / 2;
+    if (r->info[t].status == 2) {
+      r->work_done += (pt->par.tau_equil + pt->par.tau_sample) * pt->par.N / 2;
       continue;
     }
-    if (!(info[t].status == 1 && cur == t && sim)) {
-      PetscCall(ImmixDSMCCreate(&pt->mix, &pt->par, t, &sim));
-      info[t].status = 1;
-      info[t].coll = info[t].seconds = 0;
-      cur                            = t;
+    if (!(r->info[t].status == 1 && r->cur == t && r->sim)) {
+      PetscCall(ImmixDSMCCreate(&pt->mix, &pt->par, t, &r->sim));
+      r->info[t].status = 1;
+      r->info[t].coll = r->info[t].seconds = 0;
+      r->cur                               = t;
     }
-    PetscCall(ImmixDSMCGetProgress(sim, &n0, &ntot, NULL));
+    PetscCall(ImmixDSMCGetProgress(r->sim, &n0, &ntot, NULL));
     nlast_ckpt = n0;
     t0         = MPI_Wtime();
     while (!done) {
@@ -279,85 +824,110 @@ PetscErrorCode ImmixCommandDSMC(void)
       double   now;
       if (interrupt_tau > 0) {
         uint64_t nint = (uint64_t)(interrupt_tau / h);
-        PetscCall(ImmixDSMCGetProgress(sim, &n, NULL, NULL));
+        PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
         if (n < nint) chunk = PetscMin(chunk, nint - n);
       }
-      PetscCall(ImmixDSMCRun(sim, chunk, &done));
-      PetscCall(ImmixDSMCGetProgress(sim, &n, NULL, NULL));
+      PetscCall(ImmixDSMCRun(r->sim, chunk, &done));
+      PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
       now = MPI_Wtime();
       if (interrupt_tau > 0 && n >= (uint64_t)(interrupt_tau / h) && !done) {
-        dsmc_signal = SIGINT;
+        dsmc_signal   = SIGINT;
         interrupt_tau = 0;
       }
-      if (!progress_set && !progress && now - t_start > 2) {
-        double rate = (work_done + (double)(n - n0)) / (now - t_start);
-        if (rate > 0 && (work_total - work_done) / rate > 30) progress = PETSC_TRUE;
+      if (!o->progress_set && !progress && now - r->t_start > 2) {
+        double rate = (r->work_done + (double)(n - n0)) / (now - r->t_start);
+        if (rate > 0 && (r->work_total - r->work_done) / rate > 30) progress = PETSC_TRUE;
       }
-      if (progress && rank == 0 && now - t_last_prog >= progress_dt) {
+      if (progress && r->rank == 0 && now - t_last_prog >= o->progress_dt) {
         char   left[64];
         double rate = (double)(n - n0) / (now - t0);
-        double wd   = work_done + (double)n;
+        double wd   = r->work_done + (double)n;
         if (rate > 0) rate_est = rate;
-        FormatSeconds((work_total - wd) / rate_est, left, sizeof(left));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank 0: replica %" PetscInt_FMT "/%" PetscInt_FMT " of point %" PetscInt_FMT "/%" PetscInt_FMT ", %s tau %.0f of %.0f, %.1f%% of this rank's work, %.3g collisions/s, about %s left\n", t % R + 1, R, t / R + 1, npts, n * h < pt->par.tau_equil ? "equilibration" : "sampling", n * h < pt->par.tau_equil ? (double)n * h : (double)n * h - pt->par.tau_equil, n * h < pt->par.tau_equil ? (double)pt->par.tau_equil : (double)pt->par.tau_sample, 100.0 * wd / work_total, rate, left));
+        FormatSeconds((r->work_total - wd) / rate_est, left, sizeof(left));
+        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank 0: replica %" PetscInt_FMT "/%" PetscInt_FMT " of point %" PetscInt_FMT "/%" PetscInt_FMT ", %s tau %.0f of %.0f, %.1f%% of this rank's work, %.3g collisions/s, about %s left\n", t % R + 1, R, t / R + 1, r->npts, n * h < pt->par.tau_equil ? "equilibration" : "sampling", n * h < pt->par.tau_equil ? (double)n * h : (double)n * h - pt->par.tau_equil, n * h < pt->par.tau_equil ? (double)pt->par.tau_equil : (double)pt->par.tau_sample, 100.0 * wd / r->work_total, rate, left));
         t_last_prog = now;
       }
       if (dsmc_signal) {
-        info[t].coll += (double)(n - n0);
-        info[t].seconds += now - t0;
+        r->info[t].coll += (double)(n - n0);
+        r->info[t].seconds += now - t0;
         n0 = n;
         t0 = now;
-        if (ckpt[0]) PetscCall(WriteCheckpoint(ckpt, ntasks, rsize, info, res, t, sim));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)rank, dsmc_signal == SIGTERM ? "SIGTERM" : "SIGINT", (double)n * h, t % R + 1, t / R + 1, ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", ckpt[0] ? ckpt : ""));
-        interrupted = PETSC_TRUE;
+        PetscCall(RunCheckpoint(r, t));
+        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, dsmc_signal == SIGTERM ? "SIGTERM" : "SIGINT", (double)n * h, t % R + 1, t / R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
+        r->interrupted = PETSC_TRUE;
         break;
       }
-      if (ckpt[0] && !done && (now - t_last_ckpt >= ckpt_interval || (ckpt_tau > 0 && (double)(n - nlast_ckpt) * h >= ckpt_tau))) {
-        info[t].coll += (double)(n - n0);
-        info[t].seconds += now - t0;
+      if (o->ckpt[0] && !done && (now - t_last_ckpt >= o->ckpt_interval || (o->ckpt_tau > 0 && (double)(n - nlast_ckpt) * h >= o->ckpt_tau))) {
+        r->info[t].coll += (double)(n - n0);
+        r->info[t].seconds += now - t0;
         n0 = n;
         t0 = now;
-        PetscCall(WriteCheckpoint(ckpt, ntasks, rsize, info, res, t, sim));
+        PetscCall(RunCheckpoint(r, t));
         t_last_ckpt = now;
         nlast_ckpt  = n;
       }
     }
     /* this replica's record (complete, or partial when interrupted) */
-    PetscCall(ImmixDSMCGetResult(sim, res + (size_t)t * rsize));
+    PetscCall(ImmixDSMCGetResult(r->sim, r->res + (size_t)t * r->rsize));
     if (done) {
       uint64_t n;
-      PetscCall(ImmixDSMCGetProgress(sim, &n, NULL, NULL));
-      info[t].coll += (double)(n - n0);
-      info[t].seconds += MPI_Wtime() - t0;
-      info[t].status = 2;
-      work_done += (double)n;
-      PetscCall(ImmixDSMCDestroy(&sim));
-      cur = -1;
-      if (ckpt[0]) PetscCall(WriteCheckpoint(ckpt, ntasks, rsize, info, res, -1, NULL));
+      PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
+      r->info[t].coll += (double)(n - n0);
+      r->info[t].seconds += MPI_Wtime() - t0;
+      r->info[t].status = 2;
+      r->work_done += (double)n;
+      PetscCall(ImmixDSMCDestroy(&r->sim));
+      r->cur = -1;
+      PetscCall(RunCheckpoint(r, -1));
     }
   }
-  PetscCall(ImmixDSMCDestroy(&sim));
-  sigaction(SIGINT, &old_int, NULL);
-  sigaction(SIGTERM, &old_term, NULL);
+  PetscCall(ImmixDSMCDestroy(&r->sim));
+  r->cur = -1;
+  PetscFunctionReturn(0);
+}
 
-  /* reduce: every slot has one owner */
-  PetscCall(PetscCalloc3(ntasks, &coll, ntasks, &secs, ntasks, &status));
-  for (PetscInt t = rank; t < ntasks; t += size) {
-    coll[t]   = info[t].coll;
-    secs[t]   = info[t].seconds;
-    status[t] = info[t].status;
+/* every slot has one owner: the sums are exact */
+static PetscErrorCode Reduce(Run *r)
+{
+  const PetscInt n = r->ntasks;
+
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc3(n, &r->coll, n, &r->secs, n, &r->status));
+  for (PetscInt t = r->rank; t < n; t += r->size) {
+    r->coll[t]   = r->info[t].coll;
+    r->secs[t]   = r->info[t].seconds;
+    r->status[t] = r->info[t].status;
   }
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, res, (PetscMPIInt)((size_t)ntasks * rsize), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, coll, (PetscMPIInt)ntasks, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, secs, (PetscMPIInt)ntasks, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, status, (PetscMPIInt)ntasks, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
-  global_interrupted = interrupted ? 1 : 0;
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &global_interrupted, 1, MPIU_INT, MPI_MAX, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->res, (PetscMPIInt)((size_t)n * r->rsize), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->coll, (PetscMPIInt)n, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->secs, (PetscMPIInt)n, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->status, (PetscMPIInt)n, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  r->global_interrupted = r->interrupted ? 1 : 0;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &r->global_interrupted, 1, MPIU_INT, MPI_MAX, PETSC_COMM_WORLD));
+  PetscFunctionReturn(0);
+}
 
-  /* table */
-  PetscCall(PetscCalloc1(2 * npts, &fitD));
-  PetscCall(ImmixTableCreate(&tab));
-  PetscCall(ImmixAppTableHeader(tab, "dsmc", &base));
+/* -------------------------------------------------------------- the table */
+static PetscErrorCode FillTable(Run *r, ImmixTable tab)
+{
+  const Options         *o     = &r->o;
+  const ImmixMixture    *basep = &o->base;
+  const ImmixSweep       sweep = o->sweep;
+  const ImmixDSMCParams  par   = o->par;
+  const PetscInt         R = o->R, npts = r->npts, rsize = r->rsize, seed = o->seed, global_interrupted = r->global_interrupted;
+  const PetscMPIInt      size = r->size;
+  const Point           *pts  = r->pts;
+  const double          *res = r->res, *coll = r->coll, *secs = r->secs;
+  const PetscInt        *status = r->status;
+  double                *fitD, *pres, *lx, *ly, *w, *ty;
+  char                   sweepc[256];
+
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc1(2 * npts, &r->fitD));
+  PetscCall(PetscMalloc1((size_t)R * rsize, &r->pres));
+  PetscCall(PetscMalloc4(npts, &r->lx, npts, &r->ly, npts, &r->w, npts, &r->ty));
+  fitD = r->fitD, pres = r->pres, lx = r->lx, ly = r->ly, w = r->w, ty = r->ty;
+  PetscCall(ImmixAppTableHeader(tab, "dsmc", basep));
   PetscCall(ImmixSweepComment(&sweep, sweepc, sizeof(sweepc)));
   PetscCall(ImmixTableAddComment(tab, "%s", sweepc));
   PetscCall(ImmixTableAddComment(tab, "DSMC: N = %" PetscInt_FMT " particles (column N when -dsmc_N1 fixes the impurity count), %" PetscInt_FMT " replicas per point on %d MPI ranks, generator gsl_rng_%s, base seed %" PetscInt_FMT " (replica seeds: splitmix64 hash of (seed, task))", par.N, R, (int)size, par.rng, seed));
@@ -408,13 +978,11 @@ PetscErrorCode ImmixCommandDSMC(void)
   for (PetscInt p = 0; p < npts; p++) {
     const Point   *pt = &pts[p];
     ImmixDSMCStats st;
-    double        *pres;
     PetscInt       nr = 0, npart = 0;
     double         c = 0, sec = 0;
     char           flags[64] = "";
     PetscReal      nuD = (1 + pt->mix.beta[0][1]) / (2.0 * pt->mix.d), lam0 = pt->ht.ordered ? pt->ht.lambda0[0] : pt->ht.lambda0[1], f52;
 
-    PetscCall(PetscMalloc1((size_t)R * rsize, &pres));
     for (PetscInt r = 0; r < R; r++) {
       const PetscInt t = p * R + r;
       c += coll[t];
@@ -497,13 +1065,10 @@ PetscErrorCode ImmixCommandDSMC(void)
     flags[39] = 0;
     PetscCall(ImmixTableSetString(tab, "flags", flags));
     PetscCall(ImmixTableEndRow(tab));
-    PetscCall(PetscFree(pres));
   }
   /* scaling study (issue item 7): D ~ x1^(-a) fitted over a sweep of x1 */
   if (sweep.active && !strcmp(sweep.param, "x1") && npts >= 2) {
-    double  *lx, *ly, *w, *ty;
     PetscInt n = 0;
-    PetscCall(PetscMalloc4(npts, &lx, npts, &ly, npts, &w, npts, &ty));
     for (PetscInt p = 0; p < npts; p++) {
       const Point   *pt = &pts[p];
       if (!(fitD[2 * p] > 0 && fitD[2 * p + 1] > 0)) continue;
@@ -519,19 +1084,89 @@ PetscErrorCode ImmixCommandDSMC(void)
       gsl_fit_linear(lx, 1, ty, 1, (size_t)n, &t0, &t1, &t00, &t01, &t11, &tss);
       PetscCall(ImmixTableAddComment(tab, "scaling fit (gsl_fit_wlinear, weights 1/sigma_lnD^2, %" PetscInt_FMT " points): D_D0 ~ x1^(-a), a = %.4f +- %.4f (chi2/dof = %.3g); exact finite-x1 self-diffusion theory over the same x1: a = %.4f", n, -c1, sqrt(c11), n > 2 ? chi2 / (n - 2) : 0.0, -t1));
     } else PetscCall(ImmixTableAddComment(tab, "scaling fit: fewer than 2 points with D_D0 and its error"));
-    PetscCall(PetscFree4(lx, ly, w, ty));
   }
   {
-    double wall = MPI_Wtime() - t_start;
+    double wall = MPI_Wtime() - r->t_start;
     PetscCall(ImmixTableAddComment(tab, "wall time of this run: %.3f s", wall));
   }
-  PetscCall(ImmixTableWrite(tab, out));
+
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode WriteTable(Run *r)
+{
+  ImmixTable     tab;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTableCreate(&tab));
+  ierr = FillTable(r, tab);
+  if (!ierr) ierr = ImmixTableWrite(tab, r->o.out);
   PetscCall(ImmixTableDestroy(&tab));
-  PetscCall(PetscFree(fitD));
-  PetscCall(PetscFree3(coll, secs, status));
-  PetscCall(PetscFree(res));
-  PetscCall(PetscFree(info));
-  PetscCall(PetscFree(pts));
-  if (global_interrupted) SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "dsmc: interrupted; the statistics so far were written%s", ckpt[0] ? ", continue with -restart" : "");
+  PetscCall(ierr);
+  PetscFunctionReturn(0);
+}
+
+/* -------------------------------------------------------------- the command */
+static PetscErrorCode RunDestroy(Run *r)
+{
+  PetscFunctionBegin;
+  SignalsRestore(r);
+  LockRelease(r);
+  PetscCall(ImmixDSMCDestroy(&r->sim));
+  PetscCall(PetscFree(r->pts));
+  PetscCall(PetscFree(r->info));
+  PetscCall(PetscFree(r->res));
+  PetscCall(PetscFree3(r->coll, r->secs, r->status));
+  PetscCall(PetscFree(r->fitD));
+  PetscCall(PetscFree(r->pres));
+  PetscCall(PetscFree4(r->lx, r->ly, r->w, r->ty));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode AllocateRecords(Run *r)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc1((size_t)r->ntasks * r->rsize, &r->res));
+  PetscCall(PetscCalloc1(r->ntasks, &r->info));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode DSMCMain(Run *r)
+{
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &r->size));
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &r->rank));
+  PetscCall(ParseOptions(&r->o));
+  if (r->o.help) PetscFunctionReturn(0);
+  PetscCall(Collective(r, SetUpPoints));
+  PetscCall(Collective(r, CheckMemory));
+  PetscCall(Collective(r, AllocateRecords));
+  PetscCall(Collective(r, LockAcquire));
+  PetscCall(Collective(r, ReadCheckpoint));
+  PetscCall(Collective(r, FirstCheckpoint));
+  PetscCall(SignalsInstall(r));
+  r->t_start = MPI_Wtime();
+  PetscCall(RunTasks(r));
+  SignalsRestore(r);
+  PetscCall(Reduce(r));
+  PetscCall(WriteTable(r));
+  if (r->global_interrupted) SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "dsmc: interrupted; the statistics so far were written%s", r->o.ckpt[0] ? ", continue with -restart" : "");
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCommandDSMC(void)
+{
+  Run           *r;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(PetscNew(&r));
+  r->lock_fd = -1;
+  r->cur     = -1;
+  ierr       = DSMCMain(r);
+  PetscCall(RunDestroy(r)); /* signal handlers, lock, objects: on every path */
+  PetscCall(PetscFree(r));
+  PetscCall(ierr);
   PetscFunctionReturn(0);
 }

@@ -26,6 +26,8 @@
 #include <gsl/gsl_cdf.h>
 #include <math.h>
 #include <string.h>
+#include <stddef.h>
+#include <errno.h>
 
 #if defined(__GNUC__)
   #define DSMC_INLINE static inline __attribute__((always_inline))
@@ -492,14 +494,13 @@ static uint64_t Every(double dt, double h)
   return n < 1 ? 1 : (uint64_t)n;
 }
 
-static PetscErrorCode Allocate(ImmixDSMC *out, const ImmixMixture *mix0, const ImmixDSMCParams *par, PetscInt replica)
+/* fills a zeroed object; on error the caller destroys it (everything allocated is in s) */
+static PetscErrorCode SetUp(ImmixDSMC s, const ImmixMixture *mix0, const ImmixDSMCParams *par, PetscInt replica)
 {
-  ImmixDSMC           s;
   const gsl_rng_type *T = RngType(par->rng);
 
   PetscFunctionBegin;
   PetscCheck(T, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -dsmc_rng = %s: allowed generators are taus2, taus113, mt19937", par->rng);
-  PetscCall(PetscNew(&s));
   s->par     = *par;
   s->replica = replica;
   s->mix     = *mix0;
@@ -544,6 +545,22 @@ static PetscErrorCode Allocate(ImmixDSMC *out, const ImmixMixture *mix0, const I
   PetscCheck(s->rng, PETSC_COMM_SELF, PETSC_ERR_MEM, "gsl_rng_alloc failed");
   PetscCheck(gsl_rng_min(s->rng) == 0 && gsl_rng_max(s->rng) == 0xffffffffUL, PETSC_COMM_SELF, PETSC_ERR_SUP, "generator %s does not give full 32-bit output", par->rng);
   gsl_rng_set(s->rng, ImmixDSMCReplicaSeed(par->seed, replica));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Allocate(ImmixDSMC *out, const ImmixMixture *mix0, const ImmixDSMCParams *par, PetscInt replica)
+{
+  ImmixDSMC      s;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  *out = NULL;
+  PetscCall(PetscNew(&s));
+  ierr = SetUp(s, mix0, par, replica);
+  if (ierr) {
+    PetscCall(ImmixDSMCDestroy(&s));
+    PetscCall(ierr);
+  }
   *out = s;
   PetscFunctionReturn(0);
 }
@@ -589,78 +606,274 @@ PetscErrorCode ImmixDSMCDestroy(ImmixDSMC *ps)
   PetscFunctionReturn(0);
 }
 
-/* ---------------------------------------------------------------- checkpoint */
-#define WR(ptr, n) PetscCheck(fwrite((ptr), sizeof(*(ptr)), (size_t)(n), fp) == (size_t)(n), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "dsmc: cannot write the checkpoint")
-#define RD(ptr, n) PetscCheck(fread((ptr), sizeof(*(ptr)), (size_t)(n), fp) == (size_t)(n), PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "dsmc: checkpoint file is truncated or unreadable")
+/* ---------------------------------------------------------------- checkpoint streams */
+#define FNV_OFFSET 0xcbf29ce484222325ULL
+#define FNV_PRIME  0x100000001b3ULL
 
-PetscErrorCode ImmixDSMCSave(ImmixDSMC s, FILE *fp)
+PetscErrorCode ImmixDSMCStreamInit(ImmixDSMCStream *st, FILE *fp, const char name[])
 {
-  char     magic[32] = DSMC_MAGIC;
-  int64_t  ints[8]   = {s->N, s->N1, s->d, s->ntrack, s->par.nlag, s->par.nblocks, s->replica, (int64_t)gsl_rng_size(s->rng)};
-  uint64_t cnt[12]   = {s->ncoll, s->nequil, s->ntotal, s->every_imp, s->every_full, s->every_lag, s->every_resc, s->nhist, s->na, s->n_prev, (uint64_t)s->have_prev, 0};
-  double   dbl[8]    = {s->E, s->Ea, s->phia, s->lnscale, s->lnE_prev, s->mix.mu, s->mix.alpha[0][0] + 2 * s->mix.alpha[0][1] + 4 * s->mix.alpha[1][1], 0};
-  char     rname[32] = {0};
-  size_t   ring      = (size_t)(s->par.nlag + 1) * PetscMax(1, s->ntrack) * s->d;
-
   PetscFunctionBegin;
-  PetscCall(PetscStrncpy(rname, gsl_rng_name(s->rng), sizeof(rname)));
-  WR(magic, 32);
-  WR(ints, 8);
-  WR(cnt, 12);
-  WR(dbl, 8);
-  WR(rname, 32);
-  WR((unsigned char *)gsl_rng_state(s->rng), gsl_rng_size(s->rng));
-  WR(s->u, (size_t)s->N * s->st);
-  WR(s->r, (size_t)PetscMax(1, s->ntrack) * s->d);
-  WR(s->phil, (size_t)PetscMax(1, s->ntrack));
-  WR(s->hr, ring);
-  WR(s->hc, ring);
-  WR(s->res, (size_t)ImmixDSMCResultSize(&s->par));
+  PetscCall(PetscMemzero(st, sizeof(*st)));
+  st->fp   = fp;
+  st->name = name ? name : "(checkpoint)";
+  st->hash = FNV_OFFSET;
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixDSMCLoad(const ImmixMixture *mix, const ImmixDSMCParams *par, FILE *fp, ImmixDSMC *out)
+/* FNV-1a over 64-bit little-endian words (a flipped bit changes every later state: each step
+   is a bijection of the 64-bit state); bytes that do not fill a word wait in tail[] */
+void ImmixDSMCStreamHash(ImmixDSMCStream *st, const void *buf, size_t n)
 {
-  ImmixDSMC s;
-  char      magic[32], rname[32];
-  int64_t   ints[8];
-  uint64_t  cnt[12];
-  double    dbl[8];
-  size_t    ring;
+  const unsigned char *p = (const unsigned char *)buf;
+  uint64_t             w;
+
+  st->nbytes += n;
+  while (n && st->ntail) {
+    st->tail[st->ntail++] = *p++;
+    n--;
+    if (st->ntail == 8) {
+      memcpy(&w, st->tail, 8);
+      st->hash  = (st->hash ^ w) * FNV_PRIME;
+      st->ntail = 0;
+    }
+  }
+  for (; n >= 8; n -= 8, p += 8) {
+    memcpy(&w, p, 8);
+    st->hash = (st->hash ^ w) * FNV_PRIME;
+  }
+  while (n--) st->tail[st->ntail++] = *p++;
+}
+
+uint64_t ImmixDSMCStreamChecksum(const ImmixDSMCStream *st)
+{
+  uint64_t h = st->hash, w = 0;
+  if (st->ntail) {
+    memcpy(&w, st->tail, (size_t)st->ntail);
+    h = (h ^ w) * FNV_PRIME;
+  }
+  return (h ^ st->nbytes) * FNV_PRIME; /* the length too */
+}
+
+PetscErrorCode ImmixDSMCStreamWrite(ImmixDSMCStream *st, const void *buf, size_t n)
+{
+  PetscFunctionBegin;
+  if (!n) PetscFunctionReturn(0);
+  errno = 0;
+  PetscCheck(fwrite(buf, 1, n, st->fp) == n, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", st->name, errno ? strerror(errno) : "write error");
+  ImmixDSMCStreamHash(st, buf, n);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCStreamRead(ImmixDSMCStream *st, void *buf, size_t n)
+{
+  PetscFunctionBegin;
+  if (!n) PetscFunctionReturn(0);
+  PetscCheck(fread(buf, 1, n, st->fp) == n, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s is truncated or unreadable", st->name);
+  ImmixDSMCStreamHash(st, buf, n);
+  PetscFunctionReturn(0);
+}
+
+/* ---------------------------------------------------------------- checkpoint of one replica */
+/* One table of the saved scalars, used by both save and load.  check: the value follows from
+   the mixture and parameters (Allocate computes it) and a loaded value must equal it; the
+   others are the state.  Every scalar is stored as 8 bytes (int64, uint64 or double). */
+typedef enum {
+  SF_PINT,
+  SF_U64,
+  SF_INT,
+  SF_REAL,
+  SF_DBL
+} StateType;
+typedef struct {
+  const char *name;
+  StateType   type;
+  size_t      off;
+  PetscBool   check;
+} StateField;
+#define SFIELD(member, type, check) {#member, type, offsetof(struct _p_ImmixDSMC, member), check}
+static const StateField state_fields[] = {
+  SFIELD(N, SF_PINT, PETSC_TRUE),
+  SFIELD(N1, SF_PINT, PETSC_TRUE),
+  SFIELD(d, SF_PINT, PETSC_TRUE),
+  SFIELD(ntrack, SF_PINT, PETSC_TRUE),
+  SFIELD(replica, SF_PINT, PETSC_TRUE),
+  SFIELD(par.nlag, SF_PINT, PETSC_TRUE),
+  SFIELD(par.nblocks, SF_PINT, PETSC_TRUE),
+  SFIELD(par.seed, SF_U64, PETSC_TRUE),
+  SFIELD(mix.mu, SF_REAL, PETSC_TRUE),
+  SFIELD(mix.x1, SF_REAL, PETSC_TRUE),
+  SFIELD(mix.alpha[0][0], SF_REAL, PETSC_TRUE),
+  SFIELD(mix.alpha[0][1], SF_REAL, PETSC_TRUE),
+  SFIELD(mix.alpha[1][1], SF_REAL, PETSC_TRUE),
+  SFIELD(nequil, SF_U64, PETSC_TRUE),
+  SFIELD(ntotal, SF_U64, PETSC_TRUE),
+  SFIELD(every_imp, SF_U64, PETSC_TRUE),
+  SFIELD(every_full, SF_U64, PETSC_TRUE),
+  SFIELD(every_lag, SF_U64, PETSC_TRUE),
+  SFIELD(every_resc, SF_U64, PETSC_TRUE),
+  SFIELD(ncoll, SF_U64, PETSC_FALSE),
+  SFIELD(nhist, SF_U64, PETSC_FALSE),
+  SFIELD(na, SF_U64, PETSC_FALSE),
+  SFIELD(n_prev, SF_U64, PETSC_FALSE),
+  SFIELD(have_prev, SF_INT, PETSC_FALSE),
+  SFIELD(E, SF_DBL, PETSC_FALSE),
+  SFIELD(Ea, SF_DBL, PETSC_FALSE),
+  SFIELD(phia, SF_DBL, PETSC_FALSE),
+  SFIELD(lnscale, SF_DBL, PETSC_FALSE),
+  SFIELD(lnE_prev, SF_DBL, PETSC_FALSE),
+};
+#undef SFIELD
+
+/* the saved arrays (same table for save and load): member holding the pointer, length */
+typedef struct {
+  const char *name;
+  size_t      off;
+} StateArray;
+static const StateArray state_arrays[] = {
+  {"u",    offsetof(struct _p_ImmixDSMC, u)   },
+  {"r",    offsetof(struct _p_ImmixDSMC, r)   },
+  {"phil", offsetof(struct _p_ImmixDSMC, phil)},
+  {"hr",   offsetof(struct _p_ImmixDSMC, hr)  },
+  {"hc",   offsetof(struct _p_ImmixDSMC, hc)  },
+  {"res",  offsetof(struct _p_ImmixDSMC, res) },
+};
+
+static size_t ArrayLength(const ImmixDSMC s, const char name[])
+{
+  const size_t nt = (size_t)PetscMax(1, s->ntrack), ring = (size_t)(s->par.nlag + 1) * nt * (size_t)s->d;
+  if (!strcmp(name, "u")) return (size_t)s->N * (size_t)s->st;
+  if (!strcmp(name, "r")) return nt * (size_t)s->d;
+  if (!strcmp(name, "phil")) return nt;
+  if (!strcmp(name, "hr") || !strcmp(name, "hc")) return ring;
+  return (size_t)ImmixDSMCResultSize(&s->par); /* res */
+}
+
+static void FieldGet(const ImmixDSMC s, const StateField *f, unsigned char v[8])
+{
+  const char *p = (const char *)s + f->off;
+  int64_t     i;
+  uint64_t    u;
+  double      x;
+  switch (f->type) {
+  case SF_PINT: i = *(const PetscInt *)p, memcpy(v, &i, 8); break;
+  case SF_INT: i = *(const int *)p, memcpy(v, &i, 8); break;
+  case SF_U64: u = *(const uint64_t *)p, memcpy(v, &u, 8); break;
+  case SF_REAL: x = (double)*(const PetscReal *)p, memcpy(v, &x, 8); break;
+  case SF_DBL: memcpy(v, p, 8); break;
+  }
+}
+
+static void FieldSet(ImmixDSMC s, const StateField *f, const unsigned char v[8])
+{
+  char    *p = (char *)s + f->off;
+  int64_t  i;
+  uint64_t u;
+  double   x;
+  switch (f->type) {
+  case SF_PINT: memcpy(&i, v, 8), *(PetscInt *)p = (PetscInt)i; break;
+  case SF_INT: memcpy(&i, v, 8), *(int *)p = (int)i; break;
+  case SF_U64: memcpy(&u, v, 8), *(uint64_t *)p = u; break;
+  case SF_REAL: memcpy(&x, v, 8), *(PetscReal *)p = (PetscReal)x; break;
+  case SF_DBL: memcpy(p, v, 8); break;
+  }
+}
+
+static void FieldFormat(const StateField *f, const unsigned char v[8], char buf[], size_t len)
+{
+  int64_t  i;
+  uint64_t u;
+  double   x;
+  if (f->type == SF_PINT || f->type == SF_INT) memcpy(&i, v, 8), snprintf(buf, len, "%lld", (long long)i);
+  else if (f->type == SF_U64) memcpy(&u, v, 8), snprintf(buf, len, "%llu", (unsigned long long)u);
+  else memcpy(&x, v, 8), snprintf(buf, len, "%.17g", x);
+}
+
+PetscErrorCode ImmixDSMCSave(ImmixDSMC s, ImmixDSMCStream *st)
+{
+  char          magic[32] = DSMC_MAGIC, rname[32] = {0};
+  int64_t       rsize     = (int64_t)gsl_rng_size(s->rng);
+  unsigned char v[8];
 
   PetscFunctionBegin;
-  PetscCall(ImmixMixtureCheckBinary(mix, "the DSMC"));
-  RD(magic, 32);
-  PetscCheck(!strncmp(magic, DSMC_MAGIC, 32), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "dsmc: not a DSMC checkpoint (or another version)");
-  RD(ints, 8);
-  RD(cnt, 12);
-  RD(dbl, 8);
-  RD(rname, 32);
-  PetscCall(Allocate(&s, mix, par, (PetscInt)ints[6]));
-  ring = (size_t)(s->par.nlag + 1) * PetscMax(1, s->ntrack) * s->d;
-  if (!(ints[0] == s->N && ints[1] == s->N1 && ints[2] == s->d && ints[3] == s->ntrack && ints[4] == s->par.nlag && ints[5] == s->par.nblocks && ints[7] == (int64_t)gsl_rng_size(s->rng) && !strcmp(rname, gsl_rng_name(s->rng)) && cnt[1] == s->nequil && cnt[2] == s->ntotal &&
-        cnt[3] == s->every_imp && cnt[4] == s->every_full && cnt[5] == s->every_lag && cnt[6] == s->every_resc && dbl[5] == s->mix.mu && dbl[6] == s->mix.alpha[0][0] + 2 * s->mix.alpha[0][1] + 4 * s->mix.alpha[1][1])) {
-    PetscCall(ImmixDSMCDestroy(&s));
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the checkpoint was written with other parameters (N, x1, d, mu, alphas, tau lengths, intervals, generator); restart with the options of the original run");
+  PetscCall(PetscStrncpy(rname, gsl_rng_name(s->rng), sizeof(rname)));
+  PetscCall(ImmixDSMCStreamWrite(st, magic, sizeof(magic)));
+  for (size_t k = 0; k < sizeof(state_fields) / sizeof(state_fields[0]); k++) {
+    FieldGet(s, &state_fields[k], v);
+    PetscCall(ImmixDSMCStreamWrite(st, v, 8));
   }
-  s->ncoll     = cnt[0];
-  s->nhist     = cnt[7];
-  s->na        = cnt[8];
-  s->n_prev    = cnt[9];
-  s->have_prev = (int)cnt[10];
-  s->E         = dbl[0];
-  s->Ea        = dbl[1];
-  s->phia      = dbl[2];
-  s->lnscale   = dbl[3];
-  s->lnE_prev  = dbl[4];
-  RD((unsigned char *)gsl_rng_state(s->rng), gsl_rng_size(s->rng));
-  RD(s->u, (size_t)s->N * s->st);
-  RD(s->r, (size_t)PetscMax(1, s->ntrack) * s->d);
-  RD(s->phil, (size_t)PetscMax(1, s->ntrack));
-  RD(s->hr, ring);
-  RD(s->hc, ring);
-  RD(s->res, (size_t)ImmixDSMCResultSize(&s->par));
+  PetscCall(ImmixDSMCStreamWrite(st, rname, sizeof(rname)));
+  PetscCall(ImmixDSMCStreamWrite(st, &rsize, sizeof(rsize)));
+  PetscCall(ImmixDSMCStreamWrite(st, gsl_rng_state(s->rng), gsl_rng_size(s->rng)));
+  for (size_t k = 0; k < sizeof(state_arrays) / sizeof(state_arrays[0]); k++) {
+    const double *a = *(double *const *)((const char *)s + state_arrays[k].off);
+    PetscCall(ImmixDSMCStreamWrite(st, a, sizeof(double) * ArrayLength(s, state_arrays[k].name)));
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode LoadState(ImmixDSMC s, ImmixDSMCStream *st)
+{
+  char          magic[32], rname[32];
+  int64_t       rsize;
+  unsigned char v[8], w[8];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCStreamRead(st, magic, sizeof(magic)));
+  PetscCheck(!strncmp(magic, DSMC_MAGIC, sizeof(magic)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s: no DSMC state where one is expected (another version?)", st->name);
+  for (size_t k = 0; k < sizeof(state_fields) / sizeof(state_fields[0]); k++) {
+    const StateField *f = &state_fields[k];
+    PetscCall(ImmixDSMCStreamRead(st, v, 8));
+    if (f->check) {
+      FieldGet(s, f, w);
+      if (memcmp(v, w, 8)) {
+        char a[64], b[64];
+        FieldFormat(f, v, a, sizeof(a));
+        FieldFormat(f, w, b, sizeof(b));
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s: the replica was written with %s = %s, this run has %s = %s; restart with the options of the original run", st->name, f->name, a, f->name, b);
+      }
+    } else FieldSet(s, f, v);
+  }
+  PetscCall(ImmixDSMCStreamRead(st, rname, sizeof(rname)));
+  PetscCall(ImmixDSMCStreamRead(st, &rsize, sizeof(rsize)));
+  rname[sizeof(rname) - 1] = 0;
+  PetscCheck(!strcmp(rname, gsl_rng_name(s->rng)) && rsize == (int64_t)gsl_rng_size(s->rng), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s: the replica was written with generator %s, this run uses %s (option -dsmc_rng)", st->name, rname, gsl_rng_name(s->rng));
+  PetscCall(ImmixDSMCStreamRead(st, gsl_rng_state(s->rng), gsl_rng_size(s->rng)));
+  for (size_t k = 0; k < sizeof(state_arrays) / sizeof(state_arrays[0]); k++) {
+    double *a = *(double **)((char *)s + state_arrays[k].off);
+    PetscCall(ImmixDSMCStreamRead(st, a, sizeof(double) * ArrayLength(s, state_arrays[k].name)));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCLoad(const ImmixMixture *mix, const ImmixDSMCParams *par, PetscInt replica, ImmixDSMCStream *st, ImmixDSMC *out)
+{
+  ImmixDSMC      s;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  *out = NULL;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the DSMC"));
+  PetscCall(Allocate(&s, mix, par, replica));
+  ierr = LoadState(s, st);
+  if (ierr) {
+    PetscCall(ImmixDSMCDestroy(&s));
+    PetscCall(ierr);
+  }
   *out = s;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCMemory(const ImmixMixture *mix, const ImmixDSMCParams *par, double *bytes)
+{
+  const double N = (double)par->N, N1 = (double)ImmixDSMCImpurities(mix, par->N), d = (double)mix->d, st = mix->d == 3 ? 4 : d;
+  const double nt = PetscMax(1.0, PetscMin((double)par->ntrack, N1));
+
+  PetscFunctionBegin;
+  *bytes = sizeof(double) * (N * st + 8)                    /* velocities               */
+         + sizeof(double) * nt * (d + 1)                    /* displacements, Phi       */
+         + 2 * sizeof(double) * ((double)par->nlag + 1) * nt * d /* lag ring buffers   */
+         + sizeof(double) * (double)par->nblocks * (IMMIX_DSMC_NMOM + 3 * ((double)par->nlag + 1)) /* result record */
+         + sizeof(struct _p_ImmixDSMC) + 8192;               /* object, generator state  */
   PetscFunctionReturn(0);
 }
 
