@@ -127,14 +127,21 @@ SAN_BIN   := bin-san/immix
 SAN_TESTS := $(patsubst tests/%.c,build-san/tests/%,$(TEST_SRC))
 # fast_unwind_on_malloc=0: full allocation stacks through MPI's frame-pointer-less code (the
 # suppressions match on them); disable_dlclose keeps OpenMPI's components' symbols for LSan.
-SAN_ENV   := ASAN_OPTIONS=detect_leaks=1:exitcode=99:fast_unwind_on_malloc=0 \
+# Reports go to build-san/reports/ (log_path), one file per process with a finding, so that a
+# finding fails the run even where a test only looks at the output (CLI tests, mpiexec ranks).
+SAN_LOG   := $(CURDIR)/build-san/reports
+SAN_ENV   := ASAN_OPTIONS=detect_leaks=1:exitcode=99:fast_unwind_on_malloc=0:log_path=$(SAN_LOG)/asan \
              OMPI_MCA_mca_base_component_disable_dlclose=1 \
              LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0:exitcode=98 \
-             UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=97 \
+             UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=97:log_path=$(SAN_LOG)/ubsan \
              IMMIX_BIN=$(SAN_BIN) IMMIX_TESTS=build-san/tests
 .PHONY: sanitize sanitize-build sanitize-clean
 sanitize: sanitize-build
-	@$(SAN_ENV) sh tests/run.sh
+	@rm -rf $(SAN_LOG) && mkdir -p $(SAN_LOG)
+	@$(SAN_ENV) sh tests/run.sh; rc=$$?; n=$$(ls $(SAN_LOG) | wc -l); \
+	  if [ $$n -gt 0 ]; then echo "make sanitize: $$n sanitizer report(s) in build-san/reports:"; \
+	    for f in $(SAN_LOG)/*; do echo "== $$f"; grep -E 'ERROR|leak of|runtime error|#[0-9]+ .* in (Immix|main|Test|[A-Z][A-Za-z]+ )' $$f | head -n 12; done; fi; \
+	  echo "make sanitize: $$n sanitizer report(s)"; [ $$rc -eq 0 ] && [ $$n -eq 0 ]
 
 sanitize-build: $(SAN_LIB) $(SAN_BIN) $(SAN_TESTS)
 
