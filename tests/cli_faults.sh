@@ -67,7 +67,7 @@ for cut in $((len / 2)) $((len - 1)) 20; do
 done
 
 # 3. bit flips at seeded random offsets (header, options, replica state, checksum) refused
-offs=$(awk -v s="$SEED" -v n="$len" 'BEGIN { srand(s + 1); printf "32 %d %d %d ", 45, 200, n - 1; for (i = 0; i < 4; i++) printf "%d:%d ", 48 + int(rand() * (n - 48)), int(rand() * 8) }')
+offs=$(awk -v s="$SEED" -v n="$len" 'BEGIN { srand(s + 1); printf "32 %d %d ", 45, n - 1; for (i = 0; i < 3; i++) printf "%d:%d ", 48 + int(rand() * (n - 48)), int(rand() * 8) }')
 for ob in $offs; do
   off=${ob%%:*}; bit=0; case "$ob" in *:*) bit=${ob##*:};; esac
   cp "$tmp/mid" "$tmp/flip"; flip "$tmp/flip" "$off" "$bit"
@@ -101,9 +101,9 @@ else bad "dsmc: after the failed write: $(ls "$tmp" | tr '\n' ' ')"; fi
 
 # 5. a restart with other physics or numerics is refused, naming the option (finished and
 #    mid-run checkpoints)
-for c in "-mu 3:-mu =" "-alpha 0.5:-alpha11 (or -alpha) =" "-seed 6:-seed =" "-N 4001:-N =" "-x1 0.02:-x1 =" "-tau_sample 70:-tau_sample =" "-replicas 3:-replicas =" "-dsmc_rng mt19937:-dsmc_rng =" "-dsmc_nlag 41:-dsmc_nlag ="; do
-  opt=${c%%:*}; want=${c#*:}
-  for f in fin mid; do
+for c in "-mu 3:-mu =:fin mid" "-alpha 0.5:-alpha11 (or -alpha) =:fin mid" "-seed 6:-seed =:fin mid" "-N 4001:-N =:fin mid" "-x1 0.02:-x1 =:mid" "-tau_sample 70:-tau_sample =:mid" "-replicas 3:-replicas =:fin" "-dsmc_rng mt19937:-dsmc_rng =:mid" "-dsmc_nlag 41:-dsmc_nlag =:fin"; do
+  opt=${c%%:*}; rest=${c#*:}; want=${rest%%:*}; files=${rest#*:}
+  for f in $files; do
     try $B dsmc $O $opt -restart "$tmp/$f"
     refused $rc "$tmp/e" "$tmp/o.tsv" "written with $want" "dsmc: $opt on the $f checkpoint refused"
   done

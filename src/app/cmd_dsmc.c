@@ -908,25 +908,17 @@ static PetscErrorCode Reduce(Run *r)
 }
 
 /* -------------------------------------------------------------- the table */
-static PetscErrorCode FillTable(Run *r, ImmixTable tab)
+static PetscErrorCode TableHeader(Run *r, ImmixTable tab)
 {
   const Options         *o     = &r->o;
   const ImmixMixture    *basep = &o->base;
   const ImmixSweep       sweep = o->sweep;
   const ImmixDSMCParams  par   = o->par;
-  const PetscInt         R = o->R, npts = r->npts, rsize = r->rsize, seed = o->seed, global_interrupted = r->global_interrupted;
+  const PetscInt         R = o->R, seed = o->seed, global_interrupted = r->global_interrupted;
   const PetscMPIInt      size = r->size;
-  const Point           *pts  = r->pts;
-  const double          *res = r->res, *coll = r->coll, *secs = r->secs;
-  const PetscInt        *status = r->status;
-  double                *fitD, *pres, *lx, *ly, *w, *ty;
   char                   sweepc[256];
 
   PetscFunctionBegin;
-  PetscCall(PetscCalloc1(2 * npts, &r->fitD));
-  PetscCall(PetscMalloc1((size_t)R * rsize, &r->pres));
-  PetscCall(PetscMalloc4(npts, &r->lx, npts, &r->ly, npts, &r->w, npts, &r->ty));
-  fitD = r->fitD, pres = r->pres, lx = r->lx, ly = r->ly, w = r->w, ty = r->ty;
   PetscCall(ImmixAppTableHeader(tab, "dsmc", basep));
   PetscCall(ImmixSweepComment(&sweep, sweepc, sizeof(sweepc)));
   PetscCall(ImmixTableAddComment(tab, "%s", sweepc));
@@ -975,97 +967,121 @@ static PetscErrorCode FillTable(Run *r, ImmixTable tab)
   PetscCall(ImmixTableAddColumn(tab, "lag_max", "tau"));
   PetscCall(ImmixTableAddColumn(tab, "collisions_per_second", "per core"));
   PetscCall(ImmixTableAddColumn(tab, "flags", ""));
-  for (PetscInt p = 0; p < npts; p++) {
-    const Point   *pt = &pts[p];
-    ImmixDSMCStats st;
-    PetscInt       nr = 0, npart = 0;
-    double         c = 0, sec = 0;
-    char           flags[64] = "";
-    PetscReal      nuD = (1 + pt->mix.beta[0][1]) / (2.0 * pt->mix.d), lam0 = pt->ht.ordered ? pt->ht.lambda0[0] : pt->ht.lambda0[1], f52;
+  PetscFunctionReturn(0);
+}
 
-    for (PetscInt r = 0; r < R; r++) {
-      const PetscInt t = p * R + r;
-      c += coll[t];
-      sec += secs[t];
-      if (status[t] >= 1) {
-        /* a replica has data when any block has impurity samples */
-        double nimp = 0;
-        for (PetscInt b = 0; b < par.nblocks; b++) nimp += res[(size_t)t * rsize + (size_t)b * (rsize / par.nblocks) + IMMIX_DSMC_M_NIMP];
-        if (nimp > 0) {
-          PetscCall(PetscArraycpy(pres + (size_t)nr * rsize, res + (size_t)t * rsize, rsize));
-          nr++;
-          if (status[t] != 2) npart++;
-        }
+/* the row of point p: statistics of its replicas with data, theory, flags */
+static PetscErrorCode TableRow(Run *r, ImmixTable tab, PetscInt p)
+{
+  const ImmixDSMCParams  par = r->o.par;
+  const PetscInt         R = r->o.R, rsize = r->rsize;
+  const Point           *pts  = r->pts;
+  const double          *res = r->res, *coll = r->coll, *secs = r->secs;
+  const PetscInt        *status = r->status;
+  double                *fitD = r->fitD, *pres = r->pres;
+
+  PetscFunctionBegin;
+  const Point   *pt = &pts[p];
+  ImmixDSMCStats st;
+  PetscInt       nr = 0, npart = 0;
+  double         c = 0, sec = 0;
+  char           flags[64] = "";
+  PetscReal      nuD = (1 + pt->mix.beta[0][1]) / (2.0 * pt->mix.d), lam0 = pt->ht.ordered ? pt->ht.lambda0[0] : pt->ht.lambda0[1], f52;
+
+  for (PetscInt r = 0; r < R; r++) {
+    const PetscInt t = p * R + r;
+    c += coll[t];
+    sec += secs[t];
+    if (status[t] >= 1) {
+      /* a replica has data when any block has impurity samples */
+      double nimp = 0;
+      for (PetscInt b = 0; b < par.nblocks; b++) nimp += res[(size_t)t * rsize + (size_t)b * (rsize / par.nblocks) + IMMIX_DSMC_M_NIMP];
+      if (nimp > 0) {
+        PetscCall(PetscArraycpy(pres + (size_t)nr * rsize, res + (size_t)t * rsize, rsize));
+        nr++;
+        if (status[t] != 2) npart++;
       }
     }
-    PetscCall(ImmixTableBeginRow(tab));
-    PetscCall(ImmixTableSetReal(tab, "mu", pt->mix.mu));
-    PetscCall(ImmixTableSetReal(tab, "x1", pt->mix.x1));
-    PetscCall(ImmixTableSetInt(tab, "N", pt->par.N));
-    PetscCall(ImmixTableSetInt(tab, "N1", ImmixDSMCImpurities(&pt->mix, pt->par.N)));
-    PetscCall(ImmixTableSetInt(tab, "replicas", nr));
-    PetscCall(ImmixTableSetString(tab, "phase", pt->ht.ordered ? "ordered" : "disordered"));
-    PetscCall(ImmixTableSetReal(tab, "gamma_theory", pt->hf.gamma));
-    PetscCall(ImmixTableSetReal(tab, "gamma_tracer", pt->ht.ordered ? (PetscReal)INFINITY : pt->ht.gamma));
-    PetscCall(ImmixTableSetReal(tab, "E1_E_theory", pt->hf.E1_E));
-    PetscCall(ImmixTableSetReal(tab, "E1_E_tracer", pt->ht.ordered ? pt->ht.E1_E : 0.0));
-    if (pt->hf.fourth_exists) {
-      PetscCall(ImmixTableSetReal(tab, "Lambda4_1_theory", pt->hf.Lambda4[0]));
-      PetscCall(ImmixTableSetReal(tab, "Lambda4_2_theory", pt->hf.Lambda4[1]));
-    }
-    if (!pt->ht.ordered && pt->ht.fourth_exists) PetscCall(ImmixTableSetReal(tab, "Lambda4_2_tracer", pt->ht.Lambda4[1]));
-    PetscCall(ImmixTableSetReal(tab, "xi", pt->hf.xi));
-    PetscCall(ImmixTableSetReal(tab, "lambda_theory", pt->hf.lambda));
-    PetscCall(ImmixTableSetReal(tab, "D_D0_self_theory", pt->Dself));
-    {
-      PetscReal DD0;
-      PetscCall(ImmixTransportTracerDiffusion(&pt->mix, &DD0)); /* eqs. 4.4, 4.13 */
-      PetscCall(ImmixTableSetReal(tab, "D_D0_theory", DD0));
-    }
-    PetscCall(ImmixTableSetReal(tab, "tau_equil", pt->par.tau_equil));
-    PetscCall(ImmixTableSetReal(tab, "tau_sample", pt->par.tau_sample));
-    PetscCall(ImmixTableSetReal(tab, "lag_max", pt->par.lag_max));
-    if (sec > 0) PetscCall(ImmixTableSetReal(tab, "collisions_per_second", c / sec));
-    if (nr > 0) {
-      PetscCall(ImmixDSMCStatistics(&pt->mix, &pt->par, nr, pres, &st));
-    }
-    if (nr > 0 && st.nunits > 0) {
-      PetscCall(ImmixTableSetReal(tab, "gamma", st.gamma));
-      PetscCall(ImmixTableSetReal(tab, "gamma_err", st.gamma_err));
-      PetscCall(ImmixTableSetReal(tab, "E1_E", st.E1_E));
-      PetscCall(ImmixTableSetReal(tab, "E1_E_err", st.E1_E_err));
-      PetscCall(ImmixTableSetReal(tab, "Lambda4_1", st.Lambda4[0]));
-      PetscCall(ImmixTableSetReal(tab, "Lambda4_1_err", st.Lambda4_err[0]));
-      PetscCall(ImmixTableSetReal(tab, "Lambda4_2", st.Lambda4[1]));
-      PetscCall(ImmixTableSetReal(tab, "Lambda4_2_err", st.Lambda4_err[1]));
-      PetscCall(ImmixTableSetReal(tab, "lambda", st.lambda));
-      PetscCall(ImmixTableSetReal(tab, "lambda_err", st.lambda_err));
-      if (st.have_D) {
-        fitD[2 * p]     = st.D_msd;
-        fitD[2 * p + 1] = st.D_msd_err;
-        PetscCall(ImmixTableSetReal(tab, "D_D0", st.D_msd));
-        PetscCall(ImmixTableSetReal(tab, "D_D0_err", st.D_msd_err));
-        PetscCall(ImmixTableSetReal(tab, "D_D0_vacf", st.D_vacf));
-        PetscCall(ImmixTableSetReal(tab, "D_D0_vacf_err", st.D_vacf_err));
-      }
-      f52 = 2.0 * pt->mix.mred[1][0] / pt->mix.d / (nuD + lam0 / 2); /* eq. 5.2 */
-      PetscCall(ImmixTableSetReal(tab, "D_D0_eq52", f52 * st.gamma));
-      PetscCall(ImmixTableSetReal(tab, "D_D0_eq52_err", f52 * st.gamma_err));
-      if (!pt->hf.fourth_exists) PetscCall(PetscStrlcat(flags, "L4grow,", sizeof(flags)));
-      if (st.drift_p < 0.0027) PetscCall(PetscStrlcat(flags, "T1drift,", sizeof(flags)));
-      if (st.drift_L4_p < 0.0027) PetscCall(PetscStrlcat(flags, "L4drift,", sizeof(flags)));
-      if (!st.have_D && par.ntrack > 0) PetscCall(PetscStrlcat(flags, "noD,", sizeof(flags)));
-    }
-    if (pt->hf.fourth_exists && pt->hf.xi < 0 && pt->par.tau_sample < 20 / PetscAbsReal(pt->hf.xi)) PetscCall(PetscStrlcat(flags, "slowL4,", sizeof(flags)));
-    if (pt->par.tau_equil < pt->t_equil_need) PetscCall(PetscStrlcat(flags, "shortEq,", sizeof(flags)));
-    if (par.ntrack > 0 && pt->par.tau_sample < 10 * pt->par.lag_max) PetscCall(PetscStrlcat(flags, "shortD,", sizeof(flags)));
-    if (npart > 0 || nr < R) PetscCall(PetscStrlcat(flags, "partial,", sizeof(flags)));
-    if (!flags[0]) PetscCall(PetscStrncpy(flags, "ok", sizeof(flags)));
-    else flags[strlen(flags) - 1] = 0;
-    flags[39] = 0;
-    PetscCall(ImmixTableSetString(tab, "flags", flags));
-    PetscCall(ImmixTableEndRow(tab));
   }
+  PetscCall(ImmixTableBeginRow(tab));
+  PetscCall(ImmixTableSetReal(tab, "mu", pt->mix.mu));
+  PetscCall(ImmixTableSetReal(tab, "x1", pt->mix.x1));
+  PetscCall(ImmixTableSetInt(tab, "N", pt->par.N));
+  PetscCall(ImmixTableSetInt(tab, "N1", ImmixDSMCImpurities(&pt->mix, pt->par.N)));
+  PetscCall(ImmixTableSetInt(tab, "replicas", nr));
+  PetscCall(ImmixTableSetString(tab, "phase", pt->ht.ordered ? "ordered" : "disordered"));
+  PetscCall(ImmixTableSetReal(tab, "gamma_theory", pt->hf.gamma));
+  PetscCall(ImmixTableSetReal(tab, "gamma_tracer", pt->ht.ordered ? (PetscReal)INFINITY : pt->ht.gamma));
+  PetscCall(ImmixTableSetReal(tab, "E1_E_theory", pt->hf.E1_E));
+  PetscCall(ImmixTableSetReal(tab, "E1_E_tracer", pt->ht.ordered ? pt->ht.E1_E : 0.0));
+  if (pt->hf.fourth_exists) {
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_1_theory", pt->hf.Lambda4[0]));
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_2_theory", pt->hf.Lambda4[1]));
+  }
+  if (!pt->ht.ordered && pt->ht.fourth_exists) PetscCall(ImmixTableSetReal(tab, "Lambda4_2_tracer", pt->ht.Lambda4[1]));
+  PetscCall(ImmixTableSetReal(tab, "xi", pt->hf.xi));
+  PetscCall(ImmixTableSetReal(tab, "lambda_theory", pt->hf.lambda));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_self_theory", pt->Dself));
+  {
+    PetscReal DD0;
+    PetscCall(ImmixTransportTracerDiffusion(&pt->mix, &DD0)); /* eqs. 4.4, 4.13 */
+    PetscCall(ImmixTableSetReal(tab, "D_D0_theory", DD0));
+  }
+  PetscCall(ImmixTableSetReal(tab, "tau_equil", pt->par.tau_equil));
+  PetscCall(ImmixTableSetReal(tab, "tau_sample", pt->par.tau_sample));
+  PetscCall(ImmixTableSetReal(tab, "lag_max", pt->par.lag_max));
+  if (sec > 0) PetscCall(ImmixTableSetReal(tab, "collisions_per_second", c / sec));
+  if (nr > 0) {
+    PetscCall(ImmixDSMCStatistics(&pt->mix, &pt->par, nr, pres, &st));
+  }
+  if (nr > 0 && st.nunits > 0) {
+    PetscCall(ImmixTableSetReal(tab, "gamma", st.gamma));
+    PetscCall(ImmixTableSetReal(tab, "gamma_err", st.gamma_err));
+    PetscCall(ImmixTableSetReal(tab, "E1_E", st.E1_E));
+    PetscCall(ImmixTableSetReal(tab, "E1_E_err", st.E1_E_err));
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_1", st.Lambda4[0]));
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_1_err", st.Lambda4_err[0]));
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_2", st.Lambda4[1]));
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_2_err", st.Lambda4_err[1]));
+    PetscCall(ImmixTableSetReal(tab, "lambda", st.lambda));
+    PetscCall(ImmixTableSetReal(tab, "lambda_err", st.lambda_err));
+    if (st.have_D) {
+      fitD[2 * p]     = st.D_msd;
+      fitD[2 * p + 1] = st.D_msd_err;
+      PetscCall(ImmixTableSetReal(tab, "D_D0", st.D_msd));
+      PetscCall(ImmixTableSetReal(tab, "D_D0_err", st.D_msd_err));
+      PetscCall(ImmixTableSetReal(tab, "D_D0_vacf", st.D_vacf));
+      PetscCall(ImmixTableSetReal(tab, "D_D0_vacf_err", st.D_vacf_err));
+    }
+    f52 = 2.0 * pt->mix.mred[1][0] / pt->mix.d / (nuD + lam0 / 2); /* eq. 5.2 */
+    PetscCall(ImmixTableSetReal(tab, "D_D0_eq52", f52 * st.gamma));
+    PetscCall(ImmixTableSetReal(tab, "D_D0_eq52_err", f52 * st.gamma_err));
+    if (!pt->hf.fourth_exists) PetscCall(PetscStrlcat(flags, "L4grow,", sizeof(flags)));
+    if (st.drift_p < 0.0027) PetscCall(PetscStrlcat(flags, "T1drift,", sizeof(flags)));
+    if (st.drift_L4_p < 0.0027) PetscCall(PetscStrlcat(flags, "L4drift,", sizeof(flags)));
+    if (!st.have_D && par.ntrack > 0) PetscCall(PetscStrlcat(flags, "noD,", sizeof(flags)));
+  }
+  if (pt->hf.fourth_exists && pt->hf.xi < 0 && pt->par.tau_sample < 20 / PetscAbsReal(pt->hf.xi)) PetscCall(PetscStrlcat(flags, "slowL4,", sizeof(flags)));
+  if (pt->par.tau_equil < pt->t_equil_need) PetscCall(PetscStrlcat(flags, "shortEq,", sizeof(flags)));
+  if (par.ntrack > 0 && pt->par.tau_sample < 10 * pt->par.lag_max) PetscCall(PetscStrlcat(flags, "shortD,", sizeof(flags)));
+  if (npart > 0 || nr < R) PetscCall(PetscStrlcat(flags, "partial,", sizeof(flags)));
+  if (!flags[0]) PetscCall(PetscStrncpy(flags, "ok", sizeof(flags)));
+  else flags[strlen(flags) - 1] = 0;
+  flags[39] = 0;
+  PetscCall(ImmixTableSetString(tab, "flags", flags));
+  PetscCall(ImmixTableEndRow(tab));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode TableFit(Run *r, ImmixTable tab)
+{
+  const ImmixSweep       sweep = r->o.sweep;
+  const PetscInt         npts  = r->npts;
+  const Point           *pts   = r->pts;
+  const double          *fitD  = r->fitD;
+  double                *lx = r->lx, *ly = r->ly, *w = r->w, *ty = r->ty;
+
+  PetscFunctionBegin;
   /* scaling study (issue item 7): D ~ x1^(-a) fitted over a sweep of x1 */
   if (sweep.active && !strcmp(sweep.param, "x1") && npts >= 2) {
     PetscInt n = 0;
@@ -1085,6 +1101,18 @@ static PetscErrorCode FillTable(Run *r, ImmixTable tab)
       PetscCall(ImmixTableAddComment(tab, "scaling fit (gsl_fit_wlinear, weights 1/sigma_lnD^2, %" PetscInt_FMT " points): D_D0 ~ x1^(-a), a = %.4f +- %.4f (chi2/dof = %.3g); exact finite-x1 self-diffusion theory over the same x1: a = %.4f", n, -c1, sqrt(c11), n > 2 ? chi2 / (n - 2) : 0.0, -t1));
     } else PetscCall(ImmixTableAddComment(tab, "scaling fit: fewer than 2 points with D_D0 and its error"));
   }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode FillTable(Run *r, ImmixTable tab)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc1(2 * r->npts, &r->fitD));
+  PetscCall(PetscMalloc1((size_t)r->o.R * r->rsize, &r->pres));
+  PetscCall(PetscMalloc4(r->npts, &r->lx, r->npts, &r->ly, r->npts, &r->w, r->npts, &r->ty));
+  PetscCall(TableHeader(r, tab));
+  for (PetscInt p = 0; p < r->npts; p++) PetscCall(TableRow(r, tab, p));
+  PetscCall(TableFit(r, tab));
   {
     double wall = MPI_Wtime() - r->t_start;
     PetscCall(ImmixTableAddComment(tab, "wall time of this run: %.3f s", wall));
