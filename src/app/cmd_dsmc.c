@@ -529,6 +529,20 @@ static void LockRelease(Run *r)
   r->lock_fd = -1;
 }
 
+/* the per-task fields, the same list for save and load */
+static PetscErrorCode TaskIO(ImmixDSMCStream *st, PetscBool save, int64_t *status, TaskInfo *ti)
+{
+  void        *item[3] = {status, &ti->coll, &ti->seconds};
+  const size_t size[3] = {sizeof(*status), sizeof(ti->coll), sizeof(ti->seconds)};
+
+  PetscFunctionBegin;
+  for (int k = 0; k < 3; k++) {
+    if (save) PetscCall(ImmixDSMCStreamWrite(st, item[k], size[k]));
+    else PetscCall(ImmixDSMCStreamRead(st, item[k], size[k]));
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode WriteBody(const Run *r, ImmixDSMCStream *st, PetscInt cur, ImmixDSMC sim)
 {
   int64_t hdr[5] = {r->size, r->rank, r->ntasks, r->rsize, 0};
@@ -538,10 +552,8 @@ static PetscErrorCode WriteBody(const Run *r, ImmixDSMCStream *st, PetscInt cur,
   PetscCall(ImmixDSMCStreamWrite(st, hdr, sizeof(hdr)));
   PetscCall(OptWrite(&r->o, st));
   for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
-    const int64_t status = r->info[t].status;
-    PetscCall(ImmixDSMCStreamWrite(st, &status, sizeof(status)));
-    PetscCall(ImmixDSMCStreamWrite(st, &r->info[t].coll, sizeof(double)));
-    PetscCall(ImmixDSMCStreamWrite(st, &r->info[t].seconds, sizeof(double)));
+    int64_t status = r->info[t].status;
+    PetscCall(TaskIO(st, PETSC_TRUE, &status, &r->info[t]));
     if (status == 2) PetscCall(ImmixDSMCStreamWrite(st, r->res + (size_t)t * r->rsize, sizeof(double) * (size_t)r->rsize));
     if (status == 1) {
       PetscCheck(t == cur && sim, PETSC_COMM_SELF, PETSC_ERR_PLIB, "dsmc: inconsistent task state");
@@ -696,9 +708,7 @@ static PetscErrorCode ParseFile(Run *r, FILE *fp, const char name[])
   PetscCheck(hdr[2] == r->ntasks && hdr[3] == r->rsize, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s holds %d tasks of %d doubles, this run has %d of %d", name, (int)hdr[2], (int)hdr[3], (int)r->ntasks, (int)r->rsize);
   for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
     int64_t status;
-    PetscCall(ImmixDSMCStreamRead(&st, &status, sizeof(status)));
-    PetscCall(ImmixDSMCStreamRead(&st, &r->info[t].coll, sizeof(double)));
-    PetscCall(ImmixDSMCStreamRead(&st, &r->info[t].seconds, sizeof(double)));
+    PetscCall(TaskIO(&st, PETSC_FALSE, &status, &r->info[t]));
     PetscCheck(status >= 0 && status <= 2 && (status != 1 || nrun == 0), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is inconsistent (task %d has status %d)", name, (int)t, (int)status);
     r->info[t].status = (PetscInt)status;
     if (status == 2) PetscCall(ImmixDSMCStreamRead(&st, r->res + (size_t)t * r->rsize, sizeof(double) * (size_t)r->rsize));

@@ -788,60 +788,61 @@ static void FieldFormat(const StateField *f, const unsigned char v[8], char buf[
   else memcpy(&x, v, 8), snprintf(buf, len, "%.17g", x);
 }
 
-PetscErrorCode ImmixDSMCSave(ImmixDSMC s, ImmixDSMCStream *st)
+/* one walk over the tables for both directions: save writes every item; load reads them,
+   compares the check fields (and the generator) with this object's and sets the others */
+static PetscErrorCode StateIO(ImmixDSMC s, ImmixDSMCStream *st, PetscBool save)
 {
-  char          magic[32] = DSMC_MAGIC, rname[32] = {0};
-  int64_t       rsize     = (int64_t)gsl_rng_size(s->rng);
-  unsigned char v[8];
+  char          magic[32] = DSMC_MAGIC, rname[32] = {0}, mine[32] = {0};
+  int64_t       rsize = (int64_t)gsl_rng_size(s->rng), rs;
+  unsigned char v[8], w[8];
 
   PetscFunctionBegin;
-  PetscCall(PetscStrncpy(rname, gsl_rng_name(s->rng), sizeof(rname)));
-  PetscCall(ImmixDSMCStreamWrite(st, magic, sizeof(magic)));
-  for (size_t k = 0; k < sizeof(state_fields) / sizeof(state_fields[0]); k++) {
-    FieldGet(s, &state_fields[k], v);
-    PetscCall(ImmixDSMCStreamWrite(st, v, 8));
+  PetscCall(PetscStrncpy(mine, gsl_rng_name(s->rng), sizeof(mine)));
+  if (save) PetscCall(ImmixDSMCStreamWrite(st, magic, sizeof(magic)));
+  else {
+    PetscCall(ImmixDSMCStreamRead(st, magic, sizeof(magic)));
+    PetscCheck(!strncmp(magic, DSMC_MAGIC, sizeof(magic)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s: no DSMC state where one is expected (another version?)", st->name);
   }
-  PetscCall(ImmixDSMCStreamWrite(st, rname, sizeof(rname)));
-  PetscCall(ImmixDSMCStreamWrite(st, &rsize, sizeof(rsize)));
-  PetscCall(ImmixDSMCStreamWrite(st, gsl_rng_state(s->rng), gsl_rng_size(s->rng)));
+  for (size_t k = 0; k < sizeof(state_fields) / sizeof(state_fields[0]); k++) {
+    const StateField *f = &state_fields[k];
+    FieldGet(s, f, w);
+    if (save) {
+      PetscCall(ImmixDSMCStreamWrite(st, w, 8));
+      continue;
+    }
+    PetscCall(ImmixDSMCStreamRead(st, v, 8));
+    if (!f->check) FieldSet(s, f, v);
+    else if (memcmp(v, w, 8)) {
+      char a[64], b[64];
+      FieldFormat(f, v, a, sizeof(a));
+      FieldFormat(f, w, b, sizeof(b));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s: the replica was written with %s = %s, this run has %s = %s; restart with the options of the original run", st->name, f->name, a, f->name, b);
+    }
+  }
+  if (save) {
+    PetscCall(ImmixDSMCStreamWrite(st, mine, sizeof(mine)));
+    PetscCall(ImmixDSMCStreamWrite(st, &rsize, sizeof(rsize)));
+    PetscCall(ImmixDSMCStreamWrite(st, gsl_rng_state(s->rng), gsl_rng_size(s->rng)));
+  } else {
+    PetscCall(ImmixDSMCStreamRead(st, rname, sizeof(rname)));
+    PetscCall(ImmixDSMCStreamRead(st, &rs, sizeof(rs)));
+    rname[sizeof(rname) - 1] = 0;
+    PetscCheck(!strcmp(rname, mine) && rs == rsize, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s: the replica was written with generator %s, this run uses %s (option -dsmc_rng)", st->name, rname, mine);
+    PetscCall(ImmixDSMCStreamRead(st, gsl_rng_state(s->rng), gsl_rng_size(s->rng)));
+  }
   for (size_t k = 0; k < sizeof(state_arrays) / sizeof(state_arrays[0]); k++) {
-    const double *a = *(double *const *)((const char *)s + state_arrays[k].off);
-    PetscCall(ImmixDSMCStreamWrite(st, a, sizeof(double) * ArrayLength(s, state_arrays[k].name)));
+    double      *arr = *(double **)((char *)s + state_arrays[k].off);
+    const size_t n   = sizeof(double) * ArrayLength(s, state_arrays[k].name);
+    if (save) PetscCall(ImmixDSMCStreamWrite(st, arr, n));
+    else PetscCall(ImmixDSMCStreamRead(st, arr, n));
   }
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode LoadState(ImmixDSMC s, ImmixDSMCStream *st)
+PetscErrorCode ImmixDSMCSave(ImmixDSMC s, ImmixDSMCStream *st)
 {
-  char          magic[32], rname[32];
-  int64_t       rsize;
-  unsigned char v[8], w[8];
-
   PetscFunctionBegin;
-  PetscCall(ImmixDSMCStreamRead(st, magic, sizeof(magic)));
-  PetscCheck(!strncmp(magic, DSMC_MAGIC, sizeof(magic)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s: no DSMC state where one is expected (another version?)", st->name);
-  for (size_t k = 0; k < sizeof(state_fields) / sizeof(state_fields[0]); k++) {
-    const StateField *f = &state_fields[k];
-    PetscCall(ImmixDSMCStreamRead(st, v, 8));
-    if (f->check) {
-      FieldGet(s, f, w);
-      if (memcmp(v, w, 8)) {
-        char a[64], b[64];
-        FieldFormat(f, v, a, sizeof(a));
-        FieldFormat(f, w, b, sizeof(b));
-        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s: the replica was written with %s = %s, this run has %s = %s; restart with the options of the original run", st->name, f->name, a, f->name, b);
-      }
-    } else FieldSet(s, f, v);
-  }
-  PetscCall(ImmixDSMCStreamRead(st, rname, sizeof(rname)));
-  PetscCall(ImmixDSMCStreamRead(st, &rsize, sizeof(rsize)));
-  rname[sizeof(rname) - 1] = 0;
-  PetscCheck(!strcmp(rname, gsl_rng_name(s->rng)) && rsize == (int64_t)gsl_rng_size(s->rng), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s: the replica was written with generator %s, this run uses %s (option -dsmc_rng)", st->name, rname, gsl_rng_name(s->rng));
-  PetscCall(ImmixDSMCStreamRead(st, gsl_rng_state(s->rng), gsl_rng_size(s->rng)));
-  for (size_t k = 0; k < sizeof(state_arrays) / sizeof(state_arrays[0]); k++) {
-    double *a = *(double **)((char *)s + state_arrays[k].off);
-    PetscCall(ImmixDSMCStreamRead(st, a, sizeof(double) * ArrayLength(s, state_arrays[k].name)));
-  }
+  PetscCall(StateIO(s, st, PETSC_TRUE));
   PetscFunctionReturn(0);
 }
 
@@ -854,7 +855,7 @@ PetscErrorCode ImmixDSMCLoad(const ImmixMixture *mix, const ImmixDSMCParams *par
   *out = NULL;
   PetscCall(ImmixMixtureCheckBinary(mix, "the DSMC"));
   PetscCall(Allocate(&s, mix, par, replica));
-  ierr = LoadState(s, st);
+  ierr = StateIO(s, st, PETSC_FALSE);
   if (ierr) {
     PetscCall(ImmixDSMCDestroy(&s));
     PetscCall(ierr);
