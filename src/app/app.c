@@ -2,6 +2,7 @@
 #include "app.h"
 #include <immix/options.h>
 #include <string.h>
+#include <sys/stat.h>
 
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len)
 {
@@ -10,6 +11,16 @@ PetscErrorCode ImmixAppGetOutput(char file[], size_t len)
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Output", NULL);
   PetscCall(PetscOptionsString("-o", "Write the table to this file instead of stdout", NULL, file, file, len, NULL));
   PetscOptionsEnd();
+  if (file[0] && strcmp(file, "-")) { /* fail before computing: the folder must exist, the name must not be a folder */
+    struct stat st;
+    char        dir[PETSC_MAX_PATH_LEN];
+    const char *slash = strrchr(file, '/');
+    PetscCheck(stat(file, &st) || !S_ISDIR(st.st_mode), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -o: %s is a directory; give a file name", file);
+    if (slash) {
+      PetscCall(PetscSNPrintf(dir, sizeof(dir), "%.*s", (int)(slash == file ? 1 : slash - file), file));
+      PetscCheck(!stat(dir, &st) && S_ISDIR(st.st_mode), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -o: cannot write %s: there is no folder %s", file, dir);
+    }
+  }
   PetscFunctionReturn(0);
 }
 
@@ -84,7 +95,7 @@ PetscErrorCode ImmixOptionsCheckUnused(void)
 
 PetscErrorCode ImmixErrorHandler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
 {
-  if (n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_USER || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_SUP) {
+  if (n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_USER || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_FILE_READ || n == PETSC_ERR_FILE_WRITE || n == PETSC_ERR_FILE_UNEXPECTED || n == PETSC_ERR_SUP) {
     PetscMPIInt rank = 0;
     if (p == PETSC_ERROR_INITIAL) {
       MPI_Comm_rank(comm, &rank);

@@ -22,6 +22,15 @@ PetscErrorCode ImmixAppSetStateValues(ImmixTable, const ImmixMixture *);
 /* comment lines every table carries: command line, mixture, units */
 PetscErrorCode ImmixAppTableHeader(ImmixTable, const char command[], const ImmixMixture *);
 
+/* -help (immix's options of the command, nothing computed) or -help petsc (PETSc's list) */
+typedef enum { IMMIX_HELP_NONE, IMMIX_HELP_IMMIX, IMMIX_HELP_PETSC } ImmixHelpMode;
+/* Before PetscInitialize (src/app/args.c): every argument is an option -name or its value,
+   every -options_file a readable text file of "-name value" lines; options given twice
+   are warned about.  Prints one "immix: error:" line and returns 1 on bad input.  Removes
+   -help from argv (the driver sets it after PetscInitialize, so that PETSc's generic list
+   is printed only with -help petsc). */
+int ImmixArgsCheck(int *argc, char **argv, ImmixHelpMode *help);
+
 /* Fails with a one-line message listing options that were given but never read (the
    program's policy; the library never rejects a host program's options). */
 PetscErrorCode ImmixOptionsCheckUnused(void);

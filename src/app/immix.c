@@ -6,6 +6,8 @@
 */
 #include "app.h"
 #include <immix/options.h>
+#include <errno.h>
+#include <stdio.h>
 #include <string.h>
 
 static const char help[] = "immix: exact transport of binary inelastic Maxwell mixtures\n"
@@ -34,6 +36,8 @@ int main(int argc, char **argv)
 {
   const Command *cmd = NULL;
   PetscErrorCode ierr;
+  ImmixHelpMode  helpmode;
+  int            rc;
 
   if (argc >= 2)
     for (size_t i = 0; i < sizeof(commands) / sizeof(commands[0]); i++)
@@ -41,14 +45,25 @@ int main(int argc, char **argv)
   if (!cmd) {
     int asked = argc >= 2 && (!strcmp(argv[1], "-help") || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"));
     fprintf(asked ? stdout : stderr, "%s%s", asked ? "" : (argc >= 2 ? "immix: error: unknown command\n" : "immix: error: no command given\n"), help);
+    if (asked && (fflush(stdout) || ferror(stdout))) {
+      fprintf(stderr, "immix: error: writing to standard output failed: %s\n", strerror(errno ? errno : EIO));
+      return 1;
+    }
     return asked ? 0 : 2;
   }
   /* drop the command word so that PETSc sees only options */
   argv[1] = argv[0];
   argc--;
   argv++;
+  /* bad words, bad option names, bad option files: one line here, not PETSc's traceback */
+  if (ImmixArgsCheck(&argc, argv, &helpmode)) return 1;
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
   PetscCall(PetscPushErrorHandler(ImmixErrorHandler, NULL));
+  if (helpmode == IMMIX_HELP_IMMIX) {
+    /* the command's options only (each block with default, allowed range, meaning), nothing computed */
+    PetscCall(PetscOptionsSetValue(NULL, "-help", NULL));
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "immix %s: options (-name <default>: meaning; allowed range); nothing is computed with -help.\nPETSc's generic options (debugger, malloc, logging, ...): immix %s -help petsc\n", cmd->name, cmd->name));
+  } else if (helpmode == IMMIX_HELP_NONE) PETSC_STDOUT = stderr; /* stdout carries the table only: PETSc's and the library's messages (e.g. -transport_monitor) go to stderr */
   ierr = cmd->run();
   PetscCall(PetscPopErrorHandler());
   if (ierr) {
@@ -56,5 +71,12 @@ int main(int argc, char **argv)
     return 1;
   }
   PetscCall(PetscFinalize());
+  /* no silent loss of output: a failed write to stdout (a full disk, a closed pipe) is an error */
+  errno = 0;
+  rc    = fflush(stdout);
+  if (rc || ferror(stdout)) {
+    fprintf(stderr, "immix: error: writing to standard output failed: %s\n", strerror(errno ? errno : EIO));
+    return 1;
+  }
   return 0;
 }

@@ -1,7 +1,12 @@
 /* TSV tables with unit comments, buffered so that no partial table is ever written. */
 #include "table.h"
+#include <errno.h>
 #include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #define NUM_LEN 32 /* enough for "%.12g" */
 
@@ -155,32 +160,110 @@ PetscErrorCode ImmixTableGetNumRows(ImmixTable t, PetscInt *n)
   PetscFunctionReturn(0);
 }
 
+/* Writes the whole table to fp; returns 0 or the errno of the first failure. */
+static int WriteStream(ImmixTable t, FILE *fp)
+{
+  errno = 0;
+#define PUT(...) \
+  do { \
+    if (fprintf(fp, __VA_ARGS__) < 0) return errno ? errno : EIO; \
+  } while (0)
+  for (PetscInt i = 0; i < t->ncomments; i++) PUT("# %s\n", t->comments[i]);
+  PUT("# columns (units n = T = m2 = nu = 1, so p = 1, unless stated):\n");
+  for (PetscInt c = 0; c < t->ncols; c++) PUT("#   %-14s %s\n", t->names[c], t->units[c]);
+  for (PetscInt c = 0; c < t->ncols; c++) PUT("%s%s", c ? "\t" : "", t->names[c]);
+  PUT("\n");
+  for (PetscInt r = 0; r < t->nrows; r++) {
+    for (PetscInt c = 0; c < t->ncols; c++) {
+      const char *cell = t->cells[(size_t)r * t->ncols + c];
+      PUT("%s%s", c ? "\t" : "", cell ? cell : "-");
+    }
+    PUT("\n");
+  }
+#undef PUT
+  if (fflush(fp) || ferror(fp)) return errno ? errno : EIO;
+  return 0;
+}
+
+/* Rank 0's part of ImmixTableWrite: on failure a one-line reason in msg (else msg[0] = 0). */
+static void WriteFile(ImmixTable t, const char name[], char msg[], size_t len)
+{
+  struct stat st;
+  char        real[PETSC_MAX_PATH_LEN], dir[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 16];
+  const char *target = name, *slash;
+  int         fd, err, exists;
+  FILE       *fp;
+  mode_t      mode, mask;
+
+  msg[0] = 0;
+  exists = stat(name, &st) == 0;
+  if (exists && S_ISDIR(st.st_mode)) {
+    snprintf(msg, len, "option -o: %s is a directory", name);
+    return;
+  }
+  if (exists && !S_ISREG(st.st_mode)) { /* a device or pipe (/dev/null, /dev/stdout, a fifo): written in place, never replaced */
+    fp = fopen(name, "w");
+    if (!fp) {
+      snprintf(msg, len, "option -o: cannot open %s for writing: %s", name, strerror(errno));
+      return;
+    }
+    err = WriteStream(t, fp);
+    if (fclose(fp) && !err) err = errno ? errno : EIO;
+    if (err) snprintf(msg, len, "option -o: writing the table to %s failed: %s", name, strerror(err));
+    return;
+  }
+  /* a regular file (or none yet): write FILE.tmpXXXXXX beside it, then rename, so that a
+     failure leaves the old file (or none), never part of a table; a symbolic link is followed */
+  if (exists && realpath(name, real)) target = real;
+  slash = strrchr(target, '/');
+  if (slash) snprintf(dir, sizeof(dir), "%.*s", (int)(slash - target == 0 ? 1 : slash - target), target);
+  else snprintf(dir, sizeof(dir), ".");
+  if (snprintf(tmp, sizeof(tmp), "%s.tmpXXXXXX", target) >= (int)sizeof(tmp)) {
+    snprintf(msg, len, "option -o: file name too long (%zu characters)", strlen(target));
+    return;
+  }
+  fd = mkstemp(tmp);
+  if (fd < 0) {
+    snprintf(msg, len, "option -o: cannot write %s: cannot create a file in %s (%s)", name, dir, strerror(errno));
+    return;
+  }
+  mask = umask(0);
+  umask(mask);
+  mode = exists ? (st.st_mode & 07777) : (0666 & ~mask);
+  fp   = fdopen(fd, "w");
+  if (!fp) {
+    err = errno;
+    close(fd);
+    unlink(tmp);
+    snprintf(msg, len, "option -o: cannot write %s: %s", name, strerror(err));
+    return;
+  }
+  err = WriteStream(t, fp);
+  if (!err && fsync(fd)) err = errno;
+  if (!err && fchmod(fd, mode)) err = errno;
+  if (fclose(fp) && !err) err = errno ? errno : EIO;
+  if (!err && rename(tmp, target)) err = errno;
+  if (err) {
+    unlink(tmp);
+    snprintf(msg, len, "option -o: writing the table to %s failed: %s%s", name, strerror(err), exists ? " (the old file is unchanged)" : " (no file written)");
+  }
+}
+
 PetscErrorCode ImmixTableWrite(ImmixTable t, const char name[])
 {
-  FILE       *fp = stdout;
   PetscMPIInt rank;
   PetscBool   tostdout = (!name || !name[0] || !strcmp(name, "-")) ? PETSC_TRUE : PETSC_FALSE;
+  char        msg[2 * PETSC_MAX_PATH_LEN + 128];
 
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   if (rank) PetscFunctionReturn(0);
-  if (!tostdout) {
-    fp = fopen(name, "w");
-    PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -o: cannot open %s for writing", name);
+  if (tostdout) {
+    int err = WriteStream(t, stdout);
+    PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "writing the table to standard output failed: %s (use -o FILE to write a file)", strerror(err));
+    PetscFunctionReturn(0);
   }
-  for (PetscInt i = 0; i < t->ncomments; i++) fprintf(fp, "# %s\n", t->comments[i]);
-  fprintf(fp, "# columns (units n = T = m2 = nu = 1, so p = 1, unless stated):\n");
-  for (PetscInt c = 0; c < t->ncols; c++) fprintf(fp, "#   %-14s %s\n", t->names[c], t->units[c]);
-  for (PetscInt c = 0; c < t->ncols; c++) fprintf(fp, "%s%s", c ? "\t" : "", t->names[c]);
-  fprintf(fp, "\n");
-  for (PetscInt r = 0; r < t->nrows; r++) {
-    for (PetscInt c = 0; c < t->ncols; c++) {
-      const char *cell = t->cells[(size_t)r * t->ncols + c];
-      fprintf(fp, "%s%s", c ? "\t" : "", cell ? cell : "-");
-    }
-    fprintf(fp, "\n");
-  }
-  if (!tostdout) fclose(fp);
-  else fflush(fp);
+  WriteFile(t, name, msg, sizeof(msg));
+  PetscCheck(!msg[0], PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "%s", msg);
   PetscFunctionReturn(0);
 }

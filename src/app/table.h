@@ -23,7 +23,13 @@ PetscErrorCode ImmixTableSetInt(ImmixTable, const char name[], PetscInt);
 PetscErrorCode ImmixTableSetString(ImmixTable, const char name[], const char value[]);
 PetscErrorCode ImmixTableEndRow(ImmixTable);
 PetscErrorCode ImmixTableGetNumRows(ImmixTable, PetscInt *);
-/* write to file name, or to stdout when name is NULL or empty or "-" (rank 0 only) */
+/* The one table writer of every command: to file name, or to stdout when name is NULL or
+   empty or "-" (rank 0 writes; other ranks return at once).  Every write, the flush and
+   the close are checked: a failure is an error (PETSC_ERR_FILE_WRITE, one line naming the
+   file and the reason).  A regular file is written to NAME.tmpXXXXXX in the same folder
+   and renamed over NAME (symbolic links followed, the old file's mode kept), so a full
+   disk leaves the old file or none, never part of a table; a device or pipe (/dev/null,
+   /dev/stdout) is written in place. */
 PetscErrorCode ImmixTableWrite(ImmixTable, const char name[]);
 
 #endif

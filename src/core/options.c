@@ -5,50 +5,73 @@
 #include <string.h>
 #include <math.h>
 
-static PetscErrorCode OptionsGetRawString(PetscOptionItems *obj, const char name[], char buf[], size_t len, PetscBool *set)
+/* The value as given (no copy, so no silent truncation): NULL with *set when the option has
+   no value.  Values longer than IMMIX_OPTIONS_MAX_VALUE characters are refused. */
+static PetscErrorCode OptionsGetRaw(PetscOptionItems *obj, const char name[], const char **value, PetscBool *set)
 {
   PetscFunctionBegin;
-  PetscCall(PetscOptionsGetString(NULL, obj->prefix, name, buf, len, set));
+  *value = NULL;
+  PetscCall(PetscOptionsFindPair(NULL, obj->prefix, name, value, set));
+  if (*set && *value) {
+    size_t len;
+    PetscCall(PetscStrlen(*value, &len));
+    PetscCheck(len <= IMMIX_OPTIONS_MAX_VALUE, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: the value '%.20s...' has %zu characters; at most %d are allowed", name, *value, len, IMMIX_OPTIONS_MAX_VALUE);
+  }
   PetscFunctionReturn(0);
+}
+
+/* text of the -help line: the meaning, then the allowed range */
+static void HelpText(char buf[], size_t len, const char text[], const char range[])
+{
+  snprintf(buf, len, "%s; allowed %s", text, range);
 }
 
 PetscErrorCode ImmixOptionsReal(PetscOptionItems *PetscOptionsObject, const char name[], const char text[], PetscReal lo, PetscBool lo_open, PetscReal hi, PetscReal *value, PetscBool *set)
 {
-  char      buf[256];
-  PetscBool given;
-  char      range[128];
+  const char *raw;
+  PetscBool   given;
+  char        range[128], help[512];
 
   PetscFunctionBegin;
-  if (hi >= PETSC_MAX_REAL) PetscCall(PetscSNPrintf(range, sizeof(range), "%s%g, inf)", lo_open ? "(" : "[", (double)lo));
+  if (hi >= PETSC_MAX_REAL && lo <= -PETSC_MAX_REAL) PetscCall(PetscSNPrintf(range, sizeof(range), "(-inf, inf), finite"));
+  else if (hi >= PETSC_MAX_REAL) PetscCall(PetscSNPrintf(range, sizeof(range), "%s%g, inf)", lo_open ? "(" : "[", (double)lo));
   else PetscCall(PetscSNPrintf(range, sizeof(range), "%s%g, %g]", lo_open ? "(" : "[", (double)lo, (double)hi));
-  PetscCall(OptionsGetRawString(PetscOptionsObject, name, buf, sizeof(buf), &given));
+  PetscCall(OptionsGetRaw(PetscOptionsObject, name, &raw, &given));
   if (given) {
-    char  *end;
-    double v;
-    errno = 0;
-    v     = strtod(buf, &end);
-    PetscCheck(buf[0] && *end == '\0' && errno == 0 && isfinite(v), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: '%s' is not a number (allowed range %s)", name, buf, range);
-    PetscCheck((lo_open ? v > lo : v >= lo) && v <= hi, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s = %s is outside the allowed range %s", name, buf, range);
+    char  *end = NULL;
+    double v   = 0;
+    if (raw) {
+      errno = 0;
+      v     = strtod(raw, &end);
+    }
+    PetscCheck(raw && raw[0] && *end == '\0' && errno == 0 && isfinite(v), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: '%s' is not a number (allowed range %s)", name, raw ? raw : "", range);
+    PetscCheck((lo_open ? v > lo : v >= lo) && v <= hi, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s = %s is outside the allowed range %s", name, raw, range);
   }
-  PetscCall(PetscOptionsReal(name, text, NULL, *value, value, set));
+  HelpText(help, sizeof(help), text, range);
+  PetscCall(PetscOptionsReal(name, help, NULL, *value, value, set));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixOptionsInt(PetscOptionItems *PetscOptionsObject, const char name[], const char text[], PetscInt lo, PetscInt hi, PetscInt *value, PetscBool *set)
 {
-  char      buf[256];
-  PetscBool given;
+  const char *raw;
+  PetscBool   given;
+  char        range[128], help[512];
 
   PetscFunctionBegin;
-  PetscCall(OptionsGetRawString(PetscOptionsObject, name, buf, sizeof(buf), &given));
+  PetscCall(PetscSNPrintf(range, sizeof(range), "[%" PetscInt_FMT ", %" PetscInt_FMT "]", lo, hi));
+  PetscCall(OptionsGetRaw(PetscOptionsObject, name, &raw, &given));
   if (given) {
-    char *end;
-    long  v;
-    errno = 0;
-    v     = strtol(buf, &end, 10);
-    PetscCheck(buf[0] && *end == '\0' && errno == 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: '%s' is not an integer (allowed range [%" PetscInt_FMT ", %" PetscInt_FMT "])", name, buf, lo, hi);
-    PetscCheck(v >= lo && v <= hi, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s = %s is outside the allowed range [%" PetscInt_FMT ", %" PetscInt_FMT "]", name, buf, lo, hi);
+    char *end = NULL;
+    long  v   = 0;
+    if (raw) {
+      errno = 0;
+      v     = strtol(raw, &end, 10);
+    }
+    PetscCheck(raw && raw[0] && *end == '\0' && errno == 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: '%s' is not an integer (allowed range %s)", name, raw ? raw : "", range);
+    PetscCheck(v >= lo && v <= hi, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s = %s is outside the allowed range %s", name, raw, range);
   }
-  PetscCall(PetscOptionsInt(name, text, NULL, *value, value, set));
+  HelpText(help, sizeof(help), text, range);
+  PetscCall(PetscOptionsInt(name, help, NULL, *value, value, set));
   PetscFunctionReturn(0);
 }
