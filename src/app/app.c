@@ -1,6 +1,8 @@
 /* Pieces shared by the commands of bin/immix. */
 #include "app.h"
 #include <immix/options.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
 
@@ -59,6 +61,29 @@ PetscErrorCode ImmixAppSetStateValues(ImmixTable t, const ImmixMixture *mix)
   PetscCall(ImmixTableSetReal(t, "alpha22", mix->alpha[1][1]));
   PetscCall(ImmixTableSetReal(t, "alpha12", mix->alpha[0][1]));
   PetscCall(ImmixTableSetInt(t, "d", mix->d));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixAppHelpOnly(PetscBool *help)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsHasHelp(NULL, help));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixAppHelpPrintf(MPI_Comm comm, const char fmt[], ...)
+{
+  char    buf[8192];
+  size_t  n;
+  va_list ap;
+
+  PetscFunctionBegin;
+  va_start(ap, fmt);
+  vsnprintf(buf, sizeof(buf), fmt, ap);
+  va_end(ap);
+  n = strlen(buf);
+  if (n >= 8 && !strcmp(buf + n - 8, " (None)\n")) PetscCall(PetscStrcpy(buf + n - 8, "\n"));
+  PetscCall(PetscPrintf(comm, "%s", buf));
   PetscFunctionReturn(0);
 }
 

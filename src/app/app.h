@@ -31,6 +31,11 @@ typedef enum { IMMIX_HELP_NONE, IMMIX_HELP_IMMIX, IMMIX_HELP_PETSC } ImmixHelpMo
    is printed only with -help petsc). */
 int ImmixArgsCheck(int *argc, char **argv, ImmixHelpMode *help);
 
+/* true with -help (or -help petsc): the command lists its options and computes nothing */
+PetscErrorCode ImmixAppHelpOnly(PetscBool *);
+/* PetscHelpPrintf without PETSc's " (None)" manual-page suffix */
+PetscErrorCode ImmixAppHelpPrintf(MPI_Comm, const char[], ...);
+
 /* Fails with a one-line message listing options that were given but never read (the
    program's policy; the library never rejects a host program's options). */
 PetscErrorCode ImmixOptionsCheckUnused(void);

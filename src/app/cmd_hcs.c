@@ -124,6 +124,7 @@ PetscErrorCode ImmixCommandHCS(void)
   ImmixTable   t;
   char         out[PETSC_MAX_PATH_LEN], sw[256];
   PetscInt     n;
+  PetscBool    help;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
@@ -132,6 +133,8 @@ PetscErrorCode ImmixCommandHCS(void)
   PetscCall(HCSOptionsSetFromOptions(&o));
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixAppHelpOnly(&help));
+  if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
 
   PetscCall(ImmixTableCreate(&t));
   PetscCall(ImmixAppTableHeader(t, "hcs", &base));

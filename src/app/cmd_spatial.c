@@ -29,7 +29,7 @@ static PetscErrorCode Run(ImmixSpatial sp, ImmixTable t)
   PetscInt           nk = 51, N;
   char               out[PETSC_MAX_PATH_LEN];
   const ImmixTransport *tr;
-  PetscBool          ns_ok;
+  PetscBool          ns_ok, help;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&mix));
@@ -48,12 +48,14 @@ static PetscErrorCode Run(ImmixSpatial sp, ImmixTable t)
     PetscCheck(kind == TABLE_ALL || s != IMMIX_SPATIAL_FULL, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-spatial_table hydro needs -spatial_sector longitudinal or transverse (in the full sector momentum and shear start degenerate); use -spatial_table all for the full sector");
   }
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
-  if (mix.tracer) {
-    mix.x1 = 0;
-    PetscCall(ImmixMixtureSetUp(&mix));
-  }
+  /* the Navier-Stokes comparison (ImmixSpatialSetState) solves the finite-x1 transport
+     systems, which exist for 0 < x1 < 1 only: say so here, naming the option given */
+  PetscCheck(!mix.tracer, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -tracer: immix spatial needs a finite mole fraction 0 < x1 < 1 (its Navier-Stokes comparison solves the finite-x1 transport systems); give a small -x1, e.g. -x1 1e-6, instead of -tracer");
+  PetscCheck(mix.x1 > 0 && mix.x1 < 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -x1 = %g: immix spatial needs 0 < x1 < 1 (its Navier-Stokes comparison solves the finite-x1 transport systems)", (double)mix.x1);
   PetscCall(ImmixSpatialSetState(sp, &mix)); /* creates the EPS: -eps_* are read here */
   PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixAppHelpOnly(&help));
+  if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
   PetscCall(ImmixSpatialGetDegree(sp, &N));
   PetscCall(ImmixSpatialGetSector(sp, &sec));
   PetscCall(ImmixSpatialGetTransport(sp, &tr, &ns_ok));

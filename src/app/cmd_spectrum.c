@@ -181,6 +181,7 @@ static PetscErrorCode Run(ImmixSpectrum sp, ImmixTable t)
   ImmixSpectrumAssembly asmb;
   char                  out[PETSC_MAX_PATH_LEN], sw[256];
   PetscInt              n, N;
+  PetscBool             help;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
@@ -193,6 +194,8 @@ static PetscErrorCode Run(ImmixSpectrum sp, ImmixTable t)
   PetscCall(ImmixSpectrumSetUp(sp, base.d)); /* EPSSetFromOptions: -eps_* are read here */
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixAppHelpOnly(&help));
+  if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
 
   PetscCall(ImmixSpectrumGetDegree(sp, &N));
   PetscCall(ImmixSpectrumGetAssembly(sp, &asmb));

@@ -183,6 +183,7 @@ PetscErrorCode ImmixCommandTransport(void)
   ImmixTable           tab = NULL;
   char                 out[PETSC_MAX_PATH_LEN];
   PetscErrorCode       ierr;
+  PetscBool            help = PETSC_FALSE;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
@@ -193,8 +194,9 @@ PetscErrorCode ImmixCommandTransport(void)
   ierr = ImmixTransportSolverSetFromOptions(solver);
   if (!ierr) ierr = ImmixAppGetOutput(out, sizeof(out));
   if (!ierr) ierr = ImmixOptionsCheckUnused();
-  if (!ierr) ierr = ImmixTableCreate(&tab);
-  if (!ierr) ierr = Run(solver, tab, &base, &sweep, &o, out);
+  if (!ierr) ierr = ImmixAppHelpOnly(&help); /* -help: the options are listed, nothing is computed */
+  if (!ierr && !help) ierr = ImmixTableCreate(&tab);
+  if (!ierr && !help) ierr = Run(solver, tab, &base, &sweep, &o, out);
   /* objects are destroyed on every path, then the first error is returned */
   if (tab) PetscCall(ImmixTableDestroy(&tab));
   PetscCall(ImmixTransportSolverDestroy(&solver));

@@ -62,6 +62,7 @@ int main(int argc, char **argv)
   if (helpmode == IMMIX_HELP_IMMIX) {
     /* the command's options only (each block with default, allowed range, meaning), nothing computed */
     PetscCall(PetscOptionsSetValue(NULL, "-help", NULL));
+    PetscHelpPrintf = ImmixAppHelpPrintf;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "immix %s: options (-name <default>: meaning; allowed range); nothing is computed with -help.\nPETSc's generic options (debugger, malloc, logging, ...): immix %s -help petsc\n", cmd->name, cmd->name));
   } else if (helpmode == IMMIX_HELP_NONE) PETSC_STDOUT = stderr; /* stdout carries the table only: PETSc's and the library's messages (e.g. -transport_monitor) go to stderr */
   ierr = cmd->run();
