@@ -53,7 +53,7 @@ static PetscErrorCode AddColumns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "fourth", "steady: Lambda4 tend to steady values; diverges: xi >= 0; impurity_diverges (tracer only): gas moment steady, impurity <V^4> grows"));
   PetscCall(ImmixTableAddColumn(t, "phase", "tracer-limit phase at this mass ratio: ordered iff lambda1^(0) > lambda2^(0)"));
   PetscCall(ImmixTableAddColumn(t, "mu_minus", "critical mass ratio mu_HCS^(-) (eq. 3.21; <= 0: no light-impurity ordered phase)"));
-  PetscCall(ImmixTableAddColumn(t, "mu_plus", "critical mass ratio mu_HCS^(+) (eq. 3.21)"));
+  PetscCall(ImmixTableAddColumn(t, "mu_plus", "critical mass ratio mu_HCS^(+) (eq. 3.21; inf: none, elastic gas alpha22 = 1)"));
   PetscCall(ImmixTableAddColumn(t, "critical", "near: |ln(mu/mu_pm)| < -near_critical (tracer quantities diverge there)"));
   PetscCall(ImmixTableAddColumn(t, "relax_rate", "|lambda1^(0) - lambda2^(0)|: impurity-temperature relaxation rate, units nu"));
   PetscFunctionReturn(0);

@@ -28,7 +28,7 @@ static PetscErrorCode CommonColumns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "lambda", "T ∝ exp(lambda tau) (eq. 3.7), units nu"));
   PetscCall(ImmixTableAddColumn(t, "phase", "tracer-limit phase of this mass ratio (eq. 3.21): ordered iff lambda1^(0) > lambda2^(0)"));
   PetscCall(ImmixTableAddColumn(t, "mu_minus", "critical mass ratio mu_HCS^(-) (eq. 3.21; <= 0: none)"));
-  PetscCall(ImmixTableAddColumn(t, "mu_plus", "critical mass ratio mu_HCS^(+) (eq. 3.21)"));
+  PetscCall(ImmixTableAddColumn(t, "mu_plus", "critical mass ratio mu_HCS^(+) (eq. 3.21; inf: none, elastic gas alpha22 = 1)"));
   PetscFunctionReturn(0);
 }
 

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
+#include <stdio.h>
 
 /* The value as given (no copy, so no silent truncation): NULL with *set when the option has
    no value.  Values longer than IMMIX_OPTIONS_MAX_VALUE characters are refused. */
@@ -34,8 +35,8 @@ PetscErrorCode ImmixOptionsReal(PetscOptionItems *PetscOptionsObject, const char
 
   PetscFunctionBegin;
   if (hi >= PETSC_MAX_REAL && lo <= -PETSC_MAX_REAL) PetscCall(PetscSNPrintf(range, sizeof(range), "(-inf, inf), finite"));
-  else if (hi >= PETSC_MAX_REAL) PetscCall(PetscSNPrintf(range, sizeof(range), "%s%g, inf)", lo_open ? "(" : "[", (double)lo));
-  else PetscCall(PetscSNPrintf(range, sizeof(range), "%s%g, %g]", lo_open ? "(" : "[", (double)lo, (double)hi));
+  else if (hi >= PETSC_MAX_REAL) snprintf(range, sizeof(range), "%s%g, inf)", lo_open ? "(" : "[", (double)lo);
+  else snprintf(range, sizeof(range), "%s%g, %g]", lo_open ? "(" : "[", (double)lo, (double)hi);
   PetscCall(OptionsGetRaw(PetscOptionsObject, name, &raw, &given));
   if (given) {
     char  *end = NULL;
