@@ -113,3 +113,11 @@ install: lib $(BIN)
 
 clean:
 	rm -rf build bin
+
+# ---- fuzz (issue 10): make fuzz runs the seeded fuzz of tests/fuzz.sh over 1e5 parameter
+# sets (make test runs 1000 of them inside tests/cli_edges.sh); FUZZ_SEED=N picks the seed.
+.PHONY: fuzz
+FUZZ_SETS ?= 100000
+FUZZ_SEED ?= 20261215
+fuzz: build
+	@sh tests/fuzz.sh $(FUZZ_SETS) $(FUZZ_SEED)

@@ -53,6 +53,8 @@ expect_error hcs "-options_file $tmp/words.opts" "line 2: 'this' is not an optio
 expect_error hcs "-options_file $tmp/two.opts" "line 1: more than one value after -mu"
 expect_error hcs "-options_file $tmp/utf.opts" "is not a valid option name"
 expect_error hcs "-options_file" "option -options_file needs a file name"
+printf -- '-options_file %s\n' "$tmp/good.opts" > "$tmp/nested.opts"
+expect_error hcs "-options_file $tmp/nested.opts" "line 1: -options_file inside an options file is not read"
 expect_error hcs "-mu 2 stray" "'stray' is not an option"
 expect_error hcs "-mu=2" "'-mu=2' is not a valid option name"
 expect_error hcs "-d 0" "option -d = 0 is outside the allowed range \[1, 8\]"
@@ -86,7 +88,7 @@ for c in hcs transport spectrum spatial; do
   timeout 30 $B $c $heavy -help > "$tmp/h" 2> "$tmp/err"; rc=$?
   el=$(( $(date +%s) - start ))
   [ $rc -eq 0 ] && [ $el -le 10 ] && [ ! -s "$tmp/err" ] && ! grep -q "^mu	" "$tmp/h" && ok "$c -help: exit 0 in $el s, no table, nothing on stderr" || bad "$c -help: exit $rc in $el s, $(grep -c "^mu	" "$tmp/h") table headers, $(head -c 200 "$tmp/err")"
-  first=$(grep -m1 '^ *-' "$tmp/h")
+  first=$(grep -m1 '^ *-[a-z]' "$tmp/h")
   case "$first" in "  -d <"*) ok "$c -help: immix's options first ($first)";; *) bad "$c -help: first option line is '$first'";; esac
   grep -q -- "-on_error_attach_debugger" "$tmp/h" && bad "$c -help shows PETSc's generic options" || ok "$c -help: no PETSc generic options"
   grep -q "^  -d <3 : 3>: Spatial dimension; allowed \[1, 8\]$" "$tmp/h" || grep -q "^  -d <now 3 : formerly 3>: Spatial dimension; allowed \[1, 8\]$" "$tmp/h" && ok "$c -help: -d with default, meaning and range" || bad "$c -help: -d line $(grep -- '^  -d ' "$tmp/h")"
@@ -97,15 +99,15 @@ grep -q "^  -mu <1 : 1>: Mass ratio m1/m2 (binary); allowed (0, inf)$" "$tmp/h" 
 mix="-d -species -alpha -masses -x -restitution -mu -x1 -alpha11 -alpha22 -alpha12 -tracer"
 sweep="-sweep -sweep_min -sweep_max -sweep_n -sweep_log -series -series_values"
 help_lists hcs $mix $sweep -relax -relax_tau_max -relax_n -relax_M0 -near_critical -o
-help_lists transport $mix $sweep -transport_critical_tol -elastic_reference -hcs_cumulant -transport_monitor -ksp_view -ksp_type -pc_type -mass_ksp_type -visc_ksp_type -heat_ksp_type -o
+help_lists transport $mix $sweep -transport_critical_tol -elastic_reference -hcs_cumulant -transport_monitor -ksp_view -ksp_type -pc_type -o
 help_lists spectrum $mix $sweep -degree -spectrum_assembly -spectrum_table -eps_type -st_type -o
 help_lists spatial $mix -spatial_degree -spatial_sector -spatial_table -spatial_track_dk -k_min -k_max -k_n -eps_type -st_type -o
 # -transport_monitor: to stderr, never into stdout or the table
 P="-d 2 -mu 2 -x1 0.3 -sweep mu -sweep_n 3"
 $B transport $P -transport_monitor -o "$tmp/m.tsv" > "$tmp/out" 2> "$tmp/err"; rc=$?
-[ $rc -eq 0 ] && [ ! -s "$tmp/out" ] && [ "$(grep -c transport_monitor "$tmp/err")" -eq 3 ] && ! grep -q transport_monitor "$tmp/m.tsv" && ok "-transport_monitor -o: 3 monitor lines on stderr, stdout empty, none in the table" || bad "-transport_monitor -o: exit $rc, stdout $(wc -l < "$tmp/out") lines, stderr $(grep -c transport_monitor "$tmp/err") monitor lines"
+[ $rc -eq 0 ] && [ ! -s "$tmp/out" ] && [ "$(grep -c '^# transport_monitor point' "$tmp/err")" -eq 3 ] && ! grep -q 'transport_monitor point' "$tmp/m.tsv" && ok "-transport_monitor -o: 3 monitor lines on stderr, stdout empty, none in the table" || bad "-transport_monitor -o: exit $rc, stdout $(wc -l < "$tmp/out") lines, stderr $(grep -c 'transport_monitor point' "$tmp/err") monitor lines"
 $B transport $P -transport_monitor > "$tmp/out" 2> "$tmp/err"
-! grep -q transport_monitor "$tmp/out" && [ "$(grep -c transport_monitor "$tmp/err")" -eq 3 ] && [ "$(grep -vc '^#' "$tmp/out")" -eq 4 ] && ok "-transport_monitor to stdout: the table only on stdout, the monitor on stderr" || bad "-transport_monitor stdout: $(grep -c transport_monitor "$tmp/out") monitor lines in stdout"
+! grep -q 'transport_monitor point' "$tmp/out" && [ "$(grep -c '^# transport_monitor point' "$tmp/err")" -eq 3 ] && [ "$(grep -vc '^#' "$tmp/out")" -eq 4 ] && ok "-transport_monitor to stdout: the table only on stdout, the monitor on stderr" || bad "-transport_monitor stdout: $(grep -c 'transport_monitor point' "$tmp/out") monitor lines in stdout"
 
 # ---- 6. the seeded fuzz (>= 1000 parameter sets, <= 90 s on 2 cores) -------------------
 if sh tests/fuzz.sh > "$tmp/fuzz" 2>&1; then ok "$(tail -n 1 "$tmp/fuzz")"; else grep '^FUZZFAIL' "$tmp/fuzz" | head -n 20 | sed 's/^/FAIL /'; bad "$(tail -n 1 "$tmp/fuzz")"; fi

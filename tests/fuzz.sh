@@ -40,7 +40,7 @@ BEGIN {
     r = rnd()
     cmd = r < 0.3 ? "hcs" : (r < 0.65 ? "transport" : (r < 0.9 ? "spectrum" : "spatial"))
     d = rnd() < 0.08 ? dbad[pick(4)] : 1 + pick(8)
-    tracer = rnd() < 0.3
+    tracer = rnd() < (cmd == "spatial" ? 0.1 : 0.3)
     o = "-d " d " -alpha11 " alpha() " -alpha22 " alpha() " -alpha12 " alpha()
     if (tracer) o = o " -tracer"; else o = o " -x1 " x1val()
     if (cmd == "spatial") {

@@ -218,6 +218,11 @@ static int CheckFile(Scan *s, const char *file)
       free(buf);
       return r;
     }
+    if (!strcasecmp(tok[0], "-options_file")) { /* PETSc does not read it there: it would be ignored silently */
+      int r = Fail("option -options_file: %s: -options_file inside an options file is not read; give every -options_file on the command line", where);
+      free(buf);
+      return r;
+    }
     if (nt > 2) {
       int r = Fail("option -options_file: %s: more than one value after %s (one option per line; quote a value with blanks)", where, tok[0]);
       free(buf);
