@@ -36,7 +36,7 @@ BEGIN {
   sets = 0; n = 0
   dbad[0] = 0; dbad[1] = 9; dbad[2] = -1; dbad[3] = 100
   sw[0] = "alpha"; sw[1] = "alpha11"; sw[2] = "alpha22"; sw[3] = "alpha12"; sw[4] = "x1"
-  while (sets < target || n < 64) {
+  while (sets < 1.4 * target || n < 64) { # errors and repeated states cover fewer sets than planned
     r = rnd()
     cmd = r < 0.3 ? "hcs" : (r < 0.65 ? "transport" : (r < 0.9 ? "spectrum" : "spatial"))
     d = rnd() < 0.08 ? dbad[pick(4)] : 1 + pick(8)
