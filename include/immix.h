@@ -13,19 +13,24 @@
      -> Navier-Stokes coefficients                          immix/transport.h
      -> spectrum and spatial modes                          immix/spectrum.h, immix/spatial.h
      the DSMC beside them as the independent check           immix/dsmc.h
+     a flat interface for other languages (Python)          immix/flat.h
 */
 #define IMMIX_VERSION_MAJOR 0
 #define IMMIX_VERSION_MINOR 2
 #define IMMIX_VERSION_PATCH 0
 
+#include <immix/sys.h>
+#include <immix/context.h>
 #include <immix/options.h>
 #include <immix/mixture.h>
 #include <immix/moments.h>
 #include <immix/hcs.h>
 #include <immix/hierarchy.h>
 #include <immix/transport.h>
+#include <immix/multi.h>
 #include <immix/spectrum.h>
 #include <immix/spatial.h>
 #include <immix/dsmc.h>
+#include <immix/flat.h>
 
 #endif

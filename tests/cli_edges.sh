@@ -95,6 +95,10 @@ for c in hcs transport spectrum spatial; do
   timeout 30 $B $c -help petsc > "$tmp/hp" 2>&1; rc=$?
   [ $rc -eq 0 ] && grep -q -- "-on_error_attach_debugger" "$tmp/hp" && grep -q -- "^  -d <" "$tmp/hp" && ok "$c -help petsc: PETSc's generic list and immix's options" || bad "$c -help petsc: exit $rc"
 done
+for c in hcs transport spectrum; do # the s-species commands too
+  timeout 30 $B $c -species 3 -sweep mu -sweep_n 2000000 -help > "$tmp/h3" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 0 ] && [ ! -s "$tmp/err" ] && ! grep -q "^mu	" "$tmp/h3" && grep -q "^  -species <" "$tmp/h3" && ok "$c -species 3 -help: exit 0, options listed, no table" || bad "$c -species 3 -help: exit $rc, $(head -c 200 "$tmp/err")"
+done
 grep -q "^  -mu <1 : 1>: Mass ratio m1/m2 (binary); allowed (0, inf)$" "$tmp/h" && ok "-help: -mu shows default, meaning, range (0, inf)" || bad "-help -mu line: $(grep -- '^  -mu ' "$tmp/h")"
 mix="-d -species -alpha -masses -x -restitution -mu -x1 -alpha11 -alpha22 -alpha12 -tracer"
 sweep="-sweep -sweep_min -sweep_max -sweep_n -sweep_log -series -series_values"

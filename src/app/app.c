@@ -6,6 +6,20 @@
 #include <string.h>
 #include <sys/stat.h>
 
+static ImmixContext app_ctx = NULL;
+
+ImmixContext ImmixAppContext(void)
+{
+  return app_ctx;
+}
+
+PetscErrorCode ImmixAppSetContext(ImmixContext ctx)
+{
+  PetscFunctionBegin;
+  app_ctx = ctx;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len)
 {
   PetscFunctionBegin;

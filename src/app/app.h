@@ -6,6 +6,7 @@
 */
 #include <petscsys.h>
 #include <immix/mixture.h>
+#include <immix/spectrum.h>
 #include "table.h"
 
 PetscErrorCode ImmixCommandHCS(void);
@@ -13,7 +14,15 @@ PetscErrorCode ImmixCommandTransport(void);
 PetscErrorCode ImmixCommandDSMC(void);
 PetscErrorCode ImmixCommandSpectrum(void);
 PetscErrorCode ImmixCommandSpatial(void);
+/* hcs and transport for s != 2 species (cmd_species.c), called by the binary commands */
+PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *);
+PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *);
+PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *, ImmixSpectrum);
 
+/* the program's ImmixContext (moment caches), created in main() before the command runs
+   and destroyed after it: the one piece of state of the program, never of the library */
+ImmixContext   ImmixAppContext(void);
+PetscErrorCode ImmixAppSetContext(ImmixContext);
 /* shared by the commands: -o FILE */
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
 /* the state columns every table starts with: mu x1 alpha11 alpha22 alpha12 d */

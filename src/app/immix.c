@@ -65,7 +65,14 @@ int main(int argc, char **argv)
     PetscHelpPrintf = ImmixAppHelpPrintf;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "immix %s: options (-name <default>: meaning; allowed range); nothing is computed with -help.\nPETSc's generic options (debugger, malloc, logging, ...): immix %s -help petsc\n", cmd->name, cmd->name));
   } else if (helpmode == IMMIX_HELP_NONE) PETSC_STDOUT = stderr; /* stdout carries the table only: PETSc's and the library's messages (e.g. -transport_monitor) go to stderr */
-  ierr = cmd->run();
+  {
+    ImmixContext ctx;
+    PetscCall(ImmixContextCreate(PETSC_COMM_WORLD, &ctx));
+    PetscCall(ImmixAppSetContext(ctx));
+    ierr = cmd->run();
+    PetscCall(ImmixAppSetContext(NULL));
+    PetscCall(ImmixContextDestroy(&ctx));
+  }
   PetscCall(PetscPopErrorHandler());
   if (ierr) {
     PetscFinalize();
