@@ -163,3 +163,11 @@ build-san/tests/%: tests/%.c $(wildcard tests/*.h) $(SAN_LIB) $(HEADERS)
 
 sanitize-clean:
 	rm -rf build-san bin-san
+
+# ---- fuzz (issue 10): make fuzz runs the seeded fuzz of tests/fuzz.sh over 1e5 parameter
+# sets (make test runs 1000 of them inside tests/cli_edges.sh); FUZZ_SEED=N picks the seed.
+.PHONY: fuzz
+FUZZ_SETS ?= 100000
+FUZZ_SEED ?= 20261215
+fuzz: build
+	@sh tests/fuzz.sh $(FUZZ_SETS) $(FUZZ_SEED)

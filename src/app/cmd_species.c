@@ -80,11 +80,14 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base)
   ImmixTable t;
   char       out[PETSC_MAX_PATH_LEN];
   PetscInt   n, s = base->s;
+  PetscBool  help;
 
   PetscFunctionBegin;
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixAppHelpOnly(&help));
+  if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
   PetscCall(ImmixTableCreate(&t));
   PetscCall(Header(t, "hcs", base, &sweep));
   PetscCall(ImmixTableAddComment(t, "exact HCS of s species (docs/multicomponent.md M.2-M.3): Perron pair of the second-degree matrix, fourth moments -L^{-1} D where xi < 0"));
@@ -129,6 +132,7 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base)
   ImmixMultiTransport tr;
   char                out[PETSC_MAX_PATH_LEN];
   PetscInt            n, s = base->s;
+  PetscBool           help;
 
   PetscFunctionBegin;
   PetscCall(ImmixSweepSetFromOptions(&sweep));
@@ -136,6 +140,11 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base)
   PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
   PetscCall(ImmixMultiTransportSetFromOptions(tr));
   PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixAppHelpOnly(&help));
+  if (help) { /* -help: the options are listed, nothing is computed */
+    PetscCall(ImmixMultiTransportDestroy(&tr));
+    PetscFunctionReturn(0);
+  }
   PetscCall(ImmixTableCreate(&t));
   PetscCall(Header(t, "transport", base, &sweep));
   PetscCall(ImmixTableAddComment(t, "j_i = -sum_j (m_i m_j n/rho) D_ij grad x_j - (rho/p) Dp_i grad p - (rho/T) DT_i grad T (j = 1..s-1, x_s = 1 - sum); q = -T^2 sum_j Dpp_j grad x_j - L grad p - kappa grad T (docs/multicomponent.md)"));
@@ -193,12 +202,15 @@ PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *base, ImmixSpectr
   ImmixTable t;
   char       out[PETSC_MAX_PATH_LEN];
   PetscInt   n, s = base->s;
+  PetscBool  help;
 
   PetscFunctionBegin;
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(ImmixSpectrumSetFromOptions(sp));
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixAppHelpOnly(&help));
+  if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
   PetscCall(ImmixTableCreate(&t));
   PetscCall(Header(t, "spectrum", base, &sweep));
   PetscCall(ImmixTableAddComment(t, "eigenvalues of the linearised scaled Boltzmann operator about the HCS (docs/spectrum.md), s species: s density modes (0), momentum (-lambda/2), temperature (lambda/2)"));
