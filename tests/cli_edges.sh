@@ -62,6 +62,9 @@ long=$(awk 'BEGIN{s="1"; for(i=0;i<100000;i++) s=s "0"; print s}')
 expect_error hcs "-mu $long" "option -mu: the value '1000"
 expect_error hcs "-d $long" "option -d: the value"
 expect_error transport "-sweep_n $long" "option -sweep_n: the value"
+expect_error hcs "-series mu -series_values 2,abc" "option -series_values: 'abc' is not a number"
+expect_error transport "-series mu -series_values 2,$long" "option -series_values: '1000"
+expect_error hcs "-series mu -series_values $(awk 'BEGIN{for(i=1;i<=65;i++) printf "%s%d", (i > 1 ? "," : ""), i}')" "65 values given, at most 64"
 expect_error hcs "-mu 1$(awk 'BEGIN{for(i=0;i<300;i++) printf "0"}')" "has 301 characters"
 # a good option file with comments, blank lines, a quoted value
 $B hcs -options_file "$tmp/good.opts" > "$tmp/t" 2> "$tmp/err"; rc=$?

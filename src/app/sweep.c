@@ -1,6 +1,10 @@
 /* One-parameter sweeps, linear or logarithmic. */
 #include "sweep.h"
 #include <immix/options.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *s)
 {
@@ -23,6 +27,28 @@ PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *s)
     PetscInt wseries = 0;
     PetscCall(PetscOptionsEList("-series", "Second parameter: repeat the sweep for each of -series_values", NULL, names, 6, names[0], &wseries, &s->series));
     PetscCall(PetscStrncpy(s->series_param, names[wseries], sizeof(s->series_param)));
+  }
+  { /* checked here for a one-line error naming the option (PETSc's names neither it nor the limit) */
+    const char *raw = NULL;
+    PetscBool   given;
+    PetscCall(PetscOptionsFindPair(NULL, NULL, "-series_values", &raw, &given));
+    if (given) {
+      PetscInt    count = 0;
+      const char *p     = raw ? raw : "";
+      PetscCheck(raw && raw[0], PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series_values needs comma-separated numbers v1,v2,... (at most 64)");
+      while (1) {
+        char  *end;
+        double v;
+        size_t len = strcspn(p, ",");
+        errno      = 0;
+        v          = strtod(p, &end);
+        PetscCheck(len > 0 && len <= IMMIX_OPTIONS_MAX_VALUE && end == p + len && errno == 0 && isfinite(v), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series_values: '%.*s%s' is not a number (comma-separated numbers v1,v2,..., at most 64)", (int)PetscMin(len, 40), p, len > 40 ? "..." : "");
+        count++;
+        if (!p[len]) break;
+        p += len + 1;
+      }
+      PetscCheck(count <= 64, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series_values: %" PetscInt_FMT " values given, at most 64 are allowed", count);
+    }
   }
   s->nseries = 64;
   PetscCall(PetscOptionsRealArray("-series_values", "Comma-separated values of the -series parameter", NULL, s->series_values, &s->nseries, &set));
