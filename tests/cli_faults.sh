@@ -12,9 +12,10 @@ SEED=${IMMIX_FAULT_SEED:-20261215}
 # the table without comment lines and without the timing column
 strip() { grep -v '^#' "$1" | awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "collisions_per_second") c = i } { s = ""; for (i = 1; i <= NF; i++) if (i != c) s = s $i "\t"; print s }'; }
 # refused RC ERRFILE OUTFILE TEXT NAME: exit != 0, exactly one "immix: error:" line containing
-# TEXT and nothing else from immix on stderr (mpiexec's own banner is allowed), no table
+# TEXT and nothing else from immix on stderr (mpiexec's own banner is allowed, and the
+# warning that an option given twice takes its last value: these tests override options), no table
 refused() {
-  n=$(grep -c '^immix: error:' "$2"); other=$(grep -v '^immix: error:' "$2" | grep -c -v -e '^---' -e '^ *$' -e 'Primary job' -e 'non-zero exit' -e 'has been aborted' -e 'mpiexec detected' -e 'the job to be terminated' -e 'Process name' -e 'Exit code')
+  n=$(grep -c '^immix: error:' "$2"); other=$(grep -v '^immix: error:' "$2" | grep -c -v -e '^---' -e '^ *$' -e '^immix: warning: option .* is given [0-9]* times' -e 'Primary job' -e 'non-zero exit' -e 'has been aborted' -e 'mpiexec detected' -e 'the job to be terminated' -e 'Process name' -e 'Exit code')
   if [ "$1" -ne 0 ] && [ "$n" -eq 1 ] && [ "$other" -eq 0 ] && [ ! -s "$3" ] && grep -q -- "$4" "$2"; then ok "$5: $(grep '^immix: error:' "$2")"
   else bad "$5 (exit $1, $n error lines, $other other lines, table $( [ -s "$3" ] && echo written || echo absent)): $(head -c 400 "$2")"; fi
 }
