@@ -10,6 +10,7 @@
      fig. 3 pole at x1 = 1e-4 has no finite |D| > 1e6 marked ok
    - the tolerance is honoured by the PETSc and the direct path, and never changes a value
      outside it
+   - single gas: the kappa pole at alpha = (4 - d)/(3d)
    - fuzz: random tracer and finite-x1 parameter sets: every non-finite value carries a
      non-ok status; d = 1 tracer: chi22 + 3 lambda2/2 = 0 identically (pole:heat)
    - x2 -> 0 (x1 = 1 - 1e-9, light species 2 in its ordered phase): the huge D'', L, kappa
@@ -260,6 +261,29 @@ static PetscErrorCode CheckTolerance(PetscReal mu0)
   PetscFunctionReturn(0);
 }
 
+/*
+   Single IMM gas (mechanically equivalent species, any x1): chi + 2 lambda = 0 with
+   chi22 (4.23) and lambda = -(1 - a^2)/(2d) at a = (4 - d)/(3d) -- the known divergence of
+   the single-gas thermal conductivity (kappa* ~ 1/(nu_kappa - 2 zeta*)): d = 2: 1/3, d = 3: 1/9.
+*/
+static PetscErrorCode CheckSingleGasHeatPole(void)
+{
+  char nm[200];
+
+  PetscFunctionBegin;
+  for (PetscInt d = 2; d <= 3; d++) {
+    PetscReal      a = (4.0 - d) / (3.0 * d);
+    ImmixMixture   m = Mix(d, 1, 0.3, a, a, a), lo = Mix(d, 1, 0.3, a * (1 - 1e-4), a * (1 - 1e-4), a * (1 - 1e-4)), hi = Mix(d, 1, 0.3, a * (1 + 1e-4), a * (1 + 1e-4), a * (1 + 1e-4));
+    ImmixTransport t, tl, th;
+    PetscCall(ImmixTransportComputeDirect(&m, IMMIX_CUMULANT_GAUSSIAN, &t));
+    PetscCall(ImmixTransportComputeDirect(&lo, IMMIX_CUMULANT_GAUSSIAN, &tl));
+    PetscCall(ImmixTransportComputeDirect(&hi, IMMIX_CUMULANT_GAUSSIAN, &th));
+    PetscCall(PetscSNPrintf(nm, sizeof(nm), "single gas d=%d alpha = (4-d)/(3d) = %.6g: chi + 2lambda = 0 (pole:heat, kappa inf); at alpha (1 -+ 1e-4) ok, kappa changes sign", (int)d, (double)a));
+    CheckTrue(nm, t.pole_dist < 1e-14 && (t.pole_nearest == IMMIX_POLE_HEAT2_MIN || t.pole_nearest == IMMIX_POLE_HEAT2_MAX) && t.heat_status == IMMIX_COEF_POLE && PetscIsInfReal(t.kappa) && strncmp(t.note, "pole:heat", 9) == 0 && tl.heat_status == IMMIX_COEF_OK && th.heat_status == IMMIX_COEF_OK && tl.kappa * th.kappa < 0);
+  }
+  PetscFunctionReturn(0);
+}
+
 /* ---- fuzz: every non-finite value carries a non-ok status ---- */
 static unsigned long long rng = 20261215ULL;
 static double             Uniform(void)
@@ -422,6 +446,7 @@ int main(int argc, char **argv)
   PetscCall(CheckPole((Family){3, 1e-3, 0.8, 0.8, 0.8, IMMIX_POLE_COOL32}, 11, 12, COEF_ZETA2, 0, &r));
   PetscCall(CheckPole((Family){4, 0.2, 0.213605, 0.18437, 0.0690133, IMMIX_POLE_COOL32}, 1.2, 1.6, COEF_ZETA2, 0, &r));
   PetscCall(CheckIssueSweep());
+  PetscCall(CheckSingleGasHeatPole());
   PetscCall(CheckTracerD1());
   PetscCall(FuzzTracer(3000));
   PetscCall(FuzzFinite(3000));
