@@ -151,14 +151,12 @@ PetscErrorCode ImmixCommandSpatial(void)
   PetscErrorCode ierr;
 
   PetscFunctionBegin;
-  PetscCall(SlepcInitialize(NULL, NULL, NULL, NULL));
   ierr = ImmixSpatialCreate(PETSC_COMM_SELF, &sp);
   if (!ierr) ierr = ImmixTableCreate(&t);
   if (!ierr) ierr = Run(sp, t);
   /* objects are destroyed on every path, also after an error in Run */
   PetscCall(ImmixTableDestroy(&t));
   PetscCall(ImmixSpatialDestroy(&sp));
-  PetscCall(SlepcFinalize());
   PetscCall(ierr);
   PetscFunctionReturn(0);
 }

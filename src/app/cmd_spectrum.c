@@ -237,15 +237,12 @@ PetscErrorCode ImmixCommandSpectrum(void)
   PetscErrorCode ierr;
 
   PetscFunctionBegin;
-  /* PETSc is initialised by the driver; SlepcInitialize then only initialises SLEPc */
-  PetscCall(SlepcInitialize(NULL, NULL, NULL, NULL));
   ierr = ImmixSpectrumCreate(PETSC_COMM_SELF, &sp);
   if (!ierr) ierr = ImmixTableCreate(&t);
   if (!ierr) ierr = Run(sp, t);
   /* objects are destroyed on every path, also after an error in Run */
   PetscCall(ImmixTableDestroy(&t));
   PetscCall(ImmixSpectrumDestroy(&sp));
-  PetscCall(SlepcFinalize());
   PetscCall(ierr);
   PetscFunctionReturn(0);
 }

@@ -5,10 +5,12 @@
    in libimmix (src/), all parameters in the PETSc options database (-options_file works).
 */
 #include "app.h"
+#include <immix/sys.h>
 #include <immix/options.h>
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <signal.h>
 
 static const char help[] = "immix: exact transport of binary inelastic Maxwell mixtures\n"
                            "usage: immix COMMAND [options]   (immix COMMAND -help lists the options)\n"
@@ -57,7 +59,8 @@ int main(int argc, char **argv)
   argv++;
   /* bad words, bad option names, bad option files: one line here, not PETSc's traceback */
   if (ImmixArgsCheck(&argc, argv, &helpmode)) return 1;
-  PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(ImmixInitialize(&argc, &argv, NULL, help)); /* PETSc, SLEPc; GSL returns errors instead of aborting */
+  signal(SIGPIPE, SIG_IGN); /* a closed pipe is a failed write (one line at exit), not PETSc's signal traceback */
   PetscCall(PetscPushErrorHandler(ImmixErrorHandler, NULL));
   if (helpmode == IMMIX_HELP_IMMIX) {
     /* the command's options only (each block with default, allowed range, meaning), nothing computed */
@@ -75,10 +78,10 @@ int main(int argc, char **argv)
   }
   PetscCall(PetscPopErrorHandler());
   if (ierr) {
-    PetscFinalize();
+    ImmixFinalize();
     return 1;
   }
-  PetscCall(PetscFinalize());
+  PetscCall(ImmixFinalize());
   /* no silent loss of output: a failed write to stdout (a full disk, a closed pipe) is an error */
   errno = 0;
   rc    = fflush(stdout);
