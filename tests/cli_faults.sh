@@ -84,18 +84,15 @@ try $B dsmc $O -checkpoint /dev/full
 refused $rc "$tmp/e" "$tmp/o.tsv" "not a regular file" "dsmc: -checkpoint /dev/full refused"
 try $B dsmc $O -checkpoint "$tmp/nodir/ck"
 refused $rc "$tmp/e" "$tmp/o.tsv" "No such file or directory" "dsmc: -checkpoint in a missing folder refused"
-mkdir "$tmp/ro"; chmod 555 "$tmp/ro"
-if [ "$(id -u)" -ne 0 ]; then
-  try $B dsmc $O -checkpoint "$tmp/ro/ck"
-  refused $rc "$tmp/e" "$tmp/o.tsv" "Permission denied" "dsmc: -checkpoint in an unwritable folder refused"
-else
-  echo "SKIP dsmc: unwritable folder (root writes anyway; the write failure is tested with a file size limit below)"
-fi
+# an unwritable folder: mode 555 (root ignores modes, so for root /proc, where nobody creates files)
+mkdir "$tmp/ro"; chmod 555 "$tmp/ro"; ro="$tmp/ro"; [ "$(id -u)" -eq 0 ] && ro=/proc
+try $B dsmc $O -checkpoint "$ro/immix-fault-ck"
+refused $rc "$tmp/e" "$tmp/o.tsv" "cannot create the lock file $ro/immix-fault-ck.lock" "dsmc: -checkpoint in an unwritable folder ($ro) refused"
 # a write that fails in the middle (file size limit 32 MB, state 96 MB, SIGXFSZ ignored: EFBIG)
-W="-d 3 -mu 2 -x1 0.01 -N 3000000 -tau_equil 0.5 -tau_sample 0.2 -replicas 1 -dsmc_nlag 10 -dsmc_interrupt_tau 0.05"
-rm -f "$tmp/o.tsv"; sh -c "trap '' XFSZ; ulimit -f 65536; exec $B dsmc $W -checkpoint $tmp/big -o $tmp/o.tsv" 2> "$tmp/e"; rc=$?
+W="-d 3 -mu 2 -x1 0.01 -N 3000000 -tau_equil 0.5 -tau_sample 0.2 -replicas 1 -dsmc_nlag 10"
+rm -f "$tmp/o.tsv"; sh -c "trap '' XFSZ; ulimit -f 65536; exec $B dsmc $W -dsmc_interrupt_tau 0.05 -checkpoint $tmp/big -o $tmp/o.tsv" 2> "$tmp/e"; rc=$?
 refused $rc "$tmp/e" "$tmp/o.tsv" "cannot write the checkpoint $tmp/big.tmp" "dsmc: a checkpoint write failing mid-file (EFBIG)"
-if [ -s "$tmp/big" ] && [ ! -e "$tmp/big.tmp" ] && [ ! -e "$tmp/big.lock" ] && $B dsmc $W -dsmc_interrupt_tau 0 -restart "$tmp/big" -checkpoint "$tmp/big2" -o /dev/null 2> /dev/null; then
+if [ -s "$tmp/big" ] && [ ! -e "$tmp/big.tmp" ] && [ ! -e "$tmp/big.lock" ] && $B dsmc $W -restart "$tmp/big" -checkpoint "$tmp/big2" -o /dev/null 2> /dev/null; then
   ok "dsmc: after the failed write the first checkpoint stays valid, no temporary file or lock is left"
 else bad "dsmc: after the failed write: $(ls "$tmp" | tr '\n' ' ')"; fi
 
