@@ -69,6 +69,34 @@ static PetscErrorCode Header(ImmixTable t, const char command[], const ImmixMixt
   PetscFunctionReturn(0);
 }
 
+/* after every SetFromOptions of the command: -o, the unknown-option check, -help (then
+   *t = NULL: nothing is computed), the table with its header, state columns and lambda */
+static PetscErrorCode BeginTable(const char command[], const ImmixMixture *base, const ImmixSweep *sweep, const char comment[], char out[], size_t len, ImmixTable *t)
+{
+  PetscBool help;
+
+  PetscFunctionBegin;
+  *t = NULL;
+  PetscCall(ImmixAppGetOutput(out, len));
+  PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixAppHelpOnly(&help));
+  if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
+  PetscCall(ImmixTableCreate(t));
+  PetscCall(Header(*t, command, base, sweep));
+  PetscCall(ImmixTableAddComment(*t, "%s", comment));
+  PetscCall(StateColumns(*t, base->s));
+  PetscCall(ImmixTableAddColumn(*t, "lambda", "HCS: T ∝ exp(lambda tau), lambda = -zeta/nu"));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode EndTable(ImmixTable *t, const char out[])
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTableWrite(*t, out));
+  PetscCall(ImmixTableDestroy(t));
+  PetscFunctionReturn(0);
+}
+
 static const char *CoefStatus(ImmixCoefStatus st)
 {
   return st == IMMIX_COEF_OK ? "ok" : (st == IMMIX_COEF_DIVERGES ? "diverges" : "does_not_exist");
@@ -80,19 +108,11 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base)
   ImmixTable t;
   char       out[PETSC_MAX_PATH_LEN];
   PetscInt   n, s = base->s;
-  PetscBool  help;
 
   PetscFunctionBegin;
   PetscCall(ImmixSweepSetFromOptions(&sweep));
-  PetscCall(ImmixAppGetOutput(out, sizeof(out)));
-  PetscCall(ImmixOptionsCheckUnused());
-  PetscCall(ImmixAppHelpOnly(&help));
-  if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
-  PetscCall(ImmixTableCreate(&t));
-  PetscCall(Header(t, "hcs", base, &sweep));
-  PetscCall(ImmixTableAddComment(t, "exact HCS of s species (docs/multicomponent.md M.2-M.3): Perron pair of the second-degree matrix, fourth moments -L^{-1} D where xi < 0"));
-  PetscCall(StateColumns(t, s));
-  PetscCall(ImmixTableAddColumn(t, "lambda", "T ∝ exp(lambda tau), lambda = -zeta/nu"));
+  PetscCall(BeginTable("hcs", base, &sweep, "exact HCS of s species (docs/multicomponent.md M.2-M.3): Perron pair of the second-degree matrix, fourth moments -L^{-1} D where xi < 0", out, sizeof(out), &t));
+  if (!t) PetscFunctionReturn(0);
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "p_%d", i, -1, "p_i* = n_i T_i/p (sum 1) = energy fraction of species i"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "T_%d", i, -1, "T_i/T (inf: ordered impurity, x_i = 0)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "Lambda4_%d", i, -1, "x_i <V^4>_i/v0^4, v0^2 = 2T/mbar, mbar = m_1 m_s/(m_1+m_s); inf where no steady value"));
@@ -120,8 +140,7 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base)
     PetscCall(ImmixTableSetString(t, "fourth", h.fourth_exists ? "steady" : "diverges"));
     PetscCall(ImmixTableEndRow(t));
   }
-  PetscCall(ImmixTableWrite(t, out));
-  PetscCall(ImmixTableDestroy(&t));
+  PetscCall(EndTable(&t, out));
   PetscFunctionReturn(0);
 }
 
@@ -132,24 +151,16 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base)
   ImmixMultiTransport tr;
   char                out[PETSC_MAX_PATH_LEN];
   PetscInt            n, s = base->s;
-  PetscBool           help;
 
   PetscFunctionBegin;
   PetscCall(ImmixSweepSetFromOptions(&sweep));
-  PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
   PetscCall(ImmixMultiTransportSetFromOptions(tr));
-  PetscCall(ImmixOptionsCheckUnused());
-  PetscCall(ImmixAppHelpOnly(&help));
-  if (help) { /* -help: the options are listed, nothing is computed */
+  PetscCall(BeginTable("transport", base, &sweep, "j_i = -sum_j (m_i m_j n/rho) D_ij grad x_j - (rho/p) Dp_i grad p - (rho/T) DT_i grad T (j = 1..s-1, x_s = 1 - sum); q = -T^2 sum_j Dpp_j grad x_j - L grad p - kappa grad T (docs/multicomponent.md)", out, sizeof(out), &t));
+  if (!t) { /* -help */
     PetscCall(ImmixMultiTransportDestroy(&tr));
     PetscFunctionReturn(0);
   }
-  PetscCall(ImmixTableCreate(&t));
-  PetscCall(Header(t, "transport", base, &sweep));
-  PetscCall(ImmixTableAddComment(t, "j_i = -sum_j (m_i m_j n/rho) D_ij grad x_j - (rho/p) Dp_i grad p - (rho/T) DT_i grad T (j = 1..s-1, x_s = 1 - sum); q = -T^2 sum_j Dpp_j grad x_j - L grad p - kappa grad T (docs/multicomponent.md)"));
-  PetscCall(StateColumns(t, s));
-  PetscCall(ImmixTableAddColumn(t, "lambda", "HCS: T ∝ exp(lambda tau)"));
   for (PetscInt i = 0; i < s; i++)
     for (PetscInt j = 0; j < s - 1; j++) PetscCall(Column(t, "D_%d%d", i, j, "diffusion matrix D_ij, units T/(m_s nu)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "Dp_%d", i, -1, "pressure diffusion Dp_i, units T/(m_s nu)"));
@@ -189,8 +200,7 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base)
     PetscCall(ImmixTableSetString(t, "heat_status", CoefStatus(c.heat_status)));
     PetscCall(ImmixTableEndRow(t));
   }
-  PetscCall(ImmixTableWrite(t, out));
-  PetscCall(ImmixTableDestroy(&t));
+  PetscCall(EndTable(&t, out));
   PetscCall(ImmixMultiTransportDestroy(&tr));
   PetscFunctionReturn(0);
 }
@@ -202,20 +212,12 @@ PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *base, ImmixSpectr
   ImmixTable t;
   char       out[PETSC_MAX_PATH_LEN];
   PetscInt   n, s = base->s;
-  PetscBool  help;
 
   PetscFunctionBegin;
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(ImmixSpectrumSetFromOptions(sp));
-  PetscCall(ImmixAppGetOutput(out, sizeof(out)));
-  PetscCall(ImmixOptionsCheckUnused());
-  PetscCall(ImmixAppHelpOnly(&help));
-  if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
-  PetscCall(ImmixTableCreate(&t));
-  PetscCall(Header(t, "spectrum", base, &sweep));
-  PetscCall(ImmixTableAddComment(t, "eigenvalues of the linearised scaled Boltzmann operator about the HCS (docs/spectrum.md), s species: s density modes (0), momentum (-lambda/2), temperature (lambda/2)"));
-  PetscCall(StateColumns(t, s));
-  PetscCall(ImmixTableAddColumn(t, "lambda", "HCS: T ∝ exp(lambda tau)"));
+  PetscCall(BeginTable("spectrum", base, &sweep, "eigenvalues of the linearised scaled Boltzmann operator about the HCS (docs/spectrum.md), s species: s density modes (0), momentum (-lambda/2), temperature (lambda/2)", out, sizeof(out), &t));
+  if (!t) PetscFunctionReturn(0);
   PetscCall(ImmixTableAddColumn(t, "degree", "polynomial degree q of the block"));
   PetscCall(ImmixTableAddColumn(t, "ell", "rotational sector (-1: cartesian, not resolved)"));
   PetscCall(ImmixTableAddColumn(t, "re", "real part of the eigenvalue, units nu"));
@@ -247,7 +249,6 @@ PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *base, ImmixSpectr
       PetscCall(ImmixTableEndRow(t));
     }
   }
-  PetscCall(ImmixTableWrite(t, out));
-  PetscCall(ImmixTableDestroy(&t));
+  PetscCall(EndTable(&t, out));
   PetscFunctionReturn(0);
 }
