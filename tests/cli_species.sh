@@ -40,4 +40,10 @@ nd=$(grep -v '^#' "$tmp/sp.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; 
 lt=$(grep -v '^#' "$tmp/sp.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["mode"]=="temperature"{print $c["re"]}')
 lh=$(col "$tmp/hcs.tsv" lambda)
 close "$lt" "$(awk -v l="$lh" 'BEGIN{printf "%.15g", l/2}')" 1e-10 && ok "spectrum s = 3: temperature mode $lt = lambda/2 of immix hcs" || bad "spectrum s = 3: temperature mode '$lt' vs lambda/2, lambda = $lh"
+# dsmc -species 3: a table with error bars and the theory beside; T_k within 4 sigma (seed 3)
+$B dsmc $T3 -alpha 0.8 -N 10000 -replicas 4 -tau_sample 100 -seed 3 -o "$tmp/ds.tsv" 2> "$tmp/err" && ok "dsmc -species 3 runs" || bad "dsmc -species 3: $(cat "$tmp/err")"
+for k in 1 2 3; do
+  v=$(col "$tmp/ds.tsv" T_$k); e=$(col "$tmp/ds.tsv" T_${k}_err); th=$(col "$tmp/ds.tsv" T_${k}_theory)
+  awk -v v="$v" -v e="$e" -v t="$th" 'BEGIN{d=v-t; if(d<0)d=-d; exit !(v != "" && e > 0 && d <= 4*e)}' && ok "dsmc -species 3: T_$k = $v +- $e vs exact $th (4 sigma)" || bad "dsmc -species 3: T_$k = '$v' +- '$e' vs exact '$th'"
+done
 finish cli_species

@@ -18,6 +18,7 @@ PetscErrorCode ImmixCommandSpatial(void);
 PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *);
 PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *);
 PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *, ImmixSpectrum);
+PetscErrorCode ImmixCommandDSMCSpecies(void);
 
 /* the program's ImmixContext (moment caches), created in main() before the command runs
    and destroyed after it: the one piece of state of the program, never of the library */

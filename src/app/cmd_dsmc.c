@@ -1199,7 +1199,15 @@ PetscErrorCode ImmixCommandDSMC(void)
   Run           *r;
   PetscErrorCode ierr;
 
+  PetscInt       s   = 2;
+  PetscBool      set = PETSC_FALSE;
+
   PetscFunctionBegin;
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-species", &s, &set)); /* validated by the mixture */
+  if (set && s != 2) { /* s species: the compact s-species DSMC (cmd_species.c) */
+    PetscCall(ImmixCommandDSMCSpecies());
+    PetscFunctionReturn(0);
+  }
   PetscCall(PetscNew(&r));
   r->lock_fd = -1;
   r->cur     = -1;

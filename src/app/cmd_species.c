@@ -8,6 +8,7 @@
 #include "sweep.h"
 #include <immix/multi.h>
 #include <immix/options.h>
+#include <immix/dsmc_multi.h>
 
 static PetscErrorCode Column(ImmixTable t, const char fmt[], PetscInt i, PetscInt j, const char unit[])
 {
@@ -211,7 +212,7 @@ PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *base, ImmixSpectr
   ImmixSweep sweep;
   ImmixTable t;
   char       out[PETSC_MAX_PATH_LEN];
-  PetscInt   n, s = base->s;
+  PetscInt   n;
 
   PetscFunctionBegin;
   PetscCall(ImmixSweepSetFromOptions(&sweep));
@@ -248,6 +249,79 @@ PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *base, ImmixSpectr
       PetscCall(ImmixTableSetInt(t, "multiplicity", m[r].multiplicity));
       PetscCall(ImmixTableEndRow(t));
     }
+  }
+  PetscCall(EndTable(&t, out));
+  PetscFunctionReturn(0);
+}
+
+/* immix dsmc -species s (s != 2): the s-species DSMC (src/dsmc/multi.c) against the exact
+   HCS at the realised fractions, per species with error bars from independent replicas */
+PetscErrorCode ImmixCommandDSMCSpecies(void)
+{
+  ImmixMixture         base;
+  ImmixSweep           sweep;
+  ImmixTable           t;
+  ImmixDSMCMultiParams par;
+  char                 out[PETSC_MAX_PATH_LEN], comment[256];
+  PetscInt             n, s, seed;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixMixtureSetDefaults(&base));
+  PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
+  PetscCall(ImmixMixtureSetFromOptions(&base));
+  s = base.s;
+  PetscCall(ImmixSweepSetFromOptions(&sweep));
+  PetscCall(ImmixDSMCMultiParamsSetDefaults(&par));
+  seed = (PetscInt)par.seed;
+  PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "DSMC of the homogeneous mixture of s species (immix dsmc -species s)", NULL);
+  PetscCall(ImmixOptionsIntMacro("-N", "Number of particles", 2, 100000000, &par.N, NULL));
+  PetscCall(ImmixOptionsIntMacro("-replicas", "Independent replicas (error bars from their spread)", 2, 100000, &par.replicas, NULL));
+  PetscCall(ImmixOptionsRealMacro("-tau_equil", "Equilibration length in tau", 0, PETSC_FALSE, 1e9, &par.tau_equil, NULL));
+  PetscCall(ImmixOptionsRealMacro("-tau_sample", "Sampling length in tau (per replica)", 0, PETSC_TRUE, 1e9, &par.tau_sample, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmc_sample_dt", "Interval (tau) of samples, rescalings and momentum removal", 0, PETSC_TRUE, 1e6, &par.sample_dt, NULL));
+  PetscCall(ImmixOptionsIntMacro("-seed", "Seed of replica 0 (replica r uses seed + r)", 0, 2147483647, &seed, NULL));
+  PetscOptionsEnd();
+  par.seed = (unsigned long)seed;
+  PetscCall(PetscSNPrintf(comment, sizeof(comment), "DSMC of s species (docs/dsmc.md): N = %" PetscInt_FMT ", %" PetscInt_FMT " replicas, tau %g + %g, seeds %lu + r; theory: exact HCS at the realised fractions x_k = N_k/N", par.N, par.replicas, (double)par.tau_equil, (double)par.tau_sample, par.seed));
+  PetscCall(BeginTable("dsmc", &base, &sweep, comment, out, sizeof(out), &t));
+  if (!t) PetscFunctionReturn(0);
+  PetscCall(ImmixTableAddColumn(t, "lambda_err", "standard error of lambda over the replicas"));
+  PetscCall(ImmixTableAddColumn(t, "lambda_theory", "exact HCS lambda"));
+  for (PetscInt k = 0; k < s; k++) {
+    PetscCall(Column(t, "N_%d", k, -1, "particles of species k"));
+    PetscCall(Column(t, "T_%d", k, -1, "T_k/T measured"));
+    PetscCall(Column(t, "T_%d_err", k, -1, "standard error over the replicas"));
+    PetscCall(Column(t, "T_%d_theory", k, -1, "exact T_k/T"));
+    PetscCall(Column(t, "Lambda4_%d", k, -1, "x_k <V^4>_k/v0^4 measured"));
+    PetscCall(Column(t, "Lambda4_%d_err", k, -1, "standard error over the replicas"));
+    PetscCall(Column(t, "Lambda4_%d_theory", k, -1, "exact (inf: no steady fourth moments)"));
+  }
+  PetscCall(ImmixTableAddColumn(t, "collisions_per_second", "wall-clock rate of this run"));
+  PetscCall(ImmixSweepGetSize(&sweep, &n));
+  for (PetscInt p = 0; p < n; p++) {
+    ImmixMixture        mix, real;
+    ImmixDSMCMultiStats st;
+    ImmixMultiHCS       h;
+    PetscCall(ImmixSweepGetPoint(&sweep, &base, p, &mix));
+    PetscCall(ImmixDSMCMultiRun(&mix, &par, &st));
+    PetscCall(ImmixDSMCMultiRealisedMixture(&mix, par.N, &real));
+    PetscCall(ImmixMultiHCSCompute(&real, &h));
+    PetscCall(ImmixTableBeginRow(t));
+    PetscCall(StateValues(t, &real));
+    PetscCall(ImmixTableSetReal(t, "lambda", st.lambda));
+    PetscCall(ImmixTableSetReal(t, "lambda_err", st.lambda_err));
+    PetscCall(ImmixTableSetReal(t, "lambda_theory", h.lambda));
+    for (PetscInt k = 0; k < s; k++) {
+      PetscCall(SetColumn(t, "N_%d", k, -1, (PetscReal)st.Nk[k]));
+      PetscCall(SetColumn(t, "T_%d", k, -1, st.T[k]));
+      PetscCall(SetColumn(t, "T_%d_err", k, -1, st.T_err[k]));
+      PetscCall(SetColumn(t, "T_%d_theory", k, -1, h.T[k]));
+      PetscCall(SetColumn(t, "Lambda4_%d", k, -1, st.Lambda4[k]));
+      PetscCall(SetColumn(t, "Lambda4_%d_err", k, -1, st.Lambda4_err[k]));
+      PetscCall(SetColumn(t, "Lambda4_%d_theory", k, -1, h.fourth_exists ? h.Lambda4[k] : IMMIX_INF));
+    }
+    PetscCall(ImmixTableSetReal(t, "collisions_per_second", st.collisions_per_second));
+    PetscCall(ImmixTableEndRow(t));
   }
   PetscCall(EndTable(&t, out));
   PetscFunctionReturn(0);
