@@ -98,11 +98,13 @@ else bad "dsmc: after the failed write: $(ls "$tmp" | tr '\n' ' ')"; fi
 
 # 5. a restart with other physics or numerics is refused, naming the option (finished and
 #    mid-run checkpoints)
-for c in "-mu 3:-mu =:fin mid" "-alpha 0.5:-alpha11 (or -alpha) =:fin mid" "-seed 6:-seed =:fin mid" "-N 4001:-N =:fin mid" "-x1 0.02:-x1 =:mid" "-tau_sample 70:-tau_sample =:mid" "-replicas 3:-replicas =:fin" "-dsmc_rng mt19937:-dsmc_rng =:mid" "-dsmc_nlag 41:-dsmc_nlag =:fin"; do
-  opt=${c%%:*}; rest=${c#*:}; want=${rest%%:*}; files=${rest#*:}
+# (the option is changed in place, not given twice)
+sub() { echo " $O " | sed "s/ $1 / $2 /"; }
+for c in "-mu 2:-mu 3:-mu =:fin mid" "-alpha 0.8:-alpha 0.5:-alpha11 (or -alpha) =:fin mid" "-seed 5:-seed 6:-seed =:fin mid" "-N 4000:-N 4001:-N =:fin mid" "-x1 0.01:-x1 0.02:-x1 =:mid" "-tau_sample 60:-tau_sample 70:-tau_sample =:mid" "-replicas 2:-replicas 3:-replicas =:fin" "-d 3:-d 3 -dsmc_rng mt19937:-dsmc_rng =:mid" "-dsmc_nlag 40:-dsmc_nlag 41:-dsmc_nlag =:fin"; do
+  from=${c%%:*}; rest=${c#*:}; to=${rest%%:*}; rest=${rest#*:}; want=${rest%%:*}; files=${rest#*:}
   for f in $files; do
-    try $B dsmc $O $opt -restart "$tmp/$f"
-    refused $rc "$tmp/e" "$tmp/o.tsv" "written with $want" "dsmc: $opt on the $f checkpoint refused"
+    try $B dsmc $(sub "$from" "$to") -restart "$tmp/$f"
+    refused $rc "$tmp/e" "$tmp/o.tsv" "written with $want" "dsmc: $to on the $f checkpoint refused"
   done
 done
 # options that do not change the results may change
@@ -128,12 +130,12 @@ try $B dsmc $O -restart "$tmp/r2"
 refused $rc "$tmp/e" "$tmp/o.tsv" "written by 2 ranks.*restart with mpiexec -n 2" "dsmc: serial restart of a 2-rank checkpoint"
 try mpiexec -n 2 $B dsmc $O -restart "$tmp/r1"
 refused $rc "$tmp/e" "$tmp/o.tsv" "written by 1 rank: restart without mpiexec" "dsmc: 2-rank restart of a serial checkpoint"
-try mpiexec -n 2 $B dsmc $O -mu 3 -restart "$tmp/r2"
+try mpiexec -n 2 $B dsmc $(sub "-mu 2" "-mu 3") -restart "$tmp/r2"
 refused $rc "$tmp/e" "$tmp/o.tsv" "written with -mu =" "dsmc: 2-rank restart with another -mu (one line from 2 ranks)"
 
 # 8. memory: N = 2e9 is refused up front with the estimate
 try $B dsmc -d 3 -N 2000000000 -x1 0.01
 refused $rc "$tmp/e" "$tmp/o.tsv" "needs about [0-9.]* GB of memory (32 bytes per particle x N = 2e+09" "dsmc: -N 2000000000 refused with the memory estimate"
-try $B dsmc $O -dsmc_nlag 100000 -dsmc_blocks 10000
+try $B dsmc $(sub "-dsmc_nlag 40" "-dsmc_nlag 100000") -dsmc_blocks 10000
 refused $rc "$tmp/e" "$tmp/o.tsv" "32-bit index range" "dsmc: result records beyond the index range refused"
 finish cli_faults
