@@ -31,8 +31,8 @@ static PetscErrorCode TimeOne(const ImmixMixture *m, PetscInt N, ImmixSpectrumAs
   for (PetscInt k = 0; k < n; k++)
     if (!md[k].hydrodynamic) *kmax = PetscMax(*kmax, md[k].re);
   if (a == IMMIX_ASSEMBLY_BLOCK) *size = 2;
-  else if (a == IMMIX_ASSEMBLY_SECTOR) *size = ImmixSpectrumSectorSize(N % 2, N);
-  else PetscCall(ImmixSpectrumCartesianSize(m->d, N, size));
+  else if (a == IMMIX_ASSEMBLY_SECTOR) *size = ImmixSpectrumSectorSize(m->s, N % 2, N);
+  else PetscCall(ImmixSpectrumCartesianSize(m->s, m->d, N, size));
   *sec = t1 - t0;
   PetscCall(ImmixSpectrumDestroy(&sp));
   PetscFunctionReturn(0);
@@ -40,15 +40,18 @@ static PetscErrorCode TimeOne(const ImmixMixture *m, PetscInt N, ImmixSpectrumAs
 
 int main(int argc, char **argv)
 {
-  PetscInt nmax = 8, cmax = 6;
+  PetscInt     nmax = 8, cmax = 6;
+  ImmixContext ctx;
 
   PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-nmax", &nmax, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-cartesian_nmax", &cmax, NULL));
+  PetscCall(ImmixContextCreate(PETSC_COMM_SELF, &ctx));
   printf("d\tN\tassembly\tlargest_matrix\tseconds\tslowest_kinetic\n");
   for (PetscInt d = 2; d <= 3; d++) {
     ImmixMixture m;
     PetscCall(ImmixMixtureSetDefaults(&m));
+    PetscCall(ImmixMixtureSetContext(&m, ctx));
     m.d  = d;
     m.mu = 2.0;
     m.x1 = 0.3;
@@ -75,6 +78,7 @@ int main(int argc, char **argv)
       fflush(stdout);
     }
   }
+  PetscCall(ImmixContextDestroy(&ctx));
   PetscCall(SlepcFinalize());
   return CheckSummary("bench_spectrum");
 }

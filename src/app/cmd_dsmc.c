@@ -226,6 +226,7 @@ static PetscErrorCode ParseOptions(Options *o)
   o->ckpt_interval = 600;
   o->progress_dt   = 10;
   PetscCall(ImmixMixtureSetDefaults(&o->base));
+  PetscCall(ImmixMixtureSetContext(&o->base, ImmixAppContext()));
   o->base.x1 = 1e-3;
   PetscCall(ImmixMixtureSetUp(&o->base));
   PetscCall(ImmixMixtureSetFromOptions(&o->base));

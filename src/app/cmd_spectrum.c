@@ -28,7 +28,7 @@ static PetscErrorCode CommonColumns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "lambda", "T ∝ exp(lambda tau) (eq. 3.7), units nu"));
   PetscCall(ImmixTableAddColumn(t, "phase", "tracer-limit phase of this mass ratio (eq. 3.21): ordered iff lambda1^(0) > lambda2^(0)"));
   PetscCall(ImmixTableAddColumn(t, "mu_minus", "critical mass ratio mu_HCS^(-) (eq. 3.21; <= 0: none)"));
-  PetscCall(ImmixTableAddColumn(t, "mu_plus", "critical mass ratio mu_HCS^(+) (eq. 3.21)"));
+  PetscCall(ImmixTableAddColumn(t, "mu_plus", "critical mass ratio mu_HCS^(+) (eq. 3.21; inf: none, elastic gas alpha22 = 1)"));
   PetscFunctionReturn(0);
 }
 
@@ -181,10 +181,16 @@ static PetscErrorCode Run(ImmixSpectrum sp, ImmixTable t)
   ImmixSpectrumAssembly asmb;
   char                  out[PETSC_MAX_PATH_LEN], sw[256];
   PetscInt              n, N;
+  PetscBool             help;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
+  PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
+  if (base.s != 2) { /* s species: the general table */
+    PetscCall(ImmixCommandSpectrumSpecies(&base, sp));
+    PetscFunctionReturn(0);
+  }
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(ImmixSpectrumSetFromOptions(sp));
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "immix spectrum: output", NULL);
@@ -193,6 +199,8 @@ static PetscErrorCode Run(ImmixSpectrum sp, ImmixTable t)
   PetscCall(ImmixSpectrumSetUp(sp, base.d)); /* EPSSetFromOptions: -eps_* are read here */
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixAppHelpOnly(&help));
+  if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
 
   PetscCall(ImmixSpectrumGetDegree(sp, &N));
   PetscCall(ImmixSpectrumGetAssembly(sp, &asmb));
@@ -229,15 +237,12 @@ PetscErrorCode ImmixCommandSpectrum(void)
   PetscErrorCode ierr;
 
   PetscFunctionBegin;
-  /* PETSc is initialised by the driver; SlepcInitialize then only initialises SLEPc */
-  PetscCall(SlepcInitialize(NULL, NULL, NULL, NULL));
   ierr = ImmixSpectrumCreate(PETSC_COMM_SELF, &sp);
   if (!ierr) ierr = ImmixTableCreate(&t);
   if (!ierr) ierr = Run(sp, t);
   /* objects are destroyed on every path, also after an error in Run */
   PetscCall(ImmixTableDestroy(&t));
   PetscCall(ImmixSpectrumDestroy(&sp));
-  PetscCall(SlepcFinalize());
   PetscCall(ierr);
   PetscFunctionReturn(0);
 }

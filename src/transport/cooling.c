@@ -25,7 +25,7 @@
 
 /* s = 1^T Q (1,-1) and K (T.10.3), the latter from the row of the majority species
    (both rows are equal in exact arithmetic; the majority row has no small differences) */
-static void ScalarOperator(const ImmixMixture *mix, const PetscReal Q[2][2], const PetscReal p[2], PetscReal *s, PetscReal *K)
+void ImmixTransportScalarOperator(const ImmixMixture *mix, const PetscReal Q[2][2], const PetscReal p[2], PetscReal *s, PetscReal *K)
 {
   *s = Q[0][0] + Q[1][0] - Q[0][1] - Q[1][1];
   if (mix->x[0] <= 0.5) *K = Q[1][1] - Q[1][0] + p[1] * (*s);
@@ -56,7 +56,7 @@ PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *mix, const Im
 
   PetscFunctionBegin;
   PetscCall(ImmixHCSSecondDegreeMatrix(mix, Q));
-  ScalarOperator(mix, Q, h->p, &s, &K);
+  ImmixTransportScalarOperator(mix, Q, h->p, &s, &K);
   pox[0] = h->p1_over_x1;                                   /* p1* over x1, finite as x1 -> 0 */
   pox[1] = mix->x[1] > 0 ? h->p[1] / mix->x[1] : 0;          /* p2* over x2 */
   for (int i = 0; i < 2; i++) {
@@ -94,14 +94,42 @@ PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *mix, const Im
 */
 PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *mix, const ImmixTransport *tr, PetscReal Z[3], PetscReal y[3])
 {
+  ImmixCoefStatus st;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTransportSecondOrderCoolingTol(mix, tr, IMMIX_TRANSPORT_POLE_TOL, Z, y, &st));
+  PetscFunctionReturn(0);
+}
+
+/* factor a + b within tol (relative distance |a + b|/(|a| + |b|), docs sect. 11) or exactly zero */
+static PetscBool AtPole(PetscReal a, PetscReal b, PetscReal tol)
+{
+  return (PetscBool)(a + b == 0 || PetscAbsReal(a + b) < tol * (PetscAbsReal(a) + PetscAbsReal(b)));
+}
+
+/*
+   (T.10.8) is block triangular like T.3: det = (d/2)^3 (lambda - K)^2 (3 lambda/2 - K)
+   (T.11.4).  lambda - K vanishes only where lambda is degenerate (the tracer critical
+   points); 3 lambda/2 = K is a genuine pole of zeta^(2) (sect. 11).  Within pole_tol of
+   either, or where tr is not ok (its inputs diverge or do not exist), Z = y = +inf and
+   *status says why.
+*/
+PetscErrorCode ImmixTransportSecondOrderCoolingTol(const ImmixMixture *mix, const ImmixTransport *tr, PetscReal pole_tol, PetscReal Z[3], PetscReal y[3], ImmixCoefStatus *status)
+{
   ImmixHCS  h;
   PetscReal Q[2][2], s, K, d = (PetscReal)mix->d, lam, lamp, p1, dp1, c, R[3];
 
   PetscFunctionBegin;
   PetscCall(ImmixHCSCompute(mix, &h));
   PetscCall(ImmixHCSSecondDegreeMatrix(mix, Q));
-  ScalarOperator(mix, Q, h.p, &s, &K);
-  lam  = h.lambda;
+  ImmixTransportScalarOperator(mix, Q, h.p, &s, &K);
+  lam = h.lambda;
+  *status = tr->mass_status ? tr->mass_status : tr->heat_status;
+  if (*status == IMMIX_COEF_OK && (AtPole(lam, -K, pole_tol) || AtPole(1.5 * lam, -K, pole_tol))) *status = IMMIX_COEF_POLE; /* (T.11.4) */
+  if (*status != IMMIX_COEF_OK) {
+    for (int k = 0; k < 3; k++) Z[k] = y[k] = IMMIX_INF;
+    PetscFunctionReturn(0);
+  }
   lamp = tr->dlambda_dx1;
   p1   = h.p[0];
   dp1  = tr->dp1_dx1;
@@ -110,10 +138,9 @@ PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *mix, const I
   R[1] = tr->L1 - p1 * tr->L - 0.5 * d * dp1 * c * tr->Dp;
   R[2] = tr->kappa1 - p1 * tr->kappa - 0.5 * d * dp1 * c * tr->Dprime;
   {
-    /* (T.10.8): p and T rows (2x2), then the x1 row */
+    /* (T.10.8): p and T rows (2x2, det = (lambda - K)(3 lambda/2 - K)), then the x1 row */
     PetscReal a11 = 2 * lam - K, a12 = lam, a21 = -0.5 * lam, a22 = 0.5 * lam - K, det = a11 * a22 - a12 * a21;
     PetscReal r1 = R[1] / (0.5 * d), r2 = R[2] / (0.5 * d);
-    PetscCheck(det != 0 && lam - K != 0, PETSC_COMM_SELF, PETSC_ERR_FP, "second-order cooling: singular scalar system");
     y[1] = (r1 * a22 - a12 * r2) / det;
     y[2] = (a11 * r2 - a21 * r1) / det;
     y[0] = (R[0] / (0.5 * d) - lamp * (y[1] + y[2])) / (lam - K);
