@@ -125,6 +125,7 @@ PetscErrorCode ImmixCommandHCS(void)
   char         out[PETSC_MAX_PATH_LEN], sw[256];
   PetscInt     n;
   PetscBool    help;
+  PetscErrorCode ierr;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
@@ -158,7 +159,8 @@ PetscErrorCode ImmixCommandHCS(void)
       PetscCall(AddRow(t, &mix, &h, &o));
     }
   }
-  PetscCall(ImmixTableWrite(t, out));
+  ierr = ImmixTableWrite(t, out); /* the table is freed also when the write fails */
   PetscCall(ImmixTableDestroy(&t));
+  PetscCall(ierr);
   PetscFunctionReturn(0);
 }

@@ -92,9 +92,12 @@ static PetscErrorCode BeginTable(const char command[], const ImmixMixture *base,
 
 static PetscErrorCode EndTable(ImmixTable *t, const char out[])
 {
+  PetscErrorCode ierr;
+
   PetscFunctionBegin;
-  PetscCall(ImmixTableWrite(*t, out));
+  ierr = ImmixTableWrite(*t, out); /* the table is freed also when the write fails */
   PetscCall(ImmixTableDestroy(t));
+  PetscCall(ierr);
   PetscFunctionReturn(0);
 }
 
