@@ -18,41 +18,6 @@
 
 #include "multi_common.h"
 
-/* a random ternary/quaternary mixture with fractions bounded away from 0 */
-static ImmixMixture RandomMixture(PetscInt s, PetscInt d)
-{
-  PetscReal m[IMMIX_MAXS], x[IMMIX_MAXS], a[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2], sum = 0;
-  for (PetscInt i = 0; i < s; i++) {
-    m[i] = exp(Uniform(log(0.1), log(10.0)));
-    x[i] = Uniform(0.1, 1);
-    sum += x[i];
-  }
-  for (PetscInt i = 0; i < s; i++) x[i] /= sum;
-  for (PetscInt k = 0; k < s * (s + 1) / 2; k++) a[k] = Uniform(0.3, 1);
-  return Species(d, s, m, x, a);
-}
-
-/* species k split into k and k+1 (mechanically identical), fractions f x_k and (1-f) x_k */
-static ImmixMixture Split(const ImmixMixture *o, PetscInt k, PetscReal f)
-{
-  PetscInt  s = o->s + 1, map[IMMIX_MAXS];
-  PetscReal m[IMMIX_MAXS] = {0}, x[IMMIX_MAXS] = {0}, a[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
-  if (s > IMMIX_MAXS || k + 1 >= s) abort(); /* a test bug */
-  for (PetscInt i = 0; i < s; i++) map[i] = i <= k ? i : i - 1;
-  for (PetscInt i = 0; i < s; i++) {
-    m[i] = o->m[map[i]];
-    x[i] = o->x[map[i]];
-  }
-  x[k] *= f;
-  x[k + 1] *= 1 - f;
-  {
-    PetscInt c = 0;
-    for (PetscInt i = 0; i < s; i++)
-      for (PetscInt j = i; j < s; j++) a[c++] = o->alpha[map[i]][map[j]];
-  }
-  return Species(o->d, s, m, x, a);
-}
-
 /* relabel by perm (new i = old perm[i]); masses rescale to the new last species */
 static ImmixMixture Permute(const ImmixMixture *o, const PetscInt perm[])
 {
