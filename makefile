@@ -135,13 +135,21 @@ SAN_ENV   := ASAN_OPTIONS=detect_leaks=1:exitcode=99:fast_unwind_on_malloc=0:log
              LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0:exitcode=98 \
              UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=97:log_path=$(SAN_LOG)/ubsan \
              IMMIX_BIN=$(SAN_BIN) IMMIX_TESTS=build-san/tests
-.PHONY: sanitize sanitize-build sanitize-clean
+.PHONY: sanitize sanitize-unit sanitize-build sanitize-clean
 sanitize: sanitize-build
 	@rm -rf $(SAN_LOG) && mkdir -p $(SAN_LOG)
 	@$(SAN_ENV) sh tests/run.sh; rc=$$?; n=$$(ls $(SAN_LOG) | wc -l); \
 	  if [ $$n -gt 0 ]; then echo "make sanitize: $$n sanitizer report(s) in build-san/reports:"; \
 	    for f in $(SAN_LOG)/*; do echo "== $$f"; grep -E 'ERROR|leak of|runtime error|#[0-9]+ .* in (Immix|main|Test|[A-Z][A-Za-z]+ )' $$f | head -n 12; done; fi; \
 	  echo "make sanitize: $$n sanitizer report(s)"; [ $$rc -eq 0 ] && [ $$n -eq 0 ]
+
+# make sanitize-unit: the same for the C test programs only (no CLI start-ups): a few
+# minutes, run by .ci/run after make test
+sanitize-unit: sanitize-build
+	@rm -rf $(SAN_LOG) && mkdir -p $(SAN_LOG)
+	@$(SAN_ENV) IMMIX_CLI=no sh tests/run.sh; rc=$$?; n=$$(ls $(SAN_LOG) | wc -l); \
+	  if [ $$n -gt 0 ]; then for f in $(SAN_LOG)/*; do echo "== $$f"; head -n 30 $$f; done; fi; \
+	  echo "make sanitize-unit: $$n sanitizer report(s)"; [ $$rc -eq 0 ] && [ $$n -eq 0 ]
 
 sanitize-build: $(SAN_LIB) $(SAN_BIN) $(SAN_TESTS)
 

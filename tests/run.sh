@@ -3,14 +3,17 @@
 # runner, bench.sh and validate.sh); prints the per-program lines and, last, the total
 # "N passed, M failed".  Exit status is nonzero when anything failed.
 # IMMIX_TESTS (default build/tests) and IMMIX_BIN (default bin/immix, read by the CLI tests)
-# select another build, e.g. make sanitize's build-san/tests and bin-san/immix.
+# select another build, e.g. make sanitize's build-san/tests and bin-san/immix;
+# IMMIX_CLI=no runs the test programs only (make sanitize-unit).
 cd "$(dirname "$0")/.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 log=$(mktemp)
 pass=0; fail=0
 IMMIX_TESTS=${IMMIX_TESTS:-build/tests}
 export IMMIX_BIN=${IMMIX_BIN:-bin/immix}
-for t in "$IMMIX_TESTS"/test_* tests/cli_*.sh; do
+clis=tests/cli_*.sh
+[ "${IMMIX_CLI:-yes}" = no ] && clis=
+for t in "$IMMIX_TESTS"/test_* $clis; do
   case "$t" in */cli_lib.sh) continue;; esac
   [ -e "$t" ] || continue
   case "$t" in *.sh) cmd="sh $t";; *) cmd="$t";; esac
