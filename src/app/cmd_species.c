@@ -10,13 +10,21 @@
 #include <immix/options.h>
 #include <immix/dsmc_multi.h>
 
+/* the name of a per-species (j < 0) or per-pair column: fmt with the 1-based indices */
+static PetscErrorCode ColumnName(const char fmt[], PetscInt i, PetscInt j, char name[], size_t len)
+{
+  PetscFunctionBegin;
+  if (j >= 0) PetscCall(PetscSNPrintf(name, len, fmt, (int)i + 1, (int)j + 1));
+  else PetscCall(PetscSNPrintf(name, len, fmt, (int)i + 1));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Column(ImmixTable t, const char fmt[], PetscInt i, PetscInt j, const char unit[])
 {
   char name[32];
 
   PetscFunctionBegin;
-  if (j >= 0) PetscCall(PetscSNPrintf(name, sizeof(name), fmt, i + 1, j + 1));
-  else PetscCall(PetscSNPrintf(name, sizeof(name), fmt, i + 1));
+  PetscCall(ColumnName(fmt, i, j, name, sizeof(name)));
   PetscCall(ImmixTableAddColumn(t, name, unit));
   PetscFunctionReturn(0);
 }
@@ -26,8 +34,7 @@ static PetscErrorCode SetColumn(ImmixTable t, const char fmt[], PetscInt i, Pets
   char name[32];
 
   PetscFunctionBegin;
-  if (j >= 0) PetscCall(PetscSNPrintf(name, sizeof(name), fmt, i + 1, j + 1));
-  else PetscCall(PetscSNPrintf(name, sizeof(name), fmt, i + 1));
+  PetscCall(ColumnName(fmt, i, j, name, sizeof(name)));
   PetscCall(ImmixTableSetReal(t, name, v));
   PetscFunctionReturn(0);
 }
