@@ -154,4 +154,12 @@ PetscErrorCode ImmixMultiTransportGetHeat(ImmixMultiTransport, PetscReal Dpp[], 
 PetscErrorCode ImmixMultiTransportView(ImmixMultiTransport, PetscViewer);
 PetscErrorCode ImmixMultiTransportDestroy(ImmixMultiTransport *);
 
+/* ---------------- first-order cooling rate (src/transport/multi_cooling.c, M.19-M.21) ----------------
+   zeta^(1) = zeta_U div u and the first-order partial pressures delta_i = n_i T_i^(1) = x_i varpi_i
+   (per unit div u; sum_i delta_i = 0); identically 0 for the IMM (M.19).  zeta_U dimensionless,
+   delta_i in units p/nu.  An ordered impurity at x_i = 0 (n_i T_i undefined): +inf. */
+PetscErrorCode ImmixMultiFirstOrderCooling(const ImmixMixture *, const ImmixMultiHCS *, PetscReal *zetaU, PetscReal delta[]);
+/* the scalar system (M.21) for a sum-free source S[] (length s): delta[] and zeta_U (M.20) */
+PetscErrorCode ImmixMultiFirstOrderScalarSolve(const ImmixMixture *, const ImmixMultiHCS *, const PetscReal S[], PetscReal delta[], PetscReal *zetaU);
+
 #endif

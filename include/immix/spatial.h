@@ -2,7 +2,7 @@
 #define IMMIX_SPATIAL_H
 /*
    Spatial (wave-number dependent) modes of the linearised Boltzmann equation of the
-   binary IMM mixture about its homogeneous cooling state (issue 5, item 6; derivation,
+   IMM mixture of s species about its homogeneous cooling state (issue 5, item 6; derivation,
    frame and Navier-Stokes comparison in docs/spatial.md, equations "X.n").
 
    A perturbation delta f_i(r, v, tau) = exp(i k.r) delta f_i(v, tau) with k along axis 1
@@ -21,7 +21,7 @@
 
    Reflections c_j -> -c_j (j >= 2) commute with A(k), so the basis splits by the parity
    of the transverse exponents (-spatial_sector):
-     longitudinal  e_2, ..., e_d all even: densities (2), longitudinal momentum, temperature
+     longitudinal  e_2, ..., e_d all even: densities (s), longitudinal momentum, temperature
      transverse    e_2 odd, e_3, ..., e_d even: the shear mode (one transverse direction)
      full          every monomial (all sectors at once)
    Each A(k) is a PETSc MATSEQDENSE matrix diagonalised by a SLEPc EPS (default EPSLAPACK,
@@ -31,6 +31,7 @@
 #include <immix/mixture.h>
 #include <immix/hierarchy.h>
 #include <immix/transport.h>
+#include <immix/multi.h>
 #include <immix/moments.h>
 #include <slepceps.h>
 
@@ -50,6 +51,26 @@ typedef struct {
   PetscReal ns_re[IMMIX_SPATIAL_MAXHYDRO], ns_im[IMMIX_SPATIAL_MAXHYDRO]; /* eigenvalues of X.7 */
 } ImmixSpatialHydro;
 
+/* the Navier-Stokes input of X.7 for s species (docs/spatial.md sect. 3; units
+   n = T = m_s = nu = 1, the conventions of immix/multi.h: j < s-1 indexes the independent
+   fractions x_1 .. x_{s-1}) */
+typedef struct {
+  PetscInt  s;
+  PetscReal lambda;                       /* HCS eigenvalue, zeta = -lambda nu                 */
+  PetscReal dlambda[IMMIX_MAXS];          /* d lambda/d x_j at constant p, T (M.4)             */
+  PetscReal zetaU;                        /* first-order cooling rate zeta^(1) = zeta_U div u  */
+  PetscReal D[IMMIX_MAXS][IMMIX_MAXS];    /* D_ij, i < s, j < s-1 (M.7)                         */
+  PetscReal Dp[IMMIX_MAXS], DT[IMMIX_MAXS]; /* pressure and thermal diffusion, i < s            */
+  PetscReal eta;                          /* shear viscosity                                   */
+  PetscReal Dpp[IMMIX_MAXS], L, kappa;    /* Dufour D''_j (j < s-1), L, kappa (M.14)          */
+} ImmixSpatialNSCoefficients;
+
+/* from the s-species transport (coefficients, HCS derivatives, M.20 zeta_U) */
+PetscErrorCode ImmixSpatialNSFromMulti(const ImmixMixture *, const ImmixMultiCoefficients *, const ImmixMultiHCSDerivs *, PetscReal zetaU, ImmixSpatialNSCoefficients *);
+/* from the binary transport module (s = 2: D_11 = D/mu, D_21 = -D, Dp_1 = -Dp_2 = Dp,
+   DT_1 = -DT_2 = D', D''_1 = D''; multi.h) and the binary zeta_U (T.10.5) */
+PetscErrorCode ImmixSpatialNSFromBinary(const ImmixMixture *, const ImmixTransport *, PetscReal zetaU, ImmixSpatialNSCoefficients *);
+
 typedef struct _p_ImmixSpatial *ImmixSpatial;
 
 PetscErrorCode ImmixSpatialCreate(MPI_Comm, ImmixSpatial *);
@@ -64,12 +85,16 @@ PetscErrorCode ImmixSpatialSetTrackStep(ImmixSpatial, PetscReal dk);
    the EPS reads -eps_* when it is created (ImmixSpatialSetState) */
 PetscErrorCode ImmixSpatialSetFromOptions(ImmixSpatial);
 /* the state point: HCS hierarchy, A0 (Cartesian, spectrum.c), streaming, transport
-   coefficients (exact cumulant) for the Navier-Stokes prediction; Mat/EPS are created
-   once and reused while d, N and the sector do not change */
+   coefficients (exact cumulant) for the Navier-Stokes prediction -- s = 2 from the binary
+   module (its statuses and pole flags), s != 2 from ImmixMultiTransport; Mat/EPS are
+   created once and reused while d, s, N and the sector do not change */
 PetscErrorCode ImmixSpatialSetState(ImmixSpatial, const ImmixMixture *);
 PetscErrorCode ImmixSpatialGetSize(ImmixSpatial, PetscInt *);
 PetscErrorCode ImmixSpatialGetHierarchy(ImmixSpatial, const ImmixHierarchy **);
+/* binary mixtures only (s = 2): the binary transport result (statuses, poles, note) */
 PetscErrorCode ImmixSpatialGetTransport(ImmixSpatial, const ImmixTransport **, PetscBool *ns_ok);
+/* any s: the Navier-Stokes input of X.7, whether it is available, and why not (note) */
+PetscErrorCode ImmixSpatialGetNavierStokes(ImmixSpatial, const ImmixSpatialNSCoefficients **, PetscBool *ns_ok, const char **note);
 /* every eigenvalue of A(k) (largest real part first); arrays owned by the object, valid
    until the next call */
 PetscErrorCode ImmixSpatialSolve(ImmixSpatial, PetscReal k, PetscInt *n, const PetscReal **re, const PetscReal **im);
@@ -77,12 +102,15 @@ PetscErrorCode ImmixSpatialSolve(ImmixSpatial, PetscReal k, PetscInt *n, const P
 PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial, PetscInt nk, const PetscReal k[], ImmixSpatialHydro out[]);
 
 /* building blocks (also used by the tests) */
-/* the linearised Navier-Stokes equations about the HCS in the scaled frame (X.7) on
-   (delta x1, delta n/n, delta p/p, i u_1/v0) [longitudinal, n = 4] or u_2/v0 [transverse,
-   n = 1]; A is row-major n x n.  tr: transport coefficients in units n = T = m2 = nu = 1 */
+/* the linearised Navier-Stokes equations of s species about the HCS in the scaled frame
+   (X.7) on (delta x_1, ..., delta x_{s-1}, delta n/n, delta p/p, i u_1/v0) [longitudinal,
+   n = s + 2], u_2/v0 [transverse, n = 1] or both with d - 1 shear rows [full]; A is
+   row-major n x n (n <= IMMIX_SPATIAL_MAXHYDRO) */
+PetscErrorCode ImmixSpatialNavierStokesMatrixMulti(const ImmixMixture *, const ImmixSpatialNSCoefficients *, ImmixSpatialSector, PetscReal k, PetscInt *n, PetscReal A[]);
+/* binary wrapper: ImmixSpatialNSFromBinary (zeta_U of T.10.5) + ImmixSpatialNavierStokesMatrixMulti */
 PetscErrorCode ImmixSpatialNavierStokesMatrix(const ImmixMixture *, const ImmixTransport *, ImmixSpatialSector, PetscReal k, PetscInt *n, PetscReal A[]);
 /* eigenvalues (re, im) and right eigenvectors (vr, vi, column j = eigenvalue j, row-major
-   n x n; may be NULL) of a real n x n row-major matrix, n <= 16 (GSL) */
+   n x n; may be NULL) of a real n x n row-major matrix (GSL) */
 PetscErrorCode ImmixSpatialEig(PetscInt n, const PetscReal A[], PetscReal re[], PetscReal im[], PetscReal vr[], PetscReal vi[]);
 
 /* bin/immix spatial (src/app/cmd_spatial.c) */

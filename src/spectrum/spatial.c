@@ -41,7 +41,10 @@ struct _p_ImmixSpatial {
   /* state */
   ImmixMixture       mix;
   ImmixHierarchy     H;
-  ImmixTransport     tr;
+  ImmixTransport     tr;    /* s = 2: the binary module's result                       */
+  ImmixMultiTransport mt;   /* s != 2: the s-species transport (created when first needed) */
+  ImmixSpatialNSCoefficients ns; /* input of X.7, any s                                   */
+  char               ns_note[384];
   PetscBool          have_state, ns_ok;
 };
 
@@ -79,6 +82,7 @@ PetscErrorCode ImmixSpatialDestroy(ImmixSpatial *sp)
   PetscFunctionBegin;
   if (!*sp) PetscFunctionReturn(0);
   PetscCall(DestroyObjects(*sp));
+  PetscCall(ImmixMultiTransportDestroy(&(*sp)->mt));
   PetscCall(PetscFree(*sp));
   PetscFunctionReturn(0);
 }
@@ -207,6 +211,47 @@ static PetscErrorCode SetUpObjects(ImmixSpatial sp, PetscInt d, PetscInt s)
   PetscFunctionReturn(0);
 }
 
+/* the input of X.7 (docs/spatial.md sect. 3): s = 2 from the binary transport module, whose
+   statuses and pole flags decide availability as before; s != 2 from ImmixMultiTransport
+   (statuses of M.15); zeta_U from T.10.5 or M.20 */
+static PetscErrorCode SetNavierStokes(ImmixSpatial sp, const ImmixMixture *mix)
+{
+  PetscFunctionBegin;
+  sp->ns_note[0] = 0;
+  if (mix->s == 2) {
+    PetscCall(ImmixTransportComputeDirect(mix, IMMIX_CUMULANT_EXACT, &sp->tr));
+    sp->ns_ok = (PetscBool)(sp->tr.mass_status == IMMIX_COEF_OK && sp->tr.visc_status == IMMIX_COEF_OK && sp->tr.heat_status == IMMIX_COEF_OK);
+    PetscCall(PetscStrncpy(sp->ns_note, sp->tr.note, sizeof(sp->ns_note)));
+    if (sp->ns_ok) {
+      ImmixHCS  h;
+      PetscReal zetaU, varpi[2];
+      PetscCall(ImmixHCSCompute(mix, &h));
+      PetscCall(ImmixTransportFirstOrderCooling(mix, &h, &zetaU, varpi));
+      PetscCall(ImmixSpatialNSFromBinary(mix, &sp->tr, zetaU, &sp->ns));
+    }
+  } else {
+    ImmixMultiCoefficients c;
+    ImmixMultiHCS          h;
+    ImmixMultiHCSDerivs    der;
+    PetscReal              zetaU, delta[IMMIX_MAXS];
+    if (!sp->mt) {
+      PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &sp->mt));
+      PetscCall(ImmixMultiTransportSetCumulant(sp->mt, IMMIX_CUMULANT_EXACT));
+    }
+    PetscCall(ImmixMultiTransportSolve(sp->mt, mix));
+    PetscCall(ImmixMultiTransportGetCoefficients(sp->mt, &c));
+    PetscCall(ImmixMultiTransportGetHCS(sp->mt, &h));
+    sp->ns_ok = (PetscBool)(c.mass_status == IMMIX_COEF_OK && c.visc_status == IMMIX_COEF_OK && c.heat_status == IMMIX_COEF_OK);
+    PetscCall(PetscStrncpy(sp->ns_note, c.note, sizeof(sp->ns_note)));
+    if (sp->ns_ok) {
+      PetscCall(ImmixMultiHCSDerivatives(mix, &h, IMMIX_CUMULANT_EXACT, &der));
+      PetscCall(ImmixMultiFirstOrderCooling(mix, &h, &zetaU, delta));
+      PetscCall(ImmixSpatialNSFromMulti(mix, &c, &der, zetaU, &sp->ns));
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixSpatialSetState(ImmixSpatial sp, const ImmixMixture *mix)
 {
   const PetscScalar *a;
@@ -224,10 +269,7 @@ PetscErrorCode ImmixSpatialSetState(ImmixSpatial sp, const ImmixMixture *mix)
   PetscCall(MatDenseRestoreArrayRead(sp->Acart, &a));
   /* Navier-Stokes coefficients with the exact HCS fourth moments (the Boltzmann operator
      uses the exact HCS moments; docs/spatial.md, "Navier-Stokes") */
-  if (mix->s == 2) {
-    PetscCall(ImmixTransportComputeDirect(mix, IMMIX_CUMULANT_EXACT, &sp->tr));
-    sp->ns_ok = (PetscBool)(sp->tr.mass_status == IMMIX_COEF_OK && sp->tr.visc_status == IMMIX_COEF_OK && sp->tr.heat_status == IMMIX_COEF_OK);
-  } else sp->ns_ok = PETSC_FALSE; /* the Navier-Stokes comparison is binary for now */
+  PetscCall(SetNavierStokes(sp, mix));
   sp->have_state = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
@@ -251,8 +293,19 @@ PetscErrorCode ImmixSpatialGetTransport(ImmixSpatial sp, const ImmixTransport **
 {
   PetscFunctionBegin;
   PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
+  PetscCheck(sp->s == 2, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONGSTATE, "spatial: the binary transport result exists for 2 species only (this state has %" PetscInt_FMT "); ImmixSpatialGetNavierStokes gives the coefficients for any s", sp->s);
   *tr = &sp->tr;
   if (ok) *ok = sp->ns_ok;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpatialGetNavierStokes(ImmixSpatial sp, const ImmixSpatialNSCoefficients **ns, PetscBool *ok, const char **note)
+{
+  PetscFunctionBegin;
+  PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
+  *ns = &sp->ns;
+  if (ok) *ok = sp->ns_ok;
+  if (note) *note = sp->ns_note;
   PetscFunctionReturn(0);
 }
 
@@ -290,56 +343,119 @@ PetscErrorCode ImmixSpatialSolve(ImmixSpatial sp, PetscReal k, PetscInt *n, cons
 }
 
 /* ---- Navier-Stokes (X.7) ---- */
-PetscErrorCode ImmixSpatialNavierStokesMatrix(const ImmixMixture *mix, const ImmixTransport *tr, ImmixSpatialSector s, PetscReal k, PetscInt *n, PetscReal A[])
+PetscErrorCode ImmixSpatialNSFromMulti(const ImmixMixture *mix, const ImmixMultiCoefficients *c, const ImmixMultiHCSDerivs *der, PetscReal zetaU, ImmixSpatialNSCoefficients *ns)
 {
-  PetscReal d = mix->d, m1 = mix->m[0], m2 = mix->m[1], rho = mix->rho, mb = mix->mbar;
-  PetscReal lam = tr->lambda, lamp = tr->dlambda_dx1;
-  PetscReal g = 0.5 * mb * k * k;                 /* k_phys^2/nu in units n = T = nu = 1, X.2 */
-  PetscReal shear = -0.5 * lam - tr->eta * 0.5 * mb / rho * k * k;
-  PetscInt  nl = 0, nt;
-  PetscReal zetaU = 0, varpi[2];
+  const PetscInt s = mix->s;
 
   PetscFunctionBegin;
-  if (s != IMMIX_SPATIAL_TRANSVERSE) {
-    /* first-order cooling rate zeta^(1) = zeta_U div u (docs/transport.md T.10.5; it vanishes
-       identically for IMM, kept so that the energy balance is the complete NS one) */
+  PetscCheck(c->s == s && der->s == s, PETSC_COMM_SELF, PETSC_ERR_ARG_INCOMP, "spatial: transport of %" PetscInt_FMT " species for a mixture of %" PetscInt_FMT, c->s, s);
+  PetscCall(PetscMemzero(ns, sizeof(*ns)));
+  ns->s      = s;
+  ns->lambda = c->lambda;
+  ns->zetaU  = zetaU;
+  ns->eta    = c->eta;
+  ns->L      = c->L;
+  ns->kappa  = c->kappa;
+  for (PetscInt i = 0; i < s; i++) {
+    ns->Dp[i] = c->Dp[i];
+    ns->DT[i] = c->DT[i];
+    for (PetscInt j = 0; j < s - 1; j++) ns->D[i][j] = c->D[i][j];
+  }
+  for (PetscInt j = 0; j < s - 1; j++) {
+    ns->Dpp[j]     = c->Dpp[j];
+    ns->dlambda[j] = der->dlambda[j];
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpatialNSFromBinary(const ImmixMixture *mix, const ImmixTransport *tr, PetscReal zetaU, ImmixSpatialNSCoefficients *ns)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the binary Navier-Stokes coefficients"));
+  PetscCall(PetscMemzero(ns, sizeof(*ns)));
+  ns->s          = 2;
+  ns->lambda     = tr->lambda;
+  ns->dlambda[0] = tr->dlambda_dx1;
+  ns->zetaU      = zetaU;
+  ns->D[0][0]    = tr->D / mix->mu; /* D = mu D_11 = -D_21 (multi.h) */
+  ns->D[1][0]    = -tr->D;
+  ns->Dp[0]      = tr->Dp;
+  ns->Dp[1]      = -tr->Dp;
+  ns->DT[0]      = tr->Dprime;
+  ns->DT[1]      = -tr->Dprime;
+  ns->eta        = tr->eta;
+  ns->Dpp[0]     = tr->Dpp;
+  ns->L          = tr->L;
+  ns->kappa      = tr->kappa;
+  PetscFunctionReturn(0);
+}
+
+/*
+   X.7 for s species on y = (x_1..x_{s-1}, rn, pi, W) (docs/spatial.md sect. 3, X.7a-X.7d):
+   J_i = k^-2 div j_i (units n = T = nu = 1, X.7.1) acts on (x, rn, pi) through theta = pi - rn,
+     J_i = sum_j (m_i m_j/rho) D_ij x_j + rho Dp_i pi + rho DT_i theta,
+   and the concentration and density rows are
+     d x_i/d tau = -g [ J_i/m_i - x_i sum_k J_k/m_k ],   d rn/d tau = -k W - g sum_k J_k/m_k.
+*/
+PetscErrorCode ImmixSpatialNavierStokesMatrixMulti(const ImmixMixture *mix, const ImmixSpatialNSCoefficients *c, ImmixSpatialSector sec, PetscReal k, PetscInt *n, PetscReal A[])
+{
+  const PetscInt s = mix->s, r = s - 1; /* r independent fractions; rn, pi, W at r, r+1, r+2 */
+  PetscReal      d = mix->d, rho = mix->rho, mb = mix->mbar, lam = c->lambda;
+  PetscReal      g = 0.5 * mb * k * k; /* k_phys^2/nu in units n = T = nu = 1, X.2 */
+  PetscReal      a = 0.5 * mb / rho;
+  PetscInt       nl = 0, nt;
+
+  PetscFunctionBegin;
+  PetscCheck(c->s == s, PETSC_COMM_SELF, PETSC_ERR_ARG_INCOMP, "spatial: Navier-Stokes coefficients of %" PetscInt_FMT " species for a mixture of %" PetscInt_FMT, c->s, s);
+  nt = (sec == IMMIX_SPATIAL_TRANSVERSE) ? 1 : (sec == IMMIX_SPATIAL_FULL ? mix->d - 1 : 0);
+  if (sec != IMMIX_SPATIAL_TRANSVERSE) nl = s + 2;
+  *n = nl + nt;
+  PetscCheck(*n <= IMMIX_SPATIAL_MAXHYDRO, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "spatial: Navier-Stokes system of size %" PetscInt_FMT " > %d", *n, IMMIX_SPATIAL_MAXHYDRO);
+  for (PetscInt t = 0; t < (*n) * (*n); t++) A[t] = 0;
+#define NS(i, j) A[(i) * (*n) + (j)]
+  if (nl) {
+    PetscReal J[IMMIX_MAXS][IMMIX_MAXS + 2], Jm[IMMIX_MAXS + 2]; /* J[i][col], Jm = sum_k J_k/m_k */
+    PetscReal etal = 2.0 * (1.0 - 1.0 / d) * c->eta;
+    for (PetscInt col = 0; col < r + 2; col++) Jm[col] = 0;
+    for (PetscInt i = 0; i < s; i++) { /* X.7.1 */
+      for (PetscInt j = 0; j < r; j++) J[i][j] = mix->m[i] * mix->m[j] / rho * c->D[i][j];
+      J[i][r]     = -rho * c->DT[i];
+      J[i][r + 1] = rho * (c->Dp[i] + c->DT[i]);
+      for (PetscInt col = 0; col < r + 2; col++) Jm[col] += J[i][col] / mix->m[i];
+    }
+    for (PetscInt i = 0; i < r; i++) /* X.7a */
+      for (PetscInt col = 0; col < r + 2; col++) NS(i, col) = -g * (J[i][col] / mix->m[i] - mix->x[i] * Jm[col]);
+    for (PetscInt col = 0; col < r + 2; col++) NS(r, col) = -g * Jm[col]; /* X.7b */
+    NS(r, r + 2) = -k;
+    /* X.7c  d pi/d tau = sum_j lambda'_j x_j + lambda pi - (lambda/2) theta - ((d+2)/d + zeta_U) k W
+                         - (2 g/d)(sum_j D''_j x_j + L pi + kappa theta)
+       (-zeta^(1)/nu = -zeta_U div u/nu = -zeta_U k W in the scaled frame, T.10.5, M.20)     */
+    for (PetscInt j = 0; j < r; j++) NS(r + 1, j) = c->dlambda[j] - 2 * g / d * c->Dpp[j];
+    NS(r + 1, r)     = 0.5 * lam + 2 * g / d * c->kappa;
+    NS(r + 1, r + 1) = 0.5 * lam - 2 * g / d * (c->L + c->kappa);
+    NS(r + 1, r + 2) = -((d + 2) / d + c->zetaU) * k;
+    /* X.7d  d W/d tau = k (mbar/(2 rho)) pi - (lambda/2) W - eta_l (mbar/(2 rho)) k^2 W   */
+    NS(r + 2, r + 1) = k * a;
+    NS(r + 2, r + 2) = -0.5 * lam - etal * a * k * k;
+  }
+  for (PetscInt t = 0; t < nt; t++) NS(nl + t, nl + t) = -0.5 * lam - c->eta * 0.5 * mb / rho * k * k; /* X.6 */
+#undef NS
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpatialNavierStokesMatrix(const ImmixMixture *mix, const ImmixTransport *tr, ImmixSpatialSector sec, PetscReal k, PetscInt *n, PetscReal A[])
+{
+  ImmixSpatialNSCoefficients c;
+  PetscReal                  zetaU = 0, varpi[2];
+
+  PetscFunctionBegin;
+  if (sec != IMMIX_SPATIAL_TRANSVERSE) { /* T.10.5 (zero for IMM; kept so the energy balance is the complete NS one) */
     ImmixHCS h;
     PetscCall(ImmixHCSCompute(mix, &h));
     PetscCall(ImmixTransportFirstOrderCooling(mix, &h, &zetaU, varpi));
   }
-  nt = (s == IMMIX_SPATIAL_TRANSVERSE) ? 1 : (s == IMMIX_SPATIAL_FULL ? mix->d - 1 : 0);
-  if (s != IMMIX_SPATIAL_TRANSVERSE) nl = 4;
-  *n = nl + nt;
-  for (PetscInt t = 0; t < (*n) * (*n); t++) A[t] = 0;
-  if (nl) {
-    /* y = (x, rn, pi, W): delta x1, delta n/n, delta p/p, W = i u_1/v0; theta = pi - rn.
-       J = k_phys^-2 i k.j1 / ... : j1 coefficients (eq. 4.1) acting on (x, pi, theta)   */
-    PetscReal c1 = rho / (m1 * m2), c2 = 1.0 / m1 - 1.0 / m2;
-    PetscReal Jx = m1 * m2 / rho * tr->D, Jp = rho * (tr->Dp + tr->Dprime), Jr = -rho * tr->Dprime;
-    PetscReal a = 0.5 * mb / rho, etal = 2.0 * (1.0 - 1.0 / d) * tr->eta;
-#define NS(i, j) A[(i) * (*n) + (j)]
-    /* X.7a  d x/d tau = -(g rho/(m1 m2)) J */
-    NS(0, 0) = -g * c1 * Jx;
-    NS(0, 1) = -g * c1 * Jr;
-    NS(0, 2) = -g * c1 * Jp;
-    /* X.7b  d rn/d tau = -k W - g (1/m1 - 1/m2) J */
-    NS(1, 0) = -g * c2 * Jx;
-    NS(1, 1) = -g * c2 * Jr;
-    NS(1, 2) = -g * c2 * Jp;
-    NS(1, 3) = -k;
-    /* X.7c  d pi/d tau = lambda' x + lambda pi - (lambda/2) theta - ((d+2)/d + zeta_U) k W
-                         - (2 g/d)(D'' x + L pi + kappa theta)
-       (-zeta^(1)/nu = -zeta_U div u/nu = -zeta_U k W in the scaled frame, T.10.5)        */
-    NS(2, 0) = lamp - 2 * g / d * tr->Dpp;
-    NS(2, 1) = 0.5 * lam + 2 * g / d * tr->kappa;
-    NS(2, 2) = 0.5 * lam - 2 * g / d * (tr->L + tr->kappa);
-    NS(2, 3) = -((d + 2) / d + zetaU) * k;
-    /* X.7d  d W/d tau = k (mbar/(2 rho)) pi - (lambda/2) W - eta_l (mbar/(2 rho)) k^2 W   */
-    NS(3, 2) = k * a;
-    NS(3, 3) = -0.5 * lam - etal * a * k * k;
-  }
-  for (PetscInt t = 0; t < nt; t++) NS(nl + t, nl + t) = shear; /* X.6 */
-#undef NS
+  PetscCall(ImmixSpatialNSFromBinary(mix, tr, zetaU, &c));
+  PetscCall(ImmixSpatialNavierStokesMatrixMulti(mix, &c, sec, k, n, A));
   PetscFunctionReturn(0);
 }
 
@@ -457,16 +573,16 @@ PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial sp, PetscInt nk, const PetscR
       PetscCall(ImmixSpatialSolve(sp, kk, &nc, &cre, &cim));
       PetscCall(Follow(nh, bre, bim, nc, cre, cim));
       if (sp->ns_ok) {
-        PetscCall(ImmixSpatialNavierStokesMatrix(&sp->mix, &sp->tr, sp->sector, kk, &nn, Ans));
+        PetscCall(ImmixSpatialNavierStokesMatrixMulti(&sp->mix, &sp->ns, sp->sector, kk, &nn, Ans));
         PetscCheck(nn == nh, PETSC_COMM_SELF, PETSC_ERR_PLIB, "NS size");
         PetscCall(ImmixSpatialEig(nn, Ans, ere, eim, vr, NULL));
         PetscCall(Follow(nh, nre, nim, nn, ere, eim));
         if (!paired && kk > 0) {
           /* first k > 0: pair each Boltzmann mode with the nearest Navier-Stokes one (the
-             two density modes are degenerate at k = 0), and name the density-origin NS mode
-             with the larger delta x1 content "diffusion" (X.8) */
+             s density modes are degenerate at k = 0), and name the s - 1 density-origin NS
+             modes with the larger concentration content "diffusion" (X.8) */
           PetscReal tre[IMMIX_SPATIAL_MAXHYDRO], tim[IMMIX_SPATIAL_MAXHYDRO], pre[IMMIX_SPATIAL_MAXHYDRO], pim[IMMIX_SPATIAL_MAXHYDRO];
-          PetscInt  dens[2], nd = 0;
+          PetscInt  dens[IMMIX_MAXS], nd = 0;
           for (PetscInt h = 0; h < nh; h++) tre[h] = bre[h], tim[h] = bim[h];
           PetscCall(Follow(nh, tre, tim, nh, nre, nim)); /* tre[h]: NS value paired with Boltzmann h */
           for (PetscInt h = 0; h < nh; h++) pre[h] = nre[h], pim[h] = nim[h]; /* all of them before the search below */
@@ -474,24 +590,32 @@ PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial sp, PetscInt nk, const PetscR
             for (PetscInt g = 0; g < nh; g++)
               if (tre[h] == pre[g] && tim[h] == pim[g]) perm[h] = g;
           for (PetscInt h = 0; h < nh; h++)
-            if (!strcmp(name[h], "density") && nd < 2) dens[nd++] = h;
-          if (nd == 2) {
-            PetscReal frac[2];
-            for (PetscInt s = 0; s < 2; s++) {
-              PetscInt  g = perm[dens[s]], col = -1;
-              PetscReal best = PETSC_MAX_REAL, nv = 0;
+            if (!strcmp(name[h], "density")) dens[nd++] = h;
+          if (nd >= 2) {
+            PetscReal frac[IMMIX_MAXS];
+            for (PetscInt q = 0; q < nd; q++) { /* concentration share |(delta x_1..x_{s-1})|/|v| of the NS eigenvector */
+              PetscInt  g = perm[dens[q]], col = -1;
+              PetscReal best = PETSC_MAX_REAL, nv = 0, nx = 0;
               for (PetscInt j = 0; j < nn; j++) /* the eigenvector of NS value g */
                 if (PetscAbsReal(ere[j] - nre[g]) + PetscAbsReal(eim[j] - nim[g]) < best) best = PetscAbsReal(ere[j] - nre[g]) + PetscAbsReal(eim[j] - nim[g]), col = j;
               for (PetscInt i = 0; i < nn; i++) nv += PetscSqr(vr[i * nn + col]);
-              frac[s] = PetscAbsReal(vr[0 * nn + col]) / PetscSqrtReal(nv);
+              for (PetscInt i = 0; i < nd - 1; i++) nx += PetscSqr(vr[i * nn + col]);
+              frac[q] = PetscSqrtReal(nx) / PetscSqrtReal(nv);
             }
-            if (frac[0] < frac[1]) { /* deterministic order: diffusion first (the two start degenerate at 0) */
-              PetscReal r = bre[dens[0]], i = bim[dens[0]];
-              PetscInt  p = perm[dens[0]];
-              bre[dens[0]] = bre[dens[1]], bim[dens[0]] = bim[dens[1]], perm[dens[0]] = perm[dens[1]];
-              bre[dens[1]] = r, bim[dens[1]] = i, perm[dens[1]] = p;
+            /* deterministic order (all start degenerate at 0): decreasing concentration share,
+               the s - 1 first are "diffusion", the last (least concentration) "density" */
+            for (PetscInt q = 0; q < nd - 1; q++) {
+              PetscInt b = q;
+              for (PetscInt u = q + 1; u < nd; u++)
+                if (frac[u] > frac[b]) b = u;
+              if (b != q) {
+                PetscReal r = bre[dens[q]], i = bim[dens[q]], f = frac[q];
+                PetscInt  p = perm[dens[q]];
+                bre[dens[q]] = bre[dens[b]], bim[dens[q]] = bim[dens[b]], perm[dens[q]] = perm[dens[b]], frac[q] = frac[b];
+                bre[dens[b]] = r, bim[dens[b]] = i, perm[dens[b]] = p, frac[b] = f;
+              }
+              PetscCall(PetscStrcpy(name[dens[q]], "diffusion"));
             }
-            PetscCall(PetscStrcpy(name[dens[0]], "diffusion"));
           }
           paired = PETSC_TRUE;
         }
