@@ -36,6 +36,10 @@ PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
 /* the state columns every table starts with: mu x1 alpha11 alpha22 alpha12 d */
 PetscErrorCode ImmixAppAddStateColumns(ImmixTable);
 PetscErrorCode ImmixAppSetStateValues(ImmixTable, const ImmixMixture *);
+/* the state columns of an s-species table (cmd_species.c): d, m_i, x_i, alpha_ij (upper
+   triangle), with a collision model other than the plain IMM (coll != NULL) also sigma_i */
+PetscErrorCode ImmixAppAddSpeciesColumns(ImmixTable, PetscInt s, ImmixCollision coll);
+PetscErrorCode ImmixAppSetSpeciesValues(ImmixTable, const ImmixMixture *, ImmixCollision coll);
 /* comment lines every table carries: command line, mixture, units */
 PetscErrorCode ImmixAppTableHeader(ImmixTable, const char command[], const ImmixMixture *);
 

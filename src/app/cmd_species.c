@@ -44,7 +44,7 @@ static PetscErrorCode SetColumn(ImmixTable t, const char fmt[], PetscInt i, Pets
 
 /* state columns of an s-species mixture: d, m_i, x_i, alpha_ij (upper triangle); with a
    collision model other than the plain IMM also the diameters sigma_i */
-static PetscErrorCode StateColumns(ImmixTable t, PetscInt s, ImmixCollision coll)
+PetscErrorCode ImmixAppAddSpeciesColumns(ImmixTable t, PetscInt s, ImmixCollision coll)
 {
   PetscFunctionBegin;
   PetscCall(ImmixTableAddColumn(t, "d", "dimension"));
@@ -57,7 +57,7 @@ static PetscErrorCode StateColumns(ImmixTable t, PetscInt s, ImmixCollision coll
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode StateValues(ImmixTable t, const ImmixMixture *mix, ImmixCollision coll)
+PetscErrorCode ImmixAppSetSpeciesValues(ImmixTable t, const ImmixMixture *mix, ImmixCollision coll)
 {
   PetscFunctionBegin;
   PetscCall(ImmixTableSetInt(t, "d", mix->d));
@@ -105,7 +105,7 @@ static PetscErrorCode BeginTable(const char command[], const ImmixMixture *base,
   PetscCall(ImmixTableCreate(t));
   PetscCall(Header(*t, command, base, sweep, coll));
   PetscCall(ImmixTableAddComment(*t, "%s", comment));
-  PetscCall(StateColumns(*t, base->s, coll));
+  PetscCall(ImmixAppAddSpeciesColumns(*t, base->s, coll));
   PetscCall(ImmixTableAddColumn(*t, "lambda", "HCS: T ∝ exp(lambda tau), lambda = -zeta/nu"));
   PetscFunctionReturn(0);
 }
@@ -165,7 +165,7 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
     if (coll) PetscCall(ImmixCollisionHCS(coll, &mix, &h));
     else PetscCall(ImmixMultiHCSCompute(&mix, &h));
     PetscCall(ImmixTableBeginRow(t));
-    PetscCall(StateValues(t, &mix, coll));
+    PetscCall(ImmixAppSetSpeciesValues(t, &mix, coll));
     if (coll)
       for (PetscInt i = 0; i < s; i++) PetscCall(SetColumn(t, "a2_%d", i, -1, h.a2[i]));
     PetscCall(ImmixTableSetReal(t, "lambda", h.lambda));
@@ -227,7 +227,7 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
       PetscCall(ImmixMultiTransportGetCoefficients(tr, &c));
     }
     PetscCall(ImmixTableBeginRow(t));
-    PetscCall(StateValues(t, &mix, coll));
+    PetscCall(ImmixAppSetSpeciesValues(t, &mix, coll));
     PetscCall(ImmixTableSetReal(t, "lambda", c.lambda));
     for (PetscInt i = 0; i < s; i++) {
       for (PetscInt j = 0; j < s - 1; j++) PetscCall(SetColumn(t, "D_%d%d", i, j, c.D[i][j]));
@@ -282,7 +282,7 @@ PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *base, ImmixSpectr
     PetscCall(ImmixSpectrumGetHierarchy(sp, &H));
     for (PetscInt r = 0; r < nm; r++) {
       PetscCall(ImmixTableBeginRow(t));
-      PetscCall(StateValues(t, &mix, NULL));
+      PetscCall(ImmixAppSetSpeciesValues(t, &mix, NULL));
       PetscCall(ImmixTableSetReal(t, "lambda", H->lambda));
       PetscCall(ImmixTableSetInt(t, "degree", m[r].degree));
       PetscCall(ImmixTableSetInt(t, "ell", m[r].ell));
@@ -365,7 +365,7 @@ PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
     if (coll) PetscCall(ImmixCollisionHCS(coll, &real, &h));
     else PetscCall(ImmixMultiHCSCompute(&real, &h));
     PetscCall(ImmixTableBeginRow(t));
-    PetscCall(StateValues(t, &real, coll));
+    PetscCall(ImmixAppSetSpeciesValues(t, &real, coll));
     PetscCall(ImmixTableSetReal(t, "lambda", st.lambda));
     PetscCall(ImmixTableSetReal(t, "lambda_err", st.lambda_err));
     PetscCall(ImmixTableSetReal(t, "lambda_theory", h.lambda));

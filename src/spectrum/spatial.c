@@ -525,6 +525,31 @@ static PetscErrorCode Follow(PetscInt nh, PetscReal tre[], PetscReal tim[], Pets
   PetscFunctionReturn(0);
 }
 
+/* predictor of the continuation: the spectrum is even in k, so the real part of each tracked
+   value is extrapolated linearly in k^2 from the last two steps (ka2, a) and (kb2, b)
+   (before the second step: constant).  A mode that starts as s0 + c2 k^2 is predicted to O(k^4), so the
+   s degenerate density modes are told apart after their first step (docs/spatial.md X.8). */
+static void Predict(PetscInt nh, PetscBool have_a, PetscReal ka2, const PetscReal are[], const PetscReal aim[], PetscReal kb2, const PetscReal bre[], const PetscReal bim[], PetscReal k2, PetscReal pre[], PetscReal pim[])
+{
+  PetscReal f = (have_a && kb2 > ka2) ? (k2 - kb2) / (kb2 - ka2) : 0;
+  for (PetscInt h = 0; h < nh; h++) {
+    pre[h] = bre[h] + (have_a ? f * (bre[h] - are[h]) : 0);
+    pim[h] = bim[h]; /* imaginary parts: the last value (a pair born at a merge takes its sign by the nearest-value tie rule, as before) */
+  }
+}
+
+/* sign convention of a complex pair (X.8): when two tracked modes h1 < h2 (order map[])
+   hold a conjugate pair, h1 takes the positive imaginary part (which of the two merging
+   real modes continues to +i is otherwise decided by a distance tie) */
+static void ConjugateConvention(PetscInt nh, const PetscInt map[], PetscReal re[], PetscReal im[])
+{
+  for (PetscInt a = 0; a < nh; a++)
+    for (PetscInt b = a + 1; b < nh; b++) {
+      PetscInt h1 = map[a], h2 = map[b];
+      if (im[h1] < 0 && im[h2] == -im[h1] && re[h1] == re[h2]) im[h1] = -im[h1], im[h2] = -im[h2];
+    }
+}
+
 /* exact k = 0 hydrodynamic values of the sector (docs/spectrum.md, "Hydrodynamic modes") */
 static PetscErrorCode HydroStart(ImmixSpatialSector s, PetscInt d, PetscInt ns, PetscReal lambda, PetscInt *n, PetscReal s0[], char name[][16])
 {
@@ -549,9 +574,11 @@ PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial sp, PetscInt nk, const PetscR
   PetscReal bre[IMMIX_SPATIAL_MAXHYDRO], bim[IMMIX_SPATIAL_MAXHYDRO] = {0};
   PetscReal nre[IMMIX_SPATIAL_MAXHYDRO], nim[IMMIX_SPATIAL_MAXHYDRO] = {0};
   PetscReal s0[IMMIX_SPATIAL_MAXHYDRO], kprev = 0;
+  PetscReal bare[IMMIX_SPATIAL_MAXHYDRO], baim[IMMIX_SPATIAL_MAXHYDRO], nare[IMMIX_SPATIAL_MAXHYDRO], naim[IMMIX_SPATIAL_MAXHYDRO]; /* previous step */
+  PetscReal ka2 = 0, kb2 = 0; /* k^2 of the previous two steps */
   char      name[IMMIX_SPATIAL_MAXHYDRO][16];
-  PetscInt  nh, perm[IMMIX_SPATIAL_MAXHYDRO];
-  PetscBool paired = PETSC_FALSE;
+  PetscInt  nh, perm[IMMIX_SPATIAL_MAXHYDRO], idm[IMMIX_SPATIAL_MAXHYDRO];
+  PetscBool paired = PETSC_FALSE, have_a = PETSC_FALSE;
 
   PetscFunctionBegin;
   PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
@@ -559,7 +586,7 @@ PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial sp, PetscInt nk, const PetscR
      cannot be told apart by continuity: labels need a parity sector */
   PetscCheck(sp->sector != IMMIX_SPATIAL_FULL, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial: hydrodynamic modes are followed per parity sector; use -spatial_sector longitudinal or transverse (the full sector is for the all-eigenvalue table)");
   PetscCall(HydroStart(sp->sector, sp->d, sp->s, sp->H.lambda, &nh, s0, name));
-  for (PetscInt h = 0; h < nh; h++) bre[h] = nre[h] = s0[h], perm[h] = h;
+  for (PetscInt h = 0; h < nh; h++) bre[h] = nre[h] = s0[h], perm[h] = idm[h] = h;
   for (PetscInt t = 0; t < nk; t++) {
     PetscInt nsub;
     PetscCheck(k[t] >= kprev, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial: wave numbers must be >= 0 and increasing");
@@ -570,13 +597,21 @@ PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial sp, PetscInt nk, const PetscR
       PetscInt         nc, nn;
       const PetscReal *cre, *cim;
       PetscReal        Ans[IMMIX_SPATIAL_MAXHYDRO * IMMIX_SPATIAL_MAXHYDRO], ere[IMMIX_SPATIAL_MAXHYDRO], eim[IMMIX_SPATIAL_MAXHYDRO], vr[IMMIX_SPATIAL_MAXHYDRO * IMMIX_SPATIAL_MAXHYDRO];
+      PetscReal        pre[IMMIX_SPATIAL_MAXHYDRO], pim[IMMIX_SPATIAL_MAXHYDRO], obre[IMMIX_SPATIAL_MAXHYDRO], obim[IMMIX_SPATIAL_MAXHYDRO], onre[IMMIX_SPATIAL_MAXHYDRO], onim[IMMIX_SPATIAL_MAXHYDRO];
+      for (PetscInt h = 0; h < nh; h++) obre[h] = bre[h], obim[h] = bim[h], onre[h] = nre[h], onim[h] = nim[h];
       PetscCall(ImmixSpatialSolve(sp, kk, &nc, &cre, &cim));
-      PetscCall(Follow(nh, bre, bim, nc, cre, cim));
+      Predict(nh, have_a, ka2, bare, baim, kb2, bre, bim, kk * kk, pre, pim);
+      PetscCall(Follow(nh, pre, pim, nc, cre, cim));
+      for (PetscInt h = 0; h < nh; h++) bre[h] = pre[h], bim[h] = pim[h];
+      ConjugateConvention(nh, idm, bre, bim);
       if (sp->ns_ok) {
         PetscCall(ImmixSpatialNavierStokesMatrixMulti(&sp->mix, &sp->ns, sp->sector, kk, &nn, Ans));
         PetscCheck(nn == nh, PETSC_COMM_SELF, PETSC_ERR_PLIB, "NS size");
         PetscCall(ImmixSpatialEig(nn, Ans, ere, eim, vr, NULL));
-        PetscCall(Follow(nh, nre, nim, nn, ere, eim));
+        Predict(nh, have_a, ka2, nare, naim, kb2, nre, nim, kk * kk, pre, pim);
+        PetscCall(Follow(nh, pre, pim, nn, ere, eim));
+        for (PetscInt h = 0; h < nh; h++) nre[h] = pre[h], nim[h] = pim[h];
+        ConjugateConvention(nh, perm, nre, nim); /* in the order of the Boltzmann modes they are paired with */
         if (!paired && kk > 0) {
           /* first k > 0: pair each Boltzmann mode with the nearest Navier-Stokes one (the
              s density modes are degenerate at k = 0), and name the s - 1 density-origin NS
@@ -620,6 +655,10 @@ PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial sp, PetscInt nk, const PetscR
           paired = PETSC_TRUE;
         }
       }
+      for (PetscInt h = 0; h < nh; h++) bare[h] = obre[h], baim[h] = obim[h], nare[h] = onre[h], naim[h] = onim[h];
+      ka2    = kb2;
+      kb2    = kk * kk;
+      have_a = PETSC_TRUE;
     }
     out[t].n      = nh;
     out[t].has_ns = sp->ns_ok;
