@@ -99,7 +99,7 @@ static PetscErrorCode NavierStokesComment(ImmixSpatial sp, ImmixTable t, const I
   {
     const ImmixHierarchy *H;
     PetscCall(ImmixSpatialGetHierarchy(sp, &H));
-    PetscCall(ImmixTableAddComment(t, "units: n = T = m_s = nu = 1 (m_s: mass of the last species; the base-state line reports mu = m_1/m_s, x1 = x_1); mbar = m_1 m_s/(m_1 + m_s) = %.12g sets v0 and l", (double)mix->mbar));
+    PetscCall(ImmixTableAddComment(t, "units: n = T = m_s = nu = 1 (so p = 1; m_s: mass of the last species); nu = A n sqrt(T); mbar = m_1 m_s/(m_1 + m_s) = %.12g sets v0 = sqrt(2T/mbar) and l = v0/nu", (double)mix->mbar));
     PetscCall(ImmixTableAddComment(t, "scaled frame: k = 0 values 0 (%" PetscInt_FMT " densities), -lambda/2 (momentum, shear), lambda/2 (temperature); lambda = %.12g", mix->s, (double)H->lambda));
   }
   if (!ok) {
@@ -136,7 +136,14 @@ static PetscErrorCode Write(ImmixSpatial sp, ImmixTable t, TableKind kind, const
   else
     for (PetscInt j = 0; j < nk; j++) hm[j].n = 0; /* full sector: eigenvalues only (spatial.h) */
 
-  PetscCall(ImmixAppTableHeader(t, "spatial", &mix));
+  if (mix.s == 2) PetscCall(ImmixAppTableHeader(t, "spatial", &mix));
+  else { /* s species: the state is in the per-species columns (m_i, x_i, alpha_ij) */
+    char *opts;
+    PetscCall(ImmixTableAddComment(t, "immix spatial (s = %" PetscInt_FMT " species)", mix.s));
+    PetscCall(PetscOptionsGetAll(NULL, &opts));
+    PetscCall(ImmixTableAddComment(t, "options: %s", opts));
+    PetscCall(PetscFree(opts));
+  }
   PetscCall(ImmixTableAddComment(t, "operator: A(k) = A0 - i k S (docs/spatial.md X.1), A0 = linearised scaled homogeneous operator about the HCS (docs/spectrum.md), moments of degree <= %" PetscInt_FMT " of %s, sector %s, SLEPc EPS", N, mix.s == 2 ? "both species" : "every species", ImmixSpatialSectors[sec]));
   PetscCall(ImmixTableAddComment(t, "k: wave number in units of 1/l, l = v0/nu = sqrt(2T/mbar)/nu (constant in the HCS); physical k_phys^2/nu^2 = (mbar/2) k^2 in units T = 1"));
   PetscCall(NavierStokesComment(sp, t, &mix));
