@@ -108,7 +108,7 @@ static PetscErrorCode Tables(PetscBool single, PetscBool binary)
       ImmixMixture        mix, real;
       ImmixDSMCMultiStats st;
       const PetscReal     m[1] = {1}, x[1] = {1};
-      PetscReal           T[1], zM, D[1], zv = HSTheoryZetaVNE(d, alphas[a]), a2v = HSTheoryA2vNE(d, alphas[a]);
+      PetscReal           T[1] = {0}, zM = 0, D[1], zv = HSTheoryZetaVNE(d, alphas[a]), a2v = HSTheoryA2vNE(d, alphas[a]);
       PetscCall(ImmixMixtureSetSpecies(&mix, d, 1, m, x, &alphas[a]));
       PetscCall(TableRun(&mix, seed, 8, &st, &real));
       PetscCall(HSTheoryMaxwellianHCS(&real, T, &zM));

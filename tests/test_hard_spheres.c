@@ -345,7 +345,7 @@ static PetscErrorCode GMDConductivity(const ImmixMixture *mix, const ImmixMultiH
   const PetscInt s = mix->s;
   PetscReal      mb = 0, v0, th[IMMIX_MAXS], zeta = -h->lambda * PETSC_SQRT2, sp = PetscSqrtReal(PETSC_PI), DT[IMMIX_MAXS];
   PetscReal      E[IMMIX_MAXS][IMMIX_MAXS], A[IMMIX_MAXS][IMMIX_MAXS], C[IMMIX_MAXS][IMMIX_MAXS], F[IMMIX_MAXS][IMMIX_MAXS], om[IMMIX_MAXS][IMMIX_MAXS];
-  PetscReal      G[IMMIX_MAXS * IMMIX_MAXS], b[IMMIX_MAXS], li[IMMIX_MAXS];
+  PetscReal      G[IMMIX_MAXS * IMMIX_MAXS] = {0}, b[IMMIX_MAXS] = {0}, li[IMMIX_MAXS];
   PetscBool      sing;
 
   PetscFunctionBegin;

@@ -464,7 +464,7 @@ static PetscErrorCode GetXpow(Cache *C, PetscInt e1, PetscInt e2, Poly **x)
    polynomial in (C, S, kappa) */
 static PetscErrorCode BuildTuple(Cache *C, PetscInt ell, PetscInt side, PetscInt n, PetscInt e1, PetscInt e2, ParamPoly **out)
 {
-  Poly      *B, *X;
+  Poly      *B = NULL, *X = NULL;
   unsigned   mc = 0, ms = 0, mk = 0;
   PetscReal *acc;
   size_t     na;
