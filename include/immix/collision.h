@@ -52,7 +52,9 @@ typedef enum {
   IMMIX_COLLISION_CAP_TRANSPORT = 2,  /* Navier-Stokes coefficients (ImmixMultiCoefficients) */
   IMMIX_COLLISION_CAP_MOMENTS   = 4,  /* exact collisional moments of any degree             */
   IMMIX_COLLISION_CAP_SPECTRUM  = 8,  /* spectrum of the linearised homogeneous operator     */
-  IMMIX_COLLISION_CAP_DSMC      = 16  /* a collision rule and rate for the DSMC              */
+  IMMIX_COLLISION_CAP_DSMC      = 16, /* a collision rule and rate for the DSMC              */
+  IMMIX_COLLISION_CAP_FOURTH    = 32  /* the HCS's fourth-degree matrix L (M.3), its largest
+                                         eigenvalue xi and the exact steady fourth moments    */
 } ImmixCollisionCap;
 
 PetscErrorCode ImmixCollisionRegister(const char name[], PetscErrorCode (*create)(ImmixCollision));
@@ -63,6 +65,8 @@ PetscErrorCode ImmixCollisionGetType(ImmixCollision, ImmixCollisionType *);
 PetscErrorCode ImmixCollisionSetOptionsPrefix(ImmixCollision, const char prefix[]);
 PetscErrorCode ImmixCollisionSetFromOptions(ImmixCollision);
 PetscErrorCode ImmixCollisionView(ImmixCollision, PetscViewer);
+/* an object that keeps a collision model references it; Destroy frees it with the last reference */
+PetscErrorCode ImmixCollisionReference(ImmixCollision);
 PetscErrorCode ImmixCollisionDestroy(ImmixCollision *);
 PetscErrorCode ImmixCollisionHas(ImmixCollision, ImmixCollisionCap, PetscBool *);
 /* the registered types that provide cap, as "a, b" (for error messages) */

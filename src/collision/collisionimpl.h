@@ -17,6 +17,7 @@ struct _ImmixCollisionOps {
 
 struct _p_ImmixCollision {
   MPI_Comm                  comm;
+  PetscInt                  refct;        /* references (ImmixCollisionReference); freed at 0 */
   char                     *prefix;
   char                      type_name[64];
   unsigned                  caps;         /* ImmixCollisionCap bits the type provides */

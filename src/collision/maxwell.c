@@ -64,7 +64,7 @@ PetscErrorCode ImmixCollisionCreate_Maxwell(ImmixCollision coll)
   PetscFunctionBegin;
   PetscCall(PetscNew(&mx));
   coll->data             = mx;
-  coll->caps             = IMMIX_COLLISION_CAP_HCS | IMMIX_COLLISION_CAP_TRANSPORT | IMMIX_COLLISION_CAP_MOMENTS | IMMIX_COLLISION_CAP_SPECTRUM | IMMIX_COLLISION_CAP_DSMC;
+  coll->caps             = IMMIX_COLLISION_CAP_HCS | IMMIX_COLLISION_CAP_TRANSPORT | IMMIX_COLLISION_CAP_MOMENTS | IMMIX_COLLISION_CAP_SPECTRUM | IMMIX_COLLISION_CAP_DSMC | IMMIX_COLLISION_CAP_FOURTH;
   coll->dsmc_kernel      = IMMIX_DSMC_KERNEL_MAXWELL;
   coll->ops->frequencies = Frequencies_Maxwell;
   coll->ops->hcs         = HCS_Maxwell;

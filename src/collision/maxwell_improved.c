@@ -105,7 +105,7 @@ PetscErrorCode ImmixCollisionCreate_MaxwellImproved(ImmixCollision coll)
   PetscCall(PetscNew(&mi));
   mi->tol                   = 1e-13;
   coll->data                = mi;
-  coll->caps                = IMMIX_COLLISION_CAP_HCS | IMMIX_COLLISION_CAP_TRANSPORT;
+  coll->caps                = IMMIX_COLLISION_CAP_HCS | IMMIX_COLLISION_CAP_TRANSPORT | IMMIX_COLLISION_CAP_FOURTH;
   coll->ops->setfromoptions = SetFromOptions_MaxwellImproved;
   coll->ops->frequencies    = Frequencies_MaxwellImproved;
   coll->ops->hcs            = HCS_MaxwellImproved;

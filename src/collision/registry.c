@@ -76,6 +76,7 @@ PetscErrorCode ImmixCollisionCreate(MPI_Comm comm, ImmixCollision *out)
   PetscCall(ImmixCollisionRegisterAll());
   PetscCall(PetscNew(&coll));
   coll->comm         = comm;
+  coll->refct        = 1;
   coll->sonine_order = 1;
   *out               = coll;
   PetscCall(ImmixCollisionSetType(coll, IMMIX_COLLISION_MAXWELL));
@@ -157,14 +158,16 @@ PetscErrorCode ImmixCollisionSetFromOptions(ImmixCollision coll)
 
 PetscErrorCode ImmixCollisionView(ImmixCollision coll, PetscViewer v)
 {
-  const char *capname[5] = {"HCS", "transport", "moments", "spectrum", "DSMC"};
+  const char *capname[6] = {"HCS", "transport", "moments", "spectrum", "DSMC", "fourth-degree HCS"};
 
   PetscFunctionBegin;
   if (!v) v = PETSC_VIEWER_STDOUT_SELF;
   PetscCall(PetscViewerASCIIPrintf(v, "ImmixCollision: type %s, Sonine order %" PetscInt_FMT ", provides", coll->type_name, coll->sonine_order));
-  for (int k = 0; k < 5; k++)
+  PetscCall(PetscViewerASCIIUseTabs(v, PETSC_FALSE)); /* the rest of the line: no indentation */
+  for (int k = 0; k < 6; k++)
     if (coll->caps & (1u << k)) PetscCall(PetscViewerASCIIPrintf(v, " %s", capname[k]));
   PetscCall(PetscViewerASCIIPrintf(v, "\n"));
+  PetscCall(PetscViewerASCIIUseTabs(v, PETSC_TRUE));
   if (coll->ops->view) {
     PetscCall(PetscViewerASCIIPushTab(v));
     PetscCall((*coll->ops->view)(coll, v));
@@ -173,10 +176,22 @@ PetscErrorCode ImmixCollisionView(ImmixCollision coll, PetscViewer v)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode ImmixCollisionReference(ImmixCollision coll)
+{
+  PetscFunctionBegin;
+  PetscCheck(coll, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "ImmixCollisionReference: no collision model (NULL)");
+  coll->refct++;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixCollisionDestroy(ImmixCollision *pcoll)
 {
   PetscFunctionBegin;
   if (!*pcoll) PetscFunctionReturn(0);
+  if (--(*pcoll)->refct > 0) {
+    *pcoll = NULL;
+    PetscFunctionReturn(0);
+  }
   PetscCall(ResetType(*pcoll));
   PetscCall(PetscFree((*pcoll)->prefix));
   PetscCall(PetscFree(*pcoll));
