@@ -73,6 +73,7 @@ PetscErrorCode ImmixMixtureCheckBinary(const ImmixMixture *, const char module[]
 PetscErrorCode ImmixMixtureSwapSpecies(const ImmixMixture *, ImmixMixture *);
 PetscErrorCode ImmixMixtureSetParameter(ImmixMixture *, const char name[], PetscReal value);
 PetscErrorCode ImmixMixtureGetParameter(const ImmixMixture *, const char name[], PetscReal *value);
-PetscErrorCode ImmixMixtureView(const ImmixMixture *, FILE *, const char prefix[]);
+/* ASCII: species, masses, fractions, restitution, diameters (NULL: PETSC_VIEWER_STDOUT_WORLD) */
+PetscErrorCode ImmixMixtureView(const ImmixMixture *, PetscViewer);
 
 #endif

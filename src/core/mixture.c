@@ -383,20 +383,37 @@ PetscErrorCode ImmixMixtureGetParameter(const ImmixMixture *mix, const char name
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixMixtureView(const ImmixMixture *mix, FILE *fp, const char prefix[])
+/* one line "name: v1, v2, ..." (the viewer's tab, then none inside the line) */
+static PetscErrorCode ViewList(PetscViewer v, const char name[], PetscInt n, const PetscReal val[])
 {
   PetscFunctionBegin;
-  if (mix->s != 2) {
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%sd = %" PetscInt_FMT ", s = %" PetscInt_FMT " species, masses (m_s = 1)", prefix, mix->d, mix->s));
-    for (PetscInt i = 0; i < mix->s; i++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%s%.12g", i ? "," : " ", (double)mix->m[i]));
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, ", x"));
-    for (PetscInt i = 0; i < mix->s; i++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%s%.12g", i ? "," : " ", (double)mix->x[i]));
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, ", alpha_ij (upper triangle)"));
-    for (PetscInt i = 0, k = 0; i < mix->s; i++)
-      for (PetscInt j = i; j < mix->s; j++, k++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%s%.12g", k ? "," : " ", (double)mix->alpha[i][j]));
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "\n"));
-    PetscFunctionReturn(0);
-  }
-  PetscCall(PetscFPrintf(PETSC_COMM_WORLD, fp, "%sd = %" PetscInt_FMT ", mu = m1/m2 = %.12g, x1 = %.12g, alpha11 = %.12g, alpha22 = %.12g, alpha12 = %.12g%s\n", prefix, mix->d, (double)mix->mu, (double)mix->x1, (double)mix->alpha[0][0], (double)mix->alpha[1][1], (double)mix->alpha[0][1], mix->tracer ? ", tracer limit (x1 -> 0)" : ""));
+  PetscCall(PetscViewerASCIIPrintf(v, "%s:", name));
+  PetscCall(PetscViewerASCIIUseTabs(v, PETSC_FALSE));
+  for (PetscInt k = 0; k < n; k++) PetscCall(PetscViewerASCIIPrintf(v, "%s %.15g", k ? "," : "", (double)val[k]));
+  PetscCall(PetscViewerASCIIPrintf(v, "\n"));
+  PetscCall(PetscViewerASCIIUseTabs(v, PETSC_TRUE));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixMixtureView(const ImmixMixture *mix, PetscViewer v)
+{
+  PetscBool ascii;
+  PetscReal upper[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
+  PetscInt  k = 0;
+
+  PetscFunctionBegin;
+  if (!v) v = PETSC_VIEWER_STDOUT_WORLD;
+  PetscCall(PetscObjectTypeCompare((PetscObject)v, PETSCVIEWERASCII, &ascii));
+  if (!ascii) PetscFunctionReturn(0);
+  for (PetscInt i = 0; i < mix->s; i++)
+    for (PetscInt j = i; j < mix->s; j++) upper[k++] = mix->alpha[i][j];
+  PetscCall(PetscViewerASCIIPrintf(v, "ImmixMixture: %" PetscInt_FMT " species in d = %" PetscInt_FMT " (units n = T = m_s = 1; masses in units of m_s, diameters of sigma_s)%s\n", mix->s, mix->d, mix->tracer ? ", tracer limit (x1 -> 0)" : ""));
+  PetscCall(PetscViewerASCIIPushTab(v));
+  if (mix->s == 2) PetscCall(PetscViewerASCIIPrintf(v, "binary parameters: mu = m1/m2 = %.15g, x1 = %.15g\n", (double)mix->mu, (double)mix->x1));
+  PetscCall(ViewList(v, "masses m_i/m_s", mix->s, mix->m));
+  PetscCall(ViewList(v, "mole fractions x_i", mix->s, mix->x));
+  PetscCall(ViewList(v, "restitution alpha_ij (a11, a12, ..., a1s, a22, ..., ass)", k, upper));
+  PetscCall(ViewList(v, "diameters sigma_i/sigma_s (hard-sphere-based models)", mix->s, mix->sigma));
+  PetscCall(PetscViewerASCIIPopTab(v));
   PetscFunctionReturn(0);
 }
