@@ -9,7 +9,8 @@
    Layers (data flow one way):
      mixture (species, masses, fractions, restitution)      immix/mixture.h
      -> collisional moments (the exact Maxwell engine)      immix/moments.h
-     -> homogeneous cooling state                           immix/hcs.h, immix/hierarchy.h
+     -> homogeneous cooling state                           immix/hcs_solver.h (any s, any
+        collision model), immix/hcs.h, immix/multi.h, immix/hierarchy.h
      -> Navier-Stokes coefficients                          immix/transport.h
      -> spectrum and spatial modes                          immix/spectrum.h, immix/spatial.h
      the DSMC beside them as the independent check           immix/dsmc.h
@@ -29,6 +30,8 @@
 #include <immix/transport.h>
 #include <immix/multi.h>
 #include <immix/hard_spheres.h>
+#include <immix/collision.h>
+#include <immix/hcs_solver.h>
 #include <immix/spectrum.h>
 #include <immix/spatial.h>
 #include <immix/dsmc.h>

@@ -1,0 +1,253 @@
+/*
+   ImmixHCSSolver (include/immix/hcs_solver.h): the HCS of any collision model as an object.
+   The state comes from the model's HCS operation (ImmixCollisionHCS); what the object adds
+   is the life cycle, the options, the statuses of quantities that do not exist and the view.
+*/
+#include <immix/hcs_solver.h>
+
+const char *const ImmixHCSPhases[] = {"gas", "disordered", "ordered", "critical", "ImmixHCSPhase", "IMMIX_HCS_PHASE_", NULL};
+
+struct _p_ImmixHCSSolver {
+  MPI_Comm       comm;
+  char          *prefix;
+  ImmixCollision coll;       /* referenced */
+  PetscBool      coll_own;   /* created here: configured by SetFromOptions under the prefix */
+  PetscBool      view;       /* -hcs_view */
+  PetscBool      solved;     /* the last Solve succeeded */
+  ImmixMixture   mix;        /* the mixture of the last Solve */
+  ImmixMultiHCS  hcs;
+};
+
+PetscErrorCode ImmixHCSSolverCreate(MPI_Comm comm, ImmixHCSSolver *out)
+{
+  ImmixHCSSolver h;
+
+  PetscFunctionBegin;
+  PetscCheck(out, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "ImmixHCSSolverCreate: no place for the object (NULL)");
+  PetscCall(PetscNew(&h));
+  h->comm = comm;
+  *out    = h;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverSetOptionsPrefix(ImmixHCSSolver h, const char prefix[])
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(h->prefix));
+  if (prefix && prefix[0]) PetscCall(PetscStrallocpy(prefix, &h->prefix));
+  if (h->coll && h->coll_own) PetscCall(ImmixCollisionSetOptionsPrefix(h->coll, h->prefix));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverGetOptionsPrefix(ImmixHCSSolver h, const char *prefix[])
+{
+  PetscFunctionBegin;
+  *prefix = h->prefix;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverSetCollision(ImmixHCSSolver h, ImmixCollision coll)
+{
+  PetscFunctionBegin;
+  PetscCheck(coll, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "ImmixHCSSolverSetCollision: no collision model (NULL)");
+  PetscCall(ImmixCollisionReference(coll)); /* first: setting the model it already has is safe */
+  PetscCall(ImmixCollisionDestroy(&h->coll));
+  h->coll     = coll;
+  h->coll_own = PETSC_FALSE;
+  h->solved   = PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+/* the default model: maxwell, under the solver's prefix */
+static PetscErrorCode DefaultCollision(ImmixHCSSolver h)
+{
+  PetscFunctionBegin;
+  if (h->coll) PetscFunctionReturn(0);
+  PetscCall(ImmixCollisionCreate(h->comm, &h->coll));
+  h->coll_own = PETSC_TRUE;
+  PetscCall(ImmixCollisionSetOptionsPrefix(h->coll, h->prefix));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverGetCollision(ImmixHCSSolver h, ImmixCollision *coll)
+{
+  PetscFunctionBegin;
+  PetscCall(DefaultCollision(h));
+  *coll = h->coll;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverSetFromOptions(ImmixHCSSolver h)
+{
+  PetscFunctionBegin;
+  PetscCall(DefaultCollision(h));
+  PetscOptionsBegin(h->comm, h->prefix, "Homogeneous cooling state (ImmixHCSSolver)", NULL);
+  PetscCall(PetscOptionsBool("-hcs_view", "View the HCS (ImmixHCSSolverView) after each solve", "ImmixHCSSolverView", h->view, &h->view, NULL));
+  PetscOptionsEnd();
+  if (h->coll_own) PetscCall(ImmixCollisionSetFromOptions(h->coll)); /* a model given by SetCollision is used as configured */
+  h->solved = PETSC_FALSE;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverSolve(ImmixHCSSolver h, const ImmixMixture *mix)
+{
+  ImmixCollisionType type;
+  PetscBool          has;
+
+  PetscFunctionBegin;
+  PetscCheck(mix, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "ImmixHCSSolverSolve: no mixture (NULL)");
+  PetscCall(DefaultCollision(h));
+  h->solved = PETSC_FALSE;
+  PetscCall(ImmixCollisionHas(h->coll, IMMIX_COLLISION_CAP_HCS, &has));
+  if (!has) {
+    char names[256];
+    PetscCall(ImmixCollisionGetType(h->coll, &type));
+    PetscCall(ImmixCollisionTypesWith(IMMIX_COLLISION_CAP_HCS, names, sizeof(names)));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s has no homogeneous cooling state (models with one: %s)", type, names);
+  }
+  PetscCall(ImmixCollisionHCS(h->coll, mix, &h->hcs));
+  h->mix    = *mix;
+  h->solved = PETSC_TRUE;
+  if (h->view) PetscCall(ImmixHCSSolverView(h, PETSC_VIEWER_STDOUT_(h->comm)));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode CheckSolved(ImmixHCSSolver h, const char what[])
+{
+  PetscFunctionBegin;
+  PetscCheck(h->solved, PETSC_COMM_SELF, PETSC_ERR_ORDER, "HCS %s: no solved state (call ImmixHCSSolverSolve first, and check its error code)", what);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverGetNumSpecies(ImmixHCSSolver h, PetscInt *s)
+{
+  PetscFunctionBegin;
+  PetscCall(CheckSolved(h, "number of species"));
+  *s = h->hcs.s;
+  PetscFunctionReturn(0);
+}
+
+/* the phase of species i from the state alone (any model): x_i = 0 and T_i/T finite or not */
+static ImmixHCSPhase Phase(const ImmixHCSSolver h, PetscInt i)
+{
+  if (h->mix.x[i] > 0) return IMMIX_HCS_PHASE_GAS;
+  if (!PetscIsInfReal(h->hcs.T[i])) return IMMIX_HCS_PHASE_DISORDERED;
+  return h->hcs.degenerate ? IMMIX_HCS_PHASE_CRITICAL : IMMIX_HCS_PHASE_ORDERED;
+}
+
+PetscErrorCode ImmixHCSSolverGetTemperatures(ImmixHCSSolver h, PetscReal T[], ImmixCoefStatus status[])
+{
+  PetscFunctionBegin;
+  PetscCall(CheckSolved(h, "partial temperatures"));
+  for (PetscInt i = 0; i < h->hcs.s; i++) {
+    T[i] = h->hcs.T[i];
+    if (status) status[i] = PetscIsInfReal(T[i]) ? IMMIX_COEF_DIVERGES : IMMIX_COEF_OK;
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverGetPressures(ImmixHCSSolver h, PetscReal p[])
+{
+  PetscFunctionBegin;
+  PetscCall(CheckSolved(h, "partial pressures"));
+  for (PetscInt i = 0; i < h->hcs.s; i++) p[i] = h->hcs.p[i];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverGetCoolingRate(ImmixHCSSolver h, PetscReal *zeta)
+{
+  PetscFunctionBegin;
+  PetscCall(CheckSolved(h, "cooling rate"));
+  *zeta = -h->hcs.lambda;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverGetPhases(ImmixHCSSolver h, ImmixHCSPhase phase[])
+{
+  PetscFunctionBegin;
+  PetscCall(CheckSolved(h, "phases"));
+  for (PetscInt i = 0; i < h->hcs.s; i++) phase[i] = Phase(h, i);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverGetCumulants(ImmixHCSSolver h, PetscReal a2[], ImmixCoefStatus status[])
+{
+  PetscFunctionBegin;
+  PetscCall(CheckSolved(h, "fourth cumulants"));
+  for (PetscInt i = 0; i < h->hcs.s; i++) {
+    a2[i] = h->hcs.a2[i];
+    if (status) status[i] = !PetscIsInfReal(a2[i]) ? IMMIX_COEF_OK : (PetscIsInfReal(h->hcs.T[i]) ? IMMIX_COEF_DIVERGES : IMMIX_COEF_NOT_EXIST);
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverGetFourthEigenvalue(ImmixHCSSolver h, PetscReal *xi, ImmixCoefStatus *status)
+{
+  PetscBool has;
+
+  PetscFunctionBegin;
+  PetscCall(CheckSolved(h, "fourth-degree eigenvalue"));
+  PetscCall(ImmixCollisionHas(h->coll, IMMIX_COLLISION_CAP_FOURTH, &has));
+  if (!has) {
+    ImmixCollisionType type;
+    char               names[256];
+    PetscCall(ImmixCollisionGetType(h->coll, &type));
+    PetscCall(ImmixCollisionTypesWith(IMMIX_COLLISION_CAP_FOURTH, names, sizeof(names)));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s has no fourth-degree HCS matrix, so no eigenvalue xi (models with one: %s)", type, names);
+  }
+  *xi = h->hcs.xi;
+  if (status) *status = h->hcs.fourth_exists ? IMMIX_COEF_OK : IMMIX_COEF_NOT_EXIST;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverGetMultiHCS(ImmixHCSSolver h, ImmixMultiHCS *hcs)
+{
+  PetscFunctionBegin;
+  PetscCall(CheckSolved(h, "state"));
+  *hcs = h->hcs;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode ViewState(ImmixHCSSolver h, PetscViewer v)
+{
+  PetscBool has;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixCollisionHas(h->coll, IMMIX_COLLISION_CAP_FOURTH, &has));
+  PetscCall(PetscViewerASCIIPrintf(v, "cooling rate zeta* = zeta/nu = %.15g (T ∝ exp(-zeta* tau), tau in the model's time unit)%s\n", (double)-h->hcs.lambda, h->hcs.degenerate ? "; degenerate (critical point)" : ""));
+  if (has) PetscCall(PetscViewerASCIIPrintf(v, "fourth degree: largest eigenvalue xi = %.15g (same unit): steady fourth moments %s\n", (double)h->hcs.xi, h->hcs.fourth_exists ? "exist" : "do not exist (xi >= 0)"));
+  else PetscCall(PetscViewerASCIIPrintf(v, "fourth degree: a2_i of the model's Sonine approximation (no fourth-degree matrix)\n"));
+  PetscCall(PetscViewerASCIIPrintf(v, "species  x_i  T_i/T  p_i* = n_i T_i/p  a2_i  phase\n"));
+  for (PetscInt i = 0; i < h->hcs.s; i++) PetscCall(PetscViewerASCIIPrintf(v, "  %" PetscInt_FMT "  %.15g  %.15g  %.15g  %.15g  %s\n", i + 1, (double)h->mix.x[i], (double)h->hcs.T[i], (double)h->hcs.p[i], (double)h->hcs.a2[i], ImmixHCSPhases[Phase(h, i)]));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverView(ImmixHCSSolver h, PetscViewer v)
+{
+  PetscBool ascii;
+
+  PetscFunctionBegin;
+  if (!v) v = PETSC_VIEWER_STDOUT_(h->comm);
+  PetscCall(PetscObjectTypeCompare((PetscObject)v, PETSCVIEWERASCII, &ascii));
+  if (!ascii) PetscFunctionReturn(0);
+  PetscCall(PetscViewerASCIIPrintf(v, "ImmixHCSSolver: homogeneous cooling state, units n = T = m_s = 1 and the collision model's time unit%s\n", h->solved ? "" : "; not solved"));
+  PetscCall(PetscViewerASCIIPushTab(v));
+  if (h->coll) PetscCall(ImmixCollisionView(h->coll, v));
+  else PetscCall(PetscViewerASCIIPrintf(v, "collision model: not set yet (default maxwell)\n"));
+  if (h->solved) {
+    PetscCall(ImmixMixtureView(&h->mix, v));
+    PetscCall(ViewState(h, v));
+  }
+  PetscCall(PetscViewerASCIIPopTab(v));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixHCSSolverDestroy(ImmixHCSSolver *ph)
+{
+  PetscFunctionBegin;
+  if (!ph || !*ph) PetscFunctionReturn(0);
+  PetscCall(ImmixCollisionDestroy(&(*ph)->coll));
+  PetscCall(PetscFree((*ph)->prefix));
+  PetscCall(PetscFree(*ph));
+  PetscFunctionReturn(0);
+}
