@@ -22,13 +22,18 @@ done
 # value of "key value" lines: val FILE KEY
 val() { awk -v k="$2" '$1==k{print $2; exit}' "$1"; }
 ldd "$tmp/ex2_transport" 2>/dev/null | grep -q "$pfx/lib/libimmix.so.0" && ok "ex2 links the installed shared library" || bad "ex2 does not use $pfx/lib/libimmix.so.0"
-# ex1: ternary HCS: lambda equals bin/immix hcs -species 3; sum_i x_i T_i/T = 1; elastic: lambda = 0
+# ex1: ternary HCS from an ImmixHCSSolver: zeta = -lambda of bin/immix hcs -species 3 (maxwell
+# and hard spheres); sum_i x_i T_i/T = 1; a heavy impurity is ordered; hard spheres give no xi
+lam_of() { bin/immix hcs -species 3 -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.9 "$@" | grep -v '^#' | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i=="lambda") c=i} NR==2{printf "%.15g", -$c}'; }
 "$tmp/ex1_hcs" -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.9 > "$tmp/ex1" 2>&1
-lam3=$(bin/immix hcs -species 3 -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.9 | grep -v '^#' | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i=="lambda") c=i} NR==2{print $c}')
-close "$(val "$tmp/ex1" lambda)" "$lam3" 1e-10 && ok "ex1: ternary lambda $(val "$tmp/ex1" lambda) = bin/immix hcs -species 3" || bad "ex1: lambda '$(val "$tmp/ex1" lambda)' vs '$lam3'"
+lam3=$(lam_of)
+close "$(val "$tmp/ex1" zeta)" "$lam3" 1e-10 && ok "ex1: ternary zeta $(val "$tmp/ex1" zeta) = -lambda of bin/immix hcs -species 3" || bad "ex1: zeta '$(val "$tmp/ex1" zeta)' vs -lambda '$lam3'"
 close "$(val "$tmp/ex1" sum_x_T)" 1 1e-12 && ok "ex1: sum x_i T_i/T = 1" || bad "ex1: sum x_i T_i/T = '$(val "$tmp/ex1" sum_x_T)'"
+"$tmp/ex1_hcs" -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.9 -collision hard_spheres > "$tmp/ex1h" 2>&1
+lamh=$(lam_of -collision hard_spheres)
+close "$(val "$tmp/ex1h" zeta)" "$lamh" 1e-10 && ! grep -q '^xi' "$tmp/ex1h" && ok "ex1 -collision hard_spheres: zeta $(val "$tmp/ex1h" zeta) = -lambda of bin/immix hcs -collision hard_spheres, no xi line" || bad "ex1 -collision hard_spheres: zeta '$(val "$tmp/ex1h" zeta)' vs '$lamh' or an xi line: $(grep '^xi' "$tmp/ex1h")"
 "$tmp/ex1_hcs" -masses 40,0.4,1 -x 0,0.5,0.5 -alpha 0.9 > "$tmp/ex1o" 2>&1
-grep -q "species 1: .* impurity ordered" "$tmp/ex1o" && ok "ex1: heavy impurity at x_1 = 0 reported ordered" || bad "ex1: no ordered impurity line: $(grep 'species 1' "$tmp/ex1o")"
+grep -q "species 1: .* T inf .* phase ordered" "$tmp/ex1o" && ok "ex1: heavy impurity at x_1 = 0 reported ordered (T_1/T = inf)" || bad "ex1: no ordered impurity line: $(grep 'species 1' "$tmp/ex1o")"
 # ex2: elastic mixture D = D0 exactly (seed eq. 5.1); equivalent species: Dp = 0
 "$tmp/ex2_transport" -d 3 -mu 3 -x1 0.3 -alpha 1 > "$tmp/ex2a" 2>&1
 close "$(val "$tmp/ex2a" D_D0)" 1 1e-10 && ok "ex2: elastic D/D0 = $(val "$tmp/ex2a" D_D0)" || bad "ex2: elastic D/D0 = '$(val "$tmp/ex2a" D_D0)' (want 1)"

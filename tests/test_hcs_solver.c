@@ -346,7 +346,7 @@ static PetscErrorCode View(void)
   PetscCall(ImmixHCSSolverSolve(hs, &mix));
   PetscCall(ImmixHCSSolverGetCoolingRate(hs, &z));
   PetscCall(ViewText(hs, text, sizeof(text)));
-  PetscCall(PetscSNPrintf(zeta, sizeof(zeta), "zeta* = zeta/nu = %.15g", (double)z));
+  PetscCall(PetscSNPrintf(zeta, sizeof(zeta), "zeta* = %.15g", (double)z));
   printf("%s", text);
   CheckTrue("View after Solve: model (ImmixCollision: type maxwell), mixture (ImmixMixture, masses, restitution), the cooling rate's value, units, xi, 3 species rows", strstr(text, "ImmixCollision: type maxwell") && strstr(text, "ImmixMixture: 3 species in d = 3") && strstr(text, "masses m_i/m_s") && strstr(text, "restitution alpha_ij") && strstr(text, zeta) && strstr(text, "units n = T = m_s = 1") && strstr(text, "xi = ") && strstr(text, "  3  "));
   PetscCall(ImmixHCSSolverDestroy(&hs));

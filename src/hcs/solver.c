@@ -214,7 +214,7 @@ static PetscErrorCode ViewState(ImmixHCSSolver h, PetscViewer v)
 
   PetscFunctionBegin;
   PetscCall(ImmixCollisionHas(h->coll, IMMIX_COLLISION_CAP_FOURTH, &has));
-  PetscCall(PetscViewerASCIIPrintf(v, "cooling rate zeta* = zeta/nu = %.15g (T ∝ exp(-zeta* tau), tau in the model's time unit)%s\n", (double)-h->hcs.lambda, h->hcs.degenerate ? "; degenerate (critical point)" : ""));
+  PetscCall(PetscViewerASCIIPrintf(v, "cooling rate zeta* = %.15g (in the model's time unit; T ∝ exp(-zeta* tau))%s\n", (double)-h->hcs.lambda, h->hcs.degenerate ? "; degenerate (critical point)" : ""));
   if (has) PetscCall(PetscViewerASCIIPrintf(v, "fourth degree: largest eigenvalue xi = %.15g (same unit): steady fourth moments %s\n", (double)h->hcs.xi, h->hcs.fourth_exists ? "exist" : "do not exist (xi >= 0)"));
   else PetscCall(PetscViewerASCIIPrintf(v, "fourth degree: a2_i of the model's Sonine approximation (no fourth-degree matrix)\n"));
   PetscCall(PetscViewerASCIIPrintf(v, "species  x_i  T_i/T  p_i* = n_i T_i/p  a2_i  phase\n"));
