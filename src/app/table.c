@@ -1,5 +1,6 @@
 /* TSV tables with unit comments, buffered so that no partial table is ever written. */
 #include "table.h"
+#include "numfmt.h"
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -8,21 +9,49 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#define NUM_LEN 32 /* enough for "%.12g" */
+/* cell texts live in blocks of at least POOL_BLOCK bytes that are never moved (no copy
+   when the table grows); a cell is a pointer into them */
+#define POOL_BLOCK ((size_t)1 << 20)
+#define ROW_BLOCK  1024
+
+typedef struct _TablePool *TablePool;
+struct _TablePool {
+  TablePool next;
+  size_t    used, size;
+  char      text[];
+};
 
 struct _p_ImmixTable {
-  PetscInt ncomments, maxcomments;
-  char   **comments;
-  PetscInt ncols, maxcols;
-  char   **names, **units;
-  PetscInt nrows, maxrows;
-  size_t  *cells;   /* nrows x ncols offsets + 1 into pool (0: empty cell, written "-") */
-  char    *pool;    /* every cell's text, NUL-terminated, one after the other */
-  size_t   npool, maxpool;
-  PetscInt hint;    /* the column after the last one set: rows are usually filled in order */
-  char     unit_system[256]; /* the unit system of the columns (header line) */
-  PetscBool inrow;
+  PetscInt     ncomments, maxcomments;
+  char       **comments;
+  PetscInt     ncols, maxcols;
+  char       **names, **units;
+  PetscInt     nrows;
+  PetscInt     nblocks, maxblocks;
+  const char **(*rows); /* blocks of ROW_BLOCK rows x ncols texts (NULL: empty cell, written "-"), never moved */
+  const char **row;     /* the texts of the current row */
+  TablePool    pool;    /* the block being filled, then the older ones */
+  PetscInt     hint;    /* the column after the last one set: rows are usually filled in order */
+  char         unit_system[256]; /* the unit system of the columns (header line) */
+  PetscBool    inrow;
 };
+
+/* room for len bytes at the end of the current block (a new block if needed) */
+static PetscErrorCode PoolReserve(ImmixTable t, size_t len, char **at)
+{
+  PetscFunctionBegin;
+  if (!t->pool || t->pool->size - t->pool->used < len) {
+    size_t    size = PetscMax(POOL_BLOCK, len);
+    TablePool b;
+    PetscCall(PetscMalloc(sizeof(struct _TablePool) + size, &b));
+    b->next = t->pool;
+    b->used = 0;
+    b->size = size;
+    t->pool = b;
+  }
+  *at = t->pool->text + t->pool->used;
+  PetscFunctionReturn(0);
+}
 
 PetscErrorCode ImmixTableCreate(ImmixTable *t)
 {
@@ -41,11 +70,16 @@ PetscErrorCode ImmixTableDestroy(ImmixTable *t)
     PetscCall(PetscFree((*t)->names[i]));
     PetscCall(PetscFree((*t)->units[i]));
   }
-  PetscCall(PetscFree((*t)->pool));
+  while ((*t)->pool) {
+    TablePool next = (*t)->pool->next;
+    PetscCall(PetscFree((*t)->pool));
+    (*t)->pool = next;
+  }
   PetscCall(PetscFree((*t)->comments));
   PetscCall(PetscFree((*t)->names));
   PetscCall(PetscFree((*t)->units));
-  PetscCall(PetscFree((*t)->cells));
+  for (PetscInt b = 0; b < (*t)->nblocks; b++) PetscCall(PetscFree((*t)->rows[b]));
+  PetscCall(PetscFree((*t)->rows));
   PetscCall(PetscFree(*t));
   PetscFunctionReturn(0);
 }
@@ -98,11 +132,16 @@ PetscErrorCode ImmixTableBeginRow(ImmixTable t)
 {
   PetscFunctionBegin;
   PetscCheck(!t->inrow, PETSC_COMM_SELF, PETSC_ERR_ORDER, "Row already begun");
-  if (t->nrows >= t->maxrows) {
-    t->maxrows = PetscMax(64, 2 * t->maxrows);
-    PetscCall(PetscRealloc(sizeof(size_t) * (size_t)t->maxrows * t->ncols, &t->cells));
+  if (t->nrows == t->nblocks * ROW_BLOCK) { /* a new block of rows */
+    if (t->nblocks == t->maxblocks) {
+      t->maxblocks = PetscMax(16, 2 * t->maxblocks);
+      PetscCall(PetscRealloc(sizeof(const char **) * (size_t)t->maxblocks, &t->rows));
+    }
+    PetscCall(PetscMalloc1((size_t)ROW_BLOCK * t->ncols, &t->rows[t->nblocks]));
+    t->nblocks++;
   }
-  for (PetscInt c = 0; c < t->ncols; c++) t->cells[(size_t)t->nrows * t->ncols + c] = 0;
+  t->row = t->rows[t->nrows / ROW_BLOCK] + (size_t)(t->nrows % ROW_BLOCK) * t->ncols;
+  for (PetscInt c = 0; c < t->ncols; c++) t->row[c] = NULL;
   t->inrow = PETSC_TRUE;
   t->hint  = 0;
   PetscFunctionReturn(0);
@@ -126,19 +165,24 @@ static PetscErrorCode ColumnIndex(ImmixTable t, const char name[], PetscInt *col
 
 PetscErrorCode ImmixTableSetReal(ImmixTable t, const char name[], PetscReal v)
 {
-  char buf[NUM_LEN];
+  PetscInt c;
+  char    *at;
+  int      len;
 
   PetscFunctionBegin;
   PetscCheck(!PetscIsNanReal(v), PETSC_COMM_SELF, PETSC_ERR_FP, "Column %s received NaN: refusing to print a meaningless number", name);
-  if (PetscIsInfReal(v)) PetscCall(PetscStrcpy(buf, v > 0 ? "inf" : "-inf"));
-  else snprintf(buf, sizeof(buf), "%.12g", v == 0 ? 0.0 : (double)v); /* no "-0"; C formatting: PETSc's adds a '.' to integers */
-  PetscCall(ImmixTableSetString(t, name, buf));
+  PetscCall(ColumnIndex(t, name, &c));
+  PetscCall(PoolReserve(t, IMMIX_NUMFMT_LEN, &at));
+  if (PetscIsInfReal(v)) len = (int)strlen(strcpy(at, v > 0 ? "inf" : "-inf"));
+  else len = ImmixFormatG(v == 0 ? 0.0 : (double)v, 12, at); /* "%.12g", no "-0" (numfmt.h; PETSc's formatting adds a '.' to integers) */
+  t->row[c] = at; /* a cell set twice keeps its old text in the pool, unused */
+  t->pool->used += (size_t)len + 1;
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixTableSetInt(ImmixTable t, const char name[], PetscInt v)
 {
-  char buf[NUM_LEN];
+  char buf[IMMIX_NUMFMT_LEN];
 
   PetscFunctionBegin;
   PetscCall(PetscSNPrintf(buf, sizeof(buf), "%" PetscInt_FMT, v));
@@ -150,16 +194,14 @@ PetscErrorCode ImmixTableSetString(ImmixTable t, const char name[], const char v
 {
   PetscInt c;
   size_t   len = strlen(v) + 1;
+  char    *at;
 
   PetscFunctionBegin;
   PetscCall(ColumnIndex(t, name, &c));
-  if (t->npool + len > t->maxpool) { /* a cell set twice keeps its old text in the pool, unused */
-    t->maxpool = PetscMax(4096, 2 * (t->npool + len));
-    PetscCall(PetscRealloc(t->maxpool, &t->pool));
-  }
-  PetscCall(PetscMemcpy(t->pool + t->npool, v, len));
-  t->cells[(size_t)t->nrows * t->ncols + c] = t->npool + 1;
-  t->npool += len;
+  PetscCall(PoolReserve(t, len, &at));
+  PetscCall(PetscMemcpy(at, v, len));
+  t->row[c] = at; /* a cell set twice keeps its old text in the pool, unused */
+  t->pool->used += len;
   PetscFunctionReturn(0);
 }
 
@@ -192,12 +234,33 @@ static int WriteStream(ImmixTable t, FILE *fp)
   for (PetscInt c = 0; c < t->ncols; c++) PUT("#   %-14s %s\n", t->names[c], t->units[c]);
   for (PetscInt c = 0; c < t->ncols; c++) PUT("%s%s", c ? "\t" : "", t->names[c]);
   PUT("\n");
-  for (PetscInt r = 0; r < t->nrows; r++) {
-    for (PetscInt c = 0; c < t->ncols; c++) {
-      size_t off = t->cells[(size_t)r * t->ncols + c];
-      if ((c && putc('\t', fp) == EOF) || fputs(off ? t->pool + off - 1 : "-", fp) == EOF) return errno ? errno : EIO;
+  { /* the rows through a buffer of whole cells: one fwrite per 64 kB */
+    char   buf[1 << 16];
+    size_t n = 0;
+#define FLUSH() \
+  do { \
+    if (n && fwrite(buf, 1, n, fp) != n) return errno ? errno : EIO; \
+    n = 0; \
+  } while (0)
+    for (PetscInt r = 0; r < t->nrows; r++) {
+      const char **row = t->rows[r / ROW_BLOCK] + (size_t)(r % ROW_BLOCK) * t->ncols;
+      for (PetscInt c = 0; c < t->ncols; c++) {
+        const char *cell = row[c] ? row[c] : "-";
+        size_t      len  = strlen(cell);
+        if (n + len + 1 > sizeof(buf)) FLUSH();
+        if (len + 1 > sizeof(buf)) { /* a cell longer than the buffer: written directly */
+          if ((c && putc('\t', fp) == EOF) || fputs(cell, fp) == EOF) return errno ? errno : EIO;
+          continue;
+        }
+        if (c) buf[n++] = '\t';
+        memcpy(buf + n, cell, len);
+        n += len;
+      }
+      if (n + 1 > sizeof(buf)) FLUSH();
+      buf[n++] = '\n';
     }
-    if (putc('\n', fp) == EOF) return errno ? errno : EIO;
+    FLUSH();
+#undef FLUSH
   }
 #undef PUT
   if (fflush(fp) || ferror(fp)) return errno ? errno : EIO;
