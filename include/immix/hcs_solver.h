@@ -45,8 +45,9 @@ PetscErrorCode ImmixHCSSolverCreate(MPI_Comm, ImmixHCSSolver *);
 PetscErrorCode ImmixHCSSolverSetOptionsPrefix(ImmixHCSSolver, const char prefix[]);
 PetscErrorCode ImmixHCSSolverGetOptionsPrefix(ImmixHCSSolver, const char *prefix[]);
 /* the collision model: referenced (ImmixCollisionReference), so the caller may destroy its
-   own reference at once; without one, SetFromOptions (or Solve) creates a maxwell model
-   configured from the options under the solver's prefix (-collision, -sonine_order, ...) */
+   own reference at once, and used as configured.  Without one, GetCollision, SetFromOptions
+   or Solve creates a maxwell model under the solver's prefix, which SetFromOptions
+   configures from the options (-collision, -sonine_order, ...) */
 PetscErrorCode ImmixHCSSolverSetCollision(ImmixHCSSolver, ImmixCollision);
 /* borrowed (do not destroy); created (unconfigured, type maxwell) if there is none yet */
 PetscErrorCode ImmixHCSSolverGetCollision(ImmixHCSSolver, ImmixCollision *);
