@@ -45,6 +45,11 @@ q=$($B hcs -mu 3 -x1 0.3 -alpha 0.8 | grep -v '^#' | awk -F'\t' 'NR==1{for(i=1;i
 $B hcs -d 3 -alpha 0.8 -x1 0 -mu 40 -collision maxwell_improved > "$tmp/t.tsv"
 t1=$(col "$tmp/t.tsv" T_1)
 awk -v t="$t1" 'BEGIN{exit !(t > 1 && t < 1e6)}' && [ "$(col "$tmp/t.tsv" phase_1)" = disordered ] && ok "improved tracer x1 = 0, mu = 40 (plain IMM ordered): T_1/T = $t1 finite, disordered" || bad "improved tracer mu = 40: T_1 '$t1' phase '$(col "$tmp/t.tsv" phase_1)'"
+# hard spheres have no fourth-degree matrix: xi is '-' and fourth says where a2 comes from (no invented 0)
+$B hcs -d 3 -mu 2 -x1 0.5 -collision hard_spheres > "$tmp/t.tsv"
+[ "$(col "$tmp/t.tsv" xi)" = "-" ] && [ "$(col "$tmp/t.tsv" fourth)" = sonine ] && ok "hard_spheres hcs: xi '-', fourth sonine" || bad "hard_spheres hcs: xi '$(col "$tmp/t.tsv" xi)' fourth '$(col "$tmp/t.tsv" fourth)'"
+$B hcs -d 3 -mu 2 -x1 0.5 -collision maxwell_improved > "$tmp/t.tsv"
+awk -v v="$(col "$tmp/t.tsv" xi)" 'BEGIN{exit !(v + 0 < 0)}' && [ "$(col "$tmp/t.tsv" fourth)" = steady ] && ok "maxwell_improved hcs: xi $(col "$tmp/t.tsv" xi) < 0, steady" || bad "maxwell_improved hcs: xi '$(col "$tmp/t.tsv" xi)'"
 # errors: one line, no table
 expect_error hcs "-collision no_such" "registered: maxwell, maxwell_improved"
 expect_error hcs "-collision maxwell_improved -sonine_order 9" "option\|-sonine_order 9"

@@ -143,6 +143,7 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
   ImmixTable t;
   char       out[PETSC_MAX_PATH_LEN];
   PetscInt   n, s = base->s;
+  PetscBool  fourth_matrix = PETSC_TRUE;
 
   PetscFunctionBegin;
   PetscCall(CheckTracer(base, coll));
@@ -152,11 +153,12 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "p_%d", i, -1, "p_i* = n_i T_i/p (sum 1) = energy fraction of species i"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "T_%d", i, -1, "T_i/T (inf: ordered impurity, x_i = 0)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "Lambda4_%d", i, -1, "x_i <V^4>_i/v0^4, v0^2 = 2T/mbar, mbar = m_1 m_s/(m_1+m_s); inf where no steady value"));
-  PetscCall(ImmixTableAddColumn(t, "xi", "largest real part of the eigenvalues of the fourth-degree matrix (steady fourth moments iff < 0)"));
-  PetscCall(ImmixTableAddColumn(t, "fourth", "steady | diverges"));
+  PetscCall(ImmixTableAddColumn(t, "xi", "largest real part of the eigenvalues of the fourth-degree matrix (steady fourth moments iff < 0); '-': the model has no such matrix (hard spheres: fourth moments from the Sonine approximation)"));
+  PetscCall(ImmixTableAddColumn(t, "fourth", "steady | diverges | sonine (hard spheres: a2_i of the Sonine approximation, no stability statement)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "phase_%d", i, -1, "species with x_i = 0: ordered | disordered (tracer-limit phase); '-' for x_i > 0"));
   if (coll)
     for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "a2_%d", i, -1, "fourth cumulant d <V^4>_i/((d+2) <V^2>_i^2) - 1 (dimensionless; inf: fourth moment does not exist)"));
+  if (coll) PetscCall(ImmixCollisionHas(coll, IMMIX_COLLISION_CAP_FOURTH, &fourth_matrix));
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt k = 0; k < n; k++) {
     ImmixMixture  mix;
@@ -177,8 +179,13 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
       PetscCall(PetscSNPrintf(nm, sizeof(nm), "phase_%d", (int)i + 1));
       PetscCall(ImmixTableSetString(t, nm, h.impurity[i] ? (h.ordered[i] ? "ordered" : "disordered") : "-"));
     }
-    PetscCall(ImmixTableSetReal(t, "xi", h.xi));
-    PetscCall(ImmixTableSetString(t, "fourth", h.fourth_exists ? "steady" : "diverges"));
+    if (fourth_matrix) {
+      PetscCall(ImmixTableSetReal(t, "xi", h.xi));
+      PetscCall(ImmixTableSetString(t, "fourth", h.fourth_exists ? "steady" : "diverges"));
+    } else {
+      PetscCall(ImmixTableSetString(t, "xi", "-"));
+      PetscCall(ImmixTableSetString(t, "fourth", "sonine"));
+    }
     PetscCall(ImmixTableEndRow(t));
   }
   PetscCall(EndTable(&t, out));
