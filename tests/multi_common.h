@@ -83,7 +83,7 @@ static ImmixMixture RandomMixture(PetscInt s, PetscInt d)
 }
 
 /* species k split into k and k+1 (mechanically identical), fractions f x_k and (1-f) x_k */
-static ImmixMixture Split(const ImmixMixture *o, PetscInt k, PetscReal f)
+static inline ImmixMixture Split(const ImmixMixture *o, PetscInt k, PetscReal f)
 {
   PetscInt  s = o->s + 1, map[IMMIX_MAXS];
   PetscReal m[IMMIX_MAXS] = {0}, x[IMMIX_MAXS] = {0}, a[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
