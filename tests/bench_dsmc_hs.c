@@ -127,7 +127,7 @@ static PetscErrorCode Tables(PetscBool single, PetscBool binary)
     for (int a = 0; a < 4; a++) {
       ImmixMixture        mix, real;
       ImmixDSMCMultiStats st;
-      PetscReal           T[2], zM, D[2], gam, gerr;
+      PetscReal           T[2], zM = 0, D[2], gam, gerr;
       if (alphas[a] == 0.8 && mus[u] != 4) continue;
       PetscCall(ImmixMixtureSetValues(&mix, 3, mus[u], 0.5, alphas[a], alphas[a], alphas[a]));
       PetscCall(TableRun(&mix, seed, 20, &st, &real));
