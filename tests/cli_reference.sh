@@ -1,16 +1,23 @@
 #!/bin/sh
 # Binary results unchanged: every deterministic paper table and a few hundred random
-# state points (tests/reference/points.txt) agree with the tables stored before the
-# N-species rewrite (tests/reference/generate.sh) in every column, to 1e-12 relative or
-# 1e-14 absolute.
+# state points (tests/reference/points.txt) agree in every column
+#  - with the tables stored before the N-species rewrite (tests/reference/*.tsv, printed
+#    with 12 digits): to 1e-12 relative / 1e-14 absolute or one unit in the 12th digit, the
+#    resolution of those tables;
+#  - with the same tables at 17 digits (tests/reference/full/*.tsv, written by the code of
+#    commit "tables: -table_digits", which reproduced every 12-digit table digit for digit):
+#    to 1e-12 relative or 1e-14 absolute.
 cd "$(dirname "$0")/.." || exit 1
 . tests/cli_lib.sh
 R=tests/reference
 check_ref() { # name command options...
   n=$1; shift
   $B "$@" 2> "$tmp/err" | grep -v '^#' > "$tmp/new.tsv"
-  res=$(awk -f $R/compare.awk "$R/$n.tsv" "$tmp/new.tsv")
-  case "$res" in *"ok "*) ok "$n: $(echo "$res" | tail -n 1) values agree ($*)";; *) bad "$n: $(echo "$res" | tr '\n' ';') ($*)";; esac
+  res=$(awk -v q=12 -f $R/compare.awk "$R/$n.tsv" "$tmp/new.tsv")
+  case "$res" in *"ok "*) ok "$n: $(echo "$res" | tail -n 1) values agree to 12 digits ($*)";; *) bad "$n: $(echo "$res" | tr '\n' ';') ($*)";; esac
+  $B "$@" -table_digits 17 2> "$tmp/err" | grep -v '^#' > "$tmp/new.tsv"
+  res=$(awk -f $R/compare.awk "$R/full/$n.tsv" "$tmp/new.tsv")
+  case "$res" in *"ok "*) ok "$n: $(echo "$res" | tail -n 1) values agree at 17 digits to 1e-12 ($*)";; *) bad "$n (17 digits): $(echo "$res" | tr '\n' ';') ($*)";; esac
 }
 for f in options/paper/*.opts; do
   n=$(basename "$f" .opts); c=$(sed -n '1s/^# command: *//p' "$f")

@@ -52,12 +52,29 @@ PetscErrorCode ImmixAppCollision(const char command[], ImmixCollisionCap need, c
   PetscFunctionReturn(0);
 }
 
+/* significant digits of table cells: -table_digits (range checked where -help lists it, in
+   ImmixAppGetOutput; checked again here for tables made without it) */
+PetscErrorCode ImmixAppTableDigits(int *digits)
+{
+  PetscInt  n = IMMIX_TABLE_DIGITS;
+  PetscBool set;
+
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-table_digits", &n, &set));
+  PetscCheck(n >= 1 && n <= 17, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -table_digits: %" PetscInt_FMT " digits; allowed 1..17", n);
+  *digits = (int)n;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len)
 {
+  PetscInt digits = IMMIX_TABLE_DIGITS;
+
   PetscFunctionBegin;
   file[0] = 0;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Output", NULL);
   PetscCall(PetscOptionsString("-o", "Write the table to this file instead of stdout", NULL, file, file, len, NULL));
+  PetscCall(ImmixOptionsIntMacro("-table_digits", "Significant digits of the real numbers in the table (17: every double round-trips)", 1, 17, &digits, NULL));
   PetscOptionsEnd();
   if (file[0] && strcmp(file, "-")) { /* fail before computing: the folder must exist, the name must not be a folder */
     struct stat st;

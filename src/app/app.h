@@ -33,6 +33,8 @@ PetscErrorCode ImmixAppSetContext(ImmixContext);
 PetscErrorCode ImmixAppCollision(const char command[], ImmixCollisionCap need, const char what[], ImmixCollision *coll, PetscBool *plain);
 /* shared by the commands: -o FILE */
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
+#define IMMIX_TABLE_DIGITS 12 /* default significant digits of table cells */
+PetscErrorCode ImmixAppTableDigits(int *digits);
 /* the state columns every table starts with: mu x1 alpha11 alpha22 alpha12 d */
 PetscErrorCode ImmixAppAddStateColumns(ImmixTable);
 PetscErrorCode ImmixAppSetStateValues(ImmixTable, const ImmixMixture *);

@@ -1,6 +1,7 @@
 /* TSV tables with unit comments, buffered so that no partial table is ever written. */
 #include "table.h"
 #include "numfmt.h"
+#include "app.h"
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -33,6 +34,7 @@ struct _p_ImmixTable {
   TablePool    pool;    /* the block being filled, then the older ones */
   PetscInt     hint;    /* the column after the last one set: rows are usually filled in order */
   char         unit_system[256]; /* the unit system of the columns (header line) */
+  int          digits;           /* significant digits of real cells (-table_digits, default 12) */
   PetscBool    inrow;
 };
 
@@ -57,6 +59,7 @@ PetscErrorCode ImmixTableCreate(ImmixTable *t)
 {
   PetscFunctionBegin;
   PetscCall(PetscNew(t));
+  PetscCall(ImmixAppTableDigits(&(*t)->digits));
   PetscCall(PetscStrncpy((*t)->unit_system, "n = T = m2 = nu = 1, so p = 1", sizeof((*t)->unit_system)));
   PetscFunctionReturn(0);
 }
@@ -174,7 +177,7 @@ PetscErrorCode ImmixTableSetReal(ImmixTable t, const char name[], PetscReal v)
   PetscCall(ColumnIndex(t, name, &c));
   PetscCall(PoolReserve(t, IMMIX_NUMFMT_LEN, &at));
   if (PetscIsInfReal(v)) len = (int)strlen(strcpy(at, v > 0 ? "inf" : "-inf"));
-  else len = ImmixFormatG(v == 0 ? 0.0 : (double)v, 12, at); /* "%.12g", no "-0" (numfmt.h; PETSc's formatting adds a '.' to integers) */
+  else len = ImmixFormatG(v == 0 ? 0.0 : (double)v, t->digits, at); /* "%.12g" by default, no "-0" (numfmt.h; PETSc's formatting adds a '.' to integers) */
   t->row[c] = at; /* a cell set twice keeps its old text in the pool, unused */
   t->pool->used += (size_t)len + 1;
   PetscFunctionReturn(0);

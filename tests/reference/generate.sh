@@ -11,16 +11,24 @@
 # diffusion and momentum modes swapped at k = 0.25-0.29).  Every k keeps the same set of
 # Boltzmann and Navier-Stokes eigenvalues (re, |im|), byte for byte; only which row names
 # which value changed (checked when the tables were rewritten).
+# full/: the same tables at 17 significant digits (-table_digits 17), written once by the code of
+# the commit that added -table_digits, which reproduced every 12-digit table above digit for
+# digit; the 12-digit tables cannot resolve 1e-12 relative (one unit in the 12th digit is up to
+# 1e-11), the 17-digit ones can.  Spectrum tables through -spectrum_basis monomial, as in
+# tests/cli_reference.sh.  Run with FULL=1 to write full/ instead of the 12-digit tables.
 cd "$(dirname "$0")/../.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-out=tests/reference
+out=tests/reference; extra=
+[ "${FULL:-0}" = 1 ] && { out=tests/reference/full; extra="-table_digits 17"; mkdir -p "$out"; }
 for f in options/paper/*.opts; do
   n=$(basename "$f" .opts); c=$(sed -n '1s/^# command: *//p' "$f")
   [ "$c" = dsmc ] && continue
-  bin/immix "$c" -options_file "$f" | grep -v '^#' > "$out/$n.tsv"
+  [ -f "tests/reference/$n.tsv" ] || continue
+  b=; [ "$c" = spectrum ] && [ -n "$extra" ] && b="-spectrum_basis monomial"
+  bin/immix "$c" -options_file "$f" $b $extra | grep -v '^#' > "$out/$n.tsv"
 done
 i=0
-grep -v '^#' "$out/points.txt" | while read -r c opts; do
+grep -v '^#' tests/reference/points.txt | while read -r c opts; do
   i=$((i + 1))
-  bin/immix "$c" $opts | grep -v '^#' > "$out/point$i.tsv"
+  bin/immix "$c" $opts $extra | grep -v '^#' > "$out/point$i.tsv"
 done
