@@ -1,7 +1,9 @@
 /*
    s-species HCS (src/hcs/multi.c, docs/multicomponent.md M.1-M.5) against independent routes:
-   - binary unchanged: s = 2 vs the binary module (ImmixHCSCompute, ImmixTransportHCSDerivs)
-     at 400 random state points, every quantity to 1e-12 relative or 1e-14 absolute
+   - the binary adapter: s = 2 vs the binary module (ImmixHCSCompute, ImmixTransportHCSDerivs,
+     now the s = 2 case of this solver: checks the field mapping) at 400 random state points,
+     every quantity to 1e-12 relative or 1e-14 absolute; the s = 2 closed form (M.2.5)
+     against the general route M.2.2-M.2.4: the splitting test 2 -> 3 below
    - impurities (x_i = 0): binary at x1 = 0 in both phases; ternary with an impurity: the
      finite-x values converge linearly to the x = 0 values (both phases)
    - species splitting 2 -> 3, 3 -> 4; permutation of the labels (s = 3, 4, with the

@@ -62,6 +62,8 @@ typedef struct {
 /* any s, any d, any x_i in [0, 1] (zero fractions = impurities) */
 PetscErrorCode ImmixMultiHCSCompute(const ImmixMixture *, ImmixMultiHCS *);
 PetscErrorCode ImmixMultiHCSDerivatives(const ImmixMixture *, const ImmixMultiHCS *, ImmixCumulant, ImmixMultiHCSDerivs *);
+/* the second-degree matrix Q of M.2 (plain IMM), d p_i/d tau = sum_j Q_ij p_j */
+PetscErrorCode ImmixMultiHCSSecondDegreeMatrix(const ImmixMixture *, PetscReal Q[IMMIX_MAXS][IMMIX_MAXS]);
 PetscErrorCode ImmixMultiHCSView(const ImmixMixture *, const ImmixMultiHCS *, PetscViewer);
 
 /*

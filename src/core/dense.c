@@ -13,18 +13,31 @@ PetscReal ImmixBinomial(PetscInt n, PetscInt k)
   return r;
 }
 
+/* real pair m +- sqrt(h^2 + a12 a21), h = (a11 - a22)/2, without the cancellation of
+   m + sqrt(...) when the off-diagonal product is small: with r = sqrt(h^2 + a12 a21),
+   r - |h| = a12 a21/(r + |h|), so for h >= 0
+     re[0] = a11 + a12 a21/(h + r),   re[1] = a22 - a12 a21/(h + r),
+   and for h < 0 the same with a11 <-> a22 (the binary HCS formula, seed eq. 3.7: the
+   dominant eigenvalue keeps full relative accuracy as x_i -> 0, where a12 a21 = O(x_i)) */
 PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im)
 {
-  PetscReal h = 0.5 * (A[0][0] - A[1][1]), disc = h * h + A[0][1] * A[1][0], m = 0.5 * (A[0][0] + A[1][1]);
+  PetscReal h = 0.5 * (A[0][0] - A[1][1]), bc = A[0][1] * A[1][0], disc = h * h + bc;
 
   PetscFunctionBegin;
   if (disc >= 0) {
-    PetscReal s = PetscSqrtReal(disc);
-    re[0] = m + s;
-    re[1] = m - s;
-    *im   = 0;
+    PetscReal r = PetscSqrtReal(disc), c;
+    if (h >= 0) {
+      c     = h + r > 0 ? bc / (h + r) : 0;
+      re[0] = A[0][0] + c;
+      re[1] = A[1][1] - c;
+    } else {
+      c     = bc / (r - h);
+      re[0] = A[1][1] + c;
+      re[1] = A[0][0] - c;
+    }
+    *im = 0;
   } else {
-    re[0] = re[1] = m;
+    re[0] = re[1] = 0.5 * (A[0][0] + A[1][1]);
     *im           = PetscSqrtReal(-disc);
   }
   PetscFunctionReturn(0);

@@ -1,136 +1,50 @@
 /*
-   Homogeneous cooling state of the binary IMM mixture (seed sect. 3), assembled from
-   the collisional moment engine (include/immix/moments.h); the paper's closed forms
-   (eqs. 3.5-3.7, 3.15-3.17, 3.20-3.26) are independent checks in tests/test_hcs.c and
-   are implemented separately in ImmixHCSTracer().
+   Homogeneous cooling state of the binary IMM mixture (seed sect. 3): the s-species
+   solver (src/hcs/multi.c, docs/multicomponent.md M.2-M.3) for s = 2, in the binary
+   variables of immix/hcs.h.  The paper's closed forms (eqs. 3.5-3.7, 3.15-3.17,
+   3.20-3.26) are independent checks in tests/test_hcs.c and are implemented separately
+   in ImmixHCSTracer().
 
-   Second degree.  With p_i = n_i T_i and <V^2>_i = d T_i/m_i, eq. (2.18) in engine form
-   (C^{ij} = ImmixCollisionMomentIsotropic(d, a_ij, 1), a_ij = mu_ji (1 + alpha_ij)):
-     d p_i/d tau = sum_j Q_ij p_j,
-     Q_ii = sum_j x_j C^{ij}[1] + x_i C^{ii}[0],   Q_ij = x_i (m_i/m_j) C^{ij}[0]  (i != j),
-   Q = -A/d of eqs. (3.5)-(3.6).  The HCS is the dominant eigenvector: p_i* = p_i/p and
-   T ∝ exp(lambda tau) with lambda the largest eigenvalue (eq. 3.7).  The eigenproblem is
-   solved without cancellation for every x1 in [0, 1] (see SolveSecondDegree).
-
-   Fourth degree.  Lambda_i = x_i <V^4>_i / v0^4, v0^2 = 2T/mbar; with
-   C^{ij} = ImmixCollisionMomentIsotropic(d, a_ij, 2):
-     d Lambda_i/d tau = sum_j L_ij Lambda_j + D_i                               (eq. 3.10)
-     L_ii = -2 lambda + sum_j x_j C^{ij}[2] + x_i C^{ii}[0],  L_ij = x_i C^{ij}[0] (i != j),
-     D_i  = (d mbar/2)^2 sum_j C^{ij}[1] p_i* p_j* / (m_i m_j),
-   and the steady state is M(inf) = -L^{-1} D (eq. 3.19 reads L^{-1} D: misprint), which
-   is reached only when the largest eigenvalue xi of L is negative.
+   Second degree: d p_i/d tau = sum_j Q_ij p_j (Q = -A/d of eqs. 3.5-3.6); the HCS is the
+   Perron pair of Q, lambda its largest eigenvalue (eq. 3.7), formed without cancellation
+   for every x1 in [0, 1] (ImmixEig2 and the row formula M.2.4 for T_i = p_i/x_i).
+   Fourth degree: d Lambda_i/d tau = sum_j L_ij Lambda_j + D_i (eq. 3.10), steady state
+   M(inf) = -L^{-1} D (eq. 3.19 reads L^{-1} D: misprint) when the largest eigenvalue xi
+   of L is negative.
 */
 #include <immix/hcs.h>
-#include <immix/moments.h>
-
-/* Q of the second-degree system; q12 = Q12/x1, q21 = Q21/x2 (finite as x_i -> 0) */
-static PetscErrorCode SecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2][2], PetscReal *q12, PetscReal *q21);
+#include <immix/multi.h>
 
 PetscErrorCode ImmixHCSSecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2][2])
 {
-  PetscReal q12, q21;
+  PetscReal Qs[IMMIX_MAXS][IMMIX_MAXS];
 
   PetscFunctionBegin;
-  PetscCall(SecondDegreeMatrix(mix, Q, &q12, &q21));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode SecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2][2], PetscReal *q12, PetscReal *q21)
-{
-  PetscReal C[2][2][2];
-
-  PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the binary second-degree HCS matrix"));
+  PetscCall(ImmixMultiHCSSecondDegreeMatrix(mix, Qs));
   for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), 1, C[i][j]));
+    for (int j = 0; j < 2; j++) Q[i][j] = Qs[i][j];
+  PetscFunctionReturn(0);
+}
+
+/* the binary fields of an s = 2 HCS (gamma = T1/T2: inf for an ordered species 1, 0 for an ordered species 2) */
+static void FromMulti(const ImmixMultiHCS *m, ImmixHCS *h)
+{
+  h->lambda     = m->lambda;
+  h->p1_over_x1 = m->T[0];
+  if (PetscIsInfReal(m->T[0])) h->gamma = IMMIX_INF;
+  else if (PetscIsInfReal(m->T[1])) h->gamma = 0;
+  else h->gamma = m->T[0] / m->T[1];
   for (int i = 0; i < 2; i++) {
-    Q[i][i] = mix->x[i] * C[i][i][0];
-    for (int j = 0; j < 2; j++) Q[i][i] += mix->x[j] * C[i][j][1];
+    h->p[i]       = m->p[i];
+    h->D[i]       = m->D[i];
+    h->Lambda4[i] = m->Lambda4[i];
+    for (int j = 0; j < 2; j++) h->L[i][j] = m->L[i][j];
   }
-  *q12    = (mix->m[0] / mix->m[1]) * C[0][1][0];
-  *q21    = (mix->m[1] / mix->m[0]) * C[1][0][0];
-  Q[0][1] = mix->x[0] * (*q12);
-  Q[1][0] = mix->x[1] * (*q21);
-  PetscFunctionReturn(0);
-}
-
-/*
-   Largest eigenvalue and eigenvector of the 2x2 matrix with nonnegative off-diagonal
-   entries, without cancellation.  s = Q11 - Q22, r = sqrt(s^2 + 4 Q12 Q21) >= |s|.
-   s >= 0 (species-1 mode dominant): Q11 - lambda = -2 Q12 Q21/(s + r),
-       p2/p1 = 2 Q21/(s + r);
-   s < 0: Q22 - lambda = -2 Q12 Q21/(r - s), p1/p2 = 2 Q12/(r - s).
-*/
-static void DominantEigen(const PetscReal Q[2][2], PetscReal *lambda, PetscReal *ratio, PetscBool *first)
-{
-  PetscReal s = Q[0][0] - Q[1][1], r = PetscSqrtReal(s * s + 4 * Q[0][1] * Q[1][0]);
-  if (s >= 0) {
-    *lambda = Q[0][0] + (s + r > 0 ? 2 * Q[0][1] * Q[1][0] / (s + r) : 0);
-    *ratio  = s + r > 0 ? 2 * Q[1][0] / (s + r) : 0; /* p2/p1 */
-    *first  = PETSC_TRUE;
-  } else {
-    *lambda = Q[1][1] + 2 * Q[0][1] * Q[1][0] / (r - s);
-    *ratio  = 2 * Q[0][1] / (r - s); /* p1/p2 */
-    *first  = PETSC_FALSE;
-  }
-}
-
-static PetscErrorCode SolveSecondDegree(const ImmixMixture *mix, ImmixHCS *h)
-{
-  PetscReal Q[2][2] = {{0}}, q12 = 0, q21 = 0, ratio, p2_over_x2;
-  PetscBool first;
-
-  PetscFunctionBegin;
-  PetscCall(SecondDegreeMatrix(mix, Q, &q12, &q21));
-  DominantEigen(Q, &h->lambda, &ratio, &first);
-  {
-    PetscReal s = Q[0][0] - Q[1][1], r = PetscSqrtReal(s * s + 4 * Q[0][1] * Q[1][0]);
-    if (first) { /* p2/p1 = ratio */
-      h->p[0]       = 1.0 / (1.0 + ratio);
-      h->p[1]       = ratio / (1.0 + ratio);
-      h->p1_over_x1 = mix->x[0] > 0 ? h->p[0] / mix->x[0] : IMMIX_INF;
-      p2_over_x2    = s + r > 0 ? 2 * q21 / (s + r) * h->p[0] : (mix->x[1] > 0 ? h->p[1] / mix->x[1] : IMMIX_INF);
-    } else { /* p1/p2 = ratio */
-      h->p[1]       = 1.0 / (1.0 + ratio);
-      h->p[0]       = ratio / (1.0 + ratio);
-      h->p1_over_x1 = 2 * q12 / (r - s) * h->p[1];
-      p2_over_x2    = mix->x[1] > 0 ? h->p[1] / mix->x[1] : IMMIX_INF;
-    }
-  }
-  h->E1_E = h->p[0];
-  /* gamma = T1/T2 = (p1/x1)/(p2/x2) */
-  if (PetscIsInfReal(h->p1_over_x1)) h->gamma = IMMIX_INF;
-  else if (PetscIsInfReal(p2_over_x2)) h->gamma = 0;
-  else h->gamma = h->p1_over_x1 / p2_over_x2;
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode SolveFourthDegree(const ImmixMixture *mix, ImmixHCS *h)
-{
-  PetscReal C[2][2][3], pre = 0.25 * mix->d * mix->d * mix->mbar * mix->mbar, det, ratio;
-  PetscBool first;
-
-  PetscFunctionBegin;
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) PetscCall(ImmixCollisionMomentIsotropic(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), 2, C[i][j]));
-  for (int i = 0; i < 2; i++) {
-    h->L[i][i] = -2 * h->lambda + mix->x[i] * C[i][i][0];
-    h->D[i]    = 0;
-    for (int j = 0; j < 2; j++) {
-      h->L[i][i] += mix->x[j] * C[i][j][2];
-      h->D[i] += pre * C[i][j][1] * h->p[i] * h->p[j] / (mix->m[i] * mix->m[j]);
-    }
-  }
-  h->L[0][1] = mix->x[0] * C[0][1][0];
-  h->L[1][0] = mix->x[1] * C[1][0][0];
-  DominantEigen((const PetscReal(*)[2])h->L, &h->xi, &ratio, &first);
-  h->fourth_exists      = h->xi < 0 ? PETSC_TRUE : PETSC_FALSE;
-  h->Lambda4_gas_steady = h->fourth_exists;
-  det              = h->L[0][0] * h->L[1][1] - h->L[0][1] * h->L[1][0];
-  if (h->fourth_exists && det != 0) { /* M(inf) = -L^{-1} D */
-    h->Lambda4[0] = -(h->L[1][1] * h->D[0] - h->L[0][1] * h->D[1]) / det;
-    h->Lambda4[1] = -(-h->L[1][0] * h->D[0] + h->L[0][0] * h->D[1]) / det;
-  } else h->Lambda4[0] = h->Lambda4[1] = IMMIX_INF;
-  PetscFunctionReturn(0);
+  h->E1_E               = m->p[0];
+  h->xi                 = m->xi;
+  h->fourth_exists      = m->fourth_exists;
+  h->Lambda4_gas_steady = m->fourth_exists;
 }
 
 /* critical mass ratios (eq. 3.21) and tracer-phase labels, shared by both routes */
@@ -150,11 +64,13 @@ static void TracerPhase(const ImmixMixture *mix, ImmixHCS *h)
 
 PetscErrorCode ImmixHCSCompute(const ImmixMixture *mix, ImmixHCS *h)
 {
+  ImmixMultiHCS m;
+
   PetscFunctionBegin;
   PetscCall(ImmixMixtureCheckBinary(mix, "the binary HCS solver"));
   PetscCall(PetscMemzero(h, sizeof(*h)));
-  PetscCall(SolveSecondDegree(mix, h));
-  PetscCall(SolveFourthDegree(mix, h));
+  PetscCall(ImmixMultiHCSCompute(mix, &m));
+  FromMulti(&m, h);
   TracerPhase(mix, h);
   PetscFunctionReturn(0);
 }

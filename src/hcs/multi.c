@@ -57,6 +57,17 @@ static void SecondDegreeMatrix(const ImmixMixture *mix, const PetscReal w[NS][NS
   }
 }
 
+PetscErrorCode ImmixMultiHCSSecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[IMMIX_MAXS][IMMIX_MAXS])
+{
+  PetscReal C[NS][NS][3], q[NS][NS], w[NS][NS];
+
+  PetscFunctionBegin;
+  RateMatrix(mix->s, NULL, w);
+  PetscCall(PairCoefficients(mix, 1, C));
+  SecondDegreeMatrix(mix, w, C, Q, q);
+  PetscFunctionReturn(0);
+}
+
 /* M.2.2: lambda from the gas block and the impurities' own eigenvalues */
 static PetscErrorCode PerronRoot(const ImmixMixture *mix, ImmixMultiHCS *h)
 {
@@ -159,6 +170,26 @@ static PetscErrorCode PerronVector(const ImmixMixture *mix, ImmixMultiHCS *h)
   PetscFunctionReturn(0);
 }
 
+/*
+   M.2.5: s = 2 in closed form, without cancellation for every x_1 in [0, 1] (seed eq. 3.7).
+   a = the species whose diagonal entry is the larger (Q_aa >= Q_bb), b the other,
+   sd = Q_aa - Q_bb >= 0, r = sqrt(sd^2 + 4 Q_ab Q_ba) >= sd:
+     lambda = Q_aa + 2 Q_ab Q_ba/(sd + r),   p_b/p_a = 2 Q_ba/(sd + r),
+     T_a = p_a/x_a,   T_b = p_b/x_b = 2 q_ba p_a/(sd + r)   (finite as x_b -> 0).
+*/
+static void PerronPair2(const ImmixMixture *mix, const PetscReal q[NS][NS], ImmixMultiHCS *h)
+{
+  const PetscInt a = h->Q[0][0] - h->Q[1][1] >= 0 ? 0 : 1, b = 1 - a;
+  PetscReal      sd = h->Q[a][a] - h->Q[b][b], r = PetscSqrtReal(sd * sd + 4 * h->Q[a][b] * h->Q[b][a]), ratio;
+
+  h->lambda = h->Q[a][a] + (sd + r > 0 ? 2 * h->Q[a][b] * h->Q[b][a] / (sd + r) : 0);
+  ratio     = sd + r > 0 ? 2 * h->Q[b][a] / (sd + r) : 0; /* p_b/p_a */
+  h->p[a]   = 1.0 / (1.0 + ratio);
+  h->p[b]   = ratio / (1.0 + ratio);
+  h->T[a]   = mix->x[a] > 0 ? h->p[a] / mix->x[a] : IMMIX_INF;
+  h->T[b]   = sd + r > 0 ? 2 * q[b][a] / (sd + r) * h->p[a] : (mix->x[b] > 0 ? h->p[b] / mix->x[b] : IMMIX_INF);
+}
+
 /* M.2.4: partial temperatures; the row formula for species with a well-separated own rate */
 static void PartialTemperatures(const ImmixMixture *mix, const PetscReal q[NS][NS], ImmixMultiHCS *h)
 {
@@ -215,13 +246,15 @@ static PetscErrorCode FourthDegree(const ImmixMixture *mix, const PetscReal w[NS
       continue;
     }
     if (mix->x[i] > 0.01 || PetscIsInfReal(h->T[i])) h->V4[i] = h->Lambda4[i] / mix->x[i];
-    else { /* row i divided by x_i (M.3.2) */
+    else { /* row i divided by x_i (M.3.2); Lambda_i = x_i V4_i then keeps full relative
+              accuracy (the LU solution has only absolute accuracy ~ eps max_j |Lambda_j|) */
       PetscReal num = 0;
       for (PetscInt j = 0; j < s; j++) {
         if (j != i) num += w[i][j] * C[i][j][0] * h->Lambda4[j];
         num += pre * w[i][j] * C[i][j][1] * h->T[i] * h->p[j] / (mix->m[i] * mix->m[j]);
       }
-      h->V4[i] = -num / h->L[i][i];
+      h->V4[i]      = -num / h->L[i][i];
+      h->Lambda4[i] = mix->x[i] * h->V4[i];
     }
   }
   PetscFunctionReturn(0);
@@ -249,8 +282,11 @@ PetscErrorCode ImmixMultiHCSComputeRates(const ImmixMixture *mix, const ImmixMul
   PetscCall(PairCoefficients(mix, 1, C));
   SecondDegreeMatrix(mix, w, C, h->Q, q);
   PetscCall(PerronRoot(mix, h));
-  PetscCall(PerronVector(mix, h));
-  PartialTemperatures(mix, q, h);
+  if (mix->s == 2 && !h->degenerate) PerronPair2(mix, (const PetscReal(*)[NS])q, h);
+  else {
+    PetscCall(PerronVector(mix, h));
+    PartialTemperatures(mix, q, h);
+  }
   PetscCall(FourthDegree(mix, w, h));
   FourthCumulants(mix, h);
   PetscFunctionReturn(0);
