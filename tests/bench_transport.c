@@ -2,7 +2,7 @@
    Cost per state point of all seven Navier-Stokes coefficients (plus partials), over a
    sweep in mu (d = 3, x1 = 0.2, alpha = 0.8): PETSc path (ImmixTransportSolver: dense
    Mats + KSP preonly/LU, objects reused across the sweep) against the direct path (same
-   engine assembly, GSL LU on stack arrays).  Also the assembly alone (engine + HCS +
+   engine assembly, the dense LU of src/core/dense.c on stack arrays).  Also the assembly alone (engine + HCS +
    exact derivatives), so that the solver overhead is visible.  Both paths must agree.
    Goals (issue 3): PETSc within 5x of direct, >= 1e4 points/s.
    Option: -n N (points, default 20000).
@@ -57,7 +57,7 @@ int main(int argc, char **argv)
   }
   printf("bench_transport: %" PetscInt_FMT " state points (mu sweep, d=3, x1=0.2, alpha=0.8), all seven coefficients + partials\n", n);
   printf("  assembly only (engine + HCS + exact derivatives): %8.2f us/point\n", 1e6 * ta / n);
-  printf("  direct path  (assembly + GSL LU 3x3, 2x2, 6x6):    %8.2f us/point  (%.0f points/s)\n", 1e6 * td / n, n / td);
+  printf("  direct path  (assembly + dense LU 3x3, 2x2, 6x6):  %8.2f us/point  (%.0f points/s)\n", 1e6 * td / n, n / td);
   printf("  PETSc path   (assembly + KSP preonly/LU, reused):  %8.2f us/point  (%.0f points/s)\n", 1e6 * tp / n, n / tp);
   printf("  solver overhead per point: PETSc %.2f us, direct %.2f us\n", 1e6 * (tp - ta) / n, 1e6 * (td - ta) / n);
   printf("  ratio PETSc/direct = %.2f (goal <= 5); PETSc points/s = %.0f (goal >= 1e4); max rel. difference %.1e\n", tp / td, n / tp, maxdiff);

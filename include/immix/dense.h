@@ -1,7 +1,7 @@
 #ifndef IMMIX_DENSE_H
 #define IMMIX_DENSE_H
 /*
-   Small dense linear algebra (GSL), the one implementation the layers share: systems and
+   Small dense linear algebra (LU with partial pivoting; GSL for the eigenvalues), the one implementation the layers share: systems and
    eigenvalues of the s x s (or few-s x few-s) matrices of the moment hierarchy.
    Matrices are row-major with leading dimension lda >= n.
 */
@@ -15,7 +15,7 @@ PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im
 PetscErrorCode ImmixEigenvalues(PetscInt n, PetscInt lda, const PetscReal A[], PetscReal re[], PetscReal im[]);
 /* the largest real part of the eigenvalues of a row-major n x n matrix (lda = n), im = |imag| of that eigenvalue */
 PetscErrorCode ImmixDenseEigenMax(PetscInt n, const PetscReal A[], PetscReal *re, PetscReal *im);
-/* LU solve (GSL) of nrhs right-hand sides stored one after the other (B[r*n + k]) with a
+/* LU solve (partial pivoting) of nrhs right-hand sides stored one after the other (B[r*n + k]) with a
    row-major n x n A (lda = n); the 1-norm condition cond = ||A||_1 ||A^-1||_1 (exact, n
    extra solves) when cond != NULL; *singular (X = inf, cond = inf) on an exactly zero pivot */
 PetscErrorCode ImmixDenseSolve(PetscInt n, const PetscReal A[], PetscInt nrhs, const PetscReal B[], PetscReal X[], PetscReal *cond, PetscBool *singular);

@@ -149,7 +149,7 @@ void            ImmixTransportEig2(const PetscReal A[2][2], PetscReal c[2], Pets
 /* s = 1^T Q (1,-1) and K = tr Q - lambda of the HCS second-degree matrix Q with HCS p* (T.10.3) */
 void            ImmixTransportScalarOperator(const ImmixMixture *, const PetscReal Q[2][2], const PetscReal p[2], PetscReal *s, PetscReal *K);
 
-/* ---- direct path: same assembly, plain GSL dense LU solves ---- */
+/* ---- direct path: same assembly, the dense LU of immix/dense.h ---- */
 PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *, ImmixCumulant, ImmixTransport *); /* pole tol IMMIX_TRANSPORT_POLE_TOL */
 PetscErrorCode ImmixTransportComputeDirectTol(const ImmixMixture *, ImmixCumulant, PetscReal pole_tol, ImmixTransport *);
 

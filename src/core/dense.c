@@ -2,7 +2,6 @@
 #include <immix/dense.h>
 #include <immix/mixture.h> /* IMMIX_INF */
 #include <gsl/gsl_eigen.h>
-#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_errno.h>
 
 PetscReal ImmixBinomial(PetscInt n, PetscInt k)
@@ -92,50 +91,81 @@ PetscErrorCode ImmixEigenvalues(PetscInt n, PetscInt lda, const PetscReal A[], P
   PetscFunctionReturn(0);
 }
 
+/* LU with partial pivoting in place (row-major, Doolittle): the first row of largest
+   |a_rk| is the pivot, multipliers l_rk = a_rk/a_kk (a division, not a reciprocal
+   product); FALSE on an exactly zero pivot */
+static PetscBool LUFactor(PetscInt n, PetscReal a[], PetscInt piv[])
+{
+  for (PetscInt k = 0; k < n; k++) {
+    PetscInt p = k;
+    for (PetscInt r = k + 1; r < n; r++)
+      if (PetscAbsReal(a[r * n + k]) > PetscAbsReal(a[p * n + k])) p = r;
+    piv[k] = p;
+    if (a[p * n + k] == 0) return PETSC_FALSE;
+    if (p != k)
+      for (PetscInt c = 0; c < n; c++) {
+        PetscReal t  = a[k * n + c];
+        a[k * n + c] = a[p * n + c];
+        a[p * n + c] = t;
+      }
+    for (PetscInt r = k + 1; r < n; r++) {
+      PetscReal f = a[r * n + k] / a[k * n + k];
+      a[r * n + k] = f;
+      for (PetscInt c = k + 1; c < n; c++) a[r * n + c] -= f * a[k * n + c];
+    }
+  }
+  return PETSC_TRUE;
+}
+
+/* x = A^{-1} x from the factors: row swaps, unit lower (column order), upper (row order) */
+static void LUSubstitute(PetscInt n, const PetscReal lu[], const PetscInt piv[], PetscReal x[])
+{
+  for (PetscInt k = 0; k < n; k++)
+    if (piv[k] != k) {
+      PetscReal t = x[k];
+      x[k]        = x[piv[k]];
+      x[piv[k]]   = t;
+    }
+  for (PetscInt k = 0; k < n; k++)
+    for (PetscInt r = k + 1; r < n; r++) x[r] -= lu[r * n + k] * x[k];
+  for (PetscInt k = n - 1; k >= 0; k--) {
+    PetscReal v = x[k];
+    for (PetscInt c = k + 1; c < n; c++) v -= lu[k * n + c] * x[c];
+    x[k] = v / lu[k * n + k];
+  }
+}
+
 PetscErrorCode ImmixDenseSolve(PetscInt n, const PetscReal A[], PetscInt nrhs, const PetscReal B[], PetscReal X[], PetscReal *cond, PetscBool *singular)
 {
-  PetscReal       lus[24 * 24], works[24], *lu = lus, *work = works;
-  size_t          pivs[24], *piv = pivs;
-  gsl_permutation perm;
-  int             signum;
+  PetscReal lus[24 * 24], works[24], *lu = lus, *work = works;
+  PetscInt  pivs[24], *piv = pivs;
 
   PetscFunctionBegin;
   if (n > 24) PetscCall(PetscMalloc3(n * n, &lu, n, &work, n, &piv));
   for (PetscInt k = 0; k < n * n; k++) lu[k] = A[k];
-  {
-    gsl_matrix_view M = gsl_matrix_view_array(lu, (size_t)n, (size_t)n);
-
-    perm.size = (size_t)n;
-    perm.data = piv;
-    PetscCheck(!gsl_linalg_LU_decomp(&M.matrix, &perm, &signum), PETSC_COMM_SELF, PETSC_ERR_LIB, "LU factorisation of a %" PetscInt_FMT " x %" PetscInt_FMT " matrix failed", n, n);
-    *singular = PETSC_FALSE;
-    for (PetscInt k = 0; k < n; k++)
-      if (lu[k * n + k] == 0) *singular = PETSC_TRUE;
-    if (*singular) {
-      for (PetscInt k = 0; k < n * nrhs; k++) X[k] = IMMIX_INF;
-      if (cond) *cond = IMMIX_INF;
-    } else {
-      for (PetscInt r = 0; r < nrhs; r++) {
-        gsl_vector_view x = gsl_vector_view_array(X + r * n, (size_t)n);
-        for (PetscInt k = 0; k < n; k++) X[r * n + k] = B[r * n + k];
-        PetscCheck(!gsl_linalg_LU_svx(&M.matrix, &perm, &x.vector), PETSC_COMM_SELF, PETSC_ERR_LIB, "LU solve of a %" PetscInt_FMT " x %" PetscInt_FMT " system failed", n, n);
-      }
-      if (cond) { /* 1-norm condition ||A||_1 ||A^-1||_1, exact: A^-1 column by column */
-        gsl_vector_view w  = gsl_vector_view_array(work, (size_t)n);
-        PetscReal       na = 0, ni = 0;
-        for (PetscInt c = 0; c < n; c++) {
-          PetscReal sa = 0, si = 0;
-          for (PetscInt r = 0; r < n; r++) {
-            sa += PetscAbsReal(A[r * n + c]);
-            work[r] = (r == c);
-          }
-          PetscCheck(!gsl_linalg_LU_svx(&M.matrix, &perm, &w.vector), PETSC_COMM_SELF, PETSC_ERR_LIB, "LU solve of a %" PetscInt_FMT " x %" PetscInt_FMT " system failed", n, n);
-          for (PetscInt r = 0; r < n; r++) si += PetscAbsReal(work[r]);
-          na = PetscMax(na, sa);
-          ni = PetscMax(ni, si);
+  *singular = LUFactor(n, lu, piv) ? PETSC_FALSE : PETSC_TRUE;
+  if (*singular) {
+    for (PetscInt k = 0; k < n * nrhs; k++) X[k] = IMMIX_INF;
+    if (cond) *cond = IMMIX_INF;
+  } else {
+    for (PetscInt r = 0; r < nrhs; r++) {
+      for (PetscInt k = 0; k < n; k++) X[r * n + k] = B[r * n + k];
+      LUSubstitute(n, lu, piv, X + r * n);
+    }
+    if (cond) { /* 1-norm condition ||A||_1 ||A^-1||_1, exact: A^-1 column by column */
+      PetscReal na = 0, ni = 0;
+      for (PetscInt c = 0; c < n; c++) {
+        PetscReal sa = 0, si = 0;
+        for (PetscInt r = 0; r < n; r++) {
+          sa += PetscAbsReal(A[r * n + c]);
+          work[r] = (r == c);
         }
-        *cond = na * ni;
+        LUSubstitute(n, lu, piv, work);
+        for (PetscInt r = 0; r < n; r++) si += PetscAbsReal(work[r]);
+        na = PetscMax(na, sa);
+        ni = PetscMax(ni, si);
       }
+      *cond = na * ni;
     }
   }
   if (lu != lus) PetscCall(PetscFree3(lu, work, piv));

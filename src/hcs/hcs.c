@@ -14,6 +14,7 @@
 */
 #include <immix/hcs.h>
 #include <immix/multi.h>
+#include "binary.h"
 
 PetscErrorCode ImmixHCSSecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2][2])
 {
@@ -27,8 +28,10 @@ PetscErrorCode ImmixHCSSecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2
   PetscFunctionReturn(0);
 }
 
+static void TracerPhase(const ImmixMixture *, ImmixHCS *);
+
 /* the binary fields of an s = 2 HCS (gamma = T1/T2: inf for an ordered species 1, 0 for an ordered species 2) */
-static void FromMulti(const ImmixMultiHCS *m, ImmixHCS *h)
+void ImmixHCSFromMulti(const ImmixMixture *mix, const ImmixMultiHCS *m, ImmixHCS *h)
 {
   h->lambda     = m->lambda;
   h->p1_over_x1 = m->T[0];
@@ -45,6 +48,7 @@ static void FromMulti(const ImmixMultiHCS *m, ImmixHCS *h)
   h->xi                 = m->xi;
   h->fourth_exists      = m->fourth_exists;
   h->Lambda4_gas_steady = m->fourth_exists;
+  TracerPhase(mix, h);
 }
 
 /* critical mass ratios (eq. 3.21) and tracer-phase labels, shared by both routes */
@@ -70,8 +74,7 @@ PetscErrorCode ImmixHCSCompute(const ImmixMixture *mix, ImmixHCS *h)
   PetscCall(ImmixMixtureCheckBinary(mix, "the binary HCS solver"));
   PetscCall(PetscMemzero(h, sizeof(*h)));
   PetscCall(ImmixMultiHCSCompute(mix, &m));
-  FromMulti(&m, h);
-  TracerPhase(mix, h);
+  ImmixHCSFromMulti(mix, &m, h);
   PetscFunctionReturn(0);
 }
 

@@ -311,7 +311,8 @@ static void DerivQ(const ImmixMixture *mix, const PetscReal w[NS][NS], const Pet
   for (PetscInt i = 0; i < s; i++) {
     PetscReal e = (i == j) - (i == s - 1);
     for (PetscInt k = 0; k < s; k++) dQ[i][k] = k == i ? 0 : e * w[i][k] * (n == 1 ? (mix->m[i] / mix->m[k]) : 1) * C[i][k][0];
-    dQ[i][i] = w[i][j] * C[i][j][n] - w[i][s - 1] * C[i][s - 1][n] + e * w[i][i] * C[i][i][0];
+    /* grouped as (gain from x_j) - (gain from x_s), the x_i C^{ii}[0] term with its own fraction */
+    dQ[i][i] = (w[i][j] * C[i][j][n] + (i == j ? w[i][i] * C[i][i][0] : 0)) - (w[i][s - 1] * C[i][s - 1][n] + (i == s - 1 ? w[i][i] * C[i][i][0] : 0));
     if (!wp) continue;
     /* MR.4: the rates' own x-derivative w'_ik = sum_a (d w_ik/d T_a) T'_a */
     for (PetscInt k = 0; k < s; k++) {

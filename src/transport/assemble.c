@@ -1,19 +1,12 @@
 /*
-   Navier-Stokes transport of the binary IMM mixture: assembly of the three first-order
-   Chapman-Enskog moment systems (docs/transport.md; equation labels T.n refer to it) and
-   the direct (plain GSL) solution path.  Units n = T = m2 = nu = 1 (p = 1).
-
-   Collision matrices (T.2).  For the harmonic sector Y = V_1 (ell = 1) or V_1 V_2
-   (ell = 2) and the flux-like moments F_{i,k} = c_k m_i n_i <Y V^(2k)>^(1)_i
-   (c_0 = 1: j_i or P_{12,i};  c_1 = 1/2: q_i), the engine's linearised moments give
-     int c_n m_i Y V^(2n) sum_j (J_ij[f_i^(1), f_j^(0)] + J_ij[f_i^(0), f_j^(1)])
-        = sum_j sum_k (c_n/c_k) ( x_j P^{ij}[k] F_{i,k} + x_i (m_i/m_j) Q^{ij}[k] F_{j,k} ),
-   with (P, Q)^{ij} = ImmixCollisionMomentLinear(d, mu_ji (1+alpha_ij), ell, n, iso_i, iso_j)
-   and iso_i = (1, d T_i/m_i) the reference (HCS) per-particle moments.  The linearised
-   operator is L = -sum_j J^lin, so the matrices below carry a minus sign.
-*/
-#include <immix/transport.h>
-#include <immix/moments.h>
+   Navier-Stokes transport of the binary IMM mixture (docs/transport.md, labels T.n): the
+   three first-order Chapman-Enskog moment systems are the s = 2 systems of the s-species
+   assembly (src/transport/multi_assemble.c, docs/multicomponent.md M.6-M.14) in the
+   binary unknowns (D, Dp, D'), (eta1, eta2), (D''_i, L_i, kappa_i); the status and the
+   direct (GSL) solution path.  Units n = T = m2 = nu = 1 (p = 1).
+*/#include <immix/transport.h>
+#include <immix/multi.h>
+#include "../hcs/binary.h"
 
 PetscReal ImmixTransportD0(const ImmixMixture *mix)
 {
@@ -32,128 +25,77 @@ PetscReal ImmixTransportEtaDis(const ImmixMixture *mix)
 }
 
 /*
-   Linear collision matrices of one sector: M[i][j][k] multiplies F_{j,k} in row i for the
-   moment of degree (ell, n) (T.2).  ratio[k] = c_n/c_k.
+   The s = 2 systems of the s-species assembly (src/transport/multi_assemble.c, M.8-M.13)
+   in the binary unknowns.  The mass system there is on the fluxes
+   j1^b = -sigma_b X_b with X = (D, Dp, D') and sigma = (m1 m2/rho, rho, rho) (T.3:
+   j1 = -(m1 m2 n/rho) D grad x1 - (rho/p) Dp grad p - (rho/T) D' grad T; m2 = n = p = T = 1),
+   so A j = R becomes (A diag(sigma)) X = -R; the viscosity and heat systems are the same
+   (heat unknowns X = -(q^A, q^B, q^C), index 2 b + i).
 */
-static PetscErrorCode SectorMatrix(const ImmixMixture *mix, const PetscReal T[2], PetscInt ell, PetscInt n, const PetscReal ratio[], PetscReal M[2][2][2])
-{
-  PetscReal iso[2][2], P[2], Q[2];
-
-  PetscFunctionBegin;
-  for (int i = 0; i < 2; i++) {
-    iso[i][0] = 1;
-    iso[i][1] = (PetscReal)mix->d * T[i] / mix->m[i]; /* <V^2>_i per particle */
-  }
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++)
-      for (int k = 0; k <= n; k++) M[i][j][k] = 0;
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) {
-      PetscCall(ImmixCollisionMomentLinear(mix->ctx, mix->d, ImmixMomentumFactor(mix, i, j), ell, n, iso[i], iso[j], P, Q));
-      for (int k = 0; k <= n; k++) {
-        M[i][i][k] -= ratio[k] * mix->x[j] * P[k];                       /* species i perturbed */
-        M[i][j][k] -= ratio[k] * mix->x[i] * (mix->m[i] / mix->m[j]) * Q[k]; /* species j perturbed */
-      }
-    }
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode ImmixTransportAssemble(const ImmixMixture *mix, ImmixCumulant cum, ImmixTransportSystems *s)
 {
-  PetscReal M[2][2][2], one[1] = {1}, half[2] = {0.5, 1};
-  PetscReal lam, dlam, rho = mix->rho, d = (PetscReal)mix->d, p1, p1x1;
+  PetscReal         buf[9 + 3 + 4 + 2 + 36 + 6], rho = mix->rho;
+  ImmixMultiSystems ms;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureCheckBinary(mix, "the binary transport systems"));
   PetscCheck(mix->x1 > 0 && mix->x1 < 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "the finite-concentration transport systems need 0 < x1 < 1 (got x1 = %g); use -tracer for the x1 -> 0 closed forms", (double)mix->x1);
   PetscCall(PetscMemzero(s, sizeof(*s)));
+  PetscCall(PetscMemzero(&ms, sizeof(ms)));
+  ms.mass   = buf; /* s = 2: nm = 3, nv = 2, nh = 6, no allocation */
+  ms.massY  = buf + 9;
+  ms.visc   = buf + 12;
+  ms.viscY  = buf + 16;
+  ms.heat   = buf + 18;
+  ms.heatY0 = buf + 54;
+  PetscCall(ImmixMultiAssemble(mix, cum, &ms));
+  PetscCheck(ms.mass_defined, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "HCS eigenvalue lambda is degenerate (critical point at x1 = 0): its x1-derivative does not exist");
   s->cumulant = cum;
-  PetscCall(ImmixHCSCompute(mix, &s->hcs));
-  PetscCall(ImmixTransportHCSDerivs(mix, &s->hcs, cum, &s->der));
-  lam  = s->hcs.lambda;
-  dlam = s->der.dlambda_dx1;
-  p1   = s->hcs.p[0];
-  p1x1 = s->hcs.p1_over_x1;
-  s->T[0] = p1x1;                                                          /* T_1 = p1^* / x1 (n = T = 1) */
-  s->T[1] = mix->x[1] > 1e-3 ? s->hcs.p[1] / mix->x[1] : p1x1 / s->hcs.gamma; /* T_2 = T_1/gamma */
-
-  /* ---- mass flux, ell = 1, n = 0 (T.3) ---- */
-  PetscCall(SectorMatrix(mix, s->T, 1, 0, one, M));
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) s->Lmass[i][j] = M[i][j][0];
-  s->nuD = s->Lmass[0][0] - s->Lmass[0][1]; /* j2 = -j1 */
-  /* X = (D, Dp, D'), j1 = -(m1/rho) D grad x1 - rho Dp grad p - rho D' grad T */
-  s->mass[0][0] = (s->nuD + 0.5 * lam) * mix->m[0] / rho;
-  s->mass[0][1] = dlam * rho;
-  s->mass[0][2] = dlam * rho;
-  s->mass[1][0] = 0;
-  s->mass[1][1] = (s->nuD + 1.5 * lam) * rho;
-  s->mass[1][2] = lam * rho;
-  s->mass[2][0] = 0;
-  s->mass[2][1] = -0.5 * lam * rho;
-  s->mass[2][2] = s->nuD * rho;
-  s->massY[0]   = s->der.dp1_dx1;                  /* p (d p1^* / d x1) */
-  s->massY[1]   = mix->x[0] * (p1x1 - mix->m[0] / rho); /* p1* - rho1/rho, without cancellation */
-  s->massY[2]   = 0;
-  (void)p1;
-
-  /* ---- shear viscosity, ell = 2, n = 0 (T.4) ---- */
-  PetscCall(SectorMatrix(mix, s->T, 2, 0, one, M));
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) {
-      s->tau[i][j]  = M[i][j][0];
-      s->visc[i][j] = M[i][j][0] + (i == j ? 0.5 * lam : 0);
-    }
-  s->viscY[0] = s->hcs.p[0];
-  s->viscY[1] = s->hcs.p[1];
-
-  /* ---- heat flux, ell = 1, n = 1 (T.5) ---- */
-  PetscCall(SectorMatrix(mix, s->T, 1, 1, half, M));
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++) {
-      s->Bmass[i][j] = M[i][j][0];
-      s->chi[i][j]   = M[i][j][1];
-    }
-  s->B[0] = s->Bmass[0][0] - s->Bmass[0][1];
-  s->B[1] = s->Bmass[1][1] - s->Bmass[1][0];
-  {
-    /* natural matrix N (T.5.4) on (q^A, q^B, q^C), Sigma = -N on X = -(q^A, q^B, q^C) */
-    PetscReal N[6][6] = {{0}}, shift[3] = {1.5 * lam, 2.5 * lam, lam};
-    for (int b = 0; b < 3; b++)
-      for (int i = 0; i < 2; i++) {
-        for (int j = 0; j < 2; j++) N[2 * b + i][2 * b + j] = s->chi[i][j];
-        N[2 * b + i][2 * b + i] += shift[b];
-      }
-    for (int i = 0; i < 2; i++) {
-      N[i][2 + i]     = dlam;       /* x1 row: lambda' (p q^B + T q^C) */
-      N[i][4 + i]     = dlam;
-      N[2 + i][4 + i] = lam;        /* p row: lambda (T/p) q^C */
-      N[4 + i][2 + i] = -0.5 * lam; /* T row: -(lambda/2)(p/T) q^B */
-    }
-    for (int r = 0; r < 6; r++)
-      for (int c = 0; c < 6; c++) s->heat[r][c] = -N[r][c];
-  }
-  /* R (T.9): R^A_i = -dW_i/dx1, R^B_i = -W_i/p + (d+2)/2 n_i T_i/rho, R^C_i = -W_i/T */
+  ImmixHCSFromMulti(mix, &ms.hcs, &s->hcs);
+  ImmixHCSDerivsFromMulti(&ms.hcs, &ms.der, &s->der);
   for (int i = 0; i < 2; i++) {
-    s->heatY0[i]     = -s->der.dW_dx1[i];
-    s->heatY0[2 + i] = -s->der.W[i] + 0.5 * (d + 2) * s->hcs.p[i] / rho;
-    s->heatY0[4 + i] = -s->der.W[i];
+    s->T[i] = ms.hcs.T[i];
+    for (int j = 0; j < 2; j++) {
+      s->Lmass[i][j] = ms.Lmass[i][j];
+      s->tau[i][j]   = ms.tau[i][j];
+      s->chi[i][j]   = ms.chi[i][j];
+      s->Bmass[i][j] = ms.Bmass[i][j];
+      s->visc[i][j]  = ms.visc[2 * i + j];
+    }
+    s->viscY[i] = ms.viscY[i];
+  }
+  s->nuD  = s->Lmass[0][0] - s->Lmass[0][1]; /* j2 = -j1 (seed b4) */
+  s->B[0] = s->Bmass[0][0] - s->Bmass[0][1]; /* seed b19 */
+  s->B[1] = s->Bmass[1][1] - s->Bmass[1][0];
+  for (int r = 0; r < 3; r++) {
+    s->mass[r][0] = ms.mass[3 * r] * mix->m[0] / rho;
+    s->mass[r][1] = ms.mass[3 * r + 1] * rho;
+    s->mass[r][2] = ms.mass[3 * r + 2] * rho;
+    s->massY[r]   = -ms.massY[r];
+  }
+  for (int r = 0; r < 6; r++) { /* W = inf (exact cumulant, xi >= 0): Y0 infinite, the heat system is not solved */
+    for (int c = 0; c < 6; c++) s->heat[r][c] = ms.heat[6 * r + c];
+    s->heatY0[r] = ms.heatY0[r];
   }
   PetscFunctionReturn(0);
 }
 
+/* Y = Y0 - Bmass j (M.13) with the binary mass solution X = (D, Dp, D') as fluxes j1 = -sigma X */
 PetscErrorCode ImmixTransportHeatRHS(const ImmixMixture *mix, const ImmixTransportSystems *s, const PetscReal Xm[3], PetscReal Y[6])
 {
-  PetscReal rho = mix->rho, j1[3];
+  ImmixMultiSystems ms;
+  PetscReal         rho = mix->rho, j1[3], Y0[6];
 
   PetscFunctionBegin;
-  j1[0] = -(mix->m[0] / rho) * Xm[0]; /* j1 = -(m1 m2 n/rho) D grad x1 - ... */
+  PetscCall(PetscMemzero(&ms, sizeof(ms)));
+  j1[0] = -(mix->m[0] / rho) * Xm[0];
   j1[1] = -rho * Xm[1];
   j1[2] = -rho * Xm[2];
-  for (int b = 0; b < 3; b++) {
-    Y[2 * b]     = s->heatY0[2 * b] - s->B[0] * j1[b];     /* species 1: - B_12 j1 */
-    Y[2 * b + 1] = s->heatY0[2 * b + 1] + s->B[1] * j1[b]; /* species 2: - B_21 j2 = + B_21 j1 */
-  }
+  for (int i = 0; i < 2; i++)
+    for (int j = 0; j < 2; j++) ms.Bmass[i][j] = s->Bmass[i][j];
+  for (int r = 0; r < 6; r++) Y0[r] = s->heatY0[r];
+  ms.heatY0 = Y0;
+  PetscCall(ImmixMultiHeatRHS(mix, &ms, j1, Y));
   PetscFunctionReturn(0);
 }
 
@@ -195,8 +137,6 @@ PetscErrorCode ImmixTransportFinish(const ImmixMixture *mix, const PetscReal Xm[
   PetscFunctionReturn(0);
 }
 
-/* row-major A; GSL LU with partial pivoting on stack views (no allocation);
-   cond = ||A||_1 ||A^-1||_1 when asked */
 /* a finite (or zero) value: anything else in an ok system is a divergence */
 static PetscBool AllFinite(PetscInt n, const PetscReal v[])
 {

@@ -67,22 +67,6 @@ static PetscErrorCode SectorMatrix(const ImmixMixture *mix, const ImmixMultiRate
   PetscFunctionReturn(0);
 }
 
-/* R^B_i = -p_i^* + rho_i/rho = -x_i (T_i - m_i/rho) (M.8).  T_i - m_i/rho is O(1 - x_i) as
-   x_i -> 1, so there the sum rule sum_k (p_k^* - rho_k/rho) = 0 gives it without
-   cancellation from the other species: R^B_i = sum_{k != i} x_k (T_k - m_k/rho). */
-static PetscReal PressureSource(const ImmixMixture *mix, const ImmixMultiHCS *h, PetscInt i)
-{
-  PetscReal r = 0;
-  PetscBool finite = PETSC_TRUE;
-
-  for (PetscInt k = 0; k < mix->s; k++) finite = (PetscBool)(finite && !PetscIsInfReal(h->T[k]));
-  if (!finite) return -h->p[i] + mix->x[i] * mix->m[i] / mix->rho;
-  if (mix->x[i] <= 0.5) return -mix->x[i] * (h->T[i] - mix->m[i] / mix->rho);
-  for (PetscInt k = 0; k < mix->s; k++)
-    if (k != i) r += mix->x[k] * (h->T[k] - mix->m[k] / mix->rho);
-  return r;
-}
-
 /* M.8: mass-flux system on (j^{A_1}, ..., j^{A_{s-1}}, j^B, j^C), rows i < s-1 */
 static void AssembleMass(const ImmixMixture *mix, ImmixMultiSystems *sys)
 {
@@ -108,9 +92,10 @@ static void AssembleMass(const ImmixMixture *mix, ImmixMultiSystems *sys)
       if (c == 0) A[row * nm + (r + 1) * r + i] = lam;      /* p row: lambda (T/p) j^C */
       else A[row * nm + r * r + i] = -0.5 * lam;            /* T row: -(lambda/2)(p/T) j^B */
     }
-  for (PetscInt i = 0; i < r; i++) {
-    sys->massY[r * r + i]       = PressureSource(mix, &sys->hcs, i);
-    sys->massY[(r + 1) * r + i] = 0; /* R^C_i = 0 */
+  for (PetscInt i = 0; i < r; i++) { /* R^B_i = -p_i^* + rho_i/rho (no cancellation), R^C_i = 0 */
+    PetscReal Ti = sys->hcs.T[i];
+    sys->massY[r * r + i]       = PetscIsInfReal(Ti) ? -sys->hcs.p[i] + mix->x[i] * mix->m[i] / mix->rho : -mix->x[i] * (Ti - mix->m[i] / mix->rho);
+    sys->massY[(r + 1) * r + i] = 0;
   }
 }
 
@@ -156,7 +141,7 @@ PetscErrorCode ImmixMultiAssembleRates(const ImmixMixture *mix, const ImmixMulti
   const PetscInt  s = mix->s;
   const PetscReal one[1] = {1}, half[2] = {0.5, 1};
   PetscReal       M[NS][NS][2];
-  PetscBool       ordered = PETSC_FALSE;
+  PetscBool       ordered = PETSC_FALSE, heat_matrices;
 
   PetscFunctionBegin;
   sys->s        = s;
@@ -173,7 +158,8 @@ PetscErrorCode ImmixMultiAssembleRates(const ImmixMixture *mix, const ImmixMulti
   if (sys->mass_defined) PetscCall(ImmixMultiHCSDerivativesRates(mix, rates, &sys->hcs, cum, &sys->der));
   else PetscCall(PetscMemzero(&sys->der, sizeof(sys->der)));
   for (PetscInt i = 0; i < s; i++) ordered = (PetscBool)(ordered || PetscIsInfReal(sys->hcs.T[i]));
-  sys->heat_defined = (PetscBool)(sys->mass_defined && !ordered && sys->der.fourth_exists);
+  heat_matrices     = (PetscBool)(sys->mass_defined && !ordered); /* chi, Bmass: also for the poles when W does not exist */
+  sys->heat_defined = (PetscBool)(heat_matrices && sys->der.fourth_exists);
 
   /* mass flux, ell = 1, n = 0 (M.8) */
   PetscCall(SectorMatrix(mix, rates, sys->hcs.T, 1, 0, one, M));
@@ -192,7 +178,7 @@ PetscErrorCode ImmixMultiAssembleRates(const ImmixMixture *mix, const ImmixMulti
   }
 
   /* heat flux, ell = 1, n = 1 (M.12) */
-  if (sys->heat_defined) {
+  if (heat_matrices) {
     PetscCall(SectorMatrix(mix, rates, sys->hcs.T, 1, 1, half, M));
     for (PetscInt i = 0; i < s; i++)
       for (PetscInt k = 0; k < s; k++) {
