@@ -43,20 +43,15 @@ const char *ImmixTransportPoleSystemName(ImmixPoleSystem s)
   return (s >= 0 && s < IMMIX_POLESYS_N) ? sys_names[s] : "none";
 }
 
-/* eigenvalues of a real 2x2 matrix in the stable form m +- sqrt(h^2 + a12 a21), h = (a11 - a22)/2 */
+/* eigenvalues of a real 2x2 matrix (ImmixEig2, immix/dense.h) in the order c_min, c_max; complex pair: real part, |imaginary part| */
 void ImmixTransportEig2(const PetscReal A[2][2], PetscReal c[2], PetscBool *complex_pair)
 {
-  PetscReal m = 0.5 * (A[0][0] + A[1][1]), h = 0.5 * (A[0][0] - A[1][1]), disc = h * h + A[0][1] * A[1][0];
+  PetscReal re[2], im;
 
-  if (disc < 0) {
-    *complex_pair = PETSC_TRUE;
-    c[0]          = m;
-    c[1]          = PetscSqrtReal(-disc);
-    return;
-  }
-  *complex_pair = PETSC_FALSE;
-  c[0]          = m - PetscSqrtReal(disc);
-  c[1]          = m + PetscSqrtReal(disc);
+  (void)ImmixEig2(A, re, &im); /* cannot fail */
+  *complex_pair = im != 0 ? PETSC_TRUE : PETSC_FALSE;
+  c[0]          = *complex_pair ? re[0] : re[1];
+  c[1]          = *complex_pair ? im : re[0];
 }
 
 /* factor a + b: signed value and relative distance |a + b|/(|a| + |b|) */
