@@ -141,7 +141,7 @@ PetscErrorCode ImmixMultiAssembleRates(const ImmixMixture *mix, const ImmixMulti
   const PetscInt  s = mix->s;
   const PetscReal one[1] = {1}, half[2] = {0.5, 1};
   PetscReal       M[NS][NS][2];
-  PetscBool       ordered = PETSC_FALSE;
+  PetscBool       ordered = PETSC_FALSE, heat_matrices;
 
   PetscFunctionBegin;
   sys->s        = s;
@@ -158,7 +158,8 @@ PetscErrorCode ImmixMultiAssembleRates(const ImmixMixture *mix, const ImmixMulti
   if (sys->mass_defined) PetscCall(ImmixMultiHCSDerivativesRates(mix, rates, &sys->hcs, cum, &sys->der));
   else PetscCall(PetscMemzero(&sys->der, sizeof(sys->der)));
   for (PetscInt i = 0; i < s; i++) ordered = (PetscBool)(ordered || PetscIsInfReal(sys->hcs.T[i]));
-  sys->heat_defined = (PetscBool)(sys->mass_defined && !ordered && sys->der.fourth_exists);
+  heat_matrices     = (PetscBool)(sys->mass_defined && !ordered); /* chi, Bmass: also for the poles when W does not exist */
+  sys->heat_defined = (PetscBool)(heat_matrices && sys->der.fourth_exists);
 
   /* mass flux, ell = 1, n = 0 (M.8) */
   PetscCall(SectorMatrix(mix, rates, sys->hcs.T, 1, 0, one, M));
@@ -177,7 +178,7 @@ PetscErrorCode ImmixMultiAssembleRates(const ImmixMixture *mix, const ImmixMulti
   }
 
   /* heat flux, ell = 1, n = 1 (M.12) */
-  if (sys->heat_defined) {
+  if (heat_matrices) {
     PetscCall(SectorMatrix(mix, rates, sys->hcs.T, 1, 1, half, M));
     for (PetscInt i = 0; i < s; i++)
       for (PetscInt k = 0; k < s; k++) {
