@@ -236,14 +236,15 @@ static PetscErrorCode TestTwoEstimators(void)
   PetscFunctionReturn(0);
 }
 
-/* the prefetch ring draws up to 16 collisions ahead: running 30001 collisions one at a time
-   (no look-ahead at all), in chunks of 7, and at once must give bit-for-bit the same state */
+/* the collision loop draws one block of 64 collisions ahead: running 30001 collisions one at
+   a time (no look-ahead at all), in chunks of 7 and of 100 (partial blocks and blocks that
+   straddle calls), and at once must give bit-for-bit the same state */
 static PetscErrorCode TestPipeline(PetscInt d)
 {
   ImmixMixture    mix;
   ImmixDSMCParams par;
-  const uint64_t  n = 30001, chunk[3] = {1, 7, 30001};
-  double          E[3], P[3][8], Ps[3], lnE[3], e1[3], *imp[3];
+  const uint64_t  n = 30001, chunk[4] = {1, 7, 100, 30001};
+  double          E[4], P[4][8], Ps[4], lnE[4], e1[4], *imp[4];
   PetscBool       same = PETSC_TRUE;
   char            name[256];
 
@@ -251,7 +252,7 @@ static PetscErrorCode TestPipeline(PetscInt d)
   PetscCall(ImmixMixtureSetValues(&mix, d, 3.0, 0.05, 0.7, 0.8, 0.6));
   PetscCall(ImmixDSMCParamsSetDefaults(&par));
   par.N = 1000, par.tau_equil = 100, par.tau_sample = 1, par.lag_max = 1, par.ntrack = 10, par.rescale_dt = 7;
-  for (int c = 0; c < 3; c++) {
+  for (int c = 0; c < 4; c++) {
     ImmixDSMC s;
     PetscBool done;
     PetscCall(PetscMalloc1(50, &imp[c]));
@@ -262,13 +263,13 @@ static PetscErrorCode TestPipeline(PetscInt d)
     PetscCall(ImmixDSMCGetImpurityEnergies(s, imp[c]));
     PetscCall(ImmixDSMCDestroy(&s));
   }
-  for (int c = 1; c < 3; c++) {
+  for (int c = 1; c < 4; c++) {
     same = (PetscBool)(same && E[c] == E[0] && Ps[c] == Ps[0] && lnE[c] == lnE[0] && e1[c] == e1[0] && !memcmp(imp[c], imp[0], 50 * sizeof(double)));
     for (PetscInt k = 0; k < d; k++) same = (PetscBool)(same && P[c][k] == P[0][k]);
   }
-  snprintf(name, sizeof(name), "dsmc d=%d: 30001 collisions one at a time, in chunks of 7 and at once (prefetch ring of 16): energies, momenta, impurity energies bit for bit equal", (int)d);
+  snprintf(name, sizeof(name), "dsmc d=%d: 30001 collisions one at a time, in chunks of 7, of 100 and at once (blocks of 64 drawn ahead): energies, momenta, impurity energies bit for bit equal", (int)d);
   CheckTrue(name, same);
-  for (int c = 0; c < 3; c++) PetscCall(PetscFree(imp[c]));
+  for (int c = 0; c < 4; c++) PetscCall(PetscFree(imp[c]));
   PetscFunctionReturn(0);
 }
 

@@ -158,17 +158,17 @@ static inline void Flush(ImmixDSMC s, PetscInt p, double phi)
 }
 
 /* ---------------------------------------------------------------- the collision loop */
-/* advances s->ncoll by n (no sample/rescale event inside).  Software-pipelined with a ring of
-   DSMC_AHEAD pending collisions: the pair and direction of collision c + DSMC_AHEAD are drawn
-   (in the same order as without pipelining: i, j, sigma per collision) and its two velocities
-   prefetched while collision c is done, so that DSMC_AHEAD cache misses are in flight at once
-   (at N = 1e7 the velocities, 320 MB in d = 3, live in DRAM: one miss costs about 100 ns, a
-   collision about 30 ns).  The draws do not depend on the velocities, so drawing ahead changes
-   neither the random stream nor any arithmetic: the trajectory is bit for bit that of the
-   unpipelined loop.  Nothing is drawn beyond the n-th collision, so chunking never changes
-   the sequence either. */
-#ifndef DSMC_AHEAD
-  #define DSMC_AHEAD 16 /* power of 2 (compile with -DDSMC_AHEAD=1 for the unpipelined depth of the benchmark comparison) */
+/* advances s->ncoll by n (no sample/rescale event inside).  Software-pipelined in blocks of
+   DSMC_BLOCK collisions (docs/dsmc.md, Performance): the pairs and directions of block b + 1
+   are drawn (in the same order as without pipelining: i, j, sigma per collision), then block b
+   is collided while the two velocities of each collision of block b + 1 are prefetched, so
+   that at N = 1e7 (the velocities, 320 MB in d = 3, live in DRAM) up to 2 DSMC_BLOCK misses are
+   in flight behind a collision loop free of random-number calls and their rejection branches.
+   The draws do not depend on the velocities, so drawing ahead changes neither the random
+   stream nor any arithmetic: the trajectory is bit for bit that of the unpipelined loop.
+   Nothing is drawn beyond the n-th collision, so chunking never changes the sequence either. */
+#ifndef DSMC_BLOCK
+  #define DSMC_BLOCK 64 /* collisions per block (-DDSMC_BLOCK=1 for the benchmark comparison: one collision ahead) */
 #endif
 DSMC_INLINE void Draw(DSMCRngGet get, void *st, gsl_rng *rng, uint32_t N, const int D, uint32_t *i, uint32_t *j, double sg[])
 {
@@ -178,54 +178,72 @@ DSMC_INLINE void Draw(DSMCRngGet get, void *st, gsl_rng *rng, uint32_t N, const 
   DSMCRandSphere(get, st, rng, D, sg);
 }
 
+/* the next nb collisions: pairs and directions (sg: D numbers per collision) */
+typedef struct {
+  uint32_t i[DSMC_BLOCK], j[DSMC_BLOCK];
+  double   sg[DSMC_BLOCK * 8];
+} DrawBlock;
+
+DSMC_INLINE void DrawN(DSMCRngGet get, void *st, gsl_rng *rng, uint32_t N, const int D, unsigned nb, DrawBlock *b)
+{
+  for (unsigned c = 0; c < nb; c++) Draw(get, st, rng, N, D, &b->i[c], &b->j[c], b->sg + c * D);
+}
+
+DSMC_INLINE void Prefetch(const double *u, const int ST, const DrawBlock *b, unsigned c)
+{
+  __builtin_prefetch(u + (size_t)b->i[c] * ST, 1);
+  __builtin_prefetch(u + (size_t)b->j[c] * ST, 1);
+}
+
 DSMC_INLINE void CollideLoop(ImmixDSMC s, uint64_t n, const int D, const int ST)
 {
-  DSMCRngGet         get = (DSMCRngGet)s->rng->type->get;
+  DSMCRngGet     get = (DSMCRngGet)s->rng->type->get;
   void          *st  = s->rng->state;
   double        *u   = s->u;
   const uint32_t N = (uint32_t)s->N, N1 = (uint32_t)s->N1, ntr = (uint32_t)s->ntrack;
   const double   A[4] = {s->A[0], s->A[1], s->A[2], s->A[3]}, B[4] = {s->B[0], s->B[1], s->B[2], s->B[3]}, K[4] = {s->K[0], s->K[1], s->K[2], s->K[3]};
   double         E    = s->E;
-  const uint64_t n0   = s->ncoll;
-  uint32_t       ri[DSMC_AHEAD], rj[DSMC_AHEAD];
-  double         rs[DSMC_AHEAD][8];
-  const uint64_t fill = n < DSMC_AHEAD ? n : DSMC_AHEAD;
+  uint64_t       nc   = s->ncoll; /* collisions done */
+  const uint64_t stop = s->ncoll + n;
+  DrawBlock      blk[2];
+  unsigned       cur = 0, nb = (unsigned)PetscMin((uint64_t)DSMC_BLOCK, n);
 
-  for (uint64_t c = 0; c < fill; c++) {
-    Draw(get, st, s->rng, N, D, &ri[c], &rj[c], rs[c]);
-    __builtin_prefetch(u + (size_t)ri[c] * ST, 1);
-    __builtin_prefetch(u + (size_t)rj[c] * ST, 1);
+  DrawN(get, st, s->rng, N, D, nb, &blk[0]);
+  for (unsigned c = 0; c < nb; c++) Prefetch(u, ST, &blk[0], c);
+  while (nb) {
+    const DrawBlock *b  = &blk[cur];
+    DrawBlock       *bn = &blk[cur ^ 1];
+    const unsigned   nn = (unsigned)PetscMin((uint64_t)DSMC_BLOCK, stop - nc - nb);
+    DrawN(get, st, s->rng, N, D, nn, bn);
+    for (unsigned c = 0; c < nb; c++) {
+      const uint32_t i = b->i[c], j = b->j[c];
+      const double  *sg = b->sg + c * D;
+      double         g  = 0;
+      if (c < nn) Prefetch(u, ST, bn, c);
+      const int p     = (int)(((i >= N1) << 1) | (j >= N1));
+      double   *ui    = u + (size_t)i * ST, *uj = u + (size_t)j * ST;
+      const int event = (i < ntr) | (j < ntr);
+      double    phi   = 0;
+      nc++;
+      if (DSMC_UNLIKELY(event)) { /* a tracked impurity: bring its displacement up to tau_n */
+        phi = PhiAt(s, nc, E);
+        if (i < ntr) Flush(s, (PetscInt)i, phi);
+        if (j < ntr) Flush(s, (PetscInt)j, phi);
+      }
+      for (int k = 0; k < D; k++) g += sg[k] * (ui[k] - uj[k]);
+      const double ai = A[p] * g, aj = B[p] * g;
+      for (int k = 0; k < D; k++) {
+        ui[k] -= ai * sg[k]; /* eq. 2.4 (direct form) */
+        uj[k] += aj * sg[k];
+      }
+      E += K[p] * g * g; /* Delta E = -(m_i m_j/(2(m_i+m_j)))(1-alpha_ij^2)(sigma.g)^2 */
+      if (DSMC_UNLIKELY(event)) Anchor(s, nc, E, phi);
+    }
+    cur ^= 1;
+    nb = nn;
   }
-  for (uint64_t c = 0; c < n; c++) {
-    const unsigned slot = (unsigned)(c & (DSMC_AHEAD - 1));
-    const uint32_t i = ri[slot], j = rj[slot];
-    double         sg[8], g = 0;
-    for (int k = 0; k < D; k++) sg[k] = rs[slot][k];
-    if (c + DSMC_AHEAD < n) { /* refill the slot with collision c + DSMC_AHEAD */
-      Draw(get, st, s->rng, N, D, &ri[slot], &rj[slot], rs[slot]);
-      __builtin_prefetch(u + (size_t)ri[slot] * ST, 1);
-      __builtin_prefetch(u + (size_t)rj[slot] * ST, 1);
-    }
-    const int p     = (int)(((i >= N1) << 1) | (j >= N1));
-    double   *ui    = u + (size_t)i * ST, *uj = u + (size_t)j * ST;
-    const int event = (i < ntr) | (j < ntr);
-    double    phi   = 0;
-    if (DSMC_UNLIKELY(event)) { /* a tracked impurity: bring its displacement up to tau_n */
-      phi = PhiAt(s, n0 + c + 1, E);
-      if (i < ntr) Flush(s, (PetscInt)i, phi);
-      if (j < ntr) Flush(s, (PetscInt)j, phi);
-    }
-    for (int k = 0; k < D; k++) g += sg[k] * (ui[k] - uj[k]);
-    const double ai = A[p] * g, aj = B[p] * g;
-    for (int k = 0; k < D; k++) {
-      ui[k] -= ai * sg[k]; /* eq. 2.4 (direct form) */
-      uj[k] += aj * sg[k];
-    }
-    E += K[p] * g * g; /* Delta E = -(m_i m_j/(2(m_i+m_j)))(1-alpha_ij^2)(sigma.g)^2 */
-    if (DSMC_UNLIKELY(event)) Anchor(s, n0 + c + 1, E, phi);
-  }
-  s->E = E;
-  s->ncoll += n;
+  s->E     = E;
+  s->ncoll = stop;
 }
 
 static void CollideN(ImmixDSMC s, uint64_t n)
@@ -235,53 +253,54 @@ static void CollideN(ImmixDSMC s, uint64_t n)
   else CollideLoop(s, n, (int)s->d, (int)s->st);
 }
 
+/* the bound loop's draws: the pair, then pairs of coordinates until one falls in the unit
+   disc (q stored in sg[c]); no direction transform */
+DSMC_INLINE void BoundDrawN(DSMCRngGet get, void *st, uint32_t N, const int D, unsigned nb, DrawBlock *b)
+{
+  for (unsigned c = 0; c < nb; c++) {
+    double x, y, q;
+    b->i[c] = DSMCRandBelow(get, st, N);
+    b->j[c] = DSMCRandBelow(get, st, N - 1);
+    b->j[c] += (b->j[c] >= b->i[c]);
+    do {
+      x = DSMCRandSym(get, st);
+      y = DSMCRandSym(get, st);
+      q = x * x + y * y;
+    } while (q >= 1.0 || (D == 2 && q == 0.0));
+    b->sg[c] = q;
+  }
+}
+
 PetscErrorCode ImmixDSMCBoundLoop(ImmixDSMC s, uint64_t n, double *checksum)
 {
-  DSMCRngGet         get = (DSMCRngGet)s->rng->type->get;
+  DSMCRngGet     get = (DSMCRngGet)s->rng->type->get;
   void          *st  = s->rng->state;
   double        *u   = s->u;
   const uint32_t N = (uint32_t)s->N;
   const int      ST = (int)s->st, D = (int)s->d;
   double         acc = 0;
+  DrawBlock      blk[2];
+  unsigned       cur = 0, nb = (unsigned)PetscMin((uint64_t)DSMC_BLOCK, n);
+  uint64_t       left = n;
 
   PetscFunctionBegin;
-  /* the same draws (pair, then pairs of coordinates until one falls in the unit disc), the
-     same pipelining/prefetch, and the same loads/stores of u_i, u_j; no direction
-     transform (sqrt/division), no collision rule, no energy bookkeeping */
-#define BOUND_DRAW(I, J, Q) \
-  do { \
-    double x_, y_; \
-    I = DSMCRandBelow(get, st, N); \
-    J = DSMCRandBelow(get, st, N - 1); \
-    J += (J >= I); \
-    do { \
-      x_ = DSMCRandSym(get, st); \
-      y_ = DSMCRandSym(get, st); \
-      Q  = x_ * x_ + y_ * y_; \
-    } while (Q >= 1.0 || (D == 2 && Q == 0.0)); \
-  } while (0)
+  /* the same draws, the same block pipelining/prefetch, and the same loads/stores of u_i,
+     u_j as CollideLoop; no direction transform (sqrt/division), no collision rule, no
+     energy bookkeeping */
   *checksum = 0;
   if (!n) PetscFunctionReturn(0);
   PetscCheck(D == 2 || D == 3, PETSC_COMM_SELF, PETSC_ERR_SUP, "bound loop only for d = 2, 3");
-  {
-    uint32_t       ri[DSMC_AHEAD], rj[DSMC_AHEAD];
-    double         rq[DSMC_AHEAD];
-    const uint64_t fill = n < DSMC_AHEAD ? n : DSMC_AHEAD;
-    for (uint64_t c = 0; c < fill; c++) {
-      BOUND_DRAW(ri[c], rj[c], rq[c]);
-      __builtin_prefetch(u + (size_t)ri[c] * ST, 1);
-      __builtin_prefetch(u + (size_t)rj[c] * ST, 1);
-    }
-    for (uint64_t c = 0; c < n; c++) {
-      const unsigned slot = (unsigned)(c & (DSMC_AHEAD - 1));
-      const uint32_t i = ri[slot], j = rj[slot];
-      const double   q = rq[slot];
-      if (c + DSMC_AHEAD < n) {
-        BOUND_DRAW(ri[slot], rj[slot], rq[slot]);
-        __builtin_prefetch(u + (size_t)ri[slot] * ST, 1);
-        __builtin_prefetch(u + (size_t)rj[slot] * ST, 1);
-      }
-      double *ui = u + (size_t)i * ST, *uj = u + (size_t)j * ST;
+  BoundDrawN(get, st, N, D, nb, &blk[0]);
+  for (unsigned c = 0; c < nb; c++) Prefetch(u, ST, &blk[0], c);
+  while (nb) {
+    const DrawBlock *b  = &blk[cur];
+    DrawBlock       *bn = &blk[cur ^ 1];
+    const unsigned   nn = (unsigned)PetscMin((uint64_t)DSMC_BLOCK, left - nb);
+    BoundDrawN(get, st, N, D, nn, bn);
+    for (unsigned c = 0; c < nb; c++) {
+      double      *ui = u + (size_t)b->i[c] * ST, *uj = u + (size_t)b->j[c] * ST;
+      const double q  = b->sg[c];
+      if (c < nn) Prefetch(u, ST, bn, c);
       for (int k = 0; k < D; k++) {
         const double t = ui[k] - uj[k];
         ui[k] += 1e-300 * q; /* the stores (values unchanged to rounding) */
@@ -289,8 +308,10 @@ PetscErrorCode ImmixDSMCBoundLoop(ImmixDSMC s, uint64_t n, double *checksum)
         acc += t;
       }
     }
+    left -= nb;
+    cur ^= 1;
+    nb = nn;
   }
-#undef BOUND_DRAW
   *checksum = acc;
   PetscFunctionReturn(0);
 }
