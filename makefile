@@ -2,6 +2,7 @@
 #   make run    reproduce the paper's figures (installs dependencies, builds)
 #   make test   run the test suite (installs dependencies, builds)
 #   make bench  benchmarks (ratios measured in one run)
+#   make bench-mpi  2 MPI ranks against 1 on one DSMC problem (a few minutes)
 #   make validate  long statistical DSMC validation
 #   make experiment  spatially resolved DSMC: NS coefficients from wave decays (docs/dsmc_spatial.md)
 # Builds with Debian's PETSc/SLEPc/GSL through pkg-config; PETSC_DIR / SLEPC_DIR are
@@ -43,7 +44,7 @@ BENCH_BIN := $(patsubst tests/%.c,build/tests/%,$(BENCH_SRC))
 HEADERS   := $(wildcard include/*.h include/immix/*.h) $(wildcard src/*/*.h)
 PREFIX    ?= /usr/local
 
-.PHONY: all deps build lib run test check bench validate experiment install clean
+.PHONY: all deps build lib run test check bench bench-mpi validate experiment install clean
 all: build
 
 # Install Debian's packages when something is missing (as root, or through sudo).
@@ -94,6 +95,12 @@ check: build
 bench: deps
 	@$(MAKE) --no-print-directory build
 	@sh tests/bench.sh
+
+# 2 MPI ranks against 1 on a run of about 35 s per rank-1 run (tests/bench_mpi.sh; run it on
+# an otherwise idle machine: the speed-up measures the cores left free by other jobs)
+bench-mpi: deps
+	@$(MAKE) --no-print-directory build
+	@sh tests/bench_mpi.sh
 
 validate: deps
 	@$(MAKE) --no-print-directory build

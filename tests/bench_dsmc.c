@@ -2,16 +2,19 @@
    DSMC speed: collisions per second per core, the ratio to the bound loop (the same random
    draws and the same loads/stores of the two velocities, without the physics; see
    docs/dsmc.md), and the ratio of the per-collision rate at a large N (velocities in DRAM)
-   to that at a small N (velocities in cache), measured in the same run, interleaved.
+   to that at a small N (velocities in cache), measured in the same run, interleaved: the
+   ratio of the best rates and the median of the ratios of the interleaved pairs of runs.
    Runs on one core (one MPI rank).  Options: -N (1e5), -N_large (1e7; 0: skip), -d (3),
-   -x1 (5e-5), -bench_tau (tau of each timed run at -N, 100), -bench_tau_large (4),
-   -bench_repeat (3; the best run of each size is reported), -dsmc_rng (taus2).
+   -x1 (5e-5), -bench_tau (tau of each timed run at -N, 100), -bench_tau_large (2),
+   -bench_repeat (5; the best run of each size is reported), -dsmc_rng (taus2).
    Rates are per second of CPU time of the process (CLOCK_PROCESS_CPUTIME_ID).
    Prints "key value" lines.
 */
 #include <immix/dsmc.h>
 #include <immix/mixture.h>
 #include <gsl/gsl_rng.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
 #include <stdio.h>
 #include <time.h>
 
@@ -41,6 +44,7 @@ typedef struct {
   ImmixDSMC sim;
   uint64_t  n;           /* collisions per timed run */
   double    phys, bound; /* best rates               */
+  double    last;        /* rate of the last run     */
   double    huge_kb;
 } Size;
 
@@ -72,7 +76,8 @@ static PetscErrorCode SizeTime(Size *z, double *chk)
   t0 = Now();
   PetscCall(ImmixDSMCRun(z->sim, z->n, &done));
   t1      = Now();
-  z->phys = PetscMax(z->phys, (double)z->n / (t1 - t0));
+  z->last = (double)z->n / (t1 - t0);
+  z->phys = PetscMax(z->phys, z->last);
   t0      = Now();
   PetscCall(ImmixDSMCBoundLoop(z->sim, z->n, chk));
   t1       = Now();
@@ -84,9 +89,9 @@ int main(int argc, char **argv)
 {
   ImmixMixture    mix;
   ImmixDSMCParams par;
-  PetscReal       tau = 100, tau_large = 4;
-  PetscInt        repeat = 3, d = 3, Nl = 10000000;
-  double          chk = 0, x1 = 5e-5;
+  PetscReal       tau = 100, tau_large = 2;
+  PetscInt        repeat = 5, d = 3, Nl = 10000000;
+  double          chk = 0, x1 = 5e-5, pair[64];
   char            rng[32] = "taus2";
   Size            small, large;
 
@@ -102,6 +107,7 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-bench_repeat", &repeat, NULL));
   PetscCall(PetscOptionsGetString(NULL, NULL, "-dsmc_rng", rng, sizeof(rng), NULL));
   PetscCall(PetscStrncpy(par.rng, rng, sizeof(par.rng)));
+  PetscCheck(repeat >= 1 && repeat <= 64, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-bench_repeat %" PetscInt_FMT " must be in [1, 64]", repeat);
   mix.d  = d;
   mix.mu = 2.0;
   mix.x1 = x1;
@@ -112,6 +118,7 @@ int main(int argc, char **argv)
   for (PetscInt k = 0; k < repeat; k++) { /* interleaved: both sizes see the same machine load */
     PetscCall(SizeTime(&small, &chk));
     if (Nl > 0) PetscCall(SizeTime(&large, &chk));
+    if (Nl > 0) pair[k] = large.last / small.last;
   }
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "dsmc_bench d %" PetscInt_FMT " N %" PetscInt_FMT " x1 %g generator gsl_rng_%s tau_per_run %g repeat %" PetscInt_FMT "\n", d, par.N, x1, rng, (double)tau, repeat));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "dsmc_collisions_per_second_per_core %.4g\n", small.phys));
@@ -124,6 +131,8 @@ int main(int argc, char **argv)
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "dsmc_large_collisions_per_second_per_core %.4g\n", large.phys));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "dsmc_large_bound_collisions_per_second %.4g\n", large.bound));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "dsmc_ratio_large_to_small %.3f goal_0.5 %s\n", ratio, ratio >= 0.5 ? "met" : "not-met"));
+    gsl_sort(pair, 1, (size_t)repeat);
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "dsmc_ratio_large_to_small_pairs median %.3f min %.3f max %.3f (%" PetscInt_FMT " interleaved pairs of runs)\n", gsl_stats_median_from_sorted_data(pair, 1, (size_t)repeat), pair[0], pair[repeat - 1], repeat));
     PetscCall(ImmixDSMCDestroy(&large.sim));
   }
   PetscCall(ImmixDSMCDestroy(&small.sim));
