@@ -7,6 +7,7 @@
 */
 #include <immix/dsmc_spatial.h>
 #include <immix/dsmc_multi.h>
+#include "spatialimpl.h"
 #include <immix/options.h>
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_randist.h>
@@ -87,7 +88,7 @@ struct _p_ImmixDSMCSpatialGas {
   ImmixDSMCSpatialParams par;
   PetscInt  N, d, s, nc;
   PetscInt  Nk[IMMIX_MAXS];
-  double    m[IMMIX_MAXS], a[IMMIX_MAXS][IMMIX_MAXS], loss[IMMIX_MAXS][IMMIX_MAXS];
+  ImmixDSMCSpatialRule rule; /* masses, a_ij, loss_ij */
   double    v0, L;
   /* particles (sorted by cell after each Collide), and scratch copies for the sort */
   double   *z, *u, *dz;    /* position, velocity (N x d), unwrapped displacement since the wave */
@@ -119,13 +120,7 @@ PetscErrorCode ImmixDSMCSpatialGasCreate(const ImmixMixture *mix, const ImmixDSM
   g->L   = par->L;
   g->v0  = sqrt(2.0 / mix->mbar);
   PetscCall(Blocks(mix, g->N, g->Nk));
-  for (PetscInt i = 0; i < g->s; i++) {
-    g->m[i] = mix->m[i];
-    for (PetscInt j = 0; j < g->s; j++) {
-      g->a[i][j]    = ImmixMomentumFactor(mix, i, j);
-      g->loss[i][j] = 0.5 * mix->m[i] * mix->m[j] / (mix->m[i] + mix->m[j]) * (1 - mix->alpha[i][j] * mix->alpha[i][j]);
-    }
-  }
+  ImmixDSMCSpatialRuleSet(mix, &g->rule);
   PetscCall(PetscMalloc4(g->N, &g->z, g->N * g->d, &g->u, g->N, &g->dz, g->N, &g->spc));
   PetscCall(PetscMalloc4(g->N, &g->z2, g->N * g->d, &g->u2, g->N, &g->dz2, g->N, &g->spc2));
   PetscCall(PetscCalloc3(g->nc, &g->start, g->nc, &g->cnt, g->nc, &g->theta));
@@ -138,7 +133,7 @@ PetscErrorCode ImmixDSMCSpatialGasCreate(const ImmixMixture *mix, const ImmixDSM
       g->spc[c] = (int)k;
       g->z[c]   = g->L * gsl_rng_uniform(g->rng);
       g->dz[c]  = 0;
-      for (PetscInt l = 0; l < g->d; l++) g->u[c * g->d + l] = gsl_ran_gaussian_ziggurat(g->rng, sqrt((par->T0[k] > 0 ? par->T0[k] : 1.0) / g->m[k]));
+      for (PetscInt l = 0; l < g->d; l++) g->u[c * g->d + l] = gsl_ran_gaussian_ziggurat(g->rng, sqrt((par->T0[k] > 0 ? par->T0[k] : 1.0) / g->rule.m[k]));
     }
   {
     PetscReal T;
@@ -164,7 +159,7 @@ PetscErrorCode ImmixDSMCSpatialGasDestroy(ImmixDSMCSpatialGas *gp)
 
 /* SD.1: with u fixed between collisions and v0 ∝ exp(lambda tau/2), the distance in units
    of l = v0/nu is int u/v0 dtau = (u/v0(start)) h expm1(y)/y, y = -lambda h/2 */
-static double FlightTime(PetscReal h, PetscReal lambda)
+double ImmixDSMCSpatialFlightTime(PetscReal h, PetscReal lambda)
 {
   const double y = -0.5 * lambda * h;
   return h * (fabs(y) > 1e-12 ? expm1(y) / y : 1.0);
@@ -172,7 +167,7 @@ static double FlightTime(PetscReal h, PetscReal lambda)
 
 PetscErrorCode ImmixDSMCSpatialGasStream(ImmixDSMCSpatialGas g, PetscReal h, PetscReal lambda)
 {
-  const double f = FlightTime(h, lambda) / g->v0, L = g->L;
+  const double f = ImmixDSMCSpatialFlightTime(h, lambda) / g->v0, L = g->L;
   const PetscInt d = g->d;
 
   PetscFunctionBegin;
@@ -218,53 +213,79 @@ static void Sort(ImmixDSMCSpatialGas g)
   ti = g->spc, g->spc = g->spc2, g->spc2 = ti;
 }
 
-/* SD.3: theta_c = sum m (u - U_c)^2/(d (N_c - 1)) with the cell's mass-weighted mean U_c
-   (unbiased for a Maxwellian at a common temperature), smoothed exponentially */
-static double CellTheta(const ImmixDSMCSpatialGas g, PetscInt c)
+void ImmixDSMCSpatialRuleSet(const ImmixMixture *mix, ImmixDSMCSpatialRule *r)
 {
-  const PetscInt d = g->d, b = g->start[c], n = g->cnt[c];
+  r->d = mix->d;
+  r->s = mix->s;
+  for (PetscInt i = 0; i < mix->s; i++) {
+    r->m[i] = mix->m[i];
+    for (PetscInt j = 0; j < mix->s; j++) {
+      r->a[i][j]    = ImmixMomentumFactor(mix, i, j);
+      r->loss[i][j] = 0.5 * mix->m[i] * mix->m[j] / (mix->m[i] + mix->m[j]) * (1 - mix->alpha[i][j] * mix->alpha[i][j]);
+    }
+  }
+}
+
+/* SD.3: theta_c = sum m (u - U_c)^2/(d (N_c - 1)) with the cell's mass-weighted mean U_c
+   (unbiased for a Maxwellian at a common temperature), smoothed exponentially by the caller */
+double ImmixDSMCSpatialCellTheta(const ImmixDSMCSpatialRule *r, PetscInt n, const double *u, const int *spc)
+{
+  const PetscInt d = r->d;
   double         M = 0, P[IMMIX_MAXD] = {0}, S = 0;
   if (n < 2) return -1;
-  for (PetscInt q = b; q < b + n; q++) {
-    const double m = g->m[g->spc[q]];
+  for (PetscInt q = 0; q < n; q++) {
+    const double m = r->m[spc[q]];
     M += m;
     for (PetscInt l = 0; l < d; l++) {
-      P[l] += m * g->u[q * d + l];
-      S += m * g->u[q * d + l] * g->u[q * d + l];
+      P[l] += m * u[q * d + l];
+      S += m * u[q * d + l] * u[q * d + l];
     }
   }
   for (PetscInt l = 0; l < d; l++) S -= P[l] * P[l] / M;
   return S / (d * (n - 1.0));
 }
 
-/* one collision of a uniformly drawn pair i != j of cell [b, b + n) (seed eq. 2.4) */
-static inline void CollidePair(ImmixDSMCSpatialGas g, PetscInt b, PetscInt n)
+/* one collision of a uniformly drawn pair i != j of a cell of n particles (seed eq. 2.4) */
+static inline void CollidePair(const ImmixDSMCSpatialRule *r, gsl_rng *rng, PetscInt n, double *u, const int *spc, double *Elost)
 {
-  const PetscInt d = g->d;
-  PetscInt       i = b + (PetscInt)gsl_rng_uniform_int(g->rng, (unsigned long)n), j;
+  const PetscInt d = r->d;
+  PetscInt       i = (PetscInt)gsl_rng_uniform_int(rng, (unsigned long)n), j;
   double         sig[IMMIX_MAXD], sg = 0, *ui, *uj, ai, aj;
   int            si, sj;
-  do j = b + (PetscInt)gsl_rng_uniform_int(g->rng, (unsigned long)n);
+  do j = (PetscInt)gsl_rng_uniform_int(rng, (unsigned long)n);
   while (j == i);
-  if (d == 2) gsl_ran_dir_2d(g->rng, &sig[0], &sig[1]);
-  else if (d == 3) gsl_ran_dir_3d(g->rng, &sig[0], &sig[1], &sig[2]);
-  else if (d == 1) sig[0] = gsl_rng_uniform(g->rng) < 0.5 ? -1.0 : 1.0;
-  else gsl_ran_dir_nd(g->rng, (size_t)d, sig);
-  ui = g->u + i * d;
-  uj = g->u + j * d;
+  if (d == 2) gsl_ran_dir_2d(rng, &sig[0], &sig[1]);
+  else if (d == 3) gsl_ran_dir_3d(rng, &sig[0], &sig[1], &sig[2]);
+  else if (d == 1) sig[0] = gsl_rng_uniform(rng) < 0.5 ? -1.0 : 1.0;
+  else gsl_ran_dir_nd(rng, (size_t)d, sig);
+  ui = u + i * d;
+  uj = u + j * d;
   for (PetscInt k = 0; k < d; k++) sg += sig[k] * (ui[k] - uj[k]);
-  si = g->spc[i];
-  sj = g->spc[j];
-  ai = g->a[si][sj] * sg; /* mu_ji (1 + alpha_ij) (sigma.g) */
-  aj = g->a[sj][si] * sg;
+  si = spc[i];
+  sj = spc[j];
+  ai = r->a[si][sj] * sg; /* mu_ji (1 + alpha_ij) (sigma.g) */
+  aj = r->a[sj][si] * sg;
   for (PetscInt k = 0; k < d; k++) {
     ui[k] -= ai * sig[k];
     uj[k] += aj * sig[k];
   }
-  g->Elost += g->loss[si][sj] * sg * sg;
+  *Elost += r->loss[si][sj] * sg * sg;
+}
+
+void ImmixDSMCSpatialCellCollide(const ImmixDSMCSpatialRule *r, gsl_rng *rng, PetscInt n, double *u, const int *spc, long npairs, double *Elost)
+{
+  for (long t = 0; t < npairs; t++) CollidePair(r, rng, n, u, spc, Elost);
 }
 
 /* SD.2: N_c (N_c - 1)/(2 Nbar_c) sqrt(theta_c) h pairs per cell and step, randomly rounded */
+long ImmixDSMCSpatialCellPairs(gsl_rng *rng, PetscBool fixed_rate, PetscInt n, double nbar, double theta, double h)
+{
+  const double want = fixed_rate ? 0.5 * n * h : n * (n - 1.0) / (2 * nbar) * sqrt(theta) * h;
+  long         k    = (long)floor(want);
+  if (gsl_rng_uniform(rng) < want - k) k++;
+  return k;
+}
+
 PetscErrorCode ImmixDSMCSpatialGasCollide(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll)
 {
   const double nbar = (double)g->N / g->nc, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
@@ -273,17 +294,15 @@ PetscErrorCode ImmixDSMCSpatialGasCollide(ImmixDSMCSpatialGas g, PetscReal h, Pe
   PetscFunctionBegin;
   Sort(g);
   for (PetscInt c = 0; c < g->nc; c++) {
-    const PetscInt n  = g->cnt[c];
-    double         th = CellTheta(g, c), want;
+    const PetscInt n  = g->cnt[c], b = g->start[c];
+    double         th = ImmixDSMCSpatialCellTheta(&g->rule, n, g->u + b * g->d, g->spc + b);
     long           k;
     if (th >= 0) g->theta[c] += w * (th - g->theta[c]);
     g->theta_var += (g->theta[c] - 1) * (g->theta[c] - 1);
     g->theta_nvar++;
     if (n < 2) continue;
-    want = g->par.fixed_rate ? 0.5 * n * h : n * (n - 1.0) / (2 * nbar) * sqrt(g->theta[c]) * h;
-    k    = (long)floor(want);
-    if (gsl_rng_uniform(g->rng) < want - k) k++;
-    for (long t = 0; t < k; t++) CollidePair(g, g->start[c], n);
+    k = ImmixDSMCSpatialCellPairs(g->rng, g->par.fixed_rate, n, nbar, g->theta[c], h);
+    ImmixDSMCSpatialCellCollide(&g->rule, g->rng, n, g->u + b * g->d, g->spc + b, k, &g->Elost);
     total += k;
   }
   *ncoll = total;
@@ -297,13 +316,13 @@ PetscErrorCode ImmixDSMCSpatialGasRescale(ImmixDSMCSpatialGas g, PetscReal *Tout
 
   PetscFunctionBegin;
   for (PetscInt p = 0; p < g->N; p++) {
-    M += g->m[g->spc[p]];
-    for (PetscInt l = 0; l < d; l++) P[l] += g->m[g->spc[p]] * g->u[p * d + l];
+    M += g->rule.m[g->spc[p]];
+    for (PetscInt l = 0; l < d; l++) P[l] += g->rule.m[g->spc[p]] * g->u[p * d + l];
   }
   for (PetscInt p = 0; p < g->N; p++)
     for (PetscInt l = 0; l < d; l++) {
       g->u[p * d + l] -= P[l] / M;
-      E += g->m[g->spc[p]] * g->u[p * d + l] * g->u[p * d + l];
+      E += g->rule.m[g->spc[p]] * g->u[p * d + l] * g->u[p * d + l];
     }
   T = E / (d * g->N);
   f = 1 / sqrt(T);
@@ -321,7 +340,7 @@ PetscErrorCode ImmixDSMCSpatialGasTotals(ImmixDSMCSpatialGas g, PetscReal *M, Pe
   *M = *E = 0;
   for (PetscInt l = 0; l < d; l++) P[l] = 0;
   for (PetscInt p = 0; p < g->N; p++) {
-    const double m = g->m[g->spc[p]];
+    const double m = g->rule.m[g->spc[p]];
     *M += m;
     for (PetscInt l = 0; l < d; l++) {
       P[l] += m * g->u[p * d + l];
@@ -343,13 +362,13 @@ PetscErrorCode ImmixDSMCSpatialGasGetParticle(ImmixDSMCSpatialGas g, PetscInt p,
 }
 
 /* z from the density (1 + b S(z))/L, S = sum_n sin(k_n z), by rejection (|b| nmodes <= 1) */
-static double DrawZ(ImmixDSMCSpatialGas g, double b)
+static double DrawZ(const ImmixDSMCSpatialParams *par, gsl_rng *rng, double b)
 {
-  const double k1 = 2 * PETSC_PI / g->L, bound = 1 + fabs(b) * g->par.nmodes;
+  const double k1 = 2 * PETSC_PI / par->L, bound = 1 + fabs(b) * par->nmodes;
   for (;;) {
-    double z = g->L * gsl_rng_uniform(g->rng), S = 0;
-    for (PetscInt n = 1; n <= g->par.nmodes; n++) S += sin(n * k1 * z);
-    if (bound * gsl_rng_uniform(g->rng) < 1 + b * S) return z;
+    double z = par->L * gsl_rng_uniform(rng), S = 0;
+    for (PetscInt n = 1; n <= par->nmodes; n++) S += sin(n * k1 * z);
+    if (bound * gsl_rng_uniform(rng) < 1 + b * S) return z;
   }
 }
 
@@ -358,35 +377,41 @@ static double DrawZ(ImmixDSMCSpatialGas g, double b)
    concentration  n_1 ∝ 1 + A x2 S, n_2 ∝ 1 - A x1 S for s = 2 (uniform n, delta x1 = x1 x2 A S);
                   for s != 2 species 1 against the rest
    heat           n ∝ 1 - A S, peculiar velocities scaled by sqrt(1 + A S) (delta p = 0)      */
+void ImmixDSMCSpatialWaveParticle(const ImmixDSMCSpatialParams *par, PetscInt d, double v0, double x1, gsl_rng *rng, int spc, double *z, double *u)
+{
+  const double A = par->amp, k1 = 2 * PETSC_PI / par->L;
+  double       S = 0;
+  switch (par->wave) {
+  case IMMIX_DSMCS_SHEAR:
+    for (PetscInt n = 1; n <= par->nmodes; n++) S += sin(n * k1 * *z);
+    u[1] += A * v0 * S;
+    break;
+  case IMMIX_DSMCS_CONCENTRATION:
+    *z = DrawZ(par, rng, spc == 0 ? A * (1 - x1) : -A * x1);
+    break;
+  case IMMIX_DSMCS_HEAT: {
+    double f;
+    *z = DrawZ(par, rng, -A);
+    for (PetscInt n = 1; n <= par->nmodes; n++) S += sin(n * k1 * *z);
+    f = sqrt(1 + A * S);
+    for (PetscInt l = 0; l < d; l++) u[l] *= f;
+  } break;
+  case IMMIX_DSMCS_NONE:
+    break;
+  }
+}
+
 PetscErrorCode ImmixDSMCSpatialGasImposeWave(ImmixDSMCSpatialGas g)
 {
   const PetscInt d = g->d;
-  const double   A = g->par.amp, k1 = 2 * PETSC_PI / g->L, x1 = (double)g->Nk[0] / g->N;
+  const double   A = g->par.amp, x1 = (double)g->Nk[0] / g->N;
   PetscReal      T;
 
   PetscFunctionBegin;
   PetscCheck(A * g->par.nmodes <= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_amp %g times %" PetscInt_FMT " modes exceeds 1 (densities would become negative)", (double)A, g->par.nmodes);
+  PetscCheck(g->par.wave != IMMIX_DSMCS_SHEAR || d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: the shear wave needs d >= 2");
   for (PetscInt p = 0; p < g->N; p++) {
-    double S = 0;
-    switch (g->par.wave) {
-    case IMMIX_DSMCS_SHEAR:
-      PetscCheck(d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: the shear wave needs d >= 2");
-      for (PetscInt n = 1; n <= g->par.nmodes; n++) S += sin(n * k1 * g->z[p]);
-      g->u[p * d + 1] += A * g->v0 * S;
-      break;
-    case IMMIX_DSMCS_CONCENTRATION:
-      g->z[p] = DrawZ(g, g->spc[p] == 0 ? A * (1 - x1) : -A * x1);
-      break;
-    case IMMIX_DSMCS_HEAT: {
-      double f;
-      g->z[p] = DrawZ(g, -A);
-      for (PetscInt n = 1; n <= g->par.nmodes; n++) S += sin(n * k1 * g->z[p]);
-      f = sqrt(1 + A * S);
-      for (PetscInt l = 0; l < d; l++) g->u[p * d + l] *= f;
-    } break;
-    case IMMIX_DSMCS_NONE:
-      break;
-    }
+    ImmixDSMCSpatialWaveParticle(&g->par, d, g->v0, x1, g->rng, g->spc[p], &g->z[p], &g->u[p * d]);
     g->dz[p] = 0;
   }
   PetscCall(ImmixDSMCSpatialGasRescale(g, &T)); /* T back to 1 (the wave's flow or heat energy is not counted as cooling) */
@@ -399,34 +424,34 @@ PetscErrorCode ImmixDSMCSpatialGasImposeWave(ImmixDSMCSpatialGas g)
    density a_n = (2/N) sum sin and the pressure a_p = (2/N) sum (m u^2/d) sin (T = 1): sound
    carries no entropy (delta s ∝ (d/2) delta T/T - delta n/n), so the fit sees the heat mode
    alone; = A at the start */
-static void Amplitudes(const ImmixDSMCSpatialGas g, double a[])
+void ImmixDSMCSpatialAmplitudeSums(const ImmixDSMCSpatialParams *par, const ImmixDSMCSpatialRule *r, double v0, PetscInt np, const double *z, const double *u, const int *spc, double sums[])
 {
-  const PetscInt d = g->d, nm = g->par.nmodes;
-  const double   k1 = 2 * PETSC_PI / g->L;
-  double         s1[IMMIX_DSMCS_MAXMODES] = {0}, s2[IMMIX_DSMCS_MAXMODES] = {0}, M = 0;
-  for (PetscInt p = 0; p < g->N; p++) {
-    const double m = g->m[g->spc[p]];
+  const PetscInt d = r->d, nm = par->nmodes;
+  const double   k1 = 2 * PETSC_PI / par->L;
+  double        *s1 = sums, *s2 = sums + nm, *M = sums + 2 * nm;
+  for (PetscInt p = 0; p < np; p++) {
+    const double m = r->m[spc[p]];
     double       w1 = 0, w2 = 0;
-    switch (g->par.wave) {
+    switch (par->wave) {
     case IMMIX_DSMCS_SHEAR:
-      w1 = m * g->u[p * d + 1] / g->v0;
-      M += m;
+      w1 = m * u[p * d + 1] / v0;
+      *M += m;
       break;
     case IMMIX_DSMCS_CONCENTRATION:
     case IMMIX_DSMCS_NONE:
-      if (g->spc[p] == 0) w1 = 1;
+      if (spc[p] == 0) w1 = 1;
       else w2 = 1;
       break;
     case IMMIX_DSMCS_HEAT: {
       double u2 = 0;
-      for (PetscInt l = 0; l < d; l++) u2 += g->u[p * d + l] * g->u[p * d + l];
+      for (PetscInt l = 0; l < d; l++) u2 += u[p * d + l] * u[p * d + l];
       w1 = 1;
       w2 = m * u2 / d; /* pressure (T = 1 units) */
     } break;
     }
     if (w1 == 0 && w2 == 0) continue;
     { /* sin(n k1 z) by the recurrence sin((n+1)x) = 2 cos x sin(nx) - sin((n-1)x) */
-      const double x = k1 * g->z[p], c = cos(x);
+      const double x = k1 * z[p], c = cos(x);
       double       sp = 0, sn = sin(x);
       for (PetscInt n = 0; n < nm; n++) {
         const double nx = 2 * c * sn - sp;
@@ -437,14 +462,27 @@ static void Amplitudes(const ImmixDSMCSpatialGas g, double a[])
       }
     }
   }
+}
+
+void ImmixDSMCSpatialAmplitudeFinish(const ImmixDSMCSpatialParams *par, PetscInt d, PetscInt N, PetscInt N1, const double sums[], double a[])
+{
+  const PetscInt nm = par->nmodes;
+  const double  *s1 = sums, *s2 = sums + nm, M = sums[2 * nm];
   for (PetscInt n = 0; n < nm; n++) {
-    switch (g->par.wave) {
+    switch (par->wave) {
     case IMMIX_DSMCS_SHEAR: a[n] = 2 * s1[n] / M; break;
     case IMMIX_DSMCS_CONCENTRATION:
-    case IMMIX_DSMCS_NONE: a[n] = 2 * s1[n] / g->Nk[0] - 2 * s2[n] / (g->N - g->Nk[0]); break;
-    case IMMIX_DSMCS_HEAT: a[n] = -(2 * s1[n] / g->N - (double)d / (d + 2) * 2 * s2[n] / g->N); break; /* entropy, SD.5 */
+    case IMMIX_DSMCS_NONE: a[n] = 2 * s1[n] / N1 - 2 * s2[n] / (N - N1); break;
+    case IMMIX_DSMCS_HEAT: a[n] = -(2 * s1[n] / N - (double)d / (d + 2) * 2 * s2[n] / N); break; /* entropy, SD.5 */
     }
   }
+}
+
+static void Amplitudes(const ImmixDSMCSpatialGas g, double a[])
+{
+  double sums[IMMIX_DSMCS_NSUMS(IMMIX_DSMCS_MAXMODES)] = {0};
+  ImmixDSMCSpatialAmplitudeSums(&g->par, &g->rule, g->v0, g->N, g->z, g->u, g->spc, sums);
+  ImmixDSMCSpatialAmplitudeFinish(&g->par, g->d, g->N, g->Nk[0], sums, a);
 }
 
 static double MSD1(const ImmixDSMCSpatialGas g)

@@ -1,0 +1,57 @@
+#ifndef IMMIX_DSMC_SPATIALIMPL_H
+#define IMMIX_DSMC_SPATIALIMPL_H
+/*
+   Private: the pieces of the spatially resolved DSMC (src/dsmc/spatial.c) that act on one
+   cell's particle list or on one particle, shared by the single-rank gas (spatial.c) and the
+   gas decomposed over MPI ranks (spatial_dm.c, docs/dsmc_spatial.md sect. 9).  A cell's list
+   is n particles with velocities u[n d] (row-major) and species spc[n]; the random numbers
+   come from the gsl_rng passed in, in the order documented at each function, so that the
+   single-rank results are those of the code before the factoring.
+*/
+#include <immix/dsmc_spatial.h>
+#include <gsl/gsl_rng.h>
+#include <stdint.h>
+
+/* the collision rule of seed eq. 2.4 for the pair (i, j): a[i][j] = ImmixMomentumFactor
+   (mu_ji (1 + alpha_ij)), loss[i][j] = (m_i m_j/(2(m_i + m_j)))(1 - alpha_ij^2), masses m */
+typedef struct {
+  PetscInt d, s;
+  double   m[IMMIX_MAXS], a[IMMIX_MAXS][IMMIX_MAXS], loss[IMMIX_MAXS][IMMIX_MAXS];
+} ImmixDSMCSpatialRule;
+void ImmixDSMCSpatialRuleSet(const ImmixMixture *, ImmixDSMCSpatialRule *);
+
+/* SD.3 this step's cell temperature estimate sum m (u - U_c)^2/(d (n - 1)); -1 if n < 2 */
+double ImmixDSMCSpatialCellTheta(const ImmixDSMCSpatialRule *, PetscInt n, const double *u, const int *spc);
+/* SD.2 the number of pair collisions of a cell of n particles in a step h: n (n - 1)/(2 nbar)
+   sqrt(theta) h (fixed_rate: n h/2), randomly rounded with one uniform draw */
+long ImmixDSMCSpatialCellPairs(gsl_rng *, PetscBool fixed_rate, PetscInt n, double nbar, double theta, double h);
+/* npairs collisions of uniformly drawn pairs i != j of the cell (seed eq. 2.4): per pair two
+   gsl_rng_uniform_int for i, j (j redrawn while j == i), then the direction; the dissipated
+   energy is added to *Elost */
+void ImmixDSMCSpatialCellCollide(const ImmixDSMCSpatialRule *, gsl_rng *, PetscInt n, double *u, const int *spc, long npairs, double *Elost);
+
+/* SD.1 flight time factor h expm1(y)/y, y = -lambda h/2 */
+double ImmixDSMCSpatialFlightTime(PetscReal h, PetscReal lambda);
+
+/* SD.4 the wave imposed on one particle (z, velocity u[d], species spc); x1 = N_1/N;
+   random draws (concentration, heat: the position by rejection) from rng */
+void ImmixDSMCSpatialWaveParticle(const ImmixDSMCSpatialParams *, PetscInt d, double v0, double x1, gsl_rng *, int spc, double *z, double *u);
+
+/* SD.5 the partial sums of the Fourier amplitudes over n particles: sums[0..nm) and
+   sums[nm..2nm) the two weighted sine sums, sums[2 nm] the mass (shear); ADDED to sums */
+#define IMMIX_DSMCS_NSUMS(nm) (2 * (nm) + 1)
+void ImmixDSMCSpatialAmplitudeSums(const ImmixDSMCSpatialParams *, const ImmixDSMCSpatialRule *, double v0, PetscInt n, const double *z, const double *u, const int *spc, double sums[]);
+/* the amplitudes a[nm] from the total sums, N particles of which N1 of species 1 */
+void ImmixDSMCSpatialAmplitudeFinish(const ImmixDSMCSpatialParams *, PetscInt d, PetscInt N, PetscInt N1, const double sums[], double a[]);
+
+/* ---- counter-based random numbers (spatial_dm.c): Philox4x32-10 (Salmon et al., SC'11)
+   as a GSL generator type, so that gsl_rng_uniform_int, gsl_ran_dir_* and the cell kernel
+   above draw from it.  A stream is (seed, purpose, object, step): the 128-bit counter holds
+   the draw index, the step, the object (cell or particle id) and the purpose; the key is the
+   seed.  Streams never overlap (Philox is a bijection of the counter for each key). */
+typedef enum { IMMIX_DSMCS_STREAM_INIT = 1, IMMIX_DSMCS_STREAM_COLLIDE = 2, IMMIX_DSMCS_STREAM_WAVE = 3 } ImmixDSMCSpatialStream;
+extern const gsl_rng_type *ImmixDSMCSpatialPhilox;
+void ImmixDSMCSpatialPhiloxBlock(const uint32_t ctr[4], const uint32_t key[2], uint32_t out[4]);
+void ImmixDSMCSpatialStreamSet(gsl_rng *, unsigned long seed, ImmixDSMCSpatialStream, uint64_t object, uint32_t step);
+
+#endif
