@@ -8,6 +8,7 @@
 #include "app.h"
 #include <immix/options.h>
 #include <immix/dsmc_spatial.h>
+#include <immix/dsmc_spatial_dm.h>
 #include <immix/spatial.h>
 #include <gsl/gsl_fit.h>
 
@@ -141,7 +142,8 @@ static PetscErrorCode Run(ImmixTable t)
   PetscReal              rate[IMMIX_DSMCS_MAXMODES], err[IMMIX_DSMCS_MAXMODES], t1[IMMIX_DSMCS_MAXMODES], boltz[IMMIX_DSMCS_MAXMODES];
   PetscBool              okf[IMMIX_DSMCS_MAXMODES], nonlin[IMMIX_DSMCS_MAXMODES];
   PetscReal              Lc = IMMIX_INF, lam, grow_shear = 0, grow_long = 0;
-  PetscBool              start_hcs = PETSC_TRUE;
+  PetscBool              start_hcs = PETSC_TRUE, decompose = PETSC_FALSE;
+  ImmixDSMCSpatialSwarmStats st;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
@@ -157,6 +159,7 @@ static PetscErrorCode Run(ImmixTable t)
   PetscCall(ImmixOptionsRealMacro("-dsmcs_amp2", "Second amplitude: the run is repeated with it (seeds shifted by replicas) and rates differing by > 3 sigma are flagged nonlinear (0: none)", 0, PETSC_FALSE, 1, &o.amp2, NULL));
   PetscCall(ImmixOptionsIntMacro("-dsmcs_boltz_degree", "Truncation degree of the Boltzmann modes (immix spatial)", 2, 8, &degree, NULL));
   PetscCall(PetscOptionsBool("-dsmcs_start_hcs", "Start from Maxwellians at the exact HCS partial temperatures T_i = p_i^* T/x_i (binary; else all T_i = T)", NULL, start_hcs, &start_hcs, NULL));
+  PetscCall(PetscOptionsBool("-dsmcs_decompose", "Decompose the box over the MPI ranks (DMDA cells, DMSwarm particles; results identical for any number of ranks, other random streams than the default replica-per-rank run)", NULL, decompose, &decompose, NULL));
   PetscCall(PetscOptionsString("-dsmcs_curves", "File for the replica-mean amplitudes vs tau", NULL, o.curves, o.curves, sizeof(o.curves), NULL));
   PetscOptionsEnd();
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
@@ -178,13 +181,15 @@ static PetscErrorCode Run(ImmixTable t)
   }
   fewppc = (PetscBool)((PetscReal)par.N / par.ncells < o.min_ppc);
 
-  PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &par, &dat));
+  if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &par, &dat, &st));
+  else PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &par, &dat));
   have2 = (PetscBool)(o.amp2 > 0 && par.wave != IMMIX_DSMCS_NONE);
   if (have2) {
     ImmixDSMCSpatialParams p2 = par;
     p2.amp                    = o.amp2;
     p2.seed                   = par.seed + (unsigned long)par.replicas;
-    PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &p2, &dat2));
+    if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &p2, &dat2, NULL));
+    else PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &p2, &dat2));
   }
   lam = dat.lambda_mean;
   for (PetscInt n = 0; n < dat.nmodes; n++) {
@@ -204,6 +209,10 @@ static PetscErrorCode Run(ImmixTable t)
   PetscCall(ImmixAppTableHeader(t, "dsmc-spatial", &mix));
   PetscCall(ImmixTableAddComment(t, "simulation: N = %" PetscInt_FMT " (N1 = %" PetscInt_FMT "), %" PetscInt_FMT " cells, L = %g l, %" PetscInt_FMT " replicas (seeds %lu + r), h = %g, tau_equil %g, tau_run %g, wave %s, A = %g x %" PetscInt_FMT " harmonics, theta_tau %g%s", par.N, dat.Nk[0], par.ncells, (double)par.L, par.replicas, par.seed, (double)par.dt, (double)par.tau_equil, (double)par.tau_run, ImmixDSMCSpatialWaves[par.wave], (double)par.amp, par.nmodes, (double)par.theta_tau, par.fixed_rate ? ", FIXED RATE (check mode)" : ""));
   PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions in %.3g s (%.3g collisions/s per rank), rms(theta_c - 1) = %.3g", (double)dat.lambda_mean, (double)dat.lambda_err, th.ok ? (double)th.hcs.lambda : (double)IMMIX_INF, (double)dat.collisions, (double)dat.seconds, (double)dat.collisions_per_second, (double)dat.theta_sd));
+  if (decompose) { /* the last replica's layout and traffic (docs/dsmc_spatial.md sect. 9) */
+    const double per = st.size > 1 && st.steps > 0 ? st.sent / st.steps / st.size : 0;
+    PetscCall(ImmixTableAddComment(t, "decomposition: %d ranks, %" PetscInt_FMT "-%" PetscInt_FMT " cells per rank (DMDA), DMSwarm particles of %g bytes (fields), %.4g particles = %.4g bytes migrated per step per rank boundary, %.3g of the step time in DMSwarmMigrate (rank 0)", (int)st.size, st.cells_min, st.cells_max, st.bytes_fields, per, per * st.bytes_per_point, st.seconds > 0 ? st.seconds_migrate / st.seconds : 0.0));
+  }
   if (th.ok) {
     PetscCall(ImmixTableAddComment(t, "theory at the simulated x1 (%s HCS fourth moments): eta = %.8g, D = %.8g, D_self = %.8g (velocity correlation time %.4g), kappa + L = %.8g, D0 = %.8g; NS instability: k_c l = %.6g (shear), %.6g (longitudinal), critical box length L_c = %.6g l", th.cumulant == IMMIX_CUMULANT_EXACT ? "exact" : "Gaussian", (double)th.tr.eta, (double)th.tr.D, (double)(th.Dself_D0 * th.D0), (double)th.tcorr, (double)(th.tr.kappa + th.tr.L), (double)th.D0, (double)th.kc_shear, (double)th.kc_long, (double)Lc));
     if (th.kgrow_long > 0 || th.kgrow_shear > 0) PetscCall(ImmixTableAddComment(t, "note: the NS modes grow again for k l > %.4g (longitudinal) / %.4g (shear; 0: never): the NS heat mode with a positive k^2 coefficient, not an HCS instability (docs/dsmc_spatial.md SD.7)", (double)th.kgrow_long, (double)th.kgrow_shear));

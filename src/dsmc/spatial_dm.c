@@ -1,0 +1,716 @@
+/*
+   The spatially resolved DSMC decomposed over MPI ranks (include/immix/dsmc_spatial_dm.h,
+   docs/dsmc_spatial.md sect. 9): a periodic 1-D DMDA of the z-cells, a DMSwarm of the
+   particles, the cell kernel of src/dsmc/spatial.c (spatialimpl.h).
+
+   Layout independence.  Every random number comes from a stream named by what it is for
+   (Philox4x32-10, counter = (draw, step, object, purpose), key = seed): the initial state of
+   particle id p from (INIT, p), its wave from (WAVE, p), the collisions of global cell c in
+   step t from (COLLIDE, c, t).  Within a cell the particles are sorted by id before the
+   kernel draws pair indices.  Every global sum is formed per cell (particles in id order),
+   the per-cell sums gathered on rank 0 and added in cell order, and broadcast.  So no
+   number depends on which rank holds which cell.
+*/
+#include <immix/dsmc_spatial_dm.h>
+#include <immix/dsmc_multi.h>
+#include <petscdmda.h>
+#include <petscdmswarm.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_statistics_double.h>
+#include "spatialimpl.h"
+
+/* ------------------------------------------------------------------ Philox4x32-10 */
+/* Salmon, Moraes, Dror, Shaw, "Parallel random numbers: as easy as 1, 2, 3" (SC'11):
+   10 rounds of two 32x32 -> 64 bit products, key schedule by the Weyl constants */
+void ImmixDSMCSpatialPhiloxBlock(const uint32_t ctr[4], const uint32_t key[2], uint32_t out[4])
+{
+  uint32_t c0 = ctr[0], c1 = ctr[1], c2 = ctr[2], c3 = ctr[3], k0 = key[0], k1 = key[1];
+  for (int r = 0; r < 10; r++) {
+    const uint64_t p0 = (uint64_t)0xD2511F53u * c0, p1 = (uint64_t)0xCD9E8D57u * c2;
+    const uint32_t n0 = (uint32_t)(p1 >> 32) ^ c1 ^ k0, n2 = (uint32_t)(p0 >> 32) ^ c3 ^ k1;
+    c1 = (uint32_t)p1;
+    c3 = (uint32_t)p0;
+    c0 = n0;
+    c2 = n2;
+    k0 += 0x9E3779B9u;
+    k1 += 0xBB67AE85u;
+  }
+  out[0] = c0, out[1] = c1, out[2] = c2, out[3] = c3;
+}
+
+typedef struct {
+  uint32_t key[2], ctr[4], out[4];
+  int      used;
+} PhiloxState;
+
+static unsigned long PhiloxGet(void *vs)
+{
+  PhiloxState *s = (PhiloxState *)vs;
+  if (s->used == 4) {
+    ImmixDSMCSpatialPhiloxBlock(s->ctr, s->key, s->out);
+    s->ctr[0]++; /* a stream holds 2^34 words: far more than a cell's step draws */
+    s->used = 0;
+  }
+  return s->out[s->used++];
+}
+
+static double PhiloxGetDouble(void *vs)
+{
+  return (double)PhiloxGet(vs) / 4294967296.0;
+}
+
+static void PhiloxSet(void *vs, unsigned long seed)
+{
+  PhiloxState *s = (PhiloxState *)vs;
+  s->key[0]      = (uint32_t)seed;
+  s->key[1]      = (uint32_t)((uint64_t)seed >> 32);
+  s->ctr[0] = s->ctr[1] = s->ctr[2] = s->ctr[3] = 0;
+  s->used                                       = 4;
+}
+
+static const gsl_rng_type PhiloxType = {"philox4x32-10", 0xffffffffUL, 0, sizeof(PhiloxState), &PhiloxSet, &PhiloxGet, &PhiloxGetDouble};
+const gsl_rng_type       *ImmixDSMCSpatialPhilox = &PhiloxType;
+
+void ImmixDSMCSpatialStreamSet(gsl_rng *r, unsigned long seed, ImmixDSMCSpatialStream purpose, uint64_t object, uint32_t step)
+{
+  PhiloxState *s = (PhiloxState *)r->state;
+  PhiloxSet(s, seed);
+  s->ctr[1] = step;
+  s->ctr[2] = (uint32_t)object;
+  s->ctr[3] = (uint32_t)((object >> 32) & 0x0fffffffu) | ((uint32_t)purpose << 28);
+}
+
+/* ------------------------------------------------------------------ the decomposed gas */
+#define NFIELDS 6
+static const char *const FieldName[NFIELDS] = {"z", "u", "dz", "cz", "species", "DMSwarm_pid"};
+
+struct _p_ImmixDSMCSpatialSwarm {
+  MPI_Comm               comm;
+  PetscMPIInt            rank, size;
+  ImmixDSMCSpatialParams par;
+  ImmixDSMCSpatialRule   rule;
+  PetscInt               N, d, s, nc, Nk[IMMIX_MAXS];
+  double                 v0, L;
+  unsigned long          seed;
+  DM                     da, sw;
+  PetscInt               c0, nlc;     /* this rank's cells [c0, c0 + nlc) (DMDA ownership)   */
+  PetscMPIInt           *owner;       /* rank owning each global cell                        */
+  PetscMPIInt           *rcounts, *rdispls; /* the gather of per-cell sums (rank 0)          */
+  PetscInt              *cstart, *ccnt; /* local cell c holds particles cstart[c] .. + ccnt[c] */
+  Vec                    theta;       /* smoothed cell temperatures T_c/T (SD.3), on the DMDA  */
+  double                *csum, *gsum; /* per-cell partial sums (local; all cells on rank 0)  */
+  PetscInt               nq_step;     /* quantities of the step sums                          */
+  double                 step_tot[IMMIX_MAXD + 5];  /* the last step's global sums            */
+  PetscInt              *key, *perm;  /* sort scratch                                        */
+  char                  *scratch;
+  size_t                 nalloc;      /* particles the scratch holds                           */
+  gsl_rng               *rng;
+  uint32_t               step;
+  double                 Elost, theta_var;
+  long                   theta_nvar;
+  ImmixDSMCSpatialSwarmStats stats;
+};
+
+/* species of particle id p: the blocks of the homogeneous DSMC */
+static int SpeciesOf(const ImmixDSMCSpatialSwarm g, PetscInt64 p)
+{
+  PetscInt64 c = 0;
+  for (PetscInt k = 0; k < g->s; k++) {
+    c += g->Nk[k];
+    if (p < c) return (int)k;
+  }
+  return (int)(g->s - 1);
+}
+
+static PetscInt CellOf(const ImmixDSMCSpatialSwarm g, double z)
+{
+  PetscInt c = (PetscInt)(z * (g->nc / g->L));
+  return c >= g->nc ? g->nc - 1 : (c < 0 ? 0 : c);
+}
+
+/* per-cell partial sums csum[nlc][nq] -> tot[nq]: gathered on rank 0, added in global cell
+   order, broadcast; identical for any layout */
+static PetscErrorCode CellReduce(ImmixDSMCSpatialSwarm g, PetscInt nq, double tot[])
+{
+  PetscFunctionBegin;
+  for (PetscMPIInt r = 0; r < g->size && g->rank == 0; r++) {
+    g->rcounts[r] = 0;
+    g->rdispls[r] = 0;
+  }
+  if (g->rank == 0) {
+    PetscInt off = 0;
+    for (PetscInt c = 0; c < g->nc; c++) g->rcounts[g->owner[c]] += (PetscMPIInt)nq;
+    for (PetscMPIInt r = 0; r < g->size; r++) {
+      g->rdispls[r] = (PetscMPIInt)off;
+      off += g->rcounts[r];
+    }
+  }
+  PetscCallMPI(MPI_Gatherv(g->csum, (PetscMPIInt)(g->nlc * nq), MPI_DOUBLE, g->gsum, g->rcounts, g->rdispls, MPI_DOUBLE, 0, g->comm));
+  if (g->rank == 0) {
+    for (PetscInt q = 0; q < nq; q++) tot[q] = 0;
+    for (PetscInt c = 0; c < g->nc; c++)
+      for (PetscInt q = 0; q < nq; q++) tot[q] += g->gsum[c * nq + q];
+  }
+  PetscCallMPI(MPI_Bcast(tot, (PetscMPIInt)nq, MPI_DOUBLE, 0, g->comm));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode GetFields(ImmixDSMCSpatialSwarm g, double **z, double **u, double **dz, double **cz, PetscInt **spc, PetscInt64 **pid)
+{
+  PetscFunctionBegin;
+  PetscCall(DMSwarmGetField(g->sw, "z", NULL, NULL, (void **)z));
+  PetscCall(DMSwarmGetField(g->sw, "u", NULL, NULL, (void **)u));
+  PetscCall(DMSwarmGetField(g->sw, "dz", NULL, NULL, (void **)dz));
+  PetscCall(DMSwarmGetField(g->sw, "cz", NULL, NULL, (void **)cz));
+  PetscCall(DMSwarmGetField(g->sw, "species", NULL, NULL, (void **)spc));
+  PetscCall(DMSwarmGetField(g->sw, DMSwarmField_pid, NULL, NULL, (void **)pid));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RestoreFields(ImmixDSMCSpatialSwarm g, double **z, double **u, double **dz, double **cz, PetscInt **spc, PetscInt64 **pid)
+{
+  PetscFunctionBegin;
+  PetscCall(DMSwarmRestoreField(g->sw, "z", NULL, NULL, (void **)z));
+  PetscCall(DMSwarmRestoreField(g->sw, "u", NULL, NULL, (void **)u));
+  PetscCall(DMSwarmRestoreField(g->sw, "dz", NULL, NULL, (void **)dz));
+  PetscCall(DMSwarmRestoreField(g->sw, "cz", NULL, NULL, (void **)cz));
+  PetscCall(DMSwarmRestoreField(g->sw, "species", NULL, NULL, (void **)spc));
+  PetscCall(DMSwarmRestoreField(g->sw, DMSwarmField_pid, NULL, NULL, (void **)pid));
+  PetscFunctionReturn(0);
+}
+
+/* the species field is a PetscInt; the kernel reads int */
+typedef char SpeciesFieldIsInt[sizeof(PetscInt) == sizeof(int) ? 1 : -1]; /* the cell kernel reads the species field as int */
+
+/* DMSwarm_rank of every particle := owner of its cell; migrate; counting sort into the local
+   cells, each cell by particle id (PetscSortIntWithArray), applied to every field */
+static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
+{
+  PetscInt       n, *rk, sent = 0;
+  PetscInt64    *pid;
+  double        *z, *u, *dz, *cz, t0, t1;
+  PetscInt      *spc;
+  PetscLogDouble a, b;
+
+  PetscFunctionBegin;
+  PetscCall(DMSwarmGetLocalSize(g->sw, &n));
+  PetscCall(DMSwarmGetField(g->sw, "z", NULL, NULL, (void **)&z));
+  PetscCall(DMSwarmGetField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  for (PetscInt p = 0; p < n; p++) {
+    rk[p] = g->owner[CellOf(g, z[p])];
+    sent += rk[p] != g->rank;
+  }
+  PetscCall(DMSwarmRestoreField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  PetscCall(DMSwarmRestoreField(g->sw, "z", NULL, NULL, (void **)&z));
+  PetscCall(PetscTime(&a));
+  PetscCall(DMSwarmMigrate(g->sw, PETSC_TRUE));
+  PetscCall(PetscTime(&b));
+  t0 = (double)sent;
+  PetscCallMPI(MPI_Allreduce(&t0, &t1, 1, MPI_DOUBLE, MPI_SUM, g->comm)); /* an integer count: exact in any order */
+  g->stats.sent += t1;
+  g->stats.seconds_migrate += b - a;
+
+  PetscCall(DMSwarmGetLocalSize(g->sw, &n));
+  if ((size_t)n > g->nalloc) {
+    PetscCall(PetscFree3(g->key, g->perm, g->scratch));
+    g->nalloc = (size_t)(1.25 * n) + 16;
+    PetscCall(PetscMalloc3(g->nalloc, &g->key, g->nalloc, &g->perm, g->nalloc * sizeof(double) * g->d, &g->scratch));
+  }
+  PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  for (PetscInt c = 0; c < g->nlc; c++) g->ccnt[c] = 0;
+  for (PetscInt p = 0; p < n; p++) {
+    const PetscInt c = CellOf(g, z[p]) - g->c0;
+    PetscCheck(c >= 0 && c < g->nlc, PETSC_COMM_SELF, PETSC_ERR_PLIB, "dsmc-spatial: a particle at z = %g is not in this rank's cells [%" PetscInt_FMT ", %" PetscInt_FMT ") after the migration", z[p], g->c0, g->c0 + g->nlc);
+    g->ccnt[c]++;
+  }
+  g->cstart[0] = 0;
+  for (PetscInt c = 1; c < g->nlc; c++) g->cstart[c] = g->cstart[c - 1] + g->ccnt[c - 1];
+  for (PetscInt c = 0; c < g->nlc; c++) g->ccnt[c] = 0;
+  for (PetscInt p = 0; p < n; p++) {
+    const PetscInt c = CellOf(g, z[p]) - g->c0, q = g->cstart[c] + g->ccnt[c]++;
+    g->key[q]  = (PetscInt)pid[p];
+    g->perm[q] = p;
+  }
+  for (PetscInt c = 0; c < g->nlc; c++) PetscCall(PetscSortIntWithArray(g->ccnt[c], g->key + g->cstart[c], g->perm + g->cstart[c]));
+  { /* apply perm: new[q] = old[perm[q]] */
+    double *t = (double *)g->scratch;
+    int    *ti = (int *)g->scratch;
+#define PERMUTE(arr, bs, tmp) \
+  do { \
+    for (PetscInt q = 0; q < n; q++) \
+      for (PetscInt l = 0; l < (bs); l++) tmp[q * (bs) + l] = arr[g->perm[q] * (bs) + l]; \
+    PetscCall(PetscArraycpy(arr, tmp, n * (bs))); \
+  } while (0)
+    PERMUTE(z, 1, t);
+    PERMUTE(u, g->d, t);
+    PERMUTE(dz, 1, t);
+    PERMUTE(cz, 1, t);
+    PERMUTE(spc, 1, ti);
+#undef PERMUTE
+    for (PetscInt q = 0; q < n; q++) pid[q] = g->key[q];
+  }
+  PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mix, const ImmixDSMCSpatialParams *par, unsigned long seed, ImmixDSMCSpatialSwarm *gp)
+{
+  ImmixDSMCSpatialSwarm g;
+  const PetscInt       *lx;
+  PetscInt              lo, hi, xs, xm, bs;
+  PetscInt64           *pid;
+  double               *z, *u, *dz, *cz;
+  PetscInt             *spc;
+  size_t                sz;
+  PetscDataType         type;
+  ImmixMixture          real;
+
+  PetscFunctionBegin;
+  PetscCheck(mix->d >= 1 && mix->d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: d = %" PetscInt_FMT " outside [1, %d]", mix->d, IMMIX_MAXD);
+  PetscCall(PetscNew(&g));
+  g->comm = comm;
+  PetscCallMPI(MPI_Comm_rank(comm, &g->rank));
+  PetscCallMPI(MPI_Comm_size(comm, &g->size));
+  PetscCheck(par->ncells >= g->size, comm, PETSC_ERR_USER_INPUT, "dsmc-spatial: %" PetscInt_FMT " cells for %d ranks: every rank needs a cell", par->ncells, g->size);
+  g->par  = *par;
+  g->N    = par->N;
+  g->d    = mix->d;
+  g->s    = mix->s;
+  g->nc   = par->ncells;
+  g->L    = par->L;
+  g->v0   = sqrt(2.0 / mix->mbar);
+  g->seed = seed;
+  PetscCall(ImmixDSMCSpatialRealisedMixture(mix, g->N, &real)); /* the species counts, checked */
+  PetscCall(ImmixDSMCMultiSpeciesCounts(mix, g->N, g->Nk));
+  ImmixDSMCSpatialRuleSet(mix, &g->rule);
+
+  /* the cells: a periodic 1-D DMDA, one dof (the smoothed cell temperature) */
+  PetscCall(DMDACreate1d(comm, DM_BOUNDARY_PERIODIC, g->nc, 1, 0, NULL, &g->da));
+  PetscCall(DMSetOptionsPrefix(g->da, "dsmcs_"));
+  PetscCall(DMSetFromOptions(g->da));
+  PetscCall(DMSetUp(g->da));
+  PetscCall(DMDAGetCorners(g->da, &xs, NULL, NULL, &xm, NULL, NULL));
+  g->c0  = xs;
+  g->nlc = xm;
+  PetscCall(DMDAGetOwnershipRanges(g->da, &lx, NULL, NULL));
+  PetscCall(PetscMalloc1(g->nc, &g->owner));
+  for (PetscMPIInt r = 0, c = 0; r < g->size; r++)
+    for (PetscInt k = 0; k < lx[r]; k++) g->owner[c++] = r;
+  g->stats.size      = g->size;
+  g->stats.cells_min = g->nc, g->stats.cells_max = 0;
+  for (PetscMPIInt r = 0; r < g->size; r++) g->stats.cells_min = PetscMin(g->stats.cells_min, lx[r]), g->stats.cells_max = PetscMax(g->stats.cells_max, lx[r]);
+  PetscCall(DMCreateGlobalVector(g->da, &g->theta));
+  PetscCall(VecSet(g->theta, 1.0));
+  g->nq_step = g->d + 5;
+  PetscCall(PetscMalloc2(g->nlc + 1, &g->cstart, g->nlc + 1, &g->ccnt));
+  PetscCall(PetscMalloc1(g->nlc * PetscMax(g->nq_step, IMMIX_DSMCS_NSUMS(IMMIX_DSMCS_MAXMODES) + IMMIX_DSMCS_MAXMODES + 1), &g->csum));
+  PetscCall(PetscMalloc1(g->rank == 0 ? g->nc * PetscMax(g->nq_step, IMMIX_DSMCS_NSUMS(IMMIX_DSMCS_MAXMODES) + IMMIX_DSMCS_MAXMODES + 1) : 1, &g->gsum));
+  PetscCall(PetscMalloc2(g->size, &g->rcounts, g->size, &g->rdispls));
+
+  /* the particles: ids [lo, hi) are created here, then migrate to their cells' owners */
+  PetscCall(DMCreate(comm, &g->sw));
+  PetscCall(DMSetType(g->sw, DMSWARM));
+  PetscCall(DMSetOptionsPrefix(g->sw, "dsmcs_"));
+  PetscCall(DMSwarmSetType(g->sw, DMSWARM_BASIC));
+  PetscCall(DMSwarmInitializeFieldRegister(g->sw));
+  PetscCall(DMSwarmRegisterPetscDatatypeField(g->sw, "z", 1, PETSC_REAL));
+  PetscCall(DMSwarmRegisterPetscDatatypeField(g->sw, "u", g->d, PETSC_REAL));
+  PetscCall(DMSwarmRegisterPetscDatatypeField(g->sw, "dz", 1, PETSC_REAL));
+  PetscCall(DMSwarmRegisterPetscDatatypeField(g->sw, "cz", 1, PETSC_REAL));
+  PetscCall(DMSwarmRegisterPetscDatatypeField(g->sw, "species", 1, PETSC_INT));
+  PetscCall(DMSwarmFinalizeFieldRegister(g->sw));
+  lo = (PetscInt)((PetscInt64)g->N * g->rank / g->size);
+  hi = (PetscInt)((PetscInt64)g->N * (g->rank + 1) / g->size);
+  PetscCall(DMSwarmSetLocalSizes(g->sw, hi - lo, (hi - lo) / 8 + 16));
+  g->stats.bytes_fields = 0;
+  for (PetscInt f = 0; f < NFIELDS; f++) {
+    void *v;
+    PetscCall(DMSwarmGetField(g->sw, FieldName[f], &bs, &type, &v));
+    PetscCall(PetscDataTypeGetSize(type, &sz));
+    g->stats.bytes_fields += (double)(bs * sz);
+    PetscCall(DMSwarmRestoreField(g->sw, FieldName[f], &bs, &type, &v));
+  }
+  PetscCall(DMSwarmGetField(g->sw, DMSwarmField_rank, &bs, &type, (void **)&spc));
+  PetscCall(PetscDataTypeGetSize(type, &sz));
+  g->stats.bytes_fields += (double)(bs * sz);
+  PetscCall(DMSwarmRestoreField(g->sw, DMSwarmField_rank, &bs, &type, (void **)&spc));
+  g->rng = gsl_rng_alloc(ImmixDSMCSpatialPhilox);
+  PetscCheck(g->rng, PETSC_COMM_SELF, PETSC_ERR_MEM, "dsmc-spatial: no random number generator");
+  PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  for (PetscInt p = lo; p < hi; p++) {
+    const PetscInt q = p - lo;
+    const int      k = SpeciesOf(g, p);
+    ImmixDSMCSpatialStreamSet(g->rng, seed, IMMIX_DSMCS_STREAM_INIT, (uint64_t)p, 0);
+    pid[q] = p;
+    spc[q] = k;
+    z[q]   = g->L * gsl_rng_uniform(g->rng);
+    dz[q] = cz[q] = 0;
+    for (PetscInt l = 0; l < g->d; l++) u[q * g->d + l] = gsl_ran_gaussian_ziggurat(g->rng, sqrt((par->T0[k] > 0 ? par->T0[k] : 1.0) / g->rule.m[k]));
+  }
+  PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  PetscCall(Relocate(g));
+  g->stats.sent = 0;
+  g->stats.seconds_migrate = 0;
+  {
+    PetscReal T;
+    PetscCall(ImmixDSMCSpatialSwarmRescale(g, &T));
+  }
+  *gp = g;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialSwarmDestroy(ImmixDSMCSpatialSwarm *gp)
+{
+  ImmixDSMCSpatialSwarm g = *gp;
+
+  PetscFunctionBegin;
+  if (!g) PetscFunctionReturn(0);
+  if (g->rng) gsl_rng_free(g->rng);
+  PetscCall(DMDestroy(&g->sw));
+  PetscCall(VecDestroy(&g->theta));
+  PetscCall(DMDestroy(&g->da));
+  PetscCall(PetscFree(g->owner));
+  PetscCall(PetscFree2(g->cstart, g->ccnt));
+  PetscCall(PetscFree(g->csum));
+  PetscCall(PetscFree(g->gsum));
+  PetscCall(PetscFree2(g->rcounts, g->rdispls));
+  PetscCall(PetscFree3(g->key, g->perm, g->scratch));
+  PetscCall(PetscFree(*gp));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialSwarmStream(ImmixDSMCSpatialSwarm g, PetscReal h, PetscReal lambda)
+{
+  const double f = ImmixDSMCSpatialFlightTime(h, lambda) / g->v0, L = g->L;
+  PetscInt     n;
+  double      *z, *u, *dz;
+
+  PetscFunctionBegin;
+  PetscCall(DMSwarmGetLocalSize(g->sw, &n));
+  PetscCall(DMSwarmGetField(g->sw, "z", NULL, NULL, (void **)&z));
+  PetscCall(DMSwarmGetField(g->sw, "u", NULL, NULL, (void **)&u));
+  PetscCall(DMSwarmGetField(g->sw, "dz", NULL, NULL, (void **)&dz));
+  for (PetscInt p = 0; p < n; p++) { /* the arithmetic of ImmixDSMCSpatialGasStream */
+    double s = u[p * g->d] * f, y = z[p] + s;
+    y -= L * floor(y / L);
+    if (y >= L) y = 0;
+    z[p] = y;
+    dz[p] += s;
+  }
+  PetscCall(DMSwarmRestoreField(g->sw, "dz", NULL, NULL, (void **)&dz));
+  PetscCall(DMSwarmRestoreField(g->sw, "u", NULL, NULL, (void **)&u));
+  PetscCall(DMSwarmRestoreField(g->sw, "z", NULL, NULL, (void **)&z));
+  PetscCall(Relocate(g));
+  g->stats.steps += 1;
+  PetscFunctionReturn(0);
+}
+
+/* per-cell sums of the cell [b, b + n): M, P[d], sum m u^2 into s[0 .. d + 2) */
+static void CellMoments(const ImmixDSMCSpatialSwarm g, PetscInt n, const double *u, const int *spc, double s[])
+{
+  const PetscInt d = g->d;
+  for (PetscInt q = 0; q < d + 2; q++) s[q] = 0;
+  for (PetscInt p = 0; p < n; p++) {
+    const double m = g->rule.m[spc[p]];
+    s[0] += m;
+    for (PetscInt l = 0; l < d; l++) {
+      s[1 + l] += m * u[p * d + l];
+      s[1 + d] += m * u[p * d + l] * u[p * d + l];
+    }
+  }
+}
+
+/* SD.2-SD.3 per cell, the cell's stream (COLLIDE, global cell, step); then the per-cell sums
+   M, P, sum m u^2, the dissipated energy, (theta_c - 1)^2 and the pairs (step_tot) */
+PetscErrorCode ImmixDSMCSpatialSwarmCollide(ImmixDSMCSpatialSwarm g, PetscReal h, PetscReal *ncoll)
+{
+  const PetscInt d = g->d, nq = g->nq_step;
+  const double   nbar = (double)g->N / g->nc, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
+  double        *u, *th;
+  PetscInt      *spc;
+
+  PetscFunctionBegin;
+  PetscCall(DMSwarmGetField(g->sw, "u", NULL, NULL, (void **)&u));
+  PetscCall(DMSwarmGetField(g->sw, "species", NULL, NULL, (void **)&spc));
+  PetscCall(VecGetArray(g->theta, &th));
+  for (PetscInt c = 0; c < g->nlc; c++) {
+    const PetscInt n = g->ccnt[c], b = g->cstart[c];
+    double        *uc = u + b * d, *s = g->csum + c * nq, loss = 0, t;
+    const int     *sc = (const int *)spc + b;
+    long           k  = 0;
+    ImmixDSMCSpatialStreamSet(g->rng, g->seed, IMMIX_DSMCS_STREAM_COLLIDE, (uint64_t)(g->c0 + c), g->step);
+    t = ImmixDSMCSpatialCellTheta(&g->rule, n, uc, sc);
+    if (t >= 0) th[c] += w * (t - th[c]);
+    if (n >= 2) {
+      k = ImmixDSMCSpatialCellPairs(g->rng, g->par.fixed_rate, n, nbar, th[c], h);
+      ImmixDSMCSpatialCellCollide(&g->rule, g->rng, n, uc, sc, k, &loss);
+    }
+    CellMoments(g, n, uc, sc, s);
+    s[d + 2] = loss;
+    s[d + 3] = (th[c] - 1) * (th[c] - 1);
+    s[d + 4] = (double)k;
+  }
+  PetscCall(VecRestoreArray(g->theta, &th));
+  PetscCall(DMSwarmRestoreField(g->sw, "species", NULL, NULL, (void **)&spc));
+  PetscCall(DMSwarmRestoreField(g->sw, "u", NULL, NULL, (void **)&u));
+  PetscCall(CellReduce(g, nq, g->step_tot));
+  g->Elost += g->step_tot[d + 2];
+  g->theta_var += g->step_tot[d + 3];
+  g->theta_nvar += g->nc;
+  *ncoll = g->step_tot[d + 4];
+  g->step++;
+  PetscFunctionReturn(0);
+}
+
+/* rescale with the sums M, P, sum m u^2 in tot (total momentum removed, T = 1) */
+static PetscErrorCode RescaleWith(ImmixDSMCSpatialSwarm g, const double tot[], PetscReal *Tout)
+{
+  const PetscInt d = g->d;
+  double         U[IMMIX_MAXD], E = tot[1 + d], T, f, *u;
+  PetscInt       n;
+
+  PetscFunctionBegin;
+  for (PetscInt l = 0; l < d; l++) {
+    U[l] = tot[1 + l] / tot[0];
+    E -= tot[1 + l] * U[l]; /* sum m (u - U)^2 = sum m u^2 - P.U */
+  }
+  T = E / (d * g->N);
+  f = 1 / sqrt(T);
+  PetscCall(DMSwarmGetLocalSize(g->sw, &n));
+  PetscCall(DMSwarmGetField(g->sw, "u", NULL, NULL, (void **)&u));
+  for (PetscInt p = 0; p < n; p++)
+    for (PetscInt l = 0; l < d; l++) u[p * d + l] = (u[p * d + l] - U[l]) * f;
+  PetscCall(DMSwarmRestoreField(g->sw, "u", NULL, NULL, (void **)&u));
+  g->Elost *= f * f;
+  *Tout = T;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode MomentSums(ImmixDSMCSpatialSwarm g, double tot[])
+{
+  double   *u;
+  PetscInt *spc;
+
+  PetscFunctionBegin;
+  PetscCall(DMSwarmGetField(g->sw, "u", NULL, NULL, (void **)&u));
+  PetscCall(DMSwarmGetField(g->sw, "species", NULL, NULL, (void **)&spc));
+  for (PetscInt c = 0; c < g->nlc; c++) CellMoments(g, g->ccnt[c], u + g->cstart[c] * g->d, (const int *)spc + g->cstart[c], g->csum + c * (g->d + 2));
+  PetscCall(DMSwarmRestoreField(g->sw, "species", NULL, NULL, (void **)&spc));
+  PetscCall(DMSwarmRestoreField(g->sw, "u", NULL, NULL, (void **)&u));
+  PetscCall(CellReduce(g, g->d + 2, tot));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialSwarmRescale(ImmixDSMCSpatialSwarm g, PetscReal *T)
+{
+  double tot[IMMIX_MAXD + 2];
+
+  PetscFunctionBegin;
+  PetscCall(MomentSums(g, tot));
+  PetscCall(RescaleWith(g, tot, T));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialSwarmTotals(ImmixDSMCSpatialSwarm g, PetscReal *M, PetscReal P[], PetscReal *E, PetscReal *Elost)
+{
+  double tot[IMMIX_MAXD + 2];
+
+  PetscFunctionBegin;
+  PetscCall(MomentSums(g, tot));
+  *M = tot[0];
+  for (PetscInt l = 0; l < g->d; l++) P[l] = tot[1 + l];
+  *E     = 0.5 * tot[1 + g->d];
+  *Elost = g->Elost;
+  PetscFunctionReturn(0);
+}
+
+/* SD.4 per particle, the particle's stream (WAVE, id); then relocation (positions change) and
+   the rescaling to T = 1; the unwrapped displacements restart and cz := u_z/v0 (SD.11) */
+PetscErrorCode ImmixDSMCSpatialSwarmImposeWave(ImmixDSMCSpatialSwarm g)
+{
+  const double x1 = (double)g->Nk[0] / g->N;
+  PetscInt     n;
+  double      *z, *u, *dz, *cz;
+  PetscInt    *spc;
+  PetscInt64  *pid;
+  PetscReal    T;
+
+  PetscFunctionBegin;
+  PetscCheck(g->par.amp * g->par.nmodes <= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_amp %g times %" PetscInt_FMT " modes exceeds 1 (densities would become negative)", (double)g->par.amp, g->par.nmodes);
+  PetscCheck(g->par.wave != IMMIX_DSMCS_SHEAR || g->d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: the shear wave needs d >= 2");
+  PetscCall(DMSwarmGetLocalSize(g->sw, &n));
+  PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  for (PetscInt p = 0; p < n; p++) {
+    ImmixDSMCSpatialStreamSet(g->rng, g->seed, IMMIX_DSMCS_STREAM_WAVE, (uint64_t)pid[p], 0);
+    ImmixDSMCSpatialWaveParticle(&g->par, g->d, g->v0, x1, g->rng, (int)spc[p], &z[p], &u[p * g->d]);
+    dz[p] = 0;
+  }
+  PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  PetscCall(Relocate(g));
+  PetscCall(ImmixDSMCSpatialSwarmRescale(g, &T));
+  PetscCall(DMSwarmGetLocalSize(g->sw, &n));
+  PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  for (PetscInt p = 0; p < n; p++) cz[p] = u[p * g->d] / g->v0;
+  PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialSwarmLocalCheck(ImmixDSMCSpatialSwarm g, PetscInt *nlocal, PetscBool *owned)
+{
+  double *z;
+
+  PetscFunctionBegin;
+  PetscCall(DMSwarmGetLocalSize(g->sw, nlocal));
+  PetscCall(DMSwarmGetField(g->sw, "z", NULL, NULL, (void **)&z));
+  *owned = PETSC_TRUE;
+  for (PetscInt p = 0; p < *nlocal; p++) {
+    const PetscInt c = CellOf(g, z[p]);
+    if (c < g->c0 || c >= g->c0 + g->nlc || z[p] < 0 || z[p] >= g->L) *owned = PETSC_FALSE;
+  }
+  PetscCall(DMSwarmRestoreField(g->sw, "z", NULL, NULL, (void **)&z));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialSwarmGetStats(ImmixDSMCSpatialSwarm g, ImmixDSMCSpatialSwarmStats *st)
+{
+  PetscFunctionBegin;
+  *st = g->stats;
+  /* the packed point of DMSwarm's migration buffer: every registered field */
+  st->bytes_per_point = g->stats.bytes_fields;
+  PetscFunctionReturn(0);
+}
+
+/* the sample sums per cell: amplitude sums (SD.5), the ballistic reference sums (SD.11) and
+   the species-1 sum of dz^2 -> a[nm], ff[nm], msd */
+static PetscErrorCode Sample(ImmixDSMCSpatialSwarm g, double Phi, double a[], double ff[], double *msd)
+{
+  const PetscInt nm = g->par.nmodes, ns = IMMIX_DSMCS_NSUMS(nm), nq = ns + nm + 1;
+  const double   k1 = 2 * PETSC_PI / g->L;
+  double        *z, *u, *dz, *cz, tot[IMMIX_DSMCS_NSUMS(IMMIX_DSMCS_MAXMODES) + IMMIX_DSMCS_MAXMODES + 1];
+  PetscInt      *spc;
+  PetscInt64    *pid;
+
+  PetscFunctionBegin;
+  PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  for (PetscInt c = 0; c < g->nlc; c++) {
+    const PetscInt b = g->cstart[c], n = g->ccnt[c];
+    double        *s = g->csum + c * nq;
+    for (PetscInt q = 0; q < nq; q++) s[q] = 0;
+    ImmixDSMCSpatialAmplitudeSums(&g->par, &g->rule, g->v0, n, z + b, u + b * g->d, (const int *)spc + b, s);
+    for (PetscInt p = b; p < b + n; p++)
+      if (spc[p] == 0) {
+        for (PetscInt j = 0; j < nm; j++) s[ns + j] += cos((j + 1) * k1 * cz[p] * Phi);
+        s[ns + nm] += dz[p] * dz[p];
+      }
+  }
+  PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  PetscCall(CellReduce(g, nq, tot));
+  ImmixDSMCSpatialAmplitudeFinish(&g->par, g->d, g->N, g->Nk[0], tot, a);
+  for (PetscInt j = 0; j < nm; j++) ff[j] = tot[ns + j] / g->Nk[0];
+  *msd = tot[ns + nm] / g->Nk[0];
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Step(ImmixDSMCSpatialSwarm g, PetscReal h, PetscReal *lambda, double *ncoll)
+{
+  PetscReal      T, nc;
+  PetscLogDouble a, b;
+
+  PetscFunctionBegin;
+  PetscCall(PetscTime(&a));
+  PetscCall(ImmixDSMCSpatialSwarmStream(g, h, *lambda));
+  PetscCall(ImmixDSMCSpatialSwarmCollide(g, h, &nc));
+  PetscCall(RescaleWith(g, g->step_tot, &T)); /* the sums after the collisions */
+  PetscCall(PetscTime(&b));
+  g->stats.seconds += b - a;
+  *lambda = log(T) / h;
+  *ncoll += nc;
+  PetscFunctionReturn(0);
+}
+
+/* one replica: the protocol of the single-rank Replica (src/dsmc/spatial.c) */
+static PetscErrorCode Replica(MPI_Comm comm, const ImmixMixture *mix, const ImmixDSMCSpatialParams *par, unsigned long seed, PetscInt nsamp, double amp[], double ffl[], double msd[], double *lam, double *ncoll, double *thsd, ImmixDSMCSpatialSwarmStats *st)
+{
+  ImmixDSMCSpatialSwarm g;
+  const PetscReal       h = par->dt, hr = par->dt_run > 0 ? par->dt_run : par->dt;
+  const long            nequil = (long)llround(par->tau_equil / h), per = (long)llround(par->sample_dt / hr);
+  PetscReal             lambda = 0;
+  double                a[IMMIX_DSMCS_MAXMODES], ff[IMMIX_DSMCS_MAXMODES], lnT = 0, Phi = 0;
+
+  PetscFunctionBegin;
+  PetscCheck(per >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_sample_dt %g is shorter than the step -dsmcs_dt %g", (double)par->sample_dt, (double)hr);
+  PetscCall(ImmixDSMCSpatialSwarmCreate(comm, mix, par, seed, &g));
+  *ncoll = 0;
+  for (long t = 0; t < nequil; t++) PetscCall(Step(g, h, &lambda, ncoll));
+  g->theta_var  = 0;
+  g->theta_nvar = 0;
+  PetscCall(ImmixDSMCSpatialSwarmImposeWave(g));
+  for (PetscInt j = 0; j < nsamp; j++) {
+    if (j > 0)
+      for (long t = 0; t < per; t++) {
+        Phi += hr;
+        PetscCall(Step(g, hr, &lambda, ncoll));
+        lnT += lambda * hr;
+      }
+    PetscCall(Sample(g, Phi, a, ff, &msd[j]));
+    for (PetscInt n = 0; n < par->nmodes; n++) {
+      amp[n * nsamp + j] = a[n];
+      ffl[n * nsamp + j] = ff[n];
+    }
+  }
+  *lam  = nsamp > 1 ? lnT / ((nsamp - 1) * per * hr) : 0;
+  *thsd = g->theta_nvar ? sqrt(g->theta_var / g->theta_nvar) : 0;
+  if (st) PetscCall(ImmixDSMCSpatialSwarmGetStats(g, st));
+  PetscCall(ImmixDSMCSpatialSwarmDestroy(&g));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialRunDecomposed(MPI_Comm comm, const ImmixMixture *mix0, const ImmixDSMCSpatialParams *par, ImmixDSMCSpatialData *dat, ImmixDSMCSpatialSwarmStats *st)
+{
+  ImmixMixture   mix;
+  const PetscInt R = par->replicas, nm = par->nmodes;
+  PetscInt       nsamp;
+  double        *amp, *ffl, *msd, *lam, ncoll = 0, thsd = 0;
+  PetscLogDouble t0, t1;
+  PetscMPIInt    size;
+
+  PetscFunctionBegin;
+  PetscCheck(R >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: error bars need at least 2 replicas, got %" PetscInt_FMT, R);
+  PetscCheck(nm >= 1 && nm <= IMMIX_DSMCS_MAXMODES, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_modes %" PetscInt_FMT " outside [1, %d]", nm, IMMIX_DSMCS_MAXMODES);
+  PetscCheck(par->wave != IMMIX_DSMCS_SHEAR || mix0->d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_wave shear needs d >= 2");
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCall(PetscMemzero(dat, sizeof(*dat)));
+  PetscCall(ImmixDSMCSpatialRealisedMixture(mix0, par->N, &mix));
+  PetscCall(ImmixDSMCMultiSpeciesCounts(mix0, par->N, dat->Nk));
+  nsamp = (PetscInt)llround(par->tau_run / par->sample_dt) + 1;
+  PetscCall(PetscCalloc1(R * nm * nsamp, &amp));
+  PetscCall(PetscCalloc1(R * nm * nsamp, &ffl));
+  PetscCall(PetscCalloc1(R * nsamp, &msd));
+  PetscCall(PetscCalloc1(R, &lam));
+  PetscCall(PetscTime(&t0));
+  for (PetscInt r = 0; r < R; r++) {
+    double nc = 0, th = 0;
+    PetscCall(Replica(comm, &mix, par, par->seed + (unsigned long)r, nsamp, &amp[r * nm * nsamp], &ffl[r * nm * nsamp], &msd[r * nsamp], &lam[r], &nc, &th, st));
+    ncoll += nc;
+    thsd += th / R;
+  }
+  PetscCall(PetscTime(&t1));
+  dat->nsamp     = nsamp;
+  dat->nmodes    = nm;
+  dat->nrep      = R;
+  dat->sample_dt = par->sample_dt;
+  for (PetscInt n = 0; n < nm; n++) dat->k[n] = 2 * PETSC_PI * (n + 1) / par->L;
+  dat->amp = amp;
+  dat->msd = msd;
+  dat->ff  = ffl;
+  for (PetscInt r = 0; r < PetscMin(R, 64); r++) dat->lambda[r] = lam[r];
+  dat->lambda_mean           = gsl_stats_mean(lam, 1, (size_t)R);
+  dat->lambda_err            = gsl_stats_sd(lam, 1, (size_t)R) / sqrt((double)R);
+  dat->collisions            = ncoll;
+  dat->seconds               = t1 - t0;
+  dat->collisions_per_second = ncoll / size / PetscMax(t1 - t0, 1e-9);
+  dat->min_cell_mean         = (double)par->N / par->ncells;
+  dat->theta_sd              = thsd;
+  PetscCall(PetscFree(lam));
+  PetscFunctionReturn(0);
+}
