@@ -546,7 +546,11 @@ PetscErrorCode ImmixDSMCSpatialSwarmImposeWave(ImmixDSMCSpatialSwarm g)
     dz[p] = 0;
   }
   PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
-  PetscCall(Relocate(g));
+  {
+    const ImmixDSMCSpatialSwarmStats keep = g->stats; /* the traffic statistics are of the streaming steps */
+    PetscCall(Relocate(g));
+    g->stats = keep;
+  }
   PetscCall(ImmixDSMCSpatialSwarmRescale(g, &T));
   PetscCall(DMSwarmGetLocalSize(g->sw, &n));
   PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));

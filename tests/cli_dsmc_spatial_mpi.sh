@@ -1,0 +1,39 @@
+#!/bin/sh
+# The decomposed spatial DSMC (-dsmcs_decompose, docs/dsmc_spatial.md sect. 9): the table is
+# identical, byte for byte apart from the timing and layout comments, for 1, 2 and 3 MPI
+# ranks (3 ranks: uneven cell ranges 14/13/13); shear, concentration and heat waves (the
+# last two redraw positions from per-particle streams); conservation across 2 ranks per
+# collision and streaming step (build/tests/test_dsmc_spatial_dm -conservation_only).
+cd "$(dirname "$0")/.." || exit 1
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+. tests/cli_lib.sh
+T=${IMMIX_TESTS:-build/tests}
+F3="-d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 2 -x1 0.2"
+help_lists dsmc-spatial -dsmcs_decompose
+strip() { grep -v '^# \(options\|measured\|decomposition\)' "$1"; }
+same() { # same WAVE NRANKS...: every rank count gives the 1-rank table
+  w=$1; shift
+  OPTS="$F3 -N 4000 -replicas 2 -tau_equil 1 -tau_run 3 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 9 -dsmcs_wave $w -dsmcs_decompose"
+  $B dsmc-spatial $OPTS -dsmcs_curves "$tmp/c1" -o "$tmp/n1.tsv" 2> "$tmp/e1" || { bad "$w: 1 rank failed: $(head -3 "$tmp/e1")"; return; }
+  strip "$tmp/n1.tsv" > "$tmp/a"
+  grep -q '^# decomposition: 1 ranks' "$tmp/n1.tsv" || bad "$w: no decomposition comment"
+  for n in "$@"; do
+    mpiexec -n $n $B dsmc-spatial $OPTS -dsmcs_curves "$tmp/c$n" -o "$tmp/n$n.tsv" 2> "$tmp/e$n"
+    if [ -s "$tmp/n$n.tsv" ] && strip "$tmp/n$n.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b" && cmp -s "$tmp/c1" "$tmp/c$n"; then
+      ok "$w wave: $n ranks give the 1-rank table and decay curves byte for byte ($(grep -c . "$tmp/b") lines; $(grep '^# decomposition' "$tmp/n$n.tsv" | sed 's/^# decomposition: //; s/, DMSwarm.*bytes (fields)//; s/ of the step.*//'))"
+    else bad "$w wave: 1 vs $n ranks differ: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/e$n")"; fi
+  done
+}
+same shear 2 3
+same concentration 2
+same heat 2
+# the decomposed table is not the replica-per-rank one (other random streams), but a valid run
+$B dsmc-spatial $F3 -N 4000 -replicas 2 -tau_equil 1 -tau_run 3 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 9 -o "$tmp/plain.tsv" 2> /dev/null
+strip "$tmp/plain.tsv" | grep -v '^#' > "$tmp/p"; strip "$tmp/n1.tsv" 2>/dev/null | grep -v '^#' > "$tmp/q"
+cmp -s "$tmp/p" "$tmp/q" && bad "the decomposed run repeats the default run's numbers (streams not separate?)" || ok "decomposed and replica-per-rank runs use different random streams"
+mpiexec -n 2 $B dsmc-spatial -N 4000 -replicas 2 -dsmcs_cells 1 -dsmcs_decompose -dsmcs_wave none > "$tmp/o" 2> "$tmp/e"
+[ $? -ne 0 ] && [ ! -s "$tmp/o" ] && grep -q "1 cells for 2 ranks: every rank needs a cell" "$tmp/e" && ok "fewer cells than ranks: refused ($(grep -m1 'every rank' "$tmp/e"))" || bad "1 cell on 2 ranks not refused: $(head -3 "$tmp/e")"
+if mpiexec -n 2 "$T/test_dsmc_spatial_dm" -conservation_only > "$tmp/t" 2>&1 && ! grep -q '^FAIL' "$tmp/t" && [ "$(grep -c 'test_dsmc_spatial_dm: [0-9]* passed, 0 failed' "$tmp/t")" -eq 2 ]; then
+  ok "2 ranks: conservation per collision and streaming step, all particles in their ranks' cells ($(grep -m1 'test_dsmc_spatial_dm:' "$tmp/t"))"
+else bad "2-rank conservation test: $(grep -m3 '^FAIL' "$tmp/t") $(tail -3 "$tmp/t")"; fi
+finish cli_dsmc_spatial_mpi
