@@ -101,8 +101,9 @@ struct _p_ImmixDSMCSpatialSwarm {
   double                *csum, *gsum; /* per-cell partial sums (local; all cells on rank 0)  */
   PetscInt               nq_step;     /* quantities of the step sums                          */
   double                 step_tot[IMMIX_MAXD + 5];  /* the last step's global sums            */
-  PetscInt              *key, *perm;  /* sort scratch                                        */
-  char                  *scratch;
+  uint64_t              *key;         /* sort keys (local cell, particle id)                   */
+  PetscInt              *perm;        /* sort permutation                                       */
+  char                  *scratch;     /* the radix sort's second buffers; a field's copy        */
   size_t                 nalloc;      /* particles the scratch holds                           */
   gsl_rng               *rng;
   uint32_t               step;
@@ -132,7 +133,10 @@ static PetscInt CellOf(const ImmixDSMCSpatialSwarm g, double z)
    order, broadcast; identical for any layout */
 static PetscErrorCode CellReduce(ImmixDSMCSpatialSwarm g, PetscInt nq, double tot[])
 {
+  PetscLogDouble a, b;
+
   PetscFunctionBegin;
+  PetscCall(PetscTime(&a));
   for (PetscMPIInt r = 0; r < g->size && g->rank == 0; r++) {
     g->rcounts[r] = 0;
     g->rdispls[r] = 0;
@@ -152,6 +156,9 @@ static PetscErrorCode CellReduce(ImmixDSMCSpatialSwarm g, PetscInt nq, double to
       for (PetscInt q = 0; q < nq; q++) tot[q] += g->gsum[c * nq + q];
   }
   PetscCallMPI(MPI_Bcast(tot, (PetscMPIInt)nq, MPI_DOUBLE, 0, g->comm));
+  PetscCall(PetscTime(&b));
+  g->stats.seconds_reduce += b - a;
+  g->stats.bytes_reduce += (double)(nq * g->nlc * sizeof(double));
   PetscFunctionReturn(0);
 }
 
@@ -182,8 +189,46 @@ static PetscErrorCode RestoreFields(ImmixDSMCSpatialSwarm g, double **z, double 
 /* the species field is a PetscInt; the kernel reads int */
 typedef char SpeciesFieldIsInt[sizeof(PetscInt) == sizeof(int) ? 1 : -1]; /* the cell kernel reads the species field as int */
 
-/* DMSwarm_rank of every particle := owner of its cell; migrate; counting sort into the local
-   cells, each cell by particle id (PetscSortIntWithArray), applied to every field */
+static int Bits(PetscInt64 n)
+{
+  int b = 0;
+  while (b < 62 && ((PetscInt64)1 << b) < n) b++;
+  return b;
+}
+
+/* LSD radix sort of (key, val) by the low `bits` bits of key in 11-bit digits, stable; tk, tv
+   scratch of n entries; the result in key, val */
+static void RadixSort(PetscInt n, uint64_t *key, PetscInt *val, uint64_t *tk, PetscInt *tv, int bits)
+{
+  enum { R = 11, NB = 1 << R };
+  PetscInt  cnt[NB];
+  uint64_t *k0 = key;
+  PetscInt *v0 = val;
+  for (int sh = 0; sh < bits; sh += R) {
+    PetscInt s = 0;
+    uint64_t *kt;
+    PetscInt *vt;
+    for (int b = 0; b < NB; b++) cnt[b] = 0;
+    for (PetscInt p = 0; p < n; p++) cnt[(key[p] >> sh) & (NB - 1)]++;
+    for (int b = 0; b < NB; b++) {
+      const PetscInt c = cnt[b];
+      cnt[b] = s;
+      s += c;
+    }
+    for (PetscInt p = 0; p < n; p++) {
+      const PetscInt q = cnt[(key[p] >> sh) & (NB - 1)]++;
+      tk[q]            = key[p];
+      tv[q]            = val[p];
+    }
+    kt = key, key = tk, tk = kt;
+    vt = val, val = tv, tv = vt;
+  }
+  if (key != k0)
+    for (PetscInt p = 0; p < n; p++) k0[p] = key[p], v0[p] = val[p];
+}
+
+/* DMSwarm_rank of every particle := owner of its cell; migrate; sort by (local cell, particle
+   id) (radix), applied to every field */
 static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
 {
   PetscInt       n, *rk, sent = 0;
@@ -214,7 +259,7 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
   if ((size_t)n > g->nalloc) {
     PetscCall(PetscFree3(g->key, g->perm, g->scratch));
     g->nalloc = (size_t)(1.25 * n) + 16;
-    PetscCall(PetscMalloc3(g->nalloc, &g->key, g->nalloc, &g->perm, g->nalloc * sizeof(double) * g->d, &g->scratch));
+    PetscCall(PetscMalloc3(g->nalloc, &g->key, g->nalloc, &g->perm, g->nalloc * PetscMax(sizeof(double) * g->d, sizeof(uint64_t) + sizeof(PetscInt)), &g->scratch));
   }
   PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
   for (PetscInt c = 0; c < g->nlc; c++) g->ccnt[c] = 0;
@@ -225,13 +270,15 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
   }
   g->cstart[0] = 0;
   for (PetscInt c = 1; c < g->nlc; c++) g->cstart[c] = g->cstart[c - 1] + g->ccnt[c - 1];
-  for (PetscInt c = 0; c < g->nlc; c++) g->ccnt[c] = 0;
-  for (PetscInt p = 0; p < n; p++) {
-    const PetscInt c = CellOf(g, z[p]) - g->c0, q = g->cstart[c] + g->ccnt[c]++;
-    g->key[q]  = (PetscInt)pid[p];
-    g->perm[q] = p;
+  {
+    const int nbid = Bits(g->N);
+    for (PetscInt p = 0; p < n; p++) {
+      g->key[p]  = ((uint64_t)(CellOf(g, z[p]) - g->c0) << nbid) | (uint64_t)pid[p];
+      g->perm[p] = p;
+    }
+    RadixSort(n, g->key, g->perm, (uint64_t *)g->scratch, (PetscInt *)(g->scratch + sizeof(uint64_t) * n), nbid + Bits(g->nlc));
+    for (PetscInt p = 0; p < n; p++) g->key[p] &= ((uint64_t)1 << nbid) - 1; /* the id */
   }
-  for (PetscInt c = 0; c < g->nlc; c++) PetscCall(PetscSortIntWithArray(g->ccnt[c], g->key + g->cstart[c], g->perm + g->cstart[c]));
   { /* apply perm: new[q] = old[perm[q]] */
     double *t = (double *)g->scratch;
     int    *ti = (int *)g->scratch;
@@ -247,7 +294,7 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
     PERMUTE(cz, 1, t);
     PERMUTE(spc, 1, ti);
 #undef PERMUTE
-    for (PetscInt q = 0; q < n; q++) pid[q] = g->key[q];
+    for (PetscInt q = 0; q < n; q++) pid[q] = (PetscInt64)g->key[q];
   }
   PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
   PetscFunctionReturn(0);
@@ -350,7 +397,7 @@ PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mi
   PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
   PetscCall(Relocate(g));
   g->stats.sent = 0;
-  g->stats.seconds_migrate = 0;
+  g->stats.seconds_migrate = g->stats.seconds_reduce = g->stats.bytes_reduce = 0;
   {
     PetscReal T;
     PetscCall(ImmixDSMCSpatialSwarmRescale(g, &T));
