@@ -9,22 +9,23 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_
 . tests/cli_lib.sh
 T=${IMMIX_TESTS:-build/tests}
 F3="-d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 2 -x1 0.2"
-help_lists dsmc-spatial -dsmcs_decompose
+help_lists dsmc-spatial -dsmcs_decompose -dsmcs_migrate
 strip() { grep -v '^# \(options\|measured\|decomposition\)' "$1"; }
-same() { # same WAVE NRANKS...: every rank count gives the 1-rank table
+same() { # same WAVE NRANKS...: every rank count gives the 1-rank table (MIG: extra options)
   w=$1; shift
-  OPTS="$F3 -N 4000 -replicas 2 -tau_equil 1 -tau_run 3 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 9 -dsmcs_wave $w -dsmcs_decompose"
+  OPTS="$F3 -N 4000 -replicas 2 -tau_equil 1 -tau_run 3 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 9 -dsmcs_wave $w -dsmcs_decompose $MIG"
   $B dsmc-spatial $OPTS -dsmcs_curves "$tmp/c1" -o "$tmp/n1.tsv" 2> "$tmp/e1" || { bad "$w: 1 rank failed: $(head -3 "$tmp/e1")"; return; }
   strip "$tmp/n1.tsv" > "$tmp/a"
   grep -q '^# decomposition: 1 ranks' "$tmp/n1.tsv" || bad "$w: no decomposition comment"
   for n in "$@"; do
     mpiexec -n $n $B dsmc-spatial $OPTS -dsmcs_curves "$tmp/c$n" -o "$tmp/n$n.tsv" 2> "$tmp/e$n"
     if [ -s "$tmp/n$n.tsv" ] && strip "$tmp/n$n.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b" && cmp -s "$tmp/c1" "$tmp/c$n"; then
-      ok "$w wave: $n ranks give the 1-rank table and decay curves byte for byte ($(grep -c . "$tmp/b") lines; $(grep '^# decomposition' "$tmp/n$n.tsv" | sed 's/^# decomposition: //; s/, DMSwarm.*bytes (fields)//; s/ of the step.*//'))"
+      ok "$w wave${MIG:+ ($MIG)}: $n ranks give the 1-rank table and decay curves byte for byte ($(grep -c . "$tmp/b") lines; $(grep '^# decomposition' "$tmp/n$n.tsv" | sed 's/^# decomposition: //; s/, DMSwarm.*bytes (fields)//; s/ of the step.*//'))"
     else bad "$w wave: 1 vs $n ranks differ: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/e$n")"; fi
   done
 }
 same shear 2 3
+MIG="-dsmcs_migrate dmswarm" same shear 2 3
 same concentration 2
 same heat 2
 # the decomposed table is not the replica-per-rank one (other random streams), but a valid run

@@ -50,7 +50,7 @@ static void Philox(void)
   gsl_rng_free(r);
 }
 
-static PetscErrorCode Conservation(const ImmixMixture *mix, const char *name)
+static PetscErrorCode Conservation(const ImmixMixture *mix, ImmixDSMCSpatialMigrate migrate, const char *name0)
 {
   ImmixDSMCSpatialParams par;
   ImmixDSMCSpatialSwarm  g;
@@ -58,15 +58,16 @@ static PetscErrorCode Conservation(const ImmixMixture *mix, const char *name)
   PetscInt               nl, ntot;
   PetscBool              own, allown;
   PetscMPIInt            size;
-  char                   nm[256];
+  char                   nm[256], name[160];
 
   PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(name, sizeof(name), "%s, migration %s", name0, ImmixDSMCSpatialMigrates[migrate]));
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   PetscCall(ImmixDSMCSpatialParamsSetDefaults(&par));
   par.N      = 4000;
   par.ncells = 40;
   par.L      = 10;
-  PetscCall(ImmixDSMCSpatialSwarmCreate(PETSC_COMM_WORLD, mix, &par, 7, &g));
+  PetscCall(ImmixDSMCSpatialSwarmCreate(PETSC_COMM_WORLD, mix, &par, migrate, 7, &g));
   PetscCall(ImmixDSMCSpatialSwarmTotals(g, &M0, P0, &E0, &L0));
   PetscCall(ImmixDSMCSpatialSwarmCollide(g, 1.0, &nc));
   PetscCall(ImmixDSMCSpatialSwarmTotals(g, &M1, P1, &E1, &L1));
@@ -116,7 +117,7 @@ static PetscErrorCode Cooling(void)
   PetscCall(ImmixDSMCSpatialParamsSetDefaults(&par));
   par.N = 8000, par.ncells = 200, par.L = 10, par.replicas = 6, par.tau_equil = 5, par.tau_run = 40, par.wave = IMMIX_DSMCS_NONE, par.seed = 2026;
   want = -(1 - alpha * alpha) / (2 * 3) * par.N / (par.N - 1.0);
-  PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &par, &dat, NULL));
+  PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &par, IMMIX_DSMCS_MIGRATE_NEIGHBOUR, &dat, NULL));
   PetscCall(PetscSNPrintf(nm, sizeof(nm), "decomposed: single gas d = 3 alpha = 0.7, N = 8000, 200 cells, theta_tau 1, 6 replicas seeds 2026+r: lambda = %.6f +- %.6f vs lambda_N, 3 sigma", (double)dat.lambda_mean, (double)dat.lambda_err));
   CheckClose(nm, dat.lambda_mean, want, 0, 3 * dat.lambda_err);
   PetscCall(ImmixDSMCSpatialDataFree(&dat));
@@ -139,7 +140,7 @@ static PetscErrorCode ShearAgainstSingle(void)
   par.N = 10000, par.ncells = 100, par.L = 50, par.replicas = 8, par.tau_equil = 2, par.tau_run = 40, par.amp = 0.1, par.nmodes = 1, par.seed = 31;
   par.wave = IMMIX_DSMCS_SHEAR;
   PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_SELF, &mix, &par, &d1));
-  PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &par, &d2, NULL));
+  PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &par, IMMIX_DSMCS_MIGRATE_NEIGHBOUR, &d2, NULL));
   PetscCall(ImmixDSMCSpatialFitRate(&d1, 0, 2.0, 1.5, &s1, &e1, &t1, &ok1));
   PetscCall(ImmixDSMCSpatialFitRate(&d2, 0, 2.0, 1.5, &s2, &e2, &t1, &ok2));
   PetscCall(PetscSNPrintf(nm, sizeof(nm), "elastic d = 3 shear wave k l = %.4f, N = 1e4, 100 cells, 8 replicas seeds 31+r: decomposed rate %.5f +- %.5f vs single-rank %.5f +- %.5f, 3 combined sigma", (double)d1.k[0], (double)s2, (double)e2, (double)s1, (double)e1));
@@ -159,12 +160,13 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-conservation_only", &conly, NULL));
   Philox();
   PetscCall(ImmixMixtureSetValues(&mix, 3, 3, 0.3, 0.8, 0.7, 0.6));
-  PetscCall(Conservation(&mix, "d = 3 binary mu = 3 inelastic"));
+  PetscCall(Conservation(&mix, IMMIX_DSMCS_MIGRATE_NEIGHBOUR, "d = 3 binary mu = 3 inelastic"));
+  PetscCall(Conservation(&mix, IMMIX_DSMCS_MIGRATE_DMSWARM, "d = 3 binary mu = 3 inelastic"));
   {
     PetscReal m[3] = {1, 2, 5}, x[3] = {0.2, 0.3, 0.5}, a[6] = {0.9, 0.8, 0.7, 0.85, 0.75, 0.6};
     PetscCall(ImmixMixtureSetDefaults(&mix));
     PetscCall(ImmixMixtureSetSpecies(&mix, 2, 3, m, x, a));
-    PetscCall(Conservation(&mix, "d = 2 ternary inelastic"));
+    PetscCall(Conservation(&mix, IMMIX_DSMCS_MIGRATE_NEIGHBOUR, "d = 2 ternary inelastic"));
   }
   if (!conly) {
     PetscCall(Cooling());

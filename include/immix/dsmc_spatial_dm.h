@@ -15,6 +15,11 @@
 #include <immix/dsmc_spatial.h>
 
 typedef struct _p_ImmixDSMCSpatialSwarm *ImmixDSMCSpatialSwarm;
+/* how particles change rank: neighbour = one message to each neighbouring rank, the swarm
+   resized once (falls back to DMSwarmMigrate in a step where a particle goes further);
+   dmswarm = DMSwarmMigrate with the DMSwarm_rank field (sect. 9 measures both) */
+typedef enum { IMMIX_DSMCS_MIGRATE_NEIGHBOUR, IMMIX_DSMCS_MIGRATE_DMSWARM } ImmixDSMCSpatialMigrate;
+extern const char *const ImmixDSMCSpatialMigrates[];
 
 typedef struct {
   PetscMPIInt size;            /* ranks                                                      */
@@ -29,7 +34,7 @@ typedef struct {
   double      seconds;         /* wall time of the steps (rank 0)                             */
 } ImmixDSMCSpatialSwarmStats;
 
-PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm, const ImmixMixture *, const ImmixDSMCSpatialParams *, unsigned long seed, ImmixDSMCSpatialSwarm *);
+PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm, const ImmixMixture *, const ImmixDSMCSpatialParams *, ImmixDSMCSpatialMigrate, unsigned long seed, ImmixDSMCSpatialSwarm *);
 PetscErrorCode ImmixDSMCSpatialSwarmDestroy(ImmixDSMCSpatialSwarm *);
 /* free streaming over h (SD.1), then migration to the owners of the new cells and the sort
    into cells by particle id */
@@ -47,6 +52,6 @@ PetscErrorCode ImmixDSMCSpatialSwarmGetStats(ImmixDSMCSpatialSwarm, ImmixDSMCSpa
 
 /* as ImmixDSMCSpatialRun, every replica on the whole communicator, one after the other;
    stats (may be NULL) of the last replica */
-PetscErrorCode ImmixDSMCSpatialRunDecomposed(MPI_Comm, const ImmixMixture *, const ImmixDSMCSpatialParams *, ImmixDSMCSpatialData *, ImmixDSMCSpatialSwarmStats *);
+PetscErrorCode ImmixDSMCSpatialRunDecomposed(MPI_Comm, const ImmixMixture *, const ImmixDSMCSpatialParams *, ImmixDSMCSpatialMigrate, ImmixDSMCSpatialData *, ImmixDSMCSpatialSwarmStats *);
 
 #endif

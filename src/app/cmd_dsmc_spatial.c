@@ -144,6 +144,7 @@ static PetscErrorCode Run(ImmixTable t)
   PetscReal              Lc = IMMIX_INF, lam, grow_shear = 0, grow_long = 0;
   PetscBool              start_hcs = PETSC_TRUE, decompose = PETSC_FALSE;
   ImmixDSMCSpatialSwarmStats st;
+  ImmixDSMCSpatialMigrate    migrate = IMMIX_DSMCS_MIGRATE_NEIGHBOUR;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetDefaults(&base));
@@ -160,6 +161,7 @@ static PetscErrorCode Run(ImmixTable t)
   PetscCall(ImmixOptionsIntMacro("-dsmcs_boltz_degree", "Truncation degree of the Boltzmann modes (immix spatial)", 2, 8, &degree, NULL));
   PetscCall(PetscOptionsBool("-dsmcs_start_hcs", "Start from Maxwellians at the exact HCS partial temperatures T_i = p_i^* T/x_i (binary; else all T_i = T)", NULL, start_hcs, &start_hcs, NULL));
   PetscCall(PetscOptionsBool("-dsmcs_decompose", "Decompose the box over the MPI ranks (DMDA cells, DMSwarm particles; results identical for any number of ranks, other random streams than the default replica-per-rank run)", NULL, decompose, &decompose, NULL));
+  PetscCall(PetscOptionsEnum("-dsmcs_migrate", "With -dsmcs_decompose: how particles change rank: neighbour (one message per neighbouring rank) or dmswarm (DMSwarmMigrate); the results are the same", NULL, ImmixDSMCSpatialMigrates, (PetscEnum)migrate, (PetscEnum *)&migrate, NULL));
   PetscCall(PetscOptionsString("-dsmcs_curves", "File for the replica-mean amplitudes vs tau", NULL, o.curves, o.curves, sizeof(o.curves), NULL));
   PetscOptionsEnd();
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
@@ -181,14 +183,14 @@ static PetscErrorCode Run(ImmixTable t)
   }
   fewppc = (PetscBool)((PetscReal)par.N / par.ncells < o.min_ppc);
 
-  if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &par, &dat, &st));
+  if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &par, migrate, &dat, &st));
   else PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &par, &dat));
   have2 = (PetscBool)(o.amp2 > 0 && par.wave != IMMIX_DSMCS_NONE);
   if (have2) {
     ImmixDSMCSpatialParams p2 = par;
     p2.amp                    = o.amp2;
     p2.seed                   = par.seed + (unsigned long)par.replicas;
-    if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &p2, &dat2, NULL));
+    if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &p2, migrate, &dat2, NULL));
     else PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &p2, &dat2));
   }
   lam = dat.lambda_mean;
@@ -211,7 +213,7 @@ static PetscErrorCode Run(ImmixTable t)
   PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions in %.3g s (%.3g collisions/s per rank), rms(theta_c - 1) = %.3g", (double)dat.lambda_mean, (double)dat.lambda_err, th.ok ? (double)th.hcs.lambda : (double)IMMIX_INF, (double)dat.collisions, (double)dat.seconds, (double)dat.collisions_per_second, (double)dat.theta_sd));
   if (decompose) { /* the last replica's layout and traffic (docs/dsmc_spatial.md sect. 9) */
     const double per = st.size > 1 && st.steps > 0 ? st.sent / st.steps / st.size : 0;
-    PetscCall(ImmixTableAddComment(t, "decomposition: %d ranks, %" PetscInt_FMT "-%" PetscInt_FMT " cells per rank (DMDA), DMSwarm particles of %g bytes (fields), %.4g particles = %.4g bytes migrated per step per rank boundary, %.3g of the step time in DMSwarmMigrate and %.3g in the per-cell reductions (rank 0)", (int)st.size, st.cells_min, st.cells_max, st.bytes_fields, per, per * st.bytes_per_point, st.seconds > 0 ? st.seconds_migrate / st.seconds : 0.0, st.seconds > 0 ? st.seconds_reduce / st.seconds : 0.0));
+    PetscCall(ImmixTableAddComment(t, "decomposition: %d ranks, %" PetscInt_FMT "-%" PetscInt_FMT " cells per rank (DMDA), DMSwarm particles of %g bytes (fields), %.4g particles = %.4g bytes migrated per step per rank boundary (%s), %.3g of the step time in the migration and %.3g in the per-cell reductions (rank 0)", (int)st.size, st.cells_min, st.cells_max, st.bytes_fields, per, per * st.bytes_per_point, ImmixDSMCSpatialMigrates[migrate], st.seconds > 0 ? st.seconds_migrate / st.seconds : 0.0, st.seconds > 0 ? st.seconds_reduce / st.seconds : 0.0));
   }
   if (th.ok) {
     PetscCall(ImmixTableAddComment(t, "theory at the simulated x1 (%s HCS fourth moments): eta = %.8g, D = %.8g, D_self = %.8g (velocity correlation time %.4g), kappa + L = %.8g, D0 = %.8g; NS instability: k_c l = %.6g (shear), %.6g (longitudinal), critical box length L_c = %.6g l", th.cumulant == IMMIX_CUMULANT_EXACT ? "exact" : "Gaussian", (double)th.tr.eta, (double)th.tr.D, (double)(th.Dself_D0 * th.D0), (double)th.tcorr, (double)(th.tr.kappa + th.tr.L), (double)th.D0, (double)th.kc_shear, (double)th.kc_long, (double)Lc));

@@ -105,6 +105,9 @@ struct _p_ImmixDSMCSpatialSwarm {
   PetscInt              *perm;        /* sort permutation                                       */
   char                  *scratch;     /* the radix sort's second buffers; a field's copy        */
   size_t                 nalloc;      /* particles the scratch holds                           */
+  ImmixDSMCSpatialMigrate migrate;
+  double                *sendbuf[2], *recvbuf; /* the neighbour exchange's packed particles  */
+  size_t                 nsendalloc[2], nrecvalloc;
   gsl_rng               *rng;
   uint32_t               step;
   double                 Elost, theta_var;
@@ -227,8 +230,108 @@ static void RadixSort(PetscInt n, uint64_t *key, PetscInt *val, uint64_t *tk, Pe
     for (PetscInt p = 0; p < n; p++) k0[p] = key[p], v0[p] = val[p];
 }
 
-/* DMSwarm_rank of every particle := owner of its cell; migrate; sort by (local cell, particle
-   id) (radix), applied to every field */
+/* the particles whose cell a neighbour owns go there in one message per neighbour (packed
+   z, u, dz, cz, species, id as 5 + d doubles); the rest are compacted in place and the swarm
+   resized once.  *done = false (nothing moved) if any particle, on any rank, must go further
+   than a neighbour: the caller then uses DMSwarmMigrate */
+static PetscErrorCode ExchangeNeighbours(ImmixDSMCSpatialSwarm g, PetscBool *done)
+{
+  const PetscInt    d = g->d, rec = 5 + d;
+  const PetscMPIInt left = (g->rank + g->size - 1) % g->size, right = (g->rank + 1) % g->size, nn = g->size == 2 ? 1 : 2;
+  PetscInt          n, nsend[2] = {0, 0}, nrecv[2] = {0, 0}, nkeep = 0, far = 0, anyfar;
+  double           *z, *u, *dz, *cz;
+  PetscInt         *spc, *rk;
+  PetscInt64       *pid;
+
+  PetscFunctionBegin;
+  *done = PETSC_FALSE;
+  PetscCall(DMSwarmGetLocalSize(g->sw, &n));
+  PetscCall(DMSwarmGetField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  for (PetscInt p = 0; p < n; p++) {
+    const PetscMPIInt r = (PetscMPIInt)rk[p];
+    if (r == g->rank) continue;
+    if (r == right || (nn == 1 && r == left)) nsend[nn == 1 ? 0 : 1]++;
+    else if (r == left) nsend[0]++;
+    else far++;
+  }
+  PetscCall(DMSwarmRestoreField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  PetscCallMPI(MPI_Allreduce(&far, &anyfar, 1, MPIU_INT, MPI_MAX, g->comm));
+  if (anyfar) PetscFunctionReturn(0);
+  for (PetscMPIInt k = 0; k < nn; k++)
+    if ((size_t)(nsend[k] * rec) > g->nsendalloc[k]) {
+      PetscCall(PetscFree(g->sendbuf[k]));
+      g->nsendalloc[k] = (size_t)(1.5 * nsend[k] * rec) + 64;
+      PetscCall(PetscMalloc1(g->nsendalloc[k], &g->sendbuf[k]));
+    }
+  PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  PetscCall(DMSwarmGetField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  {
+    PetscInt c[2] = {0, 0};
+    for (PetscInt p = 0; p < n; p++) {
+      const PetscMPIInt r = (PetscMPIInt)rk[p];
+      if (r == g->rank) { /* keep: compact in place (q <= p) */
+        const PetscInt q = nkeep++;
+        z[q]             = z[p];
+        dz[q]            = dz[p];
+        cz[q]            = cz[p];
+        spc[q]           = spc[p];
+        pid[q]           = pid[p];
+        for (PetscInt l = 0; l < d; l++) u[q * d + l] = u[p * d + l];
+      } else {
+        const PetscInt k = (nn == 1 || r == left) ? 0 : 1;
+        double        *b = g->sendbuf[k] + rec * c[k]++;
+        b[0]             = z[p];
+        b[1]             = dz[p];
+        b[2]             = cz[p];
+        b[3]             = (double)spc[p];
+        b[4]             = (double)pid[p]; /* ids < 2^31: exact */
+        for (PetscInt l = 0; l < d; l++) b[5 + l] = u[p * d + l];
+      }
+    }
+  }
+  PetscCall(DMSwarmRestoreField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+  PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  /* counts, then the particles: to the left and from the right, to the right and from the left */
+  if (nn == 1) PetscCallMPI(MPI_Sendrecv(&nsend[0], 1, MPIU_INT, left, 0, &nrecv[0], 1, MPIU_INT, left, 0, g->comm, MPI_STATUS_IGNORE));
+  else {
+    PetscCallMPI(MPI_Sendrecv(&nsend[0], 1, MPIU_INT, left, 0, &nrecv[1], 1, MPIU_INT, right, 0, g->comm, MPI_STATUS_IGNORE));
+    PetscCallMPI(MPI_Sendrecv(&nsend[1], 1, MPIU_INT, right, 1, &nrecv[0], 1, MPIU_INT, left, 1, g->comm, MPI_STATUS_IGNORE));
+  }
+  if ((size_t)((nrecv[0] + nrecv[1]) * rec) > g->nrecvalloc) {
+    PetscCall(PetscFree(g->recvbuf));
+    g->nrecvalloc = (size_t)(1.5 * (nrecv[0] + nrecv[1]) * rec) + 64;
+    PetscCall(PetscMalloc1(g->nrecvalloc, &g->recvbuf));
+  }
+  if (nn == 1) PetscCallMPI(MPI_Sendrecv(g->sendbuf[0], (PetscMPIInt)(nsend[0] * rec), MPI_DOUBLE, left, 2, g->recvbuf, (PetscMPIInt)(nrecv[0] * rec), MPI_DOUBLE, left, 2, g->comm, MPI_STATUS_IGNORE));
+  else {
+    PetscCallMPI(MPI_Sendrecv(g->sendbuf[0], (PetscMPIInt)(nsend[0] * rec), MPI_DOUBLE, left, 2, g->recvbuf + rec * nrecv[0], (PetscMPIInt)(nrecv[1] * rec), MPI_DOUBLE, right, 2, g->comm, MPI_STATUS_IGNORE));
+    PetscCallMPI(MPI_Sendrecv(g->sendbuf[1], (PetscMPIInt)(nsend[1] * rec), MPI_DOUBLE, right, 3, g->recvbuf, (PetscMPIInt)(nrecv[0] * rec), MPI_DOUBLE, left, 3, g->comm, MPI_STATUS_IGNORE));
+  }
+  {
+    const PetscInt nr = nrecv[0] + nrecv[1];
+    PetscCall(DMSwarmSetLocalSizes(g->sw, nkeep + nr, 16));
+    PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
+    PetscCall(DMSwarmGetField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+    for (PetscInt i = 0; i < nr; i++) {
+      const double  *b = g->recvbuf + rec * i;
+      const PetscInt q = nkeep + i;
+      z[q]             = b[0];
+      dz[q]            = b[1];
+      cz[q]            = b[2];
+      spc[q]           = (PetscInt)b[3];
+      pid[q]           = (PetscInt64)b[4];
+      rk[q]            = g->rank;
+      for (PetscInt l = 0; l < d; l++) u[q * d + l] = b[5 + l];
+    }
+    PetscCall(DMSwarmRestoreField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
+    PetscCall(RestoreFields(g, &z, &u, &dz, &cz, &spc, &pid));
+  }
+  *done = PETSC_TRUE;
+  PetscFunctionReturn(0);
+}
+
+/* DMSwarm_rank of every particle := owner of its cell; migrate (neighbour exchange or
+   DMSwarmMigrate); sort by (local cell, particle id) (radix), applied to every field */
 static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
 {
   PetscInt       n, *rk, sent = 0;
@@ -248,7 +351,11 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
   PetscCall(DMSwarmRestoreField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
   PetscCall(DMSwarmRestoreField(g->sw, "z", NULL, NULL, (void **)&z));
   PetscCall(PetscTime(&a));
-  PetscCall(DMSwarmMigrate(g->sw, PETSC_TRUE));
+  {
+    PetscBool done = PETSC_FALSE;
+    if (g->migrate == IMMIX_DSMCS_MIGRATE_NEIGHBOUR && g->size > 1) PetscCall(ExchangeNeighbours(g, &done));
+    if (!done) PetscCall(DMSwarmMigrate(g->sw, PETSC_TRUE));
+  }
   PetscCall(PetscTime(&b));
   t0 = (double)sent;
   PetscCallMPI(MPI_Allreduce(&t0, &t1, 1, MPI_DOUBLE, MPI_SUM, g->comm)); /* an integer count: exact in any order */
@@ -300,7 +407,7 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mix, const ImmixDSMCSpatialParams *par, unsigned long seed, ImmixDSMCSpatialSwarm *gp)
+PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mix, const ImmixDSMCSpatialParams *par, ImmixDSMCSpatialMigrate migrate, unsigned long seed, ImmixDSMCSpatialSwarm *gp)
 {
   ImmixDSMCSpatialSwarm g;
   const PetscInt       *lx;
@@ -327,6 +434,7 @@ PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mi
   g->L    = par->L;
   g->v0   = sqrt(2.0 / mix->mbar);
   g->seed = seed;
+  g->migrate = migrate;
   PetscCall(ImmixDSMCSpatialRealisedMixture(mix, g->N, &real)); /* the species counts, checked */
   PetscCall(ImmixDSMCMultiSpeciesCounts(mix, g->N, g->Nk));
   ImmixDSMCSpatialRuleSet(mix, &g->rule);
@@ -368,7 +476,7 @@ PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mi
   PetscCall(DMSwarmFinalizeFieldRegister(g->sw));
   lo = (PetscInt)((PetscInt64)g->N * g->rank / g->size);
   hi = (PetscInt)((PetscInt64)g->N * (g->rank + 1) / g->size);
-  PetscCall(DMSwarmSetLocalSizes(g->sw, hi - lo, (hi - lo) / 8 + 16));
+  PetscCall(DMSwarmSetLocalSizes(g->sw, hi - lo, 16)); /* a small buffer: DMSwarm zeroes the buffer at every point it removes (sect. 9) */
   g->stats.bytes_fields = 0;
   for (PetscInt f = 0; f < NFIELDS; f++) {
     void *v;
@@ -422,6 +530,9 @@ PetscErrorCode ImmixDSMCSpatialSwarmDestroy(ImmixDSMCSpatialSwarm *gp)
   PetscCall(PetscFree(g->gsum));
   PetscCall(PetscFree2(g->rcounts, g->rdispls));
   PetscCall(PetscFree3(g->key, g->perm, g->scratch));
+  PetscCall(PetscFree(g->sendbuf[0]));
+  PetscCall(PetscFree(g->sendbuf[1]));
+  PetscCall(PetscFree(g->recvbuf));
   PetscCall(PetscFree(*gp));
   PetscFunctionReturn(0);
 }
@@ -680,7 +791,7 @@ static PetscErrorCode Step(ImmixDSMCSpatialSwarm g, PetscReal h, PetscReal *lamb
 }
 
 /* one replica: the protocol of the single-rank Replica (src/dsmc/spatial.c) */
-static PetscErrorCode Replica(MPI_Comm comm, const ImmixMixture *mix, const ImmixDSMCSpatialParams *par, unsigned long seed, PetscInt nsamp, double amp[], double ffl[], double msd[], double *lam, double *ncoll, double *thsd, ImmixDSMCSpatialSwarmStats *st)
+static PetscErrorCode Replica(MPI_Comm comm, const ImmixMixture *mix, const ImmixDSMCSpatialParams *par, ImmixDSMCSpatialMigrate migrate, unsigned long seed, PetscInt nsamp, double amp[], double ffl[], double msd[], double *lam, double *ncoll, double *thsd, ImmixDSMCSpatialSwarmStats *st)
 {
   ImmixDSMCSpatialSwarm g;
   const PetscReal       h = par->dt, hr = par->dt_run > 0 ? par->dt_run : par->dt;
@@ -690,7 +801,7 @@ static PetscErrorCode Replica(MPI_Comm comm, const ImmixMixture *mix, const Immi
 
   PetscFunctionBegin;
   PetscCheck(per >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_sample_dt %g is shorter than the step -dsmcs_dt %g", (double)par->sample_dt, (double)hr);
-  PetscCall(ImmixDSMCSpatialSwarmCreate(comm, mix, par, seed, &g));
+  PetscCall(ImmixDSMCSpatialSwarmCreate(comm, mix, par, migrate, seed, &g));
   *ncoll = 0;
   for (long t = 0; t < nequil; t++) PetscCall(Step(g, h, &lambda, ncoll));
   g->theta_var  = 0;
@@ -716,7 +827,9 @@ static PetscErrorCode Replica(MPI_Comm comm, const ImmixMixture *mix, const Immi
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixDSMCSpatialRunDecomposed(MPI_Comm comm, const ImmixMixture *mix0, const ImmixDSMCSpatialParams *par, ImmixDSMCSpatialData *dat, ImmixDSMCSpatialSwarmStats *st)
+const char *const ImmixDSMCSpatialMigrates[] = {"neighbour", "dmswarm", "ImmixDSMCSpatialMigrate", "IMMIX_DSMCS_MIGRATE_", NULL};
+
+PetscErrorCode ImmixDSMCSpatialRunDecomposed(MPI_Comm comm, const ImmixMixture *mix0, const ImmixDSMCSpatialParams *par, ImmixDSMCSpatialMigrate migrate, ImmixDSMCSpatialData *dat, ImmixDSMCSpatialSwarmStats *st)
 {
   ImmixMixture   mix;
   const PetscInt R = par->replicas, nm = par->nmodes;
@@ -741,7 +854,7 @@ PetscErrorCode ImmixDSMCSpatialRunDecomposed(MPI_Comm comm, const ImmixMixture *
   PetscCall(PetscTime(&t0));
   for (PetscInt r = 0; r < R; r++) {
     double nc = 0, th = 0;
-    PetscCall(Replica(comm, &mix, par, par->seed + (unsigned long)r, nsamp, &amp[r * nm * nsamp], &ffl[r * nm * nsamp], &msd[r * nsamp], &lam[r], &nc, &th, st));
+    PetscCall(Replica(comm, &mix, par, migrate, par->seed + (unsigned long)r, nsamp, &amp[r * nm * nsamp], &ffl[r * nm * nsamp], &msd[r * nsamp], &lam[r], &nc, &th, st));
     ncoll += nc;
     thsd += th / R;
   }
