@@ -165,19 +165,21 @@ double ImmixDSMCSpatialFlightTime(PetscReal h, PetscReal lambda)
   return h * (fabs(y) > 1e-12 ? expm1(y) / y : 1.0);
 }
 
-PetscErrorCode ImmixDSMCSpatialGasStream(ImmixDSMCSpatialGas g, PetscReal h, PetscReal lambda)
+void ImmixDSMCSpatialStreamParticles(PetscInt n, PetscInt d, double f, double L, const double *u, double *zs, double *dzs)
 {
-  const double f = ImmixDSMCSpatialFlightTime(h, lambda) / g->v0, L = g->L;
-  const PetscInt d = g->d;
-
-  PetscFunctionBegin;
-  for (PetscInt p = 0; p < g->N; p++) {
-    double dz = g->u[p * d] * f, z = g->z[p] + dz;
+  for (PetscInt p = 0; p < n; p++) {
+    double dz = u[p * d] * f, z = zs[p] + dz;
     z -= L * floor(z / L); /* periodic */
     if (z >= L) z = 0;     /* rounding of a tiny negative z */
-    g->z[p] = z;
-    g->dz[p] += dz;
+    zs[p] = z;
+    dzs[p] += dz;
   }
+}
+
+PetscErrorCode ImmixDSMCSpatialGasStream(ImmixDSMCSpatialGas g, PetscReal h, PetscReal lambda)
+{
+  PetscFunctionBegin;
+  ImmixDSMCSpatialStreamParticles(g->N, g->d, ImmixDSMCSpatialFlightTime(h, lambda) / g->v0, g->L, g->u, g->z, g->dz);
   PetscFunctionReturn(0);
 }
 

@@ -548,13 +548,7 @@ PetscErrorCode ImmixDSMCSpatialSwarmStream(ImmixDSMCSpatialSwarm g, PetscReal h,
   PetscCall(DMSwarmGetField(g->sw, "z", NULL, NULL, (void **)&z));
   PetscCall(DMSwarmGetField(g->sw, "u", NULL, NULL, (void **)&u));
   PetscCall(DMSwarmGetField(g->sw, "dz", NULL, NULL, (void **)&dz));
-  for (PetscInt p = 0; p < n; p++) { /* the arithmetic of ImmixDSMCSpatialGasStream */
-    double s = u[p * g->d] * f, y = z[p] + s;
-    y -= L * floor(y / L);
-    if (y >= L) y = 0;
-    z[p] = y;
-    dz[p] += s;
-  }
+  ImmixDSMCSpatialStreamParticles(n, g->d, f, L, u, z, dz);
   PetscCall(DMSwarmRestoreField(g->sw, "dz", NULL, NULL, (void **)&dz));
   PetscCall(DMSwarmRestoreField(g->sw, "u", NULL, NULL, (void **)&u));
   PetscCall(DMSwarmRestoreField(g->sw, "z", NULL, NULL, (void **)&z));

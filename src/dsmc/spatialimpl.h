@@ -32,6 +32,8 @@ void ImmixDSMCSpatialCellCollide(const ImmixDSMCSpatialRule *, gsl_rng *, PetscI
 
 /* SD.1 flight time factor h expm1(y)/y, y = -lambda h/2 */
 double ImmixDSMCSpatialFlightTime(PetscReal h, PetscReal lambda);
+/* SD.1 streaming of n particles: z += u_z f (f = flight time/v0), periodic in [0, L), dz += u_z f */
+void ImmixDSMCSpatialStreamParticles(PetscInt n, PetscInt d, double f, double L, const double *u, double *z, double *dz);
 
 /* SD.4 the wave imposed on one particle (z, velocity u[d], species spc); x1 = N_1/N;
    random draws (concentration, heat: the position by rejection) from rng */
