@@ -5,7 +5,8 @@
    the ranks of a communicator (docs/dsmc_spatial.md sect. 9): the z-cells are a periodic
    1-D DMDA (each rank owns a contiguous range of cells and their smoothed temperatures), the
    particles live in a DMSwarm (fields z, u[d], dz, cz, species and DMSwarm's pid) and move
-   to the rank owning their new cell after each streaming step (DMSwarmMigrate).  Collisions
+   to the rank owning their new cell after each streaming step (a neighbour exchange, or
+   DMSwarmMigrate: ImmixDSMCSpatialMigrate).  Collisions
    are the cell kernel of the single-rank gas, on each cell's particles sorted by id, with
    random numbers from one counter-based stream per (seed, cell, step); global sums are
    per-cell partial sums added on rank 0 in cell order.  Results are therefore identical,
