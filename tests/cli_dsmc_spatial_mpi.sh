@@ -28,6 +28,11 @@ same shear 2 3
 MIG="-dsmcs_migrate dmswarm" same shear 2 3
 same concentration 2
 same heat 2
+# one cell per rank and flights longer than a cell: the neighbour exchange falls back to DMSwarmMigrate
+O="-d 2 -N 3000 -replicas 2 -tau_equil 2 -tau_run 4 -dsmcs_dt 1 -dsmcs_sample_dt 1 -dsmcs_L 0.6 -dsmcs_cells 3 -dsmcs_wave none -seed 5 -dsmcs_decompose"
+$B dsmc-spatial $O -o "$tmp/f1.tsv" 2> "$tmp/e1"; mpiexec -n 3 $B dsmc-spatial $O -o "$tmp/f3.tsv" 2> "$tmp/e3"
+if [ -s "$tmp/f1.tsv" ] && strip "$tmp/f1.tsv" > "$tmp/a" && strip "$tmp/f3.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "3 cells on 3 ranks, flights of several cells (DMSwarmMigrate fallback): the 1-rank table"
+else bad "fallback: 1 vs 3 ranks differ: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/e3")"; fi
 # the decomposed table is not the replica-per-rank one (other random streams), but a valid run
 $B dsmc-spatial $F3 -N 4000 -replicas 2 -tau_equil 1 -tau_run 3 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 9 -o "$tmp/plain.tsv" 2> /dev/null
 strip "$tmp/plain.tsv" | grep -v '^#' > "$tmp/p"; strip "$tmp/n1.tsv" 2>/dev/null | grep -v '^#' > "$tmp/q"

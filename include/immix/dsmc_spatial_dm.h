@@ -30,7 +30,7 @@ typedef struct {
   double      bytes_per_point; /* bytes of one particle in DMSwarm's packed migration buffer  */
   double      bytes_fields;    /* bytes of one particle in the swarm's fields (all of them)   */
   double      seconds_migrate; /* wall time in DMSwarmMigrate (rank 0)                        */
-  double      seconds_reduce;  /* wall time in the per-cell reductions (rank 0)               */
+  double      seconds_reduce;  /* wall time in the per-cell reductions of the steps (rank 0)  */
   double      bytes_reduce;    /* bytes rank 0 sent into the per-cell gathers                 */
   double      seconds;         /* wall time of the steps (rank 0)                             */
 } ImmixDSMCSpatialSwarmStats;

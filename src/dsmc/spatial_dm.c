@@ -110,7 +110,7 @@ struct _p_ImmixDSMCSpatialSwarm {
   size_t                 nsendalloc[2], nrecvalloc;
   gsl_rng               *rng;
   uint32_t               step;
-  double                 Elost, theta_var;
+  double                 Elost, theta_var, reduce_clock; /* reduce_clock: wall time in CellReduce */
   long                   theta_nvar;
   ImmixDSMCSpatialSwarmStats stats;
 };
@@ -160,7 +160,7 @@ static PetscErrorCode CellReduce(ImmixDSMCSpatialSwarm g, PetscInt nq, double to
   }
   PetscCallMPI(MPI_Bcast(tot, (PetscMPIInt)nq, MPI_DOUBLE, 0, g->comm));
   PetscCall(PetscTime(&b));
-  g->stats.seconds_reduce += b - a;
+  g->reduce_clock += b - a;
   g->stats.bytes_reduce += (double)(nq * g->nlc * sizeof(double));
   PetscFunctionReturn(0);
 }
@@ -771,6 +771,7 @@ static PetscErrorCode Step(ImmixDSMCSpatialSwarm g, PetscReal h, PetscReal *lamb
 {
   PetscReal      T, nc;
   PetscLogDouble a, b;
+  const double   r0 = g->reduce_clock;
 
   PetscFunctionBegin;
   PetscCall(PetscTime(&a));
@@ -779,6 +780,7 @@ static PetscErrorCode Step(ImmixDSMCSpatialSwarm g, PetscReal h, PetscReal *lamb
   PetscCall(RescaleWith(g, g->step_tot, &T)); /* the sums after the collisions */
   PetscCall(PetscTime(&b));
   g->stats.seconds += b - a;
+  g->stats.seconds_reduce += g->reduce_clock - r0;
   *lambda = log(T) / h;
   *ncoll += nc;
   PetscFunctionReturn(0);
