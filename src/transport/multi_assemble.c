@@ -67,6 +67,22 @@ static PetscErrorCode SectorMatrix(const ImmixMixture *mix, const ImmixMultiRate
   PetscFunctionReturn(0);
 }
 
+/* R^B_i = -p_i^* + rho_i/rho = -x_i (T_i - m_i/rho) (M.8).  T_i - m_i/rho is O(1 - x_i) as
+   x_i -> 1, so there the sum rule sum_k (p_k^* - rho_k/rho) = 0 gives it without
+   cancellation from the other species: R^B_i = sum_{k != i} x_k (T_k - m_k/rho). */
+static PetscReal PressureSource(const ImmixMixture *mix, const ImmixMultiHCS *h, PetscInt i)
+{
+  PetscReal r = 0;
+  PetscBool finite = PETSC_TRUE;
+
+  for (PetscInt k = 0; k < mix->s; k++) finite = (PetscBool)(finite && !PetscIsInfReal(h->T[k]));
+  if (!finite) return -h->p[i] + mix->x[i] * mix->m[i] / mix->rho;
+  if (mix->x[i] <= 0.5) return -mix->x[i] * (h->T[i] - mix->m[i] / mix->rho);
+  for (PetscInt k = 0; k < mix->s; k++)
+    if (k != i) r += mix->x[k] * (h->T[k] - mix->m[k] / mix->rho);
+  return r;
+}
+
 /* M.8: mass-flux system on (j^{A_1}, ..., j^{A_{s-1}}, j^B, j^C), rows i < s-1 */
 static void AssembleMass(const ImmixMixture *mix, ImmixMultiSystems *sys)
 {
@@ -92,10 +108,9 @@ static void AssembleMass(const ImmixMixture *mix, ImmixMultiSystems *sys)
       if (c == 0) A[row * nm + (r + 1) * r + i] = lam;      /* p row: lambda (T/p) j^C */
       else A[row * nm + r * r + i] = -0.5 * lam;            /* T row: -(lambda/2)(p/T) j^B */
     }
-  for (PetscInt i = 0; i < r; i++) { /* R^B_i = -p_i^* + rho_i/rho (no cancellation), R^C_i = 0 */
-    PetscReal Ti = sys->hcs.T[i];
-    sys->massY[r * r + i]       = PetscIsInfReal(Ti) ? -sys->hcs.p[i] + mix->x[i] * mix->m[i] / mix->rho : -mix->x[i] * (Ti - mix->m[i] / mix->rho);
-    sys->massY[(r + 1) * r + i] = 0;
+  for (PetscInt i = 0; i < r; i++) {
+    sys->massY[r * r + i]       = PressureSource(mix, &sys->hcs, i);
+    sys->massY[(r + 1) * r + i] = 0; /* R^C_i = 0 */
   }
 }
 
