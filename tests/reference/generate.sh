@@ -11,6 +11,16 @@
 # diffusion and momentum modes swapped at k = 0.25-0.29).  Every k keeps the same set of
 # Boltzmann and Navier-Stokes eigenvalues (re, |im|), byte for byte; only which row names
 # which value changed (checked when the tables were rewritten).
+# Second exception, values: point2 and point12 (transport at x1 = 0.999999, d = 3 and 5), in
+# both the 12-digit tables and full/, were rewritten when the pressure source of the mass
+# system, R^B_1 = -x1 (T1 - m1/rho), was formed from the sum rule over the other species for
+# x1 > 1/2 (src/transport/multi_assemble.c, docs/multicomponent.md sect. 7): the old form
+# cancels as x1 -> 1 and the stored Dp, D', Dp_Dp0 carried its error (up to 2.6e-9 and 7.3e-9
+# relative against the species-swapped mixture, x1' = 1e-6, where there is no cancellation;
+# now 8e-14 and 3e-14), with it L2, kappa2 (1.1e-9 and 4.5e-10; now 2.5e-11 and 5e-12, the
+# rest being the double LU of the heat system: tests/test_transport_swap.c).  Columns as in
+# the other stored tables; in full/ the other columns moved by rounding only (<= 5.3e-14
+# relative).  Every other table is unchanged (tests/cli_reference.sh passes them as stored).
 # full/: the same tables at 17 significant digits (-table_digits 17), written once by the code of
 # the commit that added -table_digits, which reproduced every 12-digit table above digit for
 # digit; the 12-digit tables cannot resolve 1e-12 relative (one unit in the 12th digit is up to
