@@ -13,7 +13,7 @@ expect_error dsmc-spatial "$SMALL -dsmcs_wave sheer" "dsmcs_wave"
 expect_error dsmc-spatial "$SMALL -d 1 -dsmcs_wave shear" "needs d >= 2"
 expect_error dsmc-spatial "$SMALL -x1 1e-5" "round(x N) = 0 particles"
 expect_error dsmc-spatial "-N 4000 -replicas 2 -tau_run 1 -dsmcs_sample_dt 0.01 -dsmcs_dt 0.1" "shorter than the step"
-help_lists dsmc-spatial -N -dsmcs_cells -dsmcs_L -replicas -dsmcs_dt -tau_equil -tau_run -dsmcs_wave -dsmcs_modes -dsmcs_amp -dsmcs_amp2 -dsmcs_theta_tau -dsmcs_fit_t0 -dsmcs_min_ppc -dsmcs_curves -seed
+help_lists dsmc-spatial -checkpoint -checkpoint_interval -restart -dsmcs_interrupt_tau -N -dsmcs_cells -dsmcs_L -replicas -dsmcs_dt -tau_equil -tau_run -dsmcs_wave -dsmcs_modes -dsmcs_amp -dsmcs_amp2 -dsmcs_theta_tau -dsmcs_fit_t0 -dsmcs_min_ppc -dsmcs_curves -seed
 # flags: a box of 40 l > the shear instability length (21.5 l at this state), 10 per cell, A x 2 = 0.4
 $B dsmc-spatial $F3 $SMALL -dsmcs_L 40 -dsmcs_cells 400 -dsmcs_amp 0.2 -o "$tmp/f.tsv" 2> "$tmp/e" || bad "flag run failed: $(head -3 "$tmp/e")"
 grep -q "^# WARNING: the box L = 40 l is longer than the shear instability length" "$tmp/f.tsv" && ok "warning: box longer than the instability length" || bad "no instability warning"
@@ -28,10 +28,55 @@ $B dsmc-spatial $F3 $SMALL -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -o "$tmp/
 grep -v '^#' "$tmp/c.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["n"]==0 && $c["wave"]=="shear"{a=1} $c["wave"]=="msd"{b=1} END{exit !(a&&b)}' && ok "k -> 0 row and msd row present" || bad "missing k -> 0 or msd row"
 # MPI: replicas spread over ranks, identical rows
 OPTS="$F3 -N 4000 -replicas 4 -tau_equil 1 -tau_run 4 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 9"
-strip() { grep -v '^# \(options\|measured\|simulation\)' "$1"; }
+strip() { grep -v '^# \(options\|measured\|simulation\|timing\)' "$1"; }
 $B dsmc-spatial $OPTS -o "$tmp/n1.tsv" 2> "$tmp/e1"
 mpiexec -n 2 $B dsmc-spatial $OPTS -o "$tmp/n2.tsv" 2> "$tmp/e2"
 if [ -s "$tmp/n1.tsv" ] && strip "$tmp/n1.tsv" > "$tmp/a" && strip "$tmp/n2.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "1 and 2 MPI ranks: identical rows (4 replicas, seed 9)"; else bad "1 vs 2 ranks differ: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/e2")"; fi
+# interrupted runs (docs/dsmc_spatial.md, "Checkpoints"): the table without the lines that name
+# files or wall time
+strip2() { grep -v '^# \(options\|timing\)' "$1"; }
+CK="$F3 -N 4000 -replicas 3 -tau_equil 1 -tau_run 6 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 3"
+$B dsmc-spatial $CK -o "$tmp/s.tsv" 2> "$tmp/e" || bad "straight run failed: $(head -3 "$tmp/e")"
+# 1. stop in replica 1 at tau 4 (the run is 7 tau per replica), restart: identical bytes
+$B dsmc-spatial $CK -checkpoint "$tmp/ck" -dsmcs_interrupt_tau 4 -o "$tmp/i.tsv" 2> "$tmp/ei"; rc=$?
+if [ $rc -ne 0 ] && [ -s "$tmp/ck" ] && [ ! -e "$tmp/ck.tmp" ] && grep -q '^# INCOMPLETE: interrupted (tau 4 ' "$tmp/i.tsv" && [ "$(col "$tmp/i.tsv" flags)" = "nofit,incomplete" ] && [ "$(wc -l < "$tmp/ei")" -eq 1 ]; then ok "interruption at tau 4: exit $rc, one line, checkpoint written, table marked INCOMPLETE (flags nofit,incomplete)"; else bad "interruption (rc $rc): $(head -3 "$tmp/ei") flags '$(col "$tmp/i.tsv" flags)'"; fi
+$B dsmc-spatial $CK -restart "$tmp/ck" -o "$tmp/r.tsv" 2> "$tmp/er"
+if strip2 "$tmp/s.tsv" > "$tmp/a" && strip2 "$tmp/r.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "restart after the interruption: table identical to the straight run, byte for byte (3 replicas, seed 3)"; else bad "restart differs: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/er")"; fi
+# 2. refusals, one line each: another parameter, another seed, a cut or flipped file, another number of ranks
+expect_error dsmc-spatial "$(echo "$CK" | sed 's/-dsmcs_L 12/-dsmcs_L 13/') -restart $tmp/ck" "was written with L = 12, this run has L = 13"
+expect_error dsmc-spatial "$(echo "$CK" | sed 's/-seed 3/-seed 4/') -restart $tmp/ck" "was written with seed = 3, this run has seed = 4"
+expect_error dsmc-spatial "$(echo "$CK" | sed "s/-mu 2/-mu 3/") -restart $tmp/ck" "was written with m_1 = 2, this run has m_1 = 3"
+len=$(wc -c < "$tmp/ck")
+head -c $((len / 2)) "$tmp/ck" > "$tmp/cut"
+expect_error dsmc-spatial "$CK -restart $tmp/cut" "truncated or damaged"
+cp "$tmp/ck" "$tmp/flip"
+printf '\001' | dd of="$tmp/flip" bs=1 seek=$((len / 3)) conv=notrunc 2> /dev/null
+cmp -s "$tmp/ck" "$tmp/flip" && { cp "$tmp/ck" "$tmp/flip"; printf '\002' | dd of="$tmp/flip" bs=1 seek=$((len / 3)) conv=notrunc 2> /dev/null; }
+expect_error dsmc-spatial "$CK -restart $tmp/flip" "corrupted (checksum mismatch)"
+mpiexec -n 2 $B dsmc-spatial $CK -restart "$tmp/ck" > /dev/null 2> "$tmp/e"; rc=$?
+[ $rc -ne 0 ] && grep -q "written by 1 rank, this run has 2" "$tmp/e" && ok "a 1-rank checkpoint on 2 ranks refused: $(grep -m1 'immix: error' "$tmp/e")" || bad "1-rank checkpoint on 2 ranks (rc $rc): $(head -2 "$tmp/e")"
+# 3. two ranks: interrupted on both, restart on two: identical to the straight 1-rank run
+mpiexec -n 2 $B dsmc-spatial $CK -checkpoint "$tmp/ck2" -dsmcs_interrupt_tau 4 -o "$tmp/i2.tsv" 2> /dev/null
+mpiexec -n 2 $B dsmc-spatial $CK -restart "$tmp/ck2" -o "$tmp/r2.tsv" 2> "$tmp/e"
+if [ -s "$tmp/ck2.0" ] && [ -s "$tmp/ck2.1" ] && grep -q INCOMPLETE "$tmp/i2.tsv" && strip "$tmp/s.tsv" > "$tmp/a" && strip "$tmp/r2.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "2 ranks: interrupted (FILE.0, FILE.1), restarted on 2 ranks: rows identical to the 1-rank straight run"; else bad "2-rank interruption/restart: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/e")"; fi
+# 4. a second amplitude (-dsmcs_amp2: FILE.amp2) interrupted in the first run, restarted
+A2="$CK -dsmcs_amp2 0.1"
+$B dsmc-spatial $A2 -o "$tmp/s2.tsv" 2> /dev/null
+$B dsmc-spatial $A2 -checkpoint "$tmp/ck3" -dsmcs_interrupt_tau 4 -o /dev/null 2> /dev/null
+$B dsmc-spatial $A2 -restart "$tmp/ck3" -o "$tmp/r3.tsv" 2> "$tmp/e"
+if [ -s "$tmp/ck3.amp2" ] && strip2 "$tmp/s2.tsv" > "$tmp/a" && strip2 "$tmp/r3.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "-dsmcs_amp2: interrupted, restarted: identical to the straight run"; else bad "amp2 restart: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/e")"; fi
+# 5. a real SIGINT mid-run: a valid checkpoint and a table marked INCOMPLETE; the restart equals the straight run
+LONG="$F3 -N 20000 -replicas 2 -tau_equil 1 -tau_run 80 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 7"
+$B dsmc-spatial $LONG -checkpoint "$tmp/ck4" -o "$tmp/l1.tsv" 2> "$tmp/el" &
+pid=$!
+n=0; while [ ! -s "$tmp/ck4" ] && [ $n -lt 200 ]; do sleep 0.05; n=$((n + 1)); done
+sleep 0.5; kill -INT $pid 2> /dev/null; wait $pid; rc=$?
+if grep -q '^# INCOMPLETE' "$tmp/l1.tsv" 2> /dev/null; then
+  $B dsmc-spatial $LONG -restart "$tmp/ck4" -o "$tmp/l2.tsv" 2> /dev/null
+  $B dsmc-spatial $LONG -o "$tmp/l0.tsv" 2> /dev/null
+  if [ $rc -ne 0 ] && strip2 "$tmp/l0.tsv" > "$tmp/a" && strip2 "$tmp/l2.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "SIGINT mid-run (exit $rc): checkpoint and INCOMPLETE table written; restart identical to the straight run"; else bad "SIGINT restart (rc $rc) differs: $(diff "$tmp/a" "$tmp/b" | head -4)"; fi
+elif [ -s "$tmp/l1.tsv" ]; then ok "SIGINT: the run finished before the signal (machine fast); nothing to restart"
+else bad "SIGINT left no table (rc $rc): $(head -3 "$tmp/el")"; fi
 expect_error dsmc-spatial "-collision hard_spheres" "-collision hard_spheres: immix dsmc-spatial has the Maxwell cell kernel only; allowed: maxwell"
 expect_error dsmc-spatial "-collision maxwell_improved" "Maxwell cell kernel only"
 finish cli_dsmc_spatial

@@ -60,6 +60,10 @@ typedef struct {
   PetscReal  min_cell_mean; /* mean particles per cell, N/ncells                           */
   PetscReal  theta_sd;     /* rms of theta_c - 1 over cells (time averaged): estimator noise  */
   PetscInt   Nk[IMMIX_MAXS];
+  PetscBool  complete;     /* every replica finished (false: interrupted; amp, msd, ff then hold the
+                              nrep finished replicas of nrep_total)                             */
+  PetscInt   nrep_total;   /* replicas asked for                                             */
+  PetscReal  stop_tau;     /* interrupted: tau (since the start of its replica) of the latest replica running */
 } ImmixDSMCSpatialData;
 
 PetscErrorCode ImmixDSMCSpatialParamsSetDefaults(ImmixDSMCSpatialParams *);
@@ -72,6 +76,26 @@ PetscErrorCode ImmixDSMCSpatialRealisedMixture(const ImmixMixture *, PetscInt N,
    allocated here, free with ImmixDSMCSpatialDataFree */
 PetscErrorCode ImmixDSMCSpatialRun(MPI_Comm, const ImmixMixture *, const ImmixDSMCSpatialParams *, ImmixDSMCSpatialData *);
 PetscErrorCode ImmixDSMCSpatialDataFree(ImmixDSMCSpatialData *);
+
+/* ---- interrupted runs (docs/dsmc_spatial.md, "Checkpoints") ----
+   A run with a checkpoint file writes the state of every replica slot of this rank (finished:
+   its samples; running: its samples so far and the whole gas, generator included) to FILE
+   (a run on P > 1 ranks: FILE.rank) at the start, every `interval` seconds, after each replica
+   and when *stop becomes nonzero (a signal handler sets it); it then returns with
+   data->complete = false.  A restart from such a file continues bit for bit: the results equal
+   those of the uninterrupted run.  It refuses, in one line naming the quantity, a file written
+   with other parameters (mixture, every ImmixDSMCSpatialParams field, replicas), another number of
+   ranks, a truncated or corrupted file (length and FNV-1a checksum, ImmixDSMCStream). */
+#include <signal.h>
+typedef struct {
+  char                   checkpoint[PETSC_MAX_PATH_LEN]; /* "" none                                   */
+  char                   restart[PETSC_MAX_PATH_LEN];    /* "" none                                   */
+  PetscReal              interval;      /* wall seconds between checkpoints                          */
+  PetscReal              interrupt_tau; /* testing: stop as on a signal when a replica reaches this tau (0: off) */
+  volatile sig_atomic_t *stop;          /* NULL or a flag set by a signal handler                     */
+} ImmixDSMCSpatialControl;
+PetscErrorCode ImmixDSMCSpatialControlSetDefaults(ImmixDSMCSpatialControl *);
+PetscErrorCode ImmixDSMCSpatialRunControlled(MPI_Comm, const ImmixMixture *, const ImmixDSMCSpatialParams *, const ImmixDSMCSpatialControl *, ImmixDSMCSpatialData *);
 
 /* exponential decay rate of the replica-mean amplitude of mode j: least-squares line through
    ln <a>(tau) over [t0, t1], t1 the first sample after t0 where <a> < <a>(t0) exp(-decay)

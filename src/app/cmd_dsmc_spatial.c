@@ -10,6 +10,14 @@
 #include <immix/dsmc_spatial.h>
 #include <immix/spatial.h>
 #include <gsl/gsl_fit.h>
+#include <signal.h>
+#include <unistd.h>
+
+static volatile sig_atomic_t dsmcs_signal = 0;
+static void                  DSMCSOnSignal(int sig)
+{
+  dsmcs_signal = sig;
+}
 
 typedef struct {
   PetscReal t0, decay, min_ppc, amp_max, amp2, boltz_degree;
@@ -77,7 +85,7 @@ static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData 
   FILE *f;
 
   PetscFunctionBegin;
-  if (!file[0]) PetscFunctionReturn(0);
+  if (!file[0] || !dat->nrep) PetscFunctionReturn(0); /* no finished replica (interrupted): no curves */
   PetscCall(PetscFOpen(PETSC_COMM_WORLD, file, "w", &f));
   PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11); tau after the wave\n# tau"));
   for (PetscInt n = 0; n < dat->nmodes; n++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\ta_%d", (int)n + 1));
@@ -128,7 +136,27 @@ static PetscErrorCode Columns(ImmixTable t)
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Run(ImmixTable t)
+/* the -dsmcs_amp2 run checkpoints to FILE.amp2 and restarts from RESTART.amp2 where that exists */
+static PetscErrorCode SecondRunControl(const ImmixDSMCSpatialControl *c, ImmixDSMCSpatialControl *c2)
+{
+  PetscFunctionBegin;
+  *c2 = *c;
+  c2->interrupt_tau = 0; /* the testing interruption acts on the first run only */
+  if (c->checkpoint[0]) PetscCall(PetscSNPrintf(c2->checkpoint, sizeof(c2->checkpoint), "%s.amp2", c->checkpoint));
+  c2->restart[0] = 0;
+  if (c->restart[0]) {
+    char       probe[PETSC_MAX_PATH_LEN + 16];
+    PetscMPIInt size;
+    PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+    PetscCall(PetscSNPrintf(c2->restart, sizeof(c2->restart), "%s.amp2", c->restart));
+    if (size == 1) PetscCall(PetscStrncpy(probe, c2->restart, sizeof(probe)));
+    else PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s.0", c2->restart));
+    if (access(probe, R_OK) != 0) c2->restart[0] = 0; /* the first run was interrupted: the second starts fresh */
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
 {
   ImmixMixture           base, mix;
   ImmixDSMCSpatialParams par;
@@ -142,8 +170,11 @@ static PetscErrorCode Run(ImmixTable t)
   PetscBool              okf[IMMIX_DSMCS_MAXMODES], nonlin[IMMIX_DSMCS_MAXMODES];
   PetscReal              Lc = IMMIX_INF, lam, grow_shear = 0, grow_long = 0;
   PetscBool              start_hcs = PETSC_TRUE;
+  ImmixDSMCSpatialControl ctl;
 
   PetscFunctionBegin;
+  PetscCall(ImmixDSMCSpatialControlSetDefaults(&ctl));
+  ctl.stop = &dsmcs_signal;
   PetscCall(ImmixMixtureSetDefaults(&base));
   PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
@@ -158,7 +189,12 @@ static PetscErrorCode Run(ImmixTable t)
   PetscCall(ImmixOptionsIntMacro("-dsmcs_boltz_degree", "Truncation degree of the Boltzmann modes (immix spatial)", 2, 8, &degree, NULL));
   PetscCall(PetscOptionsBool("-dsmcs_start_hcs", "Start from Maxwellians at the exact HCS partial temperatures T_i = p_i^* T/x_i (binary; else all T_i = T)", NULL, start_hcs, &start_hcs, NULL));
   PetscCall(PetscOptionsString("-dsmcs_curves", "File for the replica-mean amplitudes vs tau", NULL, o.curves, o.curves, sizeof(o.curves), NULL));
+  PetscCall(PetscOptionsString("-checkpoint", "Checkpoint file (rank k of a parallel run writes FILE.k; the -dsmcs_amp2 run FILE.amp2)", NULL, ctl.checkpoint, ctl.checkpoint, sizeof(ctl.checkpoint), NULL));
+  PetscCall(ImmixOptionsRealMacro("-checkpoint_interval", "Seconds of wall time between checkpoints (also after each replica and on SIGINT/SIGTERM)", 0, PETSC_TRUE, 1e12, &ctl.interval, NULL));
+  PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint file (the simulation parameters must be those of the original run)", NULL, ctl.restart, ctl.restart, sizeof(ctl.restart), NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmcs_interrupt_tau", "Testing: act as on SIGINT when the running replica reaches this tau (0: off)", 0, PETSC_FALSE, 1e12, &ctl.interrupt_tau, NULL));
   PetscOptionsEnd();
+  if (ctl.restart[0] && !ctl.checkpoint[0]) PetscCall(PetscStrncpy(ctl.checkpoint, ctl.restart, sizeof(ctl.checkpoint)));
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixOptionsCheckUnused());
   PetscCall(ImmixAppHelpOnly(&help));
@@ -178,14 +214,23 @@ static PetscErrorCode Run(ImmixTable t)
   }
   fewppc = (PetscBool)((PetscReal)par.N / par.ncells < o.min_ppc);
 
-  PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &par, &dat));
-  have2 = (PetscBool)(o.amp2 > 0 && par.wave != IMMIX_DSMCS_NONE);
+  PetscCall(ImmixDSMCSpatialRunControlled(PETSC_COMM_WORLD, &mix, &par, &ctl, &dat));
+  have2 = (PetscBool)(o.amp2 > 0 && par.wave != IMMIX_DSMCS_NONE && dat.complete);
   if (have2) {
-    ImmixDSMCSpatialParams p2 = par;
-    p2.amp                    = o.amp2;
-    p2.seed                   = par.seed + (unsigned long)par.replicas;
-    PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &p2, &dat2));
+    ImmixDSMCSpatialParams  p2 = par;
+    ImmixDSMCSpatialControl c2 = ctl;
+    p2.amp                     = o.amp2;
+    p2.seed                    = par.seed + (unsigned long)par.replicas;
+    PetscCall(SecondRunControl(&ctl, &c2));
+    PetscCall(ImmixDSMCSpatialRunControlled(PETSC_COMM_WORLD, &mix, &p2, &c2, &dat2));
+    if (!dat2.complete) { /* interrupted in the second run: its rates are not compared */
+      dat.complete = PETSC_FALSE;
+      dat.stop_tau = dat2.stop_tau;
+      PetscCall(ImmixDSMCSpatialDataFree(&dat2));
+      have2 = PETSC_FALSE;
+    }
   }
+  *interrupted = (PetscBool)!dat.complete;
   lam = dat.lambda_mean;
   for (PetscInt n = 0; n < dat.nmodes; n++) {
     PetscCall(ImmixDSMCSpatialFitRate(&dat, n, o.t0, o.decay, &rate[n], &err[n], &t1[n], &okf[n]));
@@ -203,7 +248,9 @@ static PetscErrorCode Run(ImmixTable t)
 
   PetscCall(ImmixAppTableHeader(t, "dsmc-spatial", &mix));
   PetscCall(ImmixTableAddComment(t, "simulation: N = %" PetscInt_FMT " (N1 = %" PetscInt_FMT "), %" PetscInt_FMT " cells, L = %g l, %" PetscInt_FMT " replicas (seeds %lu + r), h = %g, tau_equil %g, tau_run %g, wave %s, A = %g x %" PetscInt_FMT " harmonics, theta_tau %g%s", par.N, dat.Nk[0], par.ncells, (double)par.L, par.replicas, par.seed, (double)par.dt, (double)par.tau_equil, (double)par.tau_run, ImmixDSMCSpatialWaves[par.wave], (double)par.amp, par.nmodes, (double)par.theta_tau, par.fixed_rate ? ", FIXED RATE (check mode)" : ""));
-  PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions in %.3g s (%.3g collisions/s per rank), rms(theta_c - 1) = %.3g", (double)dat.lambda_mean, (double)dat.lambda_err, th.ok ? (double)th.hcs.lambda : (double)IMMIX_INF, (double)dat.collisions, (double)dat.seconds, (double)dat.collisions_per_second, (double)dat.theta_sd));
+  PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions, rms(theta_c - 1) = %.3g", (double)dat.lambda_mean, (double)dat.lambda_err, th.ok ? (double)th.hcs.lambda : (double)IMMIX_INF, (double)dat.collisions, (double)dat.theta_sd));
+  PetscCall(ImmixTableAddComment(t, "timing: %.3g s of wall time for this process's part, %.3g collisions/s per rank", (double)dat.seconds, (double)dat.collisions_per_second));
+  if (!dat.complete) PetscCall(ImmixTableAddComment(t, "INCOMPLETE: interrupted (tau %.6g of the running replica); the rows use the %" PetscInt_FMT " finished of %" PetscInt_FMT " replicas (flag incomplete)%s", (double)dat.stop_tau, dat.nrep, dat.nrep_total, ctl.checkpoint[0] ? "; continue with -restart" : "; no -checkpoint was given"));
   if (th.ok) {
     PetscCall(ImmixTableAddComment(t, "theory at the simulated x1 (%s HCS fourth moments): eta = %.8g, D = %.8g, D_self = %.8g (velocity correlation time %.4g), kappa + L = %.8g, D0 = %.8g; NS instability: k_c l = %.6g (shear), %.6g (longitudinal), critical box length L_c = %.6g l", th.cumulant == IMMIX_CUMULANT_EXACT ? "exact" : "Gaussian", (double)th.tr.eta, (double)th.tr.D, (double)(th.Dself_D0 * th.D0), (double)th.tcorr, (double)(th.tr.kappa + th.tr.L), (double)th.D0, (double)th.kc_shear, (double)th.kc_long, (double)Lc));
     if (th.kgrow_long > 0 || th.kgrow_shear > 0) PetscCall(ImmixTableAddComment(t, "note: the NS modes grow again for k l > %.4g (longitudinal) / %.4g (shear; 0: never): the NS heat mode with a positive k^2 coefficient, not an HCS instability (docs/dsmc_spatial.md SD.7)", (double)th.kgrow_long, (double)th.kgrow_shear));
@@ -230,6 +277,7 @@ static PetscErrorCode Run(ImmixTable t)
       if (nonlin[n]) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
       if (!okf[n]) PetscCall(PetscStrlcat(flags, "nofit,", sizeof(flags)));
+      if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
       if (!flags[0]) PetscCall(PetscStrcpy(flags, "ok"));
       else flags[strlen(flags) - 1] = 0;
       anynl = (PetscBool)(anynl || nonlin[n]);
@@ -266,6 +314,7 @@ static PetscErrorCode Run(ImmixTable t)
       if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
       if (anynl) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
+      if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
       if (!flags[0]) PetscCall(PetscStrcpy(flags, "ok"));
       else flags[strlen(flags) - 1] = 0;
       PetscCall(ImmixTableAddComment(t, "k -> 0: %s(k) = %.6g + (%.6g) k^2 from %" PetscInt_FMT " wave numbers, chi2 = %.3g", CoefName(par.wave), c0, c1, nfit, chi2));
@@ -311,11 +360,12 @@ static PetscErrorCode Run(ImmixTable t)
     PetscCall(ImmixTableSetReal(t, "exact", ex));
     PetscCall(ImmixTableSetReal(t, "ns_value", IMMIX_INF));
     PetscCall(ImmixTableSetReal(t, "D_self", ex));
-    PetscCall(ImmixTableSetReal(t, "z_exact", !PetscIsInfReal(ex) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
+    PetscCall(ImmixTableSetReal(t, "z_exact", !PetscIsInfReal(ex) && !PetscIsInfReal(v) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
     { /* the slope is diffusive only over lags >> the velocity correlation time */
       char fl[64] = "";
       if (par.wave == IMMIX_DSMCS_CONCENTRATION || par.wave == IMMIX_DSMCS_HEAT) PetscCall(PetscStrlcat(fl, "wave,", sizeof(fl)));
       if (th.ok && 0.5 * par.tau_run < 10 * th.tcorr) PetscCall(PetscStrlcat(fl, "shortMSD,", sizeof(fl)));
+      if (!dat.complete) PetscCall(PetscStrlcat(fl, "incomplete,", sizeof(fl)));
       if (!fl[0]) PetscCall(PetscStrcpy(fl, "ok"));
       else fl[strlen(fl) - 1] = 0;
       PetscCall(ImmixTableSetString(t, "flags", fl));
@@ -346,9 +396,21 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
     PetscCall(ImmixCollisionDestroy(&coll));
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-collision %s: immix dsmc-spatial has the Maxwell cell kernel only; allowed: maxwell (the hard-sphere DSMC is homogeneous: immix dsmc -collision hard_spheres)", name);
   }
-  ierr = ImmixTableCreate(&t);
-  if (!ierr) ierr = Run(t);
-  PetscCall(ImmixTableDestroy(&t));
-  PetscCall(ierr);
+  {
+    struct sigaction sa, old_int, old_term;
+    PetscBool        interrupted = PETSC_FALSE;
+    memset(&sa, 0, sizeof(sa));
+    sa.sa_handler = DSMCSOnSignal;
+    sigemptyset(&sa.sa_mask);
+    dsmcs_signal = 0;
+    PetscCheck(sigaction(SIGINT, &sa, &old_int) == 0 && sigaction(SIGTERM, &sa, &old_term) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+    ierr = ImmixTableCreate(&t);
+    if (!ierr) ierr = Run(t, &interrupted);
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
+    PetscCall(ImmixTableDestroy(&t));
+    PetscCall(ierr);
+    PetscCheck(!interrupted, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "dsmc-spatial: interrupted; the measurements of the finished replicas were written (marked INCOMPLETE), continue with -restart");
+  }
   PetscFunctionReturn(0);
 }

@@ -7,7 +7,13 @@
 */
 #include <immix/dsmc_spatial.h>
 #include <immix/dsmc_multi.h>
+#include <immix/dsmc.h>
 #include <immix/options.h>
+#include <errno.h>
+#include <stdint.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_fit.h>
@@ -485,109 +491,250 @@ static void FreeFlight(const ImmixDSMCSpatialGas g, const double cz[], PetscInt 
   }
 }
 
-static PetscErrorCode Replica(const ImmixMixture *mix, const ImmixDSMCSpatialParams *par, unsigned long seed, PetscInt nsamp, double amp[], double ffl[], double msd[], double *lam, double *ncoll, double *thsd)
-{
+/* the state of one replica between two steps (the gas apart): what a restart needs */
+typedef struct {
   ImmixDSMCSpatialGas g;
-  const PetscReal     h = par->dt, hr = par->dt_run > 0 ? par->dt_run : par->dt;
-  const long          nequil = (long)llround(par->tau_equil / h), per = (long)llround(par->sample_dt / hr);
-  PetscReal           lambda = 0;
-  double              a[IMMIX_DSMCS_MAXMODES], ff[IMMIX_DSMCS_MAXMODES], lnT = 0, Phi = 0, *cz;
-  PetscInt            n1 = 0;
+  int64_t             istep, waved, irun, jnext, n1; /* relaxation steps done, wave imposed, steps and samples since */
+  double              lambda, ncoll, Phi, lnT, tau;  /* tau: since the start of the replica */
+  double             *cz;                            /* species-1 c_z at the wave (SD.11)   */
+} RepState;
+
+static PetscErrorCode RepStateFree(RepState *st)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCSpatialGasDestroy(&st->g));
+  PetscCall(PetscFree(st->cz));
+  PetscCall(PetscMemzero(st, sizeof(*st)));
+  PetscFunctionReturn(0);
+}
+
+/* the run's slots and checkpoint bookkeeping of this rank */
+typedef struct {
+  const ImmixDSMCSpatialControl *ctl;
+  const ImmixMixture            *mix;
+  const ImmixDSMCSpatialParams  *par;
+  PetscMPIInt                    rank, size;
+  PetscInt                       R, nm, nsamp;
+  double                        *status; /* per slot: 0 not started, 1 running, 2 finished */
+  double                        *amp, *ffl, *msd, *lam, *nc, *th;
+  PetscInt                       cur; /* running slot (-1: none) */
+  RepState                      *st;
+  PetscLogDouble                 last;
+  PetscBool                      fired;
+} Slots;
+
+static PetscErrorCode CheckpointWrite(Slots *);
+static PetscErrorCode CheckpointRead(Slots *, RepState *);
+
+/* after a step: the testing interruption, a signal, the checkpoint interval */
+static PetscErrorCode Poll(Slots *sl, PetscBool *stopped)
+{
+  const ImmixDSMCSpatialControl *c = sl->ctl;
+  PetscLogDouble                 now;
 
   PetscFunctionBegin;
-  PetscCheck(per >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_sample_dt %g is shorter than the step -dsmcs_dt %g", (double)par->sample_dt, (double)hr);
-  PetscCall(ImmixDSMCSpatialGasCreate(mix, par, seed, &g));
-  *ncoll = 0;
-  for (long t = 0; t < nequil; t++) PetscCall(Step(g, h, &lambda, ncoll));
-  g->theta_var  = 0;
-  g->theta_nvar = 0;
-  PetscCall(ImmixDSMCSpatialGasImposeWave(g));
-  PetscCall(PetscMalloc1(g->Nk[0], &cz));
-  for (PetscInt p = 0; p < g->N; p++)
-    if (g->spc[p] == 0) cz[n1++] = g->u[p * g->d] / g->v0;
-  for (PetscInt j = 0; j < nsamp; j++) {
-    if (j > 0)
-      for (long t = 0; t < per; t++) {
-        Phi += hr;
-        PetscCall(Step(g, hr, &lambda, ncoll));
-        lnT += lambda * hr;
-      }
-    Amplitudes(g, a);
-    FreeFlight(g, cz, n1, Phi, ff);
-    for (PetscInt n = 0; n < par->nmodes; n++) {
-      amp[n * nsamp + j] = a[n];
-      ffl[n * nsamp + j] = ff[n];
-    }
-    msd[j] = MSD1(g);
+  *stopped = PETSC_FALSE;
+  if (!c) PetscFunctionReturn(0);
+  if (c->interrupt_tau > 0 && !sl->fired && sl->st->tau >= c->interrupt_tau * (1 - 1e-12)) {
+    sl->fired = PETSC_TRUE;
+    *stopped  = PETSC_TRUE;
   }
-  PetscCall(PetscFree(cz));
-  *lam  = nsamp > 1 ? lnT / ((nsamp - 1) * per * hr) : 0;
-  *thsd = g->theta_nvar ? sqrt(g->theta_var / g->theta_nvar) : 0;
-  PetscCall(ImmixDSMCSpatialGasDestroy(&g));
+  if (c->stop && *c->stop) *stopped = PETSC_TRUE;
+  if (!c->checkpoint[0]) PetscFunctionReturn(0);
+  PetscCall(PetscTime(&now));
+  if (*stopped || now - sl->last >= c->interval) PetscCall(CheckpointWrite(sl));
+  PetscFunctionReturn(0);
+}
+
+/* one replica from its state to the end (or to an interruption): relaxation, the wave,
+   samples of the amplitudes and the MSD every `per` steps */
+static PetscErrorCode ReplicaAdvance(Slots *sl, PetscInt r, PetscBool *stopped)
+{
+  const ImmixDSMCSpatialParams *par = sl->par;
+  RepState                     *st  = sl->st;
+  const PetscInt                nsamp = sl->nsamp, nm = sl->nm;
+  const PetscReal               h = par->dt, hr = par->dt_run > 0 ? par->dt_run : par->dt;
+  const long                    nequil = (long)llround(par->tau_equil / h), per = (long)llround(par->sample_dt / hr);
+  double                       *amp = &sl->amp[r * nm * nsamp], *ffl = &sl->ffl[r * nm * nsamp], *msd = &sl->msd[r * nsamp];
+  double                        a[IMMIX_DSMCS_MAXMODES], ff[IMMIX_DSMCS_MAXMODES];
+  ImmixDSMCSpatialGas           g = st->g;
+
+  PetscFunctionBegin;
+  *stopped = PETSC_FALSE;
+  for (;;) {
+    PetscBool stepped = PETSC_FALSE;
+    if (!st->waved) {
+      if (st->istep < nequil) {
+        PetscCall(Step(g, h, &st->lambda, &st->ncoll));
+        st->istep++;
+        st->tau += h;
+        stepped = PETSC_TRUE;
+      } else {
+        g->theta_var  = 0;
+        g->theta_nvar = 0;
+        PetscCall(ImmixDSMCSpatialGasImposeWave(g));
+        PetscCall(PetscMalloc1(g->Nk[0], &st->cz));
+        st->n1 = 0;
+        for (PetscInt p = 0; p < g->N; p++)
+          if (g->spc[p] == 0) st->cz[st->n1++] = g->u[p * g->d] / g->v0;
+        st->waved = 1;
+      }
+    } else if (st->jnext >= nsamp) break;
+    else if (st->irun == st->jnext * per) {
+      const PetscInt j = (PetscInt)st->jnext;
+      Amplitudes(g, a);
+      FreeFlight(g, st->cz, (PetscInt)st->n1, st->Phi, ff);
+      for (PetscInt n = 0; n < nm; n++) {
+        amp[n * nsamp + j] = a[n];
+        ffl[n * nsamp + j] = ff[n];
+      }
+      msd[j] = MSD1(g);
+      st->jnext++;
+    } else {
+      st->Phi += hr;
+      PetscCall(Step(g, hr, &st->lambda, &st->ncoll));
+      st->lnT += st->lambda * hr;
+      st->irun++;
+      st->tau += hr;
+      stepped = PETSC_TRUE;
+    }
+    if (stepped) {
+      PetscCall(Poll(sl, stopped));
+      if (*stopped) PetscFunctionReturn(0);
+    }
+  }
+  sl->lam[r] = nsamp > 1 ? st->lnT / ((nsamp - 1) * per * hr) : 0;
+  sl->nc[r]  = st->ncoll;
+  sl->th[r]  = g->theta_nvar ? sqrt(g->theta_var / g->theta_nvar) : 0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialControlSetDefaults(ImmixDSMCSpatialControl *c)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(c, sizeof(*c)));
+  c->interval = 600;
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixDSMCSpatialRun(MPI_Comm comm, const ImmixMixture *mix0, const ImmixDSMCSpatialParams *par, ImmixDSMCSpatialData *dat)
 {
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCSpatialRunControlled(comm, mix0, par, NULL, dat));
+  PetscFunctionReturn(0);
+}
+
+/* the finished replicas to the front of the slot arrays (an interrupted run); returns their number */
+static PetscInt CompactFinished(Slots *sl)
+{
+  const PetscInt ns = sl->nsamp, nm = sl->nm;
+  PetscInt       q = 0;
+  for (PetscInt r = 0; r < sl->R; r++) {
+    if (sl->status[r] != 2) continue;
+    if (q != r) {
+      memmove(&sl->amp[q * nm * ns], &sl->amp[r * nm * ns], sizeof(double) * nm * ns);
+      memmove(&sl->ffl[q * nm * ns], &sl->ffl[r * nm * ns], sizeof(double) * nm * ns);
+      memmove(&sl->msd[q * ns], &sl->msd[r * ns], sizeof(double) * ns);
+      sl->lam[q] = sl->lam[r];
+      sl->th[q]  = sl->th[r];
+    }
+    q++;
+  }
+  return q;
+}
+
+PetscErrorCode ImmixDSMCSpatialRunControlled(MPI_Comm comm, const ImmixMixture *mix0, const ImmixDSMCSpatialParams *par, const ImmixDSMCSpatialControl *ctl, ImmixDSMCSpatialData *dat)
+{
   ImmixMixture   mix;
   const PetscInt R = par->replicas, nm = par->nmodes;
-  PetscInt       nsamp;
+  PetscInt       nsamp, nfin;
   PetscMPIInt    rank, size;
-  double        *amp, *ffl, *msd, *lam, *work, ncoll = 0, thsd = 0, tot[2];
+  double        *work, ncoll = 0, thsd = 0, stop_tau = 0, flag[2];
+  PetscBool      stopped = PETSC_FALSE;
   PetscLogDouble t0, t1;
+  Slots          sl;
+  RepState       st;
+  const PetscReal hr = par->dt_run > 0 ? par->dt_run : par->dt;
 
   PetscFunctionBegin;
   PetscCheck(R >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: error bars need at least 2 replicas, got %" PetscInt_FMT, R);
   PetscCheck(nm >= 1 && nm <= IMMIX_DSMCS_MAXMODES, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_modes %" PetscInt_FMT " outside [1, %d]", nm, IMMIX_DSMCS_MAXMODES);
   PetscCheck(par->wave != IMMIX_DSMCS_SHEAR || mix0->d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_wave shear needs d >= 2");
+  PetscCheck(llround(par->sample_dt / hr) >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_sample_dt %g is shorter than the step -dsmcs_dt %g", (double)par->sample_dt, (double)hr);
   PetscCall(MPI_Comm_rank(comm, &rank));
   PetscCall(MPI_Comm_size(comm, &size));
   PetscCall(PetscMemzero(dat, sizeof(*dat)));
+  PetscCall(PetscMemzero(&sl, sizeof(sl)));
+  PetscCall(PetscMemzero(&st, sizeof(st)));
   PetscCall(Blocks(mix0, par->N, dat->Nk));
   PetscCall(ImmixDSMCSpatialRealisedMixture(mix0, par->N, &mix));
   nsamp = (PetscInt)llround(par->tau_run / par->sample_dt) + 1;
-  PetscCall(PetscCalloc1(R * nm * nsamp, &amp));
-  PetscCall(PetscCalloc1(R * nm * nsamp, &ffl));
-  PetscCall(PetscCalloc1(R * nsamp, &msd));
-  PetscCall(PetscCalloc1(R, &lam));
-  PetscCall(PetscCalloc1(R * nm * nsamp + R * nsamp + R, &work));
+  sl.ctl = ctl, sl.mix = &mix, sl.par = par, sl.rank = rank, sl.size = size, sl.R = R, sl.nm = nm, sl.nsamp = nsamp, sl.cur = -1, sl.st = &st;
+  PetscCall(PetscCalloc1(R * nm * nsamp, &sl.amp));
+  PetscCall(PetscCalloc1(R * nm * nsamp, &sl.ffl));
+  PetscCall(PetscCalloc1(R * nsamp, &sl.msd));
+  PetscCall(PetscCalloc5(R, &sl.lam, R, &sl.nc, R, &sl.th, R, &sl.status, R * nm * nsamp, &work));
   PetscCall(PetscTime(&t0));
-  for (PetscInt r = rank; r < R; r += size) {
-    double nc = 0, th = 0;
-    PetscCall(Replica(&mix, par, par->seed + (unsigned long)r, nsamp, &amp[r * nm * nsamp], &ffl[r * nm * nsamp], &msd[r * nsamp], &lam[r], &nc, &th));
-    ncoll += nc;
-    thsd += th / R;
+  sl.last = t0;
+  if (ctl && ctl->restart[0]) PetscCall(CheckpointRead(&sl, &st));
+  if (ctl && ctl->checkpoint[0]) PetscCall(CheckpointWrite(&sl)); /* an unwritable file fails now, before any work */
+  for (PetscInt r = rank; r < R && !stopped; r += size) {
+    if (sl.status[r] == 2) continue;
+    if (sl.status[r] == 0) {
+      PetscCall(ImmixDSMCSpatialGasCreate(&mix, par, par->seed + (unsigned long)r, &st.g));
+      sl.status[r] = 1;
+    }
+    sl.cur = r;
+    PetscCall(ReplicaAdvance(&sl, r, &stopped));
+    if (stopped) {
+      stop_tau = st.tau;
+      break;
+    }
+    sl.status[r] = 2;
+    sl.cur       = -1;
+    PetscCall(RepStateFree(&st));
+    if (ctl && ctl->checkpoint[0]) PetscCall(CheckpointWrite(&sl));
   }
+  PetscCall(RepStateFree(&st));
   PetscCall(PetscTime(&t1));
   /* every slot has one owner: the sums are the values, identical for any number of ranks */
-  PetscCallMPI(MPI_Allreduce(amp, work, (int)(R * nm * nsamp), MPI_DOUBLE, MPI_SUM, comm));
-  PetscCall(PetscArraycpy(amp, work, R * nm * nsamp));
-  PetscCallMPI(MPI_Allreduce(ffl, work, (int)(R * nm * nsamp), MPI_DOUBLE, MPI_SUM, comm));
-  PetscCall(PetscArraycpy(ffl, work, R * nm * nsamp));
-  PetscCallMPI(MPI_Allreduce(msd, work, (int)(R * nsamp), MPI_DOUBLE, MPI_SUM, comm));
-  PetscCall(PetscArraycpy(msd, work, R * nsamp));
-  PetscCallMPI(MPI_Allreduce(lam, work, (int)R, MPI_DOUBLE, MPI_SUM, comm));
-  PetscCall(PetscArraycpy(lam, work, R));
-  tot[0] = ncoll, tot[1] = thsd;
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, tot, 2, MPI_DOUBLE, MPI_SUM, comm));
-  dat->nsamp  = nsamp;
-  dat->nmodes = nm;
-  dat->nrep   = R;
-  dat->sample_dt = par->sample_dt;
+  PetscCallMPI(MPI_Allreduce(sl.amp, work, (int)(R * nm * nsamp), MPI_DOUBLE, MPI_SUM, comm));
+  PetscCall(PetscArraycpy(sl.amp, work, R * nm * nsamp));
+  PetscCallMPI(MPI_Allreduce(sl.ffl, work, (int)(R * nm * nsamp), MPI_DOUBLE, MPI_SUM, comm));
+  PetscCall(PetscArraycpy(sl.ffl, work, R * nm * nsamp));
+  PetscCallMPI(MPI_Allreduce(sl.msd, work, (int)(R * nsamp), MPI_DOUBLE, MPI_SUM, comm));
+  PetscCall(PetscArraycpy(sl.msd, work, R * nsamp));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, sl.lam, (int)R, MPI_DOUBLE, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, sl.nc, (int)R, MPI_DOUBLE, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, sl.th, (int)R, MPI_DOUBLE, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, sl.status, (int)R, MPI_DOUBLE, MPI_SUM, comm));
+  flag[0] = stopped ? 1 : 0, flag[1] = stop_tau;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, flag, 2, MPI_DOUBLE, MPI_MAX, comm));
+  for (PetscInt r = 0; r < R; r++) {
+    ncoll += sl.nc[r];
+    if (sl.status[r] == 2) thsd += sl.th[r] / R;
+  }
+  nfin = CompactFinished(&sl);
+  dat->complete   = (PetscBool)(nfin == R);
+  dat->nrep_total = R;
+  dat->stop_tau   = flag[1];
+  dat->nsamp      = nsamp;
+  dat->nmodes     = nm;
+  dat->nrep       = nfin;
+  dat->sample_dt  = par->sample_dt;
   for (PetscInt n = 0; n < nm; n++) dat->k[n] = 2 * PETSC_PI * (n + 1) / par->L;
-  dat->amp = amp;
-  dat->msd = msd;
-  dat->ff  = ffl;
-  for (PetscInt r = 0; r < PetscMin(R, 64); r++) dat->lambda[r] = lam[r];
-  dat->lambda_mean           = gsl_stats_mean(lam, 1, (size_t)R);
-  dat->lambda_err            = gsl_stats_sd(lam, 1, (size_t)R) / sqrt((double)R);
-  dat->collisions            = tot[0];
+  dat->amp = sl.amp;
+  dat->msd = sl.msd;
+  dat->ff  = sl.ffl;
+  for (PetscInt r = 0; r < PetscMin(nfin, 64); r++) dat->lambda[r] = sl.lam[r];
+  dat->lambda_mean           = nfin >= 1 ? gsl_stats_mean(sl.lam, 1, (size_t)nfin) : IMMIX_INF;
+  dat->lambda_err            = nfin >= 2 ? gsl_stats_sd(sl.lam, 1, (size_t)nfin) / sqrt((double)nfin) : IMMIX_INF;
+  dat->collisions            = ncoll;
   dat->seconds               = t1 - t0;
-  dat->collisions_per_second = ncoll / PetscMax(t1 - t0, 1e-9);
+  dat->collisions_per_second = ncoll / size / PetscMax(t1 - t0, 1e-9);
   dat->min_cell_mean         = (double)par->N / par->ncells;
-  dat->theta_sd              = tot[1];
-  PetscCall(PetscFree(lam));
-  PetscCall(PetscFree(work));
+  dat->theta_sd              = nfin == R ? thsd : (nfin ? thsd * R / nfin : 0);
+  PetscCall(PetscFree5(sl.lam, sl.nc, sl.th, sl.status, work));
   PetscFunctionReturn(0);
 }
 
@@ -635,6 +782,7 @@ PetscErrorCode ImmixDSMCSpatialFitRate(const ImmixDSMCSpatialData *dat, PetscInt
   sdt = dat->sample_dt;
   *ok   = PETSC_FALSE;
   *rate = *err = IMMIX_INF;
+  if (R < 2) PetscFunctionReturn(0); /* an interrupted run with fewer than 2 finished replicas */
   i0    = (PetscInt)llround(t0 / sdt);
   *t1   = i0 * sdt;
   if (i0 >= ns - 2) PetscFunctionReturn(0);
@@ -676,6 +824,8 @@ PetscErrorCode ImmixDSMCSpatialMSDSlope(const ImmixDSMCSpatialData *dat, PetscRe
 
   PetscFunctionBegin;
   PetscCheck(n >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: too few samples for the MSD slope");
+  *slope = *err = IMMIX_INF;
+  if (R < 2) PetscFunctionReturn(0); /* an interrupted run with fewer than 2 finished replicas */
   PetscCall(PetscMalloc2(n, &x, R, &sl));
   for (PetscInt i = 0; i < n; i++) x[i] = (i0 + i) * sample_dt;
   for (PetscInt r = 0; r < R; r++) {
@@ -686,5 +836,327 @@ PetscErrorCode ImmixDSMCSpatialMSDSlope(const ImmixDSMCSpatialData *dat, PetscRe
   *slope = gsl_stats_mean(sl, 1, (size_t)R);
   *err   = gsl_stats_sd(sl, 1, (size_t)R) / sqrt((double)R);
   PetscCall(PetscFree2(x, sl));
+  PetscFunctionReturn(0);
+}
+
+
+/* ---------------------------------------------------------------- checkpoints
+   File (one per rank): magic (32 bytes), total length (uint64), body, FNV-1a checksum of body,
+   magic and length (ImmixDSMCStream, include/immix/dsmc.h; the scheme of the homogeneous
+   DSMC's checkpoints).  Body: ranks, rank, replicas, samples, modes (int64); the parameter
+   text (ParamsText, compared line by line on restart); per slot of this rank its status
+   and, if started, its samples, results or replica state and the gas (GasSave). */
+#define DSMCS_MAGIC "IMMIX-DSMCS-CHECKPOINT-1"
+
+/* every quantity that changes the results, one "name = value" per line */
+static PetscErrorCode ParamsText(const ImmixMixture *mix, const ImmixDSMCSpatialParams *p, char *buf, size_t n)
+{
+  size_t len = 0;
+
+#define PT(...) \
+  do { \
+    PetscCall(PetscSNPrintf(buf + len, n - len, __VA_ARGS__)); \
+    PetscCall(PetscStrlen(buf, &len)); \
+    PetscCheck(len + 1 < n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "dsmc-spatial: parameter text too long"); \
+  } while (0)
+  PetscFunctionBegin;
+  buf[0] = 0;
+  PT("d = %" PetscInt_FMT "\ns = %" PetscInt_FMT "\n", mix->d, mix->s);
+  for (PetscInt k = 0; k < mix->s; k++) PT("m_%d = %.17g\nx_%d = %.17g\nsigma_%d = %.17g\n", (int)k + 1, (double)mix->m[k], (int)k + 1, (double)mix->x[k], (int)k + 1, (double)mix->sigma[k]);
+  for (PetscInt i = 0; i < mix->s; i++)
+    for (PetscInt j = i; j < mix->s; j++) PT("alpha_%d%d = %.17g\n", (int)i + 1, (int)j + 1, (double)mix->alpha[i][j]);
+  PT("N = %" PetscInt_FMT "\ncells = %" PetscInt_FMT "\nL = %.17g\nreplicas = %" PetscInt_FMT "\n", p->N, p->ncells, (double)p->L, p->replicas);
+  PT("dt = %.17g\ndt_run = %.17g\ntau_equil = %.17g\ntau_run = %.17g\nsample_dt = %.17g\n", (double)p->dt, (double)p->dt_run, (double)p->tau_equil, (double)p->tau_run, (double)p->sample_dt);
+  PT("wave = %s\nmodes = %" PetscInt_FMT "\namp = %.17g\ntheta_tau = %.17g\nfixed_rate = %d\n", ImmixDSMCSpatialWaves[p->wave], p->nmodes, (double)p->amp, (double)p->theta_tau, (int)p->fixed_rate);
+  for (PetscInt k = 0; k < mix->s; k++) PT("T0_%d = %.17g\n", (int)k + 1, (double)p->T0[k]);
+  PT("seed = %lu\n", p->seed);
+#undef PT
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode GasSave(ImmixDSMCSpatialGas g, ImmixDSMCStream *st)
+{
+  int64_t v[2] = {g->theta_nvar, (int64_t)gsl_rng_size(g->rng)};
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCStreamWrite(st, g->z, sizeof(double) * g->N));
+  PetscCall(ImmixDSMCStreamWrite(st, g->u, sizeof(double) * g->N * g->d));
+  PetscCall(ImmixDSMCStreamWrite(st, g->dz, sizeof(double) * g->N));
+  PetscCall(ImmixDSMCStreamWrite(st, g->spc, sizeof(int) * g->N));
+  PetscCall(ImmixDSMCStreamWrite(st, g->theta, sizeof(double) * g->nc));
+  PetscCall(ImmixDSMCStreamWrite(st, &g->Elost, sizeof(double)));
+  PetscCall(ImmixDSMCStreamWrite(st, &g->theta_var, sizeof(double)));
+  PetscCall(ImmixDSMCStreamWrite(st, v, sizeof(v)));
+  PetscCall(ImmixDSMCStreamWrite(st, gsl_rng_state(g->rng), gsl_rng_size(g->rng)));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode GasLoad(ImmixDSMCSpatialGas g, ImmixDSMCStream *st)
+{
+  int64_t v[2];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCStreamRead(st, g->z, sizeof(double) * g->N));
+  PetscCall(ImmixDSMCStreamRead(st, g->u, sizeof(double) * g->N * g->d));
+  PetscCall(ImmixDSMCStreamRead(st, g->dz, sizeof(double) * g->N));
+  PetscCall(ImmixDSMCStreamRead(st, g->spc, sizeof(int) * g->N));
+  PetscCall(ImmixDSMCStreamRead(st, g->theta, sizeof(double) * g->nc));
+  PetscCall(ImmixDSMCStreamRead(st, &g->Elost, sizeof(double)));
+  PetscCall(ImmixDSMCStreamRead(st, &g->theta_var, sizeof(double)));
+  PetscCall(ImmixDSMCStreamRead(st, v, sizeof(v)));
+  PetscCheck(v[1] == (int64_t)gsl_rng_size(g->rng), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s: generator state of %lld bytes, this build's has %lld", st->name, (long long)v[1], (long long)gsl_rng_size(g->rng));
+  g->theta_nvar = (long)v[0];
+  PetscCall(ImmixDSMCStreamRead(st, gsl_rng_state(g->rng), gsl_rng_size(g->rng)));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode CheckpointName(const Slots *sl, const char base[], char name[], size_t n)
+{
+  PetscFunctionBegin;
+  if (sl->size == 1) PetscCall(PetscStrncpy(name, base, n));
+  else PetscCall(PetscSNPrintf(name, n, "%s.%d", base, (int)sl->rank));
+  PetscFunctionReturn(0);
+}
+
+/* the scalars of a running replica, in one order for save and load */
+static PetscErrorCode RepStateIO(ImmixDSMCStream *st, PetscBool w, RepState *s)
+{
+  int64_t i[5] = {s->istep, s->waved, s->irun, s->jnext, s->n1};
+  double  x[5] = {s->lambda, s->ncoll, s->Phi, s->lnT, s->tau};
+
+  PetscFunctionBegin;
+  if (w) {
+    PetscCall(ImmixDSMCStreamWrite(st, i, sizeof(i)));
+    PetscCall(ImmixDSMCStreamWrite(st, x, sizeof(x)));
+    if (s->waved) PetscCall(ImmixDSMCStreamWrite(st, s->cz, sizeof(double) * s->n1));
+    PetscFunctionReturn(0);
+  }
+  PetscCall(ImmixDSMCStreamRead(st, i, sizeof(i)));
+  PetscCall(ImmixDSMCStreamRead(st, x, sizeof(x)));
+  s->istep = i[0], s->waved = i[1], s->irun = i[2], s->jnext = i[3], s->n1 = i[4];
+  s->lambda = x[0], s->ncoll = x[1], s->Phi = x[2], s->lnT = x[3], s->tau = x[4];
+  if (s->waved) {
+    PetscCheck(s->n1 >= 0 && s->n1 <= s->g->Nk[0], PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s is inconsistent (%lld species-1 velocities)", st->name, (long long)s->n1);
+    PetscCall(PetscMalloc1(s->n1 + 1, &s->cz));
+    PetscCall(ImmixDSMCStreamRead(st, s->cz, sizeof(double) * s->n1));
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SlotsIO(Slots *sl, ImmixDSMCStream *st, PetscBool w)
+{
+  const PetscInt ns = sl->nsamp, nm = sl->nm;
+
+  PetscFunctionBegin;
+  for (PetscInt r = sl->rank; r < sl->R; r += sl->size) {
+    int64_t status = (int64_t)sl->status[r];
+    if (w) PetscCall(ImmixDSMCStreamWrite(st, &status, sizeof(status)));
+    else {
+      PetscCall(ImmixDSMCStreamRead(st, &status, sizeof(status)));
+      PetscCheck(status >= 0 && status <= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s is inconsistent (replica %d has status %d)", st->name, (int)r, (int)status);
+      sl->status[r] = (double)status;
+    }
+    if (status == 0) continue;
+    if (w) {
+      PetscCall(ImmixDSMCStreamWrite(st, &sl->amp[r * nm * ns], sizeof(double) * nm * ns));
+      PetscCall(ImmixDSMCStreamWrite(st, &sl->ffl[r * nm * ns], sizeof(double) * nm * ns));
+      PetscCall(ImmixDSMCStreamWrite(st, &sl->msd[r * ns], sizeof(double) * ns));
+    } else {
+      PetscCall(ImmixDSMCStreamRead(st, &sl->amp[r * nm * ns], sizeof(double) * nm * ns));
+      PetscCall(ImmixDSMCStreamRead(st, &sl->ffl[r * nm * ns], sizeof(double) * nm * ns));
+      PetscCall(ImmixDSMCStreamRead(st, &sl->msd[r * ns], sizeof(double) * ns));
+    }
+    if (status == 2) {
+      double v[3] = {sl->lam[r], sl->nc[r], sl->th[r]};
+      if (w) PetscCall(ImmixDSMCStreamWrite(st, v, sizeof(v)));
+      else {
+        PetscCall(ImmixDSMCStreamRead(st, v, sizeof(v)));
+        sl->lam[r] = v[0], sl->nc[r] = v[1], sl->th[r] = v[2];
+      }
+      continue;
+    }
+    if (w) {
+      PetscCheck(r == sl->cur && sl->st->g, PETSC_COMM_SELF, PETSC_ERR_PLIB, "dsmc-spatial: inconsistent replica state");
+      PetscCall(RepStateIO(st, PETSC_TRUE, sl->st));
+      PetscCall(GasSave(sl->st->g, st));
+    } else {
+      PetscCheck(sl->cur < 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s is inconsistent (two running replicas)", st->name);
+      PetscCall(ImmixDSMCSpatialGasCreate(sl->mix, sl->par, sl->par->seed + (unsigned long)r, &sl->st->g));
+      sl->cur = r;
+      PetscCall(RepStateIO(st, PETSC_FALSE, sl->st));
+      PetscCall(GasLoad(sl->st->g, st));
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Body(Slots *sl, ImmixDSMCStream *st)
+{
+  int64_t hdr[5] = {sl->size, sl->rank, sl->R, sl->nsamp, sl->nm}, tl;
+  char    text[4096];
+  size_t  n;
+
+  PetscFunctionBegin;
+  PetscCall(ParamsText(sl->mix, sl->par, text, sizeof(text)));
+  PetscCall(PetscStrlen(text, &n));
+  tl = (int64_t)n;
+  PetscCall(ImmixDSMCStreamWrite(st, hdr, sizeof(hdr)));
+  PetscCall(ImmixDSMCStreamWrite(st, &tl, sizeof(tl)));
+  PetscCall(ImmixDSMCStreamWrite(st, text, n));
+  PetscCall(SlotsIO(sl, st, PETSC_TRUE));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode WriteStream(Slots *sl, FILE *fp, const char tmp[])
+{
+  char            magic[32] = DSMCS_MAGIC;
+  uint64_t        len       = 0, sum;
+  ImmixDSMCStream head, st;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCStreamInit(&head, fp, tmp));
+  PetscCall(ImmixDSMCStreamWrite(&head, magic, sizeof(magic)));
+  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
+  PetscCall(ImmixDSMCStreamInit(&st, fp, tmp));
+  PetscCall(Body(sl, &st));
+  len = sizeof(magic) + sizeof(len) + st.nbytes + sizeof(sum);
+  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
+  ImmixDSMCStreamHash(&st, &len, sizeof(len));
+  sum = ImmixDSMCStreamChecksum(&st);
+  PetscCall(ImmixDSMCStreamWrite(&head, &sum, sizeof(sum)));
+  PetscCheck(fseek(fp, (long)sizeof(magic), SEEK_SET) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot write the checkpoint %s: %s", tmp, strerror(errno));
+  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
+  PetscCheck(fflush(fp) == 0 && fsync(fileno(fp)) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot write the checkpoint %s: %s", tmp, strerror(errno));
+  PetscFunctionReturn(0);
+}
+
+/* FILE.tmp, fsync'd, renamed over FILE: a failure leaves the last good checkpoint */
+static PetscErrorCode CheckpointWrite(Slots *sl)
+{
+  char           name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 8];
+  FILE          *fp;
+  struct stat    sb;
+  PetscErrorCode ierr;
+  int            err;
+
+  PetscFunctionBegin;
+  PetscCall(CheckpointName(sl, sl->ctl->checkpoint, name, sizeof(name)));
+  PetscCheck(lstat(name, &sb) != 0 || S_ISREG(sb.st_mode), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s exists and is not a regular file", name);
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", name));
+  fp = fopen(tmp, "wb");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot open the checkpoint file %s for writing: %s", tmp, strerror(errno));
+  ierr = WriteStream(sl, fp, tmp);
+  err  = fclose(fp) ? errno : 0;
+  if (ierr || err) unlink(tmp);
+  PetscCall(ierr);
+  PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot write the checkpoint %s: %s", tmp, strerror(err));
+  PetscCheck(rename(tmp, name) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot rename the checkpoint %s to %s: %s", tmp, name, strerror(errno));
+  PetscCall(PetscTime(&sl->last));
+  PetscFunctionReturn(0);
+}
+
+/* the first line where two parameter texts differ */
+static void FirstDiff(const char *a, const char *b, char la[], char lb[], size_t n)
+{
+  while (*a || *b) {
+    const char *ea = strchr(a, '\n'), *eb = strchr(b, '\n');
+    size_t      na = ea ? (size_t)(ea - a) : strlen(a), nb = eb ? (size_t)(eb - b) : strlen(b);
+    if (na != nb || strncmp(a, b, na)) {
+      snprintf(la, n, "%.*s", (int)na, a);
+      snprintf(lb, n, "%.*s", (int)nb, b);
+      return;
+    }
+    a += na + (ea ? 1 : 0);
+    b += nb + (eb ? 1 : 0);
+  }
+  la[0] = lb[0] = 0;
+}
+
+static PetscErrorCode ParseBody(Slots *sl, ImmixDSMCStream *st, const char name[])
+{
+  int64_t hdr[5], tl;
+  char    text[4096], mine[4096], la[256], lb[256];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCStreamRead(st, hdr, sizeof(hdr)));
+  if (hdr[0] != sl->size) {
+    if (hdr[0] == 1) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s was written by 1 rank, this run has %d: restart on 1 rank", name, (int)sl->size);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s was written by %d ranks, this run has %d: restart on %d ranks", name, (int)hdr[0], (int)sl->size, (int)hdr[0]);
+  }
+  PetscCheck(hdr[1] == sl->rank, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s was written by rank %d, not %d (renamed files?)", name, (int)hdr[1], (int)sl->rank);
+  PetscCall(ImmixDSMCStreamRead(st, &tl, sizeof(tl)));
+  PetscCheck(tl >= 0 && tl < (int64_t)sizeof(text), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s has an unexpected layout", name);
+  PetscCall(ImmixDSMCStreamRead(st, text, (size_t)tl));
+  text[tl] = 0;
+  PetscCall(ParamsText(sl->mix, sl->par, mine, sizeof(mine)));
+  FirstDiff(text, mine, la, lb, sizeof(la));
+  PetscCheck(!la[0] && !lb[0], PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s was written with %s, this run has %s; restart with the parameters of the original run", name, la[0] ? la : "(nothing)", lb[0] ? lb : "(nothing)");
+  PetscCheck(hdr[2] == sl->R && hdr[3] == sl->nsamp && hdr[4] == sl->nm, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s holds %d replicas of %d samples of %d modes, this run %d of %d of %d", name, (int)hdr[2], (int)hdr[3], (int)hdr[4], (int)sl->R, (int)sl->nsamp, (int)sl->nm);
+  PetscCall(SlotsIO(sl, st, PETSC_FALSE));
+  PetscFunctionReturn(0);
+}
+
+/* the whole file is read and its length and checksum verified before anything is parsed */
+static PetscErrorCode CheckpointRead(Slots *sl, RepState *rs)
+{
+  char            name[PETSC_MAX_PATH_LEN], magic[32];
+  FILE           *fp, *mem;
+  unsigned char  *buf;
+  struct stat     sb;
+  uint64_t        len, sum;
+  ImmixDSMCStream st;
+  size_t          size;
+  PetscErrorCode  ierr;
+  PetscBool       extra;
+
+  PetscFunctionBegin;
+  (void)rs;
+  PetscCall(CheckpointName(sl, sl->ctl->restart, name, sizeof(name)));
+  fp = fopen(name, "rb");
+  if (!fp) {
+    const int err = errno;
+    PetscCheck(!(sl->size > 1 && access(sl->ctl->restart, R_OK) == 0), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s was written by 1 rank, this run has %d: restart on 1 rank", sl->ctl->restart, (int)sl->size);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot open the checkpoint %s: %s", name, strerror(err));
+  }
+  if (fstat(fileno(fp), &sb) != 0 || sb.st_size < (off_t)(sizeof(magic) + 2 * sizeof(len))) {
+    fclose(fp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s is truncated (%lld bytes)", name, (long long)sb.st_size);
+  }
+  size = (size_t)sb.st_size;
+  ierr = PetscMalloc1(size, &buf);
+  if (ierr || fread(buf, 1, size, fp) != size) {
+    fclose(fp);
+    if (!ierr) PetscCall(PetscFree(buf));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "dsmc-spatial: cannot read the checkpoint %s", name);
+  }
+  fclose(fp);
+  memcpy(magic, buf, sizeof(magic));
+  memcpy(&len, buf + sizeof(magic), sizeof(len));
+  memcpy(&sum, buf + size - sizeof(sum), sizeof(sum));
+  if (strncmp(magic, DSMCS_MAGIC, sizeof(magic)) || len != size) {
+    PetscCall(PetscFree(buf));
+    PetscCheck(!strncmp(magic, DSMCS_MAGIC, sizeof(magic)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: %s is not a dsmc-spatial checkpoint (or one of another version)", name);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s is truncated or damaged (%llu bytes, its header says %llu)", name, (unsigned long long)size, (unsigned long long)len);
+  }
+  PetscCall(ImmixDSMCStreamInit(&st, NULL, name));
+  ImmixDSMCStreamHash(&st, buf + sizeof(magic) + sizeof(len), size - sizeof(magic) - 2 * sizeof(len));
+  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
+  ImmixDSMCStreamHash(&st, &len, sizeof(len));
+  if (ImmixDSMCStreamChecksum(&st) != sum) {
+    PetscCall(PetscFree(buf));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s is corrupted (checksum mismatch)", name);
+  }
+  mem = fmemopen(buf + sizeof(magic) + sizeof(len), size - sizeof(magic) - 2 * sizeof(len), "rb");
+  if (!mem) {
+    PetscCall(PetscFree(buf));
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_MEM, "dsmc-spatial: cannot read the checkpoint %s from memory", name);
+  }
+  PetscCall(ImmixDSMCStreamInit(&st, mem, name));
+  ierr  = ParseBody(sl, &st, name);
+  extra = (PetscBool)(!ierr && fgetc(mem) != EOF);
+  fclose(mem);
+  PetscCall(PetscFree(buf));
+  PetscCall(ierr);
+  PetscCheck(!extra, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s has an unexpected layout (another version?)", name);
   PetscFunctionReturn(0);
 }
