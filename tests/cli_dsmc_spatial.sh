@@ -1,6 +1,6 @@
 #!/bin/sh
 # CLI tests of `immix dsmc-spatial` (docs/dsmc_spatial.md): bad input in one line, -help,
-# the warnings + flags (box longer than the instability length, amplitude outside the
+# the warnings + flags (box longer than the instability length or not checkable, amplitude outside the
 # linear regime, too few particles per cell), no NaN, 1 and 2 MPI ranks identical.
 cd "$(dirname "$0")/.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -17,10 +17,19 @@ help_lists dsmc-spatial -checkpoint -checkpoint_interval -restart -dsmcs_interru
 # flags: a box of 40 l > the shear instability length (21.5 l at this state), 10 per cell, A x 2 = 0.4
 $B dsmc-spatial $F3 $SMALL -dsmcs_L 40 -dsmcs_cells 400 -dsmcs_amp 0.2 -o "$tmp/f.tsv" 2> "$tmp/e" || bad "flag run failed: $(head -3 "$tmp/e")"
 grep -q "^# WARNING: the box L = 40 l is longer than the shear instability length" "$tmp/f.tsv" && ok "warning: box longer than the instability length" || bad "no instability warning"
-grep -q "^# WARNING: 10 particles per cell" "$tmp/f.tsv" && ok "warning: too few particles per cell" || bad "no fewppc warning"
+grep -q "^# WARNING: 10 particles per cell, below 20: .* by 3/(4 d (N_c - 1)) = 4.17%" "$tmp/f.tsv" && ok "warning: too few particles per cell, with the SD.10 bias 3/(4 d (N_c - 1)) = 4.17% at d = 2" || bad "no fewppc warning"
+fl=$(grep -v '^#' "$tmp/f.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["wave"]=="msd"{print $c["flags"]}')
+case "$fl" in *unstable*fewppc*) ok "msd row flagged too: $fl";; *) bad "msd row flags '$fl'";; esac
+# no NS theory (s = 3): the box cannot be checked against the instability length: a warning and a flag
+$B dsmc-spatial -species 3 -masses 1,2,3 -x 0.3,0.3,0.4 -N 3000 -replicas 2 -tau_equil 1 -tau_run 4 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -o "$tmp/s3.tsv" 2> "$tmp/e" || bad "s = 3 run failed: $(head -3 "$tmp/e")"
+grep -q "^# WARNING: without the NS coefficients the instability length is unknown" "$tmp/s3.tsv" && [ "$(grep -v '^#' "$tmp/s3.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i=="flags") c=i; next} $c!~/Lunchecked/{b=1} END{print b+0}')" = 0 ] && ok "s = 3: warning and flag Lunchecked on every row" || bad "s = 3: no Lunchecked warning/flag"
+
 grep -q "^# WARNING: amplitude 0.2 x 2 above" "$tmp/f.tsv" && ok "warning: amplitude outside the checked linear regime" || bad "no amplitude warning"
 fl=$(col "$tmp/f.tsv" flags)
 case "$fl" in *unstable*nonlinear*fewppc*) ok "flags column: $fl";; *) bad "flags column '$fl'";; esac
+# a second amplitude far outside the linear regime (shear A = 0.9 v0 heats the gas): measured nonlinear
+$B dsmc-spatial $F3 -N 20000 -replicas 4 -tau_equil 1 -tau_run 8 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_modes 1 -dsmcs_amp 0.05 -dsmcs_amp2 0.9 -o "$tmp/nl.tsv" 2> "$tmp/e" || bad "amp2 run failed: $(head -3 "$tmp/e")"
+grep -q "^# WARNING: the rates at A = 0.05 and A = 0.9 differ by more than 3 sigma" "$tmp/nl.tsv" && [ "$(col "$tmp/nl.tsv" flags)" = nonlinear ] && ok "-dsmcs_amp2 0.9: $(grep -m1 '^# linearity' "$tmp/nl.tsv" | cut -c3-): warning and flag nonlinear" || bad "amp2 0.9 not flagged: $(grep linearity "$tmp/nl.tsv") flags $(col "$tmp/nl.tsv" flags)"
 grep -qi nan "$tmp/f.tsv" && bad "NaN printed" || ok "no NaN in the table"
 # a clean run: flags ok, the k -> 0 row and the msd row
 $B dsmc-spatial $F3 $SMALL -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -o "$tmp/c.tsv" 2> "$tmp/e" || bad "clean run failed: $(head -3 "$tmp/e")"

@@ -132,7 +132,7 @@ static PetscErrorCode Columns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "ns_value", "the coefficient the NS mode rate implies through the same formula (couplings included)"));
   PetscCall(ImmixTableAddColumn(t, "D_self", "self-diffusion of tagged impurities (docs/dsmc.md), concentration rows only, units of D"));
   PetscCall(ImmixTableAddColumn(t, "z_exact", "(value - exact)/value_err"));
-  PetscCall(ImmixTableAddColumn(t, "flags", "ok | unstable (box longer than the NS instability length) | nonlinear (second amplitude differs > 3 sigma, or amplitude above -dsmcs_amp_max unchecked) | fewppc (N/cells below -dsmcs_min_ppc) | nofit; msd row: wave (positions redrawn by the wave), shortMSD (half the run < 10 velocity correlation times 1/(r + lambda/2): not yet diffusive)"));
+  PetscCall(ImmixTableAddColumn(t, "flags", "ok | unstable (box longer than the NS instability length) | Lunchecked (no NS theory here: the box is not checked against the instability length) | nonlinear (second amplitude differs > 3 sigma, or amplitude above -dsmcs_amp_max unchecked) | fewppc (N/cells below -dsmcs_min_ppc) | nofit; msd row: unstable, Lunchecked, fewppc as above, wave (positions redrawn by the wave), shortMSD (half the run < 10 velocity correlation times 1/(r + lambda/2): not yet diffusive)"));
   PetscFunctionReturn(0);
 }
 
@@ -254,10 +254,21 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
   if (th.ok) {
     PetscCall(ImmixTableAddComment(t, "theory at the simulated x1 (%s HCS fourth moments): eta = %.8g, D = %.8g, D_self = %.8g (velocity correlation time %.4g), kappa + L = %.8g, D0 = %.8g; NS instability: k_c l = %.6g (shear), %.6g (longitudinal), critical box length L_c = %.6g l", th.cumulant == IMMIX_CUMULANT_EXACT ? "exact" : "Gaussian", (double)th.tr.eta, (double)th.tr.D, (double)(th.Dself_D0 * th.D0), (double)th.tcorr, (double)(th.tr.kappa + th.tr.L), (double)th.D0, (double)th.kc_shear, (double)th.kc_long, (double)Lc));
     if (th.kgrow_long > 0 || th.kgrow_shear > 0) PetscCall(ImmixTableAddComment(t, "note: the NS modes grow again for k l > %.4g (longitudinal) / %.4g (shear; 0: never): the NS heat mode with a positive k^2 coefficient, not an HCS instability (docs/dsmc_spatial.md SD.7)", (double)th.kgrow_long, (double)th.kgrow_shear));
-  } else PetscCall(ImmixTableAddComment(t, "theory: not available here (s != 2 or a coefficient does not exist): exact columns inf"));
+  } else {
+    PetscCall(ImmixTableAddComment(t, "theory: not available here (s != 2 or a coefficient does not exist): exact columns inf"));
+    PetscCall(ImmixTableAddComment(t, "WARNING: without the NS coefficients the instability length is unknown: the box L = %g l is not checked against it (flag Lunchecked)", (double)par.L));
+  }
   if (unstable) PetscCall(ImmixTableAddComment(t, "WARNING: the box L = %g l is longer than the shear instability length %g l (NS growth rate at k_1 = 2 pi/L: %.4g): the HCS shears and clusters (flag unstable)", (double)par.L, (double)Lc, (double)grow_shear));
   if (th.ok && grow_long > 1e-12) PetscCall(ImmixTableAddComment(t, "WARNING: the longitudinal NS modes grow at k_1 = 2 pi/L (rate %.4g): a longitudinal instability if NS holds there; where the heat coefficients are large or negative (ordered phase, kappa + L = %.4g) this NS sector is not a reliable criterion (docs/dsmc_spatial.md SD.7)", (double)grow_long, (double)(th.tr.kappa + th.tr.L)));
-  if (fewppc) PetscCall(ImmixTableAddComment(t, "WARNING: %g particles per cell, below %g: the cell temperature estimate is noisy (flag fewppc)", (double)par.N / par.ncells, (double)o.min_ppc));
+  if (fewppc) { /* SD.10: E[theta^(3/2)] - 1 = 3/(4 d (N_c - 1)) for this step's estimate */
+    const PetscReal ppc = (PetscReal)par.N / par.ncells, bias = ppc > 1 ? 3 / (4 * mix.d * (ppc - 1)) : IMMIX_INF;
+    PetscCall(ImmixTableAddComment(t, "WARNING: %g particles per cell, below %g: the cell temperature estimate is noisy; this step's estimate would raise the local cooling rate by 3/(4 d (N_c - 1)) = %.3g%% (SD.10; -dsmcs_theta_tau %g smooths it) (flag fewppc)", (double)ppc, (double)o.min_ppc, (double)(100 * bias), (double)par.theta_tau));
+  }
+  if (have2) {
+    PetscInt nnl = 0;
+    for (PetscInt n = 0; n < dat.nmodes; n++) nnl += nonlin[n] ? 1 : 0;
+    if (nnl) PetscCall(ImmixTableAddComment(t, "WARNING: the rates at A = %g and A = %g differ by more than 3 sigma (or the second has no fit) at %" PetscInt_FMT " of %" PetscInt_FMT " wave numbers: outside the linear regime (flag nonlinear)", (double)par.amp, (double)o.amp2, nnl, dat.nmodes));
+  }
   if (!have2 && par.amp * par.nmodes > o.amp_max) PetscCall(ImmixTableAddComment(t, "WARNING: amplitude %g x %" PetscInt_FMT " above %g and not checked by -dsmcs_amp2 (flag nonlinear)", (double)par.amp, par.nmodes, (double)o.amp_max));
   PetscCall(ImmixTableAddComment(t, "Boltzmann modes: moments of degree <= %" PetscInt_FMT " (immix spatial; k l > 0.1 is not converged in the degree, docs/spatial.md sect. 5)", degree));
   PetscCall(Columns(t));
@@ -274,6 +285,7 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
       v  = okf[n] ? Coefficient(&mix, par.wave, k, rate[n], lam) : IMMIX_INF;
       ve = okf[n] ? PetscAbsReal(Coefficient(&mix, par.wave, k, err[n], 0) - Coefficient(&mix, par.wave, k, 0, 0)) : IMMIX_INF;
       if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
+      if (!th.ok) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
       if (nonlin[n]) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
       if (!okf[n]) PetscCall(PetscStrlcat(flags, "nofit,", sizeof(flags)));
@@ -312,6 +324,7 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
       char      flags[128] = "";
       gsl_fit_wlinear(x, 1, wgt, 1, y, 1, (size_t)nfit, &c0, &c1, &c00, &c01, &c11, &chi2);
       if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
+      if (!th.ok) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
       if (anynl) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
       if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
@@ -362,9 +375,12 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
     PetscCall(ImmixTableSetReal(t, "D_self", ex));
     PetscCall(ImmixTableSetReal(t, "z_exact", !PetscIsInfReal(ex) && !PetscIsInfReal(v) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
     { /* the slope is diffusive only over lags >> the velocity correlation time */
-      char fl[64] = "";
+      char fl[128] = "";
       if (par.wave == IMMIX_DSMCS_CONCENTRATION || par.wave == IMMIX_DSMCS_HEAT) PetscCall(PetscStrlcat(fl, "wave,", sizeof(fl)));
       if (th.ok && 0.5 * par.tau_run < 10 * th.tcorr) PetscCall(PetscStrlcat(fl, "shortMSD,", sizeof(fl)));
+      if (unstable) PetscCall(PetscStrlcat(fl, "unstable,", sizeof(fl)));
+      if (!th.ok) PetscCall(PetscStrlcat(fl, "Lunchecked,", sizeof(fl)));
+      if (fewppc) PetscCall(PetscStrlcat(fl, "fewppc,", sizeof(fl)));
       if (!dat.complete) PetscCall(PetscStrlcat(fl, "incomplete,", sizeof(fl)));
       if (!fl[0]) PetscCall(PetscStrcpy(fl, "ok"));
       else fl[strlen(fl) - 1] = 0;
