@@ -86,6 +86,10 @@ if grep -q '^# INCOMPLETE' "$tmp/l1.tsv" 2> /dev/null; then
   if [ $rc -ne 0 ] && strip2 "$tmp/l0.tsv" > "$tmp/a" && strip2 "$tmp/l2.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "SIGINT mid-run (exit $rc): checkpoint and INCOMPLETE table written; restart identical to the straight run"; else bad "SIGINT restart (rc $rc) differs: $(diff "$tmp/a" "$tmp/b" | head -4)"; fi
 elif [ -s "$tmp/l1.tsv" ]; then ok "SIGINT: the run finished before the signal (machine fast); nothing to restart"
 else bad "SIGINT left no table (rc $rc): $(head -3 "$tmp/el")"; fi
-expect_error dsmc-spatial "-collision hard_spheres" "-collision hard_spheres: immix dsmc-spatial has the Maxwell cell kernel only; allowed: maxwell"
-expect_error dsmc-spatial "-collision maxwell_improved" "Maxwell cell kernel only"
+expect_error dsmc-spatial "-collision maxwell_improved" "cell kernels of maxwell and hard_spheres only (this model has no DSMC kernel)"
+expect_error dsmc-spatial "-collision hard_spheres -d 1 -dsmcs_wave none -N 4000 -replicas 2" "hard spheres: dimension d = 1 not allowed"
+# hard spheres (SD.12): the theory header of the collision model and its eta in the exact column
+$B dsmc-spatial -collision hard_spheres -d 3 -alpha 1 -mu 1 -x1 0.5 -N 4000 -replicas 2 -dsmcs_cells 40 -dsmcs_L 4 -dsmcs_dt 0.05 -tau_equil 0.5 -tau_run 3 -dsmcs_modes 1 -dsmcs_amp 0.1 -o "$tmp/hs.tsv" 2> "$tmp/e" || bad "hard-sphere run failed: $(head -3 "$tmp/e")"
+eta=$($B transport -collision hard_spheres -d 3 -alpha 1 -mu 1 -x1 0.5 2> /dev/null | grep -v '^#' | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i=="eta") c=i; next} {print $c}')
+if grep -q "^# hard-sphere cell kernel (SD.12" "$tmp/hs.tsv" && [ -n "$eta" ] && close "$(col "$tmp/hs.tsv" exact)" "$eta" 1e-9 && [ "$(col "$tmp/hs.tsv" flags)" = ok ]; then ok "-collision hard_spheres: cell kernel run, exact column = immix transport -collision hard_spheres eta = $eta, flags ok"; else bad "hard-sphere run: exact '$(col "$tmp/hs.tsv" exact)' vs '$eta', flags '$(col "$tmp/hs.tsv" flags)'"; fi
 finish cli_dsmc_spatial

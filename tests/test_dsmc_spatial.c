@@ -10,7 +10,10 @@
 #include <immix/dsmc_spatial.h>
 #include <immix/hcs.h>
 #include <immix/transport.h>
+#include <immix/collision.h>
+#include <immix/dsmc_multi.h>
 #include <gsl/gsl_fit.h>
+#include <gsl/gsl_sf_gamma.h>
 #include "check.h"
 
 static PetscErrorCode Mixture(PetscInt d, PetscReal mu, PetscReal x1, PetscReal a11, PetscReal a22, PetscReal a12, ImmixMixture *mix)
@@ -142,6 +145,103 @@ static PetscErrorCode WaveCheck(const char *name, const ImmixMixture *mix, Immix
   PetscFunctionReturn(0);
 }
 
+/* ---- the hard-sphere cell kernel (SD.12) ---- */
+/* one step of h = 1: momentum exact, energy up to the bookkept dissipation, elastic: conserved */
+static PetscErrorCode HSConservation(const ImmixMixture *mix, const char *name, PetscBool elastic)
+{
+  ImmixDSMCSpatialParams par;
+  ImmixDSMCSpatialGas    g;
+  PetscReal              M0, P0[IMMIX_MAXD], E0, L0, M1, P1[IMMIX_MAXD], E1, L1, nc, dP = 0;
+  char                   nm[160];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCSpatialParamsSetDefaults(&par));
+  par.N = 4000, par.ncells = 40, par.L = 10, par.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+  PetscCall(ImmixDSMCSpatialGasCreate(mix, &par, 17, &g));
+  PetscCall(ImmixDSMCSpatialGasTotals(g, &M0, P0, &E0, &L0));
+  PetscCall(ImmixDSMCSpatialGasCollide(g, 1.0, &nc));
+  PetscCall(ImmixDSMCSpatialGasTotals(g, &M1, P1, &E1, &L1));
+  for (PetscInt l = 0; l < mix->d; l++) dP = PetscMax(dP, PetscAbsReal(P1[l] - P0[l]));
+  PetscCall(PetscSNPrintf(nm, sizeof(nm), "hard spheres, %s: one step (%.0f pair collisions): momentum change / sqrt(M 2E)", name, (double)nc));
+  CheckClose(nm, dP / sqrt(M0 * 2 * E0), 0, 0, 1e-12);
+  PetscCall(PetscSNPrintf(nm, sizeof(nm), "hard spheres, %s: E_after + dissipated = E_before", name));
+  CheckClose(nm, E1 + (L1 - L0), E0, 1e-12, 0);
+  if (elastic) {
+    PetscCall(PetscSNPrintf(nm, sizeof(nm), "hard spheres, %s: elastic: kinetic energy conserved", name));
+    CheckClose(nm, E1, E0, 1e-12, 0);
+  }
+  PetscCall(ImmixDSMCSpatialGasDestroy(&g));
+  PetscFunctionReturn(0);
+}
+
+/* elastic single gas at equilibrium: pair collisions per particle per unit tau
+   = (1/2) B_d <|g|>/sqrt(2) (HSD.1-HSD.2: n = m = sigma = T = 1, nu_HS = sqrt(2)),
+   <|g|> = 2 Gamma((d+1)/2)/Gamma(d/2); times 1 - 1/N (multinomial cell occupations, SD.12) */
+static PetscErrorCode HSRate(PetscInt d)
+{
+  ImmixMixture           mix;
+  ImmixDSMCSpatialParams par;
+  ImmixDSMCSpatialData   dat;
+  PetscReal              want, got, Bd = PetscPowReal(PETSC_PI, 0.5 * (d - 1)) / gsl_sf_gamma(0.5 * (d + 1)), g = 2 * gsl_sf_gamma(0.5 * (d + 1)) / gsl_sf_gamma(0.5 * d), sig;
+  char                   nm[256];
+
+  PetscFunctionBegin;
+  PetscCall(Mixture(d, 1, 0.5, 1, 1, 1, &mix));
+  PetscCall(ImmixDSMCSpatialParamsSetDefaults(&par));
+  par.N = 8000, par.ncells = 80, par.L = 4, par.replicas = 2, par.dt = 0.05, par.tau_equil = 1, par.tau_run = 9, par.sample_dt = 1, par.wave = IMMIX_DSMCS_NONE, par.seed = 31;
+  par.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+  PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_SELF, &mix, &par, &dat));
+  want = 0.5 * Bd * g / PETSC_SQRT2 * (1 - 1.0 / par.N);
+  got  = dat.collisions / (par.replicas * par.N * (par.tau_equil + par.tau_run));
+  sig  = got / sqrt(dat.collisions); /* Poisson */
+  PetscCall(PetscSNPrintf(nm, sizeof(nm), "hard spheres d = %" PetscInt_FMT " elastic, 100 per cell, 2 replicas seeds 31+r: %.6f pair collisions per particle per tau vs (1/2) B_d <|g|>/sqrt 2 = %.6f, 3 sigma (Poisson %.2g)", d, (double)got, (double)want, (double)sig));
+  CheckClose(nm, got, want, 0, 3 * sig);
+  PetscCall(ImmixDSMCSpatialDataFree(&dat));
+  PetscFunctionReturn(0);
+}
+
+/* inelastic hard spheres, one cell per 100 particles, against the homogeneous hard-sphere kernel
+   (src/dsmc/multi.c) on the same mixture: the cooling exponents agree within 3 combined sigma */
+static PetscErrorCode HSCooling(void)
+{
+  ImmixMixture           mix;
+  ImmixDSMCSpatialParams par;
+  ImmixDSMCSpatialData   dat;
+  ImmixDSMCMultiParams   mp;
+  ImmixDSMCMultiStats    st;
+  char                   nm[320];
+
+  PetscFunctionBegin;
+  PetscCall(Mixture(3, 1, 0.5, 0.8, 0.8, 0.8, &mix));
+  PetscCall(ImmixDSMCSpatialParamsSetDefaults(&par));
+  par.N = 10000, par.ncells = 100, par.L = 2.5, par.replicas = 4, par.dt = 0.02, par.tau_equil = 2, par.tau_run = 8, par.sample_dt = 0.5, par.wave = IMMIX_DSMCS_NONE, par.seed = 41;
+  par.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+  PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_SELF, &mix, &par, &dat));
+  PetscCall(ImmixDSMCMultiParamsSetDefaults(&mp));
+  mp.N = 10000, mp.replicas = 4, mp.tau_equil = 2, mp.tau_sample = 8, mp.seed = 41, mp.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+  PetscCall(ImmixDSMCMultiRun(&mix, &mp, &st));
+  PetscCall(PetscSNPrintf(nm, sizeof(nm), "hard spheres d = 3 alpha = 0.8 (box 2.5 l < L_c = 3.0 l, 100 per cell, h = 0.02, 4 replicas seeds 41+r): lambda = %.5f +- %.5f vs the homogeneous kernel %.5f +- %.5f, 3 combined sigma", (double)dat.lambda_mean, (double)dat.lambda_err, (double)st.lambda, (double)st.lambda_err));
+  CheckClose(nm, dat.lambda_mean, st.lambda, 0, 3 * sqrt(dat.lambda_err * dat.lambda_err + st.lambda_err * st.lambda_err));
+  PetscCall(ImmixDSMCSpatialDataFree(&dat));
+  PetscFunctionReturn(0);
+}
+
+/* the elastic hard-sphere viscosity of -collision hard_spheres (Sonine order M) */
+static PetscErrorCode HSViscosity(const ImmixMixture *mix, PetscInt M, PetscReal *eta)
+{
+  ImmixCollision         c;
+  ImmixMultiCoefficients coef;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixCollisionCreate(PETSC_COMM_SELF, &c));
+  PetscCall(ImmixCollisionSetType(c, IMMIX_COLLISION_HARD_SPHERES));
+  PetscCall(ImmixCollisionSetSonineOrder(c, M));
+  PetscCall(ImmixCollisionTransport(c, mix, &coef));
+  *eta = coef.eta;
+  PetscCall(ImmixCollisionDestroy(&c));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode SelfDiffusion(void)
 {
   ImmixMixture           mix, real;
@@ -205,6 +305,31 @@ int main(int argc, char **argv)
     PetscCall(WaveCheck("elastic binary d = 2 mu = 2 x1 = 0.2, concentration wave: D = D0 = d/(2 mbar)", &mix, &par, 2.0 / (2 * mix.mbar)));
   }
   PetscCall(SelfDiffusion());
+  PetscCall(Mixture(3, 3, 0.3, 0.8, 0.7, 0.6, &mix));
+  {
+    PetscReal sg[2] = {1.5, 1};
+    PetscCall(ImmixMixtureSetDiameters(&mix, sg));
+  }
+  PetscCall(HSConservation(&mix, "d = 3 binary mu = 3, sigma1/sigma2 = 1.5, inelastic", PETSC_FALSE));
+  PetscCall(Mixture(2, 0.5, 0.4, 1, 1, 1, &mix));
+  PetscCall(HSConservation(&mix, "d = 2 binary mu = 0.5 elastic", PETSC_TRUE));
+  PetscCall(HSRate(3));
+  PetscCall(HSRate(2));
+  PetscCall(HSCooling());
+  { /* elastic hard-sphere shear wave: cells of 0.05 l = 0.31 mean free paths, h = 0.05 */
+    ImmixDSMCSpatialParams par;
+    PetscReal              eta1, eta4;
+    char                   nm[200];
+    PetscCall(Mixture(3, 1, 0.5, 1, 1, 1, &mix));
+    PetscCall(HSViscosity(&mix, 1, &eta1));
+    PetscCall(HSViscosity(&mix, 4, &eta4));
+    printf("  hard spheres d = 3 elastic: eta = %.6f (first Sonine), %.6f (order 4), ratio %.5f\n", (double)eta1, (double)eta4, (double)(eta4 / eta1));
+    PetscCall(ImmixDSMCSpatialParamsSetDefaults(&par));
+    par.N = 20000, par.ncells = 160, par.L = 8, par.replicas = 6, par.dt = 0.05, par.tau_equil = 1, par.tau_run = 15, par.sample_dt = 0.25, par.amp = 0.1, par.nmodes = 2, par.seed = 51;
+    par.wave = IMMIX_DSMCS_SHEAR, par.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+    PetscCall(PetscSNPrintf(nm, sizeof(nm), "hard spheres elastic d = 3, shear wave: eta = %.5f (order 4)", (double)eta4));
+    PetscCall(WaveCheck(nm, &mix, &par, eta4));
+  }
   PetscCall(PetscFinalize());
   return CheckSummary("test_dsmc_spatial");
 }

@@ -11,6 +11,7 @@
 #      function of the number of impurities N1 (slow finite-N1 convergence, docs/dsmc.md)
 #   4. scaling study (issue item 7): D/D0 at x1 = 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, two mass
 #      ratios in each ordered region, fitted exponent a of D ~ x1^(-a) with its error
+#   6. spatial DSMC, hard spheres: elastic d = 3 shear-wave viscosity vs the order-4 Sonine value
 #   5. FIGURES=1: the long DSMC points of figs. 2, 3, 4, 9 (paper's x1 and tenfold smaller)
 cd "$(dirname "$0")/.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -71,6 +72,14 @@ for mu in 0.01 0.02 12 20; do
   echo "RESULT mu=$mu: $(grep '^# scaling fit' "$out/scaling-mu$mu.tsv" | sed 's/^# //')"
   grep -v '^#' "$out/scaling-mu$mu.tsv" | awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i } { printf "   %s %s %s %s %s %s %s\n", $c["x1"], $c["N"], $c["E1_E"], $c["D_D0"], $c["D_D0_err"], $c["D_D0_self_theory"], $c["flags"] }'
 done
+
+# 6. spatially resolved DSMC, hard-sphere cell kernel (docs/dsmc_spatial.md SD.12): elastic d = 3
+#    shear-wave viscosity against -collision hard_spheres at Sonine order 4 (Chapman-Cowling:
+#    1.016 x the first Sonine value), every wave number and the k -> 0 row, 3 sigma
+if [ -n "$QUICK" ]; then HR=8; HN=40000; else HR=32; HN=100000; fi
+echo "  running hs-shear: immix dsmc-spatial -collision hard_spheres ..." >&2
+mpiexec -n "$NP" bin/immix dsmc-spatial -collision hard_spheres -sonine_order 4 -d 3 -alpha 1 -mu 1 -x1 0.5 -N $HN -replicas $HR -dsmcs_cells 240 -dsmcs_L 12 -dsmcs_dt 0.05 -tau_equil 1 -tau_run 30 -dsmcs_sample_dt 0.25 -dsmcs_modes 3 -dsmcs_amp 0.05 -seed 601 -o "$out/hs-shear.tsv" 2> "$out/hs-shear.log"
+grep -v '^#' "$out/hs-shear.tsv" | awk -F'\t' -v R=$HR 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c["wave"] == "shear" { v = $c["value"]; e = $c["value_err"]; w = $c["exact"]; d = v - w; if (d < 0) d = -d; printf "%s hs-shear (seeds 601+r, %d replicas) n=%s k=%s: eta = %s +- %s vs order-4 %s (|z| = %.2f)\n", (d <= 3 * e) ? "PASS" : "FAIL", R, $c["n"], $c["k"], v, e, w, d / e }'
 
 # 5. the long versions of the DSMC figure points (FIGURES=1; many hours on 2 cores): the
 #    option files of make run with the overrides named in their "LONG version" comments,

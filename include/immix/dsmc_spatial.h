@@ -16,9 +16,13 @@
    N_c (N_c - 1)/(2 Nbar_c) sqrt(theta_c) h pair collisions per step (SD.2; Nbar_c = N/ncells,
    theta_c = T_c/T the cell temperature, estimated from the cell's peculiar velocities and
    smoothed over theta_tau, SD.3), pairs uniform in the cell, the direct collision rule of
-   seed eq. 2.4 with a_ij = ImmixMomentumFactor.
+   seed eq. 2.4 with a_ij = ImmixMomentumFactor.  Hard-sphere cells (kernel = hard_spheres, SD.12): tau = int
+   nu_HS dt, l = v0/nu_HS; candidates with a per-cell majorant 2 max|u - U_c| at the
+   uniform-sampler rate of docs/dsmc_hard_spheres.md HSD.2, accepted with sigma_ij^(d-1)|g.sigma|
+   over the majorant; no cell temperature enters.
 */
 #include <immix/mixture.h>
+#include <immix/collision.h>
 
 typedef enum { IMMIX_DSMCS_SHEAR, IMMIX_DSMCS_CONCENTRATION, IMMIX_DSMCS_HEAT, IMMIX_DSMCS_NONE } ImmixDSMCSpatialWave;
 extern const char *const ImmixDSMCSpatialWaves[];
@@ -40,6 +44,7 @@ typedef struct {
   PetscReal            amp;        /* amplitude of each harmonic (SD.4)                     */
   PetscReal            theta_tau;  /* smoothing time of the cell temperature (0: this step) */
   PetscBool            fixed_rate; /* cells collide at the mean rate (no n_c, theta_c): a check */
+  ImmixDSMCKernel      kernel;     /* cell kernel: maxwell (SD.2) or hard_spheres (SD.12; tau = int nu_HS dt) */
   PetscReal            T0[IMMIX_MAXS]; /* initial Maxwellian T_k/T (0: all 1); e.g. the HCS values */
   unsigned long        seed;
 } ImmixDSMCSpatialParams;

@@ -44,8 +44,37 @@ static const char *CoefName(ImmixDSMCSpatialWave w)
   return w == IMMIX_DSMCS_SHEAR ? "eta" : (w == IMMIX_DSMCS_CONCENTRATION ? "D" : "kappa_eff");
 }
 
-static PetscReal ExactCoefficient(const ImmixDSMCSpatialTheory *th, ImmixDSMCSpatialWave w)
+/* the hard-sphere theory of the collision model (-collision hard_spheres, -sonine_order M):
+   HCS (T_i/T, lambda) and eta; the shear instability from the NS shear rate
+   s(k) = -eta mbar k^2/(2 rho) - lambda/2 (SD.8 inverted): k_c^2 = -lambda rho/(eta mbar) */
+typedef struct {
+  PetscBool on, ok;
+  PetscInt  M;
+  PetscReal eta, lambda, T[IMMIX_MAXS], kc;
+} HSTheory;
+
+static PetscErrorCode HSTheoryCompute(ImmixCollision coll, const ImmixMixture *mix, HSTheory *hs)
 {
+  ImmixMultiHCS          hcs;
+  ImmixMultiCoefficients coef;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(hs, sizeof(*hs)));
+  hs->on = PETSC_TRUE;
+  PetscCall(ImmixCollisionGetSonineOrder(coll, &hs->M));
+  PetscCall(ImmixCollisionHCS(coll, mix, &hcs));
+  PetscCall(ImmixCollisionTransport(coll, mix, &coef));
+  hs->lambda = hcs.lambda;
+  for (PetscInt k = 0; k < mix->s; k++) hs->T[k] = hcs.T[k];
+  hs->eta = coef.eta;
+  hs->ok  = (PetscBool)(coef.visc_status == IMMIX_COEF_OK && coef.eta > 0);
+  hs->kc  = hs->ok && hs->lambda < -1e-12 ? PetscSqrtReal(-hs->lambda * mix->rho / (hs->eta * mix->mbar)) : 0;
+  PetscFunctionReturn(0);
+}
+
+static PetscReal ExactCoefficient(const ImmixDSMCSpatialTheory *th, const HSTheory *hs, ImmixDSMCSpatialWave w)
+{
+  if (hs->on) return hs->ok && w == IMMIX_DSMCS_SHEAR ? hs->eta : IMMIX_INF;
   if (!th->ok) return IMMIX_INF;
   switch (w) {
   case IMMIX_DSMCS_SHEAR: return th->tr.eta;
@@ -156,7 +185,7 @@ static PetscErrorCode SecondRunControl(const ImmixDSMCSpatialControl *c, ImmixDS
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
+static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, PetscBool *interrupted)
 {
   ImmixMixture           base, mix;
   ImmixDSMCSpatialParams par;
@@ -171,8 +200,12 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
   PetscReal              Lc = IMMIX_INF, lam, grow_shear = 0, grow_long = 0;
   PetscBool              start_hcs = PETSC_TRUE;
   ImmixDSMCSpatialControl ctl;
+  HSTheory                hs;
+  PetscBool               lchecked;
+  PetscReal               lam_exact;
 
   PetscFunctionBegin;
+  PetscCall(PetscMemzero(&hs, sizeof(hs)));
   PetscCall(ImmixDSMCSpatialControlSetDefaults(&ctl));
   ctl.stop = &dsmcs_signal;
   PetscCall(ImmixMixtureSetDefaults(&base));
@@ -202,7 +235,20 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
   PetscCheck(!base.tracer, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -tracer: the DSMC simulates a finite mole fraction; give -x1");
 
   PetscCall(ImmixDSMCSpatialRealisedMixture(&base, par.N, &mix));
-  PetscCall(ImmixDSMCSpatialTheoryCompute(&mix, &th));
+  if (coll) { /* hard spheres: the Maxwell-model predictions do not apply */
+    PetscCall(PetscMemzero(&th, sizeof(th)));
+    PetscCall(HSTheoryCompute(coll, &mix, &hs));
+    par.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+    if (hs.ok) {
+      Lc       = hs.kc > 0 ? 2 * PETSC_PI / hs.kc : IMMIX_INF;
+      unstable = (PetscBool)(par.L > Lc);
+      grow_shear = -hs.eta * mix.mbar * PetscSqr(2 * PETSC_PI / par.L) / (2 * mix.rho) - 0.5 * hs.lambda;
+    }
+    if (start_hcs)
+      for (PetscInt k = 0; k < mix.s; k++) par.T0[k] = hs.T[k];
+  } else PetscCall(ImmixDSMCSpatialTheoryCompute(&mix, &th));
+  lchecked  = (PetscBool)(th.ok || hs.ok);
+  lam_exact = hs.on ? hs.lambda : (th.ok ? th.hcs.lambda : IMMIX_INF);
   if (th.ok) { /* SD.7: the box's longest wave k_1 = 2 pi/L must not grow (shear: L < 2 pi/k_c) */
     Lc = th.kc_shear > 0 ? 2 * PETSC_PI / th.kc_shear : IMMIX_INF;
     PetscCall(ImmixDSMCSpatialTheoryGrowth(&mix, &th, 2 * PETSC_PI / par.L, &grow_shear, &grow_long));
@@ -248,12 +294,15 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
 
   PetscCall(ImmixAppTableHeader(t, "dsmc-spatial", &mix));
   PetscCall(ImmixTableAddComment(t, "simulation: N = %" PetscInt_FMT " (N1 = %" PetscInt_FMT "), %" PetscInt_FMT " cells, L = %g l, %" PetscInt_FMT " replicas (seeds %lu + r), h = %g, tau_equil %g, tau_run %g, wave %s, A = %g x %" PetscInt_FMT " harmonics, theta_tau %g%s", par.N, dat.Nk[0], par.ncells, (double)par.L, par.replicas, par.seed, (double)par.dt, (double)par.tau_equil, (double)par.tau_run, ImmixDSMCSpatialWaves[par.wave], (double)par.amp, par.nmodes, (double)par.theta_tau, par.fixed_rate ? ", FIXED RATE (check mode)" : ""));
-  PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions, rms(theta_c - 1) = %.3g", (double)dat.lambda_mean, (double)dat.lambda_err, th.ok ? (double)th.hcs.lambda : (double)IMMIX_INF, (double)dat.collisions, (double)dat.theta_sd));
+  PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions, rms(theta_c - 1) = %.3g", (double)dat.lambda_mean, (double)dat.lambda_err, (double)lam_exact, (double)dat.collisions, (double)dat.theta_sd));
   PetscCall(ImmixTableAddComment(t, "timing: %.3g s of wall time for this process's part, %.3g collisions/s per rank", (double)dat.seconds, (double)dat.collisions_per_second));
   if (!dat.complete) PetscCall(ImmixTableAddComment(t, "INCOMPLETE: interrupted (tau %.6g of the running replica); the rows use the %" PetscInt_FMT " finished of %" PetscInt_FMT " replicas (flag incomplete)%s", (double)dat.stop_tau, dat.nrep, dat.nrep_total, ctl.checkpoint[0] ? "; continue with -restart" : "; no -checkpoint was given"));
   if (th.ok) {
     PetscCall(ImmixTableAddComment(t, "theory at the simulated x1 (%s HCS fourth moments): eta = %.8g, D = %.8g, D_self = %.8g (velocity correlation time %.4g), kappa + L = %.8g, D0 = %.8g; NS instability: k_c l = %.6g (shear), %.6g (longitudinal), critical box length L_c = %.6g l", th.cumulant == IMMIX_CUMULANT_EXACT ? "exact" : "Gaussian", (double)th.tr.eta, (double)th.tr.D, (double)(th.Dself_D0 * th.D0), (double)th.tcorr, (double)(th.tr.kappa + th.tr.L), (double)th.D0, (double)th.kc_shear, (double)th.kc_long, (double)Lc));
     if (th.kgrow_long > 0 || th.kgrow_shear > 0) PetscCall(ImmixTableAddComment(t, "note: the NS modes grow again for k l > %.4g (longitudinal) / %.4g (shear; 0: never): the NS heat mode with a positive k^2 coefficient, not an HCS instability (docs/dsmc_spatial.md SD.7)", (double)th.kgrow_long, (double)th.kgrow_shear));
+  } else if (hs.on) {
+    PetscCall(ImmixTableAddComment(t, "hard-sphere cell kernel (SD.12; tau = int nu_HS dt, nu_HS = n sigma_s^(d-1) sqrt(2T/m_s), l = v0/nu_HS); theory of -collision hard_spheres at Sonine order %" PetscInt_FMT ": lambda = %.8g, eta = %.8g (the exact column: eta only); NS shear instability k_c l = %.6g, critical box length L_c = %.6g l", hs.M, (double)hs.lambda, (double)hs.eta, (double)hs.kc, (double)Lc));
+    if (!hs.ok) PetscCall(ImmixTableAddComment(t, "WARNING: the hard-sphere viscosity is not available at this state: the box L = %g l is not checked against the instability length (flag Lunchecked)", (double)par.L));
   } else {
     PetscCall(ImmixTableAddComment(t, "theory: not available here (s != 2 or a coefficient does not exist): exact columns inf"));
     PetscCall(ImmixTableAddComment(t, "WARNING: without the NS coefficients the instability length is unknown: the box L = %g l is not checked against it (flag Lunchecked)", (double)par.L));
@@ -279,13 +328,14 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
     PetscBool anynl = PETSC_FALSE;
     for (PetscInt n = 0; n < dat.nmodes; n++) {
       const PetscReal k = dat.k[n];
-      PetscReal       ns, v, ve, ex = ExactCoefficient(&th, par.wave);
+      PetscReal       ns, v, ve, ex = ExactCoefficient(&th, &hs, par.wave);
       char            flags[128] = "";
-      PetscCall(ImmixDSMCSpatialTheoryRate(&mix, &th, par.wave, k, &ns));
+      if (hs.on) ns = hs.ok && par.wave == IMMIX_DSMCS_SHEAR ? -hs.eta * mix.mbar * k * k / (2 * mix.rho) - 0.5 * hs.lambda : IMMIX_INF; /* SD.8 inverted */
+      else PetscCall(ImmixDSMCSpatialTheoryRate(&mix, &th, par.wave, k, &ns));
       v  = okf[n] ? Coefficient(&mix, par.wave, k, rate[n], lam) : IMMIX_INF;
       ve = okf[n] ? PetscAbsReal(Coefficient(&mix, par.wave, k, err[n], 0) - Coefficient(&mix, par.wave, k, 0, 0)) : IMMIX_INF;
       if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
-      if (!th.ok) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
+      if (!lchecked) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
       if (nonlin[n]) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
       if (!okf[n]) PetscCall(PetscStrlcat(flags, "nofit,", sizeof(flags)));
@@ -307,7 +357,7 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
       PetscCall(ImmixTableSetReal(t, "value", v));
       PetscCall(ImmixTableSetReal(t, "value_err", ve));
       PetscCall(ImmixTableSetReal(t, "exact", ex));
-      PetscCall(ImmixTableSetReal(t, "ns_value", PetscIsInfReal(ns) ? IMMIX_INF : Coefficient(&mix, par.wave, k, ns, th.hcs.lambda)));
+      PetscCall(ImmixTableSetReal(t, "ns_value", PetscIsInfReal(ns) ? IMMIX_INF : Coefficient(&mix, par.wave, k, ns, lam_exact)));
       PetscCall(ImmixTableSetReal(t, "D_self", par.wave == IMMIX_DSMCS_CONCENTRATION && th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF));
       PetscCall(ImmixTableSetReal(t, "z_exact", okf[n] && !PetscIsInfReal(ex) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
       PetscCall(ImmixTableSetString(t, "flags", flags));
@@ -320,11 +370,11 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
       }
     }
     if (nfit >= 2) { /* SD.9: value(k) = value(0) + c k^2, weighted least squares */
-      double    c0, c1, c00, c01, c11, chi2, ex = ExactCoefficient(&th, par.wave);
+      double    c0, c1, c00, c01, c11, chi2, ex = ExactCoefficient(&th, &hs, par.wave);
       char      flags[128] = "";
       gsl_fit_wlinear(x, 1, wgt, 1, y, 1, (size_t)nfit, &c0, &c1, &c00, &c01, &c11, &chi2);
       if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
-      if (!th.ok) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
+      if (!lchecked) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
       if (anynl) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
       if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
@@ -353,7 +403,8 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
     }
   }
   { /* tagged particles: <dz^2> = 2 (D_self/(nu l^2)) tau, nu l^2/D0 = 4/d (docs/dsmc.md) */
-    PetscReal sl, se, D0 = th.ok ? th.D0 : ImmixTransportD0(&mix), v, ve, ex = th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF;
+    /* hard spheres: D0 = d/(2 mbar) is the conversion nu l^2 = 2 T/(mbar nu) of any model (the IMM's D0 equals it) */
+    PetscReal sl, se, D0 = th.ok ? th.D0 : (hs.on ? mix.d / (2 * mix.mbar) : ImmixTransportD0(&mix)), v, ve, ex = th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF;
     PetscCall(ImmixDSMCSpatialMSDSlope(&dat, par.sample_dt, &sl, &se));
     v  = 2 * sl / mix.d * D0;
     ve = 2 * se / mix.d * D0;
@@ -379,7 +430,7 @@ static PetscErrorCode Run(ImmixTable t, PetscBool *interrupted)
       if (par.wave == IMMIX_DSMCS_CONCENTRATION || par.wave == IMMIX_DSMCS_HEAT) PetscCall(PetscStrlcat(fl, "wave,", sizeof(fl)));
       if (th.ok && 0.5 * par.tau_run < 10 * th.tcorr) PetscCall(PetscStrlcat(fl, "shortMSD,", sizeof(fl)));
       if (unstable) PetscCall(PetscStrlcat(fl, "unstable,", sizeof(fl)));
-      if (!th.ok) PetscCall(PetscStrlcat(fl, "Lunchecked,", sizeof(fl)));
+      if (!lchecked) PetscCall(PetscStrlcat(fl, "Lunchecked,", sizeof(fl)));
       if (fewppc) PetscCall(PetscStrlcat(fl, "fewppc,", sizeof(fl)));
       if (!dat.complete) PetscCall(PetscStrlcat(fl, "incomplete,", sizeof(fl)));
       if (!fl[0]) PetscCall(PetscStrcpy(fl, "ok"));
@@ -404,13 +455,19 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
   PetscFunctionBegin;
   /* -collision is read like in every command; the cell kernel is the Maxwell one only */
   PetscCall(ImmixAppCollision("dsmc-spatial", IMMIX_COLLISION_CAP_HCS, "a collision model", &coll, &plain));
-  if (!plain) {
+  if (!plain) { /* the collision model names the cell kernel (ImmixCollisionGetDSMCKernel) */
     ImmixCollisionType type;
     char               name[64];
+    PetscBool          has;
+    ImmixDSMCKernel    kernel = IMMIX_DSMC_KERNEL_MAXWELL;
     PetscCall(ImmixCollisionGetType(coll, &type));
     PetscCall(PetscStrncpy(name, type, sizeof(name)));
-    PetscCall(ImmixCollisionDestroy(&coll));
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-collision %s: immix dsmc-spatial has the Maxwell cell kernel only; allowed: maxwell (the hard-sphere DSMC is homogeneous: immix dsmc -collision hard_spheres)", name);
+    PetscCall(ImmixCollisionHas(coll, IMMIX_COLLISION_CAP_DSMC, &has));
+    if (has) PetscCall(ImmixCollisionGetDSMCKernel(coll, &kernel));
+    if (!has || kernel != IMMIX_DSMC_KERNEL_HARD_SPHERES) {
+      PetscCall(ImmixCollisionDestroy(&coll));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-collision %s: immix dsmc-spatial has the cell kernels of maxwell and hard_spheres only (this model has no DSMC kernel)", name);
+    }
   }
   {
     struct sigaction sa, old_int, old_term;
@@ -421,10 +478,11 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
     dsmcs_signal = 0;
     PetscCheck(sigaction(SIGINT, &sa, &old_int) == 0 && sigaction(SIGTERM, &sa, &old_term) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
     ierr = ImmixTableCreate(&t);
-    if (!ierr) ierr = Run(t, &interrupted);
+    if (!ierr) ierr = Run(t, plain ? NULL : coll, &interrupted);
     sigaction(SIGINT, &old_int, NULL);
     sigaction(SIGTERM, &old_term, NULL);
     PetscCall(ImmixTableDestroy(&t));
+    PetscCall(ImmixCollisionDestroy(&coll));
     PetscCall(ierr);
     PetscCheck(!interrupted, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "dsmc-spatial: interrupted; the measurements of the finished replicas were written (marked INCOMPLETE), continue with -restart");
   }

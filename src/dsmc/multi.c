@@ -6,6 +6,7 @@
 #include <gsl/gsl_sf_gamma.h>
 #include <gsl/gsl_fit.h>
 #include "dsmcrng.h"
+#include "hsrate.h"
 
 
 PetscErrorCode ImmixDSMCMultiParamsSetDefaults(ImmixDSMCMultiParams *p)
@@ -488,6 +489,12 @@ static void HSRun(HSGas *h, double tau_end)
   }
 }
 
+double ImmixDSMCHSCandidateConstant(PetscInt d, ImmixDSMCHSSigma sampler)
+{
+  return sampler == IMMIX_DSMC_HS_SIGMA_WEIGHTED ? PetscPowReal(PETSC_PI, 0.5 * (d - 1)) / gsl_sf_gamma(0.5 * (d + 1)) /* B_d */
+                                                 : PetscPowReal(PETSC_PI, 0.5 * d) / gsl_sf_gamma(0.5 * d);       /* S_d/2 */
+}
+
 static PetscErrorCode HSCreate(const ImmixMixture *mix, const ImmixDSMCMultiParams *par, const PetscInt Nk[], unsigned long seed, HSGas *h)
 {
   const PetscInt s = mix->s, d = mix->d;
@@ -520,8 +527,7 @@ static PetscErrorCode HSCreate(const ImmixMixture *mix, const ImmixDSMCMultiPara
   PetscCheck(h->nc > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: N = %" PetscInt_FMT " particles make no colliding pair", par->N);
   h->sampler = par->hs_sigma;
   h->check   = par->check;
-  h->C       = par->hs_sigma == IMMIX_DSMC_HS_SIGMA_WEIGHTED ? PetscPowReal(PETSC_PI, 0.5 * (d - 1)) / gsl_sf_gamma(0.5 * (d + 1)) /* B_d */
-                                                             : PetscPowReal(PETSC_PI, 0.5 * d) / gsl_sf_gamma(0.5 * d);       /* S_d/2 */
+  h->C       = ImmixDSMCHSCandidateConstant(d, par->hs_sigma);
   if (par->msd_window > 0) PetscCall(PetscCalloc2(par->N * d, &h->r, par->N, &h->tl));
   HSBounds(h, 0);
   PetscFunctionReturn(0);

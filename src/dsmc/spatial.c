@@ -9,6 +9,7 @@
 #include <immix/dsmc_multi.h>
 #include <immix/dsmc.h>
 #include <immix/options.h>
+#include "hsrate.h"
 #include <errno.h>
 #include <stdint.h>
 #include <string.h>
@@ -38,6 +39,7 @@ PetscErrorCode ImmixDSMCSpatialParamsSetDefaults(ImmixDSMCSpatialParams *p)
   p->amp        = 0.1;
   p->theta_tau  = 1;
   p->fixed_rate = PETSC_FALSE;
+  p->kernel     = IMMIX_DSMC_KERNEL_MAXWELL;
   p->seed       = 1;
   for (PetscInt k = 0; k < IMMIX_MAXS; k++) p->T0[k] = 0;
   PetscFunctionReturn(0);
@@ -104,8 +106,30 @@ struct _p_ImmixDSMCSpatialGas {
   double   *theta;        /* smoothed cell temperatures T_c/T (SD.3)                 */
   double    Elost, theta_var; /* dissipated energy; running sum of (theta_c - 1)^2 weights */
   long      theta_nvar;
+  /* hard-sphere cells (SD.12): sigma_ij^(d-1), its maximum, the candidate constant C (uniform
+     sampler, hsrate.h), physical time per unit tau at T = 1, candidate/exceeded counters */
+  double    s1[IMMIX_MAXS][IMMIX_MAXS], s1max, Chs, dt_per_tau, hs_cand, hs_exceeded;
+  double    lambda_step; /* cooling exponent of the previous step (the step's physical time, SD.12) */
   gsl_rng  *rng;
 };
+
+/* SD.12: the hard-sphere cell kernel's constants.  Units n = m_s = sigma_s = 1 at the mean
+   density, T = 1 after each rescaling; tau = int nu_HS dt with nu_HS = n sigma_s^(d-1)
+   sqrt(2 T/m_s) (docs/dsmc_hard_spheres.md HSD.1), so a step h of tau lasts h/sqrt(2) */
+static PetscErrorCode HardSpheresSetUp(ImmixDSMCSpatialGas g, const ImmixMixture *mix)
+{
+  PetscFunctionBegin;
+  PetscCheck(mix->d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: the hard-sphere kernel needs dimension d >= 2, got d = %" PetscInt_FMT, mix->d);
+  g->s1max = 0;
+  for (PetscInt i = 0; i < mix->s; i++)
+    for (PetscInt j = 0; j < mix->s; j++) {
+      g->s1[i][j] = PetscPowRealInt(mix->sigmaij[i][j], mix->d - 1);
+      g->s1max    = PetscMax(g->s1max, g->s1[i][j]);
+    }
+  g->Chs        = ImmixDSMCHSCandidateConstant(mix->d, IMMIX_DSMC_HS_SIGMA_UNIFORM);
+  g->dt_per_tau = 1 / PetscSqrtReal(2.0 / mix->m[mix->s - 1]);
+  PetscFunctionReturn(0);
+}
 
 /* species of each particle in blocks, Maxwellian velocities at T_k = 1, uniform z */
 PetscErrorCode ImmixDSMCSpatialGasCreate(const ImmixMixture *mix, const ImmixDSMCSpatialParams *par, unsigned long seed, ImmixDSMCSpatialGas *gp)
@@ -132,6 +156,7 @@ PetscErrorCode ImmixDSMCSpatialGasCreate(const ImmixMixture *mix, const ImmixDSM
       g->loss[i][j] = 0.5 * mix->m[i] * mix->m[j] / (mix->m[i] + mix->m[j]) * (1 - mix->alpha[i][j] * mix->alpha[i][j]);
     }
   }
+  if (par->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) PetscCall(HardSpheresSetUp(g, mix));
   PetscCall(PetscMalloc4(g->N, &g->z, g->N * g->d, &g->u, g->N, &g->dz, g->N, &g->spc));
   PetscCall(PetscMalloc4(g->N, &g->z2, g->N * g->d, &g->u2, g->N, &g->dz2, g->N, &g->spc2));
   PetscCall(PetscCalloc3(g->nc, &g->start, g->nc, &g->cnt, g->nc, &g->theta));
@@ -243,31 +268,131 @@ static double CellTheta(const ImmixDSMCSpatialGas g, PetscInt c)
   return S / (d * (n - 1.0));
 }
 
-/* one collision of a uniformly drawn pair i != j of cell [b, b + n) (seed eq. 2.4) */
-static inline void CollidePair(ImmixDSMCSpatialGas g, PetscInt b, PetscInt n)
+/* a uniformly drawn pair i != j of cell [b, b + n) */
+static inline void DrawPair(ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, PetscInt *i, PetscInt *j)
+{
+  *i = b + (PetscInt)gsl_rng_uniform_int(g->rng, (unsigned long)n);
+  do *j = b + (PetscInt)gsl_rng_uniform_int(g->rng, (unsigned long)n);
+  while (*j == *i);
+}
+
+/* a direction uniform on the unit sphere; returns sigma.(u_i - u_j) */
+static inline double DrawDirection(ImmixDSMCSpatialGas g, PetscInt i, PetscInt j, double sig[])
 {
   const PetscInt d = g->d;
-  PetscInt       i = b + (PetscInt)gsl_rng_uniform_int(g->rng, (unsigned long)n), j;
-  double         sig[IMMIX_MAXD], sg = 0, *ui, *uj, ai, aj;
-  int            si, sj;
-  do j = b + (PetscInt)gsl_rng_uniform_int(g->rng, (unsigned long)n);
-  while (j == i);
+  double         sg = 0;
   if (d == 2) gsl_ran_dir_2d(g->rng, &sig[0], &sig[1]);
   else if (d == 3) gsl_ran_dir_3d(g->rng, &sig[0], &sig[1], &sig[2]);
   else if (d == 1) sig[0] = gsl_rng_uniform(g->rng) < 0.5 ? -1.0 : 1.0;
   else gsl_ran_dir_nd(g->rng, (size_t)d, sig);
-  ui = g->u + i * d;
-  uj = g->u + j * d;
-  for (PetscInt k = 0; k < d; k++) sg += sig[k] * (ui[k] - uj[k]);
-  si = g->spc[i];
-  sj = g->spc[j];
-  ai = g->a[si][sj] * sg; /* mu_ji (1 + alpha_ij) (sigma.g) */
-  aj = g->a[sj][si] * sg;
+  for (PetscInt k = 0; k < d; k++) sg += sig[k] * (g->u[i * d + k] - g->u[j * d + k]);
+  return sg;
+}
+
+/* the collision rule of seed eq. 2.4 for the pair i, j with direction sigma, sg = sigma.g */
+static inline void Scatter(ImmixDSMCSpatialGas g, PetscInt i, PetscInt j, const double sig[], double sg)
+{
+  const PetscInt d  = g->d;
+  const int      si = g->spc[i], sj = g->spc[j];
+  const double   ai = g->a[si][sj] * sg, aj = g->a[sj][si] * sg; /* mu_ji (1 + alpha_ij) (sigma.g) */
+  double        *ui = g->u + i * d, *uj = g->u + j * d;
   for (PetscInt k = 0; k < d; k++) {
     ui[k] -= ai * sig[k];
     uj[k] += aj * sig[k];
   }
   g->Elost += g->loss[si][sj] * sg * sg;
+}
+
+/* one collision of a uniformly drawn pair i != j of cell [b, b + n) (seed eq. 2.4) */
+static inline void CollidePair(ImmixDSMCSpatialGas g, PetscInt b, PetscInt n)
+{
+  double   sig[IMMIX_MAXD], sg;
+  PetscInt i, j;
+  DrawPair(g, b, n, &i, &j);
+  sg = DrawDirection(g, i, j, sig);
+  Scatter(g, i, j, sig, sg);
+}
+
+/* SD.12 hard-sphere cell: the square of the largest speed relative to the cell's mean velocity U;
+   |g| <= 2 max |u - U| for every pair of the cell */
+static double CellSpeedBound2(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, double U[])
+{
+  const PetscInt d = g->d;
+  double         v2max = 0;
+  for (PetscInt l = 0; l < d; l++) U[l] = 0;
+  for (PetscInt q = b; q < b + n; q++)
+    for (PetscInt l = 0; l < d; l++) U[l] += g->u[q * d + l] / n;
+  for (PetscInt q = b; q < b + n; q++) {
+    double v2 = 0;
+    for (PetscInt l = 0; l < d; l++) v2 += (g->u[q * d + l] - U[l]) * (g->u[q * d + l] - U[l]);
+    v2max = PetscMax(v2max, v2);
+  }
+  return v2max;
+}
+
+static inline double Speed2From(const ImmixDSMCSpatialGas g, PetscInt p, const double U[])
+{
+  double v2 = 0;
+  for (PetscInt l = 0; l < g->d; l++) v2 += (g->u[p * g->d + l] - U[l]) * (g->u[p * g->d + l] - U[l]);
+  return v2;
+}
+
+/* SD.12: hard spheres in each cell over the physical time of the step, int_0^h dtau/nu_HS(tau) =
+   (h phi/sqrt(2)) with the phi = expm1(y)/y, y = -lambda h/2 of the streaming (SD.1; nu_HS ∝
+   exp(lambda tau/2), lambda of the previous step), in the
+   homogeneous kernel's scheme (docs/dsmc_hard_spheres.md HSD.2-HSD.4) per cell.  Candidates
+   arrive at Lambda_c = [N_c (N_c - 1)/(2 V_c)] C s1max G_c, V_c = Nbar_c (n = 1), G_c = 2 vmax_c,
+   each consuming 1/Lambda_c of the cell's time (the last one with the probability of the
+   remaining fraction); a candidate is a uniform pair with a uniform sigma, accepted with
+   s1_ij |g.sigma|/(s1max G_c) (the uniform sampler, C = S_d/2).  A collision that makes a
+   particle faster than vmax_c raises the bound and the rate.  The rate is ∝ n_c sqrt(T_c)
+   through |g| itself: no cell-temperature estimate enters. */
+static PetscErrorCode CollideHardSpheres(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll)
+{
+  const double nbar = (double)g->N / g->nc, dt = FlightTime(h, g->lambda_step) * g->dt_per_tau, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
+  double       total = 0;
+
+  PetscFunctionBegin;
+  Sort(g);
+  for (PetscInt c = 0; c < g->nc; c++) {
+    const PetscInt n = g->cnt[c], b = g->start[c];
+    double         U[IMMIX_MAXD], v2max, G, rate, trem = dt, th = CellTheta(g, c);
+    if (th >= 0) g->theta[c] += w * (th - g->theta[c]); /* diagnostics only (rms(theta_c - 1)) */
+    g->theta_var += (g->theta[c] - 1) * (g->theta[c] - 1);
+    g->theta_nvar++;
+    if (n < 2) continue;
+    v2max = CellSpeedBound2(g, b, n, U);
+    G     = 2 * sqrt(v2max);
+    rate  = n * (n - 1.0) / (2 * nbar) * g->Chs * g->s1max * G;
+    while (rate > 0) {
+      const double need = 1 / rate;
+      double       sig[IMMIX_MAXD], sg;
+      PetscInt     i, j;
+      if (trem < need) {
+        if (gsl_rng_uniform(g->rng) >= trem * rate) break;
+        trem = 0;
+      } else trem -= need;
+      DrawPair(g, b, n, &i, &j);
+      sg = DrawDirection(g, i, j, sig);
+      g->hs_cand++;
+      if (fabs(sg) > G) g->hs_exceeded++; /* cannot happen: G is a strict bound */
+      if (gsl_rng_uniform(g->rng) * g->s1max * G < g->s1[g->spc[i]][g->spc[j]] * fabs(sg)) {
+        double vi2, vj2;
+        Scatter(g, i, j, sig, sg);
+        total++;
+        vi2 = Speed2From(g, i, U);
+        vj2 = Speed2From(g, j, U);
+        if (vi2 > v2max || vj2 > v2max) {
+          v2max = PetscMax(v2max, PetscMax(vi2, vj2));
+          G     = 2 * sqrt(v2max);
+          rate  = n * (n - 1.0) / (2 * nbar) * g->Chs * g->s1max * G;
+        }
+      }
+      if (trem <= 0) break;
+    }
+  }
+  *ncoll = total;
+  PetscFunctionReturn(0);
 }
 
 /* SD.2: N_c (N_c - 1)/(2 Nbar_c) sqrt(theta_c) h pairs per cell and step, randomly rounded */
@@ -277,6 +402,10 @@ PetscErrorCode ImmixDSMCSpatialGasCollide(ImmixDSMCSpatialGas g, PetscReal h, Pe
   double       total = 0;
 
   PetscFunctionBegin;
+  if (g->par.kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) {
+    PetscCall(CollideHardSpheres(g, h, ncoll));
+    PetscFunctionReturn(0);
+  }
   Sort(g);
   for (PetscInt c = 0; c < g->nc; c++) {
     const PetscInt n  = g->cnt[c];
@@ -468,6 +597,7 @@ static PetscErrorCode Step(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *lambda
 
   PetscFunctionBegin;
   PetscCall(ImmixDSMCSpatialGasStream(g, h, *lambda));
+  g->lambda_step = *lambda; /* the hard-sphere cells' physical time (SD.12) */
   PetscCall(ImmixDSMCSpatialGasCollide(g, h, &nc));
   PetscCall(ImmixDSMCSpatialGasRescale(g, &T));
   *lambda = log(T) / h;
@@ -869,7 +999,7 @@ static PetscErrorCode ParamsText(const ImmixMixture *mix, const ImmixDSMCSpatial
   PT("dt = %.17g\ndt_run = %.17g\ntau_equil = %.17g\ntau_run = %.17g\nsample_dt = %.17g\n", (double)p->dt, (double)p->dt_run, (double)p->tau_equil, (double)p->tau_run, (double)p->sample_dt);
   PT("wave = %s\nmodes = %" PetscInt_FMT "\namp = %.17g\ntheta_tau = %.17g\nfixed_rate = %d\n", ImmixDSMCSpatialWaves[p->wave], p->nmodes, (double)p->amp, (double)p->theta_tau, (int)p->fixed_rate);
   for (PetscInt k = 0; k < mix->s; k++) PT("T0_%d = %.17g\n", (int)k + 1, (double)p->T0[k]);
-  PT("seed = %lu\n", p->seed);
+  PT("seed = %lu\nkernel = %s\n", p->seed, p->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES ? "hard_spheres" : "maxwell");
 #undef PT
   PetscFunctionReturn(0);
 }
