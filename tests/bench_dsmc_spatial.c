@@ -1,14 +1,133 @@
+#define _DEFAULT_SOURCE /* getloadavg, mkdtemp, popen */
 /*
    Speed of the spatially resolved DSMC (src/dsmc/spatial.c) against the homogeneous
    s-species kernel (src/dsmc/multi.c) in the same run: binary fig. 3 mixture (d = 2) and a
    d = 3 binary, N = 1e5, pure relaxation (no wave), step h = 0.1 and 0.05, 100 cells;
    collisions per second of CPU time of this process (clock(): robust against other jobs on a
    shared machine), and the ratio.  Option: -N.
+   Hard-sphere cells (SD.12) on the 1-D-resolved periodic elastic box of
+   tests/sparta/in.hs_periodic_1d (d = 3, 1e5 particles, 100 cells, 1000 steps of 0.2
+   collisions per particle): collisions per CPU second against the homogeneous hard-sphere
+   kernel (src/dsmc/multi.c, same N and number of collisions) and, when the environment
+   variable SPARTA names a SPARTA binary, against SPARTA on the deck (CPU of the child
+   process); -bench_rounds (2) alternating rounds, the load average before and after.
 */
 #include <immix/dsmc_spatial.h>
 #include <immix/dsmc_multi.h>
 #include "check.h"
 #include <time.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+static double CPUNow(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double ChildrenCPU(void)
+{
+  struct rusage u;
+  getrusage(RUSAGE_CHILDREN, &u);
+  return (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec + 1e-6 * (double)u.ru_stime.tv_usec;
+}
+
+/* SPARTA on tests/sparta/in.hs_periodic_1d: collisions ("Collide occurs") per CPU second of the
+   child (set-up included); 0 if it did not run */
+static double SpartaPeriodic(const char *bin, double *coll)
+{
+  char   dir[] = "/tmp/immix-sparta-XXXXXX", cmd[4096], line[512];
+  double c0 = ChildrenCPU(), cpu;
+  FILE  *p;
+  *coll = 0;
+  if (!mkdtemp(dir)) return 0;
+  snprintf(cmd, sizeof(cmd), "cp tests/sparta/in.hs_periodic_1d tests/sparta/hs.species tests/sparta/hs.vss %s/ && cd %s && '%s' -in in.hs_periodic_1d -log none 2>&1", dir, dir, bin);
+  p = popen(cmd, "r");
+  if (!p) return 0;
+  while (fgets(line, sizeof(line), p))
+    if (!strncmp(line, "Collide occurs", 14)) *coll = atof(strchr(line, '=') + 1);
+  pclose(p);
+  cpu = ChildrenCPU() - c0;
+  snprintf(cmd, sizeof(cmd), "rm -rf %s", dir);
+  if (system(cmd)) return 0;
+  return *coll > 0 ? *coll / cpu : 0;
+}
+
+/* the deck's problem in immix: L = 5 l (l = 2 pi mean free paths), 100 cells, h = 0.04 tau
+   (0.2005 collisions per particle per step), 2 replicas x 500 steps, no wave */
+static PetscErrorCode SpatialHS(double *rate, double *coll)
+{
+  ImmixMixture           mix;
+  ImmixDSMCSpatialParams sp;
+  ImmixDSMCSpatialData   dat;
+  double                 c0;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixMixtureSetValues(&mix, 3, 1, 0.5, 1, 1, 1));
+  PetscCall(ImmixDSMCSpatialParamsSetDefaults(&sp));
+  sp.N = 100000, sp.ncells = 100, sp.L = 5, sp.replicas = 2, sp.tau_equil = 0, sp.tau_run = 20, sp.dt = 0.04, sp.sample_dt = 10, sp.wave = IMMIX_DSMCS_NONE;
+  sp.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+  c0 = CPUNow();
+  PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_SELF, &mix, &sp, &dat));
+  *coll = dat.collisions;
+  *rate = dat.collisions / (CPUNow() - c0);
+  PetscCall(ImmixDSMCSpatialDataFree(&dat));
+  PetscFunctionReturn(0);
+}
+
+/* the homogeneous hard-sphere kernel, same N, 2 replicas x 20 tau (the same collisions) */
+static PetscErrorCode HomogeneousHS(double *rate, double *coll)
+{
+  ImmixMixture         mix;
+  ImmixDSMCMultiParams mp;
+  ImmixDSMCMultiStats  st;
+  double               c0;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixMixtureSetValues(&mix, 3, 1, 0.5, 1, 1, 1));
+  PetscCall(ImmixDSMCMultiParamsSetDefaults(&mp));
+  mp.N = 100000, mp.replicas = 2, mp.tau_equil = 0, mp.tau_sample = 20, mp.sample_dt = 1, mp.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+  c0 = CPUNow();
+  PetscCall(ImmixDSMCMultiRun(&mix, &mp, &st));
+  *coll = st.accepted;
+  *rate = st.accepted / (CPUNow() - c0);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode HardSpheresBench(PetscInt rounds)
+{
+  const char *sparta = getenv("SPARTA");
+  double      l0[3] = {0}, l1[3] = {0}, sum_sp = 0, sum_h = 0;
+  PetscInt    nsp = 0;
+
+  PetscFunctionBegin;
+  if (getloadavg(l0, 3) < 0) l0[0] = -1;
+  printf("hard-sphere cells: d = 3 elastic, N = 1e5, 100 cells, 1000 steps of 0.2 collisions per particle (tests/sparta/in.hs_periodic_1d); load average %.2f at the start\n", l0[0]);
+  for (PetscInt r = 0; r < rounds; r++) {
+    double rs, cs, rh, ch, rp = 0, cp = 0;
+    PetscCall(SpatialHS(&rs, &cs));
+    if (sparta && *sparta) rp = SpartaPeriodic(sparta, &cp);
+    PetscCall(HomogeneousHS(&rh, &ch));
+    printf("  round %d: spatial hard spheres %.4g collisions per CPU second (%.4g collisions), homogeneous hard-sphere kernel %.4g (%.4g), ratio %.3f", (int)r + 1, rs, cs, rh, ch, rs / rh);
+    sum_h += rs / rh;
+    if (rp > 0) {
+      printf("; SPARTA %.4g (%.4g collisions), ratio immix/SPARTA %.2f", rp, cp, rs / rp);
+      sum_sp += rs / rp;
+      nsp++;
+    }
+    printf("\n");
+  }
+  if (getloadavg(l1, 3) < 0) l1[0] = -1;
+  printf("spatial_hs_ratio_to_homogeneous_hs %.3f (mean of %d rounds)\n", sum_h / rounds, (int)rounds);
+  if (nsp) printf("spatial_hs_ratio_to_sparta %.2f per core (mean of %d alternating rounds) goal_5x %s; load average %.2f -> %.2f on %ld cores\n", sum_sp / nsp, (int)nsp, sum_sp / nsp >= 5 ? "met" : "not-met", l0[0], l1[0], sysconf(_SC_NPROCESSORS_ONLN));
+  else if (sparta && *sparta) printf("sparta: %s did not run the deck tests/sparta/in.hs_periodic_1d\n", sparta);
+  else printf("sparta: set SPARTA to a SPARTA binary (spa_serial) for the ratio\n");
+  PetscFunctionReturn(0);
+}
 
 static PetscErrorCode One(PetscInt d, PetscInt N, PetscReal h)
 {
@@ -40,14 +159,16 @@ static PetscErrorCode One(PetscInt d, PetscInt N, PetscReal h)
 
 int main(int argc, char **argv)
 {
-  PetscInt N = 100000;
+  PetscInt N = 100000, rounds = 2;
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-N", &N, NULL));
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-bench_rounds", &rounds, NULL));
   printf("bench_dsmc_spatial: one process, collisions per CPU second (clock())\n");
   PetscCall(One(2, N, 0.1));
   PetscCall(One(2, N, 0.05));
   PetscCall(One(3, N, 0.1));
+  PetscCall(HardSpheresBench(PetscMax(rounds, 1)));
   PetscCall(PetscFinalize());
   return 0;
 }

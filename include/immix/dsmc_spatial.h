@@ -18,7 +18,7 @@
    smoothed over theta_tau, SD.3), pairs uniform in the cell, the direct collision rule of
    seed eq. 2.4 with a_ij = ImmixMomentumFactor.  Hard-sphere cells (kernel = hard_spheres, SD.12): tau = int
    nu_HS dt, l = v0/nu_HS; candidates with a per-cell majorant 2 max|u - U_c| at the
-   uniform-sampler rate of docs/dsmc_hard_spheres.md HSD.2, accepted with sigma_ij^(d-1)|g.sigma|
+   weighted-sampler rate of docs/dsmc_hard_spheres.md HSD.2-HSD.3, accepted with sigma_ij^(d-1)|g|
    over the majorant; no cell temperature enters.
 */
 #include <immix/mixture.h>

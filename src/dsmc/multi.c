@@ -397,34 +397,7 @@ DSMCRNG_INLINE void HSRunD(HSGas *h, double tau_end, const int D)
     if (h->sampler == IMMIX_DSMC_HS_SIGMA_WEIGHTED) {
       const double u = DSMCRandOpen(get, st);
       if (u * u * k->G2 >= g2) continue; /* reject: |g| <= u G */
-      /* sigma with density ∝ |g.sigma| (HSD.3): del = (g.sigma) sigma = t^2 g + t sqrt(1-t^2) |g| e */
-      if (D == 2) {
-        const double s = DSMCRandSym(get, st), t2 = 1 - s * s, f = s * sqrt(t2); /* sin of the angle uniform */
-        del[0]                                    = t2 * g[0] - f * g[1];
-        del[1]                                    = t2 * g[1] + f * g[0];
-        gs2                                       = t2 * g2;
-      } else {
-        const double t2 = D == 3 ? DSMCRandOpen(get, st) : 1 - pow(DSMCRandOpen(get, st), 2.0 / (D - 1)); /* t^2 ~ Beta(1, (d-1)/2) */
-        double       w[IMMIX_MAXD], e[IMMIX_MAXD], wg, ge = 0, e2 = 0, f;
-        do {
-          wg = 0;
-          DSMCRandSphere(get, st, h->g.rng, D, w);
-          for (int l = 0; l < D; l++) wg += w[l] * g[l];
-        } while (g2 - wg * wg <= 1e-12 * g2); /* w not parallel to g */
-        /* e = part of g^2 w orthogonal to g, Gram-Schmidt twice (orthogonal to rounding also
-           when w is nearly parallel to g), scaled from its computed norm */
-        for (int l = 0; l < D; l++) {
-          e[l] = g2 * w[l] - wg * g[l];
-          ge += e[l] * g[l];
-        }
-        for (int l = 0; l < D; l++) {
-          e[l] -= ge / g2 * g[l];
-          e2 += e[l] * e[l];
-        }
-        f = sqrt(t2 * (1 - t2) * g2 / e2);
-        for (int l = 0; l < D; l++) del[l] = t2 * g[l] + f * e[l];
-        gs2 = t2 * g2;
-      }
+      gs2 = ImmixDSMCHSWeightedDelta(get, st, h->g.rng, D, g, g2, del); /* HSD.3 */
     } else {
       double gs = 0;
       const double u = DSMCRandOpen(get, st);

@@ -10,6 +10,7 @@
 #include <immix/dsmc.h>
 #include <immix/options.h>
 #include "hsrate.h"
+#include "dsmcrng.h"
 #include <errno.h>
 #include <stdint.h>
 #include <string.h>
@@ -126,7 +127,7 @@ static PetscErrorCode HardSpheresSetUp(ImmixDSMCSpatialGas g, const ImmixMixture
       g->s1[i][j] = PetscPowRealInt(mix->sigmaij[i][j], mix->d - 1);
       g->s1max    = PetscMax(g->s1max, g->s1[i][j]);
     }
-  g->Chs        = ImmixDSMCHSCandidateConstant(mix->d, IMMIX_DSMC_HS_SIGMA_UNIFORM);
+  g->Chs        = ImmixDSMCHSCandidateConstant(mix->d, IMMIX_DSMC_HS_SIGMA_WEIGHTED);
   g->dt_per_tau = 1 / PetscSqrtReal(2.0 / mix->m[mix->s - 1]);
   PetscFunctionReturn(0);
 }
@@ -289,10 +290,10 @@ static inline double DrawDirection(ImmixDSMCSpatialGas g, PetscInt i, PetscInt j
   return sg;
 }
 
-/* the collision rule of seed eq. 2.4 for the pair i, j with direction sigma, sg = sigma.g */
-static inline void Scatter(ImmixDSMCSpatialGas g, PetscInt i, PetscInt j, const double sig[], double sg)
+/* the collision rule of seed eq. 2.4 for the pair i, j with direction sigma, sg = sigma.g
+   (d = D: a constant where the caller is specialised) */
+DSMCRNG_INLINE void ScatterD(ImmixDSMCSpatialGas g, PetscInt i, PetscInt j, const double sig[], double sg, const PetscInt d)
 {
-  const PetscInt d  = g->d;
   const int      si = g->spc[i], sj = g->spc[j];
   const double   ai = g->a[si][sj] * sg, aj = g->a[sj][si] * sg; /* mu_ji (1 + alpha_ij) (sigma.g) */
   double        *ui = g->u + i * d, *uj = g->u + j * d;
@@ -301,6 +302,11 @@ static inline void Scatter(ImmixDSMCSpatialGas g, PetscInt i, PetscInt j, const 
     uj[k] += aj * sig[k];
   }
   g->Elost += g->loss[si][sj] * sg * sg;
+}
+
+static inline void Scatter(ImmixDSMCSpatialGas g, PetscInt i, PetscInt j, const double sig[], double sg)
+{
+  ScatterD(g, i, j, sig, sg, g->d);
 }
 
 /* one collision of a uniformly drawn pair i != j of cell [b, b + n) (seed eq. 2.4) */
@@ -313,15 +319,26 @@ static inline void CollidePair(ImmixDSMCSpatialGas g, PetscInt b, PetscInt n)
   Scatter(g, i, j, sig, sg);
 }
 
-/* SD.12 hard-sphere cell: the square of the largest speed relative to the cell's mean velocity U;
-   |g| <= 2 max |u - U| for every pair of the cell */
-static double CellSpeedBound2(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, double U[])
+/* SD.12 hard-sphere cell [b, b + n): the mass-weighted mean velocity U, the temperature
+   estimate of SD.3 (for the rms(theta_c - 1) diagnostic only) and the square of the largest
+   speed relative to U; |g| <= 2 max |u - U| for every pair of the cell */
+DSMCRNG_INLINE double CellBound2(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, double U[], double *theta, const PetscInt d)
 {
-  const PetscInt d = g->d;
-  double         v2max = 0;
+  double         M = 0, S = 0, v2max = 0;
   for (PetscInt l = 0; l < d; l++) U[l] = 0;
-  for (PetscInt q = b; q < b + n; q++)
-    for (PetscInt l = 0; l < d; l++) U[l] += g->u[q * d + l] / n;
+  for (PetscInt q = b; q < b + n; q++) {
+    const double m = g->m[g->spc[q]];
+    M += m;
+    for (PetscInt l = 0; l < d; l++) {
+      U[l] += m * g->u[q * d + l];
+      S += m * g->u[q * d + l] * g->u[q * d + l];
+    }
+  }
+  for (PetscInt l = 0; l < d; l++) {
+    S -= U[l] * U[l] / M;
+    U[l] /= M;
+  }
+  *theta = n >= 2 ? S / (d * (n - 1.0)) : -1;
   for (PetscInt q = b; q < b + n; q++) {
     double v2 = 0;
     for (PetscInt l = 0; l < d; l++) v2 += (g->u[q * d + l] - U[l]) * (g->u[q * d + l] - U[l]);
@@ -330,68 +347,104 @@ static double CellSpeedBound2(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt 
   return v2max;
 }
 
-static inline double Speed2From(const ImmixDSMCSpatialGas g, PetscInt p, const double U[])
+DSMCRNG_INLINE double Speed2From(const ImmixDSMCSpatialGas g, PetscInt p, const double U[], const PetscInt d)
 {
   double v2 = 0;
-  for (PetscInt l = 0; l < g->d; l++) v2 += (g->u[p * g->d + l] - U[l]) * (g->u[p * g->d + l] - U[l]);
+  for (PetscInt l = 0; l < d; l++) v2 += (g->u[p * d + l] - U[l]) * (g->u[p * d + l] - U[l]);
   return v2;
 }
 
 /* SD.12: hard spheres in each cell over the physical time of the step, int_0^h dtau/nu_HS(tau) =
-   (h phi/sqrt(2)) with the phi = expm1(y)/y, y = -lambda h/2 of the streaming (SD.1; nu_HS ∝
-   exp(lambda tau/2), lambda of the previous step), in the
-   homogeneous kernel's scheme (docs/dsmc_hard_spheres.md HSD.2-HSD.4) per cell.  Candidates
-   arrive at Lambda_c = [N_c (N_c - 1)/(2 V_c)] C s1max G_c, V_c = Nbar_c (n = 1), G_c = 2 vmax_c,
-   each consuming 1/Lambda_c of the cell's time (the last one with the probability of the
-   remaining fraction); a candidate is a uniform pair with a uniform sigma, accepted with
-   s1_ij |g.sigma|/(s1max G_c) (the uniform sampler, C = S_d/2).  A collision that makes a
-   particle faster than vmax_c raises the bound and the rate.  The rate is ∝ n_c sqrt(T_c)
-   through |g| itself: no cell-temperature estimate enters. */
-static PetscErrorCode CollideHardSpheres(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll)
+   h phi/sqrt(2) with the phi = expm1(y)/y, y = -lambda h/2 of the streaming (SD.1; nu_HS ∝
+   exp(lambda tau/2), lambda of the previous step), in the homogeneous kernel's scheme
+   (docs/dsmc_hard_spheres.md HSD.2-HSD.4) per cell.  Candidates arrive at
+   Lambda_c = [N_c (N_c - 1)/(2 V_c)] C s1max G_c, V_c = Nbar_c (n = 1), G_c = 2 vmax_c, each
+   consuming 1/Lambda_c of the cell's time (the last one with the probability of the remaining
+   fraction); a candidate is a uniform pair, accepted with s1_ij |g|/(s1max G_c), and then
+   collides with sigma drawn with density ∝ |g.sigma| (the weighted sampler, C = B_d, HSD.3:
+   ImmixDSMCHSWeightedDelta, shared with multi.c).  A collision that makes a particle faster
+   than vmax_c raises the bound and the rate.  The rate is ∝ n_c sqrt(T_c) through |g| itself:
+   no cell-temperature estimate enters.  Draws: dsmcrng.h on the gas's GSL generator. */
+DSMCRNG_INLINE double HardSpheresCellsD(ImmixDSMCSpatialGas g, PetscReal h, const PetscInt d)
 {
-  const double nbar = (double)g->N / g->nc, dt = FlightTime(h, g->lambda_step) * g->dt_per_tau, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
-  double       total = 0;
+  const double     nbar = (double)g->N / g->nc, dt = FlightTime(h, g->lambda_step) * g->dt_per_tau, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
+  const DSMCRngGet get = (DSMCRngGet)g->rng->type->get;
+  void            *rs  = g->rng->state;
+  double           total = 0, q2[IMMIX_MAXS][IMMIX_MAXS];
 
-  PetscFunctionBegin;
+  for (PetscInt i = 0; i < g->s; i++)
+    for (PetscInt j = 0; j < g->s; j++) q2[i][j] = PetscSqr(g->s1[i][j] / g->s1max);
   Sort(g);
   for (PetscInt c = 0; c < g->nc; c++) {
     const PetscInt n = g->cnt[c], b = g->start[c];
-    double         U[IMMIX_MAXD], v2max, G, rate, trem = dt, th = CellTheta(g, c);
-    if (th >= 0) g->theta[c] += w * (th - g->theta[c]); /* diagnostics only (rms(theta_c - 1)) */
+    double         U[IMMIX_MAXD], v2max, G2, G, pref, rate, trem = dt, th;
+    if (n < 1) {
+      g->theta_var += (g->theta[c] - 1) * (g->theta[c] - 1);
+      g->theta_nvar++;
+      continue;
+    }
+    v2max = CellBound2(g, b, n, U, &th, d);
+    if (th >= 0) g->theta[c] += w * (th - g->theta[c]); /* diagnostics only */
     g->theta_var += (g->theta[c] - 1) * (g->theta[c] - 1);
     g->theta_nvar++;
     if (n < 2) continue;
-    v2max = CellSpeedBound2(g, b, n, U);
-    G     = 2 * sqrt(v2max);
-    rate  = n * (n - 1.0) / (2 * nbar) * g->Chs * g->s1max * G;
+    G2   = 4 * v2max;
+    G    = sqrt(G2);
+    pref = n * (n - 1.0) / (2 * nbar) * g->Chs * g->s1max;
+    rate = pref * G;
     while (rate > 0) {
       const double need = 1 / rate;
-      double       sig[IMMIX_MAXD], sg;
+      double       gv[IMMIX_MAXD], g2 = 0, u1;
       PetscInt     i, j;
+      int          si, sj;
       if (trem < need) {
-        if (gsl_rng_uniform(g->rng) >= trem * rate) break;
+        if (DSMCRandOpen(get, rs) >= trem * rate) break;
         trem = 0;
       } else trem -= need;
-      DrawPair(g, b, n, &i, &j);
-      sg = DrawDirection(g, i, j, sig);
+      i = b + (PetscInt)DSMCRandBelow(get, rs, (uint32_t)n);
+      do j = b + (PetscInt)DSMCRandBelow(get, rs, (uint32_t)n);
+      while (j == i);
+      for (PetscInt l = 0; l < d; l++) {
+        gv[l] = g->u[i * d + l] - g->u[j * d + l];
+        g2 += gv[l] * gv[l];
+      }
       g->hs_cand++;
-      if (fabs(sg) > G) g->hs_exceeded++; /* cannot happen: G is a strict bound */
-      if (gsl_rng_uniform(g->rng) * g->s1max * G < g->s1[g->spc[i]][g->spc[j]] * fabs(sg)) {
-        double vi2, vj2;
-        Scatter(g, i, j, sig, sg);
+      if (DSMCRNG_UNLIKELY(g2 > G2)) g->hs_exceeded++; /* cannot happen: G is a strict bound */
+      si = g->spc[i], sj = g->spc[j];
+      u1 = DSMCRandOpen(get, rs);
+      if (u1 * u1 * G2 >= q2[si][sj] * g2) goto next; /* accept with s1_ij |g|/(s1max G) */
+      {
+        double del[IMMIX_MAXD], gs2, vi2, vj2;
+        const double ai = g->a[si][sj], aj = g->a[sj][si];
+        gs2 = ImmixDSMCHSWeightedDelta(get, rs, g->rng, (int)d, gv, g2, del); /* HSD.3 */
+        for (PetscInt l = 0; l < d; l++) { /* eq. 2.4 with del = (g.sigma) sigma, as in multi.c */
+          g->u[i * d + l] -= ai * del[l];
+          g->u[j * d + l] += aj * del[l];
+        }
+        g->Elost += g->loss[si][sj] * gs2;
         total++;
-        vi2 = Speed2From(g, i, U);
-        vj2 = Speed2From(g, j, U);
-        if (vi2 > v2max || vj2 > v2max) {
+        vi2 = Speed2From(g, i, U, d);
+        vj2 = Speed2From(g, j, U, d);
+        if (DSMCRNG_UNLIKELY(vi2 > v2max || vj2 > v2max)) {
           v2max = PetscMax(v2max, PetscMax(vi2, vj2));
-          G     = 2 * sqrt(v2max);
-          rate  = n * (n - 1.0) / (2 * nbar) * g->Chs * g->s1max * G;
+          G2    = 4 * v2max;
+          G     = sqrt(G2);
+          rate  = pref * G;
         }
       }
+    next:
       if (trem <= 0) break;
     }
   }
-  *ncoll = total;
+  return total;
+}
+
+static PetscErrorCode CollideHardSpheres(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll)
+{
+  PetscFunctionBegin;
+  if (g->d == 3) *ncoll = HardSpheresCellsD(g, h, 3);
+  else if (g->d == 2) *ncoll = HardSpheresCellsD(g, h, 2);
+  else *ncoll = HardSpheresCellsD(g, h, g->d);
   PetscFunctionReturn(0);
 }
 
