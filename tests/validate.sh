@@ -78,7 +78,7 @@ done
 #    1.016 x the first Sonine value), every wave number and the k -> 0 row, 3 sigma
 if [ -n "$QUICK" ]; then HR=8; HN=40000; else HR=32; HN=100000; fi
 echo "  running hs-shear: immix dsmc-spatial -collision hard_spheres ..." >&2
-mpiexec -n "$NP" bin/immix dsmc-spatial -collision hard_spheres -sonine_order 4 -d 3 -alpha 1 -mu 1 -x1 0.5 -N $HN -replicas $HR -dsmcs_cells 240 -dsmcs_L 12 -dsmcs_dt 0.05 -tau_equil 1 -tau_run 30 -dsmcs_sample_dt 0.25 -dsmcs_modes 3 -dsmcs_amp 0.05 -seed 601 -o "$out/hs-shear.tsv" 2> "$out/hs-shear.log"
+mpiexec -n "$NP" bin/immix dsmc-spatial -collision hard_spheres -sonine_order 4 -d 3 -alpha 1 -mu 1 -x1 0.5 -N $HN -replicas $HR -dsmcs_cells 240 -dsmcs_L 12 -dsmcs_dt 0.05 -tau_equil 1 -tau_run 30 -dsmcs_sample_dt 0.25 -dsmcs_modes 3 -dsmcs_amp 0.04 -seed 601 -o "$out/hs-shear.tsv" 2> "$out/hs-shear.log"
 grep -v '^#' "$out/hs-shear.tsv" | awk -F'\t' -v R=$HR 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } $c["wave"] == "shear" { v = $c["value"]; e = $c["value_err"]; w = $c["exact"]; d = v - w; if (d < 0) d = -d; printf "%s hs-shear (seeds 601+r, %d replicas) n=%s k=%s: eta = %s +- %s vs order-4 %s (|z| = %.2f)\n", (d <= 3 * e) ? "PASS" : "FAIL", R, $c["n"], $c["k"], v, e, w, d / e }'
 
 # 5. the long versions of the DSMC figure points (FIGURES=1; many hours on 2 cores): the
