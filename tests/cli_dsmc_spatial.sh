@@ -74,6 +74,13 @@ $B dsmc-spatial $A2 -o "$tmp/s2.tsv" 2> /dev/null
 $B dsmc-spatial $A2 -checkpoint "$tmp/ck3" -dsmcs_interrupt_tau 4 -o /dev/null 2> /dev/null
 $B dsmc-spatial $A2 -restart "$tmp/ck3" -o "$tmp/r3.tsv" 2> "$tmp/e"
 if [ -s "$tmp/ck3.amp2" ] && strip2 "$tmp/s2.tsv" > "$tmp/a" && strip2 "$tmp/r3.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "-dsmcs_amp2: interrupted, restarted: identical to the straight run"; else bad "amp2 restart: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/e")"; fi
+# 4b. hard-sphere cells: interrupted, restarted: identical; a restart without -collision hard_spheres refused
+HK="-collision hard_spheres -d 3 -alpha 0.9 -mu 2 -x1 0.3 -N 3000 -replicas 2 -dsmcs_cells 30 -dsmcs_L 2 -dsmcs_dt 0.05 -tau_equil 1 -tau_run 3 -dsmcs_modes 1 -dsmcs_amp 0.1 -seed 5"
+$B dsmc-spatial $HK -o "$tmp/h0.tsv" 2> /dev/null
+$B dsmc-spatial $HK -checkpoint "$tmp/hk" -dsmcs_interrupt_tau 2 -o /dev/null 2> /dev/null
+$B dsmc-spatial $HK -restart "$tmp/hk" -o "$tmp/h1.tsv" 2> "$tmp/e"
+if [ -s "$tmp/h0.tsv" ] && strip2 "$tmp/h0.tsv" > "$tmp/a" && strip2 "$tmp/h1.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "hard-sphere cells: interrupted at tau 2, restarted: identical to the straight run"; else bad "hard-sphere restart: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/e")"; fi
+expect_error dsmc-spatial "$(echo "$HK" | sed 's/-collision hard_spheres//') -restart $tmp/hk" "was written with kernel = hard_spheres, this run has kernel = maxwell"
 # 5. a real SIGINT mid-run: a valid checkpoint and a table marked INCOMPLETE; the restart equals the straight run
 LONG="$F3 -N 20000 -replicas 2 -tau_equil 1 -tau_run 80 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 7"
 $B dsmc-spatial $LONG -checkpoint "$tmp/ck4" -o "$tmp/l1.tsv" 2> "$tmp/el" &

@@ -107,9 +107,9 @@ struct _p_ImmixDSMCSpatialGas {
   double   *theta;        /* smoothed cell temperatures T_c/T (SD.3)                 */
   double    Elost, theta_var; /* dissipated energy; running sum of (theta_c - 1)^2 weights */
   long      theta_nvar;
-  /* hard-sphere cells (SD.12): sigma_ij^(d-1), its maximum, the candidate constant C (uniform
-     sampler, hsrate.h), physical time per unit tau at T = 1, candidate/exceeded counters */
-  double    s1[IMMIX_MAXS][IMMIX_MAXS], s1max, Chs, dt_per_tau, hs_cand, hs_exceeded;
+  /* hard-sphere cells (SD.12): sigma_ij^(d-1), its maximum, the candidate constant C (weighted
+     sampler, hsrate.h), physical time per unit tau at T = 1 */
+  double    s1[IMMIX_MAXS][IMMIX_MAXS], s1max, Chs, dt_per_tau;
   double    lambda_step; /* cooling exponent of the previous step (the step's physical time, SD.12) */
   gsl_rng  *rng;
 };
@@ -408,8 +408,6 @@ DSMCRNG_INLINE double HardSpheresCellsD(ImmixDSMCSpatialGas g, PetscReal h, cons
         gv[l] = g->u[i * d + l] - g->u[j * d + l];
         g2 += gv[l] * gv[l];
       }
-      g->hs_cand++;
-      if (DSMCRNG_UNLIKELY(g2 > G2)) g->hs_exceeded++; /* cannot happen: G is a strict bound */
       si = g->spc[i], sj = g->spc[j];
       u1 = DSMCRandOpen(get, rs);
       if (u1 * u1 * G2 >= q2[si][sj] * g2) goto next; /* accept with s1_ij |g|/(s1max G) */
@@ -1044,7 +1042,7 @@ static PetscErrorCode ParamsText(const ImmixMixture *mix, const ImmixDSMCSpatial
   } while (0)
   PetscFunctionBegin;
   buf[0] = 0;
-  PT("d = %" PetscInt_FMT "\ns = %" PetscInt_FMT "\n", mix->d, mix->s);
+  PT("kernel = %s\nd = %" PetscInt_FMT "\ns = %" PetscInt_FMT "\n", p->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES ? "hard_spheres" : "maxwell", mix->d, mix->s);
   for (PetscInt k = 0; k < mix->s; k++) PT("m_%d = %.17g\nx_%d = %.17g\nsigma_%d = %.17g\n", (int)k + 1, (double)mix->m[k], (int)k + 1, (double)mix->x[k], (int)k + 1, (double)mix->sigma[k]);
   for (PetscInt i = 0; i < mix->s; i++)
     for (PetscInt j = i; j < mix->s; j++) PT("alpha_%d%d = %.17g\n", (int)i + 1, (int)j + 1, (double)mix->alpha[i][j]);
@@ -1052,7 +1050,7 @@ static PetscErrorCode ParamsText(const ImmixMixture *mix, const ImmixDSMCSpatial
   PT("dt = %.17g\ndt_run = %.17g\ntau_equil = %.17g\ntau_run = %.17g\nsample_dt = %.17g\n", (double)p->dt, (double)p->dt_run, (double)p->tau_equil, (double)p->tau_run, (double)p->sample_dt);
   PT("wave = %s\nmodes = %" PetscInt_FMT "\namp = %.17g\ntheta_tau = %.17g\nfixed_rate = %d\n", ImmixDSMCSpatialWaves[p->wave], p->nmodes, (double)p->amp, (double)p->theta_tau, (int)p->fixed_rate);
   for (PetscInt k = 0; k < mix->s; k++) PT("T0_%d = %.17g\n", (int)k + 1, (double)p->T0[k]);
-  PT("seed = %lu\nkernel = %s\n", p->seed, p->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES ? "hard_spheres" : "maxwell");
+  PT("seed = %lu\n", p->seed);
 #undef PT
   PetscFunctionReturn(0);
 }
