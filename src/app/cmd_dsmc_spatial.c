@@ -11,6 +11,14 @@
 #include <immix/dsmc_spatial_dm.h>
 #include <immix/spatial.h>
 #include <gsl/gsl_fit.h>
+#include <signal.h>
+#include <unistd.h>
+
+static volatile sig_atomic_t dsmcs_signal = 0;
+static void                  DSMCSOnSignal(int sig)
+{
+  dsmcs_signal = sig;
+}
 
 typedef struct {
   PetscReal t0, decay, min_ppc, amp_max, amp2, boltz_degree;
@@ -37,8 +45,37 @@ static const char *CoefName(ImmixDSMCSpatialWave w)
   return w == IMMIX_DSMCS_SHEAR ? "eta" : (w == IMMIX_DSMCS_CONCENTRATION ? "D" : "kappa_eff");
 }
 
-static PetscReal ExactCoefficient(const ImmixDSMCSpatialTheory *th, ImmixDSMCSpatialWave w)
+/* the hard-sphere theory of the collision model (-collision hard_spheres, -sonine_order M):
+   HCS (T_i/T, lambda) and eta; the shear instability from the NS shear rate
+   s(k) = -eta mbar k^2/(2 rho) - lambda/2 (SD.8 inverted): k_c^2 = -lambda rho/(eta mbar) */
+typedef struct {
+  PetscBool on, ok;
+  PetscInt  M;
+  PetscReal eta, lambda, T[IMMIX_MAXS], kc;
+} HSTheory;
+
+static PetscErrorCode HSTheoryCompute(ImmixCollision coll, const ImmixMixture *mix, HSTheory *hs)
 {
+  ImmixMultiHCS          hcs;
+  ImmixMultiCoefficients coef;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(hs, sizeof(*hs)));
+  hs->on = PETSC_TRUE;
+  PetscCall(ImmixCollisionGetSonineOrder(coll, &hs->M));
+  PetscCall(ImmixCollisionHCS(coll, mix, &hcs));
+  PetscCall(ImmixCollisionTransport(coll, mix, &coef));
+  hs->lambda = hcs.lambda;
+  for (PetscInt k = 0; k < mix->s; k++) hs->T[k] = hcs.T[k];
+  hs->eta = coef.eta;
+  hs->ok  = (PetscBool)(coef.visc_status == IMMIX_COEF_OK && coef.eta > 0);
+  hs->kc  = hs->ok && hs->lambda < -1e-12 ? PetscSqrtReal(-hs->lambda * mix->rho / (hs->eta * mix->mbar)) : 0;
+  PetscFunctionReturn(0);
+}
+
+static PetscReal ExactCoefficient(const ImmixDSMCSpatialTheory *th, const HSTheory *hs, ImmixDSMCSpatialWave w)
+{
+  if (hs->on) return hs->ok && w == IMMIX_DSMCS_SHEAR ? hs->eta : IMMIX_INF;
   if (!th->ok) return IMMIX_INF;
   switch (w) {
   case IMMIX_DSMCS_SHEAR: return th->tr.eta;
@@ -78,7 +115,7 @@ static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData 
   FILE *f;
 
   PetscFunctionBegin;
-  if (!file[0]) PetscFunctionReturn(0);
+  if (!file[0] || !dat->nrep) PetscFunctionReturn(0); /* no finished replica (interrupted): no curves */
   PetscCall(PetscFOpen(PETSC_COMM_WORLD, file, "w", &f));
   PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11); tau after the wave\n# tau"));
   for (PetscInt n = 0; n < dat->nmodes; n++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\ta_%d", (int)n + 1));
@@ -125,11 +162,31 @@ static PetscErrorCode Columns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "ns_value", "the coefficient the NS mode rate implies through the same formula (couplings included)"));
   PetscCall(ImmixTableAddColumn(t, "D_self", "self-diffusion of tagged impurities (docs/dsmc.md), concentration rows only, units of D"));
   PetscCall(ImmixTableAddColumn(t, "z_exact", "(value - exact)/value_err"));
-  PetscCall(ImmixTableAddColumn(t, "flags", "ok | unstable (box longer than the NS instability length) | nonlinear (second amplitude differs > 3 sigma, or amplitude above -dsmcs_amp_max unchecked) | fewppc (N/cells below -dsmcs_min_ppc) | nofit; msd row: wave (positions redrawn by the wave), shortMSD (half the run < 10 velocity correlation times 1/(r + lambda/2): not yet diffusive)"));
+  PetscCall(ImmixTableAddColumn(t, "flags", "ok | unstable (box longer than the NS instability length) | Lunchecked (no NS theory here: the box is not checked against the instability length) | nonlinear (second amplitude differs > 3 sigma, or amplitude above -dsmcs_amp_max unchecked) | fewppc (N/cells below -dsmcs_min_ppc) | nofit; msd row: unstable, Lunchecked, fewppc as above, wave (positions redrawn by the wave), shortMSD (half the run < 10 velocity correlation times 1/(r + lambda/2): not yet diffusive)"));
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Run(ImmixTable t)
+/* the -dsmcs_amp2 run checkpoints to FILE.amp2 and restarts from RESTART.amp2 where that exists */
+static PetscErrorCode SecondRunControl(const ImmixDSMCSpatialControl *c, ImmixDSMCSpatialControl *c2)
+{
+  PetscFunctionBegin;
+  *c2 = *c;
+  c2->interrupt_tau = 0; /* the testing interruption acts on the first run only */
+  if (c->checkpoint[0]) PetscCall(PetscSNPrintf(c2->checkpoint, sizeof(c2->checkpoint), "%s.amp2", c->checkpoint));
+  c2->restart[0] = 0;
+  if (c->restart[0]) {
+    char       probe[PETSC_MAX_PATH_LEN + 16];
+    PetscMPIInt size;
+    PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+    PetscCall(PetscSNPrintf(c2->restart, sizeof(c2->restart), "%s.amp2", c->restart));
+    if (size == 1) PetscCall(PetscStrncpy(probe, c2->restart, sizeof(probe)));
+    else PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s.0", c2->restart));
+    if (access(probe, R_OK) != 0) c2->restart[0] = 0; /* the first run was interrupted: the second starts fresh */
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, PetscBool *interrupted)
 {
   ImmixMixture           base, mix;
   ImmixDSMCSpatialParams par;
@@ -145,8 +202,15 @@ static PetscErrorCode Run(ImmixTable t)
   PetscBool              start_hcs = PETSC_TRUE, decompose = PETSC_FALSE;
   ImmixDSMCSpatialSwarmStats st;
   ImmixDSMCSpatialMigrate    migrate = IMMIX_DSMCS_MIGRATE_NEIGHBOUR;
+  ImmixDSMCSpatialControl    ctl;
+  HSTheory                   hs;
+  PetscBool                  lchecked;
+  PetscReal                  lam_exact;
 
   PetscFunctionBegin;
+  PetscCall(PetscMemzero(&hs, sizeof(hs)));
+  PetscCall(ImmixDSMCSpatialControlSetDefaults(&ctl));
+  ctl.stop = &dsmcs_signal;
   PetscCall(ImmixMixtureSetDefaults(&base));
   PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
@@ -163,15 +227,37 @@ static PetscErrorCode Run(ImmixTable t)
   PetscCall(PetscOptionsBool("-dsmcs_decompose", "Decompose the box over the MPI ranks (DMDA cells, DMSwarm particles; results identical for any number of ranks, other random streams than the default replica-per-rank run)", NULL, decompose, &decompose, NULL));
   PetscCall(PetscOptionsEnum("-dsmcs_migrate", "With -dsmcs_decompose: how particles change rank: neighbour (one message per neighbouring rank) or dmswarm (DMSwarmMigrate); the results are the same", NULL, ImmixDSMCSpatialMigrates, (PetscEnum)migrate, (PetscEnum *)&migrate, NULL));
   PetscCall(PetscOptionsString("-dsmcs_curves", "File for the replica-mean amplitudes vs tau", NULL, o.curves, o.curves, sizeof(o.curves), NULL));
+  PetscCall(PetscOptionsString("-checkpoint", "Checkpoint file (rank k of a parallel run writes FILE.k; the -dsmcs_amp2 run FILE.amp2)", NULL, ctl.checkpoint, ctl.checkpoint, sizeof(ctl.checkpoint), NULL));
+  PetscCall(ImmixOptionsRealMacro("-checkpoint_interval", "Seconds of wall time between checkpoints (also after each replica and on SIGINT/SIGTERM)", 0, PETSC_TRUE, 1e12, &ctl.interval, NULL));
+  PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint file (the simulation parameters must be those of the original run)", NULL, ctl.restart, ctl.restart, sizeof(ctl.restart), NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmcs_interrupt_tau", "Testing: act as on SIGINT when the running replica reaches this tau (0: off)", 0, PETSC_FALSE, 1e12, &ctl.interrupt_tau, NULL));
   PetscOptionsEnd();
+  if (ctl.restart[0] && !ctl.checkpoint[0]) PetscCall(PetscStrncpy(ctl.checkpoint, ctl.restart, sizeof(ctl.checkpoint)));
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixOptionsCheckUnused());
   PetscCall(ImmixAppHelpOnly(&help));
   if (help) PetscFunctionReturn(0);
+  if (decompose) { /* the decomposed gas (spatial_dm.c) has the Maxwell cell kernel and no checkpoints */
+    const char *other = coll ? "-collision hard_spheres" : ctl.checkpoint[0] ? (ctl.restart[0] ? "-restart" : "-checkpoint") : ctl.interrupt_tau > 0 ? "-dsmcs_interrupt_tau" : NULL;
+    PetscCheck(!other, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "option -dsmcs_decompose: not with %s (the decomposed gas has the Maxwell cell kernel only and no checkpoint/restart)", other);
+  }
   PetscCheck(!base.tracer, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -tracer: the DSMC simulates a finite mole fraction; give -x1");
 
   PetscCall(ImmixDSMCSpatialRealisedMixture(&base, par.N, &mix));
-  PetscCall(ImmixDSMCSpatialTheoryCompute(&mix, &th));
+  if (coll) { /* hard spheres: the Maxwell-model predictions do not apply */
+    PetscCall(PetscMemzero(&th, sizeof(th)));
+    PetscCall(HSTheoryCompute(coll, &mix, &hs));
+    par.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+    if (hs.ok) {
+      Lc       = hs.kc > 0 ? 2 * PETSC_PI / hs.kc : IMMIX_INF;
+      unstable = (PetscBool)(par.L > Lc);
+      grow_shear = -hs.eta * mix.mbar * PetscSqr(2 * PETSC_PI / par.L) / (2 * mix.rho) - 0.5 * hs.lambda;
+    }
+    if (start_hcs)
+      for (PetscInt k = 0; k < mix.s; k++) par.T0[k] = hs.T[k];
+  } else PetscCall(ImmixDSMCSpatialTheoryCompute(&mix, &th));
+  lchecked  = (PetscBool)(th.ok || hs.ok);
+  lam_exact = hs.on ? hs.lambda : (th.ok ? th.hcs.lambda : IMMIX_INF);
   if (th.ok) { /* SD.7: the box's longest wave k_1 = 2 pi/L must not grow (shear: L < 2 pi/k_c) */
     Lc = th.kc_shear > 0 ? 2 * PETSC_PI / th.kc_shear : IMMIX_INF;
     PetscCall(ImmixDSMCSpatialTheoryGrowth(&mix, &th, 2 * PETSC_PI / par.L, &grow_shear, &grow_long));
@@ -184,15 +270,26 @@ static PetscErrorCode Run(ImmixTable t)
   fewppc = (PetscBool)((PetscReal)par.N / par.ncells < o.min_ppc);
 
   if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &par, migrate, &dat, &st));
-  else PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &par, &dat));
-  have2 = (PetscBool)(o.amp2 > 0 && par.wave != IMMIX_DSMCS_NONE);
+  else PetscCall(ImmixDSMCSpatialRunControlled(PETSC_COMM_WORLD, &mix, &par, &ctl, &dat));
+  have2 = (PetscBool)(o.amp2 > 0 && par.wave != IMMIX_DSMCS_NONE && dat.complete);
   if (have2) {
-    ImmixDSMCSpatialParams p2 = par;
-    p2.amp                    = o.amp2;
-    p2.seed                   = par.seed + (unsigned long)par.replicas;
+    ImmixDSMCSpatialParams  p2 = par;
+    ImmixDSMCSpatialControl c2 = ctl;
+    p2.amp                     = o.amp2;
+    p2.seed                    = par.seed + (unsigned long)par.replicas;
     if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &p2, migrate, &dat2, NULL));
-    else PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_WORLD, &mix, &p2, &dat2));
+    else {
+      PetscCall(SecondRunControl(&ctl, &c2));
+      PetscCall(ImmixDSMCSpatialRunControlled(PETSC_COMM_WORLD, &mix, &p2, &c2, &dat2));
+    }
+    if (!dat2.complete) { /* interrupted in the second run: its rates are not compared */
+      dat.complete = PETSC_FALSE;
+      dat.stop_tau = dat2.stop_tau;
+      PetscCall(ImmixDSMCSpatialDataFree(&dat2));
+      have2 = PETSC_FALSE;
+    }
   }
+  *interrupted = (PetscBool)!dat.complete;
   lam = dat.lambda_mean;
   for (PetscInt n = 0; n < dat.nmodes; n++) {
     PetscCall(ImmixDSMCSpatialFitRate(&dat, n, o.t0, o.decay, &rate[n], &err[n], &t1[n], &okf[n]));
@@ -210,18 +307,34 @@ static PetscErrorCode Run(ImmixTable t)
 
   PetscCall(ImmixAppTableHeader(t, "dsmc-spatial", &mix));
   PetscCall(ImmixTableAddComment(t, "simulation: N = %" PetscInt_FMT " (N1 = %" PetscInt_FMT "), %" PetscInt_FMT " cells, L = %g l, %" PetscInt_FMT " replicas (seeds %lu + r), h = %g, tau_equil %g, tau_run %g, wave %s, A = %g x %" PetscInt_FMT " harmonics, theta_tau %g%s", par.N, dat.Nk[0], par.ncells, (double)par.L, par.replicas, par.seed, (double)par.dt, (double)par.tau_equil, (double)par.tau_run, ImmixDSMCSpatialWaves[par.wave], (double)par.amp, par.nmodes, (double)par.theta_tau, par.fixed_rate ? ", FIXED RATE (check mode)" : ""));
-  PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions in %.3g s (%.3g collisions/s per rank), rms(theta_c - 1) = %.3g", (double)dat.lambda_mean, (double)dat.lambda_err, th.ok ? (double)th.hcs.lambda : (double)IMMIX_INF, (double)dat.collisions, (double)dat.seconds, (double)dat.collisions_per_second, (double)dat.theta_sd));
+  PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions, rms(theta_c - 1) = %.3g", (double)dat.lambda_mean, (double)dat.lambda_err, (double)lam_exact, (double)dat.collisions, (double)dat.theta_sd));
+  PetscCall(ImmixTableAddComment(t, "timing: %.3g s of wall time for this process's part, %.3g collisions/s per rank", (double)dat.seconds, (double)dat.collisions_per_second));
   if (decompose) { /* the last replica's layout and traffic (docs/dsmc_spatial.md sect. 9) */
     const double per = st.size > 1 && st.steps > 0 ? st.sent / st.steps / st.size : 0;
     PetscCall(ImmixTableAddComment(t, "decomposition: %d ranks, %" PetscInt_FMT "-%" PetscInt_FMT " cells per rank (DMDA), DMSwarm particles of %g bytes (fields), %.4g particles = %.4g bytes migrated per step per rank boundary (%s), %.3g of the step time in the migration and %.3g in the per-cell reductions (rank 0)", (int)st.size, st.cells_min, st.cells_max, st.bytes_fields, per, per * st.bytes_per_point, ImmixDSMCSpatialMigrates[migrate], st.seconds > 0 ? st.seconds_migrate / st.seconds : 0.0, st.seconds > 0 ? st.seconds_reduce / st.seconds : 0.0));
   }
+  if (!dat.complete) PetscCall(ImmixTableAddComment(t, "INCOMPLETE: interrupted (tau %.6g of the running replica); the rows use the %" PetscInt_FMT " finished of %" PetscInt_FMT " replicas (flag incomplete)%s", (double)dat.stop_tau, dat.nrep, dat.nrep_total, ctl.checkpoint[0] ? "; continue with -restart" : "; no -checkpoint was given"));
   if (th.ok) {
     PetscCall(ImmixTableAddComment(t, "theory at the simulated x1 (%s HCS fourth moments): eta = %.8g, D = %.8g, D_self = %.8g (velocity correlation time %.4g), kappa + L = %.8g, D0 = %.8g; NS instability: k_c l = %.6g (shear), %.6g (longitudinal), critical box length L_c = %.6g l", th.cumulant == IMMIX_CUMULANT_EXACT ? "exact" : "Gaussian", (double)th.tr.eta, (double)th.tr.D, (double)(th.Dself_D0 * th.D0), (double)th.tcorr, (double)(th.tr.kappa + th.tr.L), (double)th.D0, (double)th.kc_shear, (double)th.kc_long, (double)Lc));
     if (th.kgrow_long > 0 || th.kgrow_shear > 0) PetscCall(ImmixTableAddComment(t, "note: the NS modes grow again for k l > %.4g (longitudinal) / %.4g (shear; 0: never): the NS heat mode with a positive k^2 coefficient, not an HCS instability (docs/dsmc_spatial.md SD.7)", (double)th.kgrow_long, (double)th.kgrow_shear));
-  } else PetscCall(ImmixTableAddComment(t, "theory: not available here (s != 2 or a coefficient does not exist): exact columns inf"));
+  } else if (hs.on) {
+    PetscCall(ImmixTableAddComment(t, "hard-sphere cell kernel (SD.12; tau = int nu_HS dt, nu_HS = n sigma_s^(d-1) sqrt(2T/m_s), l = v0/nu_HS); theory of -collision hard_spheres at Sonine order %" PetscInt_FMT ": lambda = %.8g, eta = %.8g (the exact column: eta only); NS shear instability k_c l = %.6g, critical box length L_c = %.6g l", hs.M, (double)hs.lambda, (double)hs.eta, (double)hs.kc, (double)Lc));
+    if (!hs.ok) PetscCall(ImmixTableAddComment(t, "WARNING: the hard-sphere viscosity is not available at this state: the box L = %g l is not checked against the instability length (flag Lunchecked)", (double)par.L));
+  } else {
+    PetscCall(ImmixTableAddComment(t, "theory: not available here (s != 2 or a coefficient does not exist): exact columns inf"));
+    PetscCall(ImmixTableAddComment(t, "WARNING: without the NS coefficients the instability length is unknown: the box L = %g l is not checked against it (flag Lunchecked)", (double)par.L));
+  }
   if (unstable) PetscCall(ImmixTableAddComment(t, "WARNING: the box L = %g l is longer than the shear instability length %g l (NS growth rate at k_1 = 2 pi/L: %.4g): the HCS shears and clusters (flag unstable)", (double)par.L, (double)Lc, (double)grow_shear));
   if (th.ok && grow_long > 1e-12) PetscCall(ImmixTableAddComment(t, "WARNING: the longitudinal NS modes grow at k_1 = 2 pi/L (rate %.4g): a longitudinal instability if NS holds there; where the heat coefficients are large or negative (ordered phase, kappa + L = %.4g) this NS sector is not a reliable criterion (docs/dsmc_spatial.md SD.7)", (double)grow_long, (double)(th.tr.kappa + th.tr.L)));
-  if (fewppc) PetscCall(ImmixTableAddComment(t, "WARNING: %g particles per cell, below %g: the cell temperature estimate is noisy (flag fewppc)", (double)par.N / par.ncells, (double)o.min_ppc));
+  if (fewppc) { /* SD.10: E[theta^(3/2)] - 1 = 3/(4 d (N_c - 1)) for this step's estimate */
+    const PetscReal ppc = (PetscReal)par.N / par.ncells, bias = ppc > 1 ? 3 / (4 * mix.d * (ppc - 1)) : IMMIX_INF;
+    PetscCall(ImmixTableAddComment(t, "WARNING: %g particles per cell, below %g: the cell temperature estimate is noisy; this step's estimate would raise the local cooling rate by 3/(4 d (N_c - 1)) = %.3g%% (SD.10; -dsmcs_theta_tau %g smooths it) (flag fewppc)", (double)ppc, (double)o.min_ppc, (double)(100 * bias), (double)par.theta_tau));
+  }
+  if (have2) {
+    PetscInt nnl = 0;
+    for (PetscInt n = 0; n < dat.nmodes; n++) nnl += nonlin[n] ? 1 : 0;
+    if (nnl) PetscCall(ImmixTableAddComment(t, "WARNING: the rates at A = %g and A = %g differ by more than 3 sigma (or the second has no fit) at %" PetscInt_FMT " of %" PetscInt_FMT " wave numbers: outside the linear regime (flag nonlinear)", (double)par.amp, (double)o.amp2, nnl, dat.nmodes));
+  }
   if (!have2 && par.amp * par.nmodes > o.amp_max) PetscCall(ImmixTableAddComment(t, "WARNING: amplitude %g x %" PetscInt_FMT " above %g and not checked by -dsmcs_amp2 (flag nonlinear)", (double)par.amp, par.nmodes, (double)o.amp_max));
   PetscCall(ImmixTableAddComment(t, "Boltzmann modes: moments of degree <= %" PetscInt_FMT " (immix spatial; k l > 0.1 is not converged in the degree, docs/spatial.md sect. 5)", degree));
   PetscCall(Columns(t));
@@ -232,15 +345,18 @@ static PetscErrorCode Run(ImmixTable t)
     PetscBool anynl = PETSC_FALSE;
     for (PetscInt n = 0; n < dat.nmodes; n++) {
       const PetscReal k = dat.k[n];
-      PetscReal       ns, v, ve, ex = ExactCoefficient(&th, par.wave);
+      PetscReal       ns, v, ve, ex = ExactCoefficient(&th, &hs, par.wave);
       char            flags[128] = "";
-      PetscCall(ImmixDSMCSpatialTheoryRate(&mix, &th, par.wave, k, &ns));
+      if (hs.on) ns = hs.ok && par.wave == IMMIX_DSMCS_SHEAR ? -hs.eta * mix.mbar * k * k / (2 * mix.rho) - 0.5 * hs.lambda : IMMIX_INF; /* SD.8 inverted */
+      else PetscCall(ImmixDSMCSpatialTheoryRate(&mix, &th, par.wave, k, &ns));
       v  = okf[n] ? Coefficient(&mix, par.wave, k, rate[n], lam) : IMMIX_INF;
       ve = okf[n] ? PetscAbsReal(Coefficient(&mix, par.wave, k, err[n], 0) - Coefficient(&mix, par.wave, k, 0, 0)) : IMMIX_INF;
       if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
+      if (!lchecked) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
       if (nonlin[n]) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
       if (!okf[n]) PetscCall(PetscStrlcat(flags, "nofit,", sizeof(flags)));
+      if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
       if (!flags[0]) PetscCall(PetscStrcpy(flags, "ok"));
       else flags[strlen(flags) - 1] = 0;
       anynl = (PetscBool)(anynl || nonlin[n]);
@@ -258,7 +374,7 @@ static PetscErrorCode Run(ImmixTable t)
       PetscCall(ImmixTableSetReal(t, "value", v));
       PetscCall(ImmixTableSetReal(t, "value_err", ve));
       PetscCall(ImmixTableSetReal(t, "exact", ex));
-      PetscCall(ImmixTableSetReal(t, "ns_value", PetscIsInfReal(ns) ? IMMIX_INF : Coefficient(&mix, par.wave, k, ns, th.hcs.lambda)));
+      PetscCall(ImmixTableSetReal(t, "ns_value", PetscIsInfReal(ns) ? IMMIX_INF : Coefficient(&mix, par.wave, k, ns, lam_exact)));
       PetscCall(ImmixTableSetReal(t, "D_self", par.wave == IMMIX_DSMCS_CONCENTRATION && th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF));
       PetscCall(ImmixTableSetReal(t, "z_exact", okf[n] && !PetscIsInfReal(ex) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
       PetscCall(ImmixTableSetString(t, "flags", flags));
@@ -271,12 +387,14 @@ static PetscErrorCode Run(ImmixTable t)
       }
     }
     if (nfit >= 2) { /* SD.9: value(k) = value(0) + c k^2, weighted least squares */
-      double    c0, c1, c00, c01, c11, chi2, ex = ExactCoefficient(&th, par.wave);
+      double    c0, c1, c00, c01, c11, chi2, ex = ExactCoefficient(&th, &hs, par.wave);
       char      flags[128] = "";
       gsl_fit_wlinear(x, 1, wgt, 1, y, 1, (size_t)nfit, &c0, &c1, &c00, &c01, &c11, &chi2);
       if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
+      if (!lchecked) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
       if (anynl) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
+      if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
       if (!flags[0]) PetscCall(PetscStrcpy(flags, "ok"));
       else flags[strlen(flags) - 1] = 0;
       PetscCall(ImmixTableAddComment(t, "k -> 0: %s(k) = %.6g + (%.6g) k^2 from %" PetscInt_FMT " wave numbers, chi2 = %.3g", CoefName(par.wave), c0, c1, nfit, chi2));
@@ -302,7 +420,8 @@ static PetscErrorCode Run(ImmixTable t)
     }
   }
   { /* tagged particles: <dz^2> = 2 (D_self/(nu l^2)) tau, nu l^2/D0 = 4/d (docs/dsmc.md) */
-    PetscReal sl, se, D0 = th.ok ? th.D0 : ImmixTransportD0(&mix), v, ve, ex = th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF;
+    /* hard spheres: D0 = d/(2 mbar) is the conversion nu l^2 = 2 T/(mbar nu) of any model (the IMM's D0 equals it) */
+    PetscReal sl, se, D0 = th.ok ? th.D0 : (hs.on ? mix.d / (2 * mix.mbar) : ImmixTransportD0(&mix)), v, ve, ex = th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF;
     PetscCall(ImmixDSMCSpatialMSDSlope(&dat, par.sample_dt, &sl, &se));
     v  = 2 * sl / mix.d * D0;
     ve = 2 * se / mix.d * D0;
@@ -322,11 +441,15 @@ static PetscErrorCode Run(ImmixTable t)
     PetscCall(ImmixTableSetReal(t, "exact", ex));
     PetscCall(ImmixTableSetReal(t, "ns_value", IMMIX_INF));
     PetscCall(ImmixTableSetReal(t, "D_self", ex));
-    PetscCall(ImmixTableSetReal(t, "z_exact", !PetscIsInfReal(ex) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
+    PetscCall(ImmixTableSetReal(t, "z_exact", !PetscIsInfReal(ex) && !PetscIsInfReal(v) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
     { /* the slope is diffusive only over lags >> the velocity correlation time */
-      char fl[64] = "";
+      char fl[128] = "";
       if (par.wave == IMMIX_DSMCS_CONCENTRATION || par.wave == IMMIX_DSMCS_HEAT) PetscCall(PetscStrlcat(fl, "wave,", sizeof(fl)));
       if (th.ok && 0.5 * par.tau_run < 10 * th.tcorr) PetscCall(PetscStrlcat(fl, "shortMSD,", sizeof(fl)));
+      if (unstable) PetscCall(PetscStrlcat(fl, "unstable,", sizeof(fl)));
+      if (!lchecked) PetscCall(PetscStrlcat(fl, "Lunchecked,", sizeof(fl)));
+      if (fewppc) PetscCall(PetscStrlcat(fl, "fewppc,", sizeof(fl)));
+      if (!dat.complete) PetscCall(PetscStrlcat(fl, "incomplete,", sizeof(fl)));
       if (!fl[0]) PetscCall(PetscStrcpy(fl, "ok"));
       else fl[strlen(fl) - 1] = 0;
       PetscCall(ImmixTableSetString(t, "flags", fl));
@@ -349,17 +472,39 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
   PetscFunctionBegin;
   /* -collision is read like in every command; the cell kernel is the Maxwell one only */
   PetscCall(ImmixAppCollision("dsmc-spatial", IMMIX_COLLISION_CAP_HCS, "a collision model", &coll, &plain));
-  if (!plain) {
+  if (!plain) { /* the collision model names the cell kernel (ImmixCollisionGetDSMCKernel) */
     ImmixCollisionType type;
     char               name[64];
+    PetscBool          has;
+    ImmixDSMCKernel    kernel = IMMIX_DSMC_KERNEL_MAXWELL;
     PetscCall(ImmixCollisionGetType(coll, &type));
     PetscCall(PetscStrncpy(name, type, sizeof(name)));
-    PetscCall(ImmixCollisionDestroy(&coll));
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-collision %s: immix dsmc-spatial has the Maxwell cell kernel only; allowed: maxwell (the hard-sphere DSMC is homogeneous: immix dsmc -collision hard_spheres)", name);
+    PetscCall(ImmixCollisionHas(coll, IMMIX_COLLISION_CAP_DSMC, &has));
+    if (has) PetscCall(ImmixCollisionGetDSMCKernel(coll, &kernel));
+    if (!has || kernel != IMMIX_DSMC_KERNEL_HARD_SPHERES) {
+      PetscCall(ImmixCollisionDestroy(&coll));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-collision %s: immix dsmc-spatial has the cell kernels of maxwell and hard_spheres only (this model has no DSMC kernel)", name);
+    }
   }
-  ierr = ImmixTableCreate(&t);
-  if (!ierr) ierr = Run(t);
-  PetscCall(ImmixTableDestroy(&t));
-  PetscCall(ierr);
+  {
+    struct sigaction sa, old_int, old_term;
+    PetscBool        interrupted = PETSC_FALSE, decompose = PETSC_FALSE;
+    PetscCall(PetscOptionsGetBool(NULL, NULL, "-dsmcs_decompose", &decompose, NULL)); /* no checkpoints there: signals keep their default action */
+    memset(&sa, 0, sizeof(sa));
+    sa.sa_handler = DSMCSOnSignal;
+    sigemptyset(&sa.sa_mask);
+    dsmcs_signal = 0;
+    if (!decompose) PetscCheck(sigaction(SIGINT, &sa, &old_int) == 0 && sigaction(SIGTERM, &sa, &old_term) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+    ierr = ImmixTableCreate(&t);
+    if (!ierr) ierr = Run(t, plain ? NULL : coll, &interrupted);
+    if (!decompose) {
+      sigaction(SIGINT, &old_int, NULL);
+      sigaction(SIGTERM, &old_term, NULL);
+    }
+    PetscCall(ImmixTableDestroy(&t));
+    PetscCall(ImmixCollisionDestroy(&coll));
+    PetscCall(ierr);
+    PetscCheck(!interrupted, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "dsmc-spatial: interrupted; the measurements of the finished replicas were written (marked INCOMPLETE), continue with -restart");
+  }
   PetscFunctionReturn(0);
 }
