@@ -262,21 +262,32 @@ void ImmixDSMCSpatialRuleSet(const ImmixMixture *mix, ImmixDSMCSpatialRule *r)
 
 /* SD.3: theta_c = sum m (u - U_c)^2/(d (N_c - 1)) with the cell's mass-weighted mean U_c
    (unbiased for a Maxwellian at a common temperature), smoothed exponentially by the caller */
-double ImmixDSMCSpatialCellTheta(const ImmixDSMCSpatialRule *r, PetscInt n, const double *u, const int *spc)
+double ImmixDSMCSpatialCellMoments(const ImmixDSMCSpatialRule *r, PetscInt n, const double *u, const int *spc, double U[])
 {
   const PetscInt d = r->d;
-  double         M = 0, P[IMMIX_MAXD] = {0}, S = 0;
-  if (n < 2) return -1;
+  double         M = 0, S = 0;
+  for (PetscInt l = 0; l < d; l++) U[l] = 0;
+  if (n < 1) return -1;
   for (PetscInt q = 0; q < n; q++) {
     const double m = r->m[spc[q]];
     M += m;
     for (PetscInt l = 0; l < d; l++) {
-      P[l] += m * u[q * d + l];
+      U[l] += m * u[q * d + l];
       S += m * u[q * d + l] * u[q * d + l];
     }
   }
-  for (PetscInt l = 0; l < d; l++) S -= P[l] * P[l] / M;
-  return S / (d * (n - 1.0));
+  for (PetscInt l = 0; l < d; l++) {
+    S -= U[l] * U[l] / M;
+    U[l] /= M;
+  }
+  return n >= 2 ? S / (d * (n - 1.0)) : -1;
+}
+
+double ImmixDSMCSpatialCellTheta(const ImmixDSMCSpatialRule *r, PetscInt n, const double *u, const int *spc)
+{
+  double U[IMMIX_MAXD];
+  if (n < 2) return -1;
+  return ImmixDSMCSpatialCellMoments(r, n, u, spc, U);
 }
 
 /* one collision of a uniformly drawn pair i != j of a cell of n particles (seed eq. 2.4) */
@@ -316,21 +327,8 @@ void ImmixDSMCSpatialCellCollide(const ImmixDSMCSpatialRule *r, gsl_rng *rng, Pe
    speed relative to U; |g| <= 2 max |u - U| for every pair of the cell */
 DSMCRNG_INLINE double CellBound2(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, double U[], double *theta, const PetscInt d)
 {
-  double         M = 0, S = 0, v2max = 0;
-  for (PetscInt l = 0; l < d; l++) U[l] = 0;
-  for (PetscInt q = b; q < b + n; q++) {
-    const double m = g->rule.m[g->spc[q]];
-    M += m;
-    for (PetscInt l = 0; l < d; l++) {
-      U[l] += m * g->u[q * d + l];
-      S += m * g->u[q * d + l] * g->u[q * d + l];
-    }
-  }
-  for (PetscInt l = 0; l < d; l++) {
-    S -= U[l] * U[l] / M;
-    U[l] /= M;
-  }
-  *theta = n >= 2 ? S / (d * (n - 1.0)) : -1;
+  double v2max = 0;
+  *theta = ImmixDSMCSpatialCellMoments(&g->rule, n, g->u + b * d, g->spc + b, U);
   for (PetscInt q = b; q < b + n; q++) {
     double v2 = 0;
     for (PetscInt l = 0; l < d; l++) v2 += (g->u[q * d + l] - U[l]) * (g->u[q * d + l] - U[l]);

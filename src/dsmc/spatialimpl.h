@@ -22,6 +22,8 @@ void ImmixDSMCSpatialRuleSet(const ImmixMixture *, ImmixDSMCSpatialRule *);
 
 /* SD.3 this step's cell temperature estimate sum m (u - U_c)^2/(d (n - 1)); -1 if n < 2 */
 double ImmixDSMCSpatialCellTheta(const ImmixDSMCSpatialRule *, PetscInt n, const double *u, const int *spc);
+/* the same estimate (-1 if n < 2) and the cell's mass-weighted mean velocity U[d] (zero if n = 0) */
+double ImmixDSMCSpatialCellMoments(const ImmixDSMCSpatialRule *, PetscInt n, const double *u, const int *spc, double U[]);
 /* SD.2 the number of pair collisions of a cell of n particles in a step h: n (n - 1)/(2 nbar)
    sqrt(theta) h (fixed_rate: n h/2), randomly rounded with one uniform draw */
 long ImmixDSMCSpatialCellPairs(gsl_rng *, PetscBool fixed_rate, PetscInt n, double nbar, double theta, double h);
