@@ -421,6 +421,7 @@ PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mi
 
   PetscFunctionBegin;
   PetscCheck(mix->d >= 1 && mix->d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: d = %" PetscInt_FMT " outside [1, %d]", mix->d, IMMIX_MAXD);
+  PetscCheck(par->kernel == IMMIX_DSMC_KERNEL_MAXWELL, PETSC_COMM_SELF, PETSC_ERR_SUP, "dsmc-spatial decomposed: the cell kernel must be the Maxwell one (the hard-sphere cells, SD.12, exist on the single-rank gas only)");
   PetscCall(PetscNew(&g));
   g->comm = comm;
   PetscCallMPI(MPI_Comm_rank(comm, &g->rank));
@@ -858,6 +859,8 @@ PetscErrorCode ImmixDSMCSpatialRunDecomposed(MPI_Comm comm, const ImmixMixture *
   dat->nsamp     = nsamp;
   dat->nmodes    = nm;
   dat->nrep      = R;
+  dat->nrep_total = R;
+  dat->complete  = PETSC_TRUE; /* no checkpoints, no interruption here */
   dat->sample_dt = par->sample_dt;
   for (PetscInt n = 0; n < nm; n++) dat->k[n] = 2 * PETSC_PI * (n + 1) / par->L;
   dat->amp = amp;
