@@ -115,6 +115,9 @@ typedef struct {
   PetscReal       pole_dist;                /* min over the factors of the relative distance: nearest pole   */
   ImmixPoleFactor pole_nearest;             /* which factor                                                   */
   char            note[384];                /* human-readable status ("" when all fine); starts with pole:<system> at a pole */
+  ImmixHCS        hcs;                      /* the HCS these coefficients were computed from (lambda, p1 above are its fields):
+                                               finite x1 (solver, direct path) exactly ImmixHCSCompute(mix), bit for bit;
+                                               tracer the closed forms ImmixHCSTracer(mix) -- no second HCS solve needed */
 } ImmixTransport;
 
 /* ---- building blocks (docs/transport.md) ---- */

@@ -108,21 +108,23 @@ static PetscErrorCode AddRow(ImmixTable tab, const ImmixMixture *mix, const Immi
     PetscCall(ImmixTableSetReal(tab, "eta_etael", Ratio(t->eta, el->eta)));
   }
   {
-    ImmixMixture        hx; /* the HCS of this row: x1 = 0 exactly in the tracer limit */
+    ImmixMixture        hx; /* tracer limit: the exact HCS solver at x1 = 0 exactly */
     const ImmixMixture *hm = mix;
-    ImmixHCS            h;
+    const ImmixHCS     *h  = &t->hcs; /* finite x1: the HCS of the transport solve, = ImmixHCSCompute(mix) */
+    ImmixHCS            h0;
     PetscReal           zetaU, varpi[2], Dself;
     if (mix->tracer) { /* a copy only here: a mixture is 8 kB */
       hx    = *mix;
       hx.x1 = 0;
       PetscCall(ImmixMixtureSetUp(&hx));
       hm = &hx;
+      PetscCall(ImmixHCSCompute(hm, &h0)); /* not t->hcs: that is the closed forms (ImmixHCSTracer) */
+      h = &h0;
     }
-    PetscCall(ImmixHCSCompute(hm, &h));
-    PetscCall(ImmixTransportSelfDiffusion(hm, h.lambda, h.p1_over_x1, &Dself, NULL));
+    PetscCall(ImmixTransportSelfDiffusion(hm, h->lambda, h->p1_over_x1, &Dself, NULL));
     PetscCall(ImmixTableSetReal(tab, "Dself_D0", Dself));
     if (mix->tracer) zetaU = varpi[0] = varpi[1] = 0; /* identically 0 at every x1 > 0 (T.10.4): the limit */
-    else PetscCall(ImmixTransportFirstOrderCooling(hm, &h, &zetaU, varpi)); /* T.10.4-T.10.5 */
+    else PetscCall(ImmixTransportFirstOrderCooling(hm, h, &zetaU, varpi)); /* T.10.4-T.10.5 */
     PetscCall(ImmixTableSetReal(tab, "zeta_U", zetaU));
     PetscCall(ImmixTableSetReal(tab, "varpi1", varpi[0]));
     PetscCall(ImmixTableSetReal(tab, "varpi2", varpi[1]));

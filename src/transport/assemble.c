@@ -41,7 +41,11 @@ PetscErrorCode ImmixTransportAssemble(const ImmixMixture *mix, ImmixCumulant cum
   PetscCall(ImmixMixtureCheckBinary(mix, "the binary transport systems"));
   PetscCheck(mix->x1 > 0 && mix->x1 < 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "the finite-concentration transport systems need 0 < x1 < 1 (got x1 = %g); use -tracer for the x1 -> 0 closed forms", (double)mix->x1);
   PetscCall(PetscMemzero(s, sizeof(*s)));
-  PetscCall(PetscMemzero(&ms, sizeof(ms)));
+  /* ms (20 kB) is not cleared per point: ImmixMultiAssemble sets every field it leaves
+     behind (hcs and der are cleared by their solvers) except chi and Bmass where no heat
+     matrices exist (an ordered impurity or a degenerate lambda) */
+  PetscCall(PetscMemzero(ms.chi, sizeof(ms.chi)));
+  PetscCall(PetscMemzero(ms.Bmass, sizeof(ms.Bmass)));
   ms.mass   = buf; /* s = 2: nm = 3, nv = 2, nh = 6, no allocation */
   ms.massY  = buf + 9;
   ms.visc   = buf + 12;
@@ -87,7 +91,7 @@ PetscErrorCode ImmixTransportHeatRHS(const ImmixMixture *mix, const ImmixTranspo
   PetscReal         rho = mix->rho, j1[3], Y0[6];
 
   PetscFunctionBegin;
-  PetscCall(PetscMemzero(&ms, sizeof(ms)));
+  /* ImmixMultiHeatRHS reads only Bmass[i][k] (i, k < s) and heatY0 of ms (20 kB: not cleared per point) */
   j1[0] = -(mix->m[0] / rho) * Xm[0];
   j1[1] = -rho * Xm[1];
   j1[2] = -rho * Xm[2];
@@ -171,6 +175,7 @@ PetscErrorCode ImmixTransportSetStatus(const ImmixMixture *mix, const ImmixTrans
   ImmixTransportPolesReach(&t->poles, pole_tol, reach);
   for (int k = 0; k < 3; k++)
     if (reach[k]) bad[k] = PETSC_FALSE;
+  t->hcs         = s->hcs; /* = ImmixHCSCompute(mix): the same solver on the same mixture (ImmixTransportAssemble) */
   t->ordered     = s->hcs.ordered;
   t->lambda      = s->hcs.lambda;
   t->p1          = s->hcs.p[0];

@@ -9,8 +9,18 @@
    visc_ or heat_ (e.g. -heat_ksp_type gmres), which takes precedence.  -ksp_view
    (plain) views every system after each solve; -mass_ksp_view etc. are handled by
    PETSc itself.
+
+   Per point only the solve itself: the Mats and Vecs are refilled in place (their
+   leading dimensions read once, at creation), the KSPs are configured once.  Inside each
+   KSPSolve PETSc 3.18 looks two viewer options up in the options database
+   (-<prefix>ksp_converged_reason, -<prefix>mat_factor_view); when no option of the
+   database names a viewer (contains "view" or "converged_reason", checked at
+   SetFromOptions) these look-ups are switched off around the solves
+   (PetscOptionsPushGetViewerOff): they could not find anything.
 */
 #include <immix/transport.h>
+#include <ctype.h>
+#include <string.h>
 
 static const char *const prefixes[3] = {"mass_", "visc_", "heat_"};
 static const PetscInt    sizes[3]    = {3, 2, 6};
@@ -20,8 +30,10 @@ struct _p_ImmixTransportSolver {
   Mat           A[3];
   Vec           b[3], x[3], r[3];
   KSP           ksp[3];
+  PetscInt      lda[3]; /* of the dense Mats, fixed at creation */
   ImmixCumulant cum;
   PetscBool     monitor, plain_view;
+  PetscBool     viewers; /* some option of the database names a viewer: keep PETSc's look-ups in KSPSolve */
   PetscReal     pole_tol;
   PetscInt      npoints;
 };
@@ -33,6 +45,7 @@ PetscErrorCode ImmixTransportSolverCreate(MPI_Comm comm, ImmixTransportSolver *o
   PetscFunctionBegin;
   PetscCall(PetscNew(&s));
   s->comm = comm;
+  s->viewers  = PETSC_TRUE; /* until SetFromOptions has looked */
   s->cum      = IMMIX_CUMULANT_GAUSSIAN;
   s->pole_tol = IMMIX_TRANSPORT_POLE_TOL;
   for (int k = 0; k < 3; k++) {
@@ -40,6 +53,7 @@ PetscErrorCode ImmixTransportSolverCreate(MPI_Comm comm, ImmixTransportSolver *o
     PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, sizes[k], sizes[k], NULL, &s->A[k]));
     PetscCall(MatAssemblyBegin(s->A[k], MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(s->A[k], MAT_FINAL_ASSEMBLY));
+    PetscCall(MatDenseGetLDA(s->A[k], &s->lda[k]));
     PetscCall(MatCreateVecs(s->A[k], &s->x[k], &s->b[k]));
     PetscCall(VecDuplicate(s->b[k], &s->r[k]));
     PetscCall(KSPCreate(PETSC_COMM_SELF, &s->ksp[k]));
@@ -96,6 +110,25 @@ PetscErrorCode ImmixTransportSolverGetPoleTolerance(ImmixTransportSolver s, Pets
   PetscFunctionReturn(0);
 }
 
+/* does some option name of the database name a viewer?  (PETSc's viewer options contain
+   "view", e.g. -ksp_view, -mat_factor_view, -log_view, or are -ksp_converged_reason.)
+   PetscOptionsGetAll lists "-name value -name value ..."; names are the words starting
+   with '-' and a letter or '_' (a negative number value starts with '-' and a digit or '.') */
+static PetscErrorCode AnyViewerOption(PetscBool *any)
+{
+  char *all;
+
+  PetscFunctionBegin;
+  *any = PETSC_FALSE;
+  PetscCall(PetscOptionsGetAll(NULL, &all));
+  for (char *save = NULL, *w = strtok_r(all, " ", &save); w && !*any; w = strtok_r(NULL, " ", &save)) {
+    if (w[0] != '-' || !(isalpha((unsigned char)w[1]) || w[1] == '_')) continue; /* a value */
+    if (strstr(w, "view") || strstr(w, "converged_reason")) *any = PETSC_TRUE;
+  }
+  PetscCall(PetscFree(all));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixTransportSolverSetFromOptions(ImmixTransportSolver s)
 {
   const char *cums[] = {"gaussian", "exact"};
@@ -114,6 +147,7 @@ PetscErrorCode ImmixTransportSolverSetFromOptions(ImmixTransportSolver s)
     PetscCall(KSPSetOptionsPrefix(s->ksp[k], prefixes[k]));
     PetscCall(KSPSetFromOptions(s->ksp[k]));
   }
+  PetscCall(AnyViewerOption(&s->viewers));
   PetscFunctionReturn(0);
 }
 
@@ -121,10 +155,9 @@ PetscErrorCode ImmixTransportSolverSetFromOptions(ImmixTransportSolver s)
 static PetscErrorCode Load(ImmixTransportSolver s, int k, const PetscReal A[], const PetscReal b[])
 {
   PetscScalar *a, *v;
-  PetscInt     n = sizes[k], lda;
+  PetscInt     n = sizes[k], lda = s->lda[k];
 
   PetscFunctionBegin;
-  PetscCall(MatDenseGetLDA(s->A[k], &lda));
   PetscCall(MatDenseGetArrayWrite(s->A[k], &a));
   for (PetscInt r = 0; r < n; r++)
     for (PetscInt c = 0; c < n; c++) a[c * lda + r] = A[r * n + c];
@@ -139,19 +172,25 @@ static PetscErrorCode SolveOne(ImmixTransportSolver s, int k, const PetscReal A[
 {
   KSPConvergedReason reason;
   const PetscScalar *xv;
-  PetscReal          dummy[6];
   PetscBool          sing;
 
   PetscFunctionBegin;
   PetscCall(Load(s, k, A, b));
-  PetscCall(KSPSolve(s->ksp[k], s->b[k], s->x[k]));
+  if (s->viewers) PetscCall(KSPSolve(s->ksp[k], s->b[k], s->x[k]));
+  else { /* no viewer option in the database: PETSc's look-ups in KSPSolve could find nothing (file comment) */
+    PetscErrorCode ierr;
+    PetscCall(PetscOptionsPushGetViewerOff(PETSC_TRUE));
+    ierr = KSPSolve(s->ksp[k], s->b[k], s->x[k]);
+    PetscCall(PetscOptionsPopGetViewerOff()); /* popped on the error path too */
+    PetscCall(ierr);
+  }
   PetscCall(KSPGetConvergedReason(s->ksp[k], &reason));
   *failed = reason < 0 ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(VecGetArrayRead(s->x[k], &xv));
   for (PetscInt r = 0; r < sizes[k]; r++) x[r] = PetscRealPart(xv[r]);
   PetscCall(VecRestoreArrayRead(s->x[k], &xv));
-  /* condition estimate of the assembled matrix (cheap for n <= 6) */
-  PetscCall(ImmixDenseSolve(sizes[k], A, 1, b, dummy, cond, &sing));
+  /* condition of the assembled matrix (cheap for n <= 6; no right-hand side: the solution is PETSc's) */
+  PetscCall(ImmixDenseSolve(sizes[k], A, 0, NULL, NULL, cond, &sing));
   if (sing) *failed = PETSC_TRUE;
   *resid = 0;
   if (s->monitor) { /* relative residual ||b - A x|| / ||b|| with PETSc's Mat */

@@ -91,6 +91,7 @@ PetscErrorCode ImmixTransportTracerTol(const ImmixMixture *mix, PetscReal crit_t
   tau21    = -(1 + b12) * (1 + b21) / (2 * d * (d + 2));                                /* eq. 4.20 */
   chi22    = -(1 + a22) / (4 * d * (d + 2)) * ((d + 8) * a22 - 5 * d - 4);              /* eq. 4.23 */
   critical = (h.dist_critical < crit_tol || l1 == l2) ? PETSC_TRUE : PETSC_FALSE;
+  t->hcs     = h;
   t->ordered = h.ordered;
   t->lambda  = h.lambda;
   t->p1      = h.E1_E;
