@@ -244,6 +244,17 @@ static PetscErrorCode CheckPETScPath(void)
           CheckClose(nm, va[c], vb[c], pass ? 1e-9 : 1e-12, 1e-12 * (1 + PetscAbsReal(vb[c])));
         }
       }
+      { /* the result's HCS is ImmixHCSCompute's, bit for bit (the CLI rows use it instead of a second solve) */
+        ImmixHCS h;
+        PetscBool same = PETSC_TRUE;
+        PetscCall(ImmixHCSCompute(&m[k], &h));
+        for (int i = 0; i < 2; i++) {
+          const ImmixHCS *r[2] = {&a.hcs, &b.hcs};
+          for (int j = 0; j < 2; j++) same = (PetscBool)(same && r[j]->lambda == h.lambda && r[j]->p[i] == h.p[i] && r[j]->p1_over_x1 == h.p1_over_x1 && r[j]->gamma == h.gamma && r[j]->xi == h.xi && r[j]->Lambda4[i] == h.Lambda4[i] && r[j]->D[i] == h.D[i] && r[j]->L[i][0] == h.L[i][0] && r[j]->L[i][1] == h.L[i][1] && r[j]->fourth_exists == h.fourth_exists && r[j]->ordered == h.ordered);
+        }
+        PetscCall(PetscSNPrintf(nm, sizeof(nm), "ImmixTransport.hcs of the PETSc %s and the direct path = ImmixHCSCompute bit for bit, point %d", pass ? "GMRES" : "LU", k));
+        CheckTrue(nm, same && a.lambda == h.lambda && a.p1 == h.p[0]);
+      }
     }
     PetscCall(ImmixTransportSolverDestroy(&sol));
   }
@@ -282,6 +293,14 @@ int main(int argc, char **argv)
     PetscCall(ImmixHCSCompute(&m, &h));
     PetscCall(ImmixTransportComputeDirect(&m, IMMIX_CUMULANT_EXACT, &t));
     CheckTrue("exact cumulant, ordered x1 = 1e-3 (xi >= 0): heat coefficients flagged NOT_EXIST and printed as inf", !h.fourth_exists && t.heat_status == IMMIX_COEF_NOT_EXIST && PetscIsInfReal(t.kappa) && t.mass_status == IMMIX_COEF_OK);
+  }
+  { /* tracer result: its HCS is the closed forms */
+    ImmixMixture   m = Mix(3, 2.5, 0, 0.7, 0.8, 0.6);
+    ImmixHCS       h;
+    ImmixTransport t;
+    PetscCall(ImmixHCSTracer(&m, &h));
+    PetscCall(ImmixTransportTracer(&m, 1e-6, &t));
+    CheckTrue("ImmixTransport.hcs of the tracer closed forms = ImmixHCSTracer (lambda, gamma, E1/E)", t.hcs.lambda == h.lambda && t.hcs.gamma == h.gamma && t.hcs.E1_E == h.E1_E && t.lambda == h.lambda);
   }
   PetscCall(CheckPETScPath());
   PetscCall(PetscFinalize());
