@@ -3,14 +3,15 @@
 # identical, byte for byte apart from the timing and layout comments, for 1, 2 and 3 MPI
 # ranks (3 ranks: uneven cell ranges 14/13/13); shear, concentration and heat waves (the
 # last two redraw positions from per-particle streams); conservation across 2 ranks per
-# collision and streaming step (build/tests/test_dsmc_spatial_dm -conservation_only).
+# collision and streaming step (build/tests/test_dsmc_spatial_dm -conservation_only); with
+# -collision hard_spheres, -checkpoint, -restart or -dsmcs_interrupt_tau it is refused.
 cd "$(dirname "$0")/.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 . tests/cli_lib.sh
 T=${IMMIX_TESTS:-build/tests}
 F3="-d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 2 -x1 0.2"
 help_lists dsmc-spatial -dsmcs_decompose -dsmcs_migrate
-strip() { grep -v '^# \(options\|measured\|decomposition\)' "$1"; }
+strip() { grep -v '^# \(options\|measured\|timing\|decomposition\)' "$1"; }
 same() { # same WAVE NRANKS...: every rank count gives the 1-rank table (MIG: extra options)
   w=$1; shift
   OPTS="$F3 -N 4000 -replicas 2 -tau_equil 1 -tau_run 3 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 9 -dsmcs_wave $w -dsmcs_decompose $MIG"
@@ -39,6 +40,16 @@ strip "$tmp/plain.tsv" | grep -v '^#' > "$tmp/p"; strip "$tmp/n1.tsv" 2>/dev/nul
 cmp -s "$tmp/p" "$tmp/q" && bad "the decomposed run repeats the default run's numbers (streams not separate?)" || ok "decomposed and replica-per-rank runs use different random streams"
 mpiexec -n 2 $B dsmc-spatial -N 4000 -replicas 2 -dsmcs_cells 1 -dsmcs_decompose -dsmcs_wave none > "$tmp/o" 2> "$tmp/e"
 [ $? -ne 0 ] && [ ! -s "$tmp/o" ] && grep -q "1 cells for 2 ranks: every rank needs a cell" "$tmp/e" && ok "fewer cells than ranks: refused ($(grep -m1 'every rank' "$tmp/e"))" || bad "1 cell on 2 ranks not refused: $(head -3 "$tmp/e")"
+# the decomposed gas has the Maxwell cells only and no checkpoints: refused in one line, exit 1
+refuse() { # refuse "OPTIONS" NAMED: -dsmcs_decompose with OPTIONS is refused naming NAMED
+  $B dsmc-spatial -N 2000 -replicas 2 -dsmcs_cells 10 -dsmcs_wave none -tau_equil 0.5 -tau_run 1 -dsmcs_decompose $1 > "$tmp/o" 2> "$tmp/e"; rc=$?
+  if [ $rc -eq 1 ] && [ "$(wc -l < "$tmp/e")" -eq 1 ] && [ ! -s "$tmp/o" ] && grep -q -- "-dsmcs_decompose: not with $2 " "$tmp/e" && [ ! -e "$tmp/ckd" ]; then ok "-dsmcs_decompose $1: exit 1, one line: $(cat "$tmp/e")"
+  else bad "-dsmcs_decompose $1 (exit $rc, $(wc -l < "$tmp/e") lines): $(head -c 300 "$tmp/e")"; fi
+}
+refuse "-collision hard_spheres -d 3" "-collision hard_spheres"
+refuse "-checkpoint $tmp/ckd" "-checkpoint"
+refuse "-restart $tmp/ckd" "-restart"
+refuse "-dsmcs_interrupt_tau 0.5" "-dsmcs_interrupt_tau"
 if mpiexec -n 2 "$T/test_dsmc_spatial_dm" -conservation_only > "$tmp/t" 2>&1 && ! grep -q '^FAIL' "$tmp/t" && [ "$(grep -c 'test_dsmc_spatial_dm: [0-9]* passed, 0 failed' "$tmp/t")" -eq 2 ]; then
   ok "2 ranks: conservation per collision and streaming step, all particles in their ranks' cells ($(grep -m1 'test_dsmc_spatial_dm:' "$tmp/t"))"
 else bad "2-rank conservation test: $(grep -m3 '^FAIL' "$tmp/t") $(tail -3 "$tmp/t")"; fi

@@ -16,9 +16,13 @@
    N_c (N_c - 1)/(2 Nbar_c) sqrt(theta_c) h pair collisions per step (SD.2; Nbar_c = N/ncells,
    theta_c = T_c/T the cell temperature, estimated from the cell's peculiar velocities and
    smoothed over theta_tau, SD.3), pairs uniform in the cell, the direct collision rule of
-   seed eq. 2.4 with a_ij = ImmixMomentumFactor.
+   seed eq. 2.4 with a_ij = ImmixMomentumFactor.  Hard-sphere cells (kernel = hard_spheres, SD.12): tau = int
+   nu_HS dt, l = v0/nu_HS; candidates with a per-cell majorant 2 max|u - U_c| at the
+   weighted-sampler rate of docs/dsmc_hard_spheres.md HSD.2-HSD.3, accepted with sigma_ij^(d-1)|g|
+   over the majorant; no cell temperature enters.
 */
 #include <immix/mixture.h>
+#include <immix/collision.h>
 
 typedef enum { IMMIX_DSMCS_SHEAR, IMMIX_DSMCS_CONCENTRATION, IMMIX_DSMCS_HEAT, IMMIX_DSMCS_NONE } ImmixDSMCSpatialWave;
 extern const char *const ImmixDSMCSpatialWaves[];
@@ -40,6 +44,7 @@ typedef struct {
   PetscReal            amp;        /* amplitude of each harmonic (SD.4)                     */
   PetscReal            theta_tau;  /* smoothing time of the cell temperature (0: this step) */
   PetscBool            fixed_rate; /* cells collide at the mean rate (no n_c, theta_c): a check */
+  ImmixDSMCKernel      kernel;     /* cell kernel: maxwell (SD.2) or hard_spheres (SD.12; tau = int nu_HS dt) */
   PetscReal            T0[IMMIX_MAXS]; /* initial Maxwellian T_k/T (0: all 1); e.g. the HCS values */
   unsigned long        seed;
 } ImmixDSMCSpatialParams;
@@ -60,6 +65,10 @@ typedef struct {
   PetscReal  min_cell_mean; /* mean particles per cell, N/ncells                           */
   PetscReal  theta_sd;     /* rms of theta_c - 1 over cells (time averaged): estimator noise  */
   PetscInt   Nk[IMMIX_MAXS];
+  PetscBool  complete;     /* every replica finished (false: interrupted; amp, msd, ff then hold the
+                              nrep finished replicas of nrep_total)                             */
+  PetscInt   nrep_total;   /* replicas asked for                                             */
+  PetscReal  stop_tau;     /* interrupted: tau (since the start of its replica) of the latest replica running */
 } ImmixDSMCSpatialData;
 
 PetscErrorCode ImmixDSMCSpatialParamsSetDefaults(ImmixDSMCSpatialParams *);
@@ -72,6 +81,26 @@ PetscErrorCode ImmixDSMCSpatialRealisedMixture(const ImmixMixture *, PetscInt N,
    allocated here, free with ImmixDSMCSpatialDataFree */
 PetscErrorCode ImmixDSMCSpatialRun(MPI_Comm, const ImmixMixture *, const ImmixDSMCSpatialParams *, ImmixDSMCSpatialData *);
 PetscErrorCode ImmixDSMCSpatialDataFree(ImmixDSMCSpatialData *);
+
+/* ---- interrupted runs (docs/dsmc_spatial.md, "Checkpoints") ----
+   A run with a checkpoint file writes the state of every replica slot of this rank (finished:
+   its samples; running: its samples so far and the whole gas, generator included) to FILE
+   (a run on P > 1 ranks: FILE.rank) at the start, every `interval` seconds, after each replica
+   and when *stop becomes nonzero (a signal handler sets it); it then returns with
+   data->complete = false.  A restart from such a file continues bit for bit: the results equal
+   those of the uninterrupted run.  It refuses, in one line naming the quantity, a file written
+   with other parameters (mixture, every ImmixDSMCSpatialParams field, replicas), another number of
+   ranks, a truncated or corrupted file (length and FNV-1a checksum, ImmixDSMCStream). */
+#include <signal.h>
+typedef struct {
+  char                   checkpoint[PETSC_MAX_PATH_LEN]; /* "" none                                   */
+  char                   restart[PETSC_MAX_PATH_LEN];    /* "" none                                   */
+  PetscReal              interval;      /* wall seconds between checkpoints                          */
+  PetscReal              interrupt_tau; /* testing: stop as on a signal when a replica reaches this tau (0: off) */
+  volatile sig_atomic_t *stop;          /* NULL or a flag set by a signal handler                     */
+} ImmixDSMCSpatialControl;
+PetscErrorCode ImmixDSMCSpatialControlSetDefaults(ImmixDSMCSpatialControl *);
+PetscErrorCode ImmixDSMCSpatialRunControlled(MPI_Comm, const ImmixMixture *, const ImmixDSMCSpatialParams *, const ImmixDSMCSpatialControl *, ImmixDSMCSpatialData *);
 
 /* exponential decay rate of the replica-mean amplitude of mode j: least-squares line through
    ln <a>(tau) over [t0, t1], t1 the first sample after t0 where <a> < <a>(t0) exp(-decay)
