@@ -55,7 +55,7 @@ int main(int argc, char **argv)
         else PetscCall(ImmixTransportComputeDirect(&mix, IMMIX_CUMULANT_GAUSSIAN, &t));
       }
       PetscCall(PetscTime(&t1));
-      if (rep) printf("  binary code, %-28s %8.2f us/point  %8.0f points/s\n", w ? "direct (GSL):" : "PETSc (ImmixTransportSolver):", 1e6 * (t1 - t0) / n, n / (t1 - t0));
+      if (rep) printf("  binary code, %-28s %8.2f us/point  %8.0f points/s\n", w ? "direct (dense LU):" : "PETSc (ImmixTransportSolver):", 1e6 * (t1 - t0) / n, n / (t1 - t0));
     }
     for (int q = 0; q < 4; q++) {
       ImmixMixture mix;
