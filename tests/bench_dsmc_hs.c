@@ -15,6 +15,7 @@
 */
 #include <immix/dsmc_multi.h>
 #include "dsmc_hs_theory.h"
+#include "bench_common.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,40 +23,14 @@
 #include <time.h>
 #include <sys/resource.h>
 
-/* CPU seconds of this process (the machine may be shared: wall-clock rates are printed too) */
-static double CPUNow(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static double ChildrenCPU(void)
-{
-  struct rusage u;
-  getrusage(RUSAGE_CHILDREN, &u);
-  return (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec + 1e-6 * (double)u.ru_stime.tv_usec;
-}
-
 /* SPARTA on the deck: collisions per wall-clock second of its loop ("Loop time") and per CPU
    second of the whole child process (set-up included); 0 if it could not run */
 static double SpartaRate(const char *bin, double *per_cpu)
 {
-  char   dir[] = "/tmp/immix-sparta-XXXXXX", cmd[4096], line[512];
-  double loop = 0, occurs = 0, c0 = ChildrenCPU();
-  FILE  *p;
-  if (!mkdtemp(dir)) return 0;
-  snprintf(cmd, sizeof(cmd), "cp tests/sparta/in.hs_single_cell tests/sparta/hs.species tests/sparta/hs.vss %s/ && cd %s && '%s' -in in.hs_single_cell -log none 2>&1", dir, dir, bin);
-  p = popen(cmd, "r");
-  if (!p) return 0;
-  while (fgets(line, sizeof(line), p)) {
-    if (!strncmp(line, "Loop time of ", 13)) loop = atof(line + 13);
-    if (!strncmp(line, "Collide occurs", 14)) occurs = atof(strchr(line, '=') + 1);
-  }
-  pclose(p);
-  *per_cpu = occurs / (ChildrenCPU() - c0);
-  snprintf(cmd, sizeof(cmd), "rm -rf %s", dir);
-  if (system(cmd)) return 0;
+  double loop, occurs, cpu;
+  *per_cpu = 0;
+  if (SpartaRun(bin, "in.hs_single_cell", &occurs, &loop, &cpu)) return 0;
+  *per_cpu = occurs / cpu;
   printf("sparta_collisions %.0f sparta_loop_seconds %.3f\n", occurs, loop);
   return loop > 0 ? occurs / loop : 0;
 }

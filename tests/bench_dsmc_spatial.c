@@ -15,6 +15,7 @@
 #include <immix/dsmc_spatial.h>
 #include <immix/dsmc_multi.h>
 #include "check.h"
+#include "bench_common.h"
 #include <time.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,38 +23,12 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-static double CPUNow(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static double ChildrenCPU(void)
-{
-  struct rusage u;
-  getrusage(RUSAGE_CHILDREN, &u);
-  return (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec + 1e-6 * (double)u.ru_stime.tv_usec;
-}
-
 /* SPARTA on tests/sparta/in.hs_periodic_1d: collisions ("Collide occurs") per CPU second of the
    child (set-up included); 0 if it did not run */
 static double SpartaPeriodic(const char *bin, double *coll)
 {
-  char   dir[] = "/tmp/immix-sparta-XXXXXX", cmd[4096], line[512];
-  double c0 = ChildrenCPU(), cpu;
-  FILE  *p;
-  *coll = 0;
-  if (!mkdtemp(dir)) return 0;
-  snprintf(cmd, sizeof(cmd), "cp tests/sparta/in.hs_periodic_1d tests/sparta/hs.species tests/sparta/hs.vss %s/ && cd %s && '%s' -in in.hs_periodic_1d -log none 2>&1", dir, dir, bin);
-  p = popen(cmd, "r");
-  if (!p) return 0;
-  while (fgets(line, sizeof(line), p))
-    if (!strncmp(line, "Collide occurs", 14)) *coll = atof(strchr(line, '=') + 1);
-  pclose(p);
-  cpu = ChildrenCPU() - c0;
-  snprintf(cmd, sizeof(cmd), "rm -rf %s", dir);
-  if (system(cmd)) return 0;
+  double loop, cpu;
+  if (SpartaRun(bin, "in.hs_periodic_1d", coll, &loop, &cpu)) return 0;
   return *coll > 0 ? *coll / cpu : 0;
 }
 
