@@ -98,6 +98,9 @@ PetscErrorCode ImmixDSMCStreamWrite(ImmixDSMCStream *, const void *, size_t);
 PetscErrorCode ImmixDSMCStreamRead(ImmixDSMCStream *, void *, size_t);
 void           ImmixDSMCStreamHash(ImmixDSMCStream *, const void *, size_t); /* no I/O */
 uint64_t       ImmixDSMCStreamChecksum(const ImmixDSMCStream *);
+typedef PetscErrorCode (*ImmixDSMCStreamBodyFn)(void *ctx, ImmixDSMCStream *);
+/* magic[32], length, body(ctx, stream), checksum; length patched last; fflush + fsync */
+PetscErrorCode ImmixDSMCStreamWriteFramed(FILE *, const char name[], const char magic[32], ImmixDSMCStreamBodyFn body, void *ctx);
 
 /* binary state (everything needed to continue bit for bit).  Load refuses, naming the
    quantity, a state written with other parameters (N, N1, d, seed, mu, x1, alphas, replica,

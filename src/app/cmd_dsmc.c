@@ -573,28 +573,29 @@ static PetscErrorCode WriteBody(const Run *r, ImmixDSMCStream *st, PetscInt cur,
   PetscFunctionReturn(0);
 }
 
+typedef struct {
+  const Run *r;
+  PetscInt   cur;
+  ImmixDSMC  sim;
+} BodyCtx;
+
+static PetscErrorCode BodyOf(void *ctx, ImmixDSMCStream *st)
+{
+  BodyCtx *b = (BodyCtx *)ctx;
+
+  PetscFunctionBegin;
+  PetscCall(WriteBody(b->r, st, b->cur, b->sim));
+  PetscFunctionReturn(0);
+}
+
 /* writes the file tmp (opened as fp): magic, length, payload, checksum; fsync */
 static PetscErrorCode WriteFile(const Run *r, FILE *fp, const char tmp[], PetscInt cur, ImmixDSMC sim)
 {
-  char            magic[32] = CKPT_MAGIC;
-  uint64_t        len       = 0, sum;
-  ImmixDSMCStream st, head;
+  const char magic[32] = CKPT_MAGIC;
+  BodyCtx    b         = {r, cur, sim};
 
   PetscFunctionBegin;
-  PetscCall(ImmixDSMCStreamInit(&head, fp, tmp));
-  PetscCall(ImmixDSMCStreamWrite(&head, magic, sizeof(magic)));
-  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
-  PetscCall(ImmixDSMCStreamInit(&st, fp, tmp));
-  PetscCall(WriteBody(r, &st, cur, sim));
-  len = sizeof(magic) + sizeof(len) + st.nbytes + sizeof(sum);
-  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
-  ImmixDSMCStreamHash(&st, &len, sizeof(len));
-  sum = ImmixDSMCStreamChecksum(&st);
-  PetscCall(ImmixDSMCStreamWrite(&head, &sum, sizeof(sum)));
-  errno = 0;
-  PetscCheck(fseek(fp, (long)sizeof(magic), SEEK_SET) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", tmp, strerror(errno));
-  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
-  PetscCheck(fflush(fp) == 0 && fsync(fileno(fp)) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", tmp, strerror(errno));
+  PetscCall(ImmixDSMCStreamWriteFramed(fp, tmp, magic, BodyOf, &b));
   PetscFunctionReturn(0);
 }
 

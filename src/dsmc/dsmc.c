@@ -30,6 +30,7 @@
 #include <string.h>
 #include <stddef.h>
 #include <errno.h>
+#include <unistd.h>
 #include <stdlib.h>
 #include <sys/mman.h>
 #include "dsmcrng.h"
@@ -738,6 +739,34 @@ PetscErrorCode ImmixDSMCStreamRead(ImmixDSMCStream *st, void *buf, size_t n)
   if (!n) PetscFunctionReturn(0);
   PetscCheck(fread(buf, 1, n, st->fp) == n, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "checkpoint %s is truncated or unreadable", st->name);
   ImmixDSMCStreamHash(st, buf, n);
+  PetscFunctionReturn(0);
+}
+
+/* a checkpoint file fp (named name): magic[32], the length, the payload written by body,
+   the checksum over magic, length and payload; the length is written last, then fflush and
+   fsync (shared by immix dsmc and dsmc-spatial) */
+PetscErrorCode ImmixDSMCStreamWriteFramed(FILE *fp, const char name[], const char magic_in[32], ImmixDSMCStreamBodyFn body, void *ctx)
+{
+  char            magic[32];
+  uint64_t        len = 0, sum;
+  ImmixDSMCStream head, st;
+
+  PetscFunctionBegin;
+  memcpy(magic, magic_in, sizeof(magic));
+  PetscCall(ImmixDSMCStreamInit(&head, fp, name));
+  PetscCall(ImmixDSMCStreamWrite(&head, magic, sizeof(magic)));
+  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
+  PetscCall(ImmixDSMCStreamInit(&st, fp, name));
+  PetscCall(body(ctx, &st));
+  len = sizeof(magic) + sizeof(len) + st.nbytes + sizeof(sum);
+  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
+  ImmixDSMCStreamHash(&st, &len, sizeof(len));
+  sum = ImmixDSMCStreamChecksum(&st);
+  PetscCall(ImmixDSMCStreamWrite(&head, &sum, sizeof(sum)));
+  errno = 0;
+  PetscCheck(fseek(fp, (long)sizeof(magic), SEEK_SET) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", name, strerror(errno));
+  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
+  PetscCheck(fflush(fp) == 0 && fsync(fileno(fp)) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", name, strerror(errno));
   PetscFunctionReturn(0);
 }
 

@@ -1203,26 +1203,19 @@ static PetscErrorCode Body(Slots *sl, ImmixDSMCStream *st)
   PetscFunctionReturn(0);
 }
 
+static PetscErrorCode BodyOf(void *sl, ImmixDSMCStream *st)
+{
+  PetscFunctionBegin;
+  PetscCall(Body((Slots *)sl, st));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode WriteStream(Slots *sl, FILE *fp, const char tmp[])
 {
-  char            magic[32] = DSMCS_MAGIC;
-  uint64_t        len       = 0, sum;
-  ImmixDSMCStream head, st;
+  const char magic[32] = DSMCS_MAGIC;
 
   PetscFunctionBegin;
-  PetscCall(ImmixDSMCStreamInit(&head, fp, tmp));
-  PetscCall(ImmixDSMCStreamWrite(&head, magic, sizeof(magic)));
-  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
-  PetscCall(ImmixDSMCStreamInit(&st, fp, tmp));
-  PetscCall(Body(sl, &st));
-  len = sizeof(magic) + sizeof(len) + st.nbytes + sizeof(sum);
-  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
-  ImmixDSMCStreamHash(&st, &len, sizeof(len));
-  sum = ImmixDSMCStreamChecksum(&st);
-  PetscCall(ImmixDSMCStreamWrite(&head, &sum, sizeof(sum)));
-  PetscCheck(fseek(fp, (long)sizeof(magic), SEEK_SET) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot write the checkpoint %s: %s", tmp, strerror(errno));
-  PetscCall(ImmixDSMCStreamWrite(&head, &len, sizeof(len)));
-  PetscCheck(fflush(fp) == 0 && fsync(fileno(fp)) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot write the checkpoint %s: %s", tmp, strerror(errno));
+  PetscCall(ImmixDSMCStreamWriteFramed(fp, tmp, magic, BodyOf, sl));
   PetscFunctionReturn(0);
 }
 
