@@ -24,6 +24,7 @@
 */
 #include <immix/mixture.h>
 #include <immix/collision.h> /* ImmixDSMCKernel: the collision model supplies it (ImmixCollisionGetDSMCKernel) */
+#include <immix/usf.h>       /* ImmixUSFProtocol, ImmixUSFTensor */
 
 
 /* the direction sampler of the hard-sphere kernel */
@@ -80,5 +81,38 @@ PetscErrorCode ImmixDSMCMultiParamsSetDefaults(ImmixDSMCMultiParams *);
 PetscErrorCode ImmixDSMCMultiSpeciesCounts(const ImmixMixture *, PetscInt N, PetscInt Nk[]);
 PetscErrorCode ImmixDSMCMultiRealisedMixture(const ImmixMixture *, PetscInt N, ImmixMixture *);
 PetscErrorCode ImmixDSMCMultiRun(const ImmixMixture *, const ImmixDSMCMultiParams *, ImmixDSMCMultiStats *);
+
+/*
+   Uniform shear flow (docs/dsmc_usf.md, USF.7): after tau_equil of the HCS (rescaled every
+   sample_dt), the Maxwell kernel is run for shear.tau more with, every shear step h =
+   shear.dt, the Strang split  collide h/2 | V_x -= a*(tau) h V_y for every particle | collide
+   h/2,  where a* = a0 (T/T(0))^(-q) (q = 1/2 physical, 0 reduced protocol) from the true
+   temperature of the replica (the scaled energy at the midpoint times the product of the
+   rescaling factors: the rescalings change the velocity unit, not a*).  Every sample_dt the
+   momentum is removed and T rescaled to 1 (both commute with the linear shear map, which
+   conserves a zero total momentum), then P_i,ab/p are sampled.  Per sample k (tau = k
+   sample_dt, k = 0..n-1): means and standard errors over the replicas of per-replica values.
+*/
+typedef struct {
+  PetscReal        a0;       /* a*(0) > 0                                  */
+  ImmixUSFProtocol protocol; /* default physical                          */
+  PetscReal        dt;       /* shear step h (tau), default 0.05           */
+  PetscReal        tau;      /* length of the sheared stage                */
+} ImmixDSMCMultiShear;
+
+typedef struct {
+  PetscInt   n, s, d, nrep, Nk[IMMIX_MAXS];
+  PetscReal *tau;                        /* n: times since the shear started                    */
+  PetscReal *T, *T_err;                  /* T/T(0)                                               */
+  PetscReal *astar, *astar_err;          /* a*(tau) of the replica                               */
+  PetscReal *Pxy, *Pxy_err;              /* sum_i P_i,xy/p                                       */
+  PetscReal *eta, *eta_err;              /* eta_usf = -P*_xy/a* (units p/nu(T)), USF.3           */
+  ImmixUSFTensor *P, *P_err;             /* n x s: P_i,ab/p                                      */
+  PetscReal *p, *p_err;                  /* n x s: trace shares tr P_i/(d p)                      */
+  PetscReal  collisions_per_second;
+} ImmixDSMCMultiShearResult;
+
+PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *, const ImmixDSMCMultiParams *, const ImmixDSMCMultiShear *, ImmixDSMCMultiShearResult *);
+PetscErrorCode ImmixDSMCMultiShearResultDestroy(ImmixDSMCMultiShearResult *);
 
 #endif

@@ -20,9 +20,11 @@ static const char help[] = "immix: kinetic theory of granular mixtures of s spec
                            "  dsmc       direct simulation Monte Carlo of the homogeneous mixture\n"
                            "  spectrum   spectrum of the linearised collision operator (SLEPc)\n"
                            "  spatial    k-dependent hydrodynamic modes about the HCS vs Navier-Stokes (SLEPc)\n"
-                           "  dsmc-spatial  DSMC in a periodic box along z: decay of shear, concentration, heat waves\n";
+                           "  dsmc-spatial  DSMC in a periodic box along z: decay of shear, concentration, heat waves\n"
+                           "  dsmc-usf   DSMC of uniform shear flow against the exact second moments (eta at k = 0)\n";
 
 PetscErrorCode ImmixCommandDSMCSpatial(void); /* cmd_dsmc_spatial.c */
+PetscErrorCode ImmixCommandDSMCUSF(void);     /* cmd_dsmc_usf.c */
 
 typedef struct {
   const char *name;
@@ -36,6 +38,7 @@ static const Command commands[] = {
   {"spectrum",  ImmixCommandSpectrum },
   {"spatial",   ImmixCommandSpatial  },
   {"dsmc-spatial", ImmixCommandDSMCSpatial}, /* src/app/cmd_dsmc_spatial.c */
+  {"dsmc-usf",  ImmixCommandDSMCUSF  }, /* src/app/cmd_dsmc_usf.c */
 };
 
 int main(int argc, char **argv)

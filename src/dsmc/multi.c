@@ -670,3 +670,163 @@ PetscErrorCode ImmixDSMCMultiRun(const ImmixMixture *mix0, const ImmixDSMCMultiP
   PetscCall(PetscFree2(res, x));
   PetscFunctionReturn(0);
 }
+
+/* ---------------------------------------------------------------------------------------
+   Uniform shear flow (USF.7, include/immix/dsmc_multi.h).
+   --------------------------------------------------------------------------------------- */
+
+/* scaled temperature 2E/(d N) (total momentum ~ 0) */
+static double GasTemperature(const Gas *g)
+{
+  const PetscInt d = g->d;
+  double         E = 0;
+  for (PetscInt i = 0; i < g->N; i++) {
+    double v2 = 0;
+    for (PetscInt k = 0; k < d; k++) v2 += g->v[i * d + k] * g->v[i * d + k];
+    E += 0.5 * g->m[g->spc[i]] * v2;
+  }
+  return 2 * E / (d * g->N);
+}
+
+/* the shear map of one step: V_x -= s V_y (exact for a constant a* over the step) */
+static void GasShear(Gas *g, double s)
+{
+  const PetscInt d = g->d;
+  for (PetscInt i = 0; i < g->N; i++) g->v[i * d] -= s * g->v[i * d + 1];
+}
+
+/* P_i,ab/p per species (p = total trace/d) */
+static void GasPressureTensors(const Gas *g, ImmixUSFTensor P[])
+{
+  const PetscInt d = g->d;
+  double         p = 0;
+  for (PetscInt k = 0; k < g->s; k++) P[k].xx = P[k].xy = P[k].yy = P[k].zz = 0;
+  for (PetscInt i = 0; i < g->N; i++) {
+    const double *v = g->v + i * d, m = g->m[g->spc[i]];
+    double        zz = 0;
+    for (PetscInt k = 2; k < d; k++) zz += v[k] * v[k];
+    P[g->spc[i]].xx += m * v[0] * v[0];
+    P[g->spc[i]].xy += m * v[0] * v[1];
+    P[g->spc[i]].yy += m * v[1] * v[1];
+    P[g->spc[i]].zz += d > 2 ? m * zz / (d - 2) : 0;
+  }
+  for (PetscInt k = 0; k < g->s; k++) p += (P[k].xx + P[k].yy + (d - 2) * P[k].zz) / d;
+  for (PetscInt k = 0; k < g->s; k++) {
+    P[k].xx /= p;
+    P[k].xy /= p;
+    P[k].yy /= p;
+    P[k].zz /= p;
+  }
+}
+
+/* one replica; per sample k: T/T0, a*, P*_xy, eta and the tensors, into row r of the buffers */
+static PetscErrorCode ReplicaShear(const ImmixMixture *mix, const ImmixDSMCMultiParams *par, const ImmixDSMCMultiShear *sh, const PetscInt Nk[], unsigned long seed, PetscInt n, double *rec, PetscInt nrec)
+{
+  Gas          g;
+  const long   per = (long)llround(par->sample_dt * par->N / 2), nequil = (long)llround(par->tau_equil / par->sample_dt);
+  const long   nstep = (long)llround(par->sample_dt / sh->dt), ncoll = (long)llround(sh->dt * par->N / 2), c1 = ncoll / 2, c2 = ncoll - c1;
+  const double h = 2.0 * ncoll / par->N, q = sh->protocol == IMMIX_USF_PHYSICAL ? 0.5 : 0;
+  double       lnT = 0;
+
+  PetscFunctionBegin;
+  PetscCall(GasCreate(mix, par->N, Nk, seed, &g));
+  for (long b = 0; b < nequil; b++) {
+    for (long c = 0; c < per; c++) Collide(&g);
+    (void)Rescale(&g);
+  }
+  for (PetscInt k = 0; k < n; k++) {
+    double        *r = rec + k * nrec, Pxy = 0;
+    ImmixUSFTensor P[IMMIX_MAXS];
+    if (k > 0) {
+      for (long st = 0; st < nstep; st++) {
+        double Tt, as;
+        for (long c = 0; c < c1; c++) Collide(&g);
+        Tt = GasTemperature(&g) * exp(lnT); /* T/T(0) at the midpoint of the step */
+        as = sh->a0 * pow(Tt, -q);
+        GasShear(&g, as * h);
+        for (long c = 0; c < c2; c++) Collide(&g);
+      }
+      lnT += log(Rescale(&g));
+    }
+    GasPressureTensors(&g, P);
+    for (PetscInt i = 0; i < g.s; i++) Pxy += P[i].xy;
+    r[0] = exp(lnT);
+    r[1] = sh->a0 * pow(r[0], -q);
+    r[2] = Pxy;
+    r[3] = -Pxy / r[1];
+    for (PetscInt i = 0; i < g.s; i++) {
+      r[4 + 4 * i]     = P[i].xx;
+      r[4 + 4 * i + 1] = P[i].xy;
+      r[4 + 4 * i + 2] = P[i].yy;
+      r[4 + 4 * i + 3] = P[i].zz;
+      r[4 + 4 * g.s + i] = (P[i].xx + P[i].yy + (g.d - 2) * P[i].zz) / g.d;
+    }
+  }
+  PetscCall(GasDestroy(&g));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCMultiParams *par, const ImmixDSMCMultiShear *sh, ImmixDSMCMultiShearResult *res)
+{
+  ImmixMixture   mix;
+  const PetscInt R = par->replicas, s = mix0->s, nrec = 4 + 5 * s;
+  PetscInt       n;
+  double        *rec, *x;
+  long           nstep;
+  PetscLogDouble t0, t1;
+
+  PetscFunctionBegin;
+  PetscCheck(R >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: error bars need at least 2 replicas, got %" PetscInt_FMT, R);
+  PetscCheck(par->kernel == IMMIX_DSMC_KERNEL_MAXWELL, PETSC_COMM_SELF, PETSC_ERR_SUP, "dsmc: uniform shear flow is implemented for the Maxwell kernel only");
+  PetscCheck(mix0->d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: shear flow needs d >= 2, got d = %" PetscInt_FMT, mix0->d);
+  PetscCheck(sh->a0 > 0 && sh->dt > 0 && sh->tau > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: shear rate %g, step %g and length %g must be positive", (double)sh->a0, (double)sh->dt, (double)sh->tau);
+  nstep = (long)llround(par->sample_dt / sh->dt);
+  PetscCheck(nstep >= 1 && fabs(nstep * sh->dt - par->sample_dt) <= 1e-9 * par->sample_dt, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the sampling interval %g must be a multiple of the shear step %g", (double)par->sample_dt, (double)sh->dt);
+  PetscCheck((long)llround(sh->dt * par->N / 2) >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the shear step %g holds fewer than 2 collisions at N = %" PetscInt_FMT, (double)sh->dt, par->N);
+  PetscCheck(fabs(2.0 * llround(sh->dt * par->N / 2) / par->N - sh->dt) <= 1e-9 * sh->dt, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the shear step %g is not a whole number of collisions (dt N/2) at N = %" PetscInt_FMT, (double)sh->dt, par->N);
+  n = (PetscInt)llround(sh->tau / par->sample_dt) + 1;
+  PetscCall(PetscMemzero(res, sizeof(*res)));
+  PetscCall(ImmixDSMCMultiSpeciesCounts(mix0, par->N, res->Nk));
+  PetscCall(ImmixDSMCMultiRealisedMixture(mix0, par->N, &mix));
+  res->n    = n;
+  res->s    = s;
+  res->d    = mix0->d;
+  res->nrep = R;
+  PetscCall(PetscMalloc2((size_t)R * n * nrec, &rec, R, &x));
+  PetscCall(PetscTime(&t0));
+  for (PetscInt r = 0; r < R; r++) PetscCall(ReplicaShear(&mix, par, sh, res->Nk, par->seed + (unsigned long)r, n, rec + (size_t)r * n * nrec, nrec));
+  PetscCall(PetscTime(&t1));
+  PetscCall(PetscMalloc5(n, &res->tau, n, &res->T, n, &res->T_err, n, &res->astar, n, &res->astar_err));
+  PetscCall(PetscMalloc4(n, &res->Pxy, n, &res->Pxy_err, n, &res->eta, n, &res->eta_err));
+  PetscCall(PetscMalloc4((size_t)n * s, &res->P, (size_t)n * s, &res->P_err, (size_t)n * s, &res->p, (size_t)n * s, &res->p_err));
+  for (PetscInt k = 0; k < n; k++) {
+    PetscReal m[4 + 5 * IMMIX_MAXS], e[4 + 5 * IMMIX_MAXS];
+    for (PetscInt c = 0; c < nrec; c++) {
+      for (PetscInt r = 0; r < R; r++) x[r] = rec[((size_t)r * n + k) * nrec + c];
+      MeanError(x, R, &m[c], &e[c]);
+    }
+    res->tau[k] = k * par->sample_dt;
+    res->T[k]   = m[0], res->T_err[k] = e[0];
+    res->astar[k] = m[1], res->astar_err[k] = e[1];
+    res->Pxy[k] = m[2], res->Pxy_err[k] = e[2];
+    res->eta[k] = m[3], res->eta_err[k] = e[3];
+    for (PetscInt i = 0; i < s; i++) {
+      ImmixUSFTensor *P = &res->P[k * s + i], *E = &res->P_err[k * s + i];
+      P->xx = m[4 + 4 * i], P->xy = m[5 + 4 * i], P->yy = m[6 + 4 * i], P->zz = m[7 + 4 * i];
+      E->xx = e[4 + 4 * i], E->xy = e[5 + 4 * i], E->yy = e[6 + 4 * i], E->zz = e[7 + 4 * i];
+      res->p[k * s + i] = m[4 + 4 * s + i], res->p_err[k * s + i] = e[4 + 4 * s + i];
+    }
+  }
+  res->collisions_per_second = R * (par->tau_equil + sh->tau) * par->N / 2 / (t1 - t0);
+  PetscCall(PetscFree2(rec, x));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCMultiShearResultDestroy(ImmixDSMCMultiShearResult *res)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree5(res->tau, res->T, res->T_err, res->astar, res->astar_err));
+  PetscCall(PetscFree4(res->Pxy, res->Pxy_err, res->eta, res->eta_err));
+  PetscCall(PetscFree4(res->P, res->P_err, res->p, res->p_err));
+  PetscFunctionReturn(0);
+}
