@@ -98,6 +98,8 @@ typedef struct {
   ImmixUSFProtocol protocol; /* default physical                          */
   PetscReal        dt;       /* shear step h (tau), default 0.05           */
   PetscReal        tau;      /* length of the sheared stage                */
+  PetscReal        window[2];/* [w0, w1]: per-replica average of eta_usf over the samples in it
+                                (w1 <= w0: no window)                       */
 } ImmixDSMCMultiShear;
 
 typedef struct {
@@ -109,6 +111,9 @@ typedef struct {
   PetscReal *eta, *eta_err;              /* eta_usf = -P*_xy/a* (units p/nu(T)), USF.3           */
   ImmixUSFTensor *P, *P_err;             /* n x s: P_i,ab/p                                      */
   PetscReal *p, *p_err;                  /* n x s: trace shares tr P_i/(d p)                      */
+  PetscInt   nwin;                       /* samples in the window (0: none)                        */
+  PetscReal  eta_win, eta_win_err;       /* mean and standard error over the replicas of the
+                                            per-replica window average of eta_usf               */
   PetscReal  collisions_per_second;
 } ImmixDSMCMultiShearResult;
 

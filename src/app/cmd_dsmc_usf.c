@@ -116,6 +116,7 @@ static PetscErrorCode Run(ImmixCollision coll)
   sh.protocol    = IMMIX_USF_PHYSICAL;
   sh.dt          = 0.05;
   sh.tau         = 50;
+  sh.window[0]   = sh.window[1] = 0;
   seed           = (PetscInt)par.seed;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "Uniform shear flow: DSMC of s species against the exact second moments (immix dsmc-usf, docs/dsmc_usf.md)", NULL);
   PetscCall(ImmixOptionsIntMacro("-N", "Number of particles", 2, 100000000, &par.N, NULL));
@@ -127,6 +128,10 @@ static PetscErrorCode Run(ImmixCollision coll)
   PetscCall(ImmixOptionsRealMacro("-dsmc_shear_dt", "Shear step (tau) of the Strang split collide h/2 | shear h | collide h/2", 0, PETSC_TRUE, 1e3, &sh.dt, NULL));
   PetscCall(ImmixOptionsRealMacro("-dsmc_shear_tau", "Length (tau) of the sheared stage", 0, PETSC_TRUE, 1e7, &sh.tau, NULL));
   PetscCall(PetscOptionsEnum("-dsmc_shear_protocol", "physical: a constant in time, a* = a*_0 (T/T_0)^(-1/2) (the CE eta as a* -> 0); reduced: a* constant in tau", NULL, Protocols, (PetscEnum)sh.protocol, (PetscEnum *)&sh.protocol, NULL));
+  {
+    PetscInt nw = 2;
+    PetscCall(PetscOptionsRealArray("-dsmc_shear_window", "w0,w1: average eta_usf over the samples with w0 <= tau <= w1 per replica (mean and error in the header)", NULL, sh.window, &nw, NULL));
+  }
   PetscCall(PetscOptionsBool("-usf_ode_only", "Only the exact evolution from the HCS on the sample grid (no DSMC; the DSMC options are ignored)", NULL, ode_only, &ode_only, NULL));
   PetscOptionsEnd();
   par.seed = (unsigned long)seed;
@@ -234,6 +239,12 @@ static PetscErrorCode Run(ImmixCollision coll)
     PetscCall(ImmixTableSetReal(t, "Pxx_Pyy", nsd));
     PetscCall(ImmixTableSetReal(t, "Pxx_Pyy_ode", nsd_ode));
     PetscCall(ImmixTableEndRow(t));
+  }
+  if (res.nwin > 0) {
+    PetscReal ew = 0;
+    for (PetscInt k = 0; k < res.n; k++)
+      if (res.tau[k] >= sh.window[0] - 1e-9 && res.tau[k] <= sh.window[1] + 1e-9) ew += ode[k].eta / res.nwin;
+    PetscCall(ImmixTableAddComment(t, "window %g <= tau <= %g (%" PetscInt_FMT " samples): eta_usf DSMC = %.5g +- %.2g, exact ODE = %.5g (%.2f sigma), CE eta = %.5g", (double)sh.window[0], (double)sh.window[1], res.nwin, (double)res.eta_win, (double)res.eta_win_err, (double)ew, (double)((res.eta_win - ew) / res.eta_win_err), (double)c.eta));
   }
   PetscCall(ImmixTableAddComment(t, "largest |eta - eta_ode|/eta_err over the samples tau > 0: %.2f sigma; %.3g collisions per second", (double)worst, (double)res.collisions_per_second));
   {

@@ -817,6 +817,16 @@ PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCM
       res->p[k * s + i] = m[4 + 4 * s + i], res->p_err[k * s + i] = e[4 + 4 * s + i];
     }
   }
+  res->nwin = 0;
+  for (PetscInt k = 0; k < n; k++) res->nwin += (sh->window[1] > sh->window[0] && res->tau[k] >= sh->window[0] - 1e-9 && res->tau[k] <= sh->window[1] + 1e-9);
+  if (res->nwin > 0) {
+    for (PetscInt r = 0; r < R; r++) {
+      x[r] = 0;
+      for (PetscInt k = 0; k < n; k++)
+        if (res->tau[k] >= sh->window[0] - 1e-9 && res->tau[k] <= sh->window[1] + 1e-9) x[r] += rec[((size_t)r * n + k) * nrec + 3] / res->nwin;
+    }
+    MeanError(x, R, &res->eta_win, &res->eta_win_err);
+  }
   res->collisions_per_second = R * (par->tau_equil + sh->tau) * par->N / 2 / (t1 - t0);
   PetscCall(PetscFree2(rec, x));
   PetscFunctionReturn(0);
