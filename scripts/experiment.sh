@@ -1,5 +1,6 @@
 #!/bin/sh
-# The decisive experiment of docs/dsmc_spatial.md (sect. 6): one run per option file in
+# The decisive experiment of docs/dsmc_spatial.md (sect. 6) and the uniform shear flow runs of
+# docs/dsmc_usf.md (usf-*.opts, immix dsmc-usf): one run per option file in
 # options/experiments/ (under nice), tables and decay curves in build/experiment/, then the
 # figure.  Usage: sh scripts/experiment.sh [name ...]   (default: every option file)
 # Cost on a 2-core machine shared with other jobs: about 1-6 min per run (printed).
@@ -11,7 +12,10 @@ names="$*"
 [ -n "$names" ] || names=$(cd options/experiments && ls *.opts | sed 's/\.opts$//')
 for n in $names; do
   t0=$(date +%s)
-  nice -n 10 ./bin/immix dsmc-spatial -options_file "options/experiments/$n.opts" -dsmcs_curves "$out/$n.curves" -o "$out/$n.tsv"
+  case $n in
+    usf-*) nice -n 10 ./bin/immix dsmc-usf -options_file "options/experiments/$n.opts" -o "$out/$n.tsv" ;; # docs/dsmc_usf.md
+    *) nice -n 10 ./bin/immix dsmc-spatial -options_file "options/experiments/$n.opts" -dsmcs_curves "$out/$n.curves" -o "$out/$n.tsv" ;;
+  esac
   t1=$(date +%s)
   echo "experiment $n: $((t1 - t0)) s wall" | tee -a "$out/cost.log"
 done

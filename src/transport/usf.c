@@ -22,7 +22,7 @@ PetscErrorCode ImmixUSFSetUp(const ImmixMixture *mix, ImmixCollision coll, Petsc
     PetscBool          maxwell;
     PetscCall(ImmixCollisionGetType(coll, &type));
     PetscCall(PetscStrcmp(type, IMMIX_COLLISION_MAXWELL, &maxwell));
-    PetscCheck(maxwell, PETSC_COMM_SELF, PETSC_ERR_SUP, "usf: the closed second-moment equations need -collision maxwell (pair rates independent of the temperatures); %s has temperature-dependent rates", type);
+    PetscCheck(maxwell, PETSC_COMM_SELF, PETSC_ERR_SUP, "usf: the closed second-moment equations (USF.1) hold for -collision maxwell only (pair rates independent of the velocities and of the partial temperatures), not %s", type);
   }
   PetscCheck(mix->d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "usf: shear flow needs d >= 2, got d = %" PetscInt_FMT, mix->d);
   PetscCheck(a0 >= 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "usf: the shear rate a*_0 = %g must be >= 0", (double)a0);
