@@ -93,7 +93,7 @@ static PetscErrorCode Run(ImmixCollision coll)
   ImmixDSMCMultiShear       sh;
   ImmixDSMCMultiShearResult res;
   ImmixUSF                  u;
-  ImmixUSFState            *ode;
+  ImmixUSFState            *ode = NULL;
   ImmixUSFTensor            P0[IMMIX_MAXS];
   ImmixMultiTransport       tr;
   ImmixMultiCoefficients    c;
@@ -144,9 +144,12 @@ static PetscErrorCode Run(ImmixCollision coll)
   PetscCall(ImmixDSMCMultiRealisedMixture(&base, par.N, &real));
   PetscCall(ImmixUSFSetUp(&real, coll, sh.a0, sh.protocol, &u)); /* refuses non-Maxwell models before the run */
   PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
-  PetscCall(ImmixMultiTransportSolve(tr, &real));
-  PetscCall(ImmixMultiTransportGetCoefficients(tr, &c));
-  PetscCall(ImmixMultiTransportDestroy(&tr));
+  {
+    PetscErrorCode ierr = ImmixMultiTransportSolve(tr, &real);
+    if (!ierr) ierr = ImmixMultiTransportGetCoefficients(tr, &c);
+    PetscCall(ImmixMultiTransportDestroy(&tr)); /* also on the error path */
+    PetscCall(ierr);
+  }
   if (ode_only) {
     PetscCall(ODEOnly(&real, &u, &c, par.sample_dt, sh.tau, out));
     PetscFunctionReturn(0);
@@ -161,8 +164,15 @@ static PetscErrorCode Run(ImmixCollision coll)
     T0 += P0[i].xx;
   }
   for (PetscInt i = 0; i < s; i++) P0[i].xx = P0[i].yy = P0[i].zz = P0[i].xx / T0;
-  PetscCall(PetscMalloc1(res.n, &ode));
-  PetscCall(ImmixUSFEvolve(&u, P0, res.n, res.tau, ode));
+  {
+    PetscErrorCode ierr = PetscMalloc1(res.n, &ode);
+    if (!ierr) ierr = ImmixUSFEvolve(&u, P0, res.n, res.tau, ode);
+    if (ierr) { /* the DSMC result and the ODE buffer are freed on the error path too */
+      PetscCall(PetscFree(ode));
+      PetscCall(ImmixDSMCMultiShearResultDestroy(&res));
+      PetscCall(ierr);
+    }
+  }
 
   PetscCall(ImmixTableCreate(&t));
   PetscCall(ImmixTableAddComment(t, "immix dsmc-usf (s = %" PetscInt_FMT " species): uniform shear flow u_x = a y, DSMC vs the exact second moments (docs/dsmc_usf.md USF.1-USF.7)", s));
