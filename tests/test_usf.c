@@ -165,6 +165,17 @@ static PetscErrorCode Energy(void)
   }
   CheckClose("energy balance d tr P/dtau = d sum Q p - 2 a* P_xy (ternary, d = 2, a*_0 = 0.5)", (tr3[2] - tr3[0]) / (2 * h), loss - 2 * st[1].astar * Pxy, 1e-6, 0);
   CheckTrue("viscous heating is positive (P_xy < 0)", Pxy < 0);
+  { /* ImmixUSFRHS at the state of tau = 10 (T(0) = 1 from the HCS start) against the centred differences */
+    ImmixUSFTensor dP[3];
+    Acc            acc = {0};
+    PetscCall(ImmixUSFRHS(&u, st[1].P, dP));
+    for (PetscInt i = 0; i < 3; i++) {
+      AccAdd(&acc, dP[i].xx, (st[2].P[i].xx - st[0].P[i].xx) / (2 * h), 1e-5, 1e-9);
+      AccAdd(&acc, dP[i].xy, (st[2].P[i].xy - st[0].P[i].xy) / (2 * h), 1e-5, 1e-9);
+      AccAdd(&acc, dP[i].yy, (st[2].P[i].yy - st[0].P[i].yy) / (2 * h), 1e-5, 1e-9);
+    }
+    AccCheck("ImmixUSFRHS = centred differences of the trajectory (ternary, d = 2)", &acc);
+  }
   PetscFunctionReturn(0);
 }
 
