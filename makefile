@@ -106,7 +106,8 @@ validate: deps
 	@$(MAKE) --no-print-directory build
 	@sh tests/validate.sh
 
-# the spatially resolved DSMC experiments (docs/dsmc_spatial.md; about 1 h on 2 shared cores)
+# the spatially resolved DSMC experiments (docs/dsmc_spatial.md; about 1 h on 2 shared cores) and the
+# uniform shear flow runs usf-*.opts (docs/dsmc_usf.md; about 13 min more)
 experiment: deps
 	@$(MAKE) --no-print-directory build
 	@sh scripts/experiment.sh
