@@ -14,7 +14,7 @@ typedef struct {
   int    n, nonfinite;
 } Acc;
 
-static void AccAdd(Acc *a, double got, double want, double rtol, double atol)
+static inline void AccAdd(Acc *a, double got, double want, double rtol, double atol)
 {
   double e;
   a->n++;
@@ -28,7 +28,7 @@ static void AccAdd(Acc *a, double got, double want, double rtol, double atol)
   if (want != 0 && fabs(got - want) / fabs(want) > a->relerr && fabs(got - want) > atol) a->relerr = fabs(got - want) / fabs(want);
 }
 
-static void AccCheck(const char *name, const Acc *a)
+static inline void AccCheck(const char *name, const Acc *a)
 {
   char msg[320];
   snprintf(msg, sizeof msg, "%s (%d values, worst err/tol %.2g, worst rel err above atol %.1e)", name, a->n, a->worst, a->relerr);
@@ -37,16 +37,16 @@ static void AccCheck(const char *name, const Acc *a)
 
 /* xorshift64*: a fixed, portable stream */
 static unsigned long long rng_state = 20261215ULL;
-static double Rand(void)
+static inline double Rand(void)
 {
   rng_state ^= rng_state >> 12;
   rng_state ^= rng_state << 25;
   rng_state ^= rng_state >> 27;
   return (double)((rng_state * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
 }
-static double Uniform(double lo, double hi) { return lo + (hi - lo) * Rand(); }
+static inline double Uniform(double lo, double hi) { return lo + (hi - lo) * Rand(); }
 
-static ImmixMixture Species(PetscInt d, PetscInt s, const PetscReal m[], const PetscReal x[], const PetscReal a[])
+static inline ImmixMixture Species(PetscInt d, PetscInt s, const PetscReal m[], const PetscReal x[], const PetscReal a[])
 {
   ImmixMixture mix;
   PetscCallAbort(PETSC_COMM_SELF, ImmixMixtureSetSpecies(&mix, d, s, m, x, a));
@@ -56,7 +56,7 @@ static ImmixMixture Species(PetscInt d, PetscInt s, const PetscReal m[], const P
 
 /* random binary state point: d 2..5, mu log-uniform 1e-2..1e2, x1 in (1e-6, 1-1e-6) (half of
    them log-uniform near 0), alphas in [0, 1] */
-static ImmixMixture RandomBinary(void)
+static inline ImmixMixture RandomBinary(void)
 {
   PetscReal m[2], x[2], a[3];
   PetscInt  d = 2 + (PetscInt)(4 * Rand());
@@ -69,7 +69,7 @@ static ImmixMixture RandomBinary(void)
 }
 
 /* a random ternary/quaternary mixture with fractions bounded away from 0 */
-static ImmixMixture RandomMixture(PetscInt s, PetscInt d)
+static inline ImmixMixture RandomMixture(PetscInt s, PetscInt d)
 {
   PetscReal m[IMMIX_MAXS], x[IMMIX_MAXS], a[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2], sum = 0;
   for (PetscInt i = 0; i < s; i++) {
