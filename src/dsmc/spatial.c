@@ -105,6 +105,8 @@ struct _p_ImmixDSMCSpatialGas {
   double   *z2, *u2, *dz2;
   int      *spc2;
   PetscInt *start, *cnt;  /* cell c holds particles start[c] .. start[c] + cnt[c] - 1 */
+  int      *cell;         /* scratch: each particle's cell during the sort                */
+  double    fpend;        /* SD.P1: the rescaling factor not yet applied to u (1: none)   */
   double   *theta;        /* smoothed cell temperatures T_c/T (SD.3)                 */
   double    Elost, theta_var; /* dissipated energy; running sum of (theta_c - 1)^2 weights */
   long      theta_nvar;
@@ -156,6 +158,8 @@ PetscErrorCode ImmixDSMCSpatialGasCreate(const ImmixMixture *mix, const ImmixDSM
   PetscCall(PetscMalloc4(g->N, &g->z, g->N * g->d, &g->u, g->N, &g->dz, g->N, &g->spc));
   PetscCall(PetscMalloc4(g->N, &g->z2, g->N * g->d, &g->u2, g->N, &g->dz2, g->N, &g->spc2));
   PetscCall(PetscCalloc3(g->nc, &g->start, g->nc, &g->cnt, g->nc, &g->theta));
+  PetscCall(PetscMalloc1(g->N, &g->cell));
+  g->fpend = 1;
   for (PetscInt k = 0; k < g->nc; k++) g->theta[k] = 1;
   g->rng = gsl_rng_alloc(gsl_rng_taus2);
   PetscCheck(g->rng, PETSC_COMM_SELF, PETSC_ERR_MEM, "dsmc-spatial: no random number generator");
@@ -185,6 +189,7 @@ PetscErrorCode ImmixDSMCSpatialGasDestroy(ImmixDSMCSpatialGas *gp)
   PetscCall(PetscFree4(g->z, g->u, g->dz, g->spc));
   PetscCall(PetscFree4(g->z2, g->u2, g->dz2, g->spc2));
   PetscCall(PetscFree3(g->start, g->cnt, g->theta));
+  PetscCall(PetscFree(g->cell));
   PetscCall(PetscFree(*gp));
   PetscFunctionReturn(0);
 }
@@ -208,43 +213,113 @@ void ImmixDSMCSpatialStreamParticles(PetscInt n, PetscInt d, double f, double L,
   }
 }
 
+/* SD.P1 (docs/dsmc_spatial.md sect. 7): the step's O(N) passes fused without changing a
+   rounding.  The rescaling of the previous step leaves u - P/M in u and its factor in
+   g->fpend; the next pass that reads u multiplies by it (u * 1 = u exactly, so an applied
+   factor is 1).  Every reader of u outside the step calls Flush first. */
+static void Flush(ImmixDSMCSpatialGas g)
+{
+  const double f = g->fpend;
+  if (f == 1) return;
+  for (PetscInt p = 0; p < g->N * g->d; p++) g->u[p] *= f;
+  g->fpend = 1;
+}
+
 PetscErrorCode ImmixDSMCSpatialGasStream(ImmixDSMCSpatialGas g, PetscReal h, PetscReal lambda)
 {
   PetscFunctionBegin;
+  Flush(g);
   ImmixDSMCSpatialStreamParticles(g->N, g->d, ImmixDSMCSpatialFlightTime(h, lambda) / g->v0, g->L, g->u, g->z, g->dz);
   PetscFunctionReturn(0);
 }
 
-/* counting sort by cell into the scratch arrays, then swap */
-static void Sort(ImmixDSMCSpatialGas g)
+DSMCRNG_INLINE PetscInt CellOfZ(double z, double fc, PetscInt nc)
 {
-  const PetscInt d = g->d, nc = g->nc;
-  const double   fc = nc / g->L;
-  double        *t;
-  int           *ti;
+  PetscInt c = (PetscInt)(z * fc);
+  return c >= nc ? nc - 1 : c;
+}
 
-  for (PetscInt c = 0; c < nc; c++) g->cnt[c] = 0;
+/* the counting sort's scatter into the scratch arrays (cell of each particle in g->cell,
+   g->start set), then swap; with ff > 0 the streaming of SD.1 by the flight ff (units of v0)
+   is finished here: dz += (u_z fpend) ff, and u is scaled by fpend on its way (SD.P1) */
+DSMCRNG_INLINE void Scatter(ImmixDSMCSpatialGas g, double f, double ff, const PetscInt d)
+{
+  double *t;
+  int    *ti;
+
+  for (PetscInt c = 0; c < g->nc; c++) g->cnt[c] = 0;
   for (PetscInt p = 0; p < g->N; p++) {
-    PetscInt c = (PetscInt)(g->z[p] * fc);
-    if (c >= nc) c = nc - 1;
-    g->cnt[c]++;
-  }
-  g->start[0] = 0;
-  for (PetscInt c = 1; c < nc; c++) g->start[c] = g->start[c - 1] + g->cnt[c - 1];
-  for (PetscInt c = 0; c < nc; c++) g->cnt[c] = 0;
-  for (PetscInt p = 0; p < g->N; p++) {
-    PetscInt c = (PetscInt)(g->z[p] * fc), q;
-    if (c >= nc) c = nc - 1;
-    q          = g->start[c] + g->cnt[c]++;
+    const PetscInt c = g->cell[p], q = g->start[c] + g->cnt[c]++;
+    double         u[IMMIX_MAXD];
+    for (PetscInt l = 0; l < d; l++) u[l] = g->u[p * d + l] * f;
     g->z2[q]   = g->z[p];
-    g->dz2[q]  = g->dz[p];
+    g->dz2[q]  = ff > 0 ? g->dz[p] + u[0] * ff : g->dz[p];
     g->spc2[q] = g->spc[p];
-    for (PetscInt l = 0; l < d; l++) g->u2[q * d + l] = g->u[p * d + l];
+    for (PetscInt l = 0; l < d; l++) g->u2[q * d + l] = u[l];
   }
   t = g->z, g->z = g->z2, g->z2 = t;
   t = g->u, g->u = g->u2, g->u2 = t;
   t = g->dz, g->dz = g->dz2, g->dz2 = t;
   ti = g->spc, g->spc = g->spc2, g->spc2 = ti;
+}
+
+static void Starts(ImmixDSMCSpatialGas g)
+{
+  g->start[0] = 0;
+  for (PetscInt c = 1; c < g->nc; c++) g->start[c] = g->start[c - 1] + g->cnt[c - 1];
+}
+
+/* counting sort by cell of the current positions */
+static void Sort(ImmixDSMCSpatialGas g)
+{
+  const double fc = g->nc / g->L;
+
+  Flush(g);
+  for (PetscInt c = 0; c < g->nc; c++) g->cnt[c] = 0;
+  for (PetscInt p = 0; p < g->N; p++) g->cnt[g->cell[p] = (int)CellOfZ(g->z[p], fc, g->nc)]++;
+  Starts(g);
+  if (g->d == 3) Scatter(g, 1, 0, 3);
+  else if (g->d == 2) Scatter(g, 1, 0, 2);
+  else Scatter(g, 1, 0, g->d);
+}
+
+/* SD.1 streaming by the flight ff (units of v0) fused with the sort (SD.P1): the first pass
+   moves z (with the velocity u_z fpend of ImmixDSMCSpatialStreamParticles, the same
+   operations) and counts the cells; the scatter adds the displacement and scales u */
+DSMCRNG_INLINE void StreamSortD(ImmixDSMCSpatialGas g, double ff, const PetscInt d)
+{
+  const double f = g->fpend, L = g->L, fc = g->nc / g->L;
+  const PetscInt nc = g->nc;
+
+  for (PetscInt c = 0; c < nc; c++) g->cnt[c] = 0;
+  for (PetscInt p = 0; p < g->N; p++) {
+    const double uz = g->u[p * d] * f;
+    double       z  = g->z[p] + uz * ff;
+    z -= L * floor(z / L); /* periodic */
+    if (z >= L) z = 0;     /* rounding of a tiny negative z */
+    g->z[p] = z;
+    g->cnt[g->cell[p] = (int)CellOfZ(z, fc, nc)]++;
+  }
+  Starts(g);
+  Scatter(g, f, ff, d);
+  g->fpend = 1;
+}
+
+static void StreamSort(ImmixDSMCSpatialGas g, double ff)
+{
+  if (g->d == 3) StreamSortD(g, ff, 3);
+  else if (g->d == 2) StreamSortD(g, ff, 2);
+  else StreamSortD(g, ff, g->d);
+}
+
+/* the first sums of the rescaling (SD.3) over the cell [b, b + n), in particle order: the
+   cells are contiguous and in order, so the sums are those of a pass over the whole gas */
+DSMCRNG_INLINE void MomentumAdd(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, double P[], double *M, const PetscInt d)
+{
+  for (PetscInt p = b; p < b + n; p++) {
+    *M += g->rule.m[g->spc[p]];
+    for (PetscInt l = 0; l < d; l++) P[l] += g->rule.m[g->spc[p]] * g->u[p * d + l];
+  }
 }
 
 void ImmixDSMCSpatialRuleSet(const ImmixMixture *mix, ImmixDSMCSpatialRule *r)
@@ -355,7 +430,7 @@ DSMCRNG_INLINE double Speed2From(const ImmixDSMCSpatialGas g, PetscInt p, const 
    ImmixDSMCHSWeightedDelta, shared with multi.c).  A collision that makes a particle faster
    than vmax_c raises the bound and the rate.  The rate is ∝ n_c sqrt(T_c) through |g| itself:
    no cell-temperature estimate enters.  Draws: dsmcrng.h on the gas's GSL generator. */
-DSMCRNG_INLINE double HardSpheresCellsD(ImmixDSMCSpatialGas g, PetscReal h, const PetscInt d)
+DSMCRNG_INLINE double HardSpheresCellsD(ImmixDSMCSpatialGas g, PetscReal h, double P[], double *M, const PetscInt d)
 {
   const double     nbar = (double)g->N / g->nc, dt = ImmixDSMCSpatialFlightTime(h, g->lambda_step) * g->dt_per_tau, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
   const DSMCRngGet get = (DSMCRngGet)g->rng->type->get;
@@ -364,7 +439,6 @@ DSMCRNG_INLINE double HardSpheresCellsD(ImmixDSMCSpatialGas g, PetscReal h, cons
 
   for (PetscInt i = 0; i < g->s; i++)
     for (PetscInt j = 0; j < g->s; j++) q2[i][j] = PetscSqr(g->s1[i][j] / g->s1max);
-  Sort(g);
   for (PetscInt c = 0; c < g->nc; c++) {
     const PetscInt n = g->cnt[c], b = g->start[c];
     double         U[IMMIX_MAXD], v2max, G2, G, pref, rate, trem = dt, th;
@@ -377,7 +451,10 @@ DSMCRNG_INLINE double HardSpheresCellsD(ImmixDSMCSpatialGas g, PetscReal h, cons
     if (th >= 0) g->theta[c] += w * (th - g->theta[c]); /* diagnostics only */
     g->theta_var += (g->theta[c] - 1) * (g->theta[c] - 1);
     g->theta_nvar++;
-    if (n < 2) continue;
+    if (n < 2) {
+      if (P) MomentumAdd(g, b, n, P, M, d);
+      continue;
+    }
     G2   = 4 * v2max;
     G    = sqrt(G2);
     pref = n * (n - 1.0) / (2 * nbar) * g->Chs * g->s1max;
@@ -423,16 +500,17 @@ DSMCRNG_INLINE double HardSpheresCellsD(ImmixDSMCSpatialGas g, PetscReal h, cons
     next:
       if (trem <= 0) break;
     }
+    if (P) MomentumAdd(g, b, n, P, M, d);
   }
   return total;
 }
 
-static PetscErrorCode CollideHardSpheres(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll)
+static PetscErrorCode CollideHardSpheres(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll, double P[], double *M)
 {
   PetscFunctionBegin;
-  if (g->d == 3) *ncoll = HardSpheresCellsD(g, h, 3);
-  else if (g->d == 2) *ncoll = HardSpheresCellsD(g, h, 2);
-  else *ncoll = HardSpheresCellsD(g, h, g->d);
+  if (g->d == 3) *ncoll = HardSpheresCellsD(g, h, P, M, 3);
+  else if (g->d == 2) *ncoll = HardSpheresCellsD(g, h, P, M, 2);
+  else *ncoll = HardSpheresCellsD(g, h, P, M, g->d);
   PetscFunctionReturn(0);
 }
 
@@ -445,17 +523,17 @@ long ImmixDSMCSpatialCellPairs(gsl_rng *rng, PetscBool fixed_rate, PetscInt n, d
   return k;
 }
 
-PetscErrorCode ImmixDSMCSpatialGasCollide(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll)
+/* the cells of the sorted gas; with P the rescaling's sums are added cell by cell (SD.P1) */
+static PetscErrorCode CollideCells(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll, double P[], double *M)
 {
   const double nbar = (double)g->N / g->nc, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
   double       total = 0;
 
   PetscFunctionBegin;
   if (g->par.kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) {
-    PetscCall(CollideHardSpheres(g, h, ncoll));
+    PetscCall(CollideHardSpheres(g, h, ncoll, P, M));
     PetscFunctionReturn(0);
   }
-  Sort(g);
   for (PetscInt c = 0; c < g->nc; c++) {
     const PetscInt n  = g->cnt[c], b = g->start[c];
     double         th = ImmixDSMCSpatialCellTheta(&g->rule, n, g->u + b * g->d, g->spc + b);
@@ -463,25 +541,32 @@ PetscErrorCode ImmixDSMCSpatialGasCollide(ImmixDSMCSpatialGas g, PetscReal h, Pe
     if (th >= 0) g->theta[c] += w * (th - g->theta[c]);
     g->theta_var += (g->theta[c] - 1) * (g->theta[c] - 1);
     g->theta_nvar++;
-    if (n < 2) continue;
-    k = ImmixDSMCSpatialCellPairs(g->rng, g->par.fixed_rate, n, nbar, g->theta[c], h);
-    ImmixDSMCSpatialCellCollide(&g->rule, g->rng, n, g->u + b * g->d, g->spc + b, k, &g->Elost);
-    total += k;
+    if (n >= 2) {
+      k = ImmixDSMCSpatialCellPairs(g->rng, g->par.fixed_rate, n, nbar, g->theta[c], h);
+      ImmixDSMCSpatialCellCollide(&g->rule, g->rng, n, g->u + b * g->d, g->spc + b, k, &g->Elost);
+      total += k;
+    }
+    if (P) MomentumAdd(g, b, n, P, M, g->d);
   }
   *ncoll = total;
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixDSMCSpatialGasRescale(ImmixDSMCSpatialGas g, PetscReal *Tout)
+PetscErrorCode ImmixDSMCSpatialGasCollide(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll)
+{
+  PetscFunctionBegin;
+  Sort(g);
+  PetscCall(CollideCells(g, h, ncoll, NULL, NULL));
+  PetscFunctionReturn(0);
+}
+
+/* SD.3 the global rescaling from the sums P, M: u -= P/M, T = sum m u^2/(d N); the factor
+   1/sqrt(T) is left in g->fpend (SD.P1) */
+static void RescaleFinish(ImmixDSMCSpatialGas g, const double P[], double M, PetscReal *Tout)
 {
   const PetscInt d = g->d;
-  double         P[IMMIX_MAXD] = {0}, M = 0, E = 0, T, f;
+  double         E = 0, T, f;
 
-  PetscFunctionBegin;
-  for (PetscInt p = 0; p < g->N; p++) {
-    M += g->rule.m[g->spc[p]];
-    for (PetscInt l = 0; l < d; l++) P[l] += g->rule.m[g->spc[p]] * g->u[p * d + l];
-  }
   for (PetscInt p = 0; p < g->N; p++)
     for (PetscInt l = 0; l < d; l++) {
       g->u[p * d + l] -= P[l] / M;
@@ -489,9 +574,20 @@ PetscErrorCode ImmixDSMCSpatialGasRescale(ImmixDSMCSpatialGas g, PetscReal *Tout
     }
   T = E / (d * g->N);
   f = 1 / sqrt(T);
-  for (PetscInt p = 0; p < g->N * d; p++) g->u[p] *= f;
+  g->fpend = f;
   g->Elost *= f * f;
   *Tout = T;
+}
+
+PetscErrorCode ImmixDSMCSpatialGasRescale(ImmixDSMCSpatialGas g, PetscReal *Tout)
+{
+  double P[IMMIX_MAXD] = {0}, M = 0;
+
+  PetscFunctionBegin;
+  Flush(g);
+  MomentumAdd(g, 0, g->N, P, &M, g->d);
+  RescaleFinish(g, P, M, Tout);
+  Flush(g);
   PetscFunctionReturn(0);
 }
 
@@ -500,6 +596,7 @@ PetscErrorCode ImmixDSMCSpatialGasTotals(ImmixDSMCSpatialGas g, PetscReal *M, Pe
   const PetscInt d = g->d;
 
   PetscFunctionBegin;
+  Flush(g);
   *M = *E = 0;
   for (PetscInt l = 0; l < d; l++) P[l] = 0;
   for (PetscInt p = 0; p < g->N; p++) {
@@ -518,6 +615,7 @@ PetscErrorCode ImmixDSMCSpatialGasGetParticle(ImmixDSMCSpatialGas g, PetscInt p,
 {
   PetscFunctionBegin;
   PetscCheck(p >= 0 && p < g->N, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "particle index");
+  Flush(g);
   *z = g->z[p];
   for (PetscInt l = 0; l < g->d; l++) u[l] = g->u[p * g->d + l];
   *species = g->spc[p];
@@ -573,6 +671,7 @@ PetscErrorCode ImmixDSMCSpatialGasImposeWave(ImmixDSMCSpatialGas g)
   PetscFunctionBegin;
   PetscCheck(A * g->par.nmodes <= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: -dsmcs_amp %g times %" PetscInt_FMT " modes exceeds 1 (densities would become negative)", (double)A, g->par.nmodes);
   PetscCheck(g->par.wave != IMMIX_DSMCS_SHEAR || d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: the shear wave needs d >= 2");
+  Flush(g);
   for (PetscInt p = 0; p < g->N; p++) {
     ImmixDSMCSpatialWaveParticle(&g->par, d, g->v0, x1, g->rng, g->spc[p], &g->z[p], &g->u[p * d]);
     g->dz[p] = 0;
@@ -641,9 +740,10 @@ void ImmixDSMCSpatialAmplitudeFinish(const ImmixDSMCSpatialParams *par, PetscInt
   }
 }
 
-static void Amplitudes(const ImmixDSMCSpatialGas g, double a[])
+static void Amplitudes(ImmixDSMCSpatialGas g, double a[])
 {
   double sums[IMMIX_DSMCS_NSUMS(IMMIX_DSMCS_MAXMODES)] = {0};
+  Flush(g);
   ImmixDSMCSpatialAmplitudeSums(&g->par, &g->rule, g->v0, g->N, g->z, g->u, g->spc, sums);
   ImmixDSMCSpatialAmplitudeFinish(&g->par, g->d, g->N, g->Nk[0], sums, a);
 }
@@ -661,11 +761,13 @@ static PetscErrorCode Step(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *lambda
 {
   PetscReal T, nc;
 
+  double    P[IMMIX_MAXD] = {0}, M = 0;
+
   PetscFunctionBegin;
-  PetscCall(ImmixDSMCSpatialGasStream(g, h, *lambda));
+  StreamSort(g, ImmixDSMCSpatialFlightTime(h, *lambda) / g->v0); /* SD.1 + the sort, SD.P1 */
   g->lambda_step = *lambda; /* the hard-sphere cells' physical time (SD.12) */
-  PetscCall(ImmixDSMCSpatialGasCollide(g, h, &nc));
-  PetscCall(ImmixDSMCSpatialGasRescale(g, &T));
+  PetscCall(CollideCells(g, h, &nc, P, &M));
+  RescaleFinish(g, P, M, &T); /* SD.3, its factor applied by the next pass over u */
   *lambda = log(T) / h;
   *ncoll += nc;
   PetscFunctionReturn(0);
@@ -1075,6 +1177,7 @@ static PetscErrorCode GasSave(ImmixDSMCSpatialGas g, ImmixDSMCStream *st)
   int64_t v[2] = {g->theta_nvar, (int64_t)gsl_rng_size(g->rng)};
 
   PetscFunctionBegin;
+  Flush(g); /* the saved gas is the rescaled one (SD.P1) */
   PetscCall(ImmixDSMCStreamWrite(st, g->z, sizeof(double) * g->N));
   PetscCall(ImmixDSMCStreamWrite(st, g->u, sizeof(double) * g->N * g->d));
   PetscCall(ImmixDSMCStreamWrite(st, g->dz, sizeof(double) * g->N));
@@ -1102,6 +1205,7 @@ static PetscErrorCode GasLoad(ImmixDSMCSpatialGas g, ImmixDSMCStream *st)
   PetscCall(ImmixDSMCStreamRead(st, v, sizeof(v)));
   PetscCheck(v[1] == (int64_t)gsl_rng_size(g->rng), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s: generator state of %lld bytes, this build's has %lld", st->name, (long long)v[1], (long long)gsl_rng_size(g->rng));
   g->theta_nvar = (long)v[0];
+  g->fpend      = 1;
   PetscCall(ImmixDSMCStreamRead(st, gsl_rng_state(g->rng), gsl_rng_size(g->rng)));
   PetscFunctionReturn(0);
 }
