@@ -244,19 +244,24 @@ DSMCRNG_INLINE PetscInt CellOfZ(double z, double fc, PetscInt nc)
    is finished here: dz += (u_z fpend) ff, and u is scaled by fpend on its way (SD.P1) */
 DSMCRNG_INLINE void Scatter(ImmixDSMCSpatialGas g, double f, double ff, const PetscInt d)
 {
-  double *t;
-  int    *ti;
+  const PetscInt N = g->N, nc = g->nc;
+  const int     *cell = g->cell, *spc = g->spc;
+  const double  *z = g->z, *dz = g->dz, *u = g->u;
+  double        *z2 = g->z2, *dz2 = g->dz2, *u2 = g->u2, *t;
+  int           *spc2 = g->spc2, *ti;
+  PetscInt      *next = g->cnt;
 
-  for (PetscInt c = 0; c < g->nc; c++) g->cnt[c] = 0;
-  for (PetscInt p = 0; p < g->N; p++) {
-    const PetscInt c = g->cell[p], q = g->start[c] + g->cnt[c]++;
-    double         u[IMMIX_MAXD];
-    for (PetscInt l = 0; l < d; l++) u[l] = g->u[p * d + l] * f;
-    g->z2[q]   = g->z[p];
-    g->dz2[q]  = ff > 0 ? g->dz[p] + u[0] * ff : g->dz[p];
-    g->spc2[q] = g->spc[p];
-    for (PetscInt l = 0; l < d; l++) g->u2[q * d + l] = u[l];
+  for (PetscInt c = 0; c < nc; c++) next[c] = g->start[c];
+  for (PetscInt p = 0; p < N; p++) {
+    const PetscInt q = next[cell[p]]++;
+    double         v[IMMIX_MAXD];
+    for (PetscInt l = 0; l < d; l++) v[l] = u[p * d + l] * f;
+    z2[q]   = z[p];
+    dz2[q]  = ff > 0 ? dz[p] + v[0] * ff : dz[p];
+    spc2[q] = spc[p];
+    for (PetscInt l = 0; l < d; l++) u2[q * d + l] = v[l];
   }
+  for (PetscInt c = 0; c < nc; c++) next[c] -= g->start[c]; /* the counts again */
   t = g->z, g->z = g->z2, g->z2 = t;
   t = g->u, g->u = g->u2, g->u2 = t;
   t = g->dz, g->dz = g->dz2, g->dz2 = t;
@@ -288,17 +293,23 @@ static void Sort(ImmixDSMCSpatialGas g)
    operations) and counts the cells; the scatter adds the displacement and scales u */
 DSMCRNG_INLINE void StreamSortD(ImmixDSMCSpatialGas g, double ff, const PetscInt d)
 {
-  const double f = g->fpend, L = g->L, fc = g->nc / g->L;
-  const PetscInt nc = g->nc;
+  const double   f = g->fpend, L = g->L, fc = g->nc / g->L, *u = g->u;
+  const PetscInt nc = g->nc, N = g->N;
+  double        *zs = g->z;
+  int           *cell = g->cell;
+  PetscInt      *cnt = g->cnt;
 
-  for (PetscInt c = 0; c < nc; c++) g->cnt[c] = 0;
-  for (PetscInt p = 0; p < g->N; p++) {
-    const double uz = g->u[p * d] * f;
-    double       z  = g->z[p] + uz * ff;
-    z -= L * floor(z / L); /* periodic */
-    if (z >= L) z = 0;     /* rounding of a tiny negative z */
-    g->z[p] = z;
-    g->cnt[g->cell[p] = (int)CellOfZ(z, fc, nc)]++;
+  for (PetscInt c = 0; c < nc; c++) cnt[c] = 0;
+  for (PetscInt p = 0; p < N; p++) {
+    const double uz = u[p * d] * f;
+    double       z  = zs[p] + uz * ff;
+    /* periodic: z - L floor(z/L) is z itself on [0, L) (there z/L < 1 after rounding) */
+    if (!(z >= 0 && z < L)) {
+      z -= L * floor(z / L);
+      if (z >= L) z = 0; /* rounding of a tiny negative z */
+    }
+    zs[p] = z;
+    cnt[cell[p] = (int)CellOfZ(z, fc, nc)]++;
   }
   Starts(g);
   Scatter(g, f, ff, d);
@@ -314,12 +325,19 @@ static void StreamSort(ImmixDSMCSpatialGas g, double ff)
 
 /* the first sums of the rescaling (SD.3) over the cell [b, b + n), in particle order: the
    cells are contiguous and in order, so the sums are those of a pass over the whole gas */
-DSMCRNG_INLINE void MomentumAdd(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, double P[], double *M, const PetscInt d)
+DSMCRNG_INLINE void MomentumAdd(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, double Pout[], double *Mout, const PetscInt d)
 {
+  const double *u = g->u, *m = g->rule.m;
+  const int    *spc = g->spc;
+  double        P[IMMIX_MAXD], M = *Mout;
+  for (PetscInt l = 0; l < d; l++) P[l] = Pout[l];
   for (PetscInt p = b; p < b + n; p++) {
-    *M += g->rule.m[g->spc[p]];
-    for (PetscInt l = 0; l < d; l++) P[l] += g->rule.m[g->spc[p]] * g->u[p * d + l];
+    const double mp = m[spc[p]];
+    M += mp;
+    for (PetscInt l = 0; l < d; l++) P[l] += mp * u[p * d + l];
   }
+  for (PetscInt l = 0; l < d; l++) Pout[l] = P[l];
+  *Mout = M;
 }
 
 void ImmixDSMCSpatialRuleSet(const ImmixMixture *mix, ImmixDSMCSpatialRule *r)
@@ -335,27 +353,10 @@ void ImmixDSMCSpatialRuleSet(const ImmixMixture *mix, ImmixDSMCSpatialRule *r)
   }
 }
 
-/* SD.3: theta_c = sum m (u - U_c)^2/(d (N_c - 1)) with the cell's mass-weighted mean U_c
-   (unbiased for a Maxwellian at a common temperature), smoothed exponentially by the caller */
+/* SD.3 (the body: ImmixDSMCSpatialCellMomentsD, spatialimpl.h) */
 double ImmixDSMCSpatialCellMoments(const ImmixDSMCSpatialRule *r, PetscInt n, const double *u, const int *spc, double U[])
 {
-  const PetscInt d = r->d;
-  double         M = 0, S = 0;
-  for (PetscInt l = 0; l < d; l++) U[l] = 0;
-  if (n < 1) return -1;
-  for (PetscInt q = 0; q < n; q++) {
-    const double m = r->m[spc[q]];
-    M += m;
-    for (PetscInt l = 0; l < d; l++) {
-      U[l] += m * u[q * d + l];
-      S += m * u[q * d + l] * u[q * d + l];
-    }
-  }
-  for (PetscInt l = 0; l < d; l++) {
-    S -= U[l] * U[l] / M;
-    U[l] /= M;
-  }
-  return n >= 2 ? S / (d * (n - 1.0)) : -1;
+  return ImmixDSMCSpatialCellMomentsD(r, n, u, spc, U, r->d);
 }
 
 double ImmixDSMCSpatialCellTheta(const ImmixDSMCSpatialRule *r, PetscInt n, const double *u, const int *spc)
@@ -403,7 +404,7 @@ void ImmixDSMCSpatialCellCollide(const ImmixDSMCSpatialRule *r, gsl_rng *rng, Pe
 DSMCRNG_INLINE double CellBound2(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, double U[], double *theta, const PetscInt d)
 {
   double v2max = 0;
-  *theta = ImmixDSMCSpatialCellMoments(&g->rule, n, g->u + b * d, g->spc + b, U);
+  *theta = ImmixDSMCSpatialCellMomentsD(&g->rule, n, g->u + b * d, g->spc + b, U, d);
   for (PetscInt q = b; q < b + n; q++) {
     double v2 = 0;
     for (PetscInt l = 0; l < d; l++) v2 += (g->u[q * d + l] - U[l]) * (g->u[q * d + l] - U[l]);
@@ -523,32 +524,37 @@ long ImmixDSMCSpatialCellPairs(gsl_rng *rng, PetscBool fixed_rate, PetscInt n, d
   return k;
 }
 
-/* the cells of the sorted gas; with P the rescaling's sums are added cell by cell (SD.P1) */
-static PetscErrorCode CollideCells(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll, double P[], double *M)
+/* the Maxwell cells of the sorted gas (SD.2, SD.3); with P the rescaling's sums are added
+   cell by cell (SD.P1) */
+DSMCRNG_INLINE double MaxwellCellsD(ImmixDSMCSpatialGas g, PetscReal h, double P[], double *M, const PetscInt d)
 {
   const double nbar = (double)g->N / g->nc, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
   double       total = 0;
 
-  PetscFunctionBegin;
-  if (g->par.kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) {
-    PetscCall(CollideHardSpheres(g, h, ncoll, P, M));
-    PetscFunctionReturn(0);
-  }
   for (PetscInt c = 0; c < g->nc; c++) {
-    const PetscInt n  = g->cnt[c], b = g->start[c];
-    double         th = ImmixDSMCSpatialCellTheta(&g->rule, n, g->u + b * g->d, g->spc + b);
+    const PetscInt n = g->cnt[c], b = g->start[c];
+    double         U[IMMIX_MAXD], th = n < 2 ? -1 : ImmixDSMCSpatialCellMomentsD(&g->rule, n, g->u + b * d, g->spc + b, U, d);
     long           k;
     if (th >= 0) g->theta[c] += w * (th - g->theta[c]);
     g->theta_var += (g->theta[c] - 1) * (g->theta[c] - 1);
     g->theta_nvar++;
     if (n >= 2) {
       k = ImmixDSMCSpatialCellPairs(g->rng, g->par.fixed_rate, n, nbar, g->theta[c], h);
-      ImmixDSMCSpatialCellCollide(&g->rule, g->rng, n, g->u + b * g->d, g->spc + b, k, &g->Elost);
+      ImmixDSMCSpatialCellCollide(&g->rule, g->rng, n, g->u + b * d, g->spc + b, k, &g->Elost);
       total += k;
     }
-    if (P) MomentumAdd(g, b, n, P, M, g->d);
+    if (P) MomentumAdd(g, b, n, P, M, d);
   }
-  *ncoll = total;
+  return total;
+}
+
+static PetscErrorCode CollideCells(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *ncoll, double P[], double *M)
+{
+  PetscFunctionBegin;
+  if (g->par.kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) PetscCall(CollideHardSpheres(g, h, ncoll, P, M));
+  else if (g->d == 3) *ncoll = MaxwellCellsD(g, h, P, M, 3);
+  else if (g->d == 2) *ncoll = MaxwellCellsD(g, h, P, M, 2);
+  else *ncoll = MaxwellCellsD(g, h, P, M, g->d);
   PetscFunctionReturn(0);
 }
 
@@ -562,21 +568,34 @@ PetscErrorCode ImmixDSMCSpatialGasCollide(ImmixDSMCSpatialGas g, PetscReal h, Pe
 
 /* SD.3 the global rescaling from the sums P, M: u -= P/M, T = sum m u^2/(d N); the factor
    1/sqrt(T) is left in g->fpend (SD.P1) */
-static void RescaleFinish(ImmixDSMCSpatialGas g, const double P[], double M, PetscReal *Tout)
+DSMCRNG_INLINE void RescaleFinishD(ImmixDSMCSpatialGas g, const double P[], double M, PetscReal *Tout, const PetscInt d)
 {
-  const PetscInt d = g->d;
-  double         E = 0, T, f;
+  const PetscInt N = g->N;
+  const double  *m = g->rule.m;
+  const int     *spc = g->spc;
+  double        *u = g->u, E = 0, T, f, U[IMMIX_MAXD];
 
-  for (PetscInt p = 0; p < g->N; p++)
+  for (PetscInt l = 0; l < d; l++) U[l] = P[l] / M;
+  for (PetscInt p = 0; p < N; p++) {
+    const double mp = m[spc[p]];
     for (PetscInt l = 0; l < d; l++) {
-      g->u[p * d + l] -= P[l] / M;
-      E += g->rule.m[g->spc[p]] * g->u[p * d + l] * g->u[p * d + l];
+      const double v = u[p * d + l] - U[l];
+      u[p * d + l]   = v;
+      E += mp * v * v;
     }
-  T = E / (d * g->N);
+  }
+  T = E / (d * N);
   f = 1 / sqrt(T);
   g->fpend = f;
   g->Elost *= f * f;
   *Tout = T;
+}
+
+static void RescaleFinish(ImmixDSMCSpatialGas g, const double P[], double M, PetscReal *Tout)
+{
+  if (g->d == 3) RescaleFinishD(g, P, M, Tout, 3);
+  else if (g->d == 2) RescaleFinishD(g, P, M, Tout, 2);
+  else RescaleFinishD(g, P, M, Tout, g->d);
 }
 
 PetscErrorCode ImmixDSMCSpatialGasRescale(ImmixDSMCSpatialGas g, PetscReal *Tout)

@@ -20,6 +20,29 @@ typedef struct {
 } ImmixDSMCSpatialRule;
 void ImmixDSMCSpatialRuleSet(const ImmixMixture *, ImmixDSMCSpatialRule *);
 
+/* SD.3: theta_c = sum m (u - U_c)^2/(d (N_c - 1)) with the cell's mass-weighted mean U_c
+   (unbiased for a Maxwellian at a common temperature), smoothed exponentially by the caller;
+   the inline body of ImmixDSMCSpatialCellMoments, for callers that fix d at compile time */
+static inline double ImmixDSMCSpatialCellMomentsD(const ImmixDSMCSpatialRule *r, PetscInt n, const double *u, const int *spc, double U[], const PetscInt d)
+{
+  double M = 0, S = 0;
+  for (PetscInt l = 0; l < d; l++) U[l] = 0;
+  if (n < 1) return -1;
+  for (PetscInt q = 0; q < n; q++) {
+    const double m = r->m[spc[q]];
+    M += m;
+    for (PetscInt l = 0; l < d; l++) {
+      U[l] += m * u[q * d + l];
+      S += m * u[q * d + l] * u[q * d + l];
+    }
+  }
+  for (PetscInt l = 0; l < d; l++) {
+    S -= U[l] * U[l] / M;
+    U[l] /= M;
+  }
+  return n >= 2 ? S / (d * (n - 1.0)) : -1;
+}
+
 /* SD.3 this step's cell temperature estimate sum m (u - U_c)^2/(d (n - 1)); -1 if n < 2 */
 double ImmixDSMCSpatialCellTheta(const ImmixDSMCSpatialRule *, PetscInt n, const double *u, const int *spc);
 /* the same estimate (-1 if n < 2) and the cell's mass-weighted mean velocity U[d] (zero if n = 0) */
