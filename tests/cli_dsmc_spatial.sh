@@ -51,6 +51,7 @@ $B dsmc-spatial $CK -checkpoint "$tmp/ck" -dsmcs_interrupt_tau 4 -o "$tmp/i.tsv"
 if [ $rc -ne 0 ] && [ -s "$tmp/ck" ] && [ ! -e "$tmp/ck.tmp" ] && grep -q '^# INCOMPLETE: interrupted (tau 4 ' "$tmp/i.tsv" && [ "$(col "$tmp/i.tsv" flags)" = "nofit,incomplete" ] && [ "$(wc -l < "$tmp/ei")" -eq 1 ]; then ok "interruption at tau 4: exit $rc, one line, checkpoint written, table marked INCOMPLETE (flags nofit,incomplete)"; else bad "interruption (rc $rc): $(head -3 "$tmp/ei") flags '$(col "$tmp/i.tsv" flags)'"; fi
 $B dsmc-spatial $CK -restart "$tmp/ck" -o "$tmp/r.tsv" 2> "$tmp/er"
 if strip2 "$tmp/s.tsv" > "$tmp/a" && strip2 "$tmp/r.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "restart after the interruption: table identical to the straight run, byte for byte (3 replicas, seed 3)"; else bad "restart differs: $(diff "$tmp/a" "$tmp/b" | head -4) $(head -3 "$tmp/er")"; fi
+[ ! -e "$tmp/ck.lock" ] && ok "lock: none left after the interrupted run and after the restart's normal end" || bad "lock $tmp/ck.lock left after a run"
 # 2. refusals, one line each: another parameter, another seed, a cut or flipped file, another number of ranks
 expect_error dsmc-spatial "$(echo "$CK" | sed 's/-dsmcs_L 12/-dsmcs_L 13/') -restart $tmp/ck" "was written with L = 12, this run has L = 13"
 expect_error dsmc-spatial "$(echo "$CK" | sed 's/-seed 3/-seed 4/') -restart $tmp/ck" "was written with seed = 3, this run has seed = 4"
@@ -62,6 +63,7 @@ cp "$tmp/ck" "$tmp/flip"
 printf '\001' | dd of="$tmp/flip" bs=1 seek=$((len / 3)) conv=notrunc 2> /dev/null
 cmp -s "$tmp/ck" "$tmp/flip" && { cp "$tmp/ck" "$tmp/flip"; printf '\002' | dd of="$tmp/flip" bs=1 seek=$((len / 3)) conv=notrunc 2> /dev/null; }
 expect_error dsmc-spatial "$CK -restart $tmp/flip" "corrupted (checksum mismatch)"
+[ ! -e "$tmp/ck.lock" ] && [ ! -e "$tmp/cut.lock" ] && [ ! -e "$tmp/flip.lock" ] && ok "lock: the refused restarts (error paths) leave none" || bad "lock left by a refused restart: $(ls "$tmp"/*.lock 2> /dev/null)"
 mpiexec -n 2 $B dsmc-spatial $CK -restart "$tmp/ck" > /dev/null 2> "$tmp/e"; rc=$?
 [ $rc -ne 0 ] && grep -q "written by 1 rank, this run has 2" "$tmp/e" && ok "a 1-rank checkpoint on 2 ranks refused: $(grep -m1 'immix: error' "$tmp/e")" || bad "1-rank checkpoint on 2 ranks (rc $rc): $(head -2 "$tmp/e")"
 # 3. two ranks: interrupted on both, restart on two: identical to the straight 1-rank run
@@ -93,6 +95,31 @@ if grep -q '^# INCOMPLETE' "$tmp/l1.tsv" 2> /dev/null; then
   if [ $rc -ne 0 ] && strip2 "$tmp/l0.tsv" > "$tmp/a" && strip2 "$tmp/l2.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "SIGINT mid-run (exit $rc): checkpoint and INCOMPLETE table written; restart identical to the straight run"; else bad "SIGINT restart (rc $rc) differs: $(diff "$tmp/a" "$tmp/b" | head -4)"; fi
 elif [ -s "$tmp/l1.tsv" ]; then ok "SIGINT: the run finished before the signal (machine fast); nothing to restart"
 else bad "SIGINT left no table (rc $rc): $(head -3 "$tmp/el")"; fi
+# 6. the checkpoint lock (src/app/lock.c, shared with immix dsmc): a second run on the file is refused in one
+#    line naming the file and the holder; SIGINT of the holder removes it; a stale lock (kill -9) does not block
+LK="$F3 -N 20000 -replicas 2 -tau_equil 1 -tau_run 5000 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 7"
+waitlock() { n=0; while [ "$(cat "$1" 2> /dev/null)" != "$2" ] && [ $n -lt 600 ]; do sleep 0.05; n=$((n + 1)); done; }
+$B dsmc-spatial $LK -checkpoint "$tmp/lk" -o "$tmp/lk1.tsv" 2> "$tmp/elk" &
+pid=$!
+waitlock "$tmp/lk.lock" $pid
+expect_error dsmc-spatial "$LK -checkpoint $tmp/lk" "$tmp/lk is in use by another run (process $pid holds $tmp/lk.lock)"
+expect_error dsmc-spatial "$LK -restart $tmp/lk" "$tmp/lk is in use by another run (process $pid holds"
+[ "$(cat "$tmp/lk.lock" 2> /dev/null)" = $pid ] && ok "lock: the refused runs leave the holder's lock in place" || bad "lock: the refused runs touched the holder's lock"
+kill -INT $pid; wait $pid; rc=$?
+if [ $rc -ne 0 ] && [ ! -e "$tmp/lk.lock" ] && [ -s "$tmp/lk" ] && grep -q '^# INCOMPLETE' "$tmp/lk1.tsv"; then ok "lock: SIGINT of the holder (exit $rc): INCOMPLETE table, checkpoint kept, lock removed"; else bad "lock after SIGINT (rc $rc): lock $(ls "$tmp/lk.lock" 2> /dev/null), $(head -2 "$tmp/elk")"; fi
+$B dsmc-spatial $LK -checkpoint "$tmp/st" -o /dev/null 2> /dev/null &
+pid=$!
+waitlock "$tmp/st.lock" $pid
+kill -9 $pid; wait $pid 2> /dev/null
+if [ "$(cat "$tmp/st.lock" 2> /dev/null)" = $pid ] && $B dsmc-spatial $CK -checkpoint "$tmp/st" -o "$tmp/st.tsv" 2> "$tmp/e" && [ -s "$tmp/st.tsv" ] && [ ! -e "$tmp/st.lock" ]; then ok "lock: a stale lock of a killed run (kill -9, pid $pid) does not block the next run, which removes it"; else bad "stale lock: $(head -2 "$tmp/e")"; fi
+# on P ranks each rank locks FILE.k; a 3-rank run against a 2-rank holder fails on every rank (rank 2 got its lock and drops it)
+mpiexec -n 2 $B dsmc-spatial $LK -checkpoint "$tmp/lm" -o /dev/null 2> /dev/null &
+mpid=$!
+n=0; while { [ ! -s "$tmp/lm.0.lock" ] || [ ! -s "$tmp/lm.1.lock" ]; } && [ $n -lt 600 ]; do sleep 0.05; n=$((n + 1)); done
+h0=$(cat "$tmp/lm.0.lock" 2> /dev/null)
+timeout 120 mpiexec -n 3 $B dsmc-spatial $LK -checkpoint "$tmp/lm" -o "$tmp/lm3.tsv" > /dev/null 2> "$tmp/e"; rc=$?
+if [ $rc -ne 0 ] && [ $rc -ne 124 ] && grep -q "$tmp/lm.0 is in use by another run (process $h0 holds $tmp/lm.0.lock)" "$tmp/e" && [ "$(grep -c 'immix: error' "$tmp/e")" -eq 1 ] && [ ! -e "$tmp/lm.2.lock" ]; then ok "lock on 2 ranks: a 3-rank run refused in one line ($(grep -m1 'immix: error' "$tmp/e" | cut -c1-90)...), rank 2's lock dropped"; else bad "3-rank run against a 2-rank holder (rc $rc): $(head -3 "$tmp/e")"; fi
+kill -TERM $mpid 2> /dev/null; wait $mpid 2> /dev/null
 expect_error dsmc-spatial "-collision maxwell_improved" "cell kernels of maxwell and hard_spheres only (this model has no DSMC kernel)"
 expect_error dsmc-spatial "-collision hard_spheres -d 1 -dsmcs_wave none -N 4000 -replicas 2" "hard spheres: dimension d = 1 not allowed"
 # hard spheres (SD.12): the theory header of the collision model and its eta in the exact column

@@ -65,4 +65,19 @@ PetscErrorCode ImmixOptionsCheckUnused(void);
 /* Error handler that prints user-input errors as one line, others with PETSc's traceback. */
 PetscErrorCode ImmixErrorHandler(MPI_Comm, int, const char *, const char *, PetscErrorCode, PetscErrorType, const char *, void *);
 
+/* the checkpoint lock (src/app/lock.c): an fcntl write lock on NAME.lock, refused in one line
+   naming NAME, the holder's pid and the lock file when another live process holds it; the
+   kernel drops it when the holder dies, so a stale NAME.lock never blocks.  Release removes
+   the file (a no-op when not held: fd = -1). */
+typedef struct {
+  int  fd; /* -1: not held */
+  char name[PETSC_MAX_PATH_LEN + 16];
+} ImmixCheckpointLock;
+PetscErrorCode ImmixCheckpointLockAcquire(const char name[], ImmixCheckpointLock *);
+void           ImmixCheckpointLockRelease(ImmixCheckpointLock *);
+/* runs step(ctx) on every rank of comm; if it fails anywhere, every rank fails with the
+   message of the lowest failing rank (one line, printed once by ImmixErrorHandler on rank 0);
+   who names the command in a message-less error */
+PetscErrorCode ImmixAppCollective(MPI_Comm comm, const char who[], PetscErrorCode (*step)(void *), void *ctx);
+
 #endif

@@ -136,8 +136,7 @@ typedef struct {
   double          *res, *coll, *secs, *pres, *fitD, *lx, *ly, *w, *ty;
   PetscInt        *status;
   ImmixDSMC        sim;
-  int              lock_fd; /* -1: no lock held */
-  char             lock_name[PETSC_MAX_PATH_LEN + 16];
+  ImmixCheckpointLock lock; /* fd -1: no lock held */
   PetscBool        handlers, interrupted;
   PetscInt         global_interrupted;
   struct sigaction old_int, old_term;
@@ -146,49 +145,24 @@ typedef struct {
 
 /* -------------------------------------------------------------- collective error handling */
 typedef struct {
-  PetscErrorCode code;
-  char           msg[1024];
-} Capture;
+  Run *r;
+  PetscErrorCode (*step)(Run *);
+} CollectiveStep;
 
-static PetscBool OneLineCode(PetscErrorCode n)
+static PetscErrorCode CallStep(void *ctx)
 {
-  return n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_USER || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_SUP ? PETSC_TRUE : PETSC_FALSE;
+  CollectiveStep *c = (CollectiveStep *)ctx;
+  return c->step(c->r);
 }
 
-/* records the first error instead of printing it (other errors also get PETSc's traceback) */
-static PetscErrorCode CaptureHandler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
-{
-  Capture *c = (Capture *)ctx;
-  if (p == PETSC_ERROR_INITIAL && !c->code) {
-    c->code = n;
-    snprintf(c->msg, sizeof(c->msg), "%s", mess ? mess : "error");
-  }
-  if (!OneLineCode(n)) return PetscTraceBackErrorHandler(comm, line, fun, file, n, p, mess, NULL);
-  return n;
-}
-
-/* runs step(r) on every rank; if it fails anywhere, every rank fails with the message of the
-   lowest failing rank (one line, printed once by ImmixErrorHandler on rank 0) */
+/* runs step(r) on every rank; if it fails anywhere, every rank fails (ImmixAppCollective) */
 static PetscErrorCode Collective(Run *r, PetscErrorCode (*step)(Run *))
 {
-  Capture        c = {0, ""};
-  PetscErrorCode ierr;
-  PetscMPIInt    bad;
+  CollectiveStep c = {r, step};
 
   PetscFunctionBegin;
-  PetscCall(PetscPushErrorHandler(CaptureHandler, &c));
-  ierr = step(r);
-  PetscCall(PetscPopErrorHandler());
-  if (ierr && !c.code) {
-    c.code = ierr;
-    snprintf(c.msg, sizeof(c.msg), "dsmc: error %d", (int)ierr);
-  }
-  bad = ierr ? r->rank : r->size;
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MIN, PETSC_COMM_WORLD));
-  if (bad == r->size) PetscFunctionReturn(0);
-  PetscCallMPI(MPI_Bcast(&c, (PetscMPIInt)sizeof(c), MPI_BYTE, bad, PETSC_COMM_WORLD));
-  c.msg[sizeof(c.msg) - 1] = 0;
-  SETERRQ(PETSC_COMM_WORLD, c.code, "%s", c.msg);
+  PetscCall(ImmixAppCollective(PETSC_COMM_WORLD, "dsmc", CallStep, &c));
+  PetscFunctionReturn(0);
 }
 
 /* shortest %g that reads back as the same double */
@@ -490,53 +464,21 @@ static PetscErrorCode CheckpointName(const Run *r, const char base[], PetscMPIIn
   PetscFunctionReturn(0);
 }
 
-/* an fcntl write lock on FILE.lock, held until RunDestroy (dropped by the kernel if the
-   process dies); the file records the holder's pid for the message of a second run */
+/* the checkpoint lock on FILE.lock (src/app/lock.c), held until RunDestroy */
 static PetscErrorCode LockAcquire(Run *r)
 {
-  char        name[PETSC_MAX_PATH_LEN], buf[64];
-  struct stat sb, sl;
+  char name[PETSC_MAX_PATH_LEN];
 
   PetscFunctionBegin;
   if (!r->o.ckpt[0]) PetscFunctionReturn(0);
   PetscCall(CheckpointName(r, r->o.ckpt, r->rank, name, sizeof(name)));
-  PetscCheck(lstat(name, &sb) != 0 || S_ISREG(sb.st_mode), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -checkpoint: %s exists and is not a regular file", name);
-  PetscCall(PetscSNPrintf(r->lock_name, sizeof(r->lock_name), "%s.lock", name));
-  for (int attempt = 0; attempt < 10; attempt++) {
-    struct flock fl;
-    int          fd = open(r->lock_name, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: cannot create the lock file %s: %s", r->lock_name, strerror(errno));
-    memset(&fl, 0, sizeof(fl));
-    fl.l_type   = F_WRLCK;
-    fl.l_whence = SEEK_SET;
-    if (fcntl(fd, F_SETLK, &fl) == -1) {
-      const int err = errno;
-      ssize_t   n   = pread(fd, buf, sizeof(buf) - 1, 0);
-      long      pid = 0;
-      close(fd);
-      buf[n > 0 ? n : 0] = 0;
-      if (sscanf(buf, "%ld", &pid) != 1) pid = 0;
-      PetscCheck(!(err == EACCES || err == EAGAIN), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -checkpoint: %s is in use by another run (process %ld holds %s); wait for it or choose another file", name, pid, r->lock_name);
-      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: cannot lock %s: %s", r->lock_name, strerror(err));
-    }
-    /* the holder before us may have removed the file after we opened it: lock what the name is */
-    if (fstat(fd, &sb) == 0 && stat(r->lock_name, &sl) == 0 && sb.st_ino == sl.st_ino && sb.st_dev == sl.st_dev) {
-      int len = snprintf(buf, sizeof(buf), "%ld\n", (long)getpid());
-      PetscCheck(ftruncate(fd, 0) == 0 && pwrite(fd, buf, (size_t)len, 0) == len, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: cannot write the lock file %s: %s", r->lock_name, strerror(errno));
-      r->lock_fd = fd;
-      PetscFunctionReturn(0);
-    }
-    close(fd);
-  }
-  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: cannot lock %s (it keeps being replaced)", r->lock_name);
+  PetscCall(ImmixCheckpointLockAcquire(name, &r->lock));
+  PetscFunctionReturn(0);
 }
 
 static void LockRelease(Run *r)
 {
-  if (r->lock_fd < 0) return;
-  unlink(r->lock_name); /* while still holding the lock */
-  close(r->lock_fd);
-  r->lock_fd = -1;
+  ImmixCheckpointLockRelease(&r->lock);
 }
 
 /* the per-task fields, the same list for save and load */
@@ -1238,7 +1180,7 @@ PetscErrorCode ImmixCommandDSMC(void)
     PetscFunctionReturn(0);
   }
   PetscCall(PetscNew(&r));
-  r->lock_fd = -1;
+  r->lock.fd = -1;
   r->cur     = -1;
   ierr       = DSMCMain(r);
   PetscCall(RunDestroy(r)); /* signal handlers, lock, objects: on every path */

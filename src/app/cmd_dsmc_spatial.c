@@ -186,7 +186,30 @@ static PetscErrorCode SecondRunControl(const ImmixDSMCSpatialControl *c, ImmixDS
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, PetscBool *interrupted)
+/* the checkpoint lock of this rank: FILE.lock (rank k of P > 1: FILE.k.lock, the name of its
+   checkpoint plus .lock), one for the set with FILE.amp2 (src/app/lock.c, as immix dsmc) */
+typedef struct {
+  const char          *file;
+  ImmixCheckpointLock *lock;
+} LockStep;
+
+static PetscErrorCode LockOne(void *ctx)
+{
+  LockStep   *l = (LockStep *)ctx;
+  char        name[PETSC_MAX_PATH_LEN + 16];
+  PetscMPIInt rank, size;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  if (size == 1) PetscCall(PetscStrncpy(name, l->file, sizeof(name)));
+  else PetscCall(PetscSNPrintf(name, sizeof(name), "%s.%d", l->file, (int)rank));
+  PetscCall(ImmixCheckpointLockAcquire(name, l->lock));
+  PetscFunctionReturn(0);
+}
+
+/* lock: released by the caller on every path */
+static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock *lock, PetscBool *interrupted)
 {
   ImmixMixture           base, mix;
   ImmixDSMCSpatialParams par;
@@ -242,6 +265,10 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, PetscBool *interrup
     PetscCheck(!other, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "option -dsmcs_decompose: not with %s (the decomposed gas has the Maxwell cell kernel only and no checkpoint/restart)", other);
   }
   PetscCheck(!base.tracer, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -tracer: the DSMC simulates a finite mole fraction; give -x1");
+  if (ctl.checkpoint[0]) { /* every rank or none holds its lock; a refusal names the file and the holder */
+    LockStep ls = {ctl.checkpoint, lock};
+    PetscCall(ImmixAppCollective(PETSC_COMM_WORLD, "dsmc-spatial", LockOne, &ls));
+  }
 
   PetscCall(ImmixDSMCSpatialRealisedMixture(&base, par.N, &mix));
   if (coll) { /* hard spheres: the Maxwell-model predictions do not apply */
@@ -488,7 +515,8 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
   }
   {
     struct sigaction sa, old_int, old_term;
-    PetscBool        interrupted = PETSC_FALSE, decompose = PETSC_FALSE;
+    PetscBool           interrupted = PETSC_FALSE, decompose = PETSC_FALSE;
+    ImmixCheckpointLock lock        = {-1, ""};
     PetscCall(PetscOptionsGetBool(NULL, NULL, "-dsmcs_decompose", &decompose, NULL)); /* no checkpoints there: signals keep their default action */
     memset(&sa, 0, sizeof(sa));
     sa.sa_handler = DSMCSOnSignal;
@@ -496,7 +524,8 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
     dsmcs_signal = 0;
     if (!decompose) PetscCheck(sigaction(SIGINT, &sa, &old_int) == 0 && sigaction(SIGTERM, &sa, &old_term) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
     ierr = ImmixTableCreate(&t);
-    if (!ierr) ierr = Run(t, plain ? NULL : coll, &interrupted);
+    if (!ierr) ierr = Run(t, plain ? NULL : coll, &lock, &interrupted);
+    ImmixCheckpointLockRelease(&lock); /* normal exit, error, SIGINT/SIGTERM (the run stops and returns) */
     if (!decompose) {
       sigaction(SIGINT, &old_int, NULL);
       sigaction(SIGTERM, &old_term, NULL);
