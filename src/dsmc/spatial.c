@@ -253,13 +253,13 @@ DSMCRNG_INLINE void Scatter(ImmixDSMCSpatialGas g, double f, double ff, const Pe
 
   for (PetscInt c = 0; c < nc; c++) next[c] = g->start[c];
   for (PetscInt p = 0; p < N; p++) {
-    const PetscInt q = next[cell[p]]++;
-    double         v[IMMIX_MAXD];
-    for (PetscInt l = 0; l < d; l++) v[l] = u[p * d + l] * f;
-    z2[q]   = z[p];
-    dz2[q]  = ff > 0 ? dz[p] + v[0] * ff : dz[p];
-    spc2[q] = spc[p];
-    for (PetscInt l = 0; l < d; l++) u2[q * d + l] = v[l];
+    const PetscInt q  = next[cell[p]]++;
+    const double   uz = u[p * d] * f;
+    z2[q]         = z[p];
+    dz2[q]        = ff > 0 ? dz[p] + uz * ff : dz[p];
+    spc2[q]       = spc[p];
+    u2[q * d]     = uz;
+    for (PetscInt l = 1; l < d; l++) u2[q * d + l] = u[p * d + l] * f; /* no temporary: a 16-byte reload of two 8-byte stores stalls */
   }
   for (PetscInt c = 0; c < nc; c++) next[c] -= g->start[c]; /* the counts again */
   t = g->z, g->z = g->z2, g->z2 = t;
