@@ -24,7 +24,7 @@ static inline double ChildrenCPU(void)
   return (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec + 1e-6 * (double)u.ru_stime.tv_usec;
 }
 
-/* runs SPARTA binary bin on tests/sparta/<deck> (with hs.species, hs.vss) in a temporary
+/* runs SPARTA binary bin on tests/sparta/<deck> (with hs.species, hs.vss, mm.vss) in a temporary
    folder; gives "Collide occurs", "Loop time of" (0 if absent) and the child's CPU seconds
    (set-up included); 0 on success */
 static inline int SpartaRun(const char *bin, const char *deck, double *occurs, double *loop, double *cpu)
@@ -34,7 +34,7 @@ static inline int SpartaRun(const char *bin, const char *deck, double *occurs, d
   FILE  *p;
   *occurs = *loop = *cpu = 0;
   if (!mkdtemp(dir)) return 1;
-  snprintf(cmd, sizeof(cmd), "cp tests/sparta/%s tests/sparta/hs.species tests/sparta/hs.vss %s/ && cd %s && '%s' -in %s -log none 2>&1", deck, dir, dir, bin, deck);
+  snprintf(cmd, sizeof(cmd), "cp tests/sparta/%s tests/sparta/hs.species tests/sparta/hs.vss tests/sparta/mm.vss %s/ && cd %s && '%s' -in %s -log none 2>&1", deck, dir, dir, bin, deck);
   p = popen(cmd, "r");
   if (!p) return 1;
   while (fgets(line, sizeof(line), p)) {

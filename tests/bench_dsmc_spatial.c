@@ -10,7 +10,10 @@
    collisions per particle): collisions per CPU second against the homogeneous hard-sphere
    kernel (src/dsmc/multi.c, same N and number of collisions) and, when the environment
    variable SPARTA names a SPARTA binary, against SPARTA on the deck (CPU of the child
-   process); -bench_rounds (2) alternating rounds, the load average before and after.
+   process); the same for the Maxwell cells (elastic, 0.1 collisions per particle per step)
+   against the homogeneous Maxwell kernel and SPARTA's VSS with omega = 1
+   (tests/sparta/in.mm_periodic_1d); -bench_rounds (2) alternating rounds, the load average
+   before and after.
 */
 #include <immix/dsmc_spatial.h>
 #include <immix/dsmc_multi.h>
@@ -23,29 +26,32 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-/* SPARTA on tests/sparta/in.hs_periodic_1d: collisions ("Collide occurs") per CPU second of the
+/* SPARTA on a deck of tests/sparta: collisions ("Collide occurs") per CPU second of the
    child (set-up included); 0 if it did not run */
-static double SpartaPeriodic(const char *bin, double *coll)
+static double SpartaPeriodic(const char *bin, const char *deck, double *coll)
 {
   double loop, cpu;
-  if (SpartaRun(bin, "in.hs_periodic_1d", coll, &loop, &cpu)) return 0;
+  if (SpartaRun(bin, deck, coll, &loop, &cpu)) return 0;
   return *coll > 0 ? *coll / cpu : 0;
 }
 
-/* the deck's problem in immix: L = 5 l (l = 2 pi mean free paths), 100 cells, h = 0.04 tau
-   (0.2005 collisions per particle per step), 2 replicas x 500 steps, no wave */
-static PetscErrorCode SpatialHS(double *rate, double *coll)
+/* the decks' problem in immix (d = 3, one elastic species, 1e5 particles, 100 cells, 2
+   replicas x 500 steps, no wave): hard spheres (in.hs_periodic_1d) L = 5 l (l = 2 pi mean free
+   paths), h = 0.04 tau (0.2005 collisions per particle per step); Maxwell cells
+   (in.mm_periodic_1d) h = 0.1 (0.1 collisions per particle per step, N h/2 pairs) */
+static PetscErrorCode Spatial(ImmixDSMCKernel kernel, double *rate, double *coll)
 {
   ImmixMixture           mix;
   ImmixDSMCSpatialParams sp;
   ImmixDSMCSpatialData   dat;
+  const PetscBool        hs = (PetscBool)(kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES);
   double                 c0;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetValues(&mix, 3, 1, 0.5, 1, 1, 1));
   PetscCall(ImmixDSMCSpatialParamsSetDefaults(&sp));
-  sp.N = 100000, sp.ncells = 100, sp.L = 5, sp.replicas = 2, sp.tau_equil = 0, sp.tau_run = 20, sp.dt = 0.04, sp.sample_dt = 10, sp.wave = IMMIX_DSMCS_NONE;
-  sp.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+  sp.N = 100000, sp.ncells = 100, sp.L = 5, sp.replicas = 2, sp.tau_equil = 0, sp.dt = hs ? 0.04 : 0.1, sp.tau_run = 500 * sp.dt, sp.sample_dt = 10, sp.wave = IMMIX_DSMCS_NONE;
+  sp.kernel = kernel;
   c0 = CPUNow();
   PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_SELF, &mix, &sp, &dat));
   *coll = dat.collisions;
@@ -54,52 +60,58 @@ static PetscErrorCode SpatialHS(double *rate, double *coll)
   PetscFunctionReturn(0);
 }
 
-/* the homogeneous hard-sphere kernel, same N, 2 replicas x 20 tau (the same collisions) */
-static PetscErrorCode HomogeneousHS(double *rate, double *coll)
+/* the homogeneous kernel of the same model, same N, 2 replicas of the same tau (the same
+   collisions: hard spheres counted as accepted candidates, Maxwell N tau/2 per replica) */
+static PetscErrorCode Homogeneous(ImmixDSMCKernel kernel, double *rate, double *coll)
 {
   ImmixMixture         mix;
   ImmixDSMCMultiParams mp;
   ImmixDSMCMultiStats  st;
+  const PetscBool      hs = (PetscBool)(kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES);
   double               c0;
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetValues(&mix, 3, 1, 0.5, 1, 1, 1));
   PetscCall(ImmixDSMCMultiParamsSetDefaults(&mp));
-  mp.N = 100000, mp.replicas = 2, mp.tau_equil = 0, mp.tau_sample = 20, mp.sample_dt = 1, mp.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+  mp.N = 100000, mp.replicas = 2, mp.tau_equil = 0, mp.tau_sample = hs ? 20 : 50, mp.sample_dt = 1, mp.kernel = kernel;
   c0 = CPUNow();
   PetscCall(ImmixDSMCMultiRun(&mix, &mp, &st));
-  *coll = st.accepted;
-  *rate = st.accepted / (CPUNow() - c0);
+  *coll = hs ? st.accepted : mp.replicas * mp.tau_sample * mp.N / 2.0;
+  *rate = *coll / (CPUNow() - c0);
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode HardSpheresBench(PetscInt rounds)
+static PetscErrorCode SpartaBench(ImmixDSMCKernel kernel, PetscInt rounds)
 {
-  const char *sparta = getenv("SPARTA");
-  double      l0[3] = {0}, l1[3] = {0}, sum_sp = 0, sum_h = 0;
-  PetscInt    nsp = 0;
+  const char     *sparta = getenv("SPARTA");
+  const PetscBool hs     = (PetscBool)(kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES);
+  const char     *name = hs ? "hs" : "maxwell", *deck = hs ? "in.hs_periodic_1d" : "in.mm_periodic_1d";
+  double          l0[3] = {0}, l1[3] = {0}, sum_sp = 0, sum_h = 0, sum_b = 0;
+  PetscInt        nsp = 0;
 
   PetscFunctionBegin;
   if (getloadavg(l0, 3) < 0) l0[0] = -1;
-  printf("hard-sphere cells: d = 3 elastic, N = 1e5, 100 cells, 1000 steps of 0.2 collisions per particle (tests/sparta/in.hs_periodic_1d); load average %.2f at the start\n", l0[0]);
+  if (hs) printf("hard-sphere cells: d = 3 elastic, N = 1e5, 100 cells, 1000 steps of 0.2 collisions per particle (tests/sparta/%s); load average %.2f at the start\n", deck, l0[0]);
+  else printf("Maxwell cells: d = 3 elastic, N = 1e5, 100 cells, 1000 steps of 0.1 collisions per particle (tests/sparta/%s: VSS omega = 1); load average %.2f at the start\n", deck, l0[0]);
   for (PetscInt r = 0; r < rounds; r++) {
     double rs, cs, rh, ch, rp = 0, cp = 0;
-    PetscCall(SpatialHS(&rs, &cs));
-    if (sparta && *sparta) rp = SpartaPeriodic(sparta, &cp);
-    PetscCall(HomogeneousHS(&rh, &ch));
-    printf("  round %d: spatial hard spheres %.4g collisions per CPU second (%.4g collisions), homogeneous hard-sphere kernel %.4g (%.4g), ratio %.3f", (int)r + 1, rs, cs, rh, ch, rs / rh);
+    PetscCall(Spatial(kernel, &rs, &cs));
+    if (sparta && *sparta) rp = SpartaPeriodic(sparta, deck, &cp);
+    PetscCall(Homogeneous(kernel, &rh, &ch));
+    printf("  round %d: spatial %s %.4g collisions per CPU second (%.4g collisions), homogeneous %s kernel %.4g (%.4g), ratio %.3f", (int)r + 1, name, rs, cs, name, rh, ch, rs / rh);
     sum_h += rs / rh;
     if (rp > 0) {
       printf("; SPARTA %.4g (%.4g collisions), ratio immix/SPARTA %.2f", rp, cp, rs / rp);
       sum_sp += rs / rp;
+      sum_b += rh / rp;
       nsp++;
     }
     printf("\n");
   }
   if (getloadavg(l1, 3) < 0) l1[0] = -1;
-  printf("spatial_hs_ratio_to_homogeneous_hs %.3f (mean of %d rounds)\n", sum_h / rounds, (int)rounds);
-  if (nsp) printf("spatial_hs_ratio_to_sparta %.2f per core (mean of %d alternating rounds) goal_5x %s; load average %.2f -> %.2f on %ld cores\n", sum_sp / nsp, (int)nsp, sum_sp / nsp >= 5 ? "met" : "not-met", l0[0], l1[0], sysconf(_SC_NPROCESSORS_ONLN));
-  else if (sparta && *sparta) printf("sparta: %s did not run the deck tests/sparta/in.hs_periodic_1d\n", sparta);
+  printf("spatial_%s_ratio_to_homogeneous_%s %.3f (mean of %d rounds)\n", name, name, sum_h / rounds, (int)rounds);
+  if (nsp) printf("spatial_%s_ratio_to_sparta %.2f per core (mean of %d alternating rounds) goal_5x %s; the bound homogeneous/SPARTA %.2f; load average %.2f -> %.2f on %ld cores\n", name, sum_sp / nsp, (int)nsp, sum_sp / nsp >= 5 ? "met" : "not-met", sum_b / nsp, l0[0], l1[0], sysconf(_SC_NPROCESSORS_ONLN));
+  else if (sparta && *sparta) printf("sparta: %s did not run the deck tests/sparta/%s\n", sparta, deck);
   else printf("sparta: set SPARTA to a SPARTA binary (spa_serial) for the ratio\n");
   PetscFunctionReturn(0);
 }
@@ -139,11 +151,16 @@ int main(int argc, char **argv)
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-N", &N, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-bench_rounds", &rounds, NULL));
-  printf("bench_dsmc_spatial: one process, collisions per CPU second (clock())\n");
+  {
+    double l[3] = {-1, -1, -1};
+    if (getloadavg(l, 3) < 0) l[0] = -1;
+    printf("bench_dsmc_spatial: one process, collisions per CPU second (clock()); load average %.2f\n", l[0]);
+  }
   PetscCall(One(2, N, 0.1));
   PetscCall(One(2, N, 0.05));
   PetscCall(One(3, N, 0.1));
-  PetscCall(HardSpheresBench(PetscMax(rounds, 1)));
+  PetscCall(SpartaBench(IMMIX_DSMC_KERNEL_MAXWELL, PetscMax(rounds, 1)));
+  PetscCall(SpartaBench(IMMIX_DSMC_KERNEL_HARD_SPHERES, PetscMax(rounds, 1)));
   PetscCall(PetscFinalize());
   return 0;
 }
