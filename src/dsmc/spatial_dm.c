@@ -199,27 +199,31 @@ static int Bits(PetscInt64 n)
   return b;
 }
 
-/* LSD radix sort of (key, val) by the low `bits` bits of key in 11-bit digits, stable; tk, tv
-   scratch of n entries; the result in key, val */
+/* LSD radix sort of (key, val) by the low `bits` bits of key in the fewest digits of at most
+   13 bits (24 bits, N = 1e5 and 100 cells: two passes of 12), stable; tk, tv scratch of n
+   entries; the result in key, val (the keys are unique, so the order is the same for any
+   digit width) */
 static void RadixSort(PetscInt n, uint64_t *key, PetscInt *val, uint64_t *tk, PetscInt *tv, int bits)
 {
-  enum { R = 11, NB = 1 << R };
-  PetscInt  cnt[NB];
+  enum { RMAX = 13 };
+  const int npass = (bits + RMAX - 1) / RMAX, R = npass ? (bits + npass - 1) / npass : 1;
+  const uint64_t mask = ((uint64_t)1 << R) - 1;
+  PetscInt  cnt[1 << RMAX];
   uint64_t *k0 = key;
   PetscInt *v0 = val;
   for (int sh = 0; sh < bits; sh += R) {
     PetscInt s = 0;
     uint64_t *kt;
     PetscInt *vt;
-    for (int b = 0; b < NB; b++) cnt[b] = 0;
-    for (PetscInt p = 0; p < n; p++) cnt[(key[p] >> sh) & (NB - 1)]++;
-    for (int b = 0; b < NB; b++) {
+    for (uint64_t b = 0; b <= mask; b++) cnt[b] = 0;
+    for (PetscInt p = 0; p < n; p++) cnt[(key[p] >> sh) & mask]++;
+    for (uint64_t b = 0; b <= mask; b++) {
       const PetscInt c = cnt[b];
       cnt[b] = s;
       s += c;
     }
     for (PetscInt p = 0; p < n; p++) {
-      const PetscInt q = cnt[(key[p] >> sh) & (NB - 1)]++;
+      const PetscInt q = cnt[(key[p] >> sh) & mask]++;
       tk[q]            = key[p];
       tv[q]            = val[p];
     }
@@ -351,14 +355,14 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
   PetscCall(DMSwarmRestoreField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
   PetscCall(DMSwarmRestoreField(g->sw, "z", NULL, NULL, (void **)&z));
   PetscCall(PetscTime(&a));
-  {
+  t0 = (double)sent;
+  PetscCallMPI(MPI_Allreduce(&t0, &t1, 1, MPI_DOUBLE, MPI_SUM, g->comm)); /* an integer count: exact in any order */
+  if (t1 > 0) { /* nothing to move (always on 1 rank): no migration; the sort below fixes the order either way */
     PetscBool done = PETSC_FALSE;
     if (g->migrate == IMMIX_DSMCS_MIGRATE_NEIGHBOUR && g->size > 1) PetscCall(ExchangeNeighbours(g, &done));
     if (!done) PetscCall(DMSwarmMigrate(g->sw, PETSC_TRUE));
   }
   PetscCall(PetscTime(&b));
-  t0 = (double)sent;
-  PetscCallMPI(MPI_Allreduce(&t0, &t1, 1, MPI_DOUBLE, MPI_SUM, g->comm)); /* an integer count: exact in any order */
   g->stats.sent += t1;
   g->stats.seconds_migrate += b - a;
 
