@@ -374,19 +374,17 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
   }
   PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
   for (PetscInt c = 0; c < g->nlc; c++) g->ccnt[c] = 0;
-  for (PetscInt p = 0; p < n; p++) {
-    const PetscInt c = CellOf(g, z[p]) - g->c0;
-    PetscCheck(c >= 0 && c < g->nlc, PETSC_COMM_SELF, PETSC_ERR_PLIB, "dsmc-spatial: a particle at z = %g is not in this rank's cells [%" PetscInt_FMT ", %" PetscInt_FMT ") after the migration", z[p], g->c0, g->c0 + g->nlc);
-    g->ccnt[c]++;
-  }
-  g->cstart[0] = 0;
-  for (PetscInt c = 1; c < g->nlc; c++) g->cstart[c] = g->cstart[c - 1] + g->ccnt[c - 1];
   {
     const int nbid = Bits(g->N);
-    for (PetscInt p = 0; p < n; p++) {
-      g->key[p]  = ((uint64_t)(CellOf(g, z[p]) - g->c0) << nbid) | (uint64_t)pid[p];
+    for (PetscInt p = 0; p < n; p++) { /* the local cell once per particle: counts and sort key */
+      const PetscInt c = CellOf(g, z[p]) - g->c0;
+      PetscCheck(c >= 0 && c < g->nlc, PETSC_COMM_SELF, PETSC_ERR_PLIB, "dsmc-spatial: a particle at z = %g is not in this rank's cells [%" PetscInt_FMT ", %" PetscInt_FMT ") after the migration", z[p], g->c0, g->c0 + g->nlc);
+      g->ccnt[c]++;
+      g->key[p]  = ((uint64_t)c << nbid) | (uint64_t)pid[p];
       g->perm[p] = p;
     }
+    g->cstart[0] = 0;
+    for (PetscInt c = 1; c < g->nlc; c++) g->cstart[c] = g->cstart[c - 1] + g->ccnt[c - 1];
     RadixSort(n, g->key, g->perm, (uint64_t *)g->scratch, (PetscInt *)(g->scratch + sizeof(uint64_t) * n), nbid + Bits(g->nlc));
     for (PetscInt p = 0; p < n; p++) g->key[p] &= ((uint64_t)1 << nbid) - 1; /* the id */
   }
@@ -562,19 +560,31 @@ PetscErrorCode ImmixDSMCSpatialSwarmStream(ImmixDSMCSpatialSwarm g, PetscReal h,
   PetscFunctionReturn(0);
 }
 
-/* per-cell sums of the cell [b, b + n): M, P[d], sum m u^2 into s[0 .. d + 2) */
-static void CellMoments(const ImmixDSMCSpatialSwarm g, PetscInt n, const double *u, const int *spc, double s[])
+/* per-cell sums of the cell [b, b + n): M, P[d], sum m u^2 into s[0 .. d + 2) (accumulated in
+   registers, then stored: the same additions in the same order) */
+static inline void CellMomentsD(const ImmixDSMCSpatialSwarm g, PetscInt n, const double *u, const int *spc, double s[], const PetscInt d)
 {
-  const PetscInt d = g->d;
-  for (PetscInt q = 0; q < d + 2; q++) s[q] = 0;
+  const double *mass = g->rule.m;
+  double        M = 0, P[IMMIX_MAXD], E = 0;
+  for (PetscInt l = 0; l < d; l++) P[l] = 0;
   for (PetscInt p = 0; p < n; p++) {
-    const double m = g->rule.m[spc[p]];
-    s[0] += m;
+    const double m = mass[spc[p]];
+    M += m;
     for (PetscInt l = 0; l < d; l++) {
-      s[1 + l] += m * u[p * d + l];
-      s[1 + d] += m * u[p * d + l] * u[p * d + l];
+      P[l] += m * u[p * d + l];
+      E += m * u[p * d + l] * u[p * d + l];
     }
   }
+  s[0] = M;
+  for (PetscInt l = 0; l < d; l++) s[1 + l] = P[l];
+  s[1 + d] = E;
+}
+
+static void CellMoments(const ImmixDSMCSpatialSwarm g, PetscInt n, const double *u, const int *spc, double s[])
+{
+  if (g->d == 3) CellMomentsD(g, n, u, spc, s, 3);
+  else if (g->d == 2) CellMomentsD(g, n, u, spc, s, 2);
+  else CellMomentsD(g, n, u, spc, s, g->d);
 }
 
 /* SD.2-SD.3 per cell, the cell's stream (COLLIDE, global cell, step); then the per-cell sums
