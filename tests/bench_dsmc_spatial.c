@@ -38,7 +38,10 @@ static double SpartaPeriodic(const char *bin, const char *deck, double *coll)
 /* the decks' problem in immix (d = 3, one elastic species, 1e5 particles, 100 cells, 2
    replicas x 500 steps, no wave): hard spheres (in.hs_periodic_1d) L = 5 l (l = 2 pi mean free
    paths), h = 0.04 tau (0.2005 collisions per particle per step); Maxwell cells
-   (in.mm_periodic_1d) h = 0.1 (0.1 collisions per particle per step, N h/2 pairs) */
+   (in.mm_periodic_1d) h = 0.1 (0.1 collisions per particle per step, N h/2 pairs) and the
+   deck's cell width in flights per step: SPARTA moves the mean speed sqrt(8kT/(pi m)) dt =
+   0.318 cells per step, immix <|u|> h l/v0 = (2/sqrt(pi)) 0.1 l, so L = 100 x 0.1128/0.318 =
+   35.5 l */
 static PetscErrorCode Spatial(ImmixDSMCKernel kernel, double *rate, double *coll)
 {
   ImmixMixture           mix;
@@ -50,7 +53,7 @@ static PetscErrorCode Spatial(ImmixDSMCKernel kernel, double *rate, double *coll
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetValues(&mix, 3, 1, 0.5, 1, 1, 1));
   PetscCall(ImmixDSMCSpatialParamsSetDefaults(&sp));
-  sp.N = 100000, sp.ncells = 100, sp.L = 5, sp.replicas = 2, sp.tau_equil = 0, sp.dt = hs ? 0.04 : 0.1, sp.tau_run = 500 * sp.dt, sp.sample_dt = 10, sp.wave = IMMIX_DSMCS_NONE;
+  sp.N = 100000, sp.ncells = 100, sp.L = hs ? 5 : 35.5, sp.replicas = 2, sp.tau_equil = 0, sp.dt = hs ? 0.04 : 0.1, sp.tau_run = 500 * sp.dt, sp.sample_dt = 10, sp.wave = IMMIX_DSMCS_NONE;
   sp.kernel = kernel;
   c0 = CPUNow();
   PetscCall(ImmixDSMCSpatialRun(PETSC_COMM_SELF, &mix, &sp, &dat));
