@@ -77,6 +77,52 @@ static PetscErrorCode Conservation(const ImmixMixture *mix, const char *name)
   PetscFunctionReturn(0);
 }
 
+/* SD.P1: the fused step (ImmixDSMCSpatialGasStep, the run's) against GasStream, GasCollide,
+   GasRescale called in turn (separate passes, the rescaling applied at once), same seed, 30
+   steps, with a read of the totals after step 10 (it applies the pending factor early): every
+   position, velocity and species, the pairs and lambda equal bit for bit */
+static PetscErrorCode FusedStep(const ImmixMixture *mix, ImmixDSMCKernel kernel, const char *name)
+{
+  ImmixDSMCSpatialParams par;
+  ImmixDSMCSpatialGas    a, b;
+  PetscReal              la = 0, lb = 0, na = 0, nb = 0, M, P[IMMIX_MAXD], E, L, T;
+  const PetscReal        h = kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES ? 0.05 : 0.1;
+  PetscInt               ndiff = 0;
+  char                   nm[256];
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCSpatialParamsSetDefaults(&par));
+  par.N      = 3000;
+  par.ncells = 30;
+  par.L      = 6;
+  par.kernel = kernel;
+  PetscCall(ImmixDSMCSpatialGasCreate(mix, &par, 11, &a));
+  PetscCall(ImmixDSMCSpatialGasCreate(mix, &par, 11, &b));
+  for (int t = 0; t < 30; t++) {
+    PetscReal nc;
+    PetscCall(ImmixDSMCSpatialGasStep(a, h, &la, &na));
+    if (t == 10) PetscCall(ImmixDSMCSpatialGasTotals(a, &M, P, &E, &L));
+    PetscCall(ImmixDSMCSpatialGasStream(b, h, lb));
+    PetscCall(ImmixDSMCSpatialGasCollide(b, h, &nc));
+    PetscCall(ImmixDSMCSpatialGasRescale(b, &T));
+    lb = log(T) / h;
+    nb += nc;
+  }
+  for (PetscInt p = 0; p < par.N; p++) {
+    PetscReal za, zb, ua[IMMIX_MAXD], ub[IMMIX_MAXD];
+    PetscInt  sa, sb;
+    PetscCall(ImmixDSMCSpatialGasGetParticle(a, p, &za, ua, &sa));
+    PetscCall(ImmixDSMCSpatialGasGetParticle(b, p, &zb, ub, &sb));
+    ndiff += za != zb || sa != sb;
+    for (PetscInt l = 0; l < mix->d; l++) ndiff += ua[l] != ub[l];
+  }
+  PetscCall(PetscSNPrintf(nm, sizeof(nm), "%s: fused step = stream, collide, rescale in turn, bit for bit (30 steps, %.0f pairs, lambda %.6g; %d differing values)", name, (double)na, (double)la, (int)ndiff));
+  CheckTrue(nm, ndiff == 0 && na == nb && la == lb && na > 0);
+  PetscCall(ImmixDSMCSpatialGasDestroy(&a));
+  PetscCall(ImmixDSMCSpatialGasDestroy(&b));
+  PetscFunctionReturn(0);
+}
+
 /* SD.10 the cooling exponent of a single inelastic gas.  With the total momentum removed
    (sum of the N velocities zero), <(v_i - v_j)^2> = 2 <v^2> N/(N - 1) for a pair i != j, so
    the N-particle exponent is lambda_N = -(1 - alpha^2)/(2d) N/(N - 1).  Local rate: the
@@ -152,7 +198,7 @@ static PetscErrorCode HSConservation(const ImmixMixture *mix, const char *name, 
   ImmixDSMCSpatialParams par;
   ImmixDSMCSpatialGas    g;
   PetscReal              M0, P0[IMMIX_MAXD], E0, L0, M1, P1[IMMIX_MAXD], E1, L1, nc, dP = 0;
-  char                   nm[160];
+  char                   nm[256];
 
   PetscFunctionBegin;
   PetscCall(ImmixDSMCSpatialParamsSetDefaults(&par));
@@ -289,7 +335,13 @@ int main(int argc, char **argv)
     PetscCall(ImmixMixtureSetDefaults(&mix));
     PetscCall(ImmixMixtureSetSpecies(&mix, 3, 3, m, x, a));
     PetscCall(Conservation(&mix, "d = 3 ternary inelastic"));
+    PetscCall(FusedStep(&mix, IMMIX_DSMC_KERNEL_MAXWELL, "d = 3 ternary inelastic, Maxwell cells"));
   }
+  PetscCall(Mixture(2, 2, 0.2, 0.9, 0.6, 0.9, &mix));
+  PetscCall(FusedStep(&mix, IMMIX_DSMC_KERNEL_MAXWELL, "d = 2 fig. 3 binary, Maxwell cells"));
+  PetscCall(FusedStep(&mix, IMMIX_DSMC_KERNEL_HARD_SPHERES, "d = 2 fig. 3 binary, hard-sphere cells"));
+  PetscCall(Mixture(3, 3, 0.3, 0.8, 0.7, 0.6, &mix));
+  PetscCall(FusedStep(&mix, IMMIX_DSMC_KERNEL_HARD_SPHERES, "d = 3 binary mu = 3 inelastic, hard-sphere cells"));
   PetscCall(Cooling(1, 0, 0));
   PetscCall(Cooling(200, 1, 0));                      /* 40 per cell, smoothed estimate     */
   PetscCall(Cooling(200, 0, 3.0 / (4 * 3 * 39.0)));   /* 40 per cell, this step's estimate  */

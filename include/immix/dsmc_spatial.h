@@ -115,12 +115,17 @@ PetscErrorCode ImmixDSMCSpatialMSDSlope(const ImmixDSMCSpatialData *, PetscReal 
 typedef struct _p_ImmixDSMCSpatialGas *ImmixDSMCSpatialGas;
 PetscErrorCode ImmixDSMCSpatialGasCreate(const ImmixMixture *, const ImmixDSMCSpatialParams *, unsigned long seed, ImmixDSMCSpatialGas *);
 PetscErrorCode ImmixDSMCSpatialGasDestroy(ImmixDSMCSpatialGas *);
-/* free streaming over h with the factor phi of SD.1 (lambda given) */
+/* free streaming over h with the factor phi of SD.1 (lambda given; the hard-sphere cells of the
+   next GasCollide last the physical time of this flight, SD.12) */
 PetscErrorCode ImmixDSMCSpatialGasStream(ImmixDSMCSpatialGas, PetscReal h, PetscReal lambda);
 /* sort into cells, cell temperatures, collisions of one step h (SD.2-SD.3); *ncoll: pairs */
 PetscErrorCode ImmixDSMCSpatialGasCollide(ImmixDSMCSpatialGas, PetscReal h, PetscReal *ncoll);
 /* remove the total momentum and rescale to T = 1; returns T before */
 PetscErrorCode ImmixDSMCSpatialGasRescale(ImmixDSMCSpatialGas, PetscReal *T);
+/* one step of the run: stream with *lambda (the previous step's), collide, rescale; *lambda =
+   log(T)/h of this step, *ncoll += its pairs.  The passes are fused (docs/dsmc_spatial.md
+   SD.P1); the numbers are those of GasStream, GasCollide, GasRescale called in turn */
+PetscErrorCode ImmixDSMCSpatialGasStep(ImmixDSMCSpatialGas, PetscReal h, PetscReal *lambda, PetscReal *ncoll);
 /* total mass, momentum (d components), kinetic energy sum m u^2/2, and the energy the
    collisions dissipated so far (sum of -(m_i m_j/(2(m_i+m_j)))(1-alpha^2)(sigma.g)^2) */
 PetscErrorCode ImmixDSMCSpatialGasTotals(ImmixDSMCSpatialGas, PetscReal *M, PetscReal P[], PetscReal *E, PetscReal *Elost);

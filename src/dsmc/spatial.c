@@ -230,6 +230,7 @@ PetscErrorCode ImmixDSMCSpatialGasStream(ImmixDSMCSpatialGas g, PetscReal h, Pet
   PetscFunctionBegin;
   Flush(g);
   ImmixDSMCSpatialStreamParticles(g->N, g->d, ImmixDSMCSpatialFlightTime(h, lambda) / g->v0, g->L, g->u, g->z, g->dz);
+  g->lambda_step = lambda; /* as in the step (SD.12) */
   PetscFunctionReturn(0);
 }
 
@@ -779,7 +780,6 @@ static double MSD1(const ImmixDSMCSpatialGas g)
 static PetscErrorCode Step(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *lambda, double *ncoll)
 {
   PetscReal T, nc;
-
   double    P[IMMIX_MAXD] = {0}, M = 0;
 
   PetscFunctionBegin;
@@ -789,6 +789,16 @@ static PetscErrorCode Step(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *lambda
   RescaleFinish(g, P, M, &T); /* SD.3, its factor applied by the next pass over u */
   *lambda = log(T) / h;
   *ncoll += nc;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixDSMCSpatialGasStep(ImmixDSMCSpatialGas g, PetscReal h, PetscReal *lambda, PetscReal *ncoll)
+{
+  double nc = *ncoll;
+
+  PetscFunctionBegin;
+  PetscCall(Step(g, h, lambda, &nc));
+  *ncoll = nc;
   PetscFunctionReturn(0);
 }
 
