@@ -1,7 +1,9 @@
 #!/bin/sh
 # make bench: every benchmark program build/tests/bench_* prints its own measured numbers
 # and ratios (all measured in the same run, on this machine).  bench_dsmc_hs also runs
-# SPARTA on tests/sparta/in.hs_single_cell when SPARTA names its binary (SPARTA=/path/spa_serial).
+# SPARTA on tests/sparta/in.hs_single_cell, bench_dsmc_spatial on in.mm_periodic_1d and
+# in.hs_periodic_1d, when SPARTA names its binary (SPARTA=/path/spa_serial); without it they
+# print the ratios to immix's homogeneous kernels only.
 cd "$(dirname "$0")/.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 status=0
