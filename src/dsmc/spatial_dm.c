@@ -199,27 +199,31 @@ static int Bits(PetscInt64 n)
   return b;
 }
 
-/* LSD radix sort of (key, val) by the low `bits` bits of key in 11-bit digits, stable; tk, tv
-   scratch of n entries; the result in key, val */
+/* LSD radix sort of (key, val) by the low `bits` bits of key in the fewest digits of at most
+   13 bits (24 bits, N = 1e5 and 100 cells: two passes of 12), stable; tk, tv scratch of n
+   entries; the result in key, val (the keys are unique, so the order is the same for any
+   digit width) */
 static void RadixSort(PetscInt n, uint64_t *key, PetscInt *val, uint64_t *tk, PetscInt *tv, int bits)
 {
-  enum { R = 11, NB = 1 << R };
-  PetscInt  cnt[NB];
+  enum { RMAX = 13 };
+  const int npass = (bits + RMAX - 1) / RMAX, R = npass ? (bits + npass - 1) / npass : 1;
+  const uint64_t mask = ((uint64_t)1 << R) - 1;
+  PetscInt  cnt[1 << RMAX];
   uint64_t *k0 = key;
   PetscInt *v0 = val;
   for (int sh = 0; sh < bits; sh += R) {
     PetscInt s = 0;
     uint64_t *kt;
     PetscInt *vt;
-    for (int b = 0; b < NB; b++) cnt[b] = 0;
-    for (PetscInt p = 0; p < n; p++) cnt[(key[p] >> sh) & (NB - 1)]++;
-    for (int b = 0; b < NB; b++) {
+    for (uint64_t b = 0; b <= mask; b++) cnt[b] = 0;
+    for (PetscInt p = 0; p < n; p++) cnt[(key[p] >> sh) & mask]++;
+    for (uint64_t b = 0; b <= mask; b++) {
       const PetscInt c = cnt[b];
       cnt[b] = s;
       s += c;
     }
     for (PetscInt p = 0; p < n; p++) {
-      const PetscInt q = cnt[(key[p] >> sh) & (NB - 1)]++;
+      const PetscInt q = cnt[(key[p] >> sh) & mask]++;
       tk[q]            = key[p];
       tv[q]            = val[p];
     }
@@ -351,14 +355,14 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
   PetscCall(DMSwarmRestoreField(g->sw, DMSwarmField_rank, NULL, NULL, (void **)&rk));
   PetscCall(DMSwarmRestoreField(g->sw, "z", NULL, NULL, (void **)&z));
   PetscCall(PetscTime(&a));
-  {
+  t0 = (double)sent;
+  PetscCallMPI(MPI_Allreduce(&t0, &t1, 1, MPI_DOUBLE, MPI_SUM, g->comm)); /* an integer count: exact in any order */
+  if (t1 > 0) { /* nothing to move (always on 1 rank): no migration; the sort below fixes the order either way */
     PetscBool done = PETSC_FALSE;
     if (g->migrate == IMMIX_DSMCS_MIGRATE_NEIGHBOUR && g->size > 1) PetscCall(ExchangeNeighbours(g, &done));
     if (!done) PetscCall(DMSwarmMigrate(g->sw, PETSC_TRUE));
   }
   PetscCall(PetscTime(&b));
-  t0 = (double)sent;
-  PetscCallMPI(MPI_Allreduce(&t0, &t1, 1, MPI_DOUBLE, MPI_SUM, g->comm)); /* an integer count: exact in any order */
   g->stats.sent += t1;
   g->stats.seconds_migrate += b - a;
 
@@ -370,19 +374,17 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
   }
   PetscCall(GetFields(g, &z, &u, &dz, &cz, &spc, &pid));
   for (PetscInt c = 0; c < g->nlc; c++) g->ccnt[c] = 0;
-  for (PetscInt p = 0; p < n; p++) {
-    const PetscInt c = CellOf(g, z[p]) - g->c0;
-    PetscCheck(c >= 0 && c < g->nlc, PETSC_COMM_SELF, PETSC_ERR_PLIB, "dsmc-spatial: a particle at z = %g is not in this rank's cells [%" PetscInt_FMT ", %" PetscInt_FMT ") after the migration", z[p], g->c0, g->c0 + g->nlc);
-    g->ccnt[c]++;
-  }
-  g->cstart[0] = 0;
-  for (PetscInt c = 1; c < g->nlc; c++) g->cstart[c] = g->cstart[c - 1] + g->ccnt[c - 1];
   {
     const int nbid = Bits(g->N);
-    for (PetscInt p = 0; p < n; p++) {
-      g->key[p]  = ((uint64_t)(CellOf(g, z[p]) - g->c0) << nbid) | (uint64_t)pid[p];
+    for (PetscInt p = 0; p < n; p++) { /* the local cell once per particle: counts and sort key */
+      const PetscInt c = CellOf(g, z[p]) - g->c0;
+      PetscCheck(c >= 0 && c < g->nlc, PETSC_COMM_SELF, PETSC_ERR_PLIB, "dsmc-spatial: a particle at z = %g is not in this rank's cells [%" PetscInt_FMT ", %" PetscInt_FMT ") after the migration", z[p], g->c0, g->c0 + g->nlc);
+      g->ccnt[c]++;
+      g->key[p]  = ((uint64_t)c << nbid) | (uint64_t)pid[p];
       g->perm[p] = p;
     }
+    g->cstart[0] = 0;
+    for (PetscInt c = 1; c < g->nlc; c++) g->cstart[c] = g->cstart[c - 1] + g->ccnt[c - 1];
     RadixSort(n, g->key, g->perm, (uint64_t *)g->scratch, (PetscInt *)(g->scratch + sizeof(uint64_t) * n), nbid + Bits(g->nlc));
     for (PetscInt p = 0; p < n; p++) g->key[p] &= ((uint64_t)1 << nbid) - 1; /* the id */
   }
@@ -558,19 +560,31 @@ PetscErrorCode ImmixDSMCSpatialSwarmStream(ImmixDSMCSpatialSwarm g, PetscReal h,
   PetscFunctionReturn(0);
 }
 
-/* per-cell sums of the cell [b, b + n): M, P[d], sum m u^2 into s[0 .. d + 2) */
-static void CellMoments(const ImmixDSMCSpatialSwarm g, PetscInt n, const double *u, const int *spc, double s[])
+/* per-cell sums of the cell [b, b + n): M, P[d], sum m u^2 into s[0 .. d + 2) (accumulated in
+   registers, then stored: the same additions in the same order) */
+static inline void CellMomentsD(const ImmixDSMCSpatialSwarm g, PetscInt n, const double *u, const int *spc, double s[], const PetscInt d)
 {
-  const PetscInt d = g->d;
-  for (PetscInt q = 0; q < d + 2; q++) s[q] = 0;
+  const double *mass = g->rule.m;
+  double        M = 0, P[IMMIX_MAXD], E = 0;
+  for (PetscInt l = 0; l < d; l++) P[l] = 0;
   for (PetscInt p = 0; p < n; p++) {
-    const double m = g->rule.m[spc[p]];
-    s[0] += m;
+    const double m = mass[spc[p]];
+    M += m;
     for (PetscInt l = 0; l < d; l++) {
-      s[1 + l] += m * u[p * d + l];
-      s[1 + d] += m * u[p * d + l] * u[p * d + l];
+      P[l] += m * u[p * d + l];
+      E += m * u[p * d + l] * u[p * d + l];
     }
   }
+  s[0] = M;
+  for (PetscInt l = 0; l < d; l++) s[1 + l] = P[l];
+  s[1 + d] = E;
+}
+
+static void CellMoments(const ImmixDSMCSpatialSwarm g, PetscInt n, const double *u, const int *spc, double s[])
+{
+  if (g->d == 3) CellMomentsD(g, n, u, spc, s, 3);
+  else if (g->d == 2) CellMomentsD(g, n, u, spc, s, 2);
+  else CellMomentsD(g, n, u, spc, s, g->d);
 }
 
 /* SD.2-SD.3 per cell, the cell's stream (COLLIDE, global cell, step); then the per-cell sums
