@@ -1,6 +1,6 @@
 static const char help[] = "Replica ensemble of the DSMC with unscaled energies: annealed vs typical E1/E and cooling rate, impurity-energy tail.\n"
                            "Options: the mixture (-d -mu -x1 -alpha...), -N particles, -R replicas, -tau length, -dt output interval,\n"
-                           "-seed, -o table file (default: none), -hill_fraction (0.01).\n\n";
+                           "-seed, -o table file (default: none), -hill_fraction (0.01). Replicas are spread over MPI ranks (same table for any rank count).\n\n";
 
 /*
    Example 5 (docs/dsmc.md, "Two estimators"): R short replicas from the same start
@@ -110,6 +110,7 @@ int main(int argc, char **argv)
   PetscReal       Q[2][2];
   char            out[PETSC_MAX_PATH_LEN] = "";
   FILE           *fp = NULL;
+  PetscMPIInt     rank, size;
 
   PetscFunctionBeginUser;
   PetscCall(ImmixInitialize(&argc, &argv, NULL, help));
@@ -142,8 +143,12 @@ int main(int argc, char **argv)
   PetscCall(ImmixHCSSecondDegreeMatrix(&mix, Q));
   N1 = ImmixDSMCImpurities(&mix, N);
   K  = (PetscInt)floor(tau / dt + 1e-9);
-  PetscCall(PetscMalloc5((size_t)R * (K + 1), &lnE, (size_t)R * (K + 1), &lnE1, (size_t)R * N1, &e, R, &a, R, &b));
-  for (PetscInt r = 0; r < R; r++) {
+  PetscCall(PetscCalloc5((size_t)R * (K + 1), &lnE, (size_t)R * (K + 1), &lnE1, (size_t)R * N1, &e, R, &a, R, &b));
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  /* replica r (seeded by r alone) runs on rank r mod size; its rows are zero elsewhere, so a
+     sum over the ranks assembles them: the same table for any number of ranks */
+  for (PetscInt r = rank; r < R; r += size) {
     ImmixDSMC sim;
     PetscBool done;
     PetscCall(ImmixDSMCCreate(&mix, &par, r, &sim));
@@ -157,7 +162,10 @@ int main(int argc, char **argv)
     PetscCall(ImmixDSMCGetImpurityEnergies(sim, e + (size_t)r * N1));
     PetscCall(ImmixDSMCDestroy(&sim));
   }
-  if (out[0]) {
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, lnE, (int)(R * (K + 1)), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, lnE1, (int)(R * (K + 1)), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, e, (int)(R * N1), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
+  if (out[0] && rank == 0) {
     fp = fopen(out, "w");
     PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "-o %s: cannot open", out);
     fprintf(fp, "# ex5_dsmc_ensemble: N %d N1 %d R %d seed %lu, mu %g x1 %g d %d alpha11 %g alpha12 %g alpha22 %g; errors: jackknife over %d groups of replicas\n", (int)N, (int)N1, (int)R, par.seed, (double)mix.mu, (double)mix.x1, (int)mix.d, (double)mix.alpha[0][0], (double)mix.alpha[0][1], (double)mix.alpha[1][1], (int)G);
