@@ -50,4 +50,13 @@ close "$(val "$tmp/ex3" temperature)" "$(awk -v l="$lam" 'BEGIN{printf "%.15g", 
 "$tmp/ex4_dsmc" -d 3 -mu 2 -x1 0.2 -alpha 0.8 -N 20000 -tau 80 -seed 7 > "$tmp/ex4" 2>&1
 g=$(val "$tmp/ex4" gamma_dsmc); ge=$(val "$tmp/ex4" gamma_err); gt=$(val "$tmp/ex4" gamma_theory)
 awk -v g="$g" -v e="$ge" -v t="$gt" 'BEGIN{d=g-t; if(d<0)d=-d; exit !(g != "" && e > 0 && d <= 3*e)}' && ok "ex4: DSMC gamma $g +- $ge vs exact $gt (3 sigma, seed 7)" || bad "ex4: DSMC gamma '$g' +- '$ge' vs exact '$gt'"
+# ex6: mechanically equivalent species (mu = 1, one alpha): the concentration wave is the
+# decoupled counter-diffusion eigenvector (docs/spatial.md X.9), so the NS response fitted over
+# any window decays at the eigenvalue ns_rate; in the fig. 3 gas at x1 = 0.2 it does not (couplings)
+"$tmp/ex6_ns_wave_response" -d 3 -mu 1 -x1 0.5 -alpha 0.9 -modes 2 -t0 1 > "$tmp/ex6" 2>&1
+r6=$(grep -v '^#' "$tmp/ex6" | awk -F'\t' '{d=$7-1; if(d<0)d=-d; if(d>m)m=d; n++} END{if(n==2) printf "%.3g", m; else print "none"}')
+awk -v m="$r6" 'BEGIN{exit !(m != "none" && m+0 < 1e-6)}' && ok "ex6: equivalent species, fitted NS response / eigenvalue - 1 = $r6 at k_1, k_2" || bad "ex6: equivalent species ratio off by '$r6': $(head -c 300 "$tmp/ex6")"
+"$tmp/ex6_ns_wave_response" -d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 2 -x1 0.2 -modes 1 -t0 10 -tmax 60 > "$tmp/ex6b" 2>&1
+r6b=$(grep -v '^#' "$tmp/ex6b" | awk -F'\t' 'NF>=7{print $7}')
+awk -v r="$r6b" 'BEGIN{exit !(r != "" && (r > 1.05 || r < 0.95))}' && ok "ex6: fig. 3 gas, x1 = 0.2, k_1 l = 0.126, window 10-60: NS response / eigenvalue = $r6b (coupled modes)" || bad "ex6: fig. 3 gas ratio '$r6b'"
 finish cli_examples
