@@ -114,7 +114,7 @@ int main(int argc, char **argv)
       {
         if (cnt > 2) {
           const double fit = (cnt * sty - st * sy) / (cnt * stt - st * st);
-          PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%" PetscInt_FMT "\t%.6g\t%.6g\t%g\t%g\t%.6g\t%.4f\n", m, (double)k, (double)rate, (double)t0, (double)tend, fit, fit / (double)rate));
+          PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%" PetscInt_FMT "\t%.6g\t%.6g\t%g\t%g\t%.6g\t%.7f\n", m, (double)k, (double)rate, (double)t0, (double)tend, fit, fit / (double)rate));
         } else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%" PetscInt_FMT "\t%.6g\t%.6g\t%g\t%g\tnone (fewer than 3 positive samples in the window)\tnone\n", m, (double)k, (double)rate, (double)t0, (double)tend));
       }
     }

@@ -55,8 +55,14 @@ awk -v g="$g" -v e="$ge" -v t="$gt" 'BEGIN{d=g-t; if(d<0)d=-d; exit !(g != "" &&
 # any window decays at the eigenvalue ns_rate; in the fig. 3 gas at x1 = 0.2 it does not (couplings)
 "$tmp/ex6_ns_wave_response" -d 3 -mu 1 -x1 0.5 -alpha 0.9 -modes 2 -t0 1 > "$tmp/ex6" 2>&1
 r6=$(grep -v '^#' "$tmp/ex6" | awk -F'\t' '{d=$7-1; if(d<0)d=-d; if(d>m)m=d; n++} END{if(n==2) printf "%.3g", m; else print "none"}')
-awk -v m="$r6" 'BEGIN{exit !(m != "none" && m+0 < 1e-6)}' && ok "ex6: equivalent species, fitted NS response / eigenvalue - 1 = $r6 at k_1, k_2" || bad "ex6: equivalent species ratio off by '$r6': $(head -c 300 "$tmp/ex6")"
+awk -v m="$r6" 'BEGIN{exit !(m != "none" && m+0 < 1e-5)}' && ok "ex6: equivalent species, fitted NS response / eigenvalue - 1 = $r6 at k_1, k_2" || bad "ex6: equivalent species ratio off by '$r6': $(head -c 300 "$tmp/ex6")"
 "$tmp/ex6_ns_wave_response" -d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 2 -x1 0.2 -modes 1 -t0 10 -tmax 60 > "$tmp/ex6b" 2>&1
 r6b=$(grep -v '^#' "$tmp/ex6b" | awk -F'\t' 'NF>=7{print $7}')
 awk -v r="$r6b" 'BEGIN{exit !(r != "" && (r > 1.05 || r < 0.95))}' && ok "ex6: fig. 3 gas, x1 = 0.2, k_1 l = 0.126, window 10-60: NS response / eigenvalue = $r6b (coupled modes)" || bad "ex6: fig. 3 gas ratio '$r6b'"
+# ex5 spreads its replicas over MPI ranks: the table is the same for 1 and 2 ranks, byte for byte
+O5="-d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 15 -x1 1e-3 -N 10000 -R 40 -tau 20 -seed 7"
+"$tmp/ex5_dsmc_ensemble" $O5 -o "$tmp/e5a.tsv" > "$tmp/e5a" 2>&1
+OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 mpiexec -n 2 "$tmp/ex5_dsmc_ensemble" $O5 -o "$tmp/e5b.tsv" > "$tmp/e5b" 2>&1
+if [ -s "$tmp/e5a.tsv" ] && cmp -s "$tmp/e5a.tsv" "$tmp/e5b.tsv" && cmp -s "$tmp/e5a" "$tmp/e5b" && grep -q '^E1_E_annealed' "$tmp/e5a"; then ok "ex5: 1 and 2 MPI ranks give the same table and summary ($(grep -c . "$tmp/e5a.tsv") lines)"
+else bad "ex5: 1 vs 2 ranks differ: $(diff "$tmp/e5a" "$tmp/e5b" | head -4)"; fi
 finish cli_examples
