@@ -126,4 +126,12 @@ expect_error dsmc-spatial "-collision hard_spheres -d 1 -dsmcs_wave none -N 4000
 $B dsmc-spatial -collision hard_spheres -d 3 -alpha 1 -mu 1 -x1 0.5 -N 4000 -replicas 2 -dsmcs_cells 40 -dsmcs_L 4 -dsmcs_dt 0.05 -tau_equil 0.5 -tau_run 3 -dsmcs_modes 1 -dsmcs_amp 0.1 -o "$tmp/hs.tsv" 2> "$tmp/e" || bad "hard-sphere run failed: $(head -3 "$tmp/e")"
 eta=$($B transport -collision hard_spheres -d 3 -alpha 1 -mu 1 -x1 0.5 2> /dev/null | grep -v '^#' | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i=="eta") c=i; next} {print $c}')
 if grep -q "^# hard-sphere cell kernel (SD.12" "$tmp/hs.tsv" && [ -n "$eta" ] && close "$(col "$tmp/hs.tsv" exact)" "$eta" 1e-9 && [ "$(col "$tmp/hs.tsv" flags)" = ok ]; then ok "-collision hard_spheres: cell kernel run, exact column = immix transport -collision hard_spheres eta = $eta, flags ok"; else bad "hard-sphere run: exact '$(col "$tmp/hs.tsv" exact)' vs '$eta', flags '$(col "$tmp/hs.tsv" flags)'"; fi
+# heat waves (SD.14): a coefficient only for an elastic gas of equivalent species; the cooling
+# mixture's heat rows keep the rate, print no kappa_eff and are flagged nocoef with a warning
+$B dsmc-spatial $F3 $SMALL -dsmcs_L 10 -dsmcs_cells 20 -dsmcs_wave heat -dsmcs_modes 1 -dsmcs_amp 0.05 -o "$tmp/h3.tsv" 2> "$tmp/e" || bad "heat run failed: $(head -3 "$tmp/e")"
+hv=$(grep -v '^#' "$tmp/h3.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["wave"]=="heat"{print $c["rate"], $c["value"], $c["exact"], $c["ns_value"], $c["flags"]}')
+case "$hv" in *" inf inf inf "*nocoef*) if grep -q "^# WARNING: heat wave in a cooling gas" "$tmp/h3.tsv" && [ "$(echo "$hv" | cut -d' ' -f1)" != inf ]; then ok "heat wave of the cooling mixture: rate kept, no kappa_eff, flag nocoef, warning ($hv)"; else bad "heat wave of the mixture: no warning or no rate ($hv)"; fi;; *) bad "heat wave of the mixture: '$hv'";; esac
+$B dsmc-spatial -d 3 -mu 1 -x1 0.5 -alpha 1 $SMALL -dsmcs_L 10 -dsmcs_cells 20 -dsmcs_wave heat -dsmcs_modes 1 -dsmcs_amp 0.05 -o "$tmp/he.tsv" 2> "$tmp/e" || bad "elastic heat run failed: $(head -3 "$tmp/e")"
+hv=$(grep -v '^#' "$tmp/he.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["wave"]=="heat"{print $c["value"], $c["exact"], $c["flags"]}')
+case "$hv" in inf*|*nocoef*) bad "elastic equivalent species: heat coefficient missing ($hv)";; *" 9.375 "*) ok "elastic gas of equivalent species: kappa_eff printed against 75/8 ($hv)";; *) bad "elastic heat row '$hv'";; esac
 finish cli_dsmc_spatial

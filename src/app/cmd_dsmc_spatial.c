@@ -40,6 +40,21 @@ static PetscReal Coefficient(const ImmixMixture *mix, ImmixDSMCSpatialWave w, Pe
   }
 }
 
+/* SD.14: the single-gas heat coefficient of Coefficient() describes the isobaric wave only for an
+   elastic gas of mechanically equivalent species.  With cooling (any alpha < 1) or unequal
+   species the isobaric state is not one NS eigenvector: at k -> 0 it is a combination of the
+   density (clustering) mode and the temperature mode (docs/dsmc_spatial.md sect. 5, heat wave
+   at x1 = 0.2), so no coefficient is implied by the rate alone; the measured rate is kept */
+static PetscBool HeatCoefficientDefined(const ImmixMixture *mix)
+{
+  for (PetscInt i = 0; i < mix->s; i++) {
+    if (mix->m[i] != mix->m[0]) return PETSC_FALSE;
+    for (PetscInt j = 0; j < mix->s; j++)
+      if (mix->alpha[i][j] != 1) return PETSC_FALSE;
+  }
+  return PETSC_TRUE;
+}
+
 static const char *CoefName(ImmixDSMCSpatialWave w)
 {
   return w == IMMIX_DSMCS_SHEAR ? "eta" : (w == IMMIX_DSMCS_CONCENTRATION ? "D" : "kappa_eff");
@@ -162,7 +177,7 @@ static PetscErrorCode Columns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "ns_value", "the coefficient the NS mode rate implies through the same formula (couplings included)"));
   PetscCall(ImmixTableAddColumn(t, "D_self", "self-diffusion of tagged impurities (docs/dsmc.md), concentration rows only, units of D"));
   PetscCall(ImmixTableAddColumn(t, "z_exact", "(value - exact)/value_err"));
-  PetscCall(ImmixTableAddColumn(t, "flags", "ok | unstable (box longer than the NS instability length) | Lunchecked (no NS theory here: the box is not checked against the instability length) | nonlinear (second amplitude differs > 3 sigma, or amplitude above -dsmcs_amp_max unchecked) | fewppc (N/cells below -dsmcs_min_ppc) | nofit; msd row: unstable, Lunchecked, fewppc as above, wave (positions redrawn by the wave), shortMSD (half the run < 10 velocity correlation times 1/(r + lambda/2): not yet diffusive)"));
+  PetscCall(ImmixTableAddColumn(t, "flags", "ok | unstable (box longer than the NS instability length) | Lunchecked (no NS theory here: the box is not checked against the instability length) | nonlinear (second amplitude differs > 3 sigma, or amplitude above -dsmcs_amp_max unchecked) | fewppc (N/cells below -dsmcs_min_ppc) | nofit | nocoef (heat wave of a cooling gas or unequal species: no coefficient implied, SD.14); msd row: unstable, Lunchecked, fewppc as above, wave (positions redrawn by the wave), shortMSD (half the run < 10 velocity correlation times 1/(r + lambda/2): not yet diffusive)"));
   PetscFunctionReturn(0);
 }
 
@@ -368,21 +383,25 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
 
   if (par.wave != IMMIX_DSMCS_NONE) {
     PetscReal x[IMMIX_DSMCS_MAXMODES], y[IMMIX_DSMCS_MAXMODES], wgt[IMMIX_DSMCS_MAXMODES];
-    PetscInt  nfit = 0;
-    PetscBool anynl = PETSC_FALSE;
+    PetscInt        nfit = 0;
+    PetscBool       anynl = PETSC_FALSE;
+    const PetscBool coefok = (PetscBool)(par.wave != IMMIX_DSMCS_HEAT || HeatCoefficientDefined(&mix));
+    if (!coefok) PetscCall(ImmixTableAddComment(t, "WARNING: heat wave in a cooling gas or a mixture of unequal species: the isobaric state is not one NS mode (it excites the density mode too, docs/dsmc_spatial.md sect. 5 and SD.14), so no kappa_eff is implied by the rate alone (value, exact, ns_value inf; flag nocoef); compare the measured rate with the NS response of the same observable, examples/ex6_ns_wave_response.c"));
     for (PetscInt n = 0; n < dat.nmodes; n++) {
       const PetscReal k = dat.k[n];
       PetscReal       ns, v, ve, ex = ExactCoefficient(&th, &hs, par.wave);
       char            flags[128] = "";
       if (hs.on) ns = hs.ok && par.wave == IMMIX_DSMCS_SHEAR ? -hs.eta * mix.mbar * k * k / (2 * mix.rho) - 0.5 * hs.lambda : IMMIX_INF; /* SD.8 inverted */
       else PetscCall(ImmixDSMCSpatialTheoryRate(&mix, &th, par.wave, k, &ns));
-      v  = okf[n] ? Coefficient(&mix, par.wave, k, rate[n], lam) : IMMIX_INF;
-      ve = okf[n] ? PetscAbsReal(Coefficient(&mix, par.wave, k, err[n], 0) - Coefficient(&mix, par.wave, k, 0, 0)) : IMMIX_INF;
+      v  = okf[n] && coefok ? Coefficient(&mix, par.wave, k, rate[n], lam) : IMMIX_INF;
+      ve = okf[n] && coefok ? PetscAbsReal(Coefficient(&mix, par.wave, k, err[n], 0) - Coefficient(&mix, par.wave, k, 0, 0)) : IMMIX_INF;
+      if (!coefok) ex = IMMIX_INF;
       if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
       if (!lchecked) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
       if (nonlin[n]) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
       if (!okf[n]) PetscCall(PetscStrlcat(flags, "nofit,", sizeof(flags)));
+      if (!coefok) PetscCall(PetscStrlcat(flags, "nocoef,", sizeof(flags)));
       if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
       if (!flags[0]) PetscCall(PetscStrcpy(flags, "ok"));
       else flags[strlen(flags) - 1] = 0;
@@ -401,12 +420,12 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
       PetscCall(ImmixTableSetReal(t, "value", v));
       PetscCall(ImmixTableSetReal(t, "value_err", ve));
       PetscCall(ImmixTableSetReal(t, "exact", ex));
-      PetscCall(ImmixTableSetReal(t, "ns_value", PetscIsInfReal(ns) ? IMMIX_INF : Coefficient(&mix, par.wave, k, ns, lam_exact)));
+      PetscCall(ImmixTableSetReal(t, "ns_value", PetscIsInfReal(ns) || !coefok ? IMMIX_INF : Coefficient(&mix, par.wave, k, ns, lam_exact)));
       PetscCall(ImmixTableSetReal(t, "D_self", par.wave == IMMIX_DSMCS_CONCENTRATION && th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF));
       PetscCall(ImmixTableSetReal(t, "z_exact", okf[n] && !PetscIsInfReal(ex) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
       PetscCall(ImmixTableSetString(t, "flags", flags));
       PetscCall(ImmixTableEndRow(t));
-      if (okf[n] && ve > 0) {
+      if (okf[n] && coefok && ve > 0) {
         x[nfit]   = k * k;
         y[nfit]   = v;
         wgt[nfit] = 1 / (ve * ve);
