@@ -33,7 +33,7 @@ do for [mu in "0.02 2 15"] {
          f using (isrow("concentration") ? column("k")**2 : NaN):"ns_value" with points pt 4 ps 1.4 lc rgb "black" title "NS mode at k (X.7)", \
          ce with lines lw 2 lc rgb "#008800" title sprintf("CE D = %.3g", ce), \
          ds with lines lw 2 dt 2 lc rgb "#aa0000" title sprintf("D_{self} = %.3g", ds)
-  } else { set title "concentration, {/Symbol m} = ".mu; unset logscale xy; set format x "%g"; set xrange [0:1]; set yrange [0:1]; set label 1 "no data" at graph 0.42, 0.5; unset key; plot -1 notitle; set key; unset label 1; set logscale y }
+  } else { set title "concentration, {/Symbol m} = ".mu; unset logscale xy; set format x "%g"; set format y "%g"; set ylabel "D (units n = T = m_2 = {/Symbol n} = 1)"; set xrange [0:1]; set yrange [0:1]; set label 1 "no data" at graph 0.42, 0.5; unset key; plot -1 notitle; set key; unset label 1; set logscale y; set format y "10^{%L}" }
 }
 unset logscale xy
 set format y "%g"
@@ -56,6 +56,6 @@ do for [mu in "0.02 2 15"] {
          fl using (isrow("shear") ? column("k")**2 : NaN):"value":"value_err" with yerrorbars pt 9 lc rgb "#ff8800" title "DSMC, box > L_c (flag unstable)", \
          f using (strcol("wave") eq "shear" && column("n") == 0 ? 0 : NaN):"value":"value_err" with yerrorbars pt 5 lc rgb "#aa00aa" title "k -> 0 (linear in k^2)", \
          ex with lines lw 2 lc rgb "#008800" title sprintf("CE {/Symbol h} = %.3g", ex)
-  } else { set title "shear wave, {/Symbol m} = ".mu; set xrange [0:1]; set yrange [0:1]; set label 1 "no data" at graph 0.42, 0.5; unset key; plot -1 notitle; set key; unset label 1 }
+  } else { set title "shear wave, {/Symbol m} = ".mu; set ylabel "{/Symbol h} (units n = T = m_2 = {/Symbol n} = 1)"; set xrange [0:1]; set yrange [0:1]; set label 1 "no data" at graph 0.42, 0.5; unset key; plot -1 notitle; set key; unset label 1 }
 }
 unset multiplot
