@@ -42,6 +42,6 @@ do for [mu in "0.02 2 15"] {
          exp(-x) with lines lw 2 lc rgb "black" title "CE: exp(-x)", \
          exp(-x*Ds/D) with lines dt 2 lw 2 lc rgb "#aa0000" title "D_{self}"
     set datafile columnheaders
-  } else { unset logscale y; set xrange [0:1]; set yrange [0:1]; set title "{/Symbol m} = ".mu; set label 1 "no data" at graph 0.42, 0.5; unset key; plot -1 notitle; set key; unset label 1; set logscale y }
+  } else { unset logscale y; set format y "%g"; set xrange [0:1]; set yrange [0:1]; set title "{/Symbol m} = ".mu; set label 1 "no data" at graph 0.42, 0.5; unset key; plot -1 notitle; set key; unset label 1; set logscale y; set format y "10^{%L}" }
 }
 unset multiplot
