@@ -35,6 +35,12 @@ typedef struct {
   PetscReal xx, xy, yy, zz;
 } ImmixUSFTensor;
 
+/* the partial pressure p_i = tr P_i/d of one species' tensor */
+static inline PetscReal ImmixUSFPressure(PetscInt d, const ImmixUSFTensor *P)
+{
+  return (P->xx + P->yy + (d - 2) * P->zz) / d;
+}
+
 typedef struct {
   PetscInt         s, d;
   PetscReal        Q[IMMIX_MAXS][IMMIX_MAXS];   /* M.2                                   */

@@ -63,7 +63,7 @@ static PetscErrorCode ODEOnly(const ImmixMixture *mix, const ImmixUSF *u, const 
   }
   for (PetscInt k = 0; k < n; k++) {
     PetscReal p = 0;
-    for (PetscInt i = 0; i < s; i++) p += (ode[k].P[i].xx + ode[k].P[i].yy + (mix->d - 2) * ode[k].P[i].zz) / mix->d;
+    for (PetscInt i = 0; i < s; i++) p += ImmixUSFPressure(mix->d, &ode[k].P[i]);
     PetscCall(ImmixTableBeginRow(t));
     PetscCall(ImmixAppSetSpeciesValues(t, mix, NULL));
     PetscCall(ImmixTableSetReal(t, "tau", tt[k]));
@@ -75,7 +75,7 @@ static PetscErrorCode ODEOnly(const ImmixMixture *mix, const ImmixUSF *u, const 
     for (PetscInt i = 0; i < s; i++) {
       PetscCall(Set(t, "eta_%d", i, -ode[k].P[i].xy / (p * ode[k].astar)));
       PetscCall(Set(t, "eta_%d_CE", i, c->eta_i[i]));
-      PetscCall(Set(t, "p_%d", i, (ode[k].P[i].xx + ode[k].P[i].yy + (mix->d - 2) * ode[k].P[i].zz) / (mix->d * p)));
+      PetscCall(Set(t, "p_%d", i, ImmixUSFPressure(mix->d, &ode[k].P[i]) / p));
     }
     PetscCall(ImmixTableEndRow(t));
   }
@@ -213,7 +213,7 @@ static PetscErrorCode Run(ImmixCollision coll)
   PetscCall(ImmixTableAddColumn(t, "Pxx_Pyy_ode", "exact ODE"));
   for (PetscInt k = 0; k < res.n; k++) {
     PetscReal pode = 0, nsd = 0, nsd_ode = 0;
-    for (PetscInt i = 0; i < s; i++) pode += (ode[k].P[i].xx + ode[k].P[i].yy + (real.d - 2) * ode[k].P[i].zz) / real.d;
+    for (PetscInt i = 0; i < s; i++) pode += ImmixUSFPressure(real.d, &ode[k].P[i]);
     PetscCall(ImmixTableBeginRow(t));
     PetscCall(ImmixAppSetSpeciesValues(t, &real, NULL));
     PetscCall(ImmixTableSetReal(t, "tau", res.tau[k]));
@@ -242,7 +242,7 @@ static PetscErrorCode Run(ImmixCollision coll)
       PetscCall(Set(t, "eta_%d_CE", i, c.eta_i[i]));
       PetscCall(Set(t, "p_%d", i, res.p[k * s + i]));
       PetscCall(Set(t, "p_%d_err", i, res.p_err[k * s + i]));
-      PetscCall(Set(t, "p_%d_ode", i, (o->xx + o->yy + (real.d - 2) * o->zz) / (real.d * pode)));
+      PetscCall(Set(t, "p_%d_ode", i, ImmixUSFPressure(real.d, o) / pode));
       nsd += m->xx - m->yy;
       nsd_ode += (o->xx - o->yy) / pode;
     }

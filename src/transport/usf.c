@@ -50,7 +50,7 @@ static void RHS(const ImmixUSF *u, PetscReal astar, const ImmixUSFTensor P[], Im
 {
   const PetscInt s = u->s, d = u->d;
   PetscReal      p[IMMIX_MAXS];
-  for (PetscInt j = 0; j < s; j++) p[j] = (P[j].xx + P[j].yy + (d - 2) * P[j].zz) / d;
+  for (PetscInt j = 0; j < s; j++) p[j] = ImmixUSFPressure(d, &P[j]);
   for (PetscInt i = 0; i < s; i++) {
     PetscReal iso = 0, xx = 0, xy = 0, yy = 0, zz = 0;
     for (PetscInt j = 0; j < s; j++) {
@@ -72,12 +72,23 @@ typedef struct {
   PetscReal       T0;
 } Ctx;
 
-/* USF.2: a* from T = sum_i p_i (n = 1) */
-static PetscReal AStar(const ImmixUSF *u, PetscReal T0, const ImmixUSFTensor P[])
+/* USF.2: a* at the temperature ratio Trel = T/T(0) */
+static PetscReal AStarAt(const ImmixUSF *u, PetscReal Trel)
+{
+  return u->protocol == IMMIX_USF_PHYSICAL ? u->a0 / PetscSqrtReal(Trel) : u->a0;
+}
+
+/* T = sum_i p_i (n = 1) */
+static PetscReal Temperature(const ImmixUSF *u, const ImmixUSFTensor P[])
 {
   PetscReal T = 0;
-  for (PetscInt j = 0; j < u->s; j++) T += (P[j].xx + P[j].yy + (u->d - 2) * P[j].zz) / u->d;
-  return u->protocol == IMMIX_USF_PHYSICAL ? u->a0 / PetscSqrtReal(T / T0) : u->a0;
+  for (PetscInt j = 0; j < u->s; j++) T += ImmixUSFPressure(u->d, &P[j]);
+  return T;
+}
+
+static PetscReal AStar(const ImmixUSF *u, PetscReal T0, const ImmixUSFTensor P[])
+{
+  return AStarAt(u, Temperature(u, P) / T0);
 }
 
 static int GSLRHS(double t, const double y[], double f[], void *ctx)
@@ -97,16 +108,14 @@ PetscErrorCode ImmixUSFRHS(const ImmixUSF *u, const ImmixUSFTensor P[], ImmixUSF
 
 PetscErrorCode ImmixUSFStateFinish(const ImmixUSF *u, ImmixUSFState *st)
 {
-  PetscReal p = 0, Pxy = 0;
+  PetscReal p, Pxy = 0;
 
   PetscFunctionBegin;
-  for (PetscInt j = 0; j < u->s; j++) {
-    p += (st->P[j].xx + st->P[j].yy + (u->d - 2) * st->P[j].zz) / u->d;
-    Pxy += st->P[j].xy;
-  }
+  p = Temperature(u, st->P);
+  for (PetscInt j = 0; j < u->s; j++) Pxy += st->P[j].xy;
   st->Pxy = Pxy / p;
   /* st->T = T/T(0) is given */
-  st->astar = u->protocol == IMMIX_USF_PHYSICAL ? u->a0 / PetscSqrtReal(st->T) : u->a0;
+  st->astar = AStarAt(u, st->T);
   st->eta   = st->astar > 0 ? -st->Pxy / st->astar : (PetscReal)NAN;
   PetscFunctionReturn(0);
 }
@@ -128,8 +137,8 @@ PetscErrorCode ImmixUSFEvolve(const ImmixUSF *u, const ImmixUSFTensor P0[], Pets
       y[i].xx = y[i].yy = y[i].zz = u->p0[i];
       y[i].xy                     = 0;
     }
-    c.T0 += (y[i].xx + y[i].yy + (u->d - 2) * y[i].zz) / u->d;
   }
+  c.T0 = Temperature(u, y);
   PetscCheck(c.T0 > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "usf: the initial temperature %g is not positive", (double)c.T0);
   for (PetscInt k = 0; k < n; k++) PetscCheck(tau[k] >= 0 && (k == 0 || tau[k] >= tau[k - 1]), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "usf: the output times must be >= 0 and increasing (tau[%" PetscInt_FMT "] = %g)", k, (double)tau[k]);
   sys.function  = GSLRHS;
@@ -142,12 +151,8 @@ PetscErrorCode ImmixUSFEvolve(const ImmixUSF *u, const ImmixUSFTensor P0[], Pets
     if (tau[k] > t) status = gsl_odeiv2_driver_apply(drv, &t, tau[k], (double *)y);
     if (status != GSL_SUCCESS) break;
     out[k].tau = tau[k];
-    out[k].T   = 0;
-    for (PetscInt i = 0; i < s; i++) {
-      out[k].P[i] = y[i];
-      out[k].T += (y[i].xx + y[i].yy + (u->d - 2) * y[i].zz) / u->d;
-    }
-    out[k].T /= c.T0;
+    for (PetscInt i = 0; i < s; i++) out[k].P[i] = y[i];
+    out[k].T = Temperature(u, y) / c.T0;
     PetscCall(ImmixUSFStateFinish(u, &out[k]));
   }
   gsl_odeiv2_driver_free(drv);
