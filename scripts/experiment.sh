@@ -25,6 +25,5 @@ done
 if command -v gnuplot >/dev/null 2>&1 && [ -f "$out/conc-mu2.tsv" ]; then
   gnuplot -e "dir='$out'" scripts/plots/dsmc_spatial.gp && echo "figure: $out/dsmc_spatial.png"
   gnuplot -e "dir='$out'" scripts/plots/dsmc_spatial_curves.gp && echo "figure: $out/dsmc_spatial_curves.png"
-  mup=$(./bin/immix hcs -d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -x1 1e-3 -mu 2 | awk -F'\t' '!/^#/ { r++; if (r == 1) { for (i = 1; i <= NF; i++) if ($i == "mu_plus") c = i } else if (r == 2) print $c }')
-  gnuplot -e "dir='$out'; mup=$mup" scripts/plots/dsmc_spatial_scan.gp && echo "figure: $out/dsmc_spatial_scan.png"
+  gnuplot -e "dir='$out'" scripts/plots/dsmc_spatial_scan.gp && echo "figure: $out/dsmc_spatial_scan.png"
 fi

@@ -34,11 +34,8 @@ for name in spatial-fig3 spatial-single; do
 done
 # the spatially resolved DSMC figure from the tables of make experiment, if present (drawn only)
 [ -s build/experiment/conc-mu2.tsv ] && plot scripts/plots/dsmc_spatial.gp dsmc_spatial "dir='build/experiment'; outdir='$out'" && plot scripts/plots/dsmc_spatial_curves.gp dsmc_spatial_curves "dir='build/experiment'; outdir='$out'"
-# the mass-ratio scan (docs/dsmc_spatial.md sect. 6c), likewise; mu_+ of the fig. 3 system from immix hcs
-if [ -s build/experiment/conc-scan-mu8.tsv ]; then
-  mup=$(bin/immix hcs -d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -x1 1e-3 -mu 2 | awk -F'\t' '!/^#/ { r++; if (r == 1) { for (i = 1; i <= NF; i++) if ($i == "mu_plus") c = i } else if (r == 2) print $c }')
-  plot scripts/plots/dsmc_spatial_scan.gp dsmc_spatial_scan "dir='build/experiment'; outdir='$out'; mup=$mup"
-fi
+# the mass-ratio scan (docs/dsmc_spatial.md sect. 6c), likewise
+[ -s build/experiment/conc-scan-mu8.tsv ] && plot scripts/plots/dsmc_spatial_scan.gp dsmc_spatial_scan "dir='build/experiment'; outdir='$out'"
 echo "immix: results in $out/:"
 ls "$out"/*.png 2>/dev/null | sed 's/^/  /'
 exit $status

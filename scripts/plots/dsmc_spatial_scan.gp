@@ -3,10 +3,11 @@
 # Chapman-Enskog D at the simulated x1, for the harmonics n = 1, 2, 3 of the largest stable box
 # at each mass ratio; the NS mode with all couplings (open squares) and D_self (dashed) on the
 # same scale.  Input: build/experiment/conc-mu{2,15}.tsv, conc-scan-mu{4,8,10,12}.tsv.
-#   gnuplot -e "dir='build/experiment'; mup=9.83" scripts/plots/dsmc_spatial_scan.gp
+#   gnuplot -e "dir='build/experiment'" scripts/plots/dsmc_spatial_scan.gp   (from the repository root)
 load "scripts/plots/common.gp"
 if (!exists("outdir")) outdir = dir
-if (!exists("mup")) mup = 0
+# mu_+ of the fig. 3 system (x1 = 1e-3) from immix hcs, unless given
+if (!exists("mup")) mup = real(system("bin/immix hcs -d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -x1 1e-3 -mu 2 2>/dev/null | awk -F'\t' '!/^#/ { r++; if (r == 1) { for (i = 1; i <= NF; i++) if ($i == \"mu_plus\") c = i } else if (r == 2) print $c }'"))
 set output outdir."/dsmc_spatial_scan.png"
 set terminal pngcairo size 1000,700 enhanced font "Sans,11"
 set title "fig. 3 system, x_1 = 10^{-3}, stable boxes: D implied by the concentration-wave decay / CE D"
