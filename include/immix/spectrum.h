@@ -65,6 +65,8 @@ PetscErrorCode ImmixSpectrumGetBasis(ImmixSpectrum, ImmixSpectrumBasis *);
 /* -degree N, -spectrum_assembly block|sector|cartesian, -spectrum_basis sonine|monomial;
    the EPS objects read -eps_* */
 PetscErrorCode ImmixSpectrumSetFromOptions(ImmixSpectrum);
+/* ASCII: truncation and every mode (-spectrum_view after each Compute) */
+PetscErrorCode ImmixSpectrumView(ImmixSpectrum, PetscViewer);
 /* creates the Mat/EPS objects once (called by Compute when needed); d fixed afterwards */
 PetscErrorCode ImmixSpectrumSetUp(ImmixSpectrum, PetscInt d);
 /* assemble and diagonalise at this state point; objects are reused across calls */

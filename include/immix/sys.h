@@ -14,4 +14,15 @@ PetscErrorCode ImmixFinalize(void);
 /* version as "major.minor.patch" */
 const char    *ImmixVersion(void);
 
+
+/*
+   immix's objects are PETSc objects (PetscHeaderCreate): each class has an id, so that
+   PetscValidHeaderSpecific checks arguments, PetscObjectReference/Destroy share them,
+   -log_view counts them and times their solves with the events below.  Every Create
+   registers them (ImmixInitializePackage); a host need not call it.
+*/
+PETSC_EXTERN PetscClassId  IMMIX_COLLISION_CLASSID, IMMIX_HCS_CLASSID, IMMIX_TRANSPORT_CLASSID, IMMIX_SPECTRUM_CLASSID, IMMIX_SPATIAL_CLASSID, IMMIX_DSMC_CLASSID;
+PETSC_EXTERN PetscLogEvent IMMIX_HCS_Solve, IMMIX_TRANSPORT_Solve, IMMIX_SPECTRUM_Solve, IMMIX_SPATIAL_Solve, IMMIX_DSMC_Run;
+PETSC_EXTERN PetscErrorCode ImmixInitializePackage(void);
+
 #endif

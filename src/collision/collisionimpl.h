@@ -3,6 +3,7 @@
 /* Private: the operations table and data of a collision model (the content + operations
    pattern of SUNDIALS' N_Vector).  A type's create function (registered with
    ImmixCollisionRegister) fills ops and data; NULL operations are not provided. */
+#include "../core/immiximpl.h"
 #include <immix/collision.h>
 
 typedef struct _ImmixCollisionOps *ImmixCollisionOps;
@@ -15,15 +16,12 @@ struct _ImmixCollisionOps {
   PetscErrorCode (*transport)(ImmixCollision, const ImmixMixture *, ImmixMultiCoefficients *);
 };
 
+/* a PETSc object (PETSCHEADER: communicator, options prefix, type name, references) */
 struct _p_ImmixCollision {
-  MPI_Comm                  comm;
-  PetscInt                  refct;        /* references (ImmixCollisionReference); freed at 0 */
-  char                     *prefix;
-  char                      type_name[64];
+  PETSCHEADER(struct _ImmixCollisionOps);
   unsigned                  caps;         /* ImmixCollisionCap bits the type provides */
   PetscInt                  sonine_order; /* hard-sphere approximations (default 1)   */
   ImmixDSMCKernel           dsmc_kernel;  /* with IMMIX_COLLISION_CAP_DSMC: its DSMC kernel */
-  struct _ImmixCollisionOps ops[1];
   void                     *data;         /* the type's own state (freed by ops->destroy) */
 };
 

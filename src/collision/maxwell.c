@@ -31,8 +31,8 @@ static PetscErrorCode Transport_Maxwell(ImmixCollision coll, const ImmixMixture 
 
   PetscFunctionBegin;
   if (!mx->transport) {
-    PetscCall(ImmixMultiTransportCreate(coll->comm, &mx->transport));
-    if (coll->prefix) PetscCall(ImmixMultiTransportSetOptionsPrefix(mx->transport, coll->prefix));
+    PetscCall(ImmixMultiTransportCreate(PetscObjectComm((PetscObject)coll), &mx->transport));
+    if (((PetscObject)coll)->prefix) PetscCall(ImmixMultiTransportSetOptionsPrefix(mx->transport, ((PetscObject)coll)->prefix));
     PetscCall(ImmixMultiTransportSetFromOptions(mx->transport));
   }
   PetscCall(ImmixMultiTransportSolve(mx->transport, mix));

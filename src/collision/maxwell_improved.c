@@ -57,8 +57,8 @@ static PetscErrorCode Transport_MaxwellImproved(ImmixCollision coll, const Immix
   PetscFunctionBegin;
   PetscCall(CheckTolerance(mi));
   if (!mi->transport) {
-    PetscCall(ImmixMultiTransportCreate(coll->comm, &mi->transport));
-    if (coll->prefix) PetscCall(ImmixMultiTransportSetOptionsPrefix(mi->transport, coll->prefix));
+    PetscCall(ImmixMultiTransportCreate(PetscObjectComm((PetscObject)coll), &mi->transport));
+    if (((PetscObject)coll)->prefix) PetscCall(ImmixMultiTransportSetOptionsPrefix(mi->transport, ((PetscObject)coll)->prefix));
     PetscCall(ImmixMultiTransportSetFromOptions(mi->transport));
   }
   PetscCall(ImmixMultiTransportSetRates(mi->transport, Rates_MaxwellImproved, NULL, mi->tol));

@@ -60,10 +60,10 @@ static PetscErrorCode ResetType(ImmixCollision coll)
   PetscFunctionBegin;
   if (coll->ops->destroy) PetscCall((*coll->ops->destroy)(coll));
   PetscCall(PetscMemzero(coll->ops, sizeof(coll->ops)));
-  coll->data         = NULL;
-  coll->caps         = 0;
-  coll->dsmc_kernel  = IMMIX_DSMC_KERNEL_MAXWELL;
-  coll->type_name[0] = 0;
+  coll->data        = NULL;
+  coll->caps        = 0;
+  coll->dsmc_kernel = IMMIX_DSMC_KERNEL_MAXWELL;
+  PetscCall(PetscFree(((PetscObject)coll)->type_name));
   PetscFunctionReturn(0);
 }
 
@@ -72,11 +72,11 @@ PetscErrorCode ImmixCollisionCreate(MPI_Comm comm, ImmixCollision *out)
   ImmixCollision coll;
 
   PetscFunctionBegin;
+  PetscValidPointer(out, 2);
   *out = NULL;
+  PetscCall(ImmixInitializePackage());
   PetscCall(ImmixCollisionRegisterAll());
-  PetscCall(PetscNew(&coll));
-  coll->comm         = comm;
-  coll->refct        = 1;
+  PetscCall(PetscHeaderCreate(coll, IMMIX_COLLISION_CLASSID, "ImmixCollision", "Collision model (docs/collision_models.md)", "ImmixCollision", comm, ImmixCollisionDestroy, ImmixCollisionView));
   coll->sonine_order = 1;
   *out               = coll;
   PetscCall(ImmixCollisionSetType(coll, IMMIX_COLLISION_MAXWELL));
@@ -89,7 +89,8 @@ PetscErrorCode ImmixCollisionSetType(ImmixCollision coll, ImmixCollisionType typ
   PetscBool same;
 
   PetscFunctionBegin;
-  PetscCall(PetscStrcmp(coll->type_name, type, &same));
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 1);
+  PetscCall(PetscObjectTypeCompare((PetscObject)coll, type, &same));
   if (same) PetscFunctionReturn(0);
   PetscCall(PetscFunctionListFind(ImmixCollisionList, type, &create));
   if (!create) {
@@ -98,7 +99,7 @@ PetscErrorCode ImmixCollisionSetType(ImmixCollision coll, ImmixCollisionType typ
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-collision %s: unknown collision model; registered: %s", type, names);
   }
   PetscCall(ResetType(coll));
-  PetscCall(PetscStrncpy(coll->type_name, type, sizeof(coll->type_name)));
+  PetscCall(PetscObjectChangeTypeName((PetscObject)coll, type));
   PetscCall((*create)(coll));
   PetscFunctionReturn(0);
 }
@@ -106,15 +107,16 @@ PetscErrorCode ImmixCollisionSetType(ImmixCollision coll, ImmixCollisionType typ
 PetscErrorCode ImmixCollisionGetType(ImmixCollision coll, ImmixCollisionType *type)
 {
   PetscFunctionBegin;
-  *type = coll->type_name;
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 1);
+  *type = ((PetscObject)coll)->type_name;
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixCollisionSetOptionsPrefix(ImmixCollision coll, const char prefix[])
 {
   PetscFunctionBegin;
-  PetscCall(PetscFree(coll->prefix));
-  if (prefix) PetscCall(PetscStrallocpy(prefix, &coll->prefix));
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 1);
+  PetscCall(PetscObjectSetOptionsPrefix((PetscObject)coll, prefix));
   PetscFunctionReturn(0);
 }
 
@@ -143,9 +145,10 @@ PetscErrorCode ImmixCollisionSetFromOptions(ImmixCollision coll)
   PetscErrorCode (*create)(ImmixCollision) = NULL;
 
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 1);
   PetscCall(ImmixCollisionRegisterAll());
-  PetscOptionsBegin(coll->comm, coll->prefix, "Collision model (docs/collision_models.md)", NULL);
-  PetscCall(PetscOptionsFList("-collision", "Collision model: maxwell (plain IMM, exact), maxwell_improved (IMM with the hard-sphere cooling rates, GA05), hard_spheres", "ImmixCollisionSetType", ImmixCollisionList, coll->type_name, type, sizeof(type), &settype));
+  PetscObjectOptionsBegin((PetscObject)coll);
+  PetscCall(PetscOptionsFList("-collision", "Collision model: maxwell (plain IMM, exact), maxwell_improved (IMM with the hard-sphere cooling rates, GA05), hard_spheres", "ImmixCollisionSetType", ImmixCollisionList, ((PetscObject)coll)->type_name, type, sizeof(type), &settype));
   if (settype) PetscCall(PetscFunctionListFind(ImmixCollisionList, type, &create));
   if (create) PetscCall(ImmixCollisionSetType(coll, type));
   PetscCall(PetscOptionsInt("-sonine_order", "Sonine order M of the hard-sphere approximations: 0 = Maxwellian, 1 = first Sonine; allowed 0..8", "ImmixCollisionSetSonineOrder", M, &M, &setM));
@@ -153,6 +156,7 @@ PetscErrorCode ImmixCollisionSetFromOptions(ImmixCollision coll)
   PetscOptionsEnd();
   if (settype && !create) PetscCall(ImmixCollisionSetType(coll, type)); /* the one-line error naming the registered types */
   if (setM) PetscCall(ImmixCollisionSetSonineOrder(coll, M));
+  PetscCall(PetscObjectViewFromOptions((PetscObject)coll, NULL, "-collision_view"));
   PetscFunctionReturn(0);
 }
 
@@ -162,7 +166,7 @@ PetscErrorCode ImmixCollisionView(ImmixCollision coll, PetscViewer v)
 
   PetscFunctionBegin;
   if (!v) v = PETSC_VIEWER_STDOUT_SELF;
-  PetscCall(PetscViewerASCIIPrintf(v, "ImmixCollision: type %s, Sonine order %" PetscInt_FMT ", provides", coll->type_name, coll->sonine_order));
+  PetscCall(PetscViewerASCIIPrintf(v, "ImmixCollision: type %s, Sonine order %" PetscInt_FMT ", provides", ((PetscObject)coll)->type_name, coll->sonine_order));
   PetscCall(PetscViewerASCIIUseTabs(v, PETSC_FALSE)); /* the rest of the line: no indentation */
   for (int k = 0; k < 6; k++)
     if (coll->caps & (1u << k)) PetscCall(PetscViewerASCIIPrintf(v, " %s", capname[k]));
@@ -180,21 +184,17 @@ PetscErrorCode ImmixCollisionReference(ImmixCollision coll)
 {
   PetscFunctionBegin;
   PetscCheck(coll, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "ImmixCollisionReference: no collision model (NULL)");
-  coll->refct++;
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 1);
+  PetscCall(PetscObjectReference((PetscObject)coll));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixCollisionDestroy(ImmixCollision *pcoll)
 {
   PetscFunctionBegin;
-  if (!*pcoll) PetscFunctionReturn(0);
-  if (--(*pcoll)->refct > 0) {
-    *pcoll = NULL;
-    PetscFunctionReturn(0);
-  }
+  ImmixObjectDereference(pcoll, IMMIX_COLLISION_CLASSID);
   PetscCall(ResetType(*pcoll));
-  PetscCall(PetscFree((*pcoll)->prefix));
-  PetscCall(PetscFree(*pcoll));
+  PetscCall(PetscHeaderDestroy(pcoll));
   PetscFunctionReturn(0);
 }
 
@@ -212,7 +212,7 @@ PetscErrorCode ImmixCollisionGetDSMCKernel(ImmixCollision coll, ImmixDSMCKernel 
   PetscFunctionBegin;
   if (!(coll->caps & IMMIX_COLLISION_CAP_DSMC)) {
     PetscCall(ImmixCollisionTypesWith(IMMIX_COLLISION_CAP_DSMC, names, sizeof(names)));
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s has no DSMC kernel (models with one: %s)", coll->type_name, names);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s has no DSMC kernel (models with one: %s)", ((PetscObject)coll)->type_name, names);
   }
   *kernel = coll->dsmc_kernel;
   PetscFunctionReturn(0);
@@ -244,7 +244,7 @@ PetscErrorCode ImmixCollisionTypesWith(ImmixCollisionCap cap, char names[], size
 }
 
 #define IMMIX_COLLISION_PROVIDES(coll, op, what) \
-  PetscCheck((coll)->ops->op, PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s does not provide %s (-collision)", (coll)->type_name, what)
+  PetscCheck((coll)->ops->op, PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s does not provide %s (-collision)", ((PetscObject)(coll))->type_name, what)
 
 PetscErrorCode ImmixCollisionFrequencies(ImmixCollision coll, const ImmixMixture *mix, const PetscReal T[], PetscReal omega[][IMMIX_MAXS])
 {

@@ -19,6 +19,7 @@
      Phi = (tau_b - tau_a) / v0_u(E_a) * expm1(y)/y,   y = ln(E_a/E_b)/2.
 */
 #define _DEFAULT_SOURCE /* madvise */
+#include "../core/immiximpl.h"
 #include <immix/dsmc.h>
 #include <immix/hcs.h>
 #include <gsl/gsl_rng.h>
@@ -46,7 +47,9 @@
 #define DSMC_MAGIC   "IMMIX-DSMC-STATE-2"
 #define DSMC_NLAGREC(par) (IMMIX_DSMC_NMOM + 3 * ((par)->nlag + 1))
 
+/* a PETSc object (PETSCHEADER: communicator PETSC_COMM_SELF -- one replica -- and references) */
 struct _p_ImmixDSMC {
+  PETSCHEADER(struct _ImmixNoOps);
   ImmixMixture    mix;      /* with x1 = N1/N                                  */
   ImmixDSMCParams par;
   PetscInt        replica;
@@ -471,6 +474,8 @@ PetscErrorCode ImmixDSMCRun(ImmixDSMC s, uint64_t maxcoll, PetscBool *done)
   uint64_t stop;
 
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(s, IMMIX_DSMC_CLASSID, 1);
+  PetscCall(PetscLogEventBegin(IMMIX_DSMC_Run, s, 0, 0, 0));
   stop = s->ncoll + PetscMin(maxcoll, s->ntotal - s->ncoll);
   while (s->ncoll < stop) {
     uint64_t next = stop;
@@ -489,6 +494,7 @@ PetscErrorCode ImmixDSMCRun(ImmixDSMC s, uint64_t maxcoll, PetscBool *done)
     }
     if (s->ntrack > 0 && s->ncoll >= s->nequil && s->ncoll < s->ntotal && s->ncoll % s->every_lag == 0) SampleLag(s);
   }
+  PetscCall(PetscLogEventEnd(IMMIX_DSMC_Run, s, 0, 0, 0));
   *done = s->ncoll >= s->ntotal ? PETSC_TRUE : PETSC_FALSE;
   PetscFunctionReturn(0);
 }
@@ -622,7 +628,8 @@ static PetscErrorCode Allocate(ImmixDSMC *out, const ImmixMixture *mix0, const I
 
   PetscFunctionBegin;
   *out = NULL;
-  PetscCall(PetscNew(&s));
+  PetscCall(ImmixInitializePackage());
+  PetscCall(PetscHeaderCreate(s, IMMIX_DSMC_CLASSID, "ImmixDSMC", "homogeneous DSMC replica (docs/dsmc.md)", "ImmixDSMC", PETSC_COMM_SELF, ImmixDSMCDestroy, NULL));
   ierr = SetUp(s, mix0, par, replica);
   if (ierr) {
     PetscCall(ImmixDSMCDestroy(&s));
@@ -657,10 +664,11 @@ PetscErrorCode ImmixDSMCCreate(const ImmixMixture *mix, const ImmixDSMCParams *p
 
 PetscErrorCode ImmixDSMCDestroy(ImmixDSMC *ps)
 {
-  ImmixDSMC s = *ps;
+  ImmixDSMC s;
 
   PetscFunctionBegin;
-  if (!s) PetscFunctionReturn(0);
+  ImmixObjectDereference(ps, IMMIX_DSMC_CLASSID);
+  s = *ps;
   if (s->rng) gsl_rng_free(s->rng);
   free(s->uraw);
   s->uraw = NULL;
@@ -670,8 +678,7 @@ PetscErrorCode ImmixDSMCDestroy(ImmixDSMC *ps)
   PetscCall(PetscFree(s->hc));
   PetscCall(PetscFree(s->res));
   PetscCall(PetscFree(s->lnring));
-  PetscCall(PetscFree(s));
-  *ps = NULL;
+  PetscCall(PetscHeaderDestroy(ps));
   PetscFunctionReturn(0);
 }
 

@@ -3,13 +3,13 @@
    The state comes from the model's HCS operation (ImmixCollisionHCS); what the object adds
    is the life cycle, the options, the statuses of quantities that do not exist and the view.
 */
+#include "../core/immiximpl.h"
 #include <immix/hcs_solver.h>
 
 const char *const ImmixHCSPhases[] = {"gas", "disordered", "ordered", "critical", "ImmixHCSPhase", "IMMIX_HCS_PHASE_", NULL};
 
 struct _p_ImmixHCSSolver {
-  MPI_Comm       comm;
-  char          *prefix;
+  PETSCHEADER(struct _ImmixNoOps);
   ImmixCollision coll;       /* referenced */
   PetscBool      coll_own;   /* created here: configured by SetFromOptions under the prefix */
   PetscBool      view;       /* -hcs_view */
@@ -24,32 +24,36 @@ PetscErrorCode ImmixHCSSolverCreate(MPI_Comm comm, ImmixHCSSolver *out)
 
   PetscFunctionBegin;
   PetscCheck(out, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "ImmixHCSSolverCreate: no place for the object (NULL)");
-  PetscCall(PetscNew(&h));
-  h->comm = comm;
-  *out    = h;
+  *out = NULL;
+  PetscCall(ImmixInitializePackage());
+  PetscCall(PetscHeaderCreate(h, IMMIX_HCS_CLASSID, "ImmixHCSSolver", "Homogeneous cooling state (ImmixHCSSolver)", "ImmixHCSSolver", comm, ImmixHCSSolverDestroy, ImmixHCSSolverView));
+  *out = h;
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixHCSSolverSetOptionsPrefix(ImmixHCSSolver h, const char prefix[])
 {
   PetscFunctionBegin;
-  PetscCall(PetscFree(h->prefix));
-  if (prefix && prefix[0]) PetscCall(PetscStrallocpy(prefix, &h->prefix));
-  if (h->coll && h->coll_own) PetscCall(ImmixCollisionSetOptionsPrefix(h->coll, h->prefix));
+  PetscValidHeaderSpecific(h, IMMIX_HCS_CLASSID, 1);
+  PetscCall(PetscObjectSetOptionsPrefix((PetscObject)h, prefix && prefix[0] ? prefix : NULL));
+  if (h->coll && h->coll_own) PetscCall(ImmixCollisionSetOptionsPrefix(h->coll, ((PetscObject)h)->prefix));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixHCSSolverGetOptionsPrefix(ImmixHCSSolver h, const char *prefix[])
 {
   PetscFunctionBegin;
-  *prefix = h->prefix;
+  PetscValidHeaderSpecific(h, IMMIX_HCS_CLASSID, 1);
+  *prefix = ((PetscObject)h)->prefix;
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixHCSSolverSetCollision(ImmixHCSSolver h, ImmixCollision coll)
 {
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(h, IMMIX_HCS_CLASSID, 1);
   PetscCheck(coll, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "ImmixHCSSolverSetCollision: no collision model (NULL)");
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 2);
   PetscCall(ImmixCollisionReference(coll)); /* first: setting the model it already has is safe */
   PetscCall(ImmixCollisionDestroy(&h->coll));
   h->coll     = coll;
@@ -63,9 +67,9 @@ static PetscErrorCode DefaultCollision(ImmixHCSSolver h)
 {
   PetscFunctionBegin;
   if (h->coll) PetscFunctionReturn(0);
-  PetscCall(ImmixCollisionCreate(h->comm, &h->coll));
+  PetscCall(ImmixCollisionCreate(PetscObjectComm((PetscObject)h), &h->coll));
   h->coll_own = PETSC_TRUE;
-  PetscCall(ImmixCollisionSetOptionsPrefix(h->coll, h->prefix));
+  PetscCall(ImmixCollisionSetOptionsPrefix(h->coll, ((PetscObject)h)->prefix));
   PetscFunctionReturn(0);
 }
 
@@ -80,8 +84,9 @@ PetscErrorCode ImmixHCSSolverGetCollision(ImmixHCSSolver h, ImmixCollision *coll
 PetscErrorCode ImmixHCSSolverSetFromOptions(ImmixHCSSolver h)
 {
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(h, IMMIX_HCS_CLASSID, 1);
   PetscCall(DefaultCollision(h));
-  PetscOptionsBegin(h->comm, h->prefix, "Homogeneous cooling state (ImmixHCSSolver)", NULL);
+  PetscObjectOptionsBegin((PetscObject)h);
   PetscCall(PetscOptionsBool("-hcs_view", "View the HCS (ImmixHCSSolverView) after each solve", "ImmixHCSSolverView", h->view, &h->view, NULL));
   PetscOptionsEnd();
   if (h->coll_own) PetscCall(ImmixCollisionSetFromOptions(h->coll)); /* a model given by SetCollision is used as configured */
@@ -95,6 +100,7 @@ PetscErrorCode ImmixHCSSolverSolve(ImmixHCSSolver h, const ImmixMixture *mix)
   PetscBool          has;
 
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(h, IMMIX_HCS_CLASSID, 1);
   PetscCheck(mix, PETSC_COMM_SELF, PETSC_ERR_ARG_NULL, "ImmixHCSSolverSolve: no mixture (NULL)");
   PetscCall(DefaultCollision(h));
   h->solved = PETSC_FALSE;
@@ -105,16 +111,19 @@ PetscErrorCode ImmixHCSSolverSolve(ImmixHCSSolver h, const ImmixMixture *mix)
     PetscCall(ImmixCollisionTypesWith(IMMIX_COLLISION_CAP_HCS, names, sizeof(names)));
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s has no homogeneous cooling state (models with one: %s)", type, names);
   }
+  PetscCall(PetscLogEventBegin(IMMIX_HCS_Solve, h, 0, 0, 0));
   PetscCall(ImmixCollisionHCS(h->coll, mix, &h->hcs));
+  PetscCall(PetscLogEventEnd(IMMIX_HCS_Solve, h, 0, 0, 0));
   h->mix    = *mix;
   h->solved = PETSC_TRUE;
-  if (h->view) PetscCall(ImmixHCSSolverView(h, PETSC_VIEWER_STDOUT_(h->comm)));
+  if (h->view) PetscCall(ImmixHCSSolverView(h, PETSC_VIEWER_STDOUT_(PetscObjectComm((PetscObject)h))));
   PetscFunctionReturn(0);
 }
 
 static PetscErrorCode CheckSolved(ImmixHCSSolver h, const char what[])
 {
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(h, IMMIX_HCS_CLASSID, 1);
   PetscCheck(h->solved, PETSC_COMM_SELF, PETSC_ERR_ORDER, "HCS %s: no solved state (call ImmixHCSSolverSolve first, and check its error code)", what);
   PetscFunctionReturn(0);
 }
@@ -227,7 +236,8 @@ PetscErrorCode ImmixHCSSolverView(ImmixHCSSolver h, PetscViewer v)
   PetscBool ascii;
 
   PetscFunctionBegin;
-  if (!v) v = PETSC_VIEWER_STDOUT_(h->comm);
+  PetscValidHeaderSpecific(h, IMMIX_HCS_CLASSID, 1);
+  if (!v) v = PETSC_VIEWER_STDOUT_(PetscObjectComm((PetscObject)h));
   PetscCall(PetscObjectTypeCompare((PetscObject)v, PETSCVIEWERASCII, &ascii));
   if (!ascii) PetscFunctionReturn(0);
   PetscCall(PetscViewerASCIIPrintf(v, "ImmixHCSSolver: homogeneous cooling state, units n = T = m_s = 1 and the collision model's time unit%s\n", h->solved ? "" : "; not solved"));
@@ -245,9 +255,8 @@ PetscErrorCode ImmixHCSSolverView(ImmixHCSSolver h, PetscViewer v)
 PetscErrorCode ImmixHCSSolverDestroy(ImmixHCSSolver *ph)
 {
   PetscFunctionBegin;
-  if (!ph || !*ph) PetscFunctionReturn(0);
+  ImmixObjectDereference(ph, IMMIX_HCS_CLASSID);
   PetscCall(ImmixCollisionDestroy(&(*ph)->coll));
-  PetscCall(PetscFree((*ph)->prefix));
-  PetscCall(PetscFree(*ph));
+  PetscCall(PetscHeaderDestroy(ph));
   PetscFunctionReturn(0);
 }

@@ -8,6 +8,7 @@
    Sr is new.  The k-independent parts are assembled once per state point; each wave number
    costs one dense copy and one EPSSolve.
 */
+#include "../core/immiximpl.h"
 #include <immix/spatial.h>
 #include <immix/spectrum.h>
 #include "eps.h"
@@ -19,8 +20,9 @@
 
 const char *const ImmixSpatialSectors[] = {"longitudinal", "transverse", "full", "ImmixSpatialSector", "IMMIX_SPATIAL_", NULL};
 
+/* a PETSc object (PETSCHEADER: communicator, options prefix, references) */
 struct _p_ImmixSpatial {
-  MPI_Comm           comm;
+  PETSCHEADER(struct _ImmixNoOps);
   PetscInt           N;
   ImmixSpatialSector sector;
   PetscReal          track_dk;
@@ -51,8 +53,10 @@ struct _p_ImmixSpatial {
 PetscErrorCode ImmixSpatialCreate(MPI_Comm comm, ImmixSpatial *sp)
 {
   PetscFunctionBegin;
-  PetscCall(PetscNew(sp));
-  (*sp)->comm     = comm;
+  PetscValidPointer(sp, 2);
+  *sp = NULL;
+  PetscCall(ImmixInitializePackage());
+  PetscCall(PetscHeaderCreate(*sp, IMMIX_SPATIAL_CLASSID, "ImmixSpatial", "immix spatial: linearised Boltzmann operator about the HCS with streaming", "ImmixSpatial", comm, ImmixSpatialDestroy, NULL));
   (*sp)->N        = 4;
   (*sp)->sector   = IMMIX_SPATIAL_LONGITUDINAL;
   (*sp)->track_dk = 0.01;
@@ -80,10 +84,10 @@ static PetscErrorCode DestroyObjects(ImmixSpatial sp)
 PetscErrorCode ImmixSpatialDestroy(ImmixSpatial *sp)
 {
   PetscFunctionBegin;
-  if (!*sp) PetscFunctionReturn(0);
+  ImmixObjectDereference(sp, IMMIX_SPATIAL_CLASSID);
   PetscCall(DestroyObjects(*sp));
   PetscCall(ImmixMultiTransportDestroy(&(*sp)->mt));
-  PetscCall(PetscFree(*sp));
+  PetscCall(PetscHeaderDestroy(sp));
   PetscFunctionReturn(0);
 }
 
@@ -133,7 +137,8 @@ PetscErrorCode ImmixSpatialSetFromOptions(ImmixSpatial sp)
   PetscReal          dk = sp->track_dk;
 
   PetscFunctionBegin;
-  PetscOptionsBegin(sp->comm, NULL, "immix spatial: linearised Boltzmann operator about the HCS with streaming, A(k) = A0 - i k S", NULL);
+  PetscValidHeaderSpecific(sp, IMMIX_SPATIAL_CLASSID, 1);
+  PetscOptionsBegin(PetscObjectComm((PetscObject)sp), NULL, "immix spatial: linearised Boltzmann operator about the HCS with streaming, A(k) = A0 - i k S", NULL);
   PetscCall(ImmixOptionsIntMacro("-spatial_degree", "Truncation: moments of degree <= N (both species); the streaming term couples degree N to N + 1, which is dropped", 1, IMMIX_SPECTRUM_MONOMIAL_MAXDEGREE - 1, &N, NULL));
   PetscCall(PetscOptionsEnum("-spatial_sector", "Reflection-parity sector (k along axis 1): longitudinal (transverse exponents even), transverse (e_2 odd: shear), full", "ImmixSpatialSetSector", ImmixSpatialSectors, (PetscEnum)s, (PetscEnum *)&s, NULL));
   PetscCall(ImmixOptionsRealMacro("-spatial_track_dk", "Largest k step of the continuation that follows the hydrodynamic modes from k = 0", 0, PETSC_TRUE, 1, &dk, NULL));
@@ -314,7 +319,9 @@ PetscErrorCode ImmixSpatialSolve(ImmixSpatial sp, PetscReal k, PetscInt *n, cons
   PetscScalar *a;
 
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(sp, IMMIX_SPATIAL_CLASSID, 1);
   PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
+  PetscCall(PetscLogEventBegin(IMMIX_SPATIAL_Solve, sp, 0, 0, 0));
   PetscCall(MatDenseGetArrayWrite(sp->A, &a));
   for (PetscInt t = 0; t < sp->n * sp->n; t++) a[t] = sp->A0[t];
   for (PetscInt r = 0; r < sp->n; r++) /* X.3: real form of -i k S */
@@ -336,6 +343,7 @@ PetscErrorCode ImmixSpatialSolve(ImmixSpatial sp, PetscReal k, PetscInt *n, cons
     sp->im[t] = ki;
 #endif
   }
+  PetscCall(PetscLogEventEnd(IMMIX_SPATIAL_Solve, sp, 0, 0, 0));
   *n  = PetscMin(sp->nconv, sp->n);
   *re = sp->re;
   *im = sp->im;

@@ -13,6 +13,7 @@
    frequency nu = A n sqrt(T) (the HCS collision moment of psi equals (q/2) lambda M_i[psi]),
      delta T/T = (2/(d mbar)) sum_i m_i delta m_i[c^2] - sum_i delta m_i[1].            (S.2)
 */
+#include "../core/immiximpl.h"
 #include <immix/spectrum.h>
 #include <immix/moments.h>
 #include <immix/options.h>
@@ -21,8 +22,10 @@
 const char *const ImmixSpectrumAssemblies[] = {"block", "sector", "cartesian", "ImmixSpectrumAssembly", "IMMIX_ASSEMBLY_", NULL};
 const char *const ImmixSpectrumBases[]      = {"sonine", "monomial", "ImmixSpectrumBasis", "IMMIX_BASIS_", NULL};
 
+/* a PETSc object (PETSCHEADER: communicator, options prefix, references) */
 struct _p_ImmixSpectrum {
-  MPI_Comm              comm;
+  PETSCHEADER(struct _ImmixNoOps);
+  PetscBool             view; /* -spectrum_view: view after each Compute */
   PetscInt              N;
   ImmixSpectrumAssembly assembly;
   ImmixSpectrumBasis    basis;
@@ -332,8 +335,10 @@ PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const Immix
 PetscErrorCode ImmixSpectrumCreate(MPI_Comm comm, ImmixSpectrum *sp)
 {
   PetscFunctionBegin;
-  PetscCall(PetscNew(sp));
-  (*sp)->comm     = comm;
+  PetscValidPointer(sp, 2);
+  *sp = NULL;
+  PetscCall(ImmixInitializePackage());
+  PetscCall(PetscHeaderCreate(*sp, IMMIX_SPECTRUM_CLASSID, "ImmixSpectrum", "immix spectrum: linearised operator about the HCS", "ImmixSpectrum", comm, ImmixSpectrumDestroy, ImmixSpectrumView));
   (*sp)->N        = 4;
   (*sp)->assembly = IMMIX_ASSEMBLY_BLOCK;
   (*sp)->s        = 2;
@@ -364,11 +369,11 @@ static PetscErrorCode DestroyObjects(ImmixSpectrum sp)
 PetscErrorCode ImmixSpectrumDestroy(ImmixSpectrum *sp)
 {
   PetscFunctionBegin;
-  if (!*sp) PetscFunctionReturn(0);
+  ImmixObjectDereference(sp, IMMIX_SPECTRUM_CLASSID);
   PetscCall(DestroyObjects(*sp));
   PetscCall(PetscFree((*sp)->modes));
   PetscCall(PetscFree((*sp)->blocks));
-  PetscCall(PetscFree(*sp));
+  PetscCall(PetscHeaderDestroy(sp));
   PetscFunctionReturn(0);
 }
 
@@ -424,10 +429,12 @@ PetscErrorCode ImmixSpectrumSetFromOptions(ImmixSpectrum sp)
   ImmixSpectrumBasis    b = sp->basis;
 
   PetscFunctionBegin;
-  PetscOptionsBegin(sp->comm, NULL, "immix spectrum: linearised operator about the HCS", NULL);
+  PetscValidHeaderSpecific(sp, IMMIX_SPECTRUM_CLASSID, 1);
+  PetscObjectOptionsBegin((PetscObject)sp);
   PetscCall(ImmixOptionsIntMacro("-degree", "Truncation: moments of degree <= N (all species); N > 15 needs -spectrum_assembly block -spectrum_basis sonine", 0, IMMIX_SPECTRUM_MAXDEGREE, &N, NULL));
   PetscCall(PetscOptionsEnum("-spectrum_assembly", "block: s x s diagonal blocks (q, ell); sector: one matrix per ell; cartesian: unreduced monomial basis", "ImmixSpectrumSetAssembly", ImmixSpectrumAssemblies, (PetscEnum)a, (PetscEnum *)&a, NULL));
   PetscCall(PetscOptionsEnum("-spectrum_basis", "diagonal blocks from: sonine (Sonine x harmonic basis, closed-form Funk-Hecke coefficients, degree <= 60); monomial (the monomial engine, degree <= 15)", "ImmixSpectrumSetBasis", ImmixSpectrumBases, (PetscEnum)b, (PetscEnum *)&b, NULL));
+  PetscCall(PetscOptionsName("-spectrum_view", "View the spectrum (ImmixSpectrumView: modes by block) after each computation", "ImmixSpectrumView", &sp->view));
   PetscOptionsEnd();
   PetscCheck(N <= IMMIX_SPECTRUM_MONOMIAL_MAXDEGREE || (a == IMMIX_ASSEMBLY_BLOCK && b == IMMIX_BASIS_SONINE), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-degree %" PetscInt_FMT " > %d needs -spectrum_assembly block -spectrum_basis sonine (given: %s, %s; the monomial engine handles degree < 16)", N, IMMIX_SPECTRUM_MONOMIAL_MAXDEGREE, ImmixSpectrumAssemblies[a], ImmixSpectrumBases[b]);
   PetscCall(ImmixSpectrumSetDegree(sp, N));
@@ -629,6 +636,8 @@ PetscErrorCode ImmixSpectrumCompute(ImmixSpectrum sp, const ImmixMixture *mix)
   PetscInt nmax = PetscMin(IMMIX_HIERARCHY_MAXN, PetscMax(1, sp->N / 2)), lmax = mix->d == 1 ? PetscMin(1, sp->N) : sp->N;
 
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(sp, IMMIX_SPECTRUM_CLASSID, 1);
+  PetscCall(PetscLogEventBegin(IMMIX_SPECTRUM_Solve, sp, 0, 0, 0));
   PetscCall(SpectrumSetUp(sp, mix->d, mix->s));
   if (sp->basis == IMMIX_BASIS_MONOMIAL) PetscCall(ImmixHierarchyComputeMonomial(mix, nmax, &sp->H)); /* the engine throughout */
   else PetscCall(ImmixHierarchyCompute(mix, nmax, &sp->H));
@@ -726,6 +735,35 @@ PetscErrorCode ImmixSpectrumCompute(ImmixSpectrum sp, const ImmixMixture *mix)
   } break;
   }
   PetscCall(Summarise(sp));
+  PetscCall(PetscLogEventEnd(IMMIX_SPECTRUM_Solve, sp, 0, 0, 0));
+  if (sp->view) PetscCall(PetscObjectViewFromOptions((PetscObject)sp, NULL, "-spectrum_view"));
+  PetscFunctionReturn(0);
+}
+
+/*@C
+   ImmixSpectrumView - the truncation (degree, assembly, basis) and, once computed, every mode
+   (block q, ell; eigenvalue in units nu; label)
+
+   Input: sp - the spectrum; v - an ASCII viewer (NULL: standard output of its communicator)
+
+.seealso: ImmixSpectrumCompute(), ImmixSpectrumGetModes(), -spectrum_view
+@*/
+PetscErrorCode ImmixSpectrumView(ImmixSpectrum sp, PetscViewer v)
+{
+  PetscBool ascii;
+
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(sp, IMMIX_SPECTRUM_CLASSID, 1);
+  if (!v) v = PETSC_VIEWER_STDOUT_(PetscObjectComm((PetscObject)sp));
+  PetscCall(PetscObjectTypeCompare((PetscObject)v, PETSCVIEWERASCII, &ascii));
+  if (!ascii) PetscFunctionReturn(0);
+  PetscCall(PetscViewerASCIIPrintf(v, "ImmixSpectrum: degree <= %" PetscInt_FMT ", %s assembly, %s basis; %" PetscInt_FMT " modes (eigenvalues in units nu)\n", sp->N, ImmixSpectrumAssemblies[sp->assembly], ImmixSpectrumBases[sp->basis], sp->nmodes));
+  PetscCall(PetscViewerASCIIPushTab(v));
+  for (PetscInt k = 0; k < sp->nmodes; k++) {
+    const ImmixMode *m = &sp->modes[k];
+    PetscCall(PetscViewerASCIIPrintf(v, "q = %" PetscInt_FMT " ell = %" PetscInt_FMT ": %.12g%+.12gi  %s%s\n", m->degree, m->ell, (double)m->re, (double)m->im, m->name, m->hydrodynamic ? " (hydrodynamic)" : ""));
+  }
+  PetscCall(PetscViewerASCIIPopTab(v));
   PetscFunctionReturn(0);
 }
 

@@ -11,19 +11,20 @@
    coefficients diverge (D'' ~ 1/x_i^2, L, kappa ~ 1/x_i); with the exact cumulant and no
    steady HCS fourth moments (xi >= 0) the heat coefficients do not exist.
 */
+#include "../core/immiximpl.h"
 #include <immix/multi.h>
 
 static const char *const sysname[3] = {"multi_mass_", "multi_visc_", "multi_heat_"};
 
+/* a PETSc object (PETSCHEADER: communicator, options prefix, references) */
 struct _p_ImmixMultiTransport {
-  MPI_Comm               comm;
-  char                  *prefix;
+  PETSCHEADER(struct _ImmixNoOps);
   PetscInt               s, n[3];
   Mat                    A[3];
   Vec                    b[3], x[3];
   KSP                    ksp[3];
   ImmixCumulant          cum;
-  PetscBool              monitor;
+  PetscBool              monitor, view; /* -multi_monitor, -multi_transport_view */
   PetscInt               npoints;
   ImmixMultiSystems      sys;
   PetscReal             *Y, *X[3], *work;
@@ -40,9 +41,11 @@ PetscErrorCode ImmixMultiTransportCreate(MPI_Comm comm, ImmixMultiTransport *out
   ImmixMultiTransport t;
 
   PetscFunctionBegin;
-  PetscCall(PetscNew(&t));
-  t->comm = comm;
-  t->cum  = IMMIX_CUMULANT_GAUSSIAN;
+  PetscValidPointer(out, 2);
+  *out = NULL;
+  PetscCall(ImmixInitializePackage());
+  PetscCall(PetscHeaderCreate(t, IMMIX_TRANSPORT_CLASSID, "ImmixMultiTransport", "s-species Navier-Stokes coefficients (docs/multicomponent.md)", "ImmixMultiTransport", comm, ImmixMultiTransportDestroy, ImmixMultiTransportView));
+  t->cum = IMMIX_CUMULANT_GAUSSIAN;
   for (int k = 0; k < 3; k++) {
     PC pc;
     PetscCall(KSPCreate(PETSC_COMM_SELF, &t->ksp[k]));
@@ -63,8 +66,8 @@ PetscErrorCode ImmixMultiTransportCreate(MPI_Comm comm, ImmixMultiTransport *out
 PetscErrorCode ImmixMultiTransportSetOptionsPrefix(ImmixMultiTransport t, const char prefix[])
 {
   PetscFunctionBegin;
-  PetscCall(PetscFree(t->prefix));
-  PetscCall(PetscStrallocpy(prefix, &t->prefix));
+  PetscValidHeaderSpecific(t, IMMIX_TRANSPORT_CLASSID, 1);
+  PetscCall(PetscObjectSetOptionsPrefix((PetscObject)t, prefix));
   for (int k = 0; k < 3; k++) {
     PetscCall(KSPSetOptionsPrefix(t->ksp[k], prefix));
     PetscCall(KSPAppendOptionsPrefix(t->ksp[k], sysname[k]));
@@ -94,9 +97,11 @@ PetscErrorCode ImmixMultiTransportSetFromOptions(ImmixMultiTransport t)
   PetscInt    which  = (PetscInt)t->cum;
 
   PetscFunctionBegin;
-  PetscOptionsBegin(t->comm, t->prefix, "s-species Navier-Stokes coefficients (docs/multicomponent.md); KSP options with prefixes multi_mass_, multi_visc_, multi_heat_", NULL);
+  PetscValidHeaderSpecific(t, IMMIX_TRANSPORT_CLASSID, 1);
+  PetscOptionsBegin(PetscObjectComm((PetscObject)t), ((PetscObject)t)->prefix, "s-species Navier-Stokes coefficients (docs/multicomponent.md); KSP options with prefixes multi_mass_, multi_visc_, multi_heat_", NULL);
   PetscCall(PetscOptionsEList("-multi_cumulant", "HCS fourth moments in the heat-flux source: gaussian or exact (needs xi < 0)", NULL, cums, 2, cums[which], &which, NULL));
   PetscCall(PetscOptionsBool("-multi_monitor", "Print the condition estimate of each system at each point (as '#' lines)", NULL, t->monitor, &t->monitor, NULL));
+  PetscCall(PetscOptionsName("-multi_transport_view", "View the solver (ImmixMultiTransportView: coefficients and KSPs) after each solve", "ImmixMultiTransportView", &t->view));
   PetscOptionsEnd();
   t->cum = (ImmixCumulant)which;
   for (int k = 0; k < 3; k++) PetscCall(KSPSetFromOptions(t->ksp[k]));
@@ -214,6 +219,8 @@ PetscErrorCode ImmixMultiTransportSolve(ImmixMultiTransport t, const ImmixMixtur
   PetscBool          failed[3] = {PETSC_FALSE, PETSC_FALSE, PETSC_FALSE};
 
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(t, IMMIX_TRANSPORT_CLASSID, 1);
+  PetscCall(PetscLogEventBegin(IMMIX_TRANSPORT_Solve, t, 0, 0, 0));
   PetscCall(SetSize(t, mix->s));
   PetscCall(PetscMemzero(&t->coef, sizeof(t->coef)));
   if (t->ratesfn) {
@@ -236,8 +243,10 @@ PetscErrorCode ImmixMultiTransportSolve(ImmixMultiTransport t, const ImmixMixtur
   }
   PetscCall(ImmixMultiFinish(mix, sys, t->X[0], t->X[1], t->X[2], &t->coef));
   PetscCall(SetStatus(t, failed));
-  if (t->monitor) PetscCall(PetscPrintf(t->comm, "# multi_monitor point %" PetscInt_FMT ": cond mass %.3e visc %.3e heat %.3e%s%s\n", t->npoints, (double)t->coef.cond[0], (double)t->coef.cond[1], (double)t->coef.cond[2], t->coef.note[0] ? " | " : "", t->coef.note));
+  PetscCall(PetscLogEventEnd(IMMIX_TRANSPORT_Solve, t, 0, 0, 0));
+  if (t->monitor) PetscCall(PetscPrintf(PetscObjectComm((PetscObject)t), "# multi_monitor point %" PetscInt_FMT ": cond mass %.3e visc %.3e heat %.3e%s%s\n", t->npoints, (double)t->coef.cond[0], (double)t->coef.cond[1], (double)t->coef.cond[2], t->coef.note[0] ? " | " : "", t->coef.note));
   t->npoints++;
+  if (t->view) PetscCall(PetscObjectViewFromOptions((PetscObject)t, NULL, "-multi_transport_view"));
   PetscFunctionReturn(0);
 }
 
@@ -310,6 +319,8 @@ PetscErrorCode ImmixMultiTransportView(ImmixMultiTransport t, PetscViewer v)
   const char                   *stname[3] = {"ok", "diverges", "does not exist"};
 
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(t, IMMIX_TRANSPORT_CLASSID, 1);
+  if (!v) v = PETSC_VIEWER_STDOUT_(PetscObjectComm((PetscObject)t));
   PetscCall(PetscViewerASCIIPrintf(v, "ImmixMultiTransport: %s cumulant, %" PetscInt_FMT " points solved\n", t->cum == IMMIX_CUMULANT_EXACT ? "exact" : "Gaussian", t->npoints));
   if (!t->s) PetscFunctionReturn(0);
   PetscCall(PetscViewerASCIIPrintf(v, "  s = %" PetscInt_FMT ", lambda = %.12g; status mass %s, visc %s, heat %s %s\n", t->s, (double)c->lambda, stname[c->mass_status], stname[c->visc_status], stname[c->heat_status], c->note));
@@ -328,10 +339,11 @@ PetscErrorCode ImmixMultiTransportView(ImmixMultiTransport t, PetscViewer v)
 
 PetscErrorCode ImmixMultiTransportDestroy(ImmixMultiTransport *pt)
 {
-  ImmixMultiTransport t = *pt;
+  ImmixMultiTransport t;
 
   PetscFunctionBegin;
-  if (!t) PetscFunctionReturn(0);
+  ImmixObjectDereference(pt, IMMIX_TRANSPORT_CLASSID);
+  t = *pt;
   for (int k = 0; k < 3; k++) {
     PetscCall(KSPDestroy(&t->ksp[k]));
     PetscCall(MatDestroy(&t->A[k]));
@@ -340,8 +352,6 @@ PetscErrorCode ImmixMultiTransportDestroy(ImmixMultiTransport *pt)
   }
   PetscCall(ImmixMultiSystemsDestroy(&t->sys));
   PetscCall(PetscFree5(t->Y, t->X[0], t->X[1], t->X[2], t->work));
-  PetscCall(PetscFree(t->prefix));
-  PetscCall(PetscFree(t));
-  *pt = NULL;
+  PetscCall(PetscHeaderDestroy(pt));
   PetscFunctionReturn(0);
 }

@@ -18,6 +18,7 @@
    SetFromOptions) these look-ups are switched off around the solves
    (PetscOptionsPushGetViewerOff): they could not find anything.
 */
+#include "../core/immiximpl.h"
 #include <immix/transport.h>
 #include <ctype.h>
 #include <string.h>
@@ -25,8 +26,9 @@
 static const char *const prefixes[3] = {"mass_", "visc_", "heat_"};
 static const PetscInt    sizes[3]    = {3, 2, 6};
 
+/* a PETSc object (PETSCHEADER: communicator, options prefix, references) */
 struct _p_ImmixTransportSolver {
-  MPI_Comm      comm;
+  PETSCHEADER(struct _ImmixNoOps);
   Mat           A[3];
   Vec           b[3], x[3], r[3];
   KSP           ksp[3];
@@ -43,8 +45,10 @@ PetscErrorCode ImmixTransportSolverCreate(MPI_Comm comm, ImmixTransportSolver *o
   ImmixTransportSolver s;
 
   PetscFunctionBegin;
-  PetscCall(PetscNew(&s));
-  s->comm = comm;
+  PetscValidPointer(out, 2);
+  *out = NULL;
+  PetscCall(ImmixInitializePackage());
+  PetscCall(PetscHeaderCreate(s, IMMIX_TRANSPORT_CLASSID, "ImmixTransportSolver", "binary Navier-Stokes coefficients (docs/transport.md)", "ImmixTransportSolver", comm, ImmixTransportSolverDestroy, NULL));
   s->viewers  = PETSC_TRUE; /* until SetFromOptions has looked */
   s->cum      = IMMIX_CUMULANT_GAUSSIAN;
   s->pole_tol = IMMIX_TRANSPORT_POLE_TOL;
@@ -135,7 +139,8 @@ PetscErrorCode ImmixTransportSolverSetFromOptions(ImmixTransportSolver s)
   PetscInt    which  = (PetscInt)s->cum;
 
   PetscFunctionBegin;
-  PetscOptionsBegin(s->comm, NULL, "immix transport: Navier-Stokes coefficients (docs/transport.md); KSP/PC options: plain -ksp_* -pc_* apply to all three systems, prefixes -mass_ -visc_ -heat_ override (default -ksp_type preonly -pc_type lu)", NULL);
+  PetscValidHeaderSpecific(s, IMMIX_TRANSPORT_CLASSID, 1);
+  PetscOptionsBegin(PetscObjectComm((PetscObject)s), NULL, "immix transport: Navier-Stokes coefficients (docs/transport.md); KSP/PC options: plain -ksp_* -pc_* apply to all three systems, prefixes -mass_ -visc_ -heat_ override (default -ksp_type preonly -pc_type lu)", NULL);
   PetscCall(PetscOptionsEList("-hcs_cumulant", "HCS fourth moments in the heat-flux Y: gaussian (paper, b16-b18) or exact (needs xi < 0)", NULL, cums, 2, cums[which], &which, NULL));
   PetscCall(PetscOptionsBool("-transport_monitor", "Print condition estimate and relative residual of each system at each point (as '#' lines)", NULL, s->monitor, &s->monitor, NULL));
   PetscCall(PetscOptionsName("-ksp_view", "View the three KSPs (ASCII, stdout) after each solve; per system: -mass_ksp_view, -visc_ksp_view, -heat_ksp_view", NULL, &s->plain_view));
@@ -213,6 +218,8 @@ PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver s, const ImmixMixt
 
   PetscFunctionBegin;
   PetscCall(PetscMemzero(t, sizeof(*t)));
+  PetscValidHeaderSpecific(s, IMMIX_TRANSPORT_CLASSID, 1);
+  PetscCall(PetscLogEventBegin(IMMIX_TRANSPORT_Solve, s, 0, 0, 0));
   PetscCall(ImmixTransportAssemble(mix, s->cum, &sys));
   PetscCall(SolveOne(s, 0, &sys.mass[0][0], sys.massY, Xm, &t->cond[0], &t->resid[0], &failed[0]));
   PetscCall(SolveOne(s, 1, &sys.visc[0][0], sys.viscY, Xv, &t->cond[1], &t->resid[1], &failed[1]));
@@ -225,18 +232,20 @@ PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver s, const ImmixMixt
   }
   PetscCall(ImmixTransportFinish(mix, Xm, Xv, Xh, t));
   PetscCall(ImmixTransportSetStatus(mix, &sys, failed, s->pole_tol, t));
+  PetscCall(PetscLogEventEnd(IMMIX_TRANSPORT_Solve, s, 0, 0, 0));
   if (s->monitor)
-    PetscCall(PetscPrintf(s->comm, "# transport_monitor point %" PetscInt_FMT ": mass cond %.3e resid %.3e | visc cond %.3e resid %.3e | heat cond %.3e resid %.3e%s%s\n", s->npoints, (double)t->cond[0], (double)t->resid[0], (double)t->cond[1], (double)t->resid[1], (double)t->cond[2], (double)t->resid[2], t->note[0] ? " | " : "", t->note));
+    PetscCall(PetscPrintf(PetscObjectComm((PetscObject)s), "# transport_monitor point %" PetscInt_FMT ": mass cond %.3e resid %.3e | visc cond %.3e resid %.3e | heat cond %.3e resid %.3e%s%s\n", s->npoints, (double)t->cond[0], (double)t->resid[0], (double)t->cond[1], (double)t->resid[1], (double)t->cond[2], (double)t->resid[2], t->note[0] ? " | " : "", t->note));
   s->npoints++;
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixTransportSolverDestroy(ImmixTransportSolver *ps)
 {
-  ImmixTransportSolver s = *ps;
+  ImmixTransportSolver s;
 
   PetscFunctionBegin;
-  if (!s) PetscFunctionReturn(0);
+  ImmixObjectDereference(ps, IMMIX_TRANSPORT_CLASSID);
+  s = *ps;
   for (int k = 0; k < 3; k++) {
     PetscCall(KSPDestroy(&s->ksp[k]));
     PetscCall(MatDestroy(&s->A[k]));
@@ -244,7 +253,6 @@ PetscErrorCode ImmixTransportSolverDestroy(ImmixTransportSolver *ps)
     PetscCall(VecDestroy(&s->x[k]));
     PetscCall(VecDestroy(&s->r[k]));
   }
-  PetscCall(PetscFree(s));
-  *ps = NULL;
+  PetscCall(PetscHeaderDestroy(ps));
   PetscFunctionReturn(0);
 }
