@@ -1,7 +1,8 @@
 #ifndef IMMIX_H
 #define IMMIX_H
 /*
-   libimmix: exact kinetic theory of granular mixtures of inelastic Maxwell particles.
+   libimmix: kinetic theory of granular mixtures (inelastic Maxwell particles exactly,
+   inelastic hard spheres in the Sonine approximation) and its DSMC check.
 
    One header for a host program:  #include <immix.h>,  build with
      cc prog.c $(pkg-config --cflags --libs immix)
@@ -13,7 +14,8 @@
         collision model), immix/hcs.h, immix/multi.h, immix/hierarchy.h
      -> Navier-Stokes coefficients                          immix/transport.h
      -> spectrum and spatial modes                          immix/spectrum.h, immix/spatial.h
-     the DSMC beside them as the independent check           immix/dsmc.h
+     the DSMC beside them as the independent check           immix/dsmc.h, immix/dsmc_multi.h,
+        immix/dsmc_spatial.h, immix/dsmc_spatial_dm.h; uniform shear flow immix/usf.h
      a flat interface for other languages (Python)          immix/flat.h
 */
 #define IMMIX_VERSION_MAJOR 0
@@ -24,6 +26,7 @@
 #include <immix/context.h>
 #include <immix/options.h>
 #include <immix/mixture.h>
+#include <immix/dense.h>
 #include <immix/moments.h>
 #include <immix/hcs.h>
 #include <immix/hierarchy.h>
@@ -36,6 +39,9 @@
 #include <immix/spatial.h>
 #include <immix/dsmc.h>
 #include <immix/dsmc_multi.h>
+#include <immix/dsmc_spatial.h>
+#include <immix/dsmc_spatial_dm.h>
+#include <immix/usf.h>
 #include <immix/flat.h>
 
 #endif
