@@ -43,6 +43,10 @@ BENCH_SRC := $(wildcard tests/bench_*.c)
 BENCH_BIN := $(patsubst tests/%.c,build/tests/%,$(BENCH_SRC))
 HEADERS   := $(wildcard include/*.h include/immix/*.h) $(wildcard src/*/*.h)
 PREFIX    ?= /usr/local
+# the Python module goes where Debian's python3 reads it: /usr/lib/python3/dist-packages for
+# PREFIX=/usr, PREFIX/lib/python3.X/dist-packages otherwise (on sys.path for /usr/local)
+PYVER     := $(shell /usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null || echo 3)
+PYDIR     ?= $(if $(filter /usr,$(PREFIX)),$(PREFIX)/lib/python3/dist-packages,$(PREFIX)/lib/python$(PYVER)/dist-packages)
 
 .PHONY: all deps build lib run test check bench bench-mpi validate experiment install clean
 all: build
@@ -113,9 +117,11 @@ experiment: deps
 	@sh scripts/experiment.sh
 
 # make install PREFIX=...: headers, libimmix.a, libimmix.so (soname libimmix.so.$(SOVERSION)),
-# the immix program and pkg-config's immix.pc (Requires: PETSc SLEPc gsl and MPI's C flags).
+# the immix program, pkg-config's immix.pc (Requires: PETSc SLEPc gsl and MPI's C flags) and the
+# Python module in PYDIR (it finds PREFIX/lib/libimmix.so from there).
 install: lib $(BIN)
-	install -d $(DESTDIR)$(PREFIX)/include/immix $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/bin
+	install -d $(DESTDIR)$(PREFIX)/include/immix $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PYDIR)/immix
+	install -m 644 python/immix/*.py $(DESTDIR)$(PYDIR)/immix/
 	install -m 644 include/immix.h $(DESTDIR)$(PREFIX)/include/
 	install -m 644 include/immix/*.h $(DESTDIR)$(PREFIX)/include/immix/
 	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/

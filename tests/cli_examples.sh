@@ -10,6 +10,17 @@ if make -s install PREFIX="$pfx" > "$tmp/install.log" 2>&1; then ok "make instal
 for f in include/immix.h lib/libimmix.a lib/libimmix.so lib/libimmix.so.0 lib/pkgconfig/immix.pc bin/immix; do
   [ -e "$pfx/$f" ] && ok "installed $f" || bad "not installed: $f"
 done
+# the Python module is installed beside the library and loads it from there (no path set);
+# with PREFIX=/usr/local (the default) it lands in a folder on Debian's python3 sys.path
+pyv=$(/usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])')
+pyd="$pfx/lib/python$pyv/dist-packages"
+if [ -f "$pyd/immix/__init__.py" ] && out=$(cd "$tmp" && env -u IMMIX_LIBRARY PYTHONPATH="$pyd" /usr/bin/python3 -c "import immix; print(immix.library_path)" 2>&1) && [ "$out" = "$pfx/lib/libimmix.so" ]; then
+  ok "python module installed in PREFIX/lib/python$pyv/dist-packages, loads PREFIX/lib/libimmix.so"
+else bad "python module: not in $pyd or loads '$out' instead of $pfx/lib/libimmix.so"; fi
+make -s install PREFIX=/usr/local DESTDIR="$tmp/dest" > "$tmp/install2.log" 2>&1
+if [ -f "$tmp/dest/usr/local/lib/python$pyv/dist-packages/immix/__init__.py" ] && /usr/bin/python3 -c "import sys; sys.exit(0 if '/usr/local/lib/python$pyv/dist-packages' in sys.path else 1)"; then
+  ok "make install (PREFIX=/usr/local): the module goes to /usr/local/lib/python$pyv/dist-packages, on /usr/bin/python3's sys.path"
+else bad "make install PREFIX=/usr/local DESTDIR: module not in a folder of /usr/bin/python3's sys.path ($(tail -n 2 "$tmp/install2.log"))"; fi
 soname=$(objdump -p "$pfx/lib/libimmix.so" 2>/dev/null | awk '$1=="SONAME"{print $2}')
 [ "$soname" = libimmix.so.0 ] && ok "soname $soname" || bad "soname '$soname'"
 export PKG_CONFIG_PATH="$pfx/lib/pkgconfig${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
