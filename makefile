@@ -26,8 +26,8 @@ CFLAGS    += -std=c99 -D_POSIX_C_SOURCE=200809L -fPIC -Wall -Wextra -Wno-unused-
 LDLIBS    := $(PKG_LIBS) -lm
 
 # The library: one folder per layer (data flow core -> collision -> hcs -> {transport,
-# spectrum}; dsmc beside them).  The program src/app/ uses the public API only.
-LAYERS    := core collision hcs transport spectrum dsmc interface
+# spectrum}; dsmc beside them; compare above both).  The program src/app/ uses the public API only.
+LAYERS    := core collision hcs transport spectrum dsmc compare interface
 LIB_SRC   := $(foreach l,$(LAYERS),$(wildcard src/$(l)/*.c))
 LIB_OBJ   := $(patsubst src/%.c,build/obj/%.o,$(LIB_SRC))
 APP_SRC   := $(wildcard src/app/*.c)

@@ -21,6 +21,7 @@ static const char help[] = "Navier-Stokes initial-value response of the wave obs
 */
 #include <immix.h>
 #include <immix/dsmc_spatial.h>
+#include <immix/compare.h>
 #include <immix/spatial.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>

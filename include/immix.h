@@ -16,6 +16,7 @@
      -> spectrum and spatial modes                          immix/spectrum.h, immix/spatial.h
      the DSMC beside them as the independent check           immix/dsmc.h, immix/dsmc_multi.h,
         immix/dsmc_spatial.h, immix/dsmc_spatial_dm.h; uniform shear flow immix/usf.h
+     theory-vs-DSMC predictions, above both                   immix/compare.h
      a flat interface for other languages (Python)          immix/flat.h
 */
 #define IMMIX_VERSION_MAJOR 0
@@ -42,6 +43,7 @@
 #include <immix/dsmc_spatial.h>
 #include <immix/dsmc_spatial_dm.h>
 #include <immix/usf.h>
+#include <immix/compare.h>
 #include <immix/flat.h>
 
 #endif

@@ -135,25 +135,6 @@ PetscErrorCode ImmixDSMCSpatialGasImposeWave(ImmixDSMCSpatialGas);
 PetscErrorCode ImmixDSMCSpatialGasGetParticle(ImmixDSMCSpatialGas, PetscInt p, PetscReal *z, PetscReal u[], PetscInt *species);
 
 
-/* ---- the predictions (src/dsmc/spatial_theory.c; binary mixtures) ---- */
-#include <immix/hcs.h>
-#include <immix/transport.h>
-typedef struct {
-  PetscBool      ok;        /* binary and the transport coefficients exist                 */
-  ImmixHCS       hcs;
-  ImmixTransport tr;        /* exact HCS fourth moments where they exist, else Gaussian    */
-  ImmixCumulant  cumulant;  /* the one used for tr                                          */
-  PetscReal      D0, Dself_D0, tcorr; /* tcorr: velocity correlation time 1/(r + lambda/2) of tagged impurities */
-  PetscReal      kc_shear, kc_long; /* the HCS is unstable for k l < kc (NS, X.6/X.7); 0: stable */
-  PetscReal      kgrow_shear, kgrow_long; /* NS growth again from this k l on (0: none; SD.7)    */
-} ImmixDSMCSpatialTheory;
-PetscErrorCode ImmixDSMCSpatialTheoryCompute(const ImmixMixture *, ImmixDSMCSpatialTheory *);
-/* the Navier-Stokes rate (scaled frame, units nu) of the mode the wave excites at k l:
-   shear X.6; concentration: the X.7 eigenvalue with the largest delta x1 share; heat: the
-   real X.7 eigenvalue (other than diffusion) with the largest temperature share */
-/* largest growth rate of the NS modes at k l in the shear and longitudinal sectors (inf if
-   the theory is not available) */
-PetscErrorCode ImmixDSMCSpatialTheoryGrowth(const ImmixMixture *, const ImmixDSMCSpatialTheory *, PetscReal k, PetscReal *shear, PetscReal *longitudinal);
-PetscErrorCode ImmixDSMCSpatialTheoryRate(const ImmixMixture *, const ImmixDSMCSpatialTheory *, ImmixDSMCSpatialWave, PetscReal k, PetscReal *rate);
+/* the theory's predictions for these runs: immix/compare.h (ImmixDSMCSpatialTheory) */
 
 #endif

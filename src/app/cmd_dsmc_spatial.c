@@ -8,6 +8,7 @@
 #include "app.h"
 #include <immix/options.h>
 #include <immix/dsmc_spatial.h>
+#include <immix/compare.h>
 #include <immix/dsmc_spatial_dm.h>
 #include <immix/spatial.h>
 #include <gsl/gsl_fit.h>

@@ -1,10 +1,10 @@
 /*
-   Predictions for the spatially resolved DSMC (include/immix/dsmc_spatial.h): the
+   Predictions for the spatially resolved DSMC (include/immix/compare.h; the comparison layer, above the theory and the DSMC): the
    Navier-Stokes modes of docs/spatial.md (X.6-X.7, ImmixSpatialNavierStokesMatrix) at the
    simulated mixture, the self-diffusion coefficient of tagged particles and the critical
    wave numbers of the HCS instability (docs/dsmc_spatial.md SD.7).
 */
-#include <immix/dsmc_spatial.h>
+#include <immix/compare.h>
 #include <immix/spatial.h>
 
 /* largest real part of the NS eigenvalues of a sector at k l */
