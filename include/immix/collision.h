@@ -90,10 +90,26 @@ typedef enum {
   IMMIX_DSMC_KERNEL_HARD_SPHERES = 1
 } ImmixDSMCKernel;
 PetscErrorCode ImmixCollisionGetDSMCKernel(ImmixCollision, ImmixDSMCKernel *kernel);
-/* homogeneous cooling state: T_i/T, p_i*, lambda = -zeta* (T ∝ exp(lambda tau)), a2_i, phases */
+/* homogeneous cooling state: T_i/T, p_i*, lambda = -zeta* (T ∝ exp(lambda tau)), a2_i, phases.
+   Solved by the HCS layer (src/hcs/collision_hcs.c) from what the model supplies: its pair
+   rates (an inelastic Maxwell model, ImmixCollisionGetRates) or its own solution */
 PetscErrorCode ImmixCollisionHCS(ImmixCollision, const ImmixMixture *, ImmixMultiHCS *);
-/* the Navier-Stokes coefficients of the mixture (conventions of immix/multi.h) */
+/* the Navier-Stokes coefficients of the mixture (conventions of immix/multi.h), solved by the
+   transport layer (src/transport/collision_transport.c; an ImmixMultiTransport composed with
+   the model, created on first use under the model's options prefix and reused) */
 PetscErrorCode ImmixCollisionTransport(ImmixCollision, const ImmixMixture *, ImmixMultiCoefficients *);
+
+/* what a model supplies to the layers that solve it:
+   - an inelastic Maxwell model (*imm = TRUE) is defined by its pair rates omega_ij = x_j w_ij(T)
+     (immix/multi.h ImmixMultiRates): *fn = NULL for the plain IMM (w_ij = 1), else the rate
+     function with its context and the tolerance of the HCS fixed point (MR.5);
+   - a model that solves its own HCS or NS systems (hard spheres in the Sonine approximation):
+     ImmixCollisionModelHCS/Transport do so and set *done (FALSE: the model has no own solution) */
+PetscErrorCode ImmixCollisionGetRates(ImmixCollision, ImmixMultiRatesFn *fn, void **ctx, PetscReal *tol, PetscBool *imm);
+PetscErrorCode ImmixCollisionModelHCS(ImmixCollision, const ImmixMixture *, ImmixMultiHCS *, PetscBool *done);
+PetscErrorCode ImmixCollisionModelTransport(ImmixCollision, const ImmixMixture *, ImmixMultiCoefficients *, PetscBool *done);
+/* the error "collision model X does not provide WHAT (-collision)" */
+PetscErrorCode ImmixCollisionNotProvided(ImmixCollision, const char what[]);
 
 /* the Maxwellian-approximation hard-sphere pair frequency (HS.1, src/collision/pair_frequency.c),
    at the partial temperatures T_i/T; K_d of the header.  Needs d >= 2. */

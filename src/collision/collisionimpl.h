@@ -12,6 +12,10 @@ struct _ImmixCollisionOps {
   PetscErrorCode (*view)(ImmixCollision, PetscViewer);
   PetscErrorCode (*destroy)(ImmixCollision);
   PetscErrorCode (*frequencies)(ImmixCollision, const ImmixMixture *, const PetscReal T[], PetscReal omega[][IMMIX_MAXS]);
+  /* an inelastic Maxwell model is defined by its pair rates: omega_ij = x_j w_ij(T) (fn NULL:
+     the plain IMM, w_ij = 1); the HCS and transport layers solve it exactly (MR.1-MR.6) */
+  PetscErrorCode (*rates)(ImmixCollision, ImmixMultiRatesFn *fn, void **ctx, PetscReal *tol);
+  /* a model that solves its own HCS / Navier-Stokes systems (hard spheres in the Sonine approximation) */
   PetscErrorCode (*hcs)(ImmixCollision, const ImmixMixture *, ImmixMultiHCS *);
   PetscErrorCode (*transport)(ImmixCollision, const ImmixMixture *, ImmixMultiCoefficients *);
 };

@@ -1,14 +1,11 @@
 /*
    Collision type "maxwell": the plain inelastic Maxwell model of the seed (eq. 2.21),
-   omega_ij = x_j nu with nu = A n sqrt(T), time unit 1/nu.  A wrapper of the exact engine:
-   the HCS is ImmixMultiHCSCompute (src/hcs/multi.c), the Navier-Stokes coefficients an
-   ImmixMultiTransport created on first use and kept (src/transport/multi_*.c).
+   omega_ij = x_j nu with nu = A n sqrt(T), time unit 1/nu.  Its pair rates are w_ij = 1 (the
+   rates operation returns no rate function); the HCS layer (ImmixCollisionHCS:
+   ImmixMultiHCSCompute) and the transport layer (ImmixCollisionTransport: ImmixMultiTransport)
+   solve it exactly.
 */
 #include "collisionimpl.h"
-
-typedef struct {
-  ImmixMultiTransport transport; /* created once, on the first transport request */
-} Collision_Maxwell;
 
 static PetscErrorCode Frequencies_Maxwell(ImmixCollision coll, const ImmixMixture *mix, const PetscReal T[], PetscReal omega[][IMMIX_MAXS])
 {
@@ -18,25 +15,12 @@ static PetscErrorCode Frequencies_Maxwell(ImmixCollision coll, const ImmixMixtur
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode HCS_Maxwell(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiHCS *h)
+static PetscErrorCode Rates_Maxwell(ImmixCollision coll, ImmixMultiRatesFn *fn, void **ctx, PetscReal *tol)
 {
   PetscFunctionBegin;
-  PetscCall(ImmixMultiHCSCompute(mix, h));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode Transport_Maxwell(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiCoefficients *c)
-{
-  Collision_Maxwell *mx = (Collision_Maxwell *)coll->data;
-
-  PetscFunctionBegin;
-  if (!mx->transport) {
-    PetscCall(ImmixMultiTransportCreate(PetscObjectComm((PetscObject)coll), &mx->transport));
-    if (((PetscObject)coll)->prefix) PetscCall(ImmixMultiTransportSetOptionsPrefix(mx->transport, ((PetscObject)coll)->prefix));
-    PetscCall(ImmixMultiTransportSetFromOptions(mx->transport));
-  }
-  PetscCall(ImmixMultiTransportSolve(mx->transport, mix));
-  PetscCall(ImmixMultiTransportGetCoefficients(mx->transport, c));
+  *fn  = NULL; /* w_ij = 1: the plain IMM */
+  *ctx = NULL;
+  *tol = 0;
   PetscFunctionReturn(0);
 }
 
@@ -47,29 +31,14 @@ static PetscErrorCode View_Maxwell(ImmixCollision coll, PetscViewer v)
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Destroy_Maxwell(ImmixCollision coll)
-{
-  Collision_Maxwell *mx = (Collision_Maxwell *)coll->data;
-
-  PetscFunctionBegin;
-  PetscCall(ImmixMultiTransportDestroy(&mx->transport));
-  PetscCall(PetscFree(coll->data));
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode ImmixCollisionCreate_Maxwell(ImmixCollision coll)
 {
-  Collision_Maxwell *mx;
-
   PetscFunctionBegin;
-  PetscCall(PetscNew(&mx));
-  coll->data             = mx;
+  coll->data             = NULL;
   coll->caps             = IMMIX_COLLISION_CAP_HCS | IMMIX_COLLISION_CAP_TRANSPORT | IMMIX_COLLISION_CAP_MOMENTS | IMMIX_COLLISION_CAP_SPECTRUM | IMMIX_COLLISION_CAP_DSMC | IMMIX_COLLISION_CAP_FOURTH;
   coll->dsmc_kernel      = IMMIX_DSMC_KERNEL_MAXWELL;
   coll->ops->frequencies = Frequencies_Maxwell;
-  coll->ops->hcs         = HCS_Maxwell;
-  coll->ops->transport   = Transport_Maxwell;
+  coll->ops->rates       = Rates_Maxwell;
   coll->ops->view        = View_Maxwell;
-  coll->ops->destroy     = Destroy_Maxwell;
   PetscFunctionReturn(0);
 }

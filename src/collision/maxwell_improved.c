@@ -8,13 +8,13 @@
    Given the omegas the model is an IMM, so its moments are exact; but the omegas depend
    on the partial temperatures, so the HCS is a fixed point in the temperature ratios
    (ImmixMultiHCSSolveRates, MR.5) and the Navier-Stokes systems carry the x-dependence of
-   the omegas through the HCS derivatives (MR.4, MR.6; docs/collision_models.md).
+   the omegas through the HCS derivatives (MR.4, MR.6; docs/collision_models.md).  The type
+   supplies the rates (its rates operation); the HCS and transport layers solve.
 */
 #include "collisionimpl.h"
 
 typedef struct {
-  PetscReal           tol;       /* max residual of the HCS equations (MR.2) */
-  ImmixMultiTransport transport; /* created once, on the first transport request */
+  PetscReal tol; /* max residual of the HCS equations (MR.2) */
 } Collision_MaxwellImproved;
 
 /* checked where used (not inside the options block, whose error path would leak) */
@@ -39,31 +39,15 @@ static PetscErrorCode Frequencies_MaxwellImproved(ImmixCollision coll, const Imm
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode HCS_MaxwellImproved(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiHCS *h)
-{
-  Collision_MaxwellImproved *mi = (Collision_MaxwellImproved *)coll->data;
-  ImmixMultiRates            rates;
-
-  PetscFunctionBegin;
-  PetscCall(CheckTolerance(mi));
-  PetscCall(ImmixMultiHCSSolveRates(mix, Rates_MaxwellImproved, NULL, mi->tol, &rates, h));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode Transport_MaxwellImproved(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiCoefficients *c)
+static PetscErrorCode GetRates_MaxwellImproved(ImmixCollision coll, ImmixMultiRatesFn *fn, void **ctx, PetscReal *tol)
 {
   Collision_MaxwellImproved *mi = (Collision_MaxwellImproved *)coll->data;
 
   PetscFunctionBegin;
   PetscCall(CheckTolerance(mi));
-  if (!mi->transport) {
-    PetscCall(ImmixMultiTransportCreate(PetscObjectComm((PetscObject)coll), &mi->transport));
-    if (((PetscObject)coll)->prefix) PetscCall(ImmixMultiTransportSetOptionsPrefix(mi->transport, ((PetscObject)coll)->prefix));
-    PetscCall(ImmixMultiTransportSetFromOptions(mi->transport));
-  }
-  PetscCall(ImmixMultiTransportSetRates(mi->transport, Rates_MaxwellImproved, NULL, mi->tol));
-  PetscCall(ImmixMultiTransportSolve(mi->transport, mix));
-  PetscCall(ImmixMultiTransportGetCoefficients(mi->transport, c));
+  *fn  = Rates_MaxwellImproved;
+  *ctx = NULL;
+  *tol = mi->tol;
   PetscFunctionReturn(0);
 }
 
@@ -89,10 +73,7 @@ static PetscErrorCode View_MaxwellImproved(ImmixCollision coll, PetscViewer v)
 
 static PetscErrorCode Destroy_MaxwellImproved(ImmixCollision coll)
 {
-  Collision_MaxwellImproved *mi = (Collision_MaxwellImproved *)coll->data;
-
   PetscFunctionBegin;
-  PetscCall(ImmixMultiTransportDestroy(&mi->transport));
   PetscCall(PetscFree(coll->data));
   PetscFunctionReturn(0);
 }
@@ -108,8 +89,7 @@ PetscErrorCode ImmixCollisionCreate_MaxwellImproved(ImmixCollision coll)
   coll->caps                = IMMIX_COLLISION_CAP_HCS | IMMIX_COLLISION_CAP_TRANSPORT | IMMIX_COLLISION_CAP_FOURTH;
   coll->ops->setfromoptions = SetFromOptions_MaxwellImproved;
   coll->ops->frequencies    = Frequencies_MaxwellImproved;
-  coll->ops->hcs            = HCS_MaxwellImproved;
-  coll->ops->transport      = Transport_MaxwellImproved;
+  coll->ops->rates          = GetRates_MaxwellImproved;
   coll->ops->view           = View_MaxwellImproved;
   coll->ops->destroy        = Destroy_MaxwellImproved;
   PetscFunctionReturn(0);

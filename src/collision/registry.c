@@ -254,18 +254,39 @@ PetscErrorCode ImmixCollisionFrequencies(ImmixCollision coll, const ImmixMixture
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixCollisionHCS(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiHCS *hcs)
+PetscErrorCode ImmixCollisionGetRates(ImmixCollision coll, ImmixMultiRatesFn *fn, void **ctx, PetscReal *tol, PetscBool *imm)
 {
   PetscFunctionBegin;
-  IMMIX_COLLISION_PROVIDES(coll, hcs, "the homogeneous cooling state");
-  PetscCall((*coll->ops->hcs)(coll, mix, hcs));
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 1);
+  *fn  = NULL;
+  *ctx = NULL;
+  *tol = 0;
+  *imm = coll->ops->rates ? PETSC_TRUE : PETSC_FALSE;
+  if (coll->ops->rates) PetscCall((*coll->ops->rates)(coll, fn, ctx, tol));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixCollisionTransport(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiCoefficients *coef)
+PetscErrorCode ImmixCollisionModelHCS(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiHCS *hcs, PetscBool *done)
 {
   PetscFunctionBegin;
-  IMMIX_COLLISION_PROVIDES(coll, transport, "Navier-Stokes transport coefficients");
-  PetscCall((*coll->ops->transport)(coll, mix, coef));
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 1);
+  *done = coll->ops->hcs ? PETSC_TRUE : PETSC_FALSE;
+  if (coll->ops->hcs) PetscCall((*coll->ops->hcs)(coll, mix, hcs));
   PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCollisionModelTransport(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiCoefficients *coef, PetscBool *done)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 1);
+  *done = coll->ops->transport ? PETSC_TRUE : PETSC_FALSE;
+  if (coll->ops->transport) PetscCall((*coll->ops->transport)(coll, mix, coef));
+  PetscFunctionReturn(0);
+}
+
+/* the one-line error of a model that provides neither an IMM form nor its own solution */
+PetscErrorCode ImmixCollisionNotProvided(ImmixCollision coll, const char what[])
+{
+  PetscFunctionBegin;
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s does not provide %s (-collision)", ((PetscObject)coll)->type_name, what);
 }

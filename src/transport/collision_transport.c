@@ -1,0 +1,53 @@
+/*
+   The Navier-Stokes coefficients of any collision model (include/immix/collision.h
+   ImmixCollisionTransport): the transport layer solves what the model supplies.  An inelastic
+   Maxwell model gives its pair rates and is solved by an ImmixMultiTransport (M.8-M.15, with
+   the rates of MR.4-MR.6), which is composed with the model (PetscObjectCompose) on first use,
+   under the model's options prefix, and reused for every later point; it goes with the model.
+   A model with its own NS systems (hard spheres, Sonine order M) solves them.
+*/
+#include <immix/collision.h>
+
+/*@C
+   ImmixCollisionTransport - the Navier-Stokes coefficients of a mixture under a collision model
+
+   Input: coll - the model; mix - the mixture (set up)
+   Output: coef - coefficients and statuses (immix/multi.h ImmixMultiCoefficients)
+
+   Errors: PETSC_ERR_SUP when the model provides no transport coefficients; the HCS solver's
+
+.seealso: ImmixMultiTransportSolve(), ImmixCollisionGetRates(), ImmixCollisionHCS()
+@*/
+PetscErrorCode ImmixCollisionTransport(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiCoefficients *coef)
+{
+  ImmixMultiRatesFn fn;
+  void             *ctx;
+  PetscReal         tol;
+  PetscBool         imm, done;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixCollisionGetRates(coll, &fn, &ctx, &tol, &imm));
+  if (imm) {
+    PetscObject         obj;
+    ImmixMultiTransport t;
+    PetscCall(PetscObjectQuery((PetscObject)coll, "ImmixMultiTransport", &obj));
+    if (!obj) {
+      const char *prefix;
+      PetscCall(ImmixMultiTransportCreate(PetscObjectComm((PetscObject)coll), &t));
+      PetscCall(PetscObjectGetOptionsPrefix((PetscObject)coll, &prefix));
+      if (prefix) PetscCall(ImmixMultiTransportSetOptionsPrefix(t, prefix));
+      PetscCall(ImmixMultiTransportSetFromOptions(t));
+      PetscCall(PetscObjectCompose((PetscObject)coll, "ImmixMultiTransport", (PetscObject)t));
+      PetscCall(ImmixMultiTransportDestroy(&t)); /* the model holds the reference */
+      PetscCall(PetscObjectQuery((PetscObject)coll, "ImmixMultiTransport", &obj));
+    }
+    t = (ImmixMultiTransport)obj;
+    PetscCall(ImmixMultiTransportSetRates(t, fn, ctx, tol));
+    PetscCall(ImmixMultiTransportSolve(t, mix));
+    PetscCall(ImmixMultiTransportGetCoefficients(t, coef));
+  } else {
+    PetscCall(ImmixCollisionModelTransport(coll, mix, coef, &done));
+    if (!done) PetscCall(ImmixCollisionNotProvided(coll, "Navier-Stokes transport coefficients"));
+  }
+  PetscFunctionReturn(0);
+}
