@@ -9,7 +9,7 @@
    - elastic limit: D^T = 0, Onsager symmetry of the diffusion matrix (M.16), barodiffusion
      and Dufour/pressure-energy coefficients from the diffusion matrix
    - ternary with one impurity (x_1 -> 0), both phases: finite-x values converge linearly
-   - PETSc options: -multi_mass_ksp_type gmres gives the same values; object reused over s
+   - PETSc options: -mass_ksp_type gmres gives the same values; object reused over s
 */
 #include <immix/multi.h>
 #include <immix/transport.h>
@@ -525,13 +525,13 @@ static PetscErrorCode Options(void)
   double                 dev = 0;
 
   PetscFunctionBegin;
-  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_mass_ksp_type", "gmres"));
-  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_mass_pc_type", "jacobi"));
-  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_mass_ksp_rtol", "1e-14"));
-  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_heat_ksp_type", "gmres"));
-  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_heat_pc_type", "none"));
-  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_heat_ksp_rtol", "1e-14"));
-  PetscCall(PetscOptionsSetValue(NULL, "-alt_multi_cumulant", "exact"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_mass_ksp_type", "gmres"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_mass_pc_type", "jacobi"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_mass_ksp_rtol", "1e-14"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_heat_ksp_type", "gmres"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_heat_pc_type", "none"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_heat_ksp_rtol", "1e-14"));
+  PetscCall(PetscOptionsSetValue(NULL, "-alt_hcs_cumulant", "exact"));
   PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &alt));
   PetscCall(ImmixMultiTransportSetOptionsPrefix(alt, "alt_"));
   PetscCall(ImmixMultiTransportSetFromOptions(alt));
@@ -547,7 +547,7 @@ static PetscErrorCode Options(void)
   PetscCall(ImmixMultiTransportDestroy(&alt));
   {
     char nm[200];
-    snprintf(nm, sizeof nm, "-alt_multi_mass_ksp_type gmres -alt_multi_heat_ksp_type gmres (prefix alt_), -alt_multi_cumulant exact = LU values (max rel. dev. %.1e)", dev);
+    snprintf(nm, sizeof nm, "-alt_mass_ksp_type gmres -alt_heat_ksp_type gmres (prefix alt_), -alt_hcs_cumulant exact = LU values (max rel. dev. %.1e)", dev);
     CheckTrue(nm, a.heat_status == b.heat_status && (a.heat_status || dev < 1e-10));
   }
   /* reuse over s: s = 3, then s = 4, then s = 3 again gives identical values */

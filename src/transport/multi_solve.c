@@ -2,8 +2,11 @@
    PETSc object for the s-species Navier-Stokes coefficients (docs/multicomponent.md
    M.15): one MATSEQDENSE Mat, two Vecs and one KSP per system (mass, visc, heat),
    created once and reused over many state points; the Mats are recreated only when the
-   number of species changes (the KSP is reset then).  Default KSP preonly + PC lu,
-   options prefixes <prefix>multi_mass_, <prefix>multi_visc_, <prefix>multi_heat_.
+   number of species changes (the KSP is reset then).  Default KSP preonly + PC lu.
+   Options: one vocabulary with the binary ImmixTransportSolver: -hcs_cumulant,
+   -transport_monitor, -transport_view; the KSPs read the plain options (<prefix>-ksp_type ...,
+   for all three systems) and then those with the system's prefix <prefix>mass_,
+   <prefix>visc_, <prefix>heat_, which take precedence.
 
    Status (as the binary module): a system that is singular, has a 1-norm condition above
    IMMIX_TRANSPORT_COND_MAX or a non-finite solution diverges; the heat system inherits a
@@ -14,7 +17,7 @@
 #include "../core/immiximpl.h"
 #include <immix/multi.h>
 
-static const char *const sysname[3] = {"multi_mass_", "multi_visc_", "multi_heat_"};
+static const char *const sysname[3] = {"mass_", "visc_", "heat_"};
 
 /* a PETSc object (PETSCHEADER: communicator, options prefix, references) */
 struct _p_ImmixMultiTransport {
@@ -24,7 +27,7 @@ struct _p_ImmixMultiTransport {
   Vec                    b[3], x[3];
   KSP                    ksp[3];
   ImmixCumulant          cum;
-  PetscBool              monitor, view; /* -multi_monitor, -multi_transport_view */
+  PetscBool              monitor, view; /* -transport_monitor, -transport_view */
   PetscInt               npoints;
   ImmixMultiSystems      sys;
   PetscReal             *Y, *X[3], *work;
@@ -98,13 +101,19 @@ PetscErrorCode ImmixMultiTransportSetFromOptions(ImmixMultiTransport t)
 
   PetscFunctionBegin;
   PetscValidHeaderSpecific(t, IMMIX_TRANSPORT_CLASSID, 1);
-  PetscOptionsBegin(PetscObjectComm((PetscObject)t), ((PetscObject)t)->prefix, "s-species Navier-Stokes coefficients (docs/multicomponent.md); KSP options with prefixes multi_mass_, multi_visc_, multi_heat_", NULL);
-  PetscCall(PetscOptionsEList("-multi_cumulant", "HCS fourth moments in the heat-flux source: gaussian or exact (needs xi < 0)", NULL, cums, 2, cums[which], &which, NULL));
-  PetscCall(PetscOptionsBool("-multi_monitor", "Print the condition estimate of each system at each point (as '#' lines)", NULL, t->monitor, &t->monitor, NULL));
-  PetscCall(PetscOptionsName("-multi_transport_view", "View the solver (ImmixMultiTransportView: coefficients and KSPs) after each solve", "ImmixMultiTransportView", &t->view));
+  PetscOptionsBegin(PetscObjectComm((PetscObject)t), ((PetscObject)t)->prefix, "s-species Navier-Stokes coefficients (docs/multicomponent.md); KSP/PC options: plain -ksp_* -pc_* apply to all three systems, prefixes -mass_ -visc_ -heat_ override (default -ksp_type preonly -pc_type lu)", NULL);
+  PetscCall(PetscOptionsEList("-hcs_cumulant", "HCS fourth moments in the heat-flux source: gaussian (paper, b16-b18) or exact (needs xi < 0)", NULL, cums, 2, cums[which], &which, NULL));
+  PetscCall(PetscOptionsBool("-transport_monitor", "Print the condition estimate of each system at each point (as '#' lines)", NULL, t->monitor, &t->monitor, NULL));
+  PetscCall(PetscOptionsName("-transport_view", "View the solver (ImmixMultiTransportView: coefficients and KSPs) after each solve", "ImmixMultiTransportView", &t->view));
   PetscOptionsEnd();
   t->cum = (ImmixCumulant)which;
-  for (int k = 0; k < 3; k++) PetscCall(KSPSetFromOptions(t->ksp[k]));
+  for (int k = 0; k < 3; k++) { /* the plain options first, then the system's own prefix */
+    const char *prefix = ((PetscObject)t)->prefix;
+    PetscCall(KSPSetOptionsPrefix(t->ksp[k], prefix));
+    PetscCall(KSPSetFromOptions(t->ksp[k]));
+    PetscCall(KSPAppendOptionsPrefix(t->ksp[k], sysname[k]));
+    PetscCall(KSPSetFromOptions(t->ksp[k]));
+  }
   PetscFunctionReturn(0);
 }
 
@@ -244,9 +253,9 @@ PetscErrorCode ImmixMultiTransportSolve(ImmixMultiTransport t, const ImmixMixtur
   PetscCall(ImmixMultiFinish(mix, sys, t->X[0], t->X[1], t->X[2], &t->coef));
   PetscCall(SetStatus(t, failed));
   PetscCall(PetscLogEventEnd(IMMIX_TRANSPORT_Solve, t, 0, 0, 0));
-  if (t->monitor) PetscCall(PetscPrintf(PetscObjectComm((PetscObject)t), "# multi_monitor point %" PetscInt_FMT ": cond mass %.3e visc %.3e heat %.3e%s%s\n", t->npoints, (double)t->coef.cond[0], (double)t->coef.cond[1], (double)t->coef.cond[2], t->coef.note[0] ? " | " : "", t->coef.note));
+  if (t->monitor) PetscCall(PetscPrintf(PetscObjectComm((PetscObject)t), "# transport_monitor point %" PetscInt_FMT ": cond mass %.3e visc %.3e heat %.3e%s%s\n", t->npoints, (double)t->coef.cond[0], (double)t->coef.cond[1], (double)t->coef.cond[2], t->coef.note[0] ? " | " : "", t->coef.note));
   t->npoints++;
-  if (t->view) PetscCall(PetscObjectViewFromOptions((PetscObject)t, NULL, "-multi_transport_view"));
+  if (t->view) PetscCall(PetscObjectViewFromOptions((PetscObject)t, NULL, "-transport_view"));
   PetscFunctionReturn(0);
 }
 
