@@ -6,6 +6,7 @@
    HCS of its own (hard spheres, Sonine approximation) computes it.
 */
 #include <immix/collision.h>
+#include <immix/sys.h>
 
 /*@C
    ImmixCollisionHCS - the homogeneous cooling state of a mixture under a collision model
@@ -26,6 +27,8 @@ PetscErrorCode ImmixCollisionHCS(ImmixCollision coll, const ImmixMixture *mix, I
   PetscBool         imm, done;
 
   PetscFunctionBegin;
+  PetscCall(ImmixInitializePackage());
+  PetscCall(PetscLogEventBegin(IMMIX_HCS_Solve, coll, 0, 0, 0));
   PetscCall(ImmixCollisionGetRates(coll, &fn, &ctx, &tol, &imm));
   if (imm && !fn) PetscCall(ImmixMultiHCSCompute(mix, hcs));
   else if (imm) {
@@ -35,5 +38,6 @@ PetscErrorCode ImmixCollisionHCS(ImmixCollision coll, const ImmixMixture *mix, I
     PetscCall(ImmixCollisionModelHCS(coll, mix, hcs, &done));
     if (!done) PetscCall(ImmixCollisionNotProvided(coll, "the homogeneous cooling state"));
   }
+  PetscCall(PetscLogEventEnd(IMMIX_HCS_Solve, coll, 0, 0, 0));
   PetscFunctionReturn(0);
 }

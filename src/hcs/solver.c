@@ -111,9 +111,7 @@ PetscErrorCode ImmixHCSSolverSolve(ImmixHCSSolver h, const ImmixMixture *mix)
     PetscCall(ImmixCollisionTypesWith(IMMIX_COLLISION_CAP_HCS, names, sizeof(names)));
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s has no homogeneous cooling state (models with one: %s)", type, names);
   }
-  PetscCall(PetscLogEventBegin(IMMIX_HCS_Solve, h, 0, 0, 0));
-  PetscCall(ImmixCollisionHCS(h->coll, mix, &h->hcs));
-  PetscCall(PetscLogEventEnd(IMMIX_HCS_Solve, h, 0, 0, 0));
+  PetscCall(ImmixCollisionHCS(h->coll, mix, &h->hcs)); /* logged as ImmixHCSSolve */
   h->mix    = *mix;
   h->solved = PETSC_TRUE;
   if (h->view) PetscCall(ImmixHCSSolverView(h, PETSC_VIEWER_STDOUT_(PetscObjectComm((PetscObject)h))));

@@ -7,6 +7,7 @@
    A model with its own NS systems (hard spheres, Sonine order M) solves them.
 */
 #include <immix/collision.h>
+#include <immix/sys.h>
 
 /*@C
    ImmixCollisionTransport - the Navier-Stokes coefficients of a mixture under a collision model
@@ -45,9 +46,11 @@ PetscErrorCode ImmixCollisionTransport(ImmixCollision coll, const ImmixMixture *
     PetscCall(ImmixMultiTransportSetRates(t, fn, ctx, tol));
     PetscCall(ImmixMultiTransportSolve(t, mix));
     PetscCall(ImmixMultiTransportGetCoefficients(t, coef));
-  } else {
+  } else { /* the model's own systems (the IMM branch is logged inside ImmixMultiTransportSolve) */
+    PetscCall(PetscLogEventBegin(IMMIX_TRANSPORT_Solve, coll, 0, 0, 0));
     PetscCall(ImmixCollisionModelTransport(coll, mix, coef, &done));
     if (!done) PetscCall(ImmixCollisionNotProvided(coll, "Navier-Stokes transport coefficients"));
+    PetscCall(PetscLogEventEnd(IMMIX_TRANSPORT_Solve, coll, 0, 0, 0));
   }
   PetscFunctionReturn(0);
 }
