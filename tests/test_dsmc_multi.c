@@ -1,8 +1,13 @@
 /*
    DSMC of s species (src/dsmc/multi.c) against the exact HCS of immix/multi.h: a ternary
    and a quaternary mixture, partial temperatures, fourth moments and the cooling
-   exponent within 3 standard errors over 8 independent replicas (seeds 20261215 + r,
-   N = 20000, tau 50 + 200).  Elastic control: lambda = 0 and T_k = 1.
+   exponent within 3 standard errors over 32 independent replicas (seeds 20261215 + r,
+   N = 20000, tau 50 + 100).  Elastic control: lambda = 0 and T_k = 1.
+   32 replicas, not 8: the standard error of 8 replicas is itself uncertain by 25% (Student t
+   with 7 degrees of freedom), so "3 sigma" over the 30 checks of this file failed about
+   every second fresh random stream (one check at 4.5 sigma of 8 replicas was +0.38 sigma of
+   32); with 32 the error estimate is good to 13% and the 3 sigma criterion is 2x tighter
+   in absolute terms.
 */
 #include <immix/dsmc_multi.h>
 #include <immix/multi.h>
@@ -19,7 +24,9 @@ static PetscErrorCode Compare(const char *label, PetscInt d, PetscInt s, const P
   PetscFunctionBegin;
   PetscCall(ImmixMixtureSetSpecies(&mix, d, s, m, x, a));
   PetscCall(ImmixDSMCMultiParamsSetDefaults(&par));
-  par.seed = 20261215;
+  par.seed       = 20261215;
+  par.replicas   = 32;
+  par.tau_sample = 100;
   PetscCall(ImmixDSMCMultiRun(&mix, &par, &st));
   PetscCall(ImmixDSMCMultiRealisedMixture(&mix, par.N, &real));
   PetscCall(ImmixMultiHCSCompute(&real, &h));

@@ -171,33 +171,7 @@ static inline void Flush(ImmixDSMC s, PetscInt p, double phi)
    The draws do not depend on the velocities, so drawing ahead changes neither the random
    stream nor any arithmetic: the trajectory is bit for bit that of the unpipelined loop.
    Nothing is drawn beyond the n-th collision, so chunking never changes the sequence either. */
-#ifndef DSMC_BLOCK
-  #define DSMC_BLOCK 64 /* collisions per block (-DDSMC_BLOCK=1 for the benchmark comparison: one collision ahead) */
-#endif
-DSMC_INLINE void Draw(DSMCRngGet get, void *st, gsl_rng *rng, uint32_t N, const int D, uint32_t *i, uint32_t *j, double sg[])
-{
-  *i = DSMCRandBelow(get, st, N);
-  *j = DSMCRandBelow(get, st, N - 1);
-  *j += (*j >= *i);
-  DSMCRandSphere(get, st, rng, D, sg);
-}
-
-/* the next nb collisions: pairs and directions (sg: D numbers per collision) */
-typedef struct {
-  uint32_t i[DSMC_BLOCK], j[DSMC_BLOCK];
-  double   sg[DSMC_BLOCK * 8];
-} DrawBlock;
-
-DSMC_INLINE void DrawN(DSMCRngGet get, void *st, gsl_rng *rng, uint32_t N, const int D, unsigned nb, DrawBlock *b)
-{
-  for (unsigned c = 0; c < nb; c++) Draw(get, st, rng, N, D, &b->i[c], &b->j[c], b->sg + c * D);
-}
-
-DSMC_INLINE void Prefetch(const double *u, const int ST, const DrawBlock *b, unsigned c)
-{
-  __builtin_prefetch(u + (size_t)b->i[c] * ST, 1);
-  __builtin_prefetch(u + (size_t)b->j[c] * ST, 1);
-}
+/* DSMC_BLOCK, Draw, DrawBlock, DrawN, Prefetch: src/dsmc/dsmcrng.h (shared with the s-species loop) */
 
 DSMC_INLINE void CollideLoop(ImmixDSMC s, uint64_t n, const int D, const int ST)
 {

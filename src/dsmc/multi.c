@@ -55,50 +55,74 @@ PetscErrorCode ImmixDSMCMultiRealisedMixture(const ImmixMixture *mix, PetscInt N
 typedef struct {
   PetscInt  N, d, s;
   PetscInt *spc;  /* species of each particle              */
+  uint8_t  *sp8;  /* the same as bytes, for the collision loop */
+  PetscInt  start[IMMIX_MAXS], Nk[IMMIX_MAXS]; /* species k at [start_k, start_k + N_k) */
   double   *v;    /* N x d velocities (scaled, T = 1)       */
   double    m[IMMIX_MAXS], a[IMMIX_MAXS][IMMIX_MAXS]; /* masses; a_ij = mu_ji (1 + alpha_ij), eq. 2.4 */
   gsl_rng  *rng;
 } Gas;
 
-/* one collision of a uniformly drawn pair (seed eq. 2.4) */
-static inline void Collide(Gas *g)
+/* n collisions of uniformly drawn pairs (seed eq. 2.4), pipelined and prefetched as the binary
+   loop (dsmcrng.h DrawN): draws i, j (j != i), sigma per collision in that order */
+DSMCRNG_INLINE void CollideLoop(Gas *g, long n, const int D)
 {
-  const PetscInt d = g->d;
-  PetscInt       i = (PetscInt)gsl_rng_uniform_int(g->rng, (unsigned long)g->N), j;
-  double         sig[IMMIX_MAXD], sg = 0, *vi, *vj, ai, aj;
-  do j = (PetscInt)gsl_rng_uniform_int(g->rng, (unsigned long)g->N);
-  while (j == i);
-  if (d == 2) gsl_ran_dir_2d(g->rng, &sig[0], &sig[1]);
-  else if (d == 3) gsl_ran_dir_3d(g->rng, &sig[0], &sig[1], &sig[2]);
-  else gsl_ran_dir_nd(g->rng, (size_t)d, sig);
-  vi = g->v + i * d;
-  vj = g->v + j * d;
-  for (PetscInt k = 0; k < d; k++) sg += sig[k] * (vi[k] - vj[k]);
-  ai = g->a[g->spc[i]][g->spc[j]] * sg; /* mu_ji (1 + alpha_ij) (sigma.g) */
-  aj = g->a[g->spc[j]][g->spc[i]] * sg;
-  for (PetscInt k = 0; k < d; k++) {
-    vi[k] -= ai * sig[k];
-    vj[k] += aj * sig[k];
+  DSMCRngGet     get = (DSMCRngGet)g->rng->type->get;
+  void          *st  = g->rng->state;
+  double        *v   = g->v;
+  const uint8_t *sp  = g->sp8;
+  const uint32_t N   = (uint32_t)g->N;
+  DrawBlock      blk[2];
+  unsigned       cur = 0, nb = (unsigned)PetscMin((long)DSMC_BLOCK, n);
+  long           left = n - nb;
+
+  DrawN(get, st, g->rng, N, D, nb, &blk[0]);
+  for (unsigned c = 0; c < nb; c++) Prefetch(v, D, &blk[0], c);
+  while (nb) {
+    const DrawBlock *b  = &blk[cur];
+    DrawBlock       *bn = &blk[cur ^ 1];
+    const unsigned   nn = (unsigned)PetscMin((long)DSMC_BLOCK, left);
+    DrawN(get, st, g->rng, N, D, nn, bn);
+    left -= nn;
+    for (unsigned c = 0; c < nb; c++) {
+      const uint32_t i = b->i[c], j = b->j[c];
+      const double  *sg = b->sg + c * D;
+      double        *vi = v + (size_t)i * D, *vj = v + (size_t)j * D, gs = 0;
+      if (c < nn) Prefetch(v, D, bn, c);
+      for (int k = 0; k < D; k++) gs += sg[k] * (vi[k] - vj[k]);
+      const double ai = g->a[sp[i]][sp[j]] * gs; /* mu_ji (1 + alpha_ij) (sigma.g) */
+      const double aj = g->a[sp[j]][sp[i]] * gs;
+      for (int k = 0; k < D; k++) {
+        vi[k] -= ai * sg[k];
+        vj[k] += aj * sg[k];
+      }
+    }
+    nb = nn;
+    cur ^= 1;
   }
 }
 
-/* remove the total momentum and rescale to T = 1; returns the temperature before */
-static double Rescale(Gas *g)
+static void CollideMany(Gas *g, long n)
 {
-  const PetscInt d = g->d;
-  double         P[IMMIX_MAXD] = {0}, M = 0, E = 0, f;
-  for (PetscInt i = 0; i < g->N; i++) {
-    M += g->m[g->spc[i]];
-    for (PetscInt k = 0; k < d; k++) P[k] += g->m[g->spc[i]] * g->v[i * d + k];
-  }
-  for (PetscInt i = 0; i < g->N; i++)
-    for (PetscInt k = 0; k < d; k++) {
-      g->v[i * d + k] -= P[k] / M;
-      E += 0.5 * g->m[g->spc[i]] * g->v[i * d + k] * g->v[i * d + k];
+  if (n <= 0) return;
+  if (g->d == 3) CollideLoop(g, n, 3);
+  else if (g->d == 2) CollideLoop(g, n, 2);
+  else CollideLoop(g, n, (int)g->d);
+}
+
+/* the per-species sums of a sample: T_k += m_k v^2, V4_k += v^4; SampleFinish divides */
+static inline void SampleAdd(const Gas *g, PetscInt sp, double v2, double T[], double V4[])
+{
+  T[sp] += g->m[sp] * v2;
+  V4[sp] += v2 * v2;
+}
+
+static void SampleFinish(const Gas *g, const PetscInt Nk[], double T[], double V4[])
+{
+  for (PetscInt k = 0; k < g->s; k++)
+    if (Nk[k]) {
+      T[k] /= g->d * Nk[k];
+      V4[k] /= Nk[k];
     }
-  f = 2 * E / (d * g->N); /* T */
-  for (PetscInt i = 0; i < g->N * d; i++) g->v[i] /= sqrt(f);
-  return f;
 }
 
 /* per-species T_k/T and <V^4>_k (T = 1 after Rescale) */
@@ -109,14 +133,68 @@ static void Sample(const Gas *g, const PetscInt Nk[], double T[], double V4[])
   for (PetscInt i = 0; i < g->N; i++) {
     double v2 = 0;
     for (PetscInt k = 0; k < d; k++) v2 += g->v[i * d + k] * g->v[i * d + k];
-    T[g->spc[i]] += g->m[g->spc[i]] * v2;
-    V4[g->spc[i]] += v2 * v2;
+    SampleAdd(g, g->sp8[i], v2, T, V4);
   }
-  for (PetscInt k = 0; k < g->s; k++)
-    if (Nk[k]) {
-      T[k] /= d * Nk[k];
-      V4[k] /= Nk[k];
+  SampleFinish(g, Nk, T, V4);
+}
+
+/* remove the total momentum and rescale to T = 1; returns the temperature before.  Two
+   passes over the species' blocks of particles (GasCreate stores species k at
+   [start_k, start_k + N_k); the Maxwell kernel never reorders them): the first sums P and
+   sum m v^2 (the peculiar energy is sum m v^2 - P^2/M), the second shifts and scales and,
+   with T != NULL, sums the per-species T_k/T and <V^4>_k of the rescaled velocities (the
+   sample of Sample, in the same pass).  Accumulators are per block (no store per particle). */
+static inline double RescaleSampleD(Gas *g, const PetscInt Nk[], double T[], double V4[], const int D)
+{
+  double P[IMMIX_MAXD] = {0}, M = 0, E2 = 0, P2 = 0, f, c, U[IMMIX_MAXD];
+  for (PetscInt sp = 0; sp < g->s; sp++) {
+    const double  m = g->m[sp];
+    const double *v = g->v + (size_t)g->start[sp] * D;
+    double        p[IMMIX_MAXD] = {0}, e2 = 0;
+    for (PetscInt i = 0; i < g->Nk[sp]; i++, v += D)
+      for (int k = 0; k < D; k++) {
+        p[k] += v[k];
+        e2 += v[k] * v[k];
+      }
+    M += m * g->Nk[sp];
+    E2 += m * e2;
+    for (int k = 0; k < D; k++) P[k] += m * p[k];
+  }
+  for (int k = 0; k < D; k++) {
+    U[k] = P[k] / M;
+    P2 += P[k] * U[k];
+  }
+  f = (E2 - P2) / (D * g->N); /* T = 2 E/(d N), E = (sum m v^2 - P^2/M)/2 */
+  c = 1 / sqrt(f);
+  for (PetscInt sp = 0; sp < g->s; sp++) {
+    double *v = g->v + (size_t)g->start[sp] * D, t2 = 0, t4 = 0;
+    for (PetscInt i = 0; i < g->Nk[sp]; i++, v += D) {
+      double v2 = 0;
+      for (int k = 0; k < D; k++) {
+        v[k] = (v[k] - U[k]) * c;
+        v2 += v[k] * v[k];
+      }
+      t2 += v2;
+      t4 += v2 * v2;
     }
+    if (T) {
+      T[sp]  = Nk[sp] ? g->m[sp] * t2 / (D * Nk[sp]) : 0;
+      V4[sp] = Nk[sp] ? t4 / Nk[sp] : 0;
+    }
+  }
+  return f;
+}
+
+static double RescaleSample(Gas *g, const PetscInt Nk[], double T[], double V4[])
+{
+  if (g->d == 3) return RescaleSampleD(g, Nk, T, V4, 3);
+  if (g->d == 2) return RescaleSampleD(g, Nk, T, V4, 2);
+  return RescaleSampleD(g, Nk, T, V4, (int)g->d);
+}
+
+static double Rescale(Gas *g)
+{
+  return RescaleSample(g, NULL, NULL, NULL);
 }
 
 /* one replica's time averages */
@@ -147,15 +225,20 @@ static PetscErrorCode GasCreate(const ImmixMixture *mix, PetscInt N, const Petsc
     for (PetscInt j = 0; j < s; j++) g->a[i][j] = ImmixMomentumFactor(mix, i, j);
   }
   PetscCall(PetscMalloc1(g->N, &g->spc));
+  PetscCall(PetscMalloc1(g->N, &g->sp8));
   PetscCall(PetscMalloc1(g->N * d, &g->v));
   g->rng = gsl_rng_alloc(gsl_rng_taus2);
   PetscCheck(g->rng, PETSC_COMM_SELF, PETSC_ERR_MEM, "dsmc: no random number generator");
   gsl_rng_set(g->rng, seed);
-  for (PetscInt k = 0; k < s; k++)
+  for (PetscInt k = 0; k < s; k++) {
+    g->start[k] = c;
+    g->Nk[k]    = Nk[k];
     for (PetscInt n = 0; n < Nk[k]; n++, c++) {
       g->spc[c] = k;
+      g->sp8[c] = (uint8_t)k;
       for (PetscInt l = 0; l < d; l++) g->v[c * d + l] = gsl_ran_gaussian_ziggurat(g->rng, 1.0 / sqrt(g->m[k])); /* Maxwellian, T_k = 1 */
     }
+  }
   (void)Rescale(g);
   PetscFunctionReturn(0);
 }
@@ -165,6 +248,7 @@ static PetscErrorCode GasDestroy(Gas *g)
   PetscFunctionBegin;
   gsl_rng_free(g->rng);
   PetscCall(PetscFree(g->spc));
+  PetscCall(PetscFree(g->sp8));
   PetscCall(PetscFree(g->v));
   PetscFunctionReturn(0);
 }
@@ -184,11 +268,10 @@ static PetscErrorCode ReplicaMaxwell(const ImmixMixture *mix, const ImmixDSMCMul
   for (PetscInt k = 0; k < s; k++) res->T[k] = res->L4[k] = V4avg[k] = res->D[k] = 0;
   for (long b = 0; b < nequil + nsample; b++) {
     double Tb;
-    for (long n = 0; n < per; n++) Collide(&g);
-    Tb = Rescale(&g); /* T after 2 per/N collisions per particle, from T = 1 */
+    CollideMany(&g, per);
+    Tb = RescaleSample(&g, Nk, b < nequil ? NULL : Tk, V4); /* T after 2 per/N collisions per particle, from T = 1 */
     if (b < nequil) continue;
     lnT += log(Tb);
-    Sample(&g, Nk, Tk, V4);
     for (PetscInt k = 0; k < s; k++) {
       res->T[k] += Tk[k];
       res->L4[k] += mix->x[k] * V4[k] / (v02 * v02);
@@ -731,7 +814,7 @@ static PetscErrorCode ReplicaShear(const ImmixMixture *mix, const ImmixDSMCMulti
   PetscFunctionBegin;
   PetscCall(GasCreate(mix, par->N, Nk, seed, &g));
   for (long b = 0; b < nequil; b++) {
-    for (long c = 0; c < per; c++) Collide(&g);
+    CollideMany(&g, per);
     (void)Rescale(&g);
   }
   for (PetscInt k = 0; k < n; k++) {
@@ -740,11 +823,11 @@ static PetscErrorCode ReplicaShear(const ImmixMixture *mix, const ImmixDSMCMulti
     if (k > 0) {
       for (long st = 0; st < nstep; st++) {
         double Tt, as;
-        for (long c = 0; c < c1; c++) Collide(&g);
+        CollideMany(&g, c1);
         Tt = GasTemperature(&g) * exp(lnT); /* T/T(0) at the midpoint of the step */
         as = sh->a0 * pow(Tt, -q);
         GasShear(&g, as * h);
-        for (long c = 0; c < c2; c++) Collide(&g);
+        CollideMany(&g, c2);
       }
       lnT += log(Rescale(&g));
     }
