@@ -49,6 +49,10 @@ typedef struct {
                                  each window; 0 = off                                    */
   PetscBool     check;        /* hard spheres: check every collision (momentum, energy
                                  loss formula, majorant); slow, for tests                */
+  MPI_Comm      comm;         /* the replicas are spread over its ranks (replica r on rank
+                                 r mod size, seed + r): the statistics do not depend on the
+                                 number of ranks, bit for bit; every rank gets them.
+                                 Default PETSC_COMM_SELF                                 */
 } ImmixDSMCMultiParams;
 
 typedef struct {

@@ -22,6 +22,7 @@ PetscErrorCode ImmixDSMCMultiParamsSetDefaults(ImmixDSMCMultiParams *p)
   p->hs_sigma   = IMMIX_DSMC_HS_SIGMA_WEIGHTED;
   p->msd_window = 0;
   p->check      = PETSC_FALSE;
+  p->comm       = PETSC_COMM_SELF;
   PetscFunctionReturn(0);
 }
 
@@ -715,6 +716,8 @@ PetscErrorCode ImmixDSMCMultiRun(const ImmixMixture *mix0, const ImmixDSMCMultiP
   ReplicaResult *res;
   double        *x;
   PetscLogDouble t0, t1;
+  MPI_Comm       comm = par->comm;
+  PetscMPIInt    rank, size;
 
   PetscFunctionBegin;
   PetscCheck(R >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: error bars need at least 2 replicas, got %" PetscInt_FMT, R);
@@ -725,13 +728,25 @@ PetscErrorCode ImmixDSMCMultiRun(const ImmixMixture *mix0, const ImmixDSMCMultiP
   PetscCall(PetscMemzero(st, sizeof(*st)));
   PetscCall(ImmixDSMCMultiSpeciesCounts(mix0, par->N, st->Nk));
   PetscCall(ImmixDSMCMultiRealisedMixture(mix0, par->N, &mix));
-  PetscCall(PetscMalloc2(R, &res, R, &x));
+  PetscCall(PetscCalloc2(R, &res, R, &x));
+  PetscCall(MPI_Comm_rank(comm, &rank));
+  PetscCall(MPI_Comm_size(comm, &size));
   PetscCall(PetscTime(&t0));
-  for (PetscInt r = 0; r < R; r++) {
+  for (PetscInt r = rank; r < R; r += size) { /* replica r on rank r mod size, always seed + r */
     if (par->kernel == IMMIX_DSMC_KERNEL_MAXWELL) PetscCall(ReplicaMaxwell(&mix, par, st->Nk, par->seed + (unsigned long)r, &res[r]));
     else PetscCall(ReplicaHardSpheres(&mix, par, st->Nk, par->seed + (unsigned long)r, &res[r], st));
   }
   PetscCall(PetscTime(&t1));
+  if (size > 1) { /* every replica's record everywhere (the others' are zero: sums are exact); counts summed, checks maximal */
+    double cnt[4] = {st->candidates, st->accepted, st->exceeded, st->majorant_raised}, chk[3] = {st->check_momentum, st->check_energy, st->check_bound}, wall = t1 - t0;
+    PetscCall(MPIU_Allreduce(MPI_IN_PLACE, res, (PetscMPIInt)(R * (PetscInt)(sizeof(ReplicaResult) / sizeof(double))), MPI_DOUBLE, MPI_SUM, comm));
+    PetscCall(MPIU_Allreduce(MPI_IN_PLACE, cnt, 4, MPI_DOUBLE, MPI_SUM, comm));
+    PetscCall(MPIU_Allreduce(MPI_IN_PLACE, chk, 3, MPI_DOUBLE, MPI_MAX, comm));
+    PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &wall, 1, MPI_DOUBLE, MPI_MAX, comm));
+    st->candidates = cnt[0], st->accepted = cnt[1], st->exceeded = cnt[2], st->majorant_raised = cnt[3];
+    st->check_momentum = chk[0], st->check_energy = chk[1], st->check_bound = chk[2];
+    t1 = t0 + wall;
+  }
   st->s    = s;
   st->nrep = R;
 #define STAT(field, k, mean, err) \
