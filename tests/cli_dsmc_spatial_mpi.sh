@@ -3,8 +3,10 @@
 # identical, byte for byte apart from the timing and layout comments, for 1, 2 and 3 MPI
 # ranks (3 ranks: uneven cell ranges 14/13/13); shear, concentration and heat waves (the
 # last two redraw positions from per-particle streams); conservation across 2 ranks per
-# collision and streaming step (build/tests/test_dsmc_spatial_dm -conservation_only); with
-# -collision hard_spheres, -checkpoint, -restart or -dsmcs_interrupt_tau it is refused.
+# collision and streaming step (build/tests/test_dsmc_spatial_dm -conservation_only); the
+# hard-sphere cells (SD.12) too, and their shear rate agrees with the single-rank gas's within
+# the errors (other random streams); with -checkpoint, -restart or -dsmcs_interrupt_tau it is
+# refused.
 cd "$(dirname "$0")/.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 . tests/cli_lib.sh
@@ -29,6 +31,12 @@ same shear 2 3
 MIG="-dsmcs_migrate dmswarm" same shear 2 3
 same concentration 2
 same heat 2
+MIG="-collision hard_spheres" same shear 2 3
+# hard-sphere cells, decomposed (per-cell streams) against the single-rank gas: the same physics
+HS="-collision hard_spheres -N 4000 -dsmcs_L 10 -dsmcs_cells 20 -seed 5 -replicas 2"
+$B dsmc-spatial $HS -o "$tmp/hs1.tsv" 2> /dev/null; mpiexec -n 2 $B dsmc-spatial $HS -dsmcs_decompose -o "$tmp/hs2.tsv" 2> /dev/null
+r1=$(col "$tmp/hs1.tsv" rate); e1=$(col "$tmp/hs1.tsv" rate_err); r2=$(col "$tmp/hs2.tsv" rate); e2=$(col "$tmp/hs2.tsv" rate_err)
+awk -v a="$r1" -v b="$r2" -v ea="$e1" -v eb="$e2" 'BEGIN{d=a-b; if(d<0)d=-d; exit !(a != "" && b != "" && ea > 0 && eb > 0 && d <= 3*sqrt(ea*ea+eb*eb))}' && ok "hard-sphere cells: decomposed shear rate $r2 +- $e2 = single-rank $r1 +- $e1 (3 sigma)" || bad "hard-sphere cells: decomposed $r2 +- $e2 vs single-rank $r1 +- $e1"
 # one cell per rank and flights longer than a cell: the neighbour exchange falls back to DMSwarmMigrate
 O="-d 2 -N 3000 -replicas 2 -tau_equil 2 -tau_run 4 -dsmcs_dt 1 -dsmcs_sample_dt 1 -dsmcs_L 0.6 -dsmcs_cells 3 -dsmcs_wave none -seed 5 -dsmcs_decompose"
 $B dsmc-spatial $O -o "$tmp/f1.tsv" 2> "$tmp/e1"; mpiexec -n 3 $B dsmc-spatial $O -o "$tmp/f3.tsv" 2> "$tmp/e3"
@@ -40,13 +48,12 @@ strip "$tmp/plain.tsv" | grep -v '^#' > "$tmp/p"; strip "$tmp/n1.tsv" 2>/dev/nul
 cmp -s "$tmp/p" "$tmp/q" && bad "the decomposed run repeats the default run's numbers (streams not separate?)" || ok "decomposed and replica-per-rank runs use different random streams"
 mpiexec -n 2 $B dsmc-spatial -N 4000 -replicas 2 -dsmcs_cells 1 -dsmcs_decompose -dsmcs_wave none > "$tmp/o" 2> "$tmp/e"
 [ $? -ne 0 ] && [ ! -s "$tmp/o" ] && grep -q "1 cells for 2 ranks: every rank needs a cell" "$tmp/e" && ok "fewer cells than ranks: refused ($(grep -m1 'every rank' "$tmp/e"))" || bad "1 cell on 2 ranks not refused: $(head -3 "$tmp/e")"
-# the decomposed gas has the Maxwell cells only and no checkpoints: refused in one line, exit 1
+# the decomposed gas has no checkpoints: refused in one line, exit 1
 refuse() { # refuse "OPTIONS" NAMED: -dsmcs_decompose with OPTIONS is refused naming NAMED
   $B dsmc-spatial -N 2000 -replicas 2 -dsmcs_cells 10 -dsmcs_wave none -tau_equil 0.5 -tau_run 1 -dsmcs_decompose $1 > "$tmp/o" 2> "$tmp/e"; rc=$?
   if [ $rc -eq 1 ] && [ "$(wc -l < "$tmp/e")" -eq 1 ] && [ ! -s "$tmp/o" ] && grep -q -- "-dsmcs_decompose: not with $2 " "$tmp/e" && [ ! -e "$tmp/ckd" ]; then ok "-dsmcs_decompose $1: exit 1, one line: $(cat "$tmp/e")"
   else bad "-dsmcs_decompose $1 (exit $rc, $(wc -l < "$tmp/e") lines): $(head -c 300 "$tmp/e")"; fi
 }
-refuse "-collision hard_spheres -d 3" "-collision hard_spheres"
 refuse "-checkpoint $tmp/ckd" "-checkpoint"
 refuse "-restart $tmp/ckd" "-restart"
 refuse "-dsmcs_interrupt_tau 0.5" "-dsmcs_interrupt_tau"

@@ -276,9 +276,9 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
   PetscCall(ImmixOptionsCheckUnused());
   PetscCall(ImmixAppHelpOnly(&help));
   if (help) PetscFunctionReturn(0);
-  if (decompose) { /* the decomposed gas (spatial_dm.c) has the Maxwell cell kernel and no checkpoints */
-    const char *other = coll ? "-collision hard_spheres" : ctl.checkpoint[0] ? (ctl.restart[0] ? "-restart" : "-checkpoint") : ctl.interrupt_tau > 0 ? "-dsmcs_interrupt_tau" : NULL;
-    PetscCheck(!other, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "option -dsmcs_decompose: not with %s (the decomposed gas has the Maxwell cell kernel only and no checkpoint/restart)", other);
+  if (decompose) { /* the decomposed gas (spatial_dm.c) has the Maxwell and hard-sphere cell kernels, no checkpoints */
+    const char *other = ctl.checkpoint[0] ? (ctl.restart[0] ? "-restart" : "-checkpoint") : ctl.interrupt_tau > 0 ? "-dsmcs_interrupt_tau" : NULL;
+    PetscCheck(!other, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "option -dsmcs_decompose: not with %s (the decomposed gas has no checkpoint/restart yet)", other);
   }
   PetscCheck(!base.tracer, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -tracer: the DSMC simulates a finite mole fraction; give -x1");
   if (ctl.checkpoint[0]) { /* every rank or none holds its lock; a refusal names the file and the holder */

@@ -110,9 +110,7 @@ struct _p_ImmixDSMCSpatialGas {
   double   *theta;        /* smoothed cell temperatures T_c/T (SD.3)                 */
   double    Elost, theta_var; /* dissipated energy; running sum of (theta_c - 1)^2 weights */
   long      theta_nvar;
-  /* hard-sphere cells (SD.12): sigma_ij^(d-1), its maximum, the candidate constant C (weighted
-     sampler, hsrate.h), physical time per unit tau at T = 1 */
-  double    s1[IMMIX_MAXS][IMMIX_MAXS], s1max, Chs, dt_per_tau;
+  ImmixDSMCSpatialHS hs;  /* hard-sphere cells (SD.12): their constants (spatialimpl.h) */
   double    lambda_step; /* cooling exponent of the previous step (the step's physical time, SD.12) */
   gsl_rng  *rng;
 };
@@ -120,18 +118,22 @@ struct _p_ImmixDSMCSpatialGas {
 /* SD.12: the hard-sphere cell kernel's constants.  Units n = m_s = sigma_s = 1 at the mean
    density, T = 1 after each rescaling; tau = int nu_HS dt with nu_HS = n sigma_s^(d-1)
    sqrt(2 T/m_s) (docs/dsmc_hard_spheres.md HSD.1), so a step h of tau lasts h/sqrt(2) */
-static PetscErrorCode HardSpheresSetUp(ImmixDSMCSpatialGas g, const ImmixMixture *mix)
+PetscErrorCode ImmixDSMCSpatialHSSet(const ImmixMixture *mix, ImmixDSMCSpatialHS *hs)
 {
+  double s1[IMMIX_MAXS][IMMIX_MAXS];
+
   PetscFunctionBegin;
   PetscCheck(mix->d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: the hard-sphere kernel needs dimension d >= 2, got d = %" PetscInt_FMT, mix->d);
-  g->s1max = 0;
+  hs->s1max = 0;
   for (PetscInt i = 0; i < mix->s; i++)
     for (PetscInt j = 0; j < mix->s; j++) {
-      g->s1[i][j] = PetscPowRealInt(mix->sigmaij[i][j], mix->d - 1);
-      g->s1max    = PetscMax(g->s1max, g->s1[i][j]);
+      s1[i][j]  = PetscPowRealInt(mix->sigmaij[i][j], mix->d - 1);
+      hs->s1max = PetscMax(hs->s1max, s1[i][j]);
     }
-  g->Chs        = ImmixDSMCHSCandidateConstant(mix->d, IMMIX_DSMC_HS_SIGMA_WEIGHTED);
-  g->dt_per_tau = 1 / PetscSqrtReal(2.0 / mix->m[mix->s - 1]);
+  for (PetscInt i = 0; i < mix->s; i++)
+    for (PetscInt j = 0; j < mix->s; j++) hs->q2[i][j] = PetscSqr(s1[i][j] / hs->s1max);
+  hs->Chs        = ImmixDSMCHSCandidateConstant(mix->d, IMMIX_DSMC_HS_SIGMA_WEIGHTED);
+  hs->dt_per_tau = 1 / PetscSqrtReal(2.0 / mix->m[mix->s - 1]);
   PetscFunctionReturn(0);
 }
 
@@ -154,7 +156,7 @@ PetscErrorCode ImmixDSMCSpatialGasCreate(const ImmixMixture *mix, const ImmixDSM
   g->v0  = sqrt(2.0 / mix->mbar);
   PetscCall(Blocks(mix, g->N, g->Nk));
   ImmixDSMCSpatialRuleSet(mix, &g->rule);
-  if (par->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) PetscCall(HardSpheresSetUp(g, mix));
+  if (par->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) PetscCall(ImmixDSMCSpatialHSSet(mix, &g->hs));
   PetscCall(PetscMalloc4(g->N, &g->z, g->N * g->d, &g->u, g->N, &g->dz, g->N, &g->spc));
   PetscCall(PetscMalloc4(g->N, &g->z2, g->N * g->d, &g->u2, g->N, &g->dz2, g->N, &g->spc2));
   PetscCall(PetscCalloc3(g->nc, &g->start, g->nc, &g->cnt, g->nc, &g->theta));
@@ -399,110 +401,118 @@ void ImmixDSMCSpatialCellCollide(const ImmixDSMCSpatialRule *r, gsl_rng *rng, Pe
   for (long t = 0; t < npairs; t++) CollidePair(r, rng, n, u, spc, Elost);
 }
 
-/* SD.12 hard-sphere cell [b, b + n): the mass-weighted mean velocity U, the temperature
+/* SD.12 hard-sphere cell of n particles: the mass-weighted mean velocity U, the temperature
    estimate of SD.3 (for the rms(theta_c - 1) diagnostic only) and the square of the largest
    speed relative to U; |g| <= 2 max |u - U| for every pair of the cell */
-DSMCRNG_INLINE double CellBound2(const ImmixDSMCSpatialGas g, PetscInt b, PetscInt n, double U[], double *theta, const PetscInt d)
+DSMCRNG_INLINE double CellBound2(const ImmixDSMCSpatialRule *r, PetscInt n, const double *u, const int *spc, double U[], double *theta, const PetscInt d)
 {
   double v2max = 0;
-  *theta = ImmixDSMCSpatialCellMomentsD(&g->rule, n, g->u + b * d, g->spc + b, U, d);
-  for (PetscInt q = b; q < b + n; q++) {
+  *theta = ImmixDSMCSpatialCellMomentsD(r, n, u, spc, U, d);
+  for (PetscInt q = 0; q < n; q++) {
     double v2 = 0;
-    for (PetscInt l = 0; l < d; l++) v2 += (g->u[q * d + l] - U[l]) * (g->u[q * d + l] - U[l]);
+    for (PetscInt l = 0; l < d; l++) v2 += (u[q * d + l] - U[l]) * (u[q * d + l] - U[l]);
     v2max = PetscMax(v2max, v2);
   }
   return v2max;
 }
 
-DSMCRNG_INLINE double Speed2From(const ImmixDSMCSpatialGas g, PetscInt p, const double U[], const PetscInt d)
+DSMCRNG_INLINE double Speed2From(const double *u, PetscInt p, const double U[], const PetscInt d)
 {
   double v2 = 0;
-  for (PetscInt l = 0; l < d; l++) v2 += (g->u[p * d + l] - U[l]) * (g->u[p * d + l] - U[l]);
+  for (PetscInt l = 0; l < d; l++) v2 += (u[p * d + l] - U[l]) * (u[p * d + l] - U[l]);
   return v2;
 }
 
-/* SD.12: hard spheres in each cell over the physical time of the step, int_0^h dtau/nu_HS(tau) =
-   h phi/sqrt(2) with the phi = expm1(y)/y, y = -lambda h/2 of the streaming (SD.1; nu_HS ∝
+/* SD.12: hard spheres in one cell over the physical time dt of the step (the caller's
+   dt = h phi/sqrt(2) with phi = expm1(y)/y, y = -lambda h/2 of the streaming, SD.1; nu_HS ∝
    exp(lambda tau/2), lambda of the previous step), in the homogeneous kernel's scheme
-   (docs/dsmc_hard_spheres.md HSD.2-HSD.4) per cell.  Candidates arrive at
+   (docs/dsmc_hard_spheres.md HSD.2-HSD.4).  Candidates arrive at
    Lambda_c = [N_c (N_c - 1)/(2 V_c)] C s1max G_c, V_c = Nbar_c (n = 1), G_c = 2 vmax_c, each
    consuming 1/Lambda_c of the cell's time (the last one with the probability of the remaining
    fraction); a candidate is a uniform pair, accepted with s1_ij |g|/(s1max G_c), and then
    collides with sigma drawn with density ∝ |g.sigma| (the weighted sampler, C = B_d, HSD.3:
    ImmixDSMCHSWeightedDelta, shared with multi.c).  A collision that makes a particle faster
    than vmax_c raises the bound and the rate.  The rate is ∝ n_c sqrt(T_c) through |g| itself:
-   no cell-temperature estimate enters.  Draws: dsmcrng.h on the gas's GSL generator. */
+   no cell-temperature estimate enters.  Draws: dsmcrng.h on rng. */
+DSMCRNG_INLINE double CellCollideHSD(const ImmixDSMCSpatialRule *r, const ImmixDSMCSpatialHS *hs, gsl_rng *rng, PetscInt n, double *u, const int *spc, double nbar, double dt, double *theta, double *Elost, const PetscInt d)
+{
+  const DSMCRngGet get = (DSMCRngGet)rng->type->get;
+  void            *rs  = rng->state;
+  double           U[IMMIX_MAXD], v2max, G2, G, pref, rate, trem = dt, total = 0;
+
+  *theta = -1;
+  if (n < 1) return 0;
+  v2max = CellBound2(r, n, u, spc, U, theta, d);
+  if (n < 2) return 0;
+  G2   = 4 * v2max;
+  G    = sqrt(G2);
+  pref = n * (n - 1.0) / (2 * nbar) * hs->Chs * hs->s1max;
+  rate = pref * G;
+  while (rate > 0) {
+    const double need = 1 / rate;
+    double       gv[IMMIX_MAXD], g2 = 0, u1;
+    PetscInt     i, j;
+    int          si, sj;
+    if (trem < need) {
+      if (DSMCRandOpen(get, rs) >= trem * rate) break;
+      trem = 0;
+    } else trem -= need;
+    i = (PetscInt)DSMCRandBelow(get, rs, (uint32_t)n);
+    do j = (PetscInt)DSMCRandBelow(get, rs, (uint32_t)n);
+    while (j == i);
+    for (PetscInt l = 0; l < d; l++) {
+      gv[l] = u[i * d + l] - u[j * d + l];
+      g2 += gv[l] * gv[l];
+    }
+    si = spc[i], sj = spc[j];
+    u1 = DSMCRandOpen(get, rs);
+    if (u1 * u1 * G2 >= hs->q2[si][sj] * g2) goto next; /* accept with s1_ij |g|/(s1max G) */
+    {
+      double del[IMMIX_MAXD], gs2, vi2, vj2;
+      const double ai = r->a[si][sj], aj = r->a[sj][si];
+      gs2 = ImmixDSMCHSWeightedDelta(get, rs, rng, (int)d, gv, g2, del); /* HSD.3 */
+      for (PetscInt l = 0; l < d; l++) { /* eq. 2.4 with del = (g.sigma) sigma, as in multi.c */
+        u[i * d + l] -= ai * del[l];
+        u[j * d + l] += aj * del[l];
+      }
+      *Elost += r->loss[si][sj] * gs2;
+      total++;
+      vi2 = Speed2From(u, i, U, d);
+      vj2 = Speed2From(u, j, U, d);
+      if (DSMCRNG_UNLIKELY(vi2 > v2max || vj2 > v2max)) {
+        v2max = PetscMax(v2max, PetscMax(vi2, vj2));
+        G2    = 4 * v2max;
+        G     = sqrt(G2);
+        rate  = pref * G;
+      }
+    }
+  next:
+    if (trem <= 0) break;
+  }
+  return total;
+}
+
+double ImmixDSMCSpatialCellCollideHS(const ImmixDSMCSpatialRule *r, const ImmixDSMCSpatialHS *hs, gsl_rng *rng, PetscInt n, double *u, const int *spc, double nbar, double dt, double *theta, double *Elost)
+{
+  if (r->d == 3) return CellCollideHSD(r, hs, rng, n, u, spc, nbar, dt, theta, Elost, 3);
+  if (r->d == 2) return CellCollideHSD(r, hs, rng, n, u, spc, nbar, dt, theta, Elost, 2);
+  return CellCollideHSD(r, hs, rng, n, u, spc, nbar, dt, theta, Elost, r->d);
+}
+
+/* SD.12 over the cells of the sorted gas; with P the rescaling's sums are added cell by cell */
 DSMCRNG_INLINE double HardSpheresCellsD(ImmixDSMCSpatialGas g, PetscReal h, double P[], double *M, const PetscInt d)
 {
-  const double     nbar = (double)g->N / g->nc, dt = ImmixDSMCSpatialFlightTime(h, g->lambda_step) * g->dt_per_tau, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
-  const DSMCRngGet get = (DSMCRngGet)g->rng->type->get;
-  void            *rs  = g->rng->state;
-  double           total = 0, q2[IMMIX_MAXS][IMMIX_MAXS];
+  const double nbar = (double)g->N / g->nc, dt = ImmixDSMCSpatialFlightTime(h, g->lambda_step) * g->hs.dt_per_tau, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
+  double       total = 0;
 
-  for (PetscInt i = 0; i < g->s; i++)
-    for (PetscInt j = 0; j < g->s; j++) q2[i][j] = PetscSqr(g->s1[i][j] / g->s1max);
   for (PetscInt c = 0; c < g->nc; c++) {
     const PetscInt n = g->cnt[c], b = g->start[c];
-    double         U[IMMIX_MAXD], v2max, G2, G, pref, rate, trem = dt, th;
-    if (n < 1) {
-      g->theta_var += (g->theta[c] - 1) * (g->theta[c] - 1);
-      g->theta_nvar++;
-      continue;
-    }
-    v2max = CellBound2(g, b, n, U, &th, d);
+    double         th;
+    total += CellCollideHSD(&g->rule, &g->hs, g->rng, n, g->u + b * d, g->spc + b, nbar, dt, &th, &g->Elost, d);
     if (th >= 0) g->theta[c] += w * (th - g->theta[c]); /* diagnostics only */
     g->theta_var += (g->theta[c] - 1) * (g->theta[c] - 1);
     g->theta_nvar++;
-    if (n < 2) {
-      if (P) MomentumAdd(g, b, n, P, M, d);
-      continue;
-    }
-    G2   = 4 * v2max;
-    G    = sqrt(G2);
-    pref = n * (n - 1.0) / (2 * nbar) * g->Chs * g->s1max;
-    rate = pref * G;
-    while (rate > 0) {
-      const double need = 1 / rate;
-      double       gv[IMMIX_MAXD], g2 = 0, u1;
-      PetscInt     i, j;
-      int          si, sj;
-      if (trem < need) {
-        if (DSMCRandOpen(get, rs) >= trem * rate) break;
-        trem = 0;
-      } else trem -= need;
-      i = b + (PetscInt)DSMCRandBelow(get, rs, (uint32_t)n);
-      do j = b + (PetscInt)DSMCRandBelow(get, rs, (uint32_t)n);
-      while (j == i);
-      for (PetscInt l = 0; l < d; l++) {
-        gv[l] = g->u[i * d + l] - g->u[j * d + l];
-        g2 += gv[l] * gv[l];
-      }
-      si = g->spc[i], sj = g->spc[j];
-      u1 = DSMCRandOpen(get, rs);
-      if (u1 * u1 * G2 >= q2[si][sj] * g2) goto next; /* accept with s1_ij |g|/(s1max G) */
-      {
-        double del[IMMIX_MAXD], gs2, vi2, vj2;
-        const double ai = g->rule.a[si][sj], aj = g->rule.a[sj][si];
-        gs2 = ImmixDSMCHSWeightedDelta(get, rs, g->rng, (int)d, gv, g2, del); /* HSD.3 */
-        for (PetscInt l = 0; l < d; l++) { /* eq. 2.4 with del = (g.sigma) sigma, as in multi.c */
-          g->u[i * d + l] -= ai * del[l];
-          g->u[j * d + l] += aj * del[l];
-        }
-        g->Elost += g->rule.loss[si][sj] * gs2;
-        total++;
-        vi2 = Speed2From(g, i, U, d);
-        vj2 = Speed2From(g, j, U, d);
-        if (DSMCRNG_UNLIKELY(vi2 > v2max || vj2 > v2max)) {
-          v2max = PetscMax(v2max, PetscMax(vi2, vj2));
-          G2    = 4 * v2max;
-          G     = sqrt(G2);
-          rate  = pref * G;
-        }
-      }
-    next:
-      if (trem <= 0) break;
-    }
-    if (P) MomentumAdd(g, b, n, P, M, d);
+    if (P && n >= 1) MomentumAdd(g, b, n, P, M, d);
   }
   return total;
 }

@@ -89,6 +89,8 @@ struct _p_ImmixDSMCSpatialSwarm {
   PetscMPIInt            rank, size;
   ImmixDSMCSpatialParams par;
   ImmixDSMCSpatialRule   rule;
+  ImmixDSMCSpatialHS     hs;          /* hard-sphere cells (SD.12), with par.kernel hard_spheres */
+  double                 lambda_step; /* the last streaming's lambda: the hard-sphere cells' physical time */
   PetscInt               N, d, s, nc, Nk[IMMIX_MAXS];
   double                 v0, L;
   unsigned long          seed;
@@ -423,7 +425,6 @@ PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mi
 
   PetscFunctionBegin;
   PetscCheck(mix->d >= 1 && mix->d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: d = %" PetscInt_FMT " outside [1, %d]", mix->d, IMMIX_MAXD);
-  PetscCheck(par->kernel == IMMIX_DSMC_KERNEL_MAXWELL, PETSC_COMM_SELF, PETSC_ERR_SUP, "dsmc-spatial decomposed: the cell kernel must be the Maxwell one (the hard-sphere cells, SD.12, exist on the single-rank gas only)");
   PetscCall(PetscNew(&g));
   g->comm = comm;
   PetscCallMPI(MPI_Comm_rank(comm, &g->rank));
@@ -441,6 +442,7 @@ PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mi
   PetscCall(ImmixDSMCSpatialRealisedMixture(mix, g->N, &real)); /* the species counts, checked */
   PetscCall(ImmixDSMCMultiSpeciesCounts(mix, g->N, g->Nk));
   ImmixDSMCSpatialRuleSet(mix, &g->rule);
+  if (par->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) PetscCall(ImmixDSMCSpatialHSSet(mix, &g->hs));
 
   /* the cells: a periodic 1-D DMDA, one dof (the smoothed cell temperature) */
   PetscCall(DMDACreate1d(comm, DM_BOUNDARY_PERIODIC, g->nc, 1, 0, NULL, &g->da));
@@ -552,6 +554,7 @@ PetscErrorCode ImmixDSMCSpatialSwarmStream(ImmixDSMCSpatialSwarm g, PetscReal h,
   PetscCall(DMSwarmGetField(g->sw, "u", NULL, NULL, (void **)&u));
   PetscCall(DMSwarmGetField(g->sw, "dz", NULL, NULL, (void **)&dz));
   ImmixDSMCSpatialStreamParticles(n, g->d, f, L, u, z, dz);
+  g->lambda_step = lambda;
   PetscCall(DMSwarmRestoreField(g->sw, "dz", NULL, NULL, (void **)&dz));
   PetscCall(DMSwarmRestoreField(g->sw, "u", NULL, NULL, (void **)&u));
   PetscCall(DMSwarmRestoreField(g->sw, "z", NULL, NULL, (void **)&z));
@@ -593,6 +596,7 @@ PetscErrorCode ImmixDSMCSpatialSwarmCollide(ImmixDSMCSpatialSwarm g, PetscReal h
 {
   const PetscInt d = g->d, nq = g->nq_step;
   const double   nbar = (double)g->N / g->nc, w = g->par.theta_tau > 0 ? PetscMin(1.0, h / g->par.theta_tau) : 1.0;
+  const double   hsdt = g->par.kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES ? ImmixDSMCSpatialFlightTime(h, g->lambda_step) * g->hs.dt_per_tau : 0;
   double        *u, *th;
   PetscInt      *spc;
 
@@ -606,11 +610,16 @@ PetscErrorCode ImmixDSMCSpatialSwarmCollide(ImmixDSMCSpatialSwarm g, PetscReal h
     const int     *sc = (const int *)spc + b;
     long           k  = 0;
     ImmixDSMCSpatialStreamSet(g->rng, g->seed, IMMIX_DSMCS_STREAM_COLLIDE, (uint64_t)(g->c0 + c), g->step);
-    t = ImmixDSMCSpatialCellTheta(&g->rule, n, uc, sc);
-    if (t >= 0) th[c] += w * (t - th[c]);
-    if (n >= 2) {
-      k = ImmixDSMCSpatialCellPairs(g->rng, g->par.fixed_rate, n, nbar, th[c], h);
-      ImmixDSMCSpatialCellCollide(&g->rule, g->rng, n, uc, sc, k, &loss);
+    if (g->par.kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) { /* SD.12: the rate from |g| itself; theta is a diagnostic */
+      k = (long)ImmixDSMCSpatialCellCollideHS(&g->rule, &g->hs, g->rng, n, uc, sc, nbar, hsdt, &t, &loss);
+      if (t >= 0) th[c] += w * (t - th[c]);
+    } else {
+      t = ImmixDSMCSpatialCellTheta(&g->rule, n, uc, sc);
+      if (t >= 0) th[c] += w * (t - th[c]);
+      if (n >= 2) {
+        k = ImmixDSMCSpatialCellPairs(g->rng, g->par.fixed_rate, n, nbar, th[c], h);
+        ImmixDSMCSpatialCellCollide(&g->rule, g->rng, n, uc, sc, k, &loss);
+      }
     }
     CellMoments(g, n, uc, sc, s);
     s[d + 2] = loss;

@@ -55,6 +55,19 @@ long ImmixDSMCSpatialCellPairs(gsl_rng *, PetscBool fixed_rate, PetscInt n, doub
    energy is added to *Elost */
 void ImmixDSMCSpatialCellCollide(const ImmixDSMCSpatialRule *, gsl_rng *, PetscInt n, double *u, const int *spc, long npairs, double *Elost);
 
+/* SD.12 the hard-sphere cells: q2[i][j] = (sigma_ij^(d-1)/s1max)^2 (the acceptance factor),
+   s1max = max sigma_ij^(d-1), the candidate constant C of the weighted sampler (hsrate.h) and
+   the physical time per unit tau at T = 1 (units n = m_s = sigma_s = 1) */
+typedef struct {
+  double q2[IMMIX_MAXS][IMMIX_MAXS], s1max, Chs, dt_per_tau;
+} ImmixDSMCSpatialHS;
+PetscErrorCode ImmixDSMCSpatialHSSet(const ImmixMixture *, ImmixDSMCSpatialHS *);
+/* SD.12 hard-sphere collisions of a cell of n particles over the physical time dt (nbar: the
+   mean cell population); *theta the SD.3 estimate before the collisions (-1 if n < 2), the
+   dissipated energy added to *Elost; returns the collisions.  Draws (dsmcrng.h on rng): per
+   candidate the time, i, j (j redrawn while j == i), the acceptance, then the direction */
+double ImmixDSMCSpatialCellCollideHS(const ImmixDSMCSpatialRule *, const ImmixDSMCSpatialHS *, gsl_rng *, PetscInt n, double *u, const int *spc, double nbar, double dt, double *theta, double *Elost);
+
 /* SD.1 flight time factor h expm1(y)/y, y = -lambda h/2 */
 double ImmixDSMCSpatialFlightTime(PetscReal h, PetscReal lambda);
 /* SD.1 streaming of n particles: z += u_z f (f = flight time/v0), periodic in [0, L), dz += u_z f */
