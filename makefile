@@ -96,9 +96,11 @@ test: deps
 check: build
 	@sh tests/run.sh
 
+# make bench: the benchmark programs (tests/bench.sh), then this commit's program against the
+# commit before (tests/bench_compare.sh; BENCH_BASE=rev picks another, BENCH_ROUNDS the rounds)
 bench: deps
 	@$(MAKE) --no-print-directory build
-	@sh tests/bench.sh
+	@sh tests/bench.sh; rc=$$?; sh tests/bench_compare.sh || rc=1; exit $$rc
 
 # 2 MPI ranks against 1 on a run of about 35 s per rank-1 run (tests/bench_mpi.sh; run it on
 # an otherwise idle machine: the speed-up measures the cores left free by other jobs)
