@@ -3,10 +3,11 @@
 # (a layer calling a function only a layer above it defines) and of circles between .c files
 # may only fall.  Measured on main: 24 upward uses (issue "one house"); 17 once the theory
 # columns of the spatial DSMC moved to src/compare; 2 once the collision models supply rates and
-# the HCS and transport layers solve them.  Lower MAX_UP when the redesign removes more.
+# the HCS and transport layers solve them; circles 2 -> 1 when the binary result (D0, Finish) left
+# assemble.c for result.c.  Lower the limits when the redesign removes more.
 cd "$(dirname "$0")/.." || exit 1
 . tests/cli_lib.sh
-MAX_UP=2 MAX_CIRCLES=2
+MAX_UP=2 MAX_CIRCLES=1
 out=$(python3 scripts/layers.py --max $MAX_UP 2>&1); rc=$?
 n=$(echo "$out" | sed -n 's/^layers: \([0-9]*\) upward uses, \([0-9]*\) circles.*/\1 \2/p')
 up=${n% *}; circ=${n#* }
