@@ -4,15 +4,44 @@
    dispatchers that hand each request to the type's operations table (collisionimpl.h).
 */
 #include "collisionimpl.h"
+#include <string.h>
 
 static PetscFunctionList ImmixCollisionList       = NULL;
 static PetscBool         ImmixCollisionRegistered = PETSC_FALSE;
+/* what each registered type provides, recorded when a type is first set (registry state, as
+   the list itself): ImmixCollisionTypesWith then needs no object per type */
+#define IMMIX_COLLISION_MAXTYPES 32
+static struct {
+  char     name[64];
+  unsigned caps;
+} ImmixCollisionCaps[IMMIX_COLLISION_MAXTYPES];
+static int ImmixCollisionNCaps = 0;
+
+static void RecordCaps(const char name[], unsigned caps)
+{
+  for (int k = 0; k < ImmixCollisionNCaps; k++)
+    if (!strcmp(ImmixCollisionCaps[k].name, name)) return;
+  if (ImmixCollisionNCaps == IMMIX_COLLISION_MAXTYPES || strlen(name) >= sizeof(ImmixCollisionCaps[0].name)) return; /* not cached: TypesWith creates one */
+  strcpy(ImmixCollisionCaps[ImmixCollisionNCaps].name, name);
+  ImmixCollisionCaps[ImmixCollisionNCaps++].caps = caps;
+}
+
+static PetscBool KnownCaps(const char name[], unsigned *caps)
+{
+  for (int k = 0; k < ImmixCollisionNCaps; k++)
+    if (!strcmp(ImmixCollisionCaps[k].name, name)) {
+      *caps = ImmixCollisionCaps[k].caps;
+      return PETSC_TRUE;
+    }
+  return PETSC_FALSE;
+}
 
 static PetscErrorCode ImmixCollisionFinalizePackage(void)
 {
   PetscFunctionBegin;
   PetscCall(PetscFunctionListDestroy(&ImmixCollisionList));
   ImmixCollisionRegistered = PETSC_FALSE;
+  ImmixCollisionNCaps      = 0;
   PetscFunctionReturn(0);
 }
 
@@ -101,6 +130,7 @@ PetscErrorCode ImmixCollisionSetType(ImmixCollision coll, ImmixCollisionType typ
   PetscCall(ResetType(coll));
   PetscCall(PetscObjectChangeTypeName((PetscObject)coll, type));
   PetscCall((*create)(coll));
+  RecordCaps(type, coll->caps);
   PetscFunctionReturn(0);
 }
 
@@ -228,14 +258,16 @@ PetscErrorCode ImmixCollisionTypesWith(ImmixCollisionCap cap, char names[], size
   names[0] = 0;
   PetscCall(PetscFunctionListGet(ImmixCollisionList, &list, &n));
   for (int k = 0; k < n; k++) {
-    ImmixCollision c;
-    PetscBool      has;
+    unsigned caps;
     if (!list[k] || !list[k][0]) continue;
-    PetscCall(ImmixCollisionCreate(PETSC_COMM_SELF, &c));
-    PetscCall(ImmixCollisionSetType(c, list[k]));
-    PetscCall(ImmixCollisionHas(c, cap, &has));
-    PetscCall(ImmixCollisionDestroy(&c));
-    if (!has) continue;
+    if (!KnownCaps(list[k], &caps)) { /* a type never set yet: one object, once */
+      ImmixCollision c;
+      PetscCall(ImmixCollisionCreate(PETSC_COMM_SELF, &c));
+      PetscCall(ImmixCollisionSetType(c, list[k]));
+      caps = c->caps;
+      PetscCall(ImmixCollisionDestroy(&c));
+    }
+    if ((caps & (unsigned)cap) != (unsigned)cap) continue;
     if (names[0]) PetscCall(PetscStrlcat(names, ", ", len));
     PetscCall(PetscStrlcat(names, list[k], len));
   }
