@@ -5,6 +5,7 @@
    - paper closed forms at finite x1 (eqs. 3.4-3.7, 3.15-3.17) vs the engine assembly
    - finite x1 -> tracer (eqs. 3.20.1-3.26) in both phases: first-order convergence and
      no loss of accuracy down to x1 = 1e-12
+   - tracer Lambda4^(2) (eq. 3.26) at mu = 0.5 and 2 against the formula written out here
    - mechanically equivalent species, elastic limit, relabelling symmetry
    - relaxation eq. 3.18 vs a GSL ODE integration of dM/dtau = L M + D
 */
@@ -136,6 +137,27 @@ static void TestTracerContinuity(const char *label, ImmixMixture m, Getter get, 
   PetscCallAbort(PETSC_COMM_SELF, ImmixHCSCompute(&m, &h));
   PetscSNPrintf(name, sizeof(name), "tracer continuity %s %s at x1 = 1e-12 (error ~ x1, no cancellation)", label, qname);
   CheckClose(name, get(&h), qt, 1e-10, 1e-13);
+}
+
+/* eq. 3.26 written out, at asymmetric mass ratios (mu = 1 cannot tell mu_12 from mu_21):
+   Lambda4^(2) = <v^4>_2/(n v0^4), v0^2 = 2T/mbar, mbar = m1 m2/(m1+m2).  As x1 -> 0 the gas is a
+   single IMM gas at T: <v^4>_2/n2 = d(d+2)(T/m2)^2 (1 + a2), so Lambda4^(2) = d(d+2)/4 (mbar/m2)^2
+   (1 + a2), mbar/m2 = m1/(m1+m2) = mu/(1+mu) = mu_12, with a2 = 6(1-a)^2/(4d-7+3a(2-a)) of the
+   single IMM gas.  Both forms are computed here from mu itself (not from the mixture's mred[][]):
+   the seed's form and the (1 + a2) form, which agree identically (derivation check). */
+static void TestTracerLambda42(PetscInt d, PetscReal mu, PetscReal a22)
+{
+  ImmixMixture m = Mix(d, mu, 0, 0.9, a22, 0.9);
+  ImmixHCS     h;
+  const double D = (double)d, a = (double)a22, mu12 = mu / (1.0 + mu);
+  const double seed326 = D * (D + 2) / 4 * mu12 * mu12 * (3 * a * a - 6 * a + 4 * D - 1) / (6 * a - 3 * a * a + 4 * D - 7);
+  const double a2 = 6 * (1 - a) * (1 - a) / (4 * D - 7 + 3 * a * (2 - a)), sonine = D * (D + 2) / 4 * mu12 * mu12 * (1 + a2);
+  char         name[200];
+  PetscCallAbort(PETSC_COMM_SELF, ImmixHCSTracer(&m, &h));
+  PetscSNPrintf(name, sizeof(name), "eq 3.26 written out (mu_12 = mu/(1+mu)) = Gaussian (1 + a2) form, d=%d mu=%g alpha22=%g", (int)d, (double)mu, (double)a22);
+  CheckClose(name, seed326, sonine, 1e-13, 0);
+  PetscSNPrintf(name, sizeof(name), "tracer Lambda4_2 d=%d mu=%g alpha22=%g (disordered, steady: %s) vs eq 3.26 written out", (int)d, (double)mu, (double)a22, h.Lambda4_gas_steady ? "yes" : "no");
+  CheckClose(name, h.Lambda4[1], seed326, 1e-13, 0);
 }
 
 /* second identity of eq. 3.25: in the ordered phase xi = 3 (1+b12)^2 (3-b12)^2 / (16 d (d+2)) */
@@ -287,6 +309,8 @@ int main(int argc, char **argv)
     TestTracerContinuity("disordered d=2 mu=1", dis, GetGamma, "gamma (eq 3.22)");
     TestTracerContinuity("disordered d=2 mu=1", dis, GetL42, "Lambda4_2 (eq 3.26)");
     TestTracerContinuity("disordered d=2 mu=1", dis, GetXi, "xi (eq 3.24)");
+    TestTracerContinuity("disordered d=2 mu=0.5", Mix(2, 0.5, 0, 0.9, 0.6, 0.9), GetL42, "Lambda4_2 (eq 3.26)");
+    TestTracerContinuity("disordered d=2 mu=2", Mix(2, 2.0, 0, 0.9, 0.6, 0.9), GetL42, "Lambda4_2 (eq 3.26)");
     TestTracerContinuity("ordered light d=2 mu=0.02", light, GetE1, "E1/E (eq 3.23)");
     TestTracerContinuity("ordered light d=2 mu=0.02", light, GetLambda, "lambda");
     TestTracerContinuity("ordered light d=2 mu=0.02", light, GetXi, "xi (eq 3.25)");
@@ -294,6 +318,10 @@ int main(int argc, char **argv)
     TestTracerContinuity("ordered heavy d=3 alpha=0.8 mu=30", h3, GetE1, "E1/E (eq 3.23)");
     TestTracerContinuity("ordered heavy d=3 alpha=0.8 mu=30", h3, GetXi, "xi (eq 3.25)");
   }
+  TestTracerLambda42(2, 0.5, 0.6);
+  TestTracerLambda42(2, 2.0, 0.6);
+  TestTracerLambda42(3, 0.5, 0.8);
+  TestTracerLambda42(3, 2.0, 0.8);
   TestXiOrdered(Mix(2, 0.02, 0, 0.9, 0.6, 0.9));
   TestXiOrdered(Mix(2, 20, 0, 0.9, 0.6, 0.9));
   TestXiOrdered(Mix(3, 30, 0, 0.8, 0.8, 0.8));
