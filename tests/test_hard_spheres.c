@@ -11,6 +11,7 @@
      Dpp = 0, D = self-diffusion independent of the splitting
    - species splitting (binary -> ternary) and permutation of the first two labels
    - elastic mixtures: equipartition, a2 = 0, lambda = 0; Maxwellian HCS: equal HS.1 rates
+   - HS.2 d w_ij/d T_i against a central finite difference of the HS.1 rates
    - the operations table filled by ImmixCollisionCreate_HardSpheres (struct filled by hand)
    - bad input: one-line errors for d = 1, orders out of range, order 0 transport, sigma <= 0
 */
@@ -117,6 +118,39 @@ static PetscErrorCode Mix(PetscInt d, PetscInt s, const PetscReal m[], const Pet
   PetscCall(ImmixMixtureSetDefaults(mix));
   PetscCall(ImmixMixtureSetSpecies(mix, d, s, m, x, au));
   PetscCall(ImmixMixtureSetDiameters(mix, sg));
+  PetscFunctionReturn(0);
+}
+
+/* HS.2: d w_ij/d T_i (T_j fixed) against a central finite difference of w_ij from HS.1, every
+   pair of a ternary with unequal masses, diameters and temperatures, d = 2, 3, 5.  Step
+   h = 1e-4 T_i: truncation ~ h^2 (second derivative)/6 ~ 1e-9 relative, rounding ~ 1e-12;
+   tolerance 1e-7 relative. */
+static PetscErrorCode PairRateDerivative(void)
+{
+  const PetscReal m[3] = {0.3, 2.5, 1}, x[3] = {0.2, 0.5, 0.3}, au[6] = {0.9, 0.8, 0.7, 0.6, 0.95, 0.85}, sg[3] = {0.7, 1.6, 1};
+  const PetscReal T0[3] = {0.6, 1.7, 1.1};
+  char            name[200];
+
+  PetscFunctionBegin;
+  for (PetscInt d = 2; d <= 5; d += (d == 3 ? 2 : 1)) {
+    ImmixMixture    mix;
+    ImmixMultiRates r, rp, rm;
+    PetscCall(Mix(d, 3, m, x, au, sg, &mix));
+    PetscCall(ImmixHardSpheresPairRates(&mix, T0, &r));
+    for (PetscInt i = 0; i < 3; i++) {
+      PetscReal       Tp[3] = {T0[0], T0[1], T0[2]}, Tm[3] = {T0[0], T0[1], T0[2]};
+      const PetscReal h     = 1e-4 * T0[i];
+      Tp[i] += h;
+      Tm[i] -= h;
+      PetscCall(ImmixHardSpheresPairRates(&mix, Tp, &rp));
+      PetscCall(ImmixHardSpheresPairRates(&mix, Tm, &rm));
+      for (PetscInt j = 0; j < 3; j++) {
+        const PetscReal fd = (rp.w[i][j] - rm.w[i][j]) / (2 * h);
+        PetscCall(PetscSNPrintf(name, sizeof(name), "HS.2 d w_%d%d/d T_%d (d = %d) = central finite difference of HS.1", (int)(i + 1), (int)(j + 1), (int)(i + 1), (int)d));
+        CheckClose(name, r.dwdT[i][j], fd, 1e-7, 0);
+      }
+    }
+  }
   PetscFunctionReturn(0);
 }
 
@@ -618,6 +652,7 @@ int main(int argc, char **argv)
   PetscCall(Equivalent());
   PetscCall(SplitAndPermute());
   PetscCall(Elastic());
+  PetscCall(PairRateDerivative());
   PetscCall(Ops());
   PetscCall(BadInput());
   PetscCall(ChapmanCowling());
