@@ -92,7 +92,7 @@ PetscErrorCode ImmixSweepGetPoint(const ImmixSweep *s, const ImmixMixture *base,
   if (!s->active) PetscFunctionReturn(0);
   t = s->n > 1 ? (PetscReal)k / (PetscReal)(s->n - 1) : 0.0;
   v = s->log ? PetscExpReal(PetscLogReal(s->min) + t * (PetscLogReal(s->max) - PetscLogReal(s->min))) : s->min + t * (s->max - s->min);
-  if (k == s->n - 1) v = s->max; /* exact end point */
+  if (s->n > 1 && k == s->n - 1) v = s->max; /* exact end point (a single point is -sweep_min, the first value) */
   PetscCall(ImmixMixtureSetParameter(out, s->param, v));
   PetscFunctionReturn(0);
 }
