@@ -273,6 +273,121 @@ static PetscErrorCode TestPipeline(PetscInt d)
   PetscFunctionReturn(0);
 }
 
+/* ---------------------------------------------------------------- checkpoint checksum */
+/* The checksum written independently of src/dsmc/dsmc.c from its specification (docs/dsmc.md,
+   immix/dsmc.h): FNV-1a with 64-bit words, offset basis 0xcbf29ce484222325, prime
+   0x100000001b3, over the bytes as little-endian 64-bit words (each assembled here byte by
+   byte), a last partial word zero-padded, then the byte count: h = (h ^ n) * prime. */
+static uint64_t RefChecksum(const unsigned char *b, size_t n)
+{
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (size_t k = 0; k < n; k += 8) {
+    uint64_t w = 0;
+    for (size_t i = 0; i < 8 && k + i < n; i++) w |= (uint64_t)b[k + i] << (8 * i);
+    h = (h ^ w) * 0x100000001b3ULL;
+  }
+  return (h ^ (uint64_t)n) * 0x100000001b3ULL;
+}
+
+static PetscErrorCode SaveBody(void *ctx, ImmixDSMCStream *st)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCSave((ImmixDSMC)ctx, st));
+  PetscFunctionReturn(0);
+}
+
+/* the refusal rule of a framed checkpoint (as immix dsmc -restart and dsmc-spatial apply it,
+   through the library's stream hash): magic, length = file size, checksum over the payload
+   then magic and length; returns 1 when the file would be accepted */
+static int FramedAccepted(const unsigned char *buf, size_t size, const char magic[32])
+{
+  ImmixDSMCStream st;
+  uint64_t        len, sum;
+  if (size < 48 || memcmp(buf, magic, 32)) return 0;
+  memcpy(&len, buf + 32, 8);
+  memcpy(&sum, buf + size - 8, 8);
+  if (len != size) return 0;
+  if (ImmixDSMCStreamInit(&st, NULL, "flipped")) return 0;
+  ImmixDSMCStreamHash(&st, buf + 40, size - 48);
+  ImmixDSMCStreamHash(&st, buf, 32);
+  ImmixDSMCStreamHash(&st, buf + 32, 8);
+  return ImmixDSMCStreamChecksum(&st) == sum;
+}
+
+static PetscErrorCode TestChecksum(void)
+{
+  gsl_rng        *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  unsigned char   data[200], *buf, *cat;
+  int             agree = 1, nlen = 0;
+  char            name[256], magic[32] = "IMMIX-TEST-CHECKSUM";
+  ImmixMixture    mix;
+  ImmixDSMCParams par;
+  ImmixDSMC       s;
+  FILE           *fp;
+  long            size;
+  uint64_t        len, sum;
+  size_t          refused = 0;
+
+  PetscFunctionBegin;
+  gsl_rng_set(rng, 20261222);
+  /* 1. the stream hash against the reference for every length 0..199, fed in random chunks
+        (the tail handling of partial words is exercised) */
+  for (size_t n = 0; n < sizeof(data); n++) {
+    ImmixDSMCStream st;
+    for (size_t k = 0; k < n; k++) data[k] = (unsigned char)gsl_rng_uniform_int(rng, 256);
+    PetscCall(ImmixDSMCStreamInit(&st, NULL, "test"));
+    for (size_t k = 0; k < n;) {
+      const size_t r = (size_t)gsl_rng_uniform_int(rng, 20), c = PetscMin(n - k, r); /* PetscMin evaluates twice */
+      ImmixDSMCStreamHash(&st, data + k, c);
+      k += c;
+    }
+    if (st.nbytes != n || ImmixDSMCStreamChecksum(&st) != RefChecksum(data, n)) agree = 0;
+    nlen++;
+  }
+  snprintf(name, sizeof(name), "dsmc checksum: ImmixDSMCStreamChecksum = the reference FNV-1a written in the test, %d lengths 0..199 in random chunks", nlen);
+  CheckTrue(name, agree);
+  /* 2. a small framed checkpoint of a replica: its stored checksum is the reference hash of
+        payload, magic and length */
+  PetscCall(ImmixMixtureSetValues(&mix, 2, 3.0, 0.1, 0.8, 0.7, 0.6));
+  PetscCall(ImmixDSMCParamsSetDefaults(&par));
+  par.N = 20, par.seed = 7, par.tau_equil = 1, par.tau_sample = 2, par.ntrack = 1, par.lag_max = 1, par.nlag = 2, par.nblocks = 2, par.rescale_dt = 1;
+  PetscCall(ImmixDSMCCreate(&mix, &par, 0, &s));
+  {
+    PetscBool done;
+    PetscCall(ImmixDSMCRun(s, 101, &done));
+  }
+  fp = tmpfile();
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "tmpfile");
+  PetscCall(ImmixDSMCStreamWriteFramed(fp, "tmpfile", magic, SaveBody, s));
+  PetscCall(ImmixDSMCDestroy(&s));
+  fseek(fp, 0, SEEK_END);
+  size = ftell(fp);
+  rewind(fp);
+  PetscCall(PetscMalloc2(size, &buf, size, &cat));
+  PetscCheck(fread(buf, 1, (size_t)size, fp) == (size_t)size, PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "tmpfile");
+  fclose(fp);
+  memcpy(&len, buf + 32, 8);
+  memcpy(&sum, buf + size - 8, 8);
+  memcpy(cat, buf + 40, (size_t)size - 48); /* payload, then magic and length */
+  memcpy(cat + size - 48, buf, 40);
+  snprintf(name, sizeof(name), "dsmc checkpoint (%ld bytes): header length = file size, stored checksum = reference FNV-1a of payload + magic + length", size);
+  CheckTrue(name, (long)len == size && sum == RefChecksum(cat, (size_t)size - 8) && FramedAccepted(buf, (size_t)size, magic));
+  /* 3. every byte flipped in turn (all 8 bits, and separately its lowest bit): each is refused */
+  for (long k = 0; k < size; k++) {
+    const unsigned char o = buf[k];
+    buf[k] = (unsigned char)(o ^ 0xFF);
+    refused += !FramedAccepted(buf, (size_t)size, magic);
+    buf[k] = (unsigned char)(o ^ 0x01);
+    refused += !FramedAccepted(buf, (size_t)size, magic);
+    buf[k] = o;
+  }
+  snprintf(name, sizeof(name), "dsmc checkpoint: each of its %ld bytes flipped in turn (^0xFF and ^0x01) is refused (%zu of %ld)", size, refused, 2 * size);
+  CheckTrue(name, refused == (size_t)(2 * size) && FramedAccepted(buf, (size_t)size, magic));
+  PetscCall(PetscFree2(buf, cat));
+  gsl_rng_free(rng);
+  PetscFunctionReturn(0);
+}
+
 /* ---------------------------------------------------------------- restart */
 static PetscErrorCode TestRestart(void)
 {
@@ -364,6 +479,7 @@ int main(int argc, char **argv)
   PetscCall(TestKernel(2));
   PetscCall(TestRefuse());
   PetscCall(TestRestart());
+  PetscCall(TestChecksum());
   PetscCall(TestPipeline(3));
   PetscCall(TestPipeline(2));
   PetscCall(TestElastic());
