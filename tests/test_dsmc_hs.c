@@ -9,13 +9,18 @@
         mass ratio 3 and size ratio 2 in d = 2 and d = 3);
      3. single gas IHS: zeta* and a2 against van Noije-Ernst (first Sonine) within 3 sigma
         plus the measured deviation of that approximation (docs, table HS-1);
+     2b. the acceptance rate of the majorant against <|g|>/G for Maxwellians at the measured
+        temperatures, G the expected sum of the largest speeds (elastic, single gas and binaries);
      4. binary IHS (seed fig. 1 system, d = 3, x1 = 0.5, mu = 4, alpha = 0.8, equal sizes):
-        T_1/T_2 against the Maxwellian approximation within 3 sigma plus its measured deviation;
+        T_1/T_2 and zeta* against the Maxwellian approximation within 3 sigma plus its measured
+        deviation;
      5. elastic self-diffusion from the MSD against the Maxwellian (first Chapman-Enskog)
         value times the measured ratio (docs).
 */
 #include <immix/dsmc_multi.h>
 #include "dsmc_hs_theory.h"
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_gamma.h>
 #include "check.h"
 
 static PetscErrorCode Params(ImmixDSMCMultiParams *par, PetscInt N, PetscInt R, PetscReal teq, PetscReal tsam, unsigned long seed)
@@ -98,6 +103,75 @@ static PetscErrorCode Elastic(const char *label, PetscInt d, PetscInt s, const P
   PetscFunctionReturn(0);
 }
 
+/* 2b. acceptance rate of the majorant (HSD.2/HSD.3, weighted sampler): a candidate of class
+   c = (i, j) is accepted with probability |g|/G_c, G_c = vmax_i + vmax_j the sum of the exact
+   largest speeds of the two species at the last rescaling (raised between rescalings only when
+   a collision produces a faster particle).  Candidates of class c arrive at a rate
+   proportional to P_c sigma_c^(d-1) G_c, so over a run
+     accepted/candidates = sum_c P_c s_c <|g|>_c / sum_c P_c s_c E[G_c],
+   P_c = N_i N_j (i != j), N_i^2/2 (i = j), s_c = sigma_ij^(d-1).  In elastic equilibrium the
+   velocities are Maxwellian at the measured T_k: <|g|>_c = sqrt(2 (T_i/m_i + T_j/m_j))
+   Gamma((d+1)/2)/Gamma(d/2), and vmax_k is the largest of N_k speeds |v| = sqrt(T_k/m_k) u,
+   u ~ chi_d: E[vmax_k] = sqrt(T_k/m_k) int_0^inf (1 - P(d/2, u^2/2)^N_k) du (GSL quadrature).
+   Rescaling every 0.02 tau keeps the raises between rescalings rare (printed); measured
+   deviations 0.03% (single gas), 0.6% (binary d = 3), 0.3% (binary d = 2): bound 1%.  A weakened majorant
+   (G smaller than vmax_i + vmax_j, e.g. sqrt(vmax_i^2 + vmax_j^2) or 0.9 (vmax_i + vmax_j)),
+   which no physical observable resolves, raises the acceptance by 11% or more. */
+typedef struct {
+  double d, N;
+} MaxCtx;
+static double MaxIntegrand(double u, void *ctx)
+{
+  const MaxCtx *c = (const MaxCtx *)ctx;
+  const double  Q = gsl_sf_gamma_inc_Q(0.5 * c->d, 0.5 * u * u);
+  return 1 - exp(c->N * log1p(-Q));
+}
+static double ExpectedMaxChi(PetscInt d, PetscInt N)
+{
+  MaxCtx                     c = {(double)d, (double)N};
+  gsl_function               F = {MaxIntegrand, &c};
+  gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+  double                     r, e;
+  gsl_integration_qag(&F, 0, 14, 0, 1e-10, 1000, GSL_INTEG_GAUSS41, w, &r, &e);
+  gsl_integration_workspace_free(w);
+  return r;
+}
+
+static PetscErrorCode Acceptance(const char *label, PetscInt d, PetscInt s, const PetscReal m[], const PetscReal x[], const PetscReal sig[], unsigned long seed)
+{
+  ImmixMixture         mix, real;
+  ImmixDSMCMultiParams par;
+  ImmixDSMCMultiStats  st;
+  PetscReal            a[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
+  PetscInt             Nk[IMMIX_MAXS];
+  double               num = 0, den = 0, vmax[IMMIX_MAXS], acc, pred, sd;
+  const double         cg = tgamma(0.5 * (d + 1)) / tgamma(0.5 * d);
+  char                 name[400];
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < s * (s + 1) / 2; k++) a[k] = 1;
+  PetscCall(ImmixMixtureSetSpecies(&mix, d, s, m, x, a));
+  PetscCall(ImmixMixtureSetDiameters(&mix, sig));
+  PetscCall(Params(&par, 10000, 4, 0.5, 4, seed));
+  par.sample_dt = 0.02;
+  PetscCall(ImmixDSMCMultiRun(&mix, &par, &st));
+  PetscCall(ImmixDSMCMultiRealisedMixture(&mix, par.N, &real));
+  PetscCall(ImmixDSMCMultiSpeciesCounts(&mix, par.N, Nk));
+  for (PetscInt k = 0; k < s; k++) vmax[k] = PetscSqrtReal(st.T[k] / real.m[k]) * ExpectedMaxChi(d, Nk[k]);
+  for (PetscInt i = 0; i < s; i++)
+    for (PetscInt j = i; j < s; j++) {
+      const double P = i == j ? 0.5 * Nk[i] * Nk[i] : (double)Nk[i] * Nk[j], sc = PetscPowRealInt(real.sigmaij[i][j], d - 1);
+      num += P * sc * PetscSqrtReal(2 * (st.T[i] / real.m[i] + st.T[j] / real.m[j])) * cg;
+      den += P * sc * (vmax[i] + vmax[j]);
+    }
+  acc  = st.accepted / st.candidates;
+  pred = num / den;
+  sd   = PetscSqrtReal(acc * (1 - acc) / st.candidates);
+  snprintf(name, sizeof(name), "%s (seeds %lu + r, 4 replicas, rescaling every 0.02 tau): acceptance %.5f vs <|g|>/G of Maxwellians at the measured T_k with G = E[vmax_i + vmax_j] %.5f (%.0f candidates, %.0f raises; bound 1%%)", label, seed, acc, pred, st.candidates, st.majorant_raised);
+  CheckClose(name, acc, pred, 0.01, 3 * sd);
+  PetscFunctionReturn(0);
+}
+
 /* 3. single gas IHS against van Noije-Ernst; dev_* = measured deviation of that approximation */
 static PetscErrorCode SingleGas(PetscInt d, PetscReal alpha, PetscReal dev_zeta, PetscReal dev_a2, unsigned long seed)
 {
@@ -144,7 +218,7 @@ static PetscErrorCode Samplers(PetscInt d, PetscReal alpha, unsigned long seed)
 }
 
 /* 4. binary IHS temperature ratio against the Maxwellian approximation */
-static PetscErrorCode Binary(PetscReal mu, PetscReal alpha, PetscReal dev_gamma, unsigned long seed)
+static PetscErrorCode Binary(PetscReal mu, PetscReal alpha, PetscReal dev_gamma, PetscReal dev_zeta, unsigned long seed)
 {
   ImmixMixture         mix, real;
   ImmixDSMCMultiParams par;
@@ -162,8 +236,8 @@ static PetscErrorCode Binary(PetscReal mu, PetscReal alpha, PetscReal dev_gamma,
   gam_err = st.T_err[0] / (real.x[1] * st.T[1] * st.T[1]); /* x1 T1 + x2 T2 = 1 in every sample: gamma is a function of T1 */
   snprintf(name, sizeof(name), "binary d = 3 x1 = 0.5 mu = %g alpha = %g (seeds %lu + r): T1/T2 %.5f +- %.5f vs Maxwellian approximation (3 sigma + %.1e)", (double)mu, (double)alpha, seed, (double)gam, (double)gam_err, (double)dev_gamma);
   CheckClose(name, gam, T[0] / T[1], 0, 3 * gam_err + dev_gamma);
-  snprintf(name, sizeof(name), "binary mu = %g: zeta* %.5f +- %.5f vs Maxwellian approximation %.5f (printed only)", (double)mu, (double)-st.lambda, (double)st.lambda_err, (double)zeta);
-  CheckTrue(name, 1);
+  snprintf(name, sizeof(name), "binary mu = %g alpha = %g: zeta* %.5f +- %.5f vs Maxwellian approximation %.5f (3 sigma + %.1e)", (double)mu, (double)alpha, (double)-st.lambda, (double)st.lambda_err, (double)zeta, (double)dev_zeta);
+  CheckClose(name, -st.lambda, zeta, 0, 3 * st.lambda_err + dev_zeta);
   Counters("binary", &st);
   PetscFunctionReturn(0);
 }
@@ -201,11 +275,14 @@ int main(int argc, char **argv)
     const PetscReal m[2] = {1, 1}, x[2] = {1, 0}, sig[2] = {1, 1};
     PetscCall(Elastic("elastic single gas d = 3, weighted sigma", 3, 1, m, x, sig, IMMIX_DSMC_HS_SIGMA_WEIGHTED, 2001));
     PetscCall(Elastic("elastic single gas d = 3, uniform sigma", 3, 1, m, x, sig, IMMIX_DSMC_HS_SIGMA_UNIFORM, 2011));
+    PetscCall(Acceptance("acceptance elastic single gas d = 3", 3, 1, m, x, sig, 2061));
   }
   {
     const PetscReal m[2] = {3, 1}, x[2] = {0.3, 0.7}, sig[2] = {2, 1};
     PetscCall(Elastic("elastic binary d = 3, m1/m2 = 3, sigma1/sigma2 = 2", 3, 2, m, x, sig, IMMIX_DSMC_HS_SIGMA_WEIGHTED, 2021));
     PetscCall(Elastic("elastic binary d = 2, m1/m2 = 3, sigma1/sigma2 = 2", 2, 2, m, x, sig, IMMIX_DSMC_HS_SIGMA_WEIGHTED, 2031));
+    PetscCall(Acceptance("acceptance elastic binary d = 3, m1/m2 = 3, sigma1/sigma2 = 2", 3, 2, m, x, sig, 2041));
+    PetscCall(Acceptance("acceptance elastic binary d = 2, m1/m2 = 3, sigma1/sigma2 = 2", 2, 2, m, x, sig, 2051));
   }
   /* deviations of van Noije-Ernst measured in docs table HS-1 (N = 1e4, 8 replicas, tau 10 + 80):
      |theory - DSMC| + 3 sigma of that run */
@@ -213,8 +290,9 @@ int main(int argc, char **argv)
   PetscCall(SingleGas(2, 0.8, 0.00047 + 3 * 0.00031, 0.00469 + 3 * 0.00047, 3011));
   PetscCall(Samplers(3, 0.6, 3101));
   PetscCall(Samplers(2, 0.6, 3111));
-  /* Maxwellian approximation minus DSMC for this system, docs table HS-2: 0.01086, sigma 0.00133 */
-  PetscCall(Binary(4, 0.8, 0.01086 + 3 * 0.00133, 4001));
+  /* Maxwellian approximation minus DSMC for this system, docs table HS-2: gamma 0.01086, sigma
+     0.00133; zeta* 0.00000, sigma 0.00026 */
+  PetscCall(Binary(4, 0.8, 0.01086 + 3 * 0.00133, 0.00000 + 3 * 0.00026, 4001));
   /* 1.01896: the converged Chapman-Enskog self-diffusion of elastic hard spheres over its first
      approximation (Pekeris & Alterman 1957, as quoted in the literature; docs HSD.9) */
   PetscCall(Diffusion(1.01896, 0, 5001));
