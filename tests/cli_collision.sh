@@ -28,8 +28,9 @@ for c in hcs transport; do
   done
 done
 $B hcs -mu 3 -x1 0.3 -alpha 0.8 -collision maxwell_improved -o "$tmp/i.tsv"
-for k in 1 2; do grep -v '^#' "$tmp/i.tsv" | head -1 | tr '\t' '\n' | grep -qx a2_$k || bad "hcs improved: no a2_$k column"; done
-ok "hcs improved: a2_i columns"
+missing=
+for k in 1 2; do grep -v '^#' "$tmp/i.tsv" | head -1 | tr '\t' '\n' | grep -qx a2_$k || missing="$missing a2_$k"; done
+if [ -z "$missing" ] && [ -s "$tmp/i.tsv" ]; then ok "hcs improved: a2_i columns"; else bad "hcs improved: no column$missing"; fi
 # mechanically equal species (mu = 1, common alpha, equal diameters): one gas, T_i = 1 and
 # lambda = -K_d sqrt(2) (1 - alpha^2)/4 (d = 3: K_3 = 8 sqrt(pi)/3)
 $B hcs -mu 1 -x1 0.3 -alpha 0.8 -d 3 -collision maxwell_improved > "$tmp/e.tsv"
