@@ -174,6 +174,27 @@ static PetscErrorCode MaxwellIdentical(void)
     if (memcmp(&a, &b, sizeof(a)) || memcmp(&ca, &cb, sizeof(ca))) nbad++;
   }
   CheckRecord(nbad == 0, "maxwell type: ImmixCollisionHCS/Transport == ImmixMultiHCSCompute/ImmixMultiTransport byte for byte", "%g of %g state points differ%.0s", nbad, n, 0);
+  /* its frequencies (ImmixCollisionFrequencies) are the model's: used as the pair rates
+     w_ij = omega_ij/x_j of the general IMM (ImmixMultiHCSComputeRates) they give its HCS */
+  {
+    Acc acc = {0};
+    for (int k = 0; k < 20; k++) {
+      ImmixMixture    mix = k % 2 ? RandomBinary() : RandomMixture(3 + k % 2, 2 + k % 3);
+      PetscReal       T[IMMIX_MAXS], omega[IMMIX_MAXS][IMMIX_MAXS];
+      ImmixMultiRates r;
+      ImmixMultiHCS   a, b;
+      PetscCall(PetscMemzero(&r, sizeof(r)));
+      for (PetscInt i = 0; i < mix.s; i++) T[i] = 1;
+      PetscCall(ImmixCollisionFrequencies(coll, &mix, T, omega));
+      for (PetscInt i = 0; i < mix.s; i++)
+        for (PetscInt j = 0; j < mix.s; j++) r.w[i][j] = mix.x[j] > 0 ? omega[i][j] / mix.x[j] : 1;
+      PetscCall(ImmixMultiHCSComputeRates(&mix, &r, &a));
+      PetscCall(ImmixMultiHCSCompute(&mix, &b));
+      AccAdd(&acc, a.lambda, b.lambda, 1e-12, 1e-14);
+      for (PetscInt i = 0; i < mix.s; i++) AccAdd(&acc, a.p[i], b.p[i], 1e-12, 1e-14);
+    }
+    AccCheck("maxwell type: its frequencies omega_ij as the pair rates of the general IMM give the plain HCS (lambda, p_i; 20 random mixtures)", &acc);
+  }
   PetscCall(ImmixMultiTransportDestroy(&t));
   PetscCall(ImmixCollisionDestroy(&coll));
   PetscFunctionReturn(0);
