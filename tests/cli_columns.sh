@@ -20,9 +20,11 @@
 #   spectrum: modes: gap = hydro_min - kinetic_max, hydro_min = smallest re of the hydrodynamic modes,
 #         kinetic_max = largest re of the kinetic modes of the point, frozen = re + degree
 #         lambda/2 (temperature mode: lambda); blocks: separation = hydro - kinetic,
-#         sep_hydro_min = smallest hydro rate - kinetic; moments: degree 4 M1, M2, xi = immix hcs's
+#         sep_hydro_min = smallest hydro rate - kinetic, driver = density (1,1), momentum (2,2),
+#         temperature (3,1), (2,0) (docs/spectrum.md), sep_driver = rate of that mode in the modes
+#         table - kinetic; lambda, phase, mu_minus, mu_plus = immix hcs's; moments: degree 4 M1, M2, xi = immix hcs's
 #         Lambda4_1, Lambda4_2, xi; steady = yes iff degree <= max_degree
-#   spatial: c2 = (re - s0)/k^2, ns_c2 = (ns_re - s0)/k^2 (k > 0), s0 = the row's k = 0 value
+#   spatial: k on the linear grid k_max j/(k_n - 1); c2 = (re - s0)/k^2, ns_c2 = (ns_re - s0)/k^2 (k > 0), s0 = the row's k = 0 value
 cd "$(dirname "$0")/.." || exit 1
 . tests/cli_lib.sh
 D17="-table_digits 17"
@@ -171,20 +173,28 @@ END {
 }'
 SPB_AWK='
 function abs(x) { return x < 0 ? -x : x }
-NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-{ n++; key = $c["mu"]; row[n] = $0; mk[n] = key
-  if ($c["hydro"] != "-" && (!(key in hh) || $c["hydro"] < hh[key])) hh[key] = $c["hydro"]
-  if ($c["hydro"] != "-" && $c["kinetic"] != "-" && abs($c["separation"] - ($c["hydro"] - $c["kinetic"])) > 1e-14) { print "separation != hydro - kinetic in row " n; bad = 1; exit }
+FNR == 1 { f++; for (i = 1; i <= NF; i++) c[f, $i] = i; next }
+f == 1 { if ($c[1, "kind"] == "hydrodynamic") rate[$c[1, "mu"], $c[1, "mode"]] = $c[1, "re"]; next }  # the modes table
+{ n++; key = $c[2, "mu"]; row[n] = $0; mk[n] = key; q = $c[2, "degree"]; l = $c[2, "ell"]
+  if ($c[2, "hydro"] != "-" && (!(key in hh) || $c[2, "hydro"] < hh[key])) hh[key] = $c[2, "hydro"]
+  if ($c[2, "hydro"] != "-" && $c[2, "kinetic"] != "-" && abs($c[2, "separation"] - ($c[2, "hydro"] - $c[2, "kinetic"])) > 1e-14) { print "separation != hydro - kinetic in row " n; bad = 1; exit }
+  drv = (q == 1 && l == 1) ? "density" : ((q == 2 && l == 2) ? "momentum" : (((q == 3 && l == 1) || (q == 2 && l == 0)) ? "temperature" : "-"))
+  if ($c[2, "driver"] != drv) { print "driver " $c[2, "driver"] " of block (" q "," l "), docs/spectrum.md: " drv; bad = 1; exit }
+  if (drv != "-" && $c[2, "kinetic"] != "-") { nd++
+    if (!((key, drv) in rate)) { print "no hydrodynamic " drv " mode in the modes table at mu = " key; bad = 1; exit }
+    if (abs($c[2, "sep_driver"] - (rate[key, drv] - $c[2, "kinetic"])) > 1e-14) { print "sep_driver != rate of the " drv " mode - kinetic in row " n; bad = 1; exit } }
 }
 END { if (bad) exit
   for (r = 1; r <= n; r++) { split(row[r], F, "\t")
-    if (F[c["kinetic"]] != "-") { ns++; if (abs(F[c["sep_hydro_min"]] - (hh[mk[r]] - F[c["kinetic"]])) > 1e-14) { print "sep_hydro_min != smallest hydro rate - kinetic in row " r; exit } } }
-  printf "ok %d blocks, %d with a kinetic rate\n", n, ns }'
+    if (F[c[2, "kinetic"]] != "-") { ns++; if (abs(F[c[2, "sep_hydro_min"]] - (hh[mk[r]] - F[c[2, "kinetic"]])) > 1e-14) { print "sep_hydro_min != smallest hydro rate - kinetic in row " r; exit } } }
+  printf "ok %d blocks, %d with a kinetic rate, %d with a driver\n", n, ns, nd }'
 SPO_AWK='
 function abs(x) { return x < 0 ? -x : x }
 FNR == 1 { f++; for (i = 1; i <= NF; i++) c[f, $i] = i; next }
 f == 1 { h[$c[1, "mu"]] = $0; next }
 { n++; split(h[$c[2, "mu"]], H, "\t")
+  split("lambda phase mu_minus mu_plus", C, " ")
+  for (s = 1; s <= 4; s++) { a = $c[2, C[s]]; b = H[c[1, C[s]]]; if (a != b && (C[s] == "phase" || abs(a - b) > 1e-13 * (abs(b) + 1e-15))) { print C[s] " " a " vs immix hcs " b " at mu = " $c[2, "mu"]; exit } }
   if (($c[2, "steady"] == "yes") != ($c[2, "degree"] <= $c[2, "max_degree"])) { print "steady " $c[2, "steady"] " at degree " $c[2, "degree"] ", max_degree " $c[2, "max_degree"]; exit }
   if ($c[2, "degree"] == 4) { m++
     split("M1 Lambda4_1 M2 Lambda4_2 xi xi", P, " ")
@@ -198,7 +208,7 @@ SP="-d 3 -alpha 0.8 -x1 0.05 -sweep mu -sweep_min 0.1 -sweep_max 20 -sweep_log -
 $B spectrum $SP -degree 4 $D17 2> "$tmp/err" | grep -v '^#' > "$tmp/s.tsv"
 verdict "spectrum modes $SP: frozen, hydro_min, kinetic_max, gap" "$(awk -F'\t' "$SPM_AWK" "$tmp/s.tsv") $(head -c 200 "$tmp/err")"
 $B spectrum $SP -degree 4 -spectrum_table blocks $D17 2> "$tmp/err" | grep -v '^#' > "$tmp/b.tsv"
-verdict "spectrum blocks $SP: separation, sep_hydro_min" "$(awk -F'\t' "$SPB_AWK" "$tmp/b.tsv") $(head -c 200 "$tmp/err")"
+verdict "spectrum blocks $SP: separation, sep_hydro_min, driver, sep_driver (rates of the modes table)" "$(awk -F'\t' "$SPB_AWK" "$tmp/s.tsv" "$tmp/b.tsv") $(head -c 200 "$tmp/err")"
 $B spectrum $SP -spectrum_table moments $D17 2> "$tmp/err" | grep -v '^#' > "$tmp/m.tsv"
 $B hcs $SP $D17 2>> "$tmp/err" | grep -v '^#' > "$tmp/hh.tsv"
 verdict "spectrum moments $SP: degree 4 = immix hcs Lambda4_1, Lambda4_2, xi; steady iff degree <= max_degree" "$(awk -F'\t' "$SPO_AWK" "$tmp/hh.tsv" "$tmp/m.tsv") $(head -c 200 "$tmp/err")"
@@ -207,11 +217,13 @@ verdict "spectrum moments $SP: degree 4 = immix hcs Lambda4_1, Lambda4_2, xi; st
 SPA_AWK='
 function abs(x) { return x < 0 ? -x : x }
 NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-{ k = $c["k"]; if (k == 0) next; n++
+{ k = $c["k"]; i = -1; for (j = 0; j < KN; j++) if (k == KMAX * j / (KN - 1)) i = j
+  if (i < 0 && k != KMAX) { print "k = " k " is not on the grid k_max j/(k_n - 1)"; exit }
+  if (k == 0) next; n++
   if ($c["c2"] != "-" && abs($c["c2"] - ($c["re"] - $c["s0"]) / (k * k)) > 1e-12 * (abs($c["c2"]) + 1e-3)) { print "c2 != (re - s0)/k^2 at k = " k " " $c["mode"]; exit }
   if ($c["ns_c2"] != "-" && $c["ns_re"] != "-" && abs($c["ns_c2"] - ($c["ns_re"] - $c["s0"]) / (k * k)) > 1e-12 * (abs($c["ns_c2"]) + 1e-3)) { print "ns_c2 != (ns_re - s0)/k^2 at k = " k " " $c["mode"]; exit }
   nn += ($c["ns_re"] != "-") }
 END { printf "ok %d rows k > 0, %d with a Navier-Stokes value\n", n, nn }'
 $B spatial -d 3 -alpha 0.8 -mu 2 -x1 0.2 -k_max 0.2 -k_n 5 $D17 2> "$tmp/err" | grep -v '^#' > "$tmp/x.tsv"
-verdict "spatial d = 3 mu = 2 x1 = 0.2: c2, ns_c2 from re, ns_re, s0" "$(awk -F'\t' "$SPA_AWK" "$tmp/x.tsv") $(head -c 200 "$tmp/err")"
+verdict "spatial d = 3 mu = 2 x1 = 0.2: k on the grid, c2, ns_c2 from re, ns_re, s0" "$(awk -F'\t' -v KMAX=0.2 -v KN=5 "$SPA_AWK" "$tmp/x.tsv") $(head -c 200 "$tmp/err")"
 finish cli_columns
