@@ -1,4 +1,5 @@
 #!/bin/sh
+# Regression guard (not evidence; the independent check of each column: tests/reference/README.md).
 # Binary results unchanged: every deterministic paper table and a few hundred random
 # state points (tests/reference/points.txt) agree in every column
 #  - with the tables stored before the N-species rewrite (tests/reference/*.tsv, printed

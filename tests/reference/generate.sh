@@ -1,4 +1,9 @@
 #!/bin/sh
+# REGRESSION GUARDS, NOT EVIDENCE: the tables written here record what the program printed
+# when they were generated; tests/cli_reference.sh shows that the numbers did not change, not
+# that they are right.  Every column they guard is established by an independent check (a
+# closed form, limit, symmetry, other route or recomputation), named column by column in
+# tests/reference/README.md; a new column needs such a check there before it is stored here.
 # Writes the reference tables of tests/cli_reference.sh: every deterministic option file
 # of options/paper (hcs, transport, spectrum, spatial) and the random state points of
 # points.txt.  They were generated once, with the binary code (commit 75c20b7 and the
