@@ -5,6 +5,7 @@
 #   make bench-mpi  2 MPI ranks against 1 on one DSMC problem (a few minutes)
 #   make validate  long statistical DSMC validation
 #   make experiment  spatially resolved DSMC: NS coefficients from wave decays (docs/dsmc_spatial.md)
+#   make mutate  mutation testing: 63 planted bugs, the score of the tests (tests/mutate/README.md)
 # Builds with Debian's PETSc/SLEPc/GSL through pkg-config; PETSC_DIR / SLEPC_DIR are
 # honoured when set (their lib/pkgconfig is searched first).
 
@@ -193,3 +194,11 @@ FUZZ_SETS ?= 100000
 FUZZ_SEED ?= 20261215
 fuzz: build
 	@sh tests/fuzz.sh $(FUZZ_SETS) $(FUZZ_SEED)
+
+# ---- mutation testing (issue 21): make mutate applies each mutant of tests/mutate/mutants.txt in a
+# scratch copy of the tree, rebuilds, runs the tests mapped to its file (tests/mutate/map.txt) and
+# prints the score and the survivors (tests/mutate/README.md: run time, survivors' reasons).
+# Not part of make test.  MUTATE_ONLY=REGEX selects mutants, MUTATE_CHECK=1 only checks patterns.
+.PHONY: mutate
+mutate: build
+	@sh scripts/mutate.sh
