@@ -164,6 +164,10 @@ static PetscErrorCode CheckElastic(PetscInt d, PetscReal mu, PetscReal x1)
   PetscCall(ImmixTransportComputeDirect(&m, IMMIX_CUMULANT_GAUSSIAN, &t));
   PetscCall(PetscSNPrintf(nm, sizeof(nm), "elastic D = D0 = d p/(2 mbar nu) (eq 5.1) %s", tag));
   CheckClose(nm, t.D_D0, 1, 1e-13, 0);
+  if (x1 <= 1e-6 && mu != 1) { /* seed sect. 4: Dp0 is the elastic value of Dp/x1 as x1 -> 0 (corrections O(x1)) */
+    PetscCall(PetscSNPrintf(nm, sizeof(nm), "elastic Dp_Dp0/x1 -> 1 (Dp = x1 Dp0, Dp0 = d (1 - mu^2) T/(2 m2 nu), seed sect. 4) %s", tag));
+    CheckClose(nm, t.Dp_Dp0 / x1, 1, 100 * x1, 0);
+  }
   PetscCall(PetscSNPrintf(nm, sizeof(nm), "elastic Maxwell: no thermal diffusion D' = 0 %s", tag));
   CheckClose(nm, t.Dprime, 0, 0, 1e-14);
   PetscCall(PetscSNPrintf(nm, sizeof(nm), "elastic Dp = x1 x2 ... = (n1 T/(rho nu))(1 - m1 n/rho)/nu_D %s", tag));
