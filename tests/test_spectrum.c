@@ -262,9 +262,39 @@ static PetscErrorCode ClosedFormBlocks(const ImmixMixture *m, const char *label)
   PetscFunctionReturn(0);
 }
 
+/* dim H_ell (ImmixHarmonicDimension): harmonic homogeneous polynomials of degree ell in d
+   variables = (monomials of degree ell) - (monomials of degree ell - 2), the Laplacian mapping
+   the first onto the second; monomials counted here by enumeration (d = 1: 1, 1, 0, 0, ...) */
+static int CountMonomials(int d, int q)
+{
+  int n = 0, e[8] = {0};
+  if (q < 0) return 0;
+  if (d == 1) return 1;
+  for (;;) { /* exponents e[0..d-2] >= 0 with sum <= q, the last takes the rest */
+    int sum = 0, k;
+    for (k = 0; k < d - 1; k++) sum += e[k];
+    if (sum <= q) n++;
+    for (k = 0; k < d - 1; k++) {
+      if (++e[k] <= q) break;
+      e[k] = 0;
+    }
+    if (k == d - 1) return n;
+  }
+}
+
+static void TestHarmonicDimension(void)
+{
+  int bad = 0, n = 0;
+  for (int d = 1; d <= 5; d++)
+    for (int ell = 0; ell <= 8; ell++, n++)
+      if (ImmixHarmonicDimension(d, ell) != CountMonomials(d, ell) - CountMonomials(d, ell - 2)) bad++;
+  CheckRecord(bad == 0, "dim H_ell = #monomials(ell) - #monomials(ell - 2), counted, d = 1..5, ell = 0..8", "%g of %g differ%.0s", bad, n, 0);
+}
+
 int main(int argc, char **argv)
 {
   PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
+  TestHarmonicDimension();
   /* elastic closed form, block by block */
   for (int d = 2; d <= 5; d++) {
     ImmixMixture   m = Mix(d, 1.0, 0.35, 1, 1, 1);
