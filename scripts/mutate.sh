@@ -107,8 +107,8 @@ make -C "$scratch" -j"$JOBS" build > "$log" 2>&1 || { echo "make mutate: the unm
 run_tests() {
   for t in $1; do
     case "$t" in
-      *.sh) ( cd "$scratch" && timeout "$TMO" sh "$t" ) > "$log.t" 2>&1 ;;
-      *)    ( cd "$scratch" && timeout "$TMO" "$t" ) > "$log.t" 2>&1 ;;
+      *.sh) ( cd "$scratch" && timeout "$TMO" sh "$t" ) < /dev/null > "$log.t" 2>&1 ;;
+      *)    ( cd "$scratch" && timeout "$TMO" "$t" ) < /dev/null > "$log.t" 2>&1 ;;
     esac
     rc=$?
     if [ $rc -ne 0 ]; then echo "$t"; return 1; fi
@@ -120,7 +120,7 @@ ctests() { for t in $1; do case "$t" in build/tests/*) echo "$t";; esac; done; }
 # baseline: every mapped test on the unmutated copy
 all=$( { cut -f5 "$recs"; cut -f2 "$recs" | while read -r f; do tests_for "$f"; done; } | tr ' ' '\n' | grep . | sort -u | tr '\n' ' ')
 b0=$(date +%s)
-if failed=$(run_tests "$all"); then echo "baseline: $(echo $all | wc -w) mapped tests pass on the unmutated copy ($(( $(date +%s) - b0 )) s)"
+if failed=$(run_tests "$all" 2> /dev/null); then echo "baseline: $(echo $all | wc -w) mapped tests pass on the unmutated copy ($(( $(date +%s) - b0 )) s)"
 else echo "make mutate: baseline test $failed fails on the unmutated copy:"; tail -n 20 "$log.t"; exit 2; fi
 
 killed=0; survived=0; bfail=0; err=0; slist=; nores=0
@@ -135,11 +135,11 @@ while IFS='	' read -r id file find repl tl; do
   cp -p "$src" "$src.orig"
   python3 -c 'import sys; p, a, b = sys.argv[1:4]; s = open(p, encoding="utf-8").read(); open(p, "w", encoding="utf-8").write(s.replace(a, b, 1))' "$src" "$find" "$repl"
   ct=$(ctests "$tl")
-  ( cd "$scratch" && rm -f $ct && make -j"$JOBS" lib bin/immix $ct ) > "$log" 2>&1
+  ( cd "$scratch" && rm -f $ct && make -j"$JOBS" lib bin/immix $ct ) < /dev/null > "$log" 2>&1
   brc=$?
   if [ $brc -ne 0 ]; then
     echo "BUILD-FAIL $id ($file): $(grep -m1 -E 'error' "$log")"; bfail=$((bfail + 1))
-  elif k=$(run_tests "$tl"); then
+  elif k=$(run_tests "$tl" 2> /dev/null); then
     survived=$((survived + 1)); slist="$slist $id"
     echo "SURVIVED   $id ($file; tests:$tl; $(( $(date +%s) - t0 )) s)"
   else
@@ -158,7 +158,7 @@ echo "make mutate: $total mutants, $killed killed, $survived survived, $bfail bu
 score=$(awk -v k=$killed -v s=$survived 'BEGIN { printf "%.4f", (k + s) ? k / (k + s) : 0 }')
 echo "score: $killed/$((killed + survived)) = $score (minimum $MIN)"
 for id in $slist; do
-  reason=$(awk -v id="$id" -F': ' '$1 == id { sub(/^[^:]*: /, ""); print; exit }' "$SURV")
+  reason=$(awk -v id="$id" '!/^#/ && $1 == id ":" { sub(/^[^:]*: /, ""); print; exit }' "$SURV" 2> /dev/null)
   if [ -n "$reason" ]; then echo "survivor $id: $reason"; else echo "survivor $id: NO STATED REASON (tests/mutate/survivors.txt)"; nores=$((nores + 1)); fi
 done
 awk -v s=$score -v m=$MIN 'BEGIN { exit !(s >= m) }' && [ $err -eq 0 ] && [ $bfail -eq 0 ] && [ $nores -eq 0 ]
