@@ -125,7 +125,7 @@ int main(int argc, char **argv)
   PetscCall(ImmixMultiTransportDestroy(&tr));
   {
     int r = CheckSummary("test_flat");
-    ImmixFlatFinalize(&ctx);
+    if (ImmixFlatFinalize(&ctx)) r = 1;
     PetscCall(PetscFinalize());
     return r;
   }
