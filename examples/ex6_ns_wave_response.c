@@ -15,7 +15,9 @@ static const char help[] = "Navier-Stokes initial-value response of the wave obs
      heat: isobaric, rn(0) = -A, theta(0) = A (pi = 0); observable the entropy wave
        (d/(d+2)) pi - rn (SD.5).
    The rate printed by immix dsmc-spatial (ns_rate) is the eigenvalue of the mode the wave
-   is meant to excite (ImmixDSMCSpatialTheoryRate).  ODE: GSL rk8pd.
+   is meant to excite (ImmixDSMCSpatialTheoryRate); the response itself is the library's
+   ImmixDSMCSpatialTheoryResponse (include/immix/compare.h; ODE: GSL rk8pd), fitted here over
+   the window where it has decayed by exp(-decay) (ImmixDSMCSpatialTheoryResponseRate).
      cc ex6_ns_wave_response.c $(pkg-config --cflags --libs immix) -o ex6
      ./ex6 -d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 2 -x1 0.2 -L 50 -modes 3 -t0 1
 */
@@ -23,26 +25,9 @@ static const char help[] = "Navier-Stokes initial-value response of the wave obs
 #include <immix/dsmc_spatial.h>
 #include <immix/compare.h>
 #include <immix/spatial.h>
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_odeiv2.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-
-typedef struct {
-  PetscInt  n;
-  PetscReal A[16];
-} Lin;
-
-static int Rhs(double t, const double y[], double f[], void *p)
-{
-  const Lin *l = (const Lin *)p;
-  for (PetscInt i = 0; i < l->n; i++) {
-    f[i] = 0;
-    for (PetscInt j = 0; j < l->n; j++) f[i] += l->A[i * l->n + j] * y[j];
-  }
-  return GSL_SUCCESS;
-}
 
 int main(int argc, char **argv)
 {
@@ -75,49 +60,28 @@ int main(int argc, char **argv)
   PetscCall(ImmixDSMCSpatialTheoryCompute(&mix, &th));
   PetscCheck(th.ok, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "no NS theory for this mixture (binary with existing coefficients only)");
   {
-    const double x1 = mix.x1, x2 = 1 - x1, T1 = th.hcs.p1_over_x1, T2 = (1 - x1 * T1) / x2, d = mix.d;
+    const double x1 = mix.x1, x2 = 1 - x1, T1 = th.hcs.p1_over_x1, T2 = (1 - x1 * T1) / x2;
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# wave %s, L = %g l, T1/T = %.6f, T2/T = %.6f, lambda = %.8g; units nu, tau after the wave\n", wave, (double)L, T1, T2, (double)th.hcs.lambda));
     PetscCall(PetscPrintf(PETSC_COMM_WORLD, "# n\tk\tns_rate (eigenvalue)\tfit_t0\tfit_t1\tfitted_rate (NS response)\tratio\n"));
     for (PetscInt m = 1; m <= nm; m++) {
       const PetscReal k = 2 * PETSC_PI * m / L;
-      Lin             lin;
-      PetscReal       rate, tend = has_t1 && m <= nt1 ? t1[m - 1] : tmax;
-      double          y[4] = {0, 0, 0, 0}, t = 0, a0, astart = -1, st = 0, sy = 0, stt = 0, sty = 0;
-      PetscInt        cnt = 0, K = (PetscInt)llround(tmax / dts);
-      PetscBool       ended = has_t1 && m <= nt1;
+      const PetscInt  K = (PetscInt)llround(tmax / dts), i0 = (PetscInt)llround(t0 / dts);
+      PetscReal       rate, fit, tend = has_t1 && m <= nt1 ? t1[m - 1] : tmax, tt[4096], an[4096];
+      PetscInt        i1;
+      PetscBool       ended = has_t1 && m <= nt1, ok;
 
-      PetscCall(ImmixSpatialNavierStokesMatrix(&mix, &th.tr, IMMIX_SPATIAL_LONGITUDINAL, k, &lin.n, lin.A));
+      PetscCheck(K < 4096, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-tmax %g: at most 4095 samples of %g", (double)tmax, (double)dts);
       PetscCall(ImmixDSMCSpatialTheoryRate(&mix, &th, conc ? IMMIX_DSMCS_CONCENTRATION : IMMIX_DSMCS_HEAT, k, &rate));
-      if (conc) y[0] = x1 * x2, y[2] = x1 * x2 * (T1 - T2);
-      else y[1] = -1;
-#define OBS(v) (conc ? (v)[0] / (x1 * x2) : (d / (d + 2)) * (v)[2] - (v)[1])
-      a0 = OBS(y);
-      {
-        gsl_odeiv2_system  sys = {Rhs, NULL, (size_t)lin.n, &lin};
-        gsl_odeiv2_driver *drv = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-12, 0);
-        for (PetscInt i = 0; i <= K; i++) {
-          const double ti = i * dts;
-          if (i) PetscCheck(gsl_odeiv2_driver_apply(drv, &t, ti, y) == GSL_SUCCESS, PETSC_COMM_SELF, PETSC_ERR_LIB, "gsl ode failed");
-          {
-            const double an = OBS(y) / a0;
-            if (tprint > 0 && fmod(ti + 1e-9, tprint) < 1e-6) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "#   curve n %" PetscInt_FMT " tau %g a/a0 %.6f\n", m, ti, an));
-            if (ti >= t0 - 1e-9 && astart < 0) astart = an;
-            if (!ended && astart > 0 && an < astart * exp(-decay)) ended = PETSC_TRUE, tend = ti;
-            if (ti >= t0 - 1e-9 && ti <= tend + 1e-9 && an > 0) {
-              const double l = log(an);
-              st += ti, sy += l, stt += ti * ti, sty += ti * l, cnt++;
-            }
-          }
-        }
-        gsl_odeiv2_driver_free(drv);
+      for (PetscInt i = 0; i <= K; i++) tt[i] = i * dts;
+      PetscCall(ImmixDSMCSpatialTheoryResponse(&mix, &th, conc ? IMMIX_DSMCS_CONCENTRATION : IMMIX_DSMCS_HEAT, k, K + 1, tt, an));
+      for (PetscInt i = 0; i <= K; i++) {
+        if (tprint > 0 && fmod(tt[i] + 1e-9, tprint) < 1e-6) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "#   curve n %" PetscInt_FMT " tau %g a/a0 %.6f\n", m, (double)tt[i], (double)an[i]));
+        if (!ended && i >= i0 && an[i0] > 0 && an[i] < an[i0] * exp(-decay)) ended = PETSC_TRUE, tend = tt[i];
       }
-#undef OBS
-      {
-        if (cnt > 2) {
-          const double fit = (cnt * sty - st * sy) / (cnt * stt - st * st);
-          PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%" PetscInt_FMT "\t%.6g\t%.6g\t%g\t%g\t%.6g\t%.7f\n", m, (double)k, (double)rate, (double)t0, (double)tend, fit, fit / (double)rate));
-        } else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%" PetscInt_FMT "\t%.6g\t%.6g\t%g\t%g\tnone (fewer than 3 positive samples in the window)\tnone\n", m, (double)k, (double)rate, (double)t0, (double)tend));
-      }
+      i1 = PetscMin(K, (PetscInt)llround(tend / dts));
+      PetscCall(ImmixDSMCSpatialTheoryResponseRate(&mix, &th, conc ? IMMIX_DSMCS_CONCENTRATION : IMMIX_DSMCS_HEAT, k, dts, i0, i1, &fit, &ok));
+      if (ok) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%" PetscInt_FMT "\t%.6g\t%.6g\t%g\t%g\t%.6g\t%.7f\n", m, (double)k, (double)rate, (double)t0, (double)tend, (double)fit, (double)(fit / rate)));
+      else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%" PetscInt_FMT "\t%.6g\t%.6g\t%g\t%g\tnone (fewer than 3 samples in the window, or a response <= 0)\tnone\n", m, (double)k, (double)rate, (double)t0, (double)tend));
     }
   }
   PetscCall(ImmixContextDestroy(&ctx));

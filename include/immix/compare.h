@@ -29,4 +29,10 @@ PetscErrorCode ImmixDSMCSpatialTheoryCompute(const ImmixMixture *, ImmixDSMCSpat
 PetscErrorCode ImmixDSMCSpatialTheoryGrowth(const ImmixMixture *, const ImmixDSMCSpatialTheory *, PetscReal k, PetscReal *shear, PetscReal *longitudinal);
 PetscErrorCode ImmixDSMCSpatialTheoryRate(const ImmixMixture *, const ImmixDSMCSpatialTheory *, ImmixDSMCSpatialWave, PetscReal k, PetscReal *rate);
 
+/* the NS initial-value response a(tau)/a(0) of the wave's observable (every coupled mode,
+   the initial state of SD.4; src/compare/ns_response.c), and the rate the DSMC's fit gives for
+   it over the samples i0..i1 at tau = i dt (ok FALSE: no theory, < 3 samples, a <= 0) */
+PetscErrorCode ImmixDSMCSpatialTheoryResponse(const ImmixMixture *, const ImmixDSMCSpatialTheory *, ImmixDSMCSpatialWave, PetscReal k, PetscInt nt, const PetscReal t[], PetscReal a[]);
+PetscErrorCode ImmixDSMCSpatialTheoryResponseRate(const ImmixMixture *, const ImmixDSMCSpatialTheory *, ImmixDSMCSpatialWave, PetscReal k, PetscReal dt, PetscInt i0, PetscInt i1, PetscReal *rate, PetscBool *ok);
+
 #endif
