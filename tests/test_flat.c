@@ -7,7 +7,10 @@
    - ImmixFlatTransport: D_ij, Dp_i, DT_i, eta, eta_i, Dpp_j, L, kappa, kappa_i and the three
      statuses = ImmixMultiTransport; ImmixFlatTransportSize(s) = the documented count;
    - ImmixFlatHCSModel with maxwell_improved and diameters = ImmixCollisionHCS;
-   - errors: s = 0 returns nonzero with a one-line message naming the species count.
+   - errors: s = 0 returns nonzero with a one-line message naming the species count;
+   - ImmixFlatHCSMany / ImmixFlatTransportMany (one call for many points, with and without a
+     model) = the per-point calls, bit for bit; a failing point is flagged in err[], the call
+     returns its code, the message names it, and the other points are still computed.
 */
 #include <immix.h>
 #include <immix/flat.h>
@@ -121,6 +124,47 @@ int main(int argc, char **argv)
     const char  *msg  = ImmixFlatLastError(ctx);
     snprintf(name, sizeof(name), "flat HCS s = 0: error %d, message '%s'", rc, msg);
     CheckTrue(name, rc != 0 && strstr(msg, "species") && !strchr(msg, '\n'));
+  }
+  { /* many points in one call */
+    enum { NP = 6, S = 3 };
+    double m[NP * S], x[NP * S], a[NP * 6], sg[NP * S], ho[NP * (IMMIX_FLAT_HCS_NSCALAR + 3 * S)], to[NP * 64], one[64];
+    int    err[NP], st[NP * 3], st1[3], rc, bad = 0, nt = ImmixFlatTransportSize(S), nh = IMMIX_FLAT_HCS_NSCALAR + 3 * S;
+    for (int i = 0; i < NP; i++) {
+      m[i * S] = 0.5 + 0.4 * i, m[i * S + 1] = 2, m[i * S + 2] = 1;
+      x[i * S] = 0.1 + 0.05 * i, x[i * S + 1] = 0.3, x[i * S + 2] = 0.6 - 0.05 * i;
+      sg[i * S] = 1 + 0.1 * i, sg[i * S + 1] = 1.5, sg[i * S + 2] = 1;
+      for (int k = 0; k < 6; k++) a[i * 6 + k] = 0.7 + 0.03 * k + 0.01 * i;
+    }
+    for (int w = 0; w < 2; w++) { /* w = 0: plain IMM; 1: maxwell_improved with diameters */
+      const char *model = w ? "maxwell_improved" : NULL;
+      bad = 0;
+      rc  = ImmixFlatHCSMany(ctx, model, 3, S, NP, m, x, a, w ? sg : NULL, ho, err);
+      for (int i = 0; i < NP; i++) {
+        int r1 = w ? ImmixFlatHCSModel(ctx, model, 3, S, m + i * S, x + i * S, a + i * 6, sg + i * S, one) : ImmixFlatHCS(ctx, 3, S, m + i * S, x + i * S, a + i * 6, one);
+        bad += r1 != 0 || err[i] != 0;
+        for (int k = 0; k < nh; k++) bad += !(one[k] == ho[i * nh + k] || (isinf(one[k]) && isinf(ho[i * nh + k])));
+      }
+      snprintf(name, sizeof(name), "ImmixFlatHCSMany (%s): %d points in one call = the per-point calls, bit for bit", w ? "maxwell_improved, diameters" : "plain IMM", NP);
+      CheckTrue(name, rc == 0 && bad == 0);
+      bad = 0;
+      rc  = ImmixFlatTransportMany(ctx, model, 3, S, NP, m, x, a, w ? sg : NULL, to, st, err);
+      for (int i = 0; i < NP; i++) {
+        int r1 = w ? ImmixFlatTransportModel(ctx, model, 3, S, m + i * S, x + i * S, a + i * 6, sg + i * S, one, st1) : ImmixFlatTransport(ctx, 3, S, m + i * S, x + i * S, a + i * 6, one, st1);
+        bad += r1 != 0 || err[i] != 0 || st1[0] != st[3 * i] || st1[1] != st[3 * i + 1] || st1[2] != st[3 * i + 2];
+        for (int k = 0; k < nt; k++) bad += !(one[k] == to[i * nt + k] || (isinf(one[k]) && isinf(to[i * nt + k])));
+      }
+      snprintf(name, sizeof(name), "ImmixFlatTransportMany (%s): %d points in one call = the per-point calls, bit for bit", w ? "maxwell_improved, diameters" : "plain IMM", NP);
+      CheckTrue(name, rc == 0 && bad == 0);
+    }
+    x[2 * S] = 0.9; /* point 2: fractions that do not sum to 1 */
+    rc = ImmixFlatHCSMany(ctx, NULL, 3, S, NP, m, x, a, NULL, ho, err);
+    {
+      const char *msg = ImmixFlatLastError(ctx);
+      int         others = 0;
+      for (int i = 0; i < NP; i++) others += i != 2 && err[i] != 0;
+      snprintf(name, sizeof(name), "ImmixFlatHCSMany, a bad point 2: returns %d, err[2] = %d, other points ok, message '%s'", rc, err[2], msg);
+      CheckTrue(name, rc != 0 && err[2] == rc && others == 0 && !strncmp(msg, "point 2: ", 9) && !strchr(msg, '\n'));
+    }
   }
   PetscCall(ImmixMultiTransportDestroy(&tr));
   {

@@ -38,4 +38,13 @@ int ImmixFlatTransport(ImmixContext ctx, int d, int s, const double m[], const d
 int ImmixFlatHCSModel(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double alpha_upper[], const double sigma[], double out[]);
 int ImmixFlatTransportModel(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double alpha_upper[], const double sigma[], double out[], int status[]);
 
+/* many state points in one call, one model object (model NULL: the plain IMM) for all: point i
+   reads m + i s, x + i s, alpha_upper + i s(s+1)/2, sigma + i s (sigma NULL: equal diameters)
+   and writes out + i (IMMIX_FLAT_HCS_NSCALAR + 3 s, resp. ImmixFlatTransportSize(s), doubles;
+   status + 3 i); err[i] is the point's error code (0: ok; its outputs are then not defined).
+   Returns the first failing point's code (0: every point ok); ImmixFlatLastError names that
+   point ("point i: ...").  s and the model are common to all points. */
+int ImmixFlatHCSMany(ImmixContext ctx, const char model[], int d, int s, int n, const double m[], const double x[], const double alpha_upper[], const double sigma[], double out[], int err[]);
+int ImmixFlatTransportMany(ImmixContext ctx, const char model[], int d, int s, int n, const double m[], const double x[], const double alpha_upper[], const double sigma[], double out[], int status[], int err[]);
+
 #endif

@@ -83,35 +83,39 @@ static PetscErrorCode FlatMixture(ImmixContext ctx, int d, int s, const double m
   PetscFunctionReturn(0);
 }
 
-/* a collision model by name (NULL: none, the plain IMM path) and the diameters (NULL: equal) */
-static PetscErrorCode FlatModel(const char model[], const double sigma[], ImmixMixture *mix, ImmixCollision *coll)
+/* a collision model by name (NULL: none, the plain IMM path) */
+static PetscErrorCode FlatModel(const char model[], ImmixCollision *coll)
 {
   PetscFunctionBegin;
   *coll = NULL;
-  if (sigma) {
-    PetscReal sg[IMMIX_MAXS];
-    for (PetscInt i = 0; i < mix->s; i++) sg[i] = sigma[i];
-    PetscCall(ImmixMixtureSetDiameters(mix, sg));
-  }
   if (!model) PetscFunctionReturn(0);
   PetscCall(ImmixCollisionCreate(PETSC_COMM_SELF, coll));
   PetscCall(ImmixCollisionSetType(*coll, model));
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode FlatHCS(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double a[], const double sigma[], double out[])
+/* the diameters sigma[s] of the mixture */
+static PetscErrorCode FlatDiameters(const double sigma[], ImmixMixture *mix)
 {
-  ImmixMixture   mix;
-  ImmixMultiHCS  h;
-  ImmixCollision coll;
-  PetscErrorCode ierr;
+  PetscReal sg[IMMIX_MAXS];
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < mix->s; i++) sg[i] = sigma[i];
+  PetscCall(ImmixMixtureSetDiameters(mix, sg));
+  PetscFunctionReturn(0);
+}
+
+/* one HCS point with the model coll (NULL: the plain IMM), diameters sigma (NULL: equal) */
+static PetscErrorCode FlatHCSPoint(ImmixContext ctx, ImmixCollision coll, int d, int s, const double m[], const double x[], const double a[], const double sigma[], double out[])
+{
+  ImmixMixture  mix;
+  ImmixMultiHCS h;
 
   PetscFunctionBegin;
   PetscCall(FlatMixture(ctx, d, s, m, x, a, &mix));
-  PetscCall(FlatModel(model, sigma, &mix, &coll));
-  ierr = coll ? ImmixCollisionHCS(coll, &mix, &h) : ImmixMultiHCSCompute(&mix, &h);
-  PetscCall(ImmixCollisionDestroy(&coll));
-  PetscCall(ierr);
+  if (sigma) PetscCall(FlatDiameters(sigma, &mix));
+  if (coll) PetscCall(ImmixCollisionHCS(coll, &mix, &h));
+  else PetscCall(ImmixMultiHCSCompute(&mix, &h));
   out[IMMIX_FLAT_HCS_LAMBDA] = h.lambda;
   out[IMMIX_FLAT_HCS_XI]     = h.xi;
   out[IMMIX_FLAT_HCS_FOURTH] = h.fourth_exists ? 1 : 0;
@@ -120,6 +124,19 @@ static PetscErrorCode FlatHCS(ImmixContext ctx, const char model[], int d, int s
     out[IMMIX_FLAT_HCS_NSCALAR + s + i]     = h.T[i];
     out[IMMIX_FLAT_HCS_NSCALAR + 2 * s + i] = h.fourth_exists ? h.Lambda4[i] : IMMIX_INF;
   }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode FlatHCS(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double a[], const double sigma[], double out[])
+{
+  ImmixCollision coll;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(FlatModel(model, &coll));
+  ierr = FlatHCSPoint(ctx, coll, d, s, m, x, a, sigma, out);
+  PetscCall(ImmixCollisionDestroy(&coll));
+  PetscCall(ierr);
   PetscFunctionReturn(0);
 }
 
@@ -150,25 +167,21 @@ int ImmixFlatTransportSize(int s)
   return s * (s - 1) + 2 * s + 1 + s + (s - 1) + 2 + s;
 }
 
-static PetscErrorCode FlatTransport(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double a[], const double sigma[], double out[], int status[])
+/* one transport point with the model coll (NULL: the plain IMM with the context's solver) */
+static PetscErrorCode FlatTransportPoint(ImmixContext ctx, ImmixCollision coll, int d, int s, const double m[], const double x[], const double a[], const double sigma[], double out[], int status[])
 {
   ImmixMixture           mix;
   FlatErrors            *e;
   ImmixMultiCoefficients c;
-  ImmixCollision         coll;
-  PetscErrorCode         ierr;
   int                    k = 0;
 
   PetscFunctionBegin;
   PetscCall(FlatMixture(ctx, d, s, m, x, a, &mix));
+  if (sigma) PetscCall(FlatDiameters(sigma, &mix));
   PetscCall(ImmixContextGetCache(ctx, IMMIX_CACHE_ERRORS, (void **)&e));
   PetscCheck(e, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONGSTATE, "context not created by ImmixFlatInitialize");
-  PetscCall(FlatModel(model, sigma, &mix, &coll));
-  if (coll) {
-    ierr = ImmixCollisionTransport(coll, &mix, &c);
-    PetscCall(ImmixCollisionDestroy(&coll));
-    PetscCall(ierr);
-  } else {
+  if (coll) PetscCall(ImmixCollisionTransport(coll, &mix, &c));
+  else {
     if (!e->tr) PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &e->tr));
     PetscCall(ImmixMultiTransportSolve(e->tr, &mix));
     PetscCall(ImmixMultiTransportGetCoefficients(e->tr, &c));
@@ -186,6 +199,19 @@ static PetscErrorCode FlatTransport(ImmixContext ctx, const char model[], int d,
   status[0] = (int)c.mass_status;
   status[1] = (int)c.visc_status;
   status[2] = (int)c.heat_status;
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode FlatTransport(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double a[], const double sigma[], double out[], int status[])
+{
+  ImmixCollision coll;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(FlatModel(model, &coll));
+  ierr = FlatTransportPoint(ctx, coll, d, s, m, x, a, sigma, out, status);
+  PetscCall(ImmixCollisionDestroy(&coll));
+  PetscCall(ierr);
   PetscFunctionReturn(0);
 }
 
@@ -209,4 +235,59 @@ int ImmixFlatTransportModel(ImmixContext ctx, const char model[], int d, int s, 
   ierr = FlatTransport(ctx, model, d, s, m, x, a, sigma, out, status);
   PetscCall(PetscPopErrorHandler());
   return (int)ierr;
+}
+
+/* ---- many state points in one call (the bindings' vectorised path): one model object and
+   one transport solver for all of them; point i reads m + i s, x + i s, a + i s(s+1)/2,
+   sigma + i s and writes out + i (size of one point); err[i] its error code (0: ok); the
+   call returns the first point's error (0 if none), the message naming that point ---- */
+/* the context's message buffer (NULL if the context has none) */
+static char *FlatMessage(ImmixContext ctx)
+{
+  void *e = NULL;
+  if (ImmixContextGetCache(ctx, IMMIX_CACHE_ERRORS, &e) || !e) return NULL;
+  return ((FlatErrors *)e)->message;
+}
+
+/* after point i failed: the first failure's message, "point i: ...", kept in first[] */
+static void FlatFirstFailure(ImmixContext ctx, int i, char first[], size_t len)
+{
+  const char *msg = FlatMessage(ctx);
+  if (!first[0]) PetscSNPrintf(first, len, "point %d: %s", i, msg ? msg : "error");
+}
+
+#define FLAT_MANY(POINT_CALL) \
+  do { \
+    ImmixCollision coll = NULL; \
+    PetscErrorCode ierr, firsterr = 0; \
+    char           first[512] = ""; \
+    PetscCall(FlatBegin(ctx)); \
+    ierr = FlatModel(model, &coll); \
+    for (int i = 0; i < n && !ierr; i++) { \
+      err[i] = (int)(POINT_CALL); \
+      if (err[i] && !firsterr) { \
+        firsterr = err[i]; \
+        FlatFirstFailure(ctx, i, first, sizeof(first)); \
+      } \
+    } \
+    if (coll) ImmixCollisionDestroy(&coll); \
+    PetscCall(PetscPopErrorHandler()); \
+    if (first[0] && FlatMessage(ctx)) PetscStrncpy(FlatMessage(ctx), first, 512); \
+    return (int)(ierr ? ierr : firsterr); \
+  } while (0)
+
+int ImmixFlatHCSMany(ImmixContext ctx, const char model[], int d, int s, int n, const double m[], const double x[], const double a[], const double sigma[], double out[], int err[])
+{
+  const int na = s * (s + 1) / 2, no = IMMIX_FLAT_HCS_NSCALAR + 3 * s;
+
+  PetscFunctionBegin;
+  FLAT_MANY(FlatHCSPoint(ctx, coll, d, s, m + (size_t)i * s, x + (size_t)i * s, a + (size_t)i * na, sigma ? sigma + (size_t)i * s : NULL, out + (size_t)i * no));
+}
+
+int ImmixFlatTransportMany(ImmixContext ctx, const char model[], int d, int s, int n, const double m[], const double x[], const double a[], const double sigma[], double out[], int status[], int err[])
+{
+  const int na = s * (s + 1) / 2, no = ImmixFlatTransportSize(s);
+
+  PetscFunctionBegin;
+  FLAT_MANY(FlatTransportPoint(ctx, coll, d, s, m + (size_t)i * s, x + (size_t)i * s, a + (size_t)i * na, sigma ? sigma + (size_t)i * s : NULL, out + (size_t)i * no, status + (size_t)i * 3));
 }
