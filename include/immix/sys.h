@@ -14,4 +14,15 @@ PetscErrorCode ImmixFinalize(void);
 /* version as "major.minor.patch" */
 const char    *ImmixVersion(void);
 
+/* Temporary files written beside a target and then renamed over it (tables, checkpoints).
+   ImmixTempCreate makes DIR/BASE.tmpXXXXXX in the target's folder, BASE cut so that the name
+   stays within NAME_MAX (a target name of up to NAME_MAX bytes works), with mkstemp
+   (O_CREAT|O_EXCL, then mode 0644 less the umask: never an existing file, never through a symbolic link).  The
+   name stays registered until ImmixTempRelease, so that a host's signal handler can remove
+   every temporary file with ImmixTempRemoveAll (async-signal-safe: unlink only).
+   Returns the descriptor, or -1 with errno set (ENAMETOOLONG: tmp too short). */
+int  ImmixTempCreate(const char target[], char tmp[], size_t len);
+void ImmixTempRelease(const char tmp[]); /* after the rename, or after unlinking the file */
+void ImmixTempRemoveAll(void);
+
 #endif

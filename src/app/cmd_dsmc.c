@@ -15,7 +15,7 @@
               per task of this rank: int64 status, double collisions, double seconds,
               the record of a finished task, the state of the running one (ImmixDSMCSave),
      uint64 checksum (ImmixDSMCStreamChecksum of the payload, then of magic and length).
-   Written to FILE.tmp in the same folder, fsync'd, renamed over FILE, the folder fsync'd.
+   Written to FILE.tmpXXXXXX (a new file, ImmixTempCreate) in the same folder, fsync'd, renamed over FILE, the folder fsync'd.
    A run with -checkpoint holds an fcntl lock on FILE.lock (the kernel drops it when the
    process dies, so a killed run never blocks its restart; the file records the pid for the
    message of a second run).  Set-up steps that can fail on some ranks only (memory, lock,
@@ -23,6 +23,7 @@
    lowest failing rank, printed once.
 */
 #include "app.h"
+#include <immix/sys.h>
 #include <immix/transport.h>
 #include <immix/dsmc.h>
 #include <immix/hcs.h>
@@ -541,32 +542,33 @@ static PetscErrorCode WriteFile(const Run *r, FILE *fp, const char tmp[], PetscI
   PetscFunctionReturn(0);
 }
 
-/* the file of this rank: written to FILE.tmp in the same folder, fsync'd, renamed */
+/* the file of this rank: written to a new FILE.tmpXXXXXX in the same folder, fsync'd, renamed */
 static PetscErrorCode WriteCheckpoint(const Run *r, PetscInt cur, ImmixDSMC sim)
 {
-  char           name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 8], dir[PETSC_MAX_PATH_LEN], *slash;
+  char           name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 32], dir[PETSC_MAX_PATH_LEN], *slash;
   FILE          *fp;
   int            fd, err;
   PetscErrorCode ierr;
 
   PetscFunctionBegin;
   PetscCall(CheckpointName(r, r->o.ckpt, r->rank, name, sizeof(name)));
-  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", name));
-  fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(errno));
+  fd = ImmixTempCreate(name, tmp, sizeof(tmp)); /* a new FILE.tmpXXXXXX (O_EXCL: never a planted link's target) */
+  PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create a temporary checkpoint file beside %s: %s", name, strerror(errno));
   fp = fdopen(fd, "wb");
   if (!fp) {
     err = errno;
     close(fd);
     unlink(tmp);
+    ImmixTempRelease(tmp);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
   }
   ierr = WriteFile(r, fp, tmp, cur, sim);
   err  = fclose(fp) ? errno : 0;
+  if (!ierr && !err && rename(tmp, name)) err = errno;
   if (ierr || err) unlink(tmp); /* the last good checkpoint stays */
+  ImmixTempRelease(tmp);
   PetscCall(ierr);
-  PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", tmp, strerror(err));
-  PetscCheck(rename(tmp, name) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot rename the checkpoint %s to %s: %s", tmp, name, strerror(errno));
+  PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", name, strerror(err));
   /* the rename itself reaches the disk with the folder */
   PetscCall(PetscStrncpy(dir, name, sizeof(dir)));
   slash = strrchr(dir, '/');

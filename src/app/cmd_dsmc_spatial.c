@@ -12,6 +12,7 @@
 #include <immix/spatial.h>
 #include <gsl/gsl_fit.h>
 #include <signal.h>
+#include <errno.h>
 #include <unistd.h>
 
 static volatile sig_atomic_t dsmcs_signal = 0;
@@ -125,36 +126,52 @@ static PetscErrorCode BoltzmannRates(const ImmixMixture *mix, const ImmixDSMCSpa
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData *dat)
+/* the curves through the table's safe write (temporary file beside it, renamed; a read-only
+   file refused): 0 or the errno of the first failed write */
+static int CurvesStream(FILE *f, void *ctx)
 {
-  FILE *f;
+  const ImmixDSMCSpatialData *dat = (const ImmixDSMCSpatialData *)ctx;
 
-  PetscFunctionBegin;
-  if (!file[0] || !dat->nrep) PetscFunctionReturn(0); /* no finished replica (interrupted): no curves */
-  PetscCall(PetscFOpen(PETSC_COMM_WORLD, file, "w", &f));
-  PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11); tau after the wave\n# tau"));
-  for (PetscInt n = 0; n < dat->nmodes; n++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\ta_%d", (int)n + 1));
-  PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\tmsd1"));
-  for (PetscInt n = 0; n < dat->nmodes; n++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\tff_%d", (int)n + 1));
-  PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\n"));
+  errno = 0;
+#define PUT(...) \
+  do { \
+    if (fprintf(f, __VA_ARGS__) < 0) return errno ? errno : EIO; \
+  } while (0)
+  PUT("# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11); tau after the wave\n# tau");
+  for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\ta_%d", (int)n + 1);
+  PUT("\tmsd1");
+  for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\tff_%d", (int)n + 1);
+  PUT("\n");
   for (PetscInt i = 0; i < dat->nsamp; i++) {
     double m = 0;
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "%.6g", (double)(i * dat->sample_dt)));
+    PUT("%.6g", (double)(i * dat->sample_dt));
     for (PetscInt n = 0; n < dat->nmodes; n++) {
       double a = 0;
       for (PetscInt r = 0; r < dat->nrep; r++) a += dat->amp[(r * dat->nmodes + n) * dat->nsamp + i] / dat->nrep;
-      PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\t%.8g", a));
+      PUT("\t%.8g", a);
     }
     for (PetscInt r = 0; r < dat->nrep; r++) m += dat->msd[r * dat->nsamp + i] / dat->nrep;
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\t%.8g", m));
+    PUT("\t%.8g", m);
     for (PetscInt n = 0; n < dat->nmodes; n++) {
       double a = 0;
       for (PetscInt r = 0; r < dat->nrep; r++) a += dat->ff[(r * dat->nmodes + n) * dat->nsamp + i] / dat->nrep;
-      PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\t%.8g", a));
+      PUT("\t%.8g", a);
     }
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\n"));
+    PUT("\n");
   }
-  PetscCall(PetscFClose(PETSC_COMM_WORLD, f));
+#undef PUT
+  if (fflush(f) || ferror(f)) return errno ? errno : EIO;
+  return 0;
+}
+
+static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData *dat)
+{
+  PetscMPIInt rank;
+
+  PetscFunctionBegin;
+  if (!file[0] || !dat->nrep) PetscFunctionReturn(0); /* no finished replica (interrupted): no curves */
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  if (!rank) PetscCall(ImmixWriteFileSafely(file, "-dsmcs_curves", "the curves", CurvesStream, (void *)dat));
   PetscFunctionReturn(0);
 }
 

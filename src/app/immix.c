@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <signal.h>
+#include <unistd.h>
 
 static const char help[] = "immix: kinetic theory of granular mixtures of s species (exact for inelastic Maxwell particles; improved Maxwell model; inelastic hard spheres in the Sonine approximation) and its DSMC check\n"
                            "usage: immix COMMAND [options]   (immix COMMAND -help lists the options)\n"
@@ -41,6 +42,20 @@ static const Command commands[] = {
   {"dsmc-usf",  ImmixCommandDSMCUSF  }, /* src/app/cmd_dsmc_usf.c */
 };
 
+/* SIGINT, SIGTERM, SIGHUP outside the DSMC commands' own handling (which write a last
+   checkpoint): the temporary files of the writes under way are removed (ImmixTempRemoveAll),
+   one line says why the run stopped, and the signal's default action ends the process
+   (exit status 128 + signal), never PETSc's signal traceback */
+static void StopOnSignal(int sig)
+{
+  const char *m = sig == SIGHUP ? "immix: error: stopped by SIGHUP (nothing more written)\n" : sig == SIGINT ? "immix: error: stopped by SIGINT (nothing more written)\n" : "immix: error: stopped by SIGTERM (nothing more written)\n";
+  ImmixTempRemoveAll();
+  if (write(2, m, strlen(m)) < 0) { /* nothing to do */
+  }
+  signal(sig, SIG_DFL);
+  raise(sig); /* delivered when this handler returns */
+}
+
 int main(int argc, char **argv)
 {
   const Command *cmd = NULL;
@@ -68,6 +83,18 @@ int main(int argc, char **argv)
   if (ImmixArgsCheck(&argc, argv, &helpmode)) return 1;
   PetscCall(ImmixInitialize(&argc, &argv, NULL, help)); /* PETSc, SLEPc; GSL returns errors instead of aborting */
   signal(SIGPIPE, SIG_IGN); /* a closed pipe is a failed write (one line at exit), not PETSc's signal traceback */
+  {
+    struct sigaction sa;
+    memset(&sa, 0, sizeof(sa));
+    sa.sa_handler = StopOnSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaddset(&sa.sa_mask, SIGINT);
+    sigaddset(&sa.sa_mask, SIGTERM);
+    sigaddset(&sa.sa_mask, SIGHUP);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+  }
   PetscCall(PetscPushErrorHandler(ImmixErrorHandler, NULL));
   if (helpmode == IMMIX_HELP_IMMIX) {
     /* the command's options only (each block with default, allowed range, meaning), nothing computed */

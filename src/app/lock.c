@@ -25,8 +25,14 @@ PetscErrorCode ImmixCheckpointLockAcquire(const char name[], ImmixCheckpointLock
   PetscCall(PetscSNPrintf(lk->name, sizeof(lk->name), "%s.lock", name));
   for (int attempt = 0; attempt < 10; attempt++) {
     struct flock fl;
-    int          fd = open(lk->name, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    int          fd = open(lk->name, O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644); /* never through a planted link, never blocking on a fifo */
+    PetscCheck(fd >= 0 || errno != ELOOP, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: the lock file %s is a symbolic link: not followed (remove it)", lk->name);
     PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: cannot create the lock file %s: %s", lk->name, strerror(errno));
+    /* a lock file that is not a plain file of its own (a device, a fifo, a hard link to another file) is never written */
+    if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode) || sb.st_nlink != 1) {
+      close(fd);
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -checkpoint: the lock file %s is not a regular file of its own (a device, fifo or hard link): not written (remove it)", lk->name);
+    }
     memset(&fl, 0, sizeof(fl));
     fl.l_type   = F_WRLCK;
     fl.l_whence = SEEK_SET;

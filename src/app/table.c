@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <immix/sys.h>
 
 /* cell texts live in blocks of at least POOL_BLOCK bytes that are never moved (no copy
    when the table grows); a cell is a pointer into them */
@@ -270,12 +271,13 @@ static int WriteStream(ImmixTable t, FILE *fp)
   return 0;
 }
 
-/* Rank 0's part of ImmixTableWrite: on failure a one-line reason in msg (else msg[0] = 0). */
-static void WriteFile(ImmixTable t, const char name[], char msg[], size_t len)
+/* Rank 0's part of ImmixTableWrite and ImmixWriteFileSafely: on failure a one-line reason
+   in msg (else msg[0] = 0); opt names the option of the file in messages. */
+static void WriteFile(const char name[], const char opt[], const char what[], int (*write)(FILE *, void *), void *ctx, char msg[], size_t len)
 {
   struct stat st;
-  char        real[PETSC_MAX_PATH_LEN], dir[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 16];
-  const char *target = name, *slash;
+  char        real[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 32];
+  const char *target = name;
   int         fd, err, exists;
   FILE       *fp;
   mode_t      mode, mask;
@@ -283,33 +285,36 @@ static void WriteFile(ImmixTable t, const char name[], char msg[], size_t len)
   msg[0] = 0;
   exists = stat(name, &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) {
-    snprintf(msg, len, "option -o: %s is a directory", name);
+    snprintf(msg, len, "option %s: %s is a directory", opt, name);
     return;
   }
   if (exists && !S_ISREG(st.st_mode)) { /* a device or pipe (/dev/null, /dev/stdout, a fifo): written in place, never replaced */
     fp = fopen(name, "w");
     if (!fp) {
-      snprintf(msg, len, "option -o: cannot open %s for writing: %s", name, strerror(errno));
+      snprintf(msg, len, "option %s: cannot open %s for writing: %s", opt, name, strerror(errno));
       return;
     }
-    err = WriteStream(t, fp);
+    err = write(fp, ctx);
     if (fclose(fp) && !err) err = errno ? errno : EIO;
-    if (err) snprintf(msg, len, "option -o: writing the table to %s failed: %s", name, strerror(err));
+    if (err) snprintf(msg, len, "option %s: writing %s to %s failed: %s", opt, what, name, strerror(err));
     return;
   }
-  /* a regular file (or none yet): write FILE.tmpXXXXXX beside it, then rename, so that a
-     failure leaves the old file (or none), never part of a table; a symbolic link is followed */
+  /* a read-only file is not replaced (as cp and sort -o refuse it; also for root, who may
+     write anything: a file without any write permission bit is read-only) */
+  if (exists && (access(name, W_OK) != 0 || !(st.st_mode & 0222))) {
+    snprintf(msg, len, "option %s: %s is read-only (mode %04o): not replaced", opt, name, (unsigned)(st.st_mode & 07777));
+    return;
+  }
+  /* a regular file (or none yet): write a temporary file beside it (ImmixTempCreate: a new
+     file, never through a planted link, its name within NAME_MAX), then rename, so that a
+     failure leaves the old file (or none), never part of a table; a symbolic link at name is
+     followed */
   if (exists && realpath(name, real)) target = real;
-  slash = strrchr(target, '/');
-  if (slash) snprintf(dir, sizeof(dir), "%.*s", (int)(slash - target == 0 ? 1 : slash - target), target);
-  else snprintf(dir, sizeof(dir), ".");
-  if (snprintf(tmp, sizeof(tmp), "%s.tmpXXXXXX", target) >= (int)sizeof(tmp)) {
-    snprintf(msg, len, "option -o: file name too long (%zu characters)", strlen(target));
-    return;
-  }
-  fd = mkstemp(tmp);
+  fd = ImmixTempCreate(target, tmp, sizeof(tmp));
   if (fd < 0) {
-    snprintf(msg, len, "option -o: cannot write %s: cannot create a file in %s (%s)", name, dir, strerror(errno));
+    err = errno;
+    if (err == ENAMETOOLONG) snprintf(msg, len, "option %s: file name too long (%zu characters)", opt, strlen(target));
+    else snprintf(msg, len, "option %s: cannot write %s: cannot create a file in its folder (%s)", opt, name, strerror(err));
     return;
   }
   mask = umask(0);
@@ -320,18 +325,33 @@ static void WriteFile(ImmixTable t, const char name[], char msg[], size_t len)
     err = errno;
     close(fd);
     unlink(tmp);
-    snprintf(msg, len, "option -o: cannot write %s: %s", name, strerror(err));
+    ImmixTempRelease(tmp);
+    snprintf(msg, len, "option %s: cannot write %s: %s", opt, name, strerror(err));
     return;
   }
-  err = WriteStream(t, fp);
+  err = write(fp, ctx);
   if (!err && fsync(fd)) err = errno;
   if (!err && fchmod(fd, mode)) err = errno;
   if (fclose(fp) && !err) err = errno ? errno : EIO;
   if (!err && rename(tmp, target)) err = errno;
-  if (err) {
-    unlink(tmp);
-    snprintf(msg, len, "option -o: writing the table to %s failed: %s%s", name, strerror(err), exists ? " (the old file is unchanged)" : " (no file written)");
-  }
+  if (err) unlink(tmp);
+  ImmixTempRelease(tmp);
+  if (err) snprintf(msg, len, "option %s: writing %s to %s failed: %s%s", opt, what, name, strerror(err), exists ? " (the old file is unchanged)" : " (no file written)");
+}
+
+static int WriteTable(FILE *fp, void *ctx)
+{
+  return WriteStream((ImmixTable)ctx, fp);
+}
+
+PetscErrorCode ImmixWriteFileSafely(const char name[], const char opt[], const char what[], int (*write)(FILE *, void *), void *ctx)
+{
+  char msg[2 * PETSC_MAX_PATH_LEN + 128];
+
+  PetscFunctionBegin;
+  WriteFile(name, opt, what, write, ctx, msg, sizeof(msg));
+  PetscCheck(!msg[0], PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "%s", msg);
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixTableWrite(ImmixTable t, const char name[])
@@ -348,7 +368,7 @@ PetscErrorCode ImmixTableWrite(ImmixTable t, const char name[])
     PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "writing the table to standard output failed: %s (use -o FILE to write a file)", strerror(err));
     PetscFunctionReturn(0);
   }
-  WriteFile(t, name, msg, sizeof(msg));
+  WriteFile(name, "-o", "the table", WriteTable, t, msg, sizeof(msg));
   PetscCheck(!msg[0], PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "%s", msg);
   PetscFunctionReturn(0);
 }

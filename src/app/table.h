@@ -9,6 +9,7 @@
    partial table.
 */
 #include <petscsys.h>
+#include <stdio.h>
 
 typedef struct _p_ImmixTable *ImmixTable;
 
@@ -34,5 +35,9 @@ PetscErrorCode ImmixTableGetNumRows(ImmixTable, PetscInt *);
    disk leaves the old file or none, never part of a table; a device or pipe (/dev/null,
    /dev/stdout) is written in place. */
 PetscErrorCode ImmixTableWrite(ImmixTable, const char name[]);
+/* The same safe write for any file (called on the writing rank only): write(fp, ctx)
+   returns 0 or an errno; opt and what ("the curves") name the file in the one-line error.  A read-only regular
+   file is refused, not replaced. */
+PetscErrorCode ImmixWriteFileSafely(const char name[], const char opt[], const char what[], int (*write)(FILE *, void *), void *ctx);
 
 #endif
