@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.." || exit 1
 
 # ---- 2. no silent loss of output ------------------------------------------------------
 expect_error hcs "-o /dev/full" "option -o: writing the table to /dev/full failed"
-[ -f /proc/version ] && expect_error hcs "-o /proc/version" "option -o: cannot write /proc/version"
+[ -f /proc/version ] && expect_error hcs "-o /proc/version" "option -o: /proc/version is read-only"
 expect_error hcs "-o $tmp" "is a directory"
 expect_error transport "-o /nonexistent-dir/t.tsv" "there is no folder /nonexistent-dir"
 for c in hcs transport spectrum spatial; do

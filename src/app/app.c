@@ -181,8 +181,106 @@ PetscErrorCode ImmixOptionsCheckUnused(void)
   PetscFunctionReturn(0);
 }
 
+/* ------------------------------------------------------------ the state of a failure */
+static char app_command[32] = "";
+static char app_state[1024] = "";
+
+void ImmixAppSetCommandName(const char name[])
+{
+  snprintf(app_command, sizeof(app_command), "%s", name ? name : "");
+}
+
+/* "mu = 2, x1 = 0.3, alpha11 = ..., d = 3" (s = 2) or "d = 3, m = (..), x = (..), alpha_ij = .." */
+void ImmixAppSetState(const ImmixMixture *mix)
+{
+  char  *p = app_state;
+  size_t left = sizeof(app_state);
+  int    n;
+#define ADD(...) \
+  do { \
+    n = snprintf(p, left, __VA_ARGS__); \
+    if (n < 0 || (size_t)n >= left) return; \
+    p += n, left -= (size_t)n; \
+  } while (0)
+  app_state[0] = 0;
+  if (!mix) return;
+  if (mix->s == 2) {
+    ADD("mu = %.6g, x1 = %.6g, alpha11 = %.6g, alpha22 = %.6g, alpha12 = %.6g, d = %d", (double)mix->mu, (double)mix->x1, (double)mix->alpha[0][0], (double)mix->alpha[1][1], (double)mix->alpha[0][1], (int)mix->d);
+    return;
+  }
+  ADD("d = %d, s = %d, m = (", (int)mix->d, (int)mix->s);
+  for (PetscInt i = 0; i < mix->s; i++) ADD("%s%.6g", i ? ", " : "", (double)mix->m[i]);
+  ADD("), x = (");
+  for (PetscInt i = 0; i < mix->s; i++) ADD("%s%.6g", i ? ", " : "", (double)mix->x[i]);
+  ADD("), alpha = (");
+  for (PetscInt i = 0; i < mix->s; i++)
+    for (PetscInt j = i; j < mix->s; j++) ADD("%s%.6g", i || j ? ", " : "", (double)mix->alpha[i][j]);
+  ADD(")");
+#undef ADD
+}
+
+PetscBool ImmixAppNumericalFailure(PetscErrorCode n)
+{
+  return n == PETSC_ERR_NOT_CONVERGED || n == PETSC_ERR_CONV_FAILED || n == PETSC_ERR_LIB || n == PETSC_ERR_PLIB || n == PETSC_ERR_MAT_LU_ZRPVT || n == PETSC_ERR_MAT_CH_ZRPVT || n == PETSC_ERR_FP ? PETSC_TRUE : PETSC_FALSE;
+}
+
+/* the one line of a failed computation: command, state, what failed */
+static void FailureLine(char buf[], size_t len, const char mess[])
+{
+  snprintf(buf, len, "%s%s%s%s%s", app_command[0] ? app_command : "", app_state[0] ? " at " : "", app_state, app_command[0] || app_state[0] ? ": " : "", mess && mess[0] ? mess : "the computation failed");
+}
+
+typedef struct {
+  PetscErrorCode code;
+  char           msg[1024];
+} PointCapture;
+
+static PetscErrorCode PointHandler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
+{
+  PointCapture *c = (PointCapture *)ctx;
+  if (p == PETSC_ERROR_INITIAL && !c->code) {
+    c->code = n;
+    snprintf(c->msg, sizeof(c->msg), "%s", mess ? mess : "");
+  }
+  return n;
+}
+
+PetscErrorCode ImmixAppTryPoint(PetscBool sweep, PetscErrorCode (*fn)(void *), void *ctx, PetscBool *failed, char msg[], size_t len)
+{
+  PointCapture   c = {0, ""};
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  *failed = PETSC_FALSE;
+  msg[0]  = 0;
+  if (!sweep) { /* a single point: its failure is the run's (one line by ImmixErrorHandler) */
+    PetscCall(fn(ctx));
+    PetscFunctionReturn(0);
+  }
+  PetscCall(PetscPushErrorHandler(PointHandler, &c));
+  ierr = fn(ctx);
+  PetscCall(PetscPopErrorHandler());
+  if (!ierr) PetscFunctionReturn(0);
+  if (!c.code) c.code = ierr;
+  if (!ImmixAppNumericalFailure(c.code)) SETERRQ(PETSC_COMM_SELF, c.code, "%s", c.msg[0] ? c.msg : "error");
+  *failed = PETSC_TRUE;
+  FailureLine(msg, len, c.msg);
+  PetscCall(PetscFPrintf(PETSC_COMM_WORLD, stderr, "immix: warning: %s (row flagged failed, the sweep goes on)\n", msg));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixErrorHandler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
 {
+  if (ImmixAppNumericalFailure(n)) { /* a solver failure: one line naming the state, not PETSc's traceback */
+    PetscMPIInt rank = 0;
+    if (p == PETSC_ERROR_INITIAL) {
+      char buf[2048];
+      MPI_Comm_rank(comm, &rank);
+      FailureLine(buf, sizeof(buf), mess);
+      if (!rank) fprintf(stderr, "immix: error: %s\n", buf);
+    }
+    return n;
+  }
   if (n == PETSC_ERR_USER_INPUT || n == PETSC_ERR_USER || n == PETSC_ERR_ARG_OUTOFRANGE || n == PETSC_ERR_FILE_OPEN || n == PETSC_ERR_FILE_READ || n == PETSC_ERR_FILE_WRITE || n == PETSC_ERR_FILE_UNEXPECTED || n == PETSC_ERR_SUP) {
     PetscMPIInt rank = 0;
     if (p == PETSC_ERROR_INITIAL) {

@@ -62,7 +62,16 @@ PetscErrorCode ImmixAppHelpPrintf(MPI_Comm, const char[], ...);
 /* Fails with a one-line message listing options that were given but never read (the
    program's policy; the library never rejects a host program's options). */
 PetscErrorCode ImmixOptionsCheckUnused(void);
-/* Error handler that prints user-input errors as one line, others with PETSc's traceback. */
+/* Error handler that prints user-input errors as one line, solver failures (not converged,
+   LAPACK, singular matrices: ImmixAppNumericalFailure) as one line naming the command and
+   the state (ImmixAppSetCommandName, ImmixAppSetState), others with PETSc's traceback. */
+void      ImmixAppSetCommandName(const char name[]);
+void      ImmixAppSetState(const ImmixMixture *); /* NULL: no state */
+PetscBool ImmixAppNumericalFailure(PetscErrorCode);
+/* fn(ctx) for one point: alone (sweep false) its failure is the run's; in a sweep a solver
+   failure gives *failed and msg (one line, also printed as a warning) and the sweep goes on;
+   other errors (input, memory) end the run */
+PetscErrorCode ImmixAppTryPoint(PetscBool sweep, PetscErrorCode (*fn)(void *), void *ctx, PetscBool *failed, char msg[], size_t len);
 PetscErrorCode ImmixErrorHandler(MPI_Comm, int, const char *, const char *, PetscErrorCode, PetscErrorType, const char *, void *);
 
 /* the checkpoint lock (src/app/lock.c): an fcntl write lock on NAME.lock, refused in one line

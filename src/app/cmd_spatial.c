@@ -34,6 +34,7 @@ static PetscErrorCode Run(ImmixSpatial sp, ImmixTable t)
   PetscCall(ImmixMixtureSetDefaults(&mix));
   PetscCall(ImmixMixtureSetContext(&mix, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&mix));
+  ImmixAppSetState(&mix); /* named by a solver failure's one-line message */
   {
     ImmixCollision coll; /* the operator is that of the plain IMM: only a model with its exact spectrum */
     PetscBool      plain;

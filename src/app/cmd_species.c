@@ -137,6 +137,50 @@ static PetscErrorCode CheckTracer(const ImmixMixture *base, ImmixCollision coll)
   SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -tracer: the tracer closed forms exist for -collision maxwell only; with -collision %s give -x1 0 (an impurity, solved exactly)", type);
 }
 
+/* one point of a sweep, through ImmixAppTryPoint (a solver failure flags the row) */
+typedef struct {
+  ImmixCollision         coll;
+  ImmixMultiTransport    tr;
+  const ImmixMixture    *mix;
+  ImmixMultiHCS          h;
+  ImmixMultiCoefficients c;
+} Point;
+
+static PetscErrorCode HCSPoint(void *ctx)
+{
+  Point *pt = (Point *)ctx;
+
+  PetscFunctionBegin;
+  if (pt->coll) PetscCall(ImmixCollisionHCS(pt->coll, pt->mix, &pt->h));
+  else PetscCall(ImmixMultiHCSCompute(pt->mix, &pt->h));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode TransportPoint(void *ctx)
+{
+  Point *pt = (Point *)ctx;
+
+  PetscFunctionBegin;
+  if (pt->coll) PetscCall(ImmixCollisionTransport(pt->coll, pt->mix, &pt->c));
+  else {
+    PetscCall(ImmixMultiTransportSolve(pt->tr, pt->mix));
+    PetscCall(ImmixMultiTransportGetCoefficients(pt->tr, &pt->c));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* the row of a failed point: its state, the status columns "failed", the rest '-' */
+static PetscErrorCode FailedRow(ImmixTable t, const ImmixMixture *mix, ImmixCollision coll, const char *status[], const char msg[])
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTableBeginRow(t));
+  PetscCall(ImmixAppSetSpeciesValues(t, mix, coll));
+  for (PetscInt i = 0; status[i]; i++) PetscCall(ImmixTableSetString(t, status[i], "failed"));
+  PetscCall(ImmixTableEndRow(t));
+  PetscCall(ImmixTableAddComment(t, "WARNING: a row is marked failed: %s", msg));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision coll)
 {
   ImmixSweep sweep;
@@ -154,7 +198,7 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "T_%d", i, -1, "T_i/T (inf: ordered impurity, x_i = 0)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "Lambda4_%d", i, -1, "x_i <V^4>_i/v0^4, v0^2 = 2T/mbar, mbar = m_1 m_s/(m_1+m_s); inf where no steady value"));
   PetscCall(ImmixTableAddColumn(t, "xi", "largest real part of the eigenvalues of the fourth-degree matrix (steady fourth moments iff < 0); '-': the model has no such matrix (hard spheres: fourth moments from the Sonine approximation)"));
-  PetscCall(ImmixTableAddColumn(t, "fourth", "steady | diverges | sonine (hard spheres: a2_i of the Sonine approximation, no stability statement)"));
+  PetscCall(ImmixTableAddColumn(t, "fourth", "steady | diverges | sonine (hard spheres: a2_i of the Sonine approximation, no stability statement) | failed (the solver failed at this point of a sweep: see the WARNING comment)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "phase_%d", i, -1, "species with x_i = 0: ordered | disordered (tracer-limit phase); '-' for x_i > 0"));
   if (coll)
     for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "a2_%d", i, -1, "fourth cumulant d <V^4>_i/((d+2) <V^2>_i^2) - 1 (dimensionless; inf: fourth moment does not exist)"));
@@ -163,9 +207,19 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
   for (PetscInt k = 0; k < n; k++) {
     ImmixMixture  mix;
     ImmixMultiHCS h;
+    Point         pt;
+    PetscBool     failed;
+    char          msg[2048];
     PetscCall(ImmixSweepGetPoint(&sweep, base, k, &mix));
-    if (coll) PetscCall(ImmixCollisionHCS(coll, &mix, &h));
-    else PetscCall(ImmixMultiHCSCompute(&mix, &h));
+    pt.coll = coll;
+    pt.mix  = &mix;
+    PetscCall(ImmixAppTryPoint(n > 1 ? PETSC_TRUE : PETSC_FALSE, HCSPoint, &pt, &failed, msg, sizeof(msg)));
+    if (failed) {
+      const char *status[] = {"fourth", NULL};
+      PetscCall(FailedRow(t, &mix, coll, status, msg));
+      continue;
+    }
+    h = pt.h;
     PetscCall(ImmixTableBeginRow(t));
     PetscCall(ImmixAppSetSpeciesValues(t, &mix, coll));
     if (coll)
@@ -220,19 +274,27 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
   PetscCall(ImmixTableAddColumn(t, "L", "pressure-energy coefficient, units T/(m_s nu)"));
   PetscCall(ImmixTableAddColumn(t, "kappa", "thermal conductivity, units p/(m_s nu)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "kappa_%d", i, -1, "partial thermal conductivity, units p/(m_s nu)"));
-  PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist"));
-  PetscCall(ImmixTableAddColumn(t, "visc_status", "ok | diverges | does_not_exist"));
-  PetscCall(ImmixTableAddColumn(t, "heat_status", "ok | diverges | does_not_exist"));
+  PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist | failed (the solver failed at this point of a sweep: see the WARNING comment)"));
+  PetscCall(ImmixTableAddColumn(t, "visc_status", "ok | diverges | does_not_exist | failed"));
+  PetscCall(ImmixTableAddColumn(t, "heat_status", "ok | diverges | does_not_exist | failed"));
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt k = 0; k < n; k++) {
     ImmixMixture           mix;
     ImmixMultiCoefficients c;
+    Point                  pt;
+    PetscBool              failed;
+    char                   msg[2048];
     PetscCall(ImmixSweepGetPoint(&sweep, base, k, &mix));
-    if (coll) PetscCall(ImmixCollisionTransport(coll, &mix, &c));
-    else {
-      PetscCall(ImmixMultiTransportSolve(tr, &mix));
-      PetscCall(ImmixMultiTransportGetCoefficients(tr, &c));
+    pt.coll = coll;
+    pt.tr   = tr;
+    pt.mix  = &mix;
+    PetscCall(ImmixAppTryPoint(n > 1 ? PETSC_TRUE : PETSC_FALSE, TransportPoint, &pt, &failed, msg, sizeof(msg)));
+    if (failed) {
+      const char *status[] = {"mass_status", "visc_status", "heat_status", NULL};
+      PetscCall(FailedRow(t, &mix, coll, status, msg));
+      continue;
     }
+    c = pt.c;
     PetscCall(ImmixTableBeginRow(t));
     PetscCall(ImmixAppSetSpeciesValues(t, &mix, coll));
     PetscCall(ImmixTableSetReal(t, "lambda", c.lambda));

@@ -106,6 +106,7 @@ int main(int argc, char **argv)
     ImmixContext ctx;
     PetscCall(ImmixContextCreate(PETSC_COMM_WORLD, &ctx));
     PetscCall(ImmixAppSetContext(ctx));
+    ImmixAppSetCommandName(cmd->name);
     ierr = cmd->run();
     PetscCall(ImmixAppSetContext(NULL));
     PetscCall(ImmixContextDestroy(&ctx));

@@ -1,5 +1,6 @@
 /* One-parameter sweeps, linear or logarithmic. */
 #include "sweep.h"
+#include "app.h"
 #include <immix/options.h>
 #include <errno.h>
 #include <math.h>
@@ -89,11 +90,13 @@ PetscErrorCode ImmixSweepGetPoint(const ImmixSweep *s, const ImmixMixture *base,
     PetscCall(ImmixMixtureSetParameter(out, s->series_param, s->series_values[k / per]));
     k = k % per;
   }
+  ImmixAppSetState(out); /* named by a solver failure's one-line message */
   if (!s->active) PetscFunctionReturn(0);
   t = s->n > 1 ? (PetscReal)k / (PetscReal)(s->n - 1) : 0.0;
   v = s->log ? PetscExpReal(PetscLogReal(s->min) + t * (PetscLogReal(s->max) - PetscLogReal(s->min))) : s->min + t * (s->max - s->min);
   if (k == s->n - 1) v = s->max; /* exact end point */
   PetscCall(ImmixMixtureSetParameter(out, s->param, v));
+  ImmixAppSetState(out);
   PetscFunctionReturn(0);
 }
 
