@@ -87,6 +87,11 @@ void           ImmixCheckpointLockRelease(ImmixCheckpointLock *);
 /* runs step(ctx) on every rank of comm; if it fails anywhere, every rank fails with the
    message of the lowest failing rank (one line, printed once by ImmixErrorHandler on rank 0);
    who names the command in a message-less error */
+/* immix dsmc's memory check for the other DSMC commands (src/app/cmd_dsmc.c): the estimate
+   bytes of this rank, summed over the node's ranks, against the node's available memory;
+   refused in one line naming the estimate (detail) and the options that lower it; a run of
+   more than about 30 s (collisions at 1e7/s per rank) is announced on stderr in one line */
+PetscErrorCode ImmixAppCheckResources(const char command[], double bytes, const char detail[], const char lower[], double collisions);
 PetscErrorCode ImmixAppCollective(MPI_Comm comm, const char who[], PetscErrorCode (*step)(void *), void *ctx);
 
 #endif

@@ -19,6 +19,7 @@
 #include <sys/stat.h>
 
 #define MAX_FILE_BYTES (1 << 20)
+#define MAX_OPTIONS    480 /* distinct option names (PETSc 3.18 holds 512, some of its own) */
 #define MAX_SHOW       40 /* characters of a bad token shown in a message */
 
 typedef struct {
@@ -245,23 +246,49 @@ static int Exempt(const char *name)
   return !strcasecmp(k, "options_file") || !strcasecmp(k, "help") || !strcasecmp(k, "h");
 }
 
-static void WarnDuplicates(const Scan *s)
+/* occurrences ordered by name (case-insensitive, without the dashes), then by position */
+static const Scan *sort_scan;
+static const char *Bare(const char *name)
 {
-  for (int i = 0; i < s->n; i++) {
-    const char *ni = s->occ[i].name + (s->occ[i].name[1] == '-' ? 2 : 1);
-    int         count = 0, first = -1, last = -1, earlier = 0;
-    if (Exempt(s->occ[i].name)) continue;
-    for (int j = 0; j < s->n; j++) {
-      const char *nj = s->occ[j].name + (s->occ[j].name[1] == '-' ? 2 : 1);
-      if (strcasecmp(ni, nj)) continue;
-      if (j < i) earlier = 1;
-      if (first < 0) first = j;
-      last = j;
-      count++;
-    }
-    if (earlier || count < 2) continue;
-    fprintf(stderr, "immix: warning: option -%s is given %d times (first '%s' %s, last '%s' %s): the last one wins\n", ni, count, s->occ[first].value ? s->occ[first].value : "", s->occ[first].where, s->occ[last].value ? s->occ[last].value : "", s->occ[last].where);
+  return name + (name[1] == '-' ? 2 : 1);
+}
+static int ByName(const void *a, const void *b)
+{
+  int i = *(const int *)a, j = *(const int *)b, c = strcasecmp(Bare(sort_scan->occ[i].name), Bare(sort_scan->occ[j].name));
+  return c ? c : (i > j) - (i < j);
+}
+
+/* one warning per option given more than once, in the order of the first occurrences
+   (sorting: n log n, so that a file of 10^5 repeated lines is read in a moment); returns
+   the number of distinct options (the exempt ones not counted), or -1 out of memory */
+static int WarnDuplicates(const Scan *s)
+{
+  int *ord = malloc(sizeof(int) * (size_t)(s->n ? s->n : 1)), *first = malloc(sizeof(int) * (size_t)(s->n ? s->n : 1)), *last = malloc(sizeof(int) * (size_t)(s->n ? s->n : 1)), *count = malloc(sizeof(int) * (size_t)(s->n ? s->n : 1));
+  int  distinct = 0;
+
+  if (!ord || !first || !last || !count) {
+    free(ord), free(first), free(last), free(count);
+    return -1;
   }
+  for (int i = 0; i < s->n; i++) ord[i] = i, count[i] = 0;
+  sort_scan = s;
+  qsort(ord, (size_t)s->n, sizeof(int), ByName);
+  for (int a = 0; a < s->n;) {
+    int b = a + 1;
+    while (b < s->n && !strcasecmp(Bare(s->occ[ord[a]].name), Bare(s->occ[ord[b]].name))) b++;
+    first[ord[a]] = ord[a];
+    last[ord[a]]  = ord[b - 1];
+    count[ord[a]] = b - a;
+    if (!Exempt(s->occ[ord[a]].name)) distinct++;
+    a = b;
+  }
+  for (int i = 0; i < s->n; i++) {
+    int l = last[i], f = i;
+    if (count[i] < 2 || Exempt(s->occ[i].name)) continue;
+    fprintf(stderr, "immix: warning: option -%s is given %d times (first '%s' %s, last '%s' %s): the last one wins\n", Bare(s->occ[i].name), count[i], s->occ[f].value ? s->occ[f].value : "", s->occ[f].where, s->occ[l].value ? s->occ[l].value : "", s->occ[l].where);
+  }
+  free(ord), free(first), free(last), free(count);
+  return distinct;
 }
 
 int ImmixArgsCheck(int *argc, char **argv, ImmixHelpMode *help)
@@ -301,7 +328,10 @@ int ImmixArgsCheck(int *argc, char **argv, ImmixHelpMode *help)
     if (val) argv[out++] = argv[++i];
   }
   if (!rc) {
-    WarnDuplicates(&s);
+    int distinct = WarnDuplicates(&s);
+    if (distinct < 0) rc = Fail("out of memory while reading the options");
+    /* PETSc's options table holds 512 names (more: its "Out of memory" traceback) */
+    else if (distinct > MAX_OPTIONS) rc = Fail("%d distinct options given; at most %d are allowed (immix COMMAND -help lists the options of a command)", distinct, MAX_OPTIONS);
     argv[out] = NULL;
     *argc     = out;
   }

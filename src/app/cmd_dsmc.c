@@ -456,6 +456,36 @@ static PetscErrorCode CheckMemory(Run *r)
   PetscFunctionReturn(0);
 }
 
+/* the check of immix dsmc for the other DSMC commands (dsmc-spatial, dsmc-usf): bytes on this
+   rank, summed over the ranks of this node, against the node's memory; detail says what
+   the estimate is made of, lower which options reduce it; a run of more than about 30 s
+   (collisions at 1e7/s per rank) is announced in one line with both estimates */
+PetscErrorCode ImmixAppCheckResources(const char command[], double bytes, const char detail[], const char lower[], double collisions)
+{
+  double      node_total, avail, phys, secs;
+  MPI_Comm    node;
+  int         nranks;
+  PetscMPIInt size;
+  char        a[32], c[32], d[32], e[32];
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_split_type(PETSC_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node));
+  PetscCallMPI(MPI_Allreduce(&bytes, &node_total, 1, MPI_DOUBLE, MPI_SUM, node));
+  PetscCallMPI(MPI_Comm_size(node, &nranks));
+  PetscCallMPI(MPI_Comm_free(&node));
+  MachineMemory(&avail, &phys);
+  FormatBytes(node_total, a, sizeof(a));
+  FormatBytes(avail, c, sizeof(c));
+  FormatBytes(phys, d, sizeof(d));
+  PetscCheck(node_total <= avail, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "%s: the run needs about %s of memory (%s, %d rank%s on this node), more than the %s available (%s physical); lower %s", command, a, detail, nranks, nranks > 1 ? "s" : "", c, d, lower);
+  /* a long run says so before it starts: the time at about 1e7 collisions per second and rank */
+  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  secs = collisions / (1e7 * size);
+  FormatSeconds(secs, e, sizeof(e));
+  if (secs > 30) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, stderr, "immix %s: estimate: about %s of memory (%s), about %.3g collisions (and cell visits), roughly %s at 1e7 per second and rank; lower %s for a shorter run\n", command, a, detail, collisions, e, lower));
+  PetscFunctionReturn(0);
+}
+
 /* -------------------------------------------------------------- checkpoint files */
 static PetscErrorCode CheckpointName(const Run *r, const char base[], PetscMPIInt rank, char name[], size_t len)
 {

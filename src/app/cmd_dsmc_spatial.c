@@ -302,6 +302,12 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
     PetscCall(ImmixAppCollective(PETSC_COMM_WORLD, "dsmc-spatial", LockOne, &ls));
   }
 
+  { /* the gas (two copies of z, u[d], dz, species; the cell index) and the cells (spatial.c), as immix dsmc estimates: refused before any allocation */
+    const double d = (double)base.d, per = 2 * (3 * sizeof(double) + d * sizeof(double) + sizeof(int)) + sizeof(PetscInt), cell = 3 * sizeof(double) + 2 * sizeof(PetscInt);
+    char         detail[256];
+    PetscCall(PetscSNPrintf(detail, sizeof(detail), "%.0f bytes per particle x N = %.4g + %.0f bytes per cell x %.4g cells", per, (double)par.N, cell, (double)par.ncells));
+    PetscCall(ImmixAppCheckResources("dsmc-spatial", per * (double)par.N + cell * (double)par.ncells + 1e6, detail, "-N or -dsmcs_cells", ((0.5 * (double)par.N + 2.0 * par.ncells / par.dt) * (double)(par.tau_equil + par.tau_run)) * (double)par.replicas * (o.amp2 > 0 ? 2 : 1))); /* collisions, plus every cell visited per step at the cost of about 2 */
+  }
   PetscCall(ImmixDSMCSpatialRealisedMixture(&base, par.N, &mix));
   if (coll) { /* hard spheres: the Maxwell-model predictions do not apply */
     PetscCall(PetscMemzero(&th, sizeof(th)));

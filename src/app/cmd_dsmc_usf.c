@@ -141,6 +141,12 @@ static PetscErrorCode Run(ImmixCollision coll)
   if (help) PetscFunctionReturn(0);
   PetscCheck(sh.a0 > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -dsmc_shear: give the reduced shear rate a*_0 > 0");
 
+  if (!ode_only) { /* the gas (species, velocities; src/dsmc/multi.c), as immix dsmc estimates: refused before any allocation */
+    const double per = sizeof(PetscInt) + (double)base.d * sizeof(double) + (par.msd_window > 0 ? (double)base.d * sizeof(double) + sizeof(double) : 0);
+    char         detail[128];
+    PetscCall(PetscSNPrintf(detail, sizeof(detail), "%.0f bytes per particle x N = %.4g", per, (double)par.N));
+    PetscCall(ImmixAppCheckResources("dsmc-usf", per * (double)par.N + 1e6, detail, "-N", 0.5 * (double)par.N * (double)par.replicas * (double)(par.tau_equil + sh.tau)));
+  }
   PetscCall(ImmixDSMCMultiRealisedMixture(&base, par.N, &real));
   PetscCall(ImmixUSFSetUp(&real, coll, sh.a0, sh.protocol, &u)); /* refuses non-Maxwell models before the run */
   PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
