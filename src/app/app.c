@@ -4,9 +4,11 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 
 static ImmixContext app_ctx = NULL;
+static char         app_command[32] = ""; /* the command (ImmixAppSetCommandName) */
 
 ImmixContext ImmixAppContext(void)
 {
@@ -159,17 +161,92 @@ static PetscBool OptionIsPetscInternal(const char name[])
   return PETSC_FALSE;
 }
 
+/* options of one path of a command only: the binary plain-Maxwell path (2 species,
+   -collision maxwell) or the s-species/collision-model path; given on the other path they
+   are "not available with ...", not unknown */
+typedef struct {
+  const char *command, *name;
+  PetscBool   binary; /* true: of the binary maxwell path; false: of the s-species/model path */
+} PathOption;
+
+static const PathOption path_options[] = {
+  {"dsmc",      "checkpoint",             PETSC_TRUE },
+  {"dsmc",      "checkpoint_interval",    PETSC_TRUE },
+  {"dsmc",      "checkpoint_tau",         PETSC_TRUE },
+  {"dsmc",      "restart",                PETSC_TRUE },
+  {"dsmc",      "dsmc_interrupt_tau",     PETSC_TRUE },
+  {"dsmc",      "dsmc_blocks",            PETSC_TRUE },
+  {"dsmc",      "dsmc_ens_window",        PETSC_TRUE },
+  {"dsmc",      "dsmc_full_dt",           PETSC_TRUE },
+  {"dsmc",      "dsmc_lag_max",           PETSC_TRUE },
+  {"dsmc",      "dsmc_nlag",              PETSC_TRUE },
+  {"dsmc",      "dsmc_progress",          PETSC_TRUE },
+  {"dsmc",      "dsmc_progress_interval", PETSC_TRUE },
+  {"dsmc",      "dsmc_rescale_dt",        PETSC_TRUE },
+  {"dsmc",      "dsmc_rng",               PETSC_TRUE },
+  {"dsmc",      "dsmc_track",             PETSC_TRUE },
+  {"transport", "elastic_reference",      PETSC_TRUE },
+  {"transport", "pole_tol",               PETSC_TRUE },
+  {"transport", "transport_critical_tol", PETSC_TRUE },
+  {"transport", "hcs_cumulant",           PETSC_TRUE },
+  {"transport", "transport_monitor",      PETSC_TRUE },
+  {"hcs",       "near_critical",          PETSC_TRUE },
+  {"hcs",       "relax",                  PETSC_TRUE },
+  {"hcs",       "relax_n",                PETSC_TRUE },
+  {"hcs",       "relax_tau_max",          PETSC_TRUE },
+  {"hcs",       "relax_M0",               PETSC_TRUE },
+  {"spectrum",  "spectrum_table",         PETSC_TRUE },
+  {"transport", "multi_cumulant",         PETSC_FALSE},
+  {"transport", "multi_monitor",          PETSC_FALSE},
+};
+
+/* the path-option entry of name for this command, or NULL */
+static const PathOption *PathOptionOf(const char name[])
+{
+  for (size_t i = 0; i < sizeof(path_options) / sizeof(path_options[0]); i++)
+    if (!strcmp(app_command, path_options[i].command) && !strcasecmp(name, path_options[i].name)) return &path_options[i];
+  return NULL;
+}
+
+/* "-collision hard_spheres" / "-species 3" / "-collision maxwell and 2 species": what this run is */
+static PetscErrorCode RunPath(char buf[], size_t len)
+{
+  char      coll[64] = "maxwell";
+  PetscInt  s        = 2;
+  PetscBool set, plain;
+
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-collision", coll, sizeof(coll), &set));
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-species", &s, &set));
+  PetscCall(PetscStrcmp(coll, "maxwell", &plain));
+  if (!plain) PetscCall(PetscSNPrintf(buf, len, "-collision %s", coll));
+  else if (s != 2) PetscCall(PetscSNPrintf(buf, len, "-species %" PetscInt_FMT, s));
+  else PetscCall(PetscSNPrintf(buf, len, "-collision maxwell and 2 species"));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixOptionsCheckUnused(void)
 {
   PetscInt N;
   char   **names, **values;
-  char     list[1024] = "";
+  char     list[1024] = "", other[1024] = "", path[96];
   PetscInt nbad       = 0;
 
   PetscFunctionBegin;
   PetscCall(PetscOptionsLeftGet(NULL, &N, &names, &values));
   for (PetscInt i = 0; i < N; i++) {
+    const PathOption *po;
     if (OptionIsPetscInternal(names[i])) continue;
+    if ((po = PathOptionOf(names[i])) && !other[0]) { /* the first such option, named with the path it needs */
+      PetscErrorCode ierr = RunPath(path, sizeof(path));
+      if (ierr) {
+        PetscCall(PetscOptionsLeftRestore(NULL, &N, &names, &values));
+        PetscCall(ierr);
+      }
+      snprintf(other, sizeof(other), "option -%s is not available with %s (immix %s reads it only %s)", names[i], path, app_command, po->binary ? "for two species with -collision maxwell" : "with -species s != 2 or another -collision");
+      continue;
+    }
+    if (po) continue;
     if (strlen(list) + strlen(names[i]) + 4 < sizeof(list)) {
       PetscCall(PetscStrlcat(list, nbad ? ", -" : "-", sizeof(list)));
       PetscCall(PetscStrlcat(list, names[i], sizeof(list)));
@@ -177,12 +254,12 @@ PetscErrorCode ImmixOptionsCheckUnused(void)
     nbad++;
   }
   PetscCall(PetscOptionsLeftRestore(NULL, &N, &names, &values));
-  PetscCheck(!nbad, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "unknown option%s %s (see -help for the list of options)", nbad > 1 ? "s" : "", list);
+  PetscCheck(!nbad, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "unknown option%s %s (see -help for the list of options)%s%s", nbad > 1 ? "s" : "", list, other[0] ? "; " : "", other);
+  PetscCheck(!other[0], PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "%s", other);
   PetscFunctionReturn(0);
 }
 
 /* ------------------------------------------------------------ the state of a failure */
-static char app_command[32] = "";
 static char app_state[1024] = "";
 
 void ImmixAppSetCommandName(const char name[])

@@ -239,6 +239,10 @@ static PetscErrorCode ParseOptions(Options *o)
   PetscCall(PetscOptionsHasHelp(NULL, &o->help));
   if (o->help) PetscFunctionReturn(0); /* -help lists the options; no simulation */
   PetscCall(ImmixOptionsCheckUnused());
+  { /* a folder given to -restart: named as -restart (it also becomes the -checkpoint file) */
+    struct stat sb;
+    PetscCheck(!(o->restart[0] && stat(o->restart, &sb) == 0 && S_ISDIR(sb.st_mode)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is a directory, not a checkpoint file", o->restart);
+  }
   if (o->restart[0] && !o->ckpt[0]) PetscCall(PetscStrncpy(o->ckpt, o->restart, sizeof(o->ckpt)));
   PetscFunctionReturn(0);
 }

@@ -14,6 +14,7 @@
 #include <signal.h>
 #include <errno.h>
 #include <unistd.h>
+#include <sys/stat.h>
 
 static volatile sig_atomic_t dsmcs_signal = 0;
 static void                  DSMCSOnSignal(int sig)
@@ -287,6 +288,10 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
   PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint file (the simulation parameters must be those of the original run)", NULL, ctl.restart, ctl.restart, sizeof(ctl.restart), NULL));
   PetscCall(ImmixOptionsRealMacro("-dsmcs_interrupt_tau", "Testing: act as on SIGINT when the running replica reaches this tau (0: off)", 0, PETSC_FALSE, 1e12, &ctl.interrupt_tau, NULL));
   PetscOptionsEnd();
+  { /* a folder given to -restart: named as -restart (it also becomes the -checkpoint file) */
+    struct stat sb;
+    PetscCheck(!(ctl.restart[0] && stat(ctl.restart, &sb) == 0 && S_ISDIR(sb.st_mode)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is a directory, not a checkpoint file", ctl.restart);
+  }
   if (ctl.restart[0] && !ctl.checkpoint[0]) PetscCall(PetscStrncpy(ctl.checkpoint, ctl.restart, sizeof(ctl.checkpoint)));
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixOptionsCheckUnused());

@@ -2,6 +2,7 @@
 #include <immix/mixture.h>
 #include <immix/options.h>
 #include <errno.h>
+#include <float.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -101,6 +102,8 @@ static PetscErrorCode OptionsRealList(PetscOptionItems *PetscOptionsObject, cons
     for (p = raw; *p && got < nmax; got++) {
       errno     = 0;
       buf[got]  = strtod(p, &end);
+      PetscCheck(!(end != p && (*end == ',' || *end == 0) && errno == ERANGE && PetscAbsReal(buf[got]) < DBL_MIN), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: value %" PetscInt_FMT " = %.*s is below the smallest normal double (%g): give 0 or a value of at least %g", name, got + 1, (int)(end - p), p, DBL_MIN, DBL_MIN);
+      PetscCheck(!(end != p && (*end == ',' || *end == 0) && errno == ERANGE), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: value %" PetscInt_FMT " = %.*s is beyond the largest double (%g)", name, got + 1, (int)(end - p), p, DBL_MAX);
       PetscCheck(end != p && (*end == ',' || *end == 0) && errno == 0 && isfinite(buf[got]), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: '%s' is not a comma-separated list of numbers", name, raw);
       PetscCheck((lo_open ? buf[got] > lo : buf[got] >= lo) && buf[got] <= hi, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: value %" PetscInt_FMT " = %g is outside the allowed range %s%g, %s]", name, got + 1, (double)buf[got], lo_open ? "(" : "[", (double)lo, hi >= PETSC_MAX_REAL ? "inf" : (hi == 1.0 ? "1" : "hi"));
       p = *end ? end + 1 : end;

@@ -1,6 +1,7 @@
 /* Checked access to the options database: one-line errors that name the option. */
 #include <immix/options.h>
 #include <errno.h>
+#include <float.h>
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
@@ -45,6 +46,9 @@ PetscErrorCode ImmixOptionsReal(PetscOptionItems *PetscOptionsObject, const char
       errno = 0;
       v     = strtod(raw, &end);
     }
+    /* a number too small or too large for a double: named as such, not "not a number" */
+    PetscCheck(!(raw && raw[0] && end != raw && *end == '\0' && errno == ERANGE && fabs(v) < DBL_MIN), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s = %s is below the smallest normal double (%g): give 0 or a value of at least %g in magnitude (allowed range %s)", name, raw, DBL_MIN, DBL_MIN, range);
+    PetscCheck(!(raw && raw[0] && end != raw && *end == '\0' && errno == ERANGE), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s = %s is beyond the largest double (%g) (allowed range %s)", name, raw, DBL_MAX, range);
     PetscCheck(raw && raw[0] && *end == '\0' && errno == 0 && isfinite(v), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s: '%s' is not a number (allowed range %s)", name, raw ? raw : "", range);
     PetscCheck((lo_open ? v > lo : v >= lo) && v <= hi, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option %s = %s is outside the allowed range %s", name, raw, range);
   }

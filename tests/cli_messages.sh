@@ -1,0 +1,25 @@
+#!/bin/sh
+# Messages (issue 19, item 5): options of another path are "not available with ...", not
+# unknown; a number below the smallest normal double is named so; a folder given to
+# -restart is reported as -restart.
+cd "$(dirname "$0")/.." || exit 1
+. tests/cli_lib.sh
+S3="-species 3 -masses 1,2,3 -x 0.3,0.3,0.4"
+expect_error dsmc "-collision hard_spheres -checkpoint $tmp/c.ck" "option -checkpoint is not available with -collision hard_spheres"
+expect_error dsmc "$S3 -checkpoint $tmp/c.ck" "option -checkpoint is not available with -species 3"
+expect_error dsmc "-collision hard_spheres -restart $tmp/c.ck" "option -restart is not available with -collision hard_spheres"
+expect_error transport "-collision hard_spheres -elastic_reference" "option -elastic_reference is not available with -collision hard_spheres"
+expect_error transport "-collision maxwell_improved -hcs_cumulant exact" "option -hcs_cumulant is not available with -collision maxwell_improved"
+expect_error transport "$S3 -hcs_cumulant exact" "option -hcs_cumulant is not available with -species 3"
+expect_error spectrum "$S3 -spectrum_table modes" "option -spectrum_table is not available with -species 3"
+expect_error hcs "-collision hard_spheres -relax" "option -relax is not available with -collision hard_spheres"
+expect_error transport "-multi_monitor" "option -multi_monitor is not available with -collision maxwell and 2 species"
+expect_error transport "-collision hard_spheres -elastic_reference -foo 1" "unknown option -foo .*; option -elastic_reference is not available"
+expect_error hcs "-checkpoint 1" "unknown option -checkpoint"
+expect_error hcs "-x1 1e-320" "option -x1 = 1e-320 is below the smallest normal double"
+expect_error transport "-mu 1e400" "option -mu = 1e400 is beyond the largest double"
+expect_error transport "-species 3 -masses 1,2,3 -x 0.3,1e-320,0.7" "option -x: value 2 = 1e-320 is below the smallest normal double"
+mkdir -p "$tmp/dir"
+expect_error dsmc "-x1 0.1 -N 2000 -restart $tmp/dir" "option -restart: $tmp/dir is a directory"
+expect_error dsmc-spatial "-restart $tmp/dir" "option -restart: $tmp/dir is a directory"
+finish cli_messages
