@@ -87,5 +87,17 @@ for args, text in (((3, [2, 1], [0.3, 0.6], 0.9), "sum to 1"), ((3, [2, -1], 0.3
         check("bad input %s refused" % (args,), False, "no error")
     except immix.ImmixError as e:
         check("bad input refused: %s" % e, text in str(e) and "\n" not in str(e))
+# integer ranges and array shapes checked before the library is called (issue 19, item 6)
+for args, kw, text in (((2**32 + 3, [2, 1], 0.3, 0.9), {}, "out of range"), ((2.9, [2, 1], 0.3, 0.9), {}, "must be an integer"),
+                       ((2**40, [2, 1], 0.3, 0.9), {}, "out of range"), ((True, [2, 1], 0.3, 0.9), {}, "must be an integer"),
+                       ((3, [2, 1], np.full((2, 2, 2), 0.5), 0.9), {}, "shape (2, 2, 2)"),
+                       ((3, [[2, 1]], 0.3, 0.9), {}, "1-d array"), ((3, [2, 1], 0.3, np.full((2, 2, 2), 0.9)), {}, "restitution must be")):
+    for fn in (immix.hcs, immix.transport):
+        try:
+            fn(*args, **kw)
+            check("%s%s refused" % (fn.__name__, str(args)[:60]), False, "no error")
+        except immix.ImmixError as e:
+            check("%s: bad argument refused: %s" % (fn.__name__, e), text in str(e) and "\n" not in str(e), str(e))
+check("numpy integer d accepted", abs(immix.hcs(np.int64(3), [2, 1], 0.3, 0.9)["lambda"][0] - immix.hcs(3, [2, 1], 0.3, 0.9)["lambda"][0]) == 0)
 print("python_check: %d passed, %d failed" % (npass, nfail))
 sys.exit(1 if nfail else 0)

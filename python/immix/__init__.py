@@ -88,12 +88,31 @@ def _upper(alpha, s):
     return a.astype(float).copy()
 
 
+def _dim(d):
+    """d: an integer (Python or NumPy, not bool) that fits the library's C int; checked here,
+    before ctypes would silently truncate 2.9 to 2 or wrap 2**32 + 3 to 3."""
+    if isinstance(d, (bool, np.bool_)) or not isinstance(d, (int, np.integer)):
+        raise ImmixError("dimension d must be an integer, got %r (%s)" % (d, type(d).__name__))
+    if not -2**31 <= int(d) < 2**31:
+        raise ImmixError("dimension d = %d is out of range (the library's int; dimensions are small positive integers)" % int(d))
+    return int(d)
+
+
 def _points(masses, x, alpha):
     """Broadcast masses (s), fractions (s, or npoints x s; a 1-d x of a binary mixture is x_1)
     and restitution to arrays of state points."""
-    m = np.atleast_1d(np.asarray(masses, dtype=float))
+    m = np.asarray(masses, dtype=float)
+    if m.ndim > 1:
+        raise ImmixError("masses must be a number or a 1-d array of s values, got shape %s" % (m.shape,))
+    m = np.atleast_1d(m)
     s = m.size
+    if s < 1:
+        raise ImmixError("masses: no species given")
     xs = np.asarray(x, dtype=float)
+    if xs.ndim > 2:
+        raise ImmixError("mole fractions must be s values or an npoints x s array, got shape %s" % (xs.shape,))
+    if np.asarray(alpha).ndim > 2:
+        raise ImmixError("restitution must be a number, s(s+1)/2 values or an s x s matrix, got shape %s" % (np.asarray(alpha).shape,))
     if s == 2 and xs.ndim <= 1 and (xs.ndim == 0 or xs.size != 2):
         xs = np.stack([np.atleast_1d(xs), 1 - np.atleast_1d(xs)], axis=-1)
     xs = np.atleast_2d(xs)
@@ -128,6 +147,7 @@ def hcs(d, masses, x, alpha, collision="maxwell", diameters=None):
     lambda, xi, fourth_exists (npoints), p, T, Lambda4 (npoints x s).
     collision: "maxwell" (default, plain IMM) or "maxwell_improved" (docs/collision_models.md;
     time unit 1/nu_HS), diameters: s values (default equal)."""
+    dd = _dim(d)
     s, m, xs, a = _points(masses, x, alpha)
     md = _model(collision, diameters, s)
     n = xs.shape[0]
@@ -135,9 +155,9 @@ def hcs(d, masses, x, alpha, collision="maxwell", diameters=None):
     for k in range(n):
         xk = np.ascontiguousarray(xs[k])
         if md is None:
-            _check(_lib.ImmixFlatHCS(_ctx, int(d), s, _ptr(m), _ptr(xk), _ptr(a), _ptr(out[k])))
+            _check(_lib.ImmixFlatHCS(_ctx, dd, s, _ptr(m), _ptr(xk), _ptr(a), _ptr(out[k])))
         else:
-            _check(_lib.ImmixFlatHCSModel(_ctx, md[0], int(d), s, _ptr(m), _ptr(xk), _ptr(a),
+            _check(_lib.ImmixFlatHCSModel(_ctx, md[0], dd, s, _ptr(m), _ptr(xk), _ptr(a),
                                           None if md[1] is None else _ptr(md[1]), _ptr(out[k])))
     return {"lambda": out[:, 0], "xi": out[:, 1], "fourth_exists": out[:, 2] > 0,
             "p": out[:, 3:3 + s], "T": out[:, 3 + s:3 + 2 * s], "Lambda4": out[:, 3 + 2 * s:]}
@@ -155,6 +175,7 @@ def transport(d, masses, x, alpha, collision="maxwell", diameters=None):
     (npoints x s), Dpp_j (npoints x (s-1)), eta, L, kappa (npoints), status per point
     (mass, viscosity, heat); collision and diameters as in hcs().  Binary mixtures also get the seed's names D, Dp, Dprime,
     Dpp (docs/transport.md: D = mu D_11, Dp = Dp_1, D' = DT_1, D'' = Dpp_1)."""
+    dd = _dim(d)
     s, m, xs, a = _points(masses, x, alpha)
     md = _model(collision, diameters, s)
     n = xs.shape[0]
@@ -164,10 +185,10 @@ def transport(d, masses, x, alpha, collision="maxwell", diameters=None):
     for k in range(n):
         xk = np.ascontiguousarray(xs[k])
         if md is None:
-            _check(_lib.ImmixFlatTransport(_ctx, int(d), s, _ptr(m), _ptr(xk), _ptr(a), _ptr(out[k]),
+            _check(_lib.ImmixFlatTransport(_ctx, dd, s, _ptr(m), _ptr(xk), _ptr(a), _ptr(out[k]),
                                            st[k].ctypes.data_as(_ip)))
         else:
-            _check(_lib.ImmixFlatTransportModel(_ctx, md[0], int(d), s, _ptr(m), _ptr(xk), _ptr(a),
+            _check(_lib.ImmixFlatTransportModel(_ctx, md[0], dd, s, _ptr(m), _ptr(xk), _ptr(a),
                                                 None if md[1] is None else _ptr(md[1]), _ptr(out[k]),
                                                 st[k].ctypes.data_as(_ip)))
     res, off = {}, 0
