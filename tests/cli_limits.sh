@@ -25,4 +25,19 @@ for c in "dsmc-usf -dsmc_shear 0.5 -N 2000000 -dsmc_shear_tau 10000" "dsmc-spati
   kill $p 2>/dev/null; wait $p
   head -1 "$tmp/e" | grep -q "estimate: about .* of memory .*roughly" && ok "$c: announced: $(head -1 "$tmp/e" | cut -c1-150)" || bad "$c: no estimate: $(head -c 200 "$tmp/e")"
 done
+# a long sweep streams its rows: peak memory independent of -sweep_n (before: 411 MB at 1e6 rows)
+if [ -x /usr/bin/time ]; then
+  for c in hcs transport; do
+    n=1000000; [ $c = transport ] && n=300000
+    /usr/bin/time -f %M $B $c -sweep mu -sweep_min 0.5 -sweep_max 5 -sweep_n $n -o "$tmp/big.tsv" 2> "$tmp/rss"; rc=$?
+    kb=$(tail -1 "$tmp/rss"); rows=$(grep -vc '^#' "$tmp/big.tsv")
+    [ $rc -eq 0 ] && [ "$rows" -eq $((n + 1)) ] && [ "$kb" -lt 100000 ] && ok "$c -sweep_n $n: $rows lines, peak RSS $kb kB (streamed)" || bad "$c -sweep_n $n: rc $rc, $rows lines, peak RSS $kb kB"
+  done
+  rm -f "$tmp/big.tsv"
+fi
+# streamed and kept tables are the same table (stdout and -o; 5000 rows pass the 4096 kept)
+$B hcs -sweep mu -sweep_n 5000 -o "$tmp/s.tsv" 2> /dev/null; $B hcs -sweep mu -sweep_n 5000 > "$tmp/o.tsv" 2> /dev/null
+[ "$(grep -v '^# options' "$tmp/s.tsv" | md5sum)" = "$(grep -v '^# options' "$tmp/o.tsv" | md5sum)" ] && [ "$(grep -vc '^#' "$tmp/s.tsv")" -eq 5001 ] && ok "streamed table: -o and stdout agree, 5000 rows" || bad "streamed -o and stdout differ"
+$B hcs -sweep mu -sweep_n 4000 -o "$tmp/k.tsv" 2> /dev/null
+[ "$(grep -v '^#' "$tmp/k.tsv" | head -4001 | md5sum)" = "$(awk 'BEGIN{FS="\t"}' /dev/null; $B hcs -sweep mu -sweep_n 4000 2>/dev/null | grep -v '^#' | md5sum)" ] && ok "a table below the streaming threshold unchanged" || bad "kept table differs"
 finish cli_limits

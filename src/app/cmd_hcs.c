@@ -116,14 +116,15 @@ static PetscErrorCode RelaxationTable(ImmixTable t, const ImmixMixture *mix, con
   PetscFunctionReturn(0);
 }
 
+static PetscErrorCode Rows(ImmixTable, const ImmixMixture *, const ImmixSweep *, const HCSOptions *, const char[]);
+
 PetscErrorCode ImmixCommandHCS(void)
 {
-  ImmixMixture base, mix;
+  ImmixMixture base;
   ImmixSweep   sweep;
   HCSOptions   o;
   ImmixTable   t;
-  char         out[PETSC_MAX_PATH_LEN], sw[256];
-  PetscInt     n;
+  char         out[PETSC_MAX_PATH_LEN];
   PetscBool    help;
   PetscErrorCode ierr;
 
@@ -150,13 +151,35 @@ PetscErrorCode ImmixCommandHCS(void)
   if (help) PetscFunctionReturn(0); /* -help: the options are listed, nothing is computed */
 
   PetscCall(ImmixTableCreate(&t));
-  PetscCall(ImmixAppTableHeader(t, "hcs", &base));
+  ierr = ImmixAppTableHeader(t, "hcs", &base);
+  if (!ierr) ierr = Rows(t, &base, &sweep, &o, out);
+  if (ierr) { /* the table (a streamed one: its temporary file) is freed on the error path too */
+    PetscCall(ImmixTableDestroy(&t));
+    PetscCall(ierr);
+  }
+  ierr = ImmixTableWrite(t, out); /* the table is freed also when the write fails */
+  PetscCall(ImmixTableDestroy(&t));
+  PetscCall(ierr);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Rows(ImmixTable t, const ImmixMixture *basep, const ImmixSweep *sweepp, const HCSOptions *op, const char out[])
+{
+  const ImmixMixture base = *basep;
+  const ImmixSweep   sweep = *sweepp;
+  const HCSOptions   o = *op;
+  ImmixMixture       mix;
+  PetscInt           n;
+  char               sw[256];
+
+  PetscFunctionBegin;
   if (o.relax) PetscCall(RelaxationTable(t, &base, &o));
   else {
     PetscCall(ImmixSweepComment(&sweep, sw, sizeof(sw)));
     PetscCall(ImmixTableAddComment(t, "%s", sw));
     PetscCall(ImmixTableAddComment(t, "%s", base.tracer ? "tracer limit x1 -> 0: closed forms of seed sect. 3.1 (eqs. 3.20.1-3.26)" : "exact finite-x1 solution (eqs. 3.4-3.20, p2* = 1 - p1*, M(inf) = -L^{-1} D)"));
     PetscCall(AddColumns(t));
+    PetscCall(ImmixTableStream(t, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
     PetscCall(ImmixSweepGetSize(&sweep, &n));
     for (PetscInt k = 0; k < n; k++) {
       ImmixHCS h;
@@ -166,8 +189,5 @@ PetscErrorCode ImmixCommandHCS(void)
       PetscCall(AddRow(t, &mix, &h, &o));
     }
   }
-  ierr = ImmixTableWrite(t, out); /* the table is freed also when the write fails */
-  PetscCall(ImmixTableDestroy(&t));
-  PetscCall(ierr);
   PetscFunctionReturn(0);
 }

@@ -203,6 +203,7 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
   if (coll)
     for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "a2_%d", i, -1, "fourth cumulant d <V^4>_i/((d+2) <V^2>_i^2) - 1 (dimensionless; inf: fourth moment does not exist)"));
   if (coll) PetscCall(ImmixCollisionHas(coll, IMMIX_COLLISION_CAP_FOURTH, &fourth_matrix));
+  PetscCall(ImmixTableStream(t, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt k = 0; k < n; k++) {
     ImmixMixture  mix;
@@ -277,6 +278,7 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
   PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist | failed (the solver failed at this point of a sweep: see the WARNING comment)"));
   PetscCall(ImmixTableAddColumn(t, "visc_status", "ok | diverges | does_not_exist | failed"));
   PetscCall(ImmixTableAddColumn(t, "heat_status", "ok | diverges | does_not_exist | failed"));
+  PetscCall(ImmixTableStream(t, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt k = 0; k < n; k++) {
     ImmixMixture           mix;

@@ -165,6 +165,7 @@ static PetscErrorCode Run(ImmixTransportSolver solver, ImmixTable tab, const Imm
   PetscCall(ImmixTableAddComment(tab, "HCS fourth moments in the heat-flux inhomogeneity: %s", cum == IMMIX_CUMULANT_GAUSSIAN ? "gaussian (as the paper's b16-b18)" : "exact (steady HCS fourth moments; undefined where xi >= 0)"));
   PetscCall(ImmixTableAddComment(tab, "inf marks a coefficient that diverges or does not exist (see column status)"));
   PetscCall(AddColumns(tab, monitor, o->elastic_ref));
+  PetscCall(ImmixTableStream(tab, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
   PetscCall(ImmixSweepGetSize(sweep, &n));
   for (PetscInt k = 0; k < n; k++) {
     ImmixTransport t, el, *pel = NULL;

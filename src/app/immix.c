@@ -113,6 +113,7 @@ int main(int argc, char **argv)
   }
   PetscCall(PetscPopErrorHandler());
   if (ierr) {
+    ImmixTempRemoveAll(); /* no temporary file outlives an error, whatever path it took */
     ImmixFinalize();
     return 1;
   }

@@ -35,6 +35,13 @@ PetscErrorCode ImmixTableGetNumRows(ImmixTable, PetscInt *);
    disk leaves the old file or none, never part of a table; a device or pipe (/dev/null,
    /dev/stdout) is written in place. */
 PetscErrorCode ImmixTableWrite(ImmixTable, const char name[]);
+/* Before the first row: the table will be written to name (as ImmixTableWrite, which must
+   follow with the same name) and, past a few thousand rows, streamed: the header and every
+   row go out as the row ends, so that memory does not grow with the number of rows.  A file
+   is still written to a temporary file renamed at ImmixTableWrite (an error, then
+   ImmixTableDestroy, removes it: no partial file); standard output then carries the rows so
+   far and a last "# INCOMPLETE" line.  Comments added after streaming began follow the rows. */
+PetscErrorCode ImmixTableStream(ImmixTable, const char name[]);
 /* The same safe write for any file (called on the writing rank only): write(fp, ctx)
    returns 0 or an errno; opt and what ("the curves") name the file in the one-line error.  A read-only regular
    file is refused, not replaced. */
