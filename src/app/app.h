@@ -34,6 +34,7 @@ PetscErrorCode ImmixAppCollision(const char command[], ImmixCollisionCap need, c
 /* shared by the commands: -o FILE */
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
 #define IMMIX_TABLE_DIGITS 12 /* default significant digits of table cells */
+#define IMMIX_APP_HUGE     1e8 /* a finite coefficient above this in an "ok" row carries a flag saying why */
 PetscErrorCode ImmixAppTableDigits(int *digits);
 /* the state columns every table starts with: mu x1 alpha11 alpha22 alpha12 d */
 PetscErrorCode ImmixAppAddStateColumns(ImmixTable);

@@ -126,6 +126,30 @@ static const char *CoefStatus(ImmixCoefStatus st)
   return st == IMMIX_COEF_OK ? "ok" : (st == IMMIX_COEF_DIVERGES ? "diverges" : "does_not_exist");
 }
 
+/* the status of one group of coefficients (mass, visc, heat): "ok" with a coefficient above
+   IMMIX_APP_HUGE says why (issue 19): an ill-conditioned system (condition estimate above
+   1e6: near a pole of the model's moment equations), a species below 1e-6 (an impurity's
+   coefficients grow as 1/x_i), a mass ratio of 1e9 or more, or else "large" */
+static void GroupStatus(const ImmixMixture *mix, ImmixCoefStatus st, PetscReal cond, PetscInt n, const PetscReal v[], char buf[], size_t len)
+{
+  PetscReal big = 0, xmin = 1, mmin = PETSC_MAX_REAL, mmax = 0;
+
+  snprintf(buf, len, "%s", CoefStatus(st));
+  if (st != IMMIX_COEF_OK) return;
+  for (PetscInt k = 0; k < n; k++)
+    if (!PetscIsNanReal(v[k])) big = PetscMax(big, PetscAbsReal(v[k]));
+  if (!(big > IMMIX_APP_HUGE)) return;
+  for (PetscInt i = 0; i < mix->s; i++) {
+    xmin = PetscMin(xmin, mix->x[i]);
+    mmin = PetscMin(mmin, mix->m[i]);
+    mmax = PetscMax(mmax, mix->m[i]);
+  }
+  if (cond > 1e6) snprintf(buf, len, "near_pole:cond=%.2g", (double)cond);
+  else if (xmin < 1.000001e-6) snprintf(buf, len, "small_x:%.3g", (double)xmin);
+  else if (mmax >= 1e9 * mmin) snprintf(buf, len, "mass_ratio:%.3g", (double)(mmax / mmin));
+  else snprintf(buf, len, "large");
+}
+
 /* the closed forms of -tracer exist for the plain IMM only */
 static PetscErrorCode CheckTracer(const ImmixMixture *base, ImmixCollision coll)
 {
@@ -275,7 +299,7 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
   PetscCall(ImmixTableAddColumn(t, "L", "pressure-energy coefficient, units T/(m_s nu)"));
   PetscCall(ImmixTableAddColumn(t, "kappa", "thermal conductivity, units p/(m_s nu)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "kappa_%d", i, -1, "partial thermal conductivity, units p/(m_s nu)"));
-  PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist | failed (the solver failed at this point of a sweep: see the WARNING comment)"));
+  PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist | failed (the solver failed at this point of a sweep: see the WARNING comment); a finite coefficient of the group above 1e8: near_pole:cond=C (condition estimate above 1e6), small_x:X (a species below 1e-6), mass_ratio:R (>= 1e9) or large"));
   PetscCall(ImmixTableAddColumn(t, "visc_status", "ok | diverges | does_not_exist | failed"));
   PetscCall(ImmixTableAddColumn(t, "heat_status", "ok | diverges | does_not_exist | failed"));
   PetscCall(ImmixTableStream(t, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
@@ -311,9 +335,30 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
     PetscCall(ImmixTableSetReal(t, "eta", c.eta));
     PetscCall(ImmixTableSetReal(t, "L", c.L));
     PetscCall(ImmixTableSetReal(t, "kappa", c.kappa));
-    PetscCall(ImmixTableSetString(t, "mass_status", CoefStatus(c.mass_status)));
-    PetscCall(ImmixTableSetString(t, "visc_status", CoefStatus(c.visc_status)));
-    PetscCall(ImmixTableSetString(t, "heat_status", CoefStatus(c.heat_status)));
+    {
+      PetscReal v[IMMIX_MAXS * IMMIX_MAXS + 2 * IMMIX_MAXS + 2];
+      PetscInt  nv = 0;
+      char      st[64];
+      for (PetscInt i = 0; i < s; i++) {
+        for (PetscInt j = 0; j < s - 1; j++) v[nv++] = c.D[i][j];
+        v[nv++] = c.Dp[i];
+        v[nv++] = c.DT[i];
+      }
+      GroupStatus(&mix, c.mass_status, c.cond[0], nv, v, st, sizeof(st));
+      PetscCall(ImmixTableSetString(t, "mass_status", st));
+      nv      = 0;
+      v[nv++] = c.eta;
+      for (PetscInt i = 0; i < s; i++) v[nv++] = c.eta_i[i];
+      GroupStatus(&mix, c.visc_status, c.cond[1], nv, v, st, sizeof(st));
+      PetscCall(ImmixTableSetString(t, "visc_status", st));
+      nv      = 0;
+      v[nv++] = c.L;
+      v[nv++] = c.kappa;
+      for (PetscInt j = 0; j < s - 1; j++) v[nv++] = c.Dpp[j];
+      for (PetscInt i = 0; i < s; i++) v[nv++] = c.kappa_i[i];
+      GroupStatus(&mix, c.heat_status, PetscMax(c.cond[0], c.cond[2]), nv, v, st, sizeof(st));
+      PetscCall(ImmixTableSetString(t, "heat_status", st));
+    }
     PetscCall(ImmixTableEndRow(t));
   }
   PetscCall(EndTable(&t, out));

@@ -65,7 +65,7 @@ static PetscErrorCode AddColumns(ImmixTable t, PetscBool monitor, PetscBool eref
   PetscCall(ImmixTableAddColumn(t, "varpi1", "first-order partial temperature T_1^(1) = varpi_1 div u (T.10.4; identically 0 for IMM); units T/nu"));
   PetscCall(ImmixTableAddColumn(t, "varpi2", "first-order partial temperature T_2^(1) = varpi_2 div u, x1 varpi_1 + x2 varpi_2 = 0; units T/nu"));
   PetscCall(ImmixTableAddColumn(t, "phase", "tracer-limit phase of this mass ratio (ordered iff lambda1^(0) > lambda2^(0))"));
-  PetscCall(ImmixTableAddColumn(t, "status", "ok, or which coefficients diverge / do not exist / are at a pole (pole:mass, pole:visc, pole:heat, pole:cooling2; printed as inf)"));
+  PetscCall(ImmixTableAddColumn(t, "status", "ok, or which coefficients diverge / do not exist / are at a pole (pole:mass, pole:visc, pole:heat, pole:cooling2; printed as inf); a finite coefficient above 1e8 is flagged: ordered_growth:x1^-2 (ordered phase at small x1: D'' ~ x1^-2, L, kappa, Dself ~ x1^-1), small_x:X (a species below 1e-6), mass_ratio:MU (mu >= 1e9 or <= 1e-9), large:near_pole (see pole_dist)"));
   PetscCall(ImmixTableAddColumn(t, "pole_dist", "relative distance |a+b|/(|a|+|b|) to the nearest zero of a denominator factor a+b (docs/transport.md sect. 11); flagged below -pole_tol"));
   PetscCall(ImmixTableAddColumn(t, "pole_factor", "the nearest factor: nu_D+lambda/2, nu_D+lambda (mass), tau_*+lambda/2 (visc), chi_*+3lambda/2, chi_*+2lambda (heat), lambda-K, 3lambda/2-K (zeta^(2))"));
   if (monitor) {
@@ -87,6 +87,7 @@ static PetscReal Ratio(PetscReal a, PetscReal b)
 
 static PetscErrorCode AddRow(ImmixTable tab, const ImmixMixture *mix, const ImmixTransport *t, PetscBool monitor, const ImmixTransport *el)
 {
+  PetscReal   dself = 0;
   const char *names[]  = {"D", "Dp", "Dprime", "eta", "eta1", "eta2", "Dpp", "Dpp1", "Dpp2", "L", "L1", "L2", "kappa", "kappa1", "kappa2", "D_D0", "Dp_Dp0", "eta_etadis"};
   PetscReal   values[] = {t->D, t->Dp, t->Dprime, t->eta, t->eta1, t->eta2, t->Dpp, t->Dpp1, t->Dpp2, t->L, t->L1, t->L2, t->kappa, t->kappa1, t->kappa2, t->D_D0, t->Dp_Dp0, t->eta_etadis};
 
@@ -123,6 +124,7 @@ static PetscErrorCode AddRow(ImmixTable tab, const ImmixMixture *mix, const Immi
     }
     PetscCall(ImmixTransportSelfDiffusion(hm, h->lambda, h->p1_over_x1, &Dself, NULL));
     PetscCall(ImmixTableSetReal(tab, "Dself_D0", Dself));
+    dself = Dself;
     if (mix->tracer) zetaU = varpi[0] = varpi[1] = 0; /* identically 0 at every x1 > 0 (T.10.4): the limit */
     else PetscCall(ImmixTransportFirstOrderCooling(hm, h, &zetaU, varpi)); /* T.10.4-T.10.5 */
     PetscCall(ImmixTableSetReal(tab, "zeta_U", zetaU));
@@ -130,7 +132,24 @@ static PetscErrorCode AddRow(ImmixTable tab, const ImmixMixture *mix, const Immi
     PetscCall(ImmixTableSetReal(tab, "varpi2", varpi[1]));
   }
   PetscCall(ImmixTableSetString(tab, "phase", t->ordered ? "ordered" : "disordered"));
-  PetscCall(ImmixTableSetString(tab, "status", t->note[0] ? t->note : "ok"));
+  { /* an "ok" row with a coefficient above IMMIX_APP_HUGE says why (issue 19): the ordered
+       phase's growth at small x1 (D'' ~ x1^-2; L, kappa, Dself ~ x1^-1), a minority species
+       below 1e-6, an extreme mass ratio, or else a large value near a pole (pole_dist) */
+    PetscReal big = 0;
+    char      flag[64];
+    for (size_t k = 0; k < sizeof(values) / sizeof(values[0]); k++)
+      if (!PetscIsNanReal(values[k])) big = PetscMax(big, PetscAbsReal(values[k]));
+    big = PetscMax(big, PetscMax(PetscAbsReal(t->dp1_dx1), PetscAbsReal(t->dlambda_dx1)));
+    if (PetscIsNormalReal(dself)) big = PetscMax(big, PetscAbsReal(dself)); /* inf: the documented ordered tracer value */
+    if (!t->note[0] && big > IMMIX_APP_HUGE) {
+      const PetscReal xmin = mix->tracer ? 0 : PetscMin(mix->x1, 1 - mix->x1);
+      if (t->ordered && (mix->tracer || mix->x1 < 0.5)) PetscCall(PetscSNPrintf(flag, sizeof(flag), "ordered_growth:x1^-2"));
+      else if (xmin <= 1.000001e-6) PetscCall(PetscSNPrintf(flag, sizeof(flag), "small_x:%.3g", (double)xmin));
+      else if (mix->mu >= 1e9 || mix->mu <= 1e-9) PetscCall(PetscSNPrintf(flag, sizeof(flag), "mass_ratio:%.3g", (double)mix->mu));
+      else PetscCall(PetscSNPrintf(flag, sizeof(flag), "large:near_pole"));
+      PetscCall(ImmixTableSetString(tab, "status", flag));
+    } else PetscCall(ImmixTableSetString(tab, "status", t->note[0] ? t->note : "ok"));
+  }
   PetscCall(ImmixTableSetReal(tab, "pole_dist", t->pole_dist));
   PetscCall(ImmixTableSetString(tab, "pole_factor", ImmixTransportPoleName(t->pole_nearest)));
   if (monitor) {
