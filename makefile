@@ -187,7 +187,7 @@ sanitize-clean:
 	rm -rf build-san bin-san
 
 # ---- fuzz (issue 10): make fuzz runs the seeded fuzz of tests/fuzz.sh over 1e5 parameter
-# sets (make test runs 1000 of them inside tests/cli_edges.sh); FUZZ_SEED=N picks the seed.
+# sets (make test runs 3000 of them inside tests/cli_edges.sh); FUZZ_SEED=N picks the seed.
 .PHONY: fuzz
 FUZZ_SETS ?= 100000
 FUZZ_SEED ?= 20261215

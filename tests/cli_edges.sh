@@ -1,7 +1,7 @@
 #!/bin/sh
 # Edges of the command-line layer shared by hcs, transport, spectrum, spatial (issue 10,
 # items 2, 4, 5, 6): no silent loss of output, every bad input is one line, -help helps;
-# then the seeded fuzz (tests/fuzz.sh, >= 1000 parameter sets).
+# then the seeded fuzz (tests/fuzz.sh, >= 3000 parameter sets).
 cd "$(dirname "$0")/.." || exit 1
 . tests/cli_lib.sh
 
@@ -117,7 +117,7 @@ $B transport $P -transport_monitor -o "$tmp/m.tsv" > "$tmp/out" 2> "$tmp/err"; r
 $B transport $P -transport_monitor > "$tmp/out" 2> "$tmp/err"
 ! grep -q 'transport_monitor point' "$tmp/out" && [ "$(grep -c '^# transport_monitor point' "$tmp/err")" -eq 3 ] && [ "$(grep -vc '^#' "$tmp/out")" -eq 4 ] && ok "-transport_monitor to stdout: the table only on stdout, the monitor on stderr" || bad "-transport_monitor stdout: $(grep -c 'transport_monitor point' "$tmp/out") monitor lines in stdout"
 
-# ---- 6. the seeded fuzz (>= 1000 parameter sets, <= 90 s on 2 cores) -------------------
+# ---- 6. the seeded fuzz (>= 3000 parameter sets, every command and collision model, the Python module) --
 if sh tests/fuzz.sh > "$tmp/fuzz" 2>&1; then ok "$(tail -n 1 "$tmp/fuzz")"; else grep '^FUZZFAIL' "$tmp/fuzz" | head -n 20 | sed 's/^/FAIL /'; bad "$(tail -n 1 "$tmp/fuzz")"; fi
 cat "$tmp/fuzz" | grep -v '^FUZZFAIL' | sed 's/^/  /'
 finish cli_edges

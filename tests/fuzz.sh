@@ -1,6 +1,9 @@
 #!/bin/sh
-# Seeded fuzz of bin/immix hcs, transport, spectrum, spatial (issue 10, item 6).
-#   sh tests/fuzz.sh [SETS] [SEED] [JOBS]   (defaults 1000, 20261215, 4; make fuzz: 100000)
+# Seeded fuzz of bin/immix hcs, transport, spectrum, spatial (issue 10, item 6), and (issue
+# 19) of every collision model (-collision maxwell | maxwell_improved | hard_spheres with
+# -species 1..16, -sonine_order 0..8), short dsmc-spatial and dsmc-usf runs and the Python
+# module (tests/fuzz_python.py).
+#   sh tests/fuzz.sh [SETS] [SEED] [JOBS]   (defaults 3000, 20261215, 4; make fuzz: 100000)
 # Random state points: d in 1..8 (and now and then 0, 9, -1, 100), mu log-uniform over
 # 1e-4..1e4, x1 in {0, 1e-12, random, 1 - 1e-9, 1}, restitution coefficients 0, 1 or
 # random, -tracer on and off.  One invocation covers many sets: -series mu with up to 64
@@ -9,14 +12,16 @@
 # no signal, no hang (timeout), no NaN; exit 0 with a well-formed table (header, rows of
 # its field count, nothing on stderr) or exit 1 with exactly one "immix: error:" line and
 # no stdout; a row with inf must say why in its status column (not "ok"; hcs: fourth
-# not steady or the tracer gamma, spectrum moments: steady = no; mu_plus: alpha22 = 1).
+# not steady or the tracer gamma, spectrum moments: steady = no; mu_plus: alpha22 = 1);
+# no "ok" row with a result above 1e8 (tests/huge.awk); exit 0 may carry "immix: warning:"
+# lines only (a sweep's failed point), never a PETSc traceback.
 # Degrees are kept small (spectrum <= 4, spatial <= 3) for time; the spectrum moments
 # table (degree 14) takes > 60 s per point at d = 8, so below 100000 sets it is fuzzed at
 # d <= 6 only (reported as a known slow path).
 cd "$(dirname "$0")/.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-SETS=${1:-1000}; SEED=${2:-20261215}; JOBS=${3:-4}; TIMEOUT=${FUZZ_TIMEOUT:-60}
-B=bin/immix
+SETS=${1:-3000}; SEED=${2:-20261215}; JOBS=${3:-4}; TIMEOUT=${FUZZ_TIMEOUT:-60}
+B=${IMMIX_BIN:-bin/immix}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 start=$(date +%s)
@@ -30,13 +35,42 @@ function logu(lo, hi) { return sprintf("%.6g", exp(log(lo) + rnd() * (log(hi) - 
 function alpha() { r = rnd(); return r < 0.2 ? "0" : (r < 0.4 ? "1" : sprintf("%.6g", rnd())) }
 function x1val() { r = pick(5); return r == 0 ? "0" : (r == 1 ? "1e-12" : (r == 2 ? sprintf("%.6g", rnd()) : (r == 3 ? "0.999999999" : "1"))) }
 function mus(k,   s, i) { s = logu(1e-4, 1e4); for (i = 1; i < k; i++) s = s "," logu(1e-4, 1e4); return s }
+function masses(n,   s, i) { s = (rnd() < 0.05 ? "1e9" : logu(1e-3, 1e3)); for (i = 1; i < n; i++) s = s "," logu(1e-3, 1e3); return s }
+function fracs(n,   s, i, t, v) { t = 0; for (i = 0; i < n; i++) { v[i] = rnd() < 0.1 ? (rnd() < 0.5 ? 0 : 1e-12) : rnd() + 1e-3; t += v[i] }
+  if (t == 0) { v[0] = 1; t = 1 }; fx = v[0] / t; s = sprintf("%.17g", v[0] / t); for (i = 1; i < n; i++) s = s "," sprintf("%.17g", v[i] / t); return s }
 BEGIN {
   state = seed % 2147483647; if (state <= 0) state = 1
   for (i = 0; i < 10; i++) rnd()
   sets = 0; n = 0
   dbad[0] = 0; dbad[1] = 9; dbad[2] = -1; dbad[3] = 100
   sw[0] = "alpha"; sw[1] = "alpha11"; sw[2] = "alpha22"; sw[3] = "alpha12"; sw[4] = "x1"
-  while (sets < 1.4 * target || n < 64) { # errors and repeated states cover fewer sets than planned
+  while (sets < 1.4 * target || n < 160) { # errors and repeated states cover fewer sets than planned
+    r = rnd()
+    if (r < 0.3) { # a collision model (or the plain IMM) with s species: hcs or transport (issue 19)
+      cmd = rnd() < 0.4 ? "hcs" : "transport"
+      c = pick(3); coll = c == 0 ? "maxwell" : (c == 1 ? "maxwell_improved" : "hard_spheres")
+      ns = 1 + pick(16); M = (cmd == "transport" ? 1 + pick(8) : pick(9))
+      if (coll == "hard_spheres" && cmd == "transport" && ns > 4 && M > 2) M = 1 + pick(2) # s = 16 at M = 8 takes > 30 s
+      if (coll == "hard_spheres" && cmd == "transport" && ns > 8) M = 1
+      o = "-collision " coll " -d " (rnd() < 0.05 ? dbad[pick(4)] : 1 + pick(6)) " -species " ns " -masses " masses(ns) " -x " fracs(ns) " -alpha " alpha()
+      if (coll == "hard_spheres") o = o " -sonine_order " M
+      k = 1; m = 1
+      if (ns >= 2) { k = 4; m = 4; o = o " -series m_1 -series_values " logu(1e-3, 1e3) "," logu(1e-3, 1e3) "," logu(1e-3, 1e3) "," logu(1e-3, 1e3) " -sweep x_1 -sweep_min " sprintf("%.6g", fx * rnd()) " -sweep_max " (rnd() < 0.2 ? "1e-9" : sprintf("%.6g", fx)) " -sweep_n 4" }
+      if (ns > 8 && cmd == "transport") { k = 1; m = 1; sub(/ -series .*$/, "", o) }
+      print k * m, cmd, o; sets += k * m; n++; continue
+    }
+    if (r < 0.34) { # short spatially resolved / shear-flow DSMC runs (one set each)
+      if (rnd() < 0.6) {
+        cmd = "dsmc-spatial"
+        o = "-d " (2 + pick(2)) " -alpha " sprintf("%.3g", 0.5 + 0.5 * rnd()) " -mu " logu(0.2, 5) " -x1 " sprintf("%.3g", 0.1 + 0.8 * rnd()) " -N " (200 * (1 + pick(5))) " -replicas 2 -tau_equil 0.5 -tau_run 1 -dsmcs_cells " (4 + pick(30)) " -dsmcs_L " sprintf("%.3g", 2 + 18 * rnd()) " -dsmcs_amp " sprintf("%.3g", 0.01 + 0.1 * rnd())
+        if (rnd() < 0.3) o = o " -collision hard_spheres -dsmcs_modes 1"
+        if (rnd() < 0.2) o = o " -dsmcs_wave " (rnd() < 0.5 ? "concentration" : "heat")
+      } else {
+        cmd = "dsmc-usf"
+        o = "-d " (2 + pick(2)) " -alpha " sprintf("%.3g", 0.5 + 0.5 * rnd()) " -dsmc_shear " sprintf("%.3g", 0.1 + 2 * rnd()) " -N " (400 * (1 + pick(5))) " -replicas 2 -tau_equil 1 -dsmc_shear_tau " (1 + pick(3))
+      }
+      print 1, cmd, o; sets += 1; n++; continue
+    }
     r = rnd()
     cmd = r < 0.3 ? "hcs" : (r < 0.65 ? "transport" : (r < 0.9 ? "spectrum" : "spatial"))
     d = rnd() < 0.08 ? dbad[pick(4)] : 1 + pick(8)
@@ -66,6 +100,7 @@ BEGIN {
     print k * m, cmd, o
     sets += k * m; n++
   }
+  print int(target / 20), "python", int(target / 15) # the Python module: calls, about 2 points each
 }' > "$dir/cases"
 ncases=$(wc -l < "$dir/cases")
 
@@ -74,6 +109,12 @@ check() { # check N planned cmd options...
   i=$1; shift; shift
   cmd=$1
   t0=$(date +%s%N)
+  if [ "$cmd" = python ]; then
+    timeout "$((TIMEOUT * 5))" ${PYTHON:-/usr/bin/python3} tests/fuzz_python.py "$SEED" "$2" > "$dir/out.$i" 2> "$dir/err.$i"; rc=$?
+    echo "TIME $(( ($(date +%s%N) - t0) / 1000000 )) $i python $2 calls" >> "$dir/times"
+    if [ $rc -ne 0 ] || [ -s "$dir/err.$i" ]; then echo "FUZZFAIL python module (exit $rc): $(head -c 300 "$dir/err.$i" | tr '\n' '|')"; fi
+    cat "$dir/out.$i"; rm -f "$dir/out.$i" "$dir/err.$i"; return
+  fi
   timeout "$TIMEOUT" $B "$@" < /dev/null > "$dir/out.$i" 2> "$dir/err.$i"; rc=$?
   echo "TIME $(( ($(date +%s%N) - t0) / 1000000 )) $i $*" >> "$dir/times"
   what="case $i: immix $*"
@@ -87,15 +128,21 @@ check() { # check N planned cmd options...
     echo "RESULT 0 1 $cmd $(cut -c 1-80 "$dir/err.$i")"; return
   fi
   if [ $rc -ne 0 ]; then echo "FUZZFAIL exit $rc: $what: $(head -c 300 "$dir/err.$i" | tr '\n' '|')"; return; fi
-  if [ -s "$dir/err.$i" ]; then echo "FUZZFAIL exit 0 with stderr output ($(head -c 200 "$dir/err.$i" | tr '\n' '|')): $what"; return; fi
+  if grep -q 'PETSC ERROR' "$dir/err.$i"; then echo "FUZZFAIL traceback: $what: $(grep -m 3 'PETSC ERROR' "$dir/err.$i" | tr '\n' '|')"; return; fi
+  if grep -qv '^immix: warning: ' "$dir/err.$i"; then echo "FUZZFAIL exit 0 with stderr output ($(head -c 200 "$dir/err.$i" | tr '\n' '|')): $what"; return; fi
+  if ! grep -v '^#' "$dir/out.$i" | awk -f tests/huge.awk > "$dir/huge.$i"; then echo "FUZZFAIL unflagged ok row above 1e8 ($(head -n 1 "$dir/huge.$i")): $what"; rm -f "$dir/huge.$i"; return; fi
+  rm -f "$dir/huge.$i"
   grep -v '^#' "$dir/out.$i" | awk -F'\t' -v what="$what" -v cmd="$cmd" '
-    NR == 1 { nf = NF; for (c = 1; c <= NF; c++) { col[$c] = c; name[c] = $c }; next }
+    NR == 1 { nf = NF; for (c = 1; c <= NF; c++) { col[$c] = c; name[c] = $c }; nk = ("lambda" in col) && col["lambda"] > 7 ? col["lambda"] - 1 : 6; next }
     NF != nf { printf "FUZZFAIL row %d has %d fields, header %d: %s\n", NR - 1, NF, nf, what; bad = 1; exit }
-    { key = $1 FS $2 FS $3 FS $4 FS $5 FS $6; if (!(key in seen)) { seen[key] = 1; nsets++ }; rows++
+    { key = $1; for (c = 2; c <= nk; c++) key = key FS $c; if (!(key in seen)) { seen[key] = 1; nsets++ }; rows++
       for (c = 1; c <= NF; c++) {
         if ($c !~ /^-?inf$/) continue
         reason = 0
         if ("status" in col) reason = $(col["status"]) != "ok"
+        else if ("heat_status" in col) reason = $(col["mass_status"]) != "ok" || $(col["visc_status"]) != "ok" || $(col["heat_status"]) != "ok"
+        else if (cmd == "hcs" && name[c] ~ /^T_[0-9]+$/) { j = substr(name[c], 3); reason = $(col["x_" j]) == 0 }
+        else if (cmd == "hcs" && name[c] ~ /^(Lambda4|a2)_[0-9]+$/) reason = $(col["fourth"]) != "steady"
         else if ("flags" in col) reason = $(col["flags"]) != "ok"
         else if (cmd == "hcs" && ($c ~ /Lambda4/ || c == col["Lambda4_1"] || c == col["Lambda4_2"])) reason = $(col["fourth"]) != "steady"
         else if (cmd == "hcs" && c == col["gamma"]) reason = $(col["x1"]) == 0
