@@ -6,7 +6,8 @@
    written with 12 significant digits; +-inf is written "inf"/"-inf".  A NaN is refused
    (an error): modules must flag a quantity that does not exist instead of printing it.
    Rows are buffered and written only by ImmixTableWrite(), so an error never leaves a
-   partial table.
+   partial table (a streamed table, ImmixTableStream: a partial file never replaces the old
+   one; on standard output the rows so far end with an "# INCOMPLETE" line).
 */
 #include <petscsys.h>
 #include <stdio.h>
@@ -30,8 +31,10 @@ PetscErrorCode ImmixTableGetNumRows(ImmixTable, PetscInt *);
 /* The one table writer of every command: to file name, or to stdout when name is NULL or
    empty or "-" (rank 0 writes; other ranks return at once).  Every write, the flush and
    the close are checked: a failure is an error (PETSC_ERR_FILE_WRITE, one line naming the
-   file and the reason).  A regular file is written to NAME.tmpXXXXXX in the same folder
-   and renamed over NAME (symbolic links followed, the old file's mode kept), so a full
+   file and the reason).  A regular file is written to a new NAME.tmpXXXXXX in the same folder
+   (ImmixTempCreate: never through a planted link, NAME up to NAME_MAX bytes; removed on
+   SIGINT/SIGTERM/SIGHUP) and renamed over NAME (symbolic links at NAME followed, the old
+   file's mode kept; a read-only NAME refused, not replaced), so a full
    disk leaves the old file or none, never part of a table; a device or pipe (/dev/null,
    /dev/stdout) is written in place. */
 PetscErrorCode ImmixTableWrite(ImmixTable, const char name[]);
