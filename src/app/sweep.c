@@ -3,6 +3,7 @@
 #include "app.h"
 #include <immix/options.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,6 +55,7 @@ PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *s)
         size_t len = strcspn(p, ",");
         errno      = 0;
         v          = strtod(p, &end);
+        PetscCheck(!(len > 0 && end == p + len && errno == ERANGE && fabs(v) < DBL_MIN), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series_values: %.*s is below the smallest normal double (%g): give 0 or a value of at least %g", (int)PetscMin(len, 40), p, DBL_MIN, DBL_MIN);
         PetscCheck(len > 0 && len <= IMMIX_OPTIONS_MAX_VALUE && end == p + len && errno == 0 && isfinite(v), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series_values: '%.*s%s' is not a number (comma-separated numbers v1,v2,..., at most 64)", (int)PetscMin(len, 40), p, len > 40 ? "..." : "");
         count++;
         if (!p[len]) break;
