@@ -13,6 +13,8 @@ flagged() {
 }
 $B transport -d 2 -collision maxwell_improved -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -x1 1e-3 -sweep mu -sweep_min 11.43 -sweep_max 11.44 -sweep_n 400 > "$tmp/p.tsv" 2>/dev/null
 flagged "maxwell_improved pole near mu = 11.43" "$tmp/p.tsv" "near_pole:cond="
+np=$(grep -c near_pole "$tmp/p.tsv")
+[ "$np" -ge 150 ] && ok "pole sweep: $np of 400 rows near_pole (condition estimate above 1e8 flags rows of 1e6 too)" || bad "pole sweep: only $np of 400 rows near_pole"
 $B transport -d 3 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 20 -sweep x1 -sweep_min 1e-10 -sweep_max 1e-3 -sweep_log -sweep_n 8 > "$tmp/o.tsv" 2>/dev/null
 flagged "ordered phase at small x1 (maxwell)" "$tmp/o.tsv" "ordered_growth:x1^-2"
 [ "$(col "$tmp/o.tsv" status)" = "ordered_growth:x1^-2" ] && ok "x1 = 1e-10, ordered: status ordered_growth:x1^-2" || bad "x1 = 1e-10 status $(col "$tmp/o.tsv" status)"

@@ -126,7 +126,8 @@ static const char *CoefStatus(ImmixCoefStatus st)
   return st == IMMIX_COEF_OK ? "ok" : (st == IMMIX_COEF_DIVERGES ? "diverges" : "does_not_exist");
 }
 
-/* the status of one group of coefficients (mass, visc, heat): "ok" with a coefficient above
+/* the status of one group of coefficients (mass, visc, heat): a condition estimate above 1e8
+   (fewer than 8 reliable digits) is near_pole at any size; "ok" with a coefficient above
    IMMIX_APP_HUGE says why (issue 19): an ill-conditioned system (condition estimate above
    1e6: near a pole of the model's moment equations), a species below 1e-6 (an impurity's
    coefficients grow as 1/x_i), a mass ratio of 1e9 or more, or else "large" */
@@ -136,6 +137,10 @@ static void GroupStatus(const ImmixMixture *mix, ImmixCoefStatus st, PetscReal c
 
   snprintf(buf, len, "%s", CoefStatus(st));
   if (st != IMMIX_COEF_OK) return;
+  if (cond > 1e8) { /* fewer than 8 of the 16 digits survive the solve: near a pole, whatever the size */
+    snprintf(buf, len, "near_pole:cond=%.2g", (double)cond);
+    return;
+  }
   for (PetscInt k = 0; k < n; k++)
     if (!PetscIsNanReal(v[k])) big = PetscMax(big, PetscAbsReal(v[k]));
   if (!(big > IMMIX_APP_HUGE)) return;
@@ -299,7 +304,7 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
   PetscCall(ImmixTableAddColumn(t, "L", "pressure-energy coefficient, units T/(m_s nu)"));
   PetscCall(ImmixTableAddColumn(t, "kappa", "thermal conductivity, units p/(m_s nu)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "kappa_%d", i, -1, "partial thermal conductivity, units p/(m_s nu)"));
-  PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist | failed (the solver failed at this point of a sweep: see the WARNING comment); a finite coefficient of the group above 1e8: near_pole:cond=C (condition estimate above 1e6), small_x:X (a species below 1e-6), mass_ratio:R (>= 1e9) or large"));
+  PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist | failed (the solver failed at this point of a sweep: see the WARNING comment); near_pole:cond=C (condition estimate above 1e8, or above 1e6 with a coefficient of the group above 1e8), with a coefficient above 1e8 otherwise small_x:X (a species below 1e-6), mass_ratio:R (>= 1e9) or large"));
   PetscCall(ImmixTableAddColumn(t, "visc_status", "ok | diverges | does_not_exist | failed"));
   PetscCall(ImmixTableAddColumn(t, "heat_status", "ok | diverges | does_not_exist | failed"));
   PetscCall(ImmixTableStream(t, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
