@@ -87,4 +87,13 @@ for s in INT TERM HUP; do
   elif [ -z "$(ls "$d")" ] && [ $rc -gt 128 ] && [ "$(wc -l < "$tmp/e")" -eq 1 ] && grep -q "stopped by SIG$s" "$tmp/e"; then ok "SIG$s during a table write: exit $rc, one line, no temporary file"
   else bad "SIG$s during a write (rc $rc): left '$(ls "$d")', $(head -c 300 "$tmp/e")"; fi
 done
+# 7. SIGHUP (a closed terminal) during a DSMC run: as SIGTERM, a last checkpoint and the statistics so far
+d="$tmp/hup"; mkdir -p "$d"
+$B dsmc -d 3 -alpha 0.8 -mu 2 -x1 0.01 -N 200000 -tau_equil 10 -tau_sample 600 -replicas 4 -seed 5 -checkpoint "$d/k.ck" -o "$d/k.tsv" 2> "$tmp/e" & p=$!
+sleep 2; kill -HUP $p; wait $p; rc=$?
+[ $rc -eq 1 ] && [ -s "$d/k.ck" ] && grep -q INTERRUPTED "$d/k.tsv" && grep -q "SIGHUP received" "$tmp/e" && ! grep -q PETSC "$tmp/e" && ok "dsmc: SIGHUP writes a checkpoint and the statistics so far (exit 1)" || bad "dsmc SIGHUP (rc $rc): $(head -c 300 "$tmp/e")"
+$B dsmc-spatial -N 40000 -replicas 3 -tau_equil 1 -tau_run 300 -checkpoint "$d/s.ck" -o "$d/s.tsv" 2> "$tmp/e" & p=$!
+sleep 2; kill -HUP $p; wait $p; rc=$?
+[ $rc -eq 1 ] && [ -s "$d/s.ck" ] && grep -q INCOMPLETE "$d/s.tsv" && [ "$(wc -l < "$tmp/e")" -eq 1 ] && ok "dsmc-spatial: SIGHUP writes a checkpoint, the table marked INCOMPLETE (exit 1, one line)" || bad "dsmc-spatial SIGHUP (rc $rc): $(head -c 300 "$tmp/e")"
+[ -z "$(ls "$d" | grep '\.tmp')" ] && ok "SIGHUP during DSMC: no temporary file left" || bad "SIGHUP left $(ls "$d")"
 finish cli_files

@@ -1,7 +1,7 @@
 /*
    bin/immix dsmc: DSMC of the homogeneous mixture with error bars from independent
-   replicas, spread over the MPI ranks of PETSC_COMM_WORLD; checkpoint/restart; SIGINT and
-   SIGTERM write a last checkpoint and the statistics gathered so far.  docs/dsmc.md.
+   replicas, spread over the MPI ranks of PETSC_COMM_WORLD; checkpoint/restart; SIGINT,
+   SIGTERM and SIGHUP write a last checkpoint and the statistics gathered so far.  docs/dsmc.md.
 
    Work units ("tasks"): task t = p R + r is replica r of sweep point p; rank t % size
    runs it, with the seed ImmixDSMCReplicaSeed(seed, t): the statistics do not depend on
@@ -140,7 +140,7 @@ typedef struct {
   ImmixCheckpointLock lock; /* fd -1: no lock held */
   PetscBool        handlers, interrupted;
   PetscInt         global_interrupted;
-  struct sigaction old_int, old_term;
+  struct sigaction old_int, old_term, old_hup;
   double           t_start, work_total, work_done;
 } Run;
 
@@ -775,6 +775,11 @@ static PetscErrorCode SignalsInstall(Run *r)
     sigaction(SIGINT, &r->old_int, NULL);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
   }
+  if (sigaction(SIGHUP, &sa, &r->old_hup) != 0) { /* a closed terminal: as SIGTERM */
+    sigaction(SIGINT, &r->old_int, NULL);
+    sigaction(SIGTERM, &r->old_term, NULL);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+  }
   r->handlers = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
@@ -784,6 +789,7 @@ static void SignalsRestore(Run *r)
   if (!r->handlers) return;
   sigaction(SIGINT, &r->old_int, NULL);
   sigaction(SIGTERM, &r->old_term, NULL);
+  sigaction(SIGHUP, &r->old_hup, NULL);
   r->handlers = PETSC_FALSE;
 }
 
@@ -852,7 +858,7 @@ static PetscErrorCode RunTasks(Run *r)
         n0 = n;
         t0 = now;
         PetscCall(RunCheckpoint(r, t));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, dsmc_signal == SIGTERM ? "SIGTERM" : "SIGINT", (double)n * h, t % R + 1, t / R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
+        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, dsmc_signal == SIGTERM ? "SIGTERM" : (dsmc_signal == SIGHUP ? "SIGHUP" : "SIGINT"), (double)n * h, t % R + 1, t / R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
         r->interrupted = PETSC_TRUE;
         break;
       }

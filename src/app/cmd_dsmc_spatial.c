@@ -561,7 +561,7 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
     }
   }
   {
-    struct sigaction sa, old_int, old_term;
+    struct sigaction sa, old_int, old_term, old_hup;
     PetscBool           interrupted = PETSC_FALSE, decompose = PETSC_FALSE;
     ImmixCheckpointLock lock        = {-1, ""};
     PetscCall(PetscOptionsGetBool(NULL, NULL, "-dsmcs_decompose", &decompose, NULL)); /* no checkpoints there: signals keep their default action */
@@ -569,13 +569,14 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
     sa.sa_handler = DSMCSOnSignal;
     sigemptyset(&sa.sa_mask);
     dsmcs_signal = 0;
-    if (!decompose) PetscCheck(sigaction(SIGINT, &sa, &old_int) == 0 && sigaction(SIGTERM, &sa, &old_term) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+    if (!decompose) PetscCheck(sigaction(SIGINT, &sa, &old_int) == 0 && sigaction(SIGTERM, &sa, &old_term) == 0 && sigaction(SIGHUP, &sa, &old_hup) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed"); /* SIGHUP (a closed terminal): as SIGTERM */
     ierr = ImmixTableCreate(&t);
     if (!ierr) ierr = Run(t, plain ? NULL : coll, &lock, &interrupted);
     ImmixCheckpointLockRelease(&lock); /* normal exit, error, SIGINT/SIGTERM (the run stops and returns) */
     if (!decompose) {
       sigaction(SIGINT, &old_int, NULL);
       sigaction(SIGTERM, &old_term, NULL);
+      sigaction(SIGHUP, &old_hup, NULL);
     }
     PetscCall(ImmixTableDestroy(&t));
     PetscCall(ImmixCollisionDestroy(&coll));
