@@ -77,6 +77,13 @@ for n in 246 250 255; do
   rm -f "$tmp/$f"
 done
 
+# a checkpoint name of 250 bytes works (lock and temporary file within NAME_MAX); 252 is refused in one line
+f=$(printf "%0250d" 0)
+$B dsmc $DS -checkpoint "$run/$f" -o /dev/null 2> "$tmp/e"; rc=$?
+[ $rc -eq 0 ] && [ -s "$run/$f" ] && [ -z "$(ls "$run" | grep "^$f\.")" ] && ok "dsmc -checkpoint with a name of 250 bytes: written, no lock or temporary left" || bad "-checkpoint 250 bytes (rc $rc): $(head -c 200 "$tmp/e")"
+rm -f "$run/$f"
+expect_error dsmc "$DS -checkpoint $run/$(printf "%0252d" 0) -o /dev/null" "has 252 bytes; its lock file NAME.lock needs 5 more: at most 250 bytes"
+
 # 6. a signal during the write of a large table: no temporary file left, one line, exit 128+sig
 for s in INT TERM HUP; do
   d="$tmp/sig$s"; mkdir -p "$d"

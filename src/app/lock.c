@@ -13,6 +13,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 #include <sys/stat.h>
+#include <limits.h>
+#ifndef NAME_MAX
+  #define NAME_MAX 255
+#endif
 
 PetscErrorCode ImmixCheckpointLockAcquire(const char name[], ImmixCheckpointLock *lk)
 {
@@ -22,6 +26,11 @@ PetscErrorCode ImmixCheckpointLockAcquire(const char name[], ImmixCheckpointLock
   PetscFunctionBegin;
   lk->fd = -1;
   PetscCheck(lstat(name, &sb) != 0 || S_ISREG(sb.st_mode), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -checkpoint: %s exists and is not a regular file", name);
+  { /* NAME.lock must fit in NAME_MAX: say so naming the option, not "File name too long" of open */
+    const char *slash = strrchr(name, '/');
+    size_t      blen  = strlen(slash ? slash + 1 : name);
+    PetscCheck(blen + 5 <= NAME_MAX, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -checkpoint: the file name %s has %zu bytes; its lock file NAME.lock needs 5 more: at most %d bytes (NAME_MAX %d less 5)", slash ? slash + 1 : name, blen, NAME_MAX - 5, NAME_MAX);
+  }
   PetscCall(PetscSNPrintf(lk->name, sizeof(lk->name), "%s.lock", name));
   for (int attempt = 0; attempt < 10; attempt++) {
     struct flock fl;
