@@ -34,6 +34,7 @@ PetscErrorCode ImmixAppCollision(const char command[], ImmixCollisionCap need, c
 /* shared by the commands: -o FILE */
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
 #define IMMIX_TABLE_DIGITS 12 /* default significant digits of table cells */
+#define IMMIX_APP_HUGE     1e8 /* a finite coefficient above this in an "ok" row carries a flag saying why */
 PetscErrorCode ImmixAppTableDigits(int *digits);
 /* the state columns every table starts with: mu x1 alpha11 alpha22 alpha12 d */
 PetscErrorCode ImmixAppAddStateColumns(ImmixTable);
@@ -62,7 +63,16 @@ PetscErrorCode ImmixAppHelpPrintf(MPI_Comm, const char[], ...);
 /* Fails with a one-line message listing options that were given but never read (the
    program's policy; the library never rejects a host program's options). */
 PetscErrorCode ImmixOptionsCheckUnused(void);
-/* Error handler that prints user-input errors as one line, others with PETSc's traceback. */
+/* Error handler that prints user-input errors as one line, solver failures (not converged,
+   LAPACK, singular matrices: ImmixAppNumericalFailure) as one line naming the command and
+   the state (ImmixAppSetCommandName, ImmixAppSetState), others with PETSc's traceback. */
+void      ImmixAppSetCommandName(const char name[]);
+void      ImmixAppSetState(const ImmixMixture *); /* NULL: no state */
+PetscBool ImmixAppNumericalFailure(PetscErrorCode);
+/* fn(ctx) for one point: alone (sweep false) its failure is the run's; in a sweep a solver
+   failure gives *failed and msg (one line, also printed as a warning) and the sweep goes on;
+   other errors (input, memory) end the run */
+PetscErrorCode ImmixAppTryPoint(PetscBool sweep, PetscErrorCode (*fn)(void *), void *ctx, PetscBool *failed, char msg[], size_t len);
 PetscErrorCode ImmixErrorHandler(MPI_Comm, int, const char *, const char *, PetscErrorCode, PetscErrorType, const char *, void *);
 
 /* the checkpoint lock (src/app/lock.c): an fcntl write lock on NAME.lock, refused in one line
@@ -78,6 +88,11 @@ void           ImmixCheckpointLockRelease(ImmixCheckpointLock *);
 /* runs step(ctx) on every rank of comm; if it fails anywhere, every rank fails with the
    message of the lowest failing rank (one line, printed once by ImmixErrorHandler on rank 0);
    who names the command in a message-less error */
+/* immix dsmc's memory check for the other DSMC commands (src/app/cmd_dsmc.c): the estimate
+   bytes of this rank, summed over the node's ranks, against the node's available memory;
+   refused in one line naming the estimate (detail) and the options that lower it; a run of
+   more than about 30 s (collisions at 1e7/s per rank) is announced on stderr in one line */
+PetscErrorCode ImmixAppCheckResources(const char command[], double bytes, const char detail[], const char lower[], double collisions);
 PetscErrorCode ImmixAppCollective(MPI_Comm comm, const char who[], PetscErrorCode (*step)(void *), void *ctx);
 
 #endif

@@ -1,7 +1,7 @@
 /*
    bin/immix dsmc: DSMC of the homogeneous mixture with error bars from independent
-   replicas, spread over the MPI ranks of PETSC_COMM_WORLD; checkpoint/restart; SIGINT and
-   SIGTERM write a last checkpoint and the statistics gathered so far.  docs/dsmc.md.
+   replicas, spread over the MPI ranks of PETSC_COMM_WORLD; checkpoint/restart; SIGINT,
+   SIGTERM and SIGHUP write a last checkpoint and the statistics gathered so far.  docs/dsmc.md.
 
    Work units ("tasks"): task t = p R + r is replica r of sweep point p; rank t % size
    runs it, with the seed ImmixDSMCReplicaSeed(seed, t): the statistics do not depend on
@@ -15,7 +15,7 @@
               per task of this rank: int64 status, double collisions, double seconds,
               the record of a finished task, the state of the running one (ImmixDSMCSave),
      uint64 checksum (ImmixDSMCStreamChecksum of the payload, then of magic and length).
-   Written to FILE.tmp in the same folder, fsync'd, renamed over FILE, the folder fsync'd.
+   Written to FILE.tmpXXXXXX (a new file, ImmixTempCreate) in the same folder, fsync'd, renamed over FILE, the folder fsync'd.
    A run with -checkpoint holds an fcntl lock on FILE.lock (the kernel drops it when the
    process dies, so a killed run never blocks its restart; the file records the pid for the
    message of a second run).  Set-up steps that can fail on some ranks only (memory, lock,
@@ -23,6 +23,7 @@
    lowest failing rank, printed once.
 */
 #include "app.h"
+#include <immix/sys.h>
 #include <immix/transport.h>
 #include <immix/dsmc.h>
 #include <immix/hcs.h>
@@ -139,7 +140,7 @@ typedef struct {
   ImmixCheckpointLock lock; /* fd -1: no lock held */
   PetscBool        handlers, interrupted;
   PetscInt         global_interrupted;
-  struct sigaction old_int, old_term;
+  struct sigaction old_int, old_term, old_hup;
   double           t_start, work_total, work_done;
 } Run;
 
@@ -238,6 +239,10 @@ static PetscErrorCode ParseOptions(Options *o)
   PetscCall(PetscOptionsHasHelp(NULL, &o->help));
   if (o->help) PetscFunctionReturn(0); /* -help lists the options; no simulation */
   PetscCall(ImmixOptionsCheckUnused());
+  { /* a folder given to -restart: named as -restart (it also becomes the -checkpoint file) */
+    struct stat sb;
+    PetscCheck(!(o->restart[0] && stat(o->restart, &sb) == 0 && S_ISDIR(sb.st_mode)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is a directory, not a checkpoint file", o->restart);
+  }
   if (o->restart[0] && !o->ckpt[0]) PetscCall(PetscStrncpy(o->ckpt, o->restart, sizeof(o->ckpt)));
   PetscFunctionReturn(0);
 }
@@ -455,6 +460,36 @@ static PetscErrorCode CheckMemory(Run *r)
   PetscFunctionReturn(0);
 }
 
+/* the check of immix dsmc for the other DSMC commands (dsmc-spatial, dsmc-usf): bytes on this
+   rank, summed over the ranks of this node, against the node's memory; detail says what
+   the estimate is made of, lower which options reduce it; a run of more than about 30 s
+   (collisions at 1e7/s per rank) is announced in one line with both estimates */
+PetscErrorCode ImmixAppCheckResources(const char command[], double bytes, const char detail[], const char lower[], double collisions)
+{
+  double      node_total, avail, phys, secs;
+  MPI_Comm    node;
+  int         nranks;
+  PetscMPIInt size;
+  char        a[32], c[32], d[32], e[32];
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_split_type(PETSC_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node));
+  PetscCallMPI(MPI_Allreduce(&bytes, &node_total, 1, MPI_DOUBLE, MPI_SUM, node));
+  PetscCallMPI(MPI_Comm_size(node, &nranks));
+  PetscCallMPI(MPI_Comm_free(&node));
+  MachineMemory(&avail, &phys);
+  FormatBytes(node_total, a, sizeof(a));
+  FormatBytes(avail, c, sizeof(c));
+  FormatBytes(phys, d, sizeof(d));
+  PetscCheck(node_total <= avail, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "%s: the run needs about %s of memory (%s, %d rank%s on this node), more than the %s available (%s physical); lower %s", command, a, detail, nranks, nranks > 1 ? "s" : "", c, d, lower);
+  /* a long run says so before it starts: the time at about 1e7 collisions per second and rank */
+  PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  secs = collisions / (1e7 * size);
+  FormatSeconds(secs, e, sizeof(e));
+  if (secs > 30) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, stderr, "immix %s: estimate: about %s of memory (%s), about %.3g collisions (and cell visits), roughly %s at 1e7 per second and rank; lower %s for a shorter run\n", command, a, detail, collisions, e, lower));
+  PetscFunctionReturn(0);
+}
+
 /* -------------------------------------------------------------- checkpoint files */
 static PetscErrorCode CheckpointName(const Run *r, const char base[], PetscMPIInt rank, char name[], size_t len)
 {
@@ -541,32 +576,33 @@ static PetscErrorCode WriteFile(const Run *r, FILE *fp, const char tmp[], PetscI
   PetscFunctionReturn(0);
 }
 
-/* the file of this rank: written to FILE.tmp in the same folder, fsync'd, renamed */
+/* the file of this rank: written to a new FILE.tmpXXXXXX in the same folder, fsync'd, renamed */
 static PetscErrorCode WriteCheckpoint(const Run *r, PetscInt cur, ImmixDSMC sim)
 {
-  char           name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 8], dir[PETSC_MAX_PATH_LEN], *slash;
+  char           name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 32], dir[PETSC_MAX_PATH_LEN], *slash;
   FILE          *fp;
   int            fd, err;
   PetscErrorCode ierr;
 
   PetscFunctionBegin;
   PetscCall(CheckpointName(r, r->o.ckpt, r->rank, name, sizeof(name)));
-  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", name));
-  fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(errno));
+  fd = ImmixTempCreate(name, tmp, sizeof(tmp)); /* a new FILE.tmpXXXXXX (O_EXCL: never a planted link's target) */
+  PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create a temporary checkpoint file beside %s: %s", name, strerror(errno));
   fp = fdopen(fd, "wb");
   if (!fp) {
     err = errno;
     close(fd);
     unlink(tmp);
+    ImmixTempRelease(tmp);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
   }
   ierr = WriteFile(r, fp, tmp, cur, sim);
   err  = fclose(fp) ? errno : 0;
+  if (!ierr && !err && rename(tmp, name)) err = errno;
   if (ierr || err) unlink(tmp); /* the last good checkpoint stays */
+  ImmixTempRelease(tmp);
   PetscCall(ierr);
-  PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", tmp, strerror(err));
-  PetscCheck(rename(tmp, name) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot rename the checkpoint %s to %s: %s", tmp, name, strerror(errno));
+  PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", name, strerror(err));
   /* the rename itself reaches the disk with the folder */
   PetscCall(PetscStrncpy(dir, name, sizeof(dir)));
   slash = strrchr(dir, '/');
@@ -739,6 +775,11 @@ static PetscErrorCode SignalsInstall(Run *r)
     sigaction(SIGINT, &r->old_int, NULL);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
   }
+  if (sigaction(SIGHUP, &sa, &r->old_hup) != 0) { /* a closed terminal: as SIGTERM */
+    sigaction(SIGINT, &r->old_int, NULL);
+    sigaction(SIGTERM, &r->old_term, NULL);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+  }
   r->handlers = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
@@ -748,6 +789,7 @@ static void SignalsRestore(Run *r)
   if (!r->handlers) return;
   sigaction(SIGINT, &r->old_int, NULL);
   sigaction(SIGTERM, &r->old_term, NULL);
+  sigaction(SIGHUP, &r->old_hup, NULL);
   r->handlers = PETSC_FALSE;
 }
 
@@ -816,7 +858,7 @@ static PetscErrorCode RunTasks(Run *r)
         n0 = n;
         t0 = now;
         PetscCall(RunCheckpoint(r, t));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, dsmc_signal == SIGTERM ? "SIGTERM" : "SIGINT", (double)n * h, t % R + 1, t / R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
+        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, dsmc_signal == SIGTERM ? "SIGTERM" : (dsmc_signal == SIGHUP ? "SIGHUP" : "SIGINT"), (double)n * h, t % R + 1, t / R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
         r->interrupted = PETSC_TRUE;
         break;
       }

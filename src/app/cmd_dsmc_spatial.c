@@ -13,7 +13,9 @@
 #include <immix/spatial.h>
 #include <gsl/gsl_fit.h>
 #include <signal.h>
+#include <errno.h>
 #include <unistd.h>
+#include <sys/stat.h>
 
 static volatile sig_atomic_t dsmcs_signal = 0;
 static void                  DSMCSOnSignal(int sig)
@@ -126,36 +128,52 @@ static PetscErrorCode BoltzmannRates(const ImmixMixture *mix, const ImmixDSMCSpa
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData *dat)
+/* the curves through the table's safe write (temporary file beside it, renamed; a read-only
+   file refused): 0 or the errno of the first failed write */
+static int CurvesStream(FILE *f, void *ctx)
 {
-  FILE *f;
+  const ImmixDSMCSpatialData *dat = (const ImmixDSMCSpatialData *)ctx;
 
-  PetscFunctionBegin;
-  if (!file[0] || !dat->nrep) PetscFunctionReturn(0); /* no finished replica (interrupted): no curves */
-  PetscCall(PetscFOpen(PETSC_COMM_WORLD, file, "w", &f));
-  PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11); tau after the wave\n# tau"));
-  for (PetscInt n = 0; n < dat->nmodes; n++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\ta_%d", (int)n + 1));
-  PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\tmsd1"));
-  for (PetscInt n = 0; n < dat->nmodes; n++) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\tff_%d", (int)n + 1));
-  PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\n"));
+  errno = 0;
+#define PUT(...) \
+  do { \
+    if (fprintf(f, __VA_ARGS__) < 0) return errno ? errno : EIO; \
+  } while (0)
+  PUT("# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11); tau after the wave\n# tau");
+  for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\ta_%d", (int)n + 1);
+  PUT("\tmsd1");
+  for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\tff_%d", (int)n + 1);
+  PUT("\n");
   for (PetscInt i = 0; i < dat->nsamp; i++) {
     double m = 0;
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "%.6g", (double)(i * dat->sample_dt)));
+    PUT("%.6g", (double)(i * dat->sample_dt));
     for (PetscInt n = 0; n < dat->nmodes; n++) {
       double a = 0;
       for (PetscInt r = 0; r < dat->nrep; r++) a += dat->amp[(r * dat->nmodes + n) * dat->nsamp + i] / dat->nrep;
-      PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\t%.8g", a));
+      PUT("\t%.8g", a);
     }
     for (PetscInt r = 0; r < dat->nrep; r++) m += dat->msd[r * dat->nsamp + i] / dat->nrep;
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\t%.8g", m));
+    PUT("\t%.8g", m);
     for (PetscInt n = 0; n < dat->nmodes; n++) {
       double a = 0;
       for (PetscInt r = 0; r < dat->nrep; r++) a += dat->ff[(r * dat->nmodes + n) * dat->nsamp + i] / dat->nrep;
-      PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\t%.8g", a));
+      PUT("\t%.8g", a);
     }
-    PetscCall(PetscFPrintf(PETSC_COMM_WORLD, f, "\n"));
+    PUT("\n");
   }
-  PetscCall(PetscFClose(PETSC_COMM_WORLD, f));
+#undef PUT
+  if (fflush(f) || ferror(f)) return errno ? errno : EIO;
+  return 0;
+}
+
+static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData *dat)
+{
+  PetscMPIInt rank;
+
+  PetscFunctionBegin;
+  if (!file[0] || !dat->nrep) PetscFunctionReturn(0); /* no finished replica (interrupted): no curves */
+  PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  if (!rank) PetscCall(ImmixWriteFileSafely(file, "-dsmcs_curves", "the curves", CurvesStream, (void *)dat));
   PetscFunctionReturn(0);
 }
 
@@ -271,6 +289,10 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
   PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint file (the simulation parameters must be those of the original run)", NULL, ctl.restart, ctl.restart, sizeof(ctl.restart), NULL));
   PetscCall(ImmixOptionsRealMacro("-dsmcs_interrupt_tau", "Testing: act as on SIGINT when the running replica reaches this tau (0: off)", 0, PETSC_FALSE, 1e12, &ctl.interrupt_tau, NULL));
   PetscOptionsEnd();
+  { /* a folder given to -restart: named as -restart (it also becomes the -checkpoint file) */
+    struct stat sb;
+    PetscCheck(!(ctl.restart[0] && stat(ctl.restart, &sb) == 0 && S_ISDIR(sb.st_mode)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is a directory, not a checkpoint file", ctl.restart);
+  }
   if (ctl.restart[0] && !ctl.checkpoint[0]) PetscCall(PetscStrncpy(ctl.checkpoint, ctl.restart, sizeof(ctl.checkpoint)));
   PetscCall(ImmixAppGetOutput(out, sizeof(out)));
   PetscCall(ImmixOptionsCheckUnused());
@@ -286,6 +308,12 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
     PetscCall(ImmixAppCollective(PETSC_COMM_WORLD, "dsmc-spatial", LockOne, &ls));
   }
 
+  { /* the gas (two copies of z, u[d], dz, species; the cell index) and the cells (spatial.c), as immix dsmc estimates: refused before any allocation */
+    const double d = (double)base.d, per = 2 * (3 * sizeof(double) + d * sizeof(double) + sizeof(int)) + sizeof(PetscInt), cell = 3 * sizeof(double) + 2 * sizeof(PetscInt);
+    char         detail[256];
+    PetscCall(PetscSNPrintf(detail, sizeof(detail), "%.0f bytes per particle x N = %.4g + %.0f bytes per cell x %.4g cells", per, (double)par.N, cell, (double)par.ncells));
+    PetscCall(ImmixAppCheckResources("dsmc-spatial", per * (double)par.N + cell * (double)par.ncells + 1e6, detail, "-N or -dsmcs_cells", ((0.5 * (double)par.N + 2.0 * par.ncells / par.dt) * (double)(par.tau_equil + par.tau_run)) * (double)par.replicas * (o.amp2 > 0 ? 2 : 1))); /* collisions, plus every cell visited per step at the cost of about 2 */
+  }
   PetscCall(ImmixDSMCSpatialRealisedMixture(&base, par.N, &mix));
   if (coll) { /* hard spheres: the Maxwell-model predictions do not apply */
     PetscCall(PetscMemzero(&th, sizeof(th)));
@@ -534,7 +562,7 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
     }
   }
   {
-    struct sigaction sa, old_int, old_term;
+    struct sigaction sa, old_int, old_term, old_hup;
     PetscBool           interrupted = PETSC_FALSE, decompose = PETSC_FALSE;
     ImmixCheckpointLock lock        = {-1, ""};
     PetscCall(PetscOptionsGetBool(NULL, NULL, "-dsmcs_decompose", &decompose, NULL)); /* no checkpoints there: signals keep their default action */
@@ -542,13 +570,14 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
     sa.sa_handler = DSMCSOnSignal;
     sigemptyset(&sa.sa_mask);
     dsmcs_signal = 0;
-    if (!decompose) PetscCheck(sigaction(SIGINT, &sa, &old_int) == 0 && sigaction(SIGTERM, &sa, &old_term) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+    if (!decompose) PetscCheck(sigaction(SIGINT, &sa, &old_int) == 0 && sigaction(SIGTERM, &sa, &old_term) == 0 && sigaction(SIGHUP, &sa, &old_hup) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed"); /* SIGHUP (a closed terminal): as SIGTERM */
     ierr = ImmixTableCreate(&t);
     if (!ierr) ierr = Run(t, plain ? NULL : coll, &lock, &interrupted);
     ImmixCheckpointLockRelease(&lock); /* normal exit, error, SIGINT/SIGTERM (the run stops and returns) */
     if (!decompose) {
       sigaction(SIGINT, &old_int, NULL);
       sigaction(SIGTERM, &old_term, NULL);
+      sigaction(SIGHUP, &old_hup, NULL);
     }
     PetscCall(ImmixTableDestroy(&t));
     PetscCall(ImmixCollisionDestroy(&coll));

@@ -126,6 +126,35 @@ static const char *CoefStatus(ImmixCoefStatus st)
   return st == IMMIX_COEF_OK ? "ok" : (st == IMMIX_COEF_DIVERGES ? "diverges" : "does_not_exist");
 }
 
+/* the status of one group of coefficients (mass, visc, heat): a condition estimate above 1e8
+   (fewer than 8 reliable digits) is near_pole at any size; "ok" with a coefficient above
+   IMMIX_APP_HUGE says why (issue 19): an ill-conditioned system (condition estimate above
+   1e6: near a pole of the model's moment equations), a species below 1e-6 (an impurity's
+   coefficients grow as 1/x_i), a mass ratio of 1e9 or more, or else "large" */
+static void GroupStatus(const ImmixMixture *mix, ImmixCoefStatus st, PetscReal cond, PetscInt n, const PetscReal v[], char buf[], size_t len)
+{
+  PetscReal big = 0, xmin = 1, mmin = PETSC_MAX_REAL, mmax = 0;
+
+  snprintf(buf, len, "%s", CoefStatus(st));
+  if (st != IMMIX_COEF_OK) return;
+  if (cond > 1e8) { /* fewer than 8 of the 16 digits survive the solve: near a pole, whatever the size */
+    snprintf(buf, len, "near_pole:cond=%.2g", (double)cond);
+    return;
+  }
+  for (PetscInt k = 0; k < n; k++)
+    if (!PetscIsNanReal(v[k])) big = PetscMax(big, PetscAbsReal(v[k]));
+  if (!(big > IMMIX_APP_HUGE)) return;
+  for (PetscInt i = 0; i < mix->s; i++) {
+    xmin = PetscMin(xmin, mix->x[i]);
+    mmin = PetscMin(mmin, mix->m[i]);
+    mmax = PetscMax(mmax, mix->m[i]);
+  }
+  if (cond > 1e6) snprintf(buf, len, "near_pole:cond=%.2g", (double)cond);
+  else if (xmin < 1.000001e-6) snprintf(buf, len, "small_x:%.3g", (double)xmin);
+  else if (mmax >= 1e9 * mmin) snprintf(buf, len, "mass_ratio:%.3g", (double)(mmax / mmin));
+  else snprintf(buf, len, "large");
+}
+
 /* the closed forms of -tracer exist for the plain IMM only */
 static PetscErrorCode CheckTracer(const ImmixMixture *base, ImmixCollision coll)
 {
@@ -135,6 +164,50 @@ static PetscErrorCode CheckTracer(const ImmixMixture *base, ImmixCollision coll)
   if (!coll || !base->tracer) PetscFunctionReturn(0);
   PetscCall(ImmixCollisionGetType(coll, &type));
   SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -tracer: the tracer closed forms exist for -collision maxwell only; with -collision %s give -x1 0 (an impurity, solved exactly)", type);
+}
+
+/* one point of a sweep, through ImmixAppTryPoint (a solver failure flags the row) */
+typedef struct {
+  ImmixCollision         coll;
+  ImmixMultiTransport    tr;
+  const ImmixMixture    *mix;
+  ImmixMultiHCS          h;
+  ImmixMultiCoefficients c;
+} Point;
+
+static PetscErrorCode HCSPoint(void *ctx)
+{
+  Point *pt = (Point *)ctx;
+
+  PetscFunctionBegin;
+  if (pt->coll) PetscCall(ImmixCollisionHCS(pt->coll, pt->mix, &pt->h));
+  else PetscCall(ImmixMultiHCSCompute(pt->mix, &pt->h));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode TransportPoint(void *ctx)
+{
+  Point *pt = (Point *)ctx;
+
+  PetscFunctionBegin;
+  if (pt->coll) PetscCall(ImmixCollisionTransport(pt->coll, pt->mix, &pt->c));
+  else {
+    PetscCall(ImmixMultiTransportSolve(pt->tr, pt->mix));
+    PetscCall(ImmixMultiTransportGetCoefficients(pt->tr, &pt->c));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* the row of a failed point: its state, the status columns "failed", the rest '-' */
+static PetscErrorCode FailedRow(ImmixTable t, const ImmixMixture *mix, ImmixCollision coll, const char *status[], const char msg[])
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTableBeginRow(t));
+  PetscCall(ImmixAppSetSpeciesValues(t, mix, coll));
+  for (PetscInt i = 0; status[i]; i++) PetscCall(ImmixTableSetString(t, status[i], "failed"));
+  PetscCall(ImmixTableEndRow(t));
+  PetscCall(ImmixTableAddComment(t, "WARNING: a row is marked failed: %s", msg));
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision coll)
@@ -154,18 +227,29 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "T_%d", i, -1, "T_i/T (inf: ordered impurity, x_i = 0)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "Lambda4_%d", i, -1, "x_i <V^4>_i/v0^4, v0^2 = 2T/mbar, mbar = m_1 m_s/(m_1+m_s); inf where no steady value"));
   PetscCall(ImmixTableAddColumn(t, "xi", "largest real part of the eigenvalues of the fourth-degree matrix (steady fourth moments iff < 0); '-': the model has no such matrix (hard spheres: fourth moments from the Sonine approximation)"));
-  PetscCall(ImmixTableAddColumn(t, "fourth", "steady | diverges | sonine (hard spheres: a2_i of the Sonine approximation, no stability statement)"));
+  PetscCall(ImmixTableAddColumn(t, "fourth", "steady | diverges | sonine (hard spheres: a2_i of the Sonine approximation, no stability statement) | failed (the solver failed at this point of a sweep: see the WARNING comment)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "phase_%d", i, -1, "species with x_i = 0: ordered | disordered (tracer-limit phase); '-' for x_i > 0"));
   if (coll)
     for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "a2_%d", i, -1, "fourth cumulant d <V^4>_i/((d+2) <V^2>_i^2) - 1 (dimensionless; inf: fourth moment does not exist)"));
   if (coll) PetscCall(ImmixCollisionHas(coll, IMMIX_COLLISION_CAP_FOURTH, &fourth_matrix));
+  PetscCall(ImmixTableStream(t, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt k = 0; k < n; k++) {
     ImmixMixture  mix;
     ImmixMultiHCS h;
+    Point         pt;
+    PetscBool     failed;
+    char          msg[2048];
     PetscCall(ImmixSweepGetPoint(&sweep, base, k, &mix));
-    if (coll) PetscCall(ImmixCollisionHCS(coll, &mix, &h));
-    else PetscCall(ImmixMultiHCSCompute(&mix, &h));
+    pt.coll = coll;
+    pt.mix  = &mix;
+    PetscCall(ImmixAppTryPoint(n > 1 ? PETSC_TRUE : PETSC_FALSE, HCSPoint, &pt, &failed, msg, sizeof(msg)));
+    if (failed) {
+      const char *status[] = {"fourth", NULL};
+      PetscCall(FailedRow(t, &mix, coll, status, msg));
+      continue;
+    }
+    h = pt.h;
     PetscCall(ImmixTableBeginRow(t));
     PetscCall(ImmixAppSetSpeciesValues(t, &mix, coll));
     if (coll)
@@ -220,19 +304,28 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
   PetscCall(ImmixTableAddColumn(t, "L", "pressure-energy coefficient, units T/(m_s nu)"));
   PetscCall(ImmixTableAddColumn(t, "kappa", "thermal conductivity, units p/(m_s nu)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "kappa_%d", i, -1, "partial thermal conductivity, units p/(m_s nu)"));
-  PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist"));
-  PetscCall(ImmixTableAddColumn(t, "visc_status", "ok | diverges | does_not_exist"));
-  PetscCall(ImmixTableAddColumn(t, "heat_status", "ok | diverges | does_not_exist"));
+  PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist | failed (the solver failed at this point of a sweep: see the WARNING comment); near_pole:cond=C (condition estimate above 1e8, or above 1e6 with a coefficient of the group above 1e8), with a coefficient above 1e8 otherwise small_x:X (a species below 1e-6), mass_ratio:R (>= 1e9) or large"));
+  PetscCall(ImmixTableAddColumn(t, "visc_status", "ok | diverges | does_not_exist | failed"));
+  PetscCall(ImmixTableAddColumn(t, "heat_status", "ok | diverges | does_not_exist | failed"));
+  PetscCall(ImmixTableStream(t, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt k = 0; k < n; k++) {
     ImmixMixture           mix;
     ImmixMultiCoefficients c;
+    Point                  pt;
+    PetscBool              failed;
+    char                   msg[2048];
     PetscCall(ImmixSweepGetPoint(&sweep, base, k, &mix));
-    if (coll) PetscCall(ImmixCollisionTransport(coll, &mix, &c));
-    else {
-      PetscCall(ImmixMultiTransportSolve(tr, &mix));
-      PetscCall(ImmixMultiTransportGetCoefficients(tr, &c));
+    pt.coll = coll;
+    pt.tr   = tr;
+    pt.mix  = &mix;
+    PetscCall(ImmixAppTryPoint(n > 1 ? PETSC_TRUE : PETSC_FALSE, TransportPoint, &pt, &failed, msg, sizeof(msg)));
+    if (failed) {
+      const char *status[] = {"mass_status", "visc_status", "heat_status", NULL};
+      PetscCall(FailedRow(t, &mix, coll, status, msg));
+      continue;
     }
+    c = pt.c;
     PetscCall(ImmixTableBeginRow(t));
     PetscCall(ImmixAppSetSpeciesValues(t, &mix, coll));
     PetscCall(ImmixTableSetReal(t, "lambda", c.lambda));
@@ -247,9 +340,30 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
     PetscCall(ImmixTableSetReal(t, "eta", c.eta));
     PetscCall(ImmixTableSetReal(t, "L", c.L));
     PetscCall(ImmixTableSetReal(t, "kappa", c.kappa));
-    PetscCall(ImmixTableSetString(t, "mass_status", CoefStatus(c.mass_status)));
-    PetscCall(ImmixTableSetString(t, "visc_status", CoefStatus(c.visc_status)));
-    PetscCall(ImmixTableSetString(t, "heat_status", CoefStatus(c.heat_status)));
+    {
+      PetscReal v[IMMIX_MAXS * IMMIX_MAXS + 2 * IMMIX_MAXS + 2];
+      PetscInt  nv = 0;
+      char      st[64];
+      for (PetscInt i = 0; i < s; i++) {
+        for (PetscInt j = 0; j < s - 1; j++) v[nv++] = c.D[i][j];
+        v[nv++] = c.Dp[i];
+        v[nv++] = c.DT[i];
+      }
+      GroupStatus(&mix, c.mass_status, c.cond[0], nv, v, st, sizeof(st));
+      PetscCall(ImmixTableSetString(t, "mass_status", st));
+      nv      = 0;
+      v[nv++] = c.eta;
+      for (PetscInt i = 0; i < s; i++) v[nv++] = c.eta_i[i];
+      GroupStatus(&mix, c.visc_status, c.cond[1], nv, v, st, sizeof(st));
+      PetscCall(ImmixTableSetString(t, "visc_status", st));
+      nv      = 0;
+      v[nv++] = c.L;
+      v[nv++] = c.kappa;
+      for (PetscInt j = 0; j < s - 1; j++) v[nv++] = c.Dpp[j];
+      for (PetscInt i = 0; i < s; i++) v[nv++] = c.kappa_i[i];
+      GroupStatus(&mix, c.heat_status, PetscMax(c.cond[0], c.cond[2]), nv, v, st, sizeof(st));
+      PetscCall(ImmixTableSetString(t, "heat_status", st));
+    }
     PetscCall(ImmixTableEndRow(t));
   }
   PetscCall(EndTable(&t, out));

@@ -1,7 +1,9 @@
 /* One-parameter sweeps, linear or logarithmic. */
 #include "sweep.h"
+#include "app.h"
 #include <immix/options.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,6 +55,7 @@ PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *s)
         size_t len = strcspn(p, ",");
         errno      = 0;
         v          = strtod(p, &end);
+        PetscCheck(!(len > 0 && end == p + len && errno == ERANGE && fabs(v) < DBL_MIN), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series_values: %.*s is below the smallest normal double (%g): give 0 or a value of at least %g", (int)PetscMin(len, 40), p, DBL_MIN, DBL_MIN);
         PetscCheck(len > 0 && len <= IMMIX_OPTIONS_MAX_VALUE && end == p + len && errno == 0 && isfinite(v), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -series_values: '%.*s%s' is not a number (comma-separated numbers v1,v2,..., at most 64)", (int)PetscMin(len, 40), p, len > 40 ? "..." : "");
         count++;
         if (!p[len]) break;
@@ -89,11 +92,13 @@ PetscErrorCode ImmixSweepGetPoint(const ImmixSweep *s, const ImmixMixture *base,
     PetscCall(ImmixMixtureSetParameter(out, s->series_param, s->series_values[k / per]));
     k = k % per;
   }
+  ImmixAppSetState(out); /* named by a solver failure's one-line message */
   if (!s->active) PetscFunctionReturn(0);
   t = s->n > 1 ? (PetscReal)k / (PetscReal)(s->n - 1) : 0.0;
   v = s->log ? PetscExpReal(PetscLogReal(s->min) + t * (PetscLogReal(s->max) - PetscLogReal(s->min))) : s->min + t * (s->max - s->min);
   if (s->n > 1 && k == s->n - 1) v = s->max; /* exact end point (a single point is -sweep_min, the first value) */
   PetscCall(ImmixMixtureSetParameter(out, s->param, v));
+  ImmixAppSetState(out);
   PetscFunctionReturn(0);
 }
 
