@@ -99,5 +99,23 @@ for args, kw, text in (((2**32 + 3, [2, 1], 0.3, 0.9), {}, "out of range"), ((2.
         except immix.ImmixError as e:
             check("%s: bad argument refused: %s" % (fn.__name__, e), text in str(e) and "\n" not in str(e), str(e))
 check("numpy integer d accepted", abs(immix.hcs(np.int64(3), [2, 1], 0.3, 0.9)["lambda"][0] - immix.hcs(3, [2, 1], 0.3, 0.9)["lambda"][0]) == 0)
+# one library call for all points (ImmixFlatTransportMany) = the per-point C calls, bit for bit
+xs = np.column_stack([np.linspace(0.05, 0.4, 9), np.full(9, 0.3)])
+xs = np.column_stack([xs, 1 - xs.sum(axis=1)])
+tv = immix.transport(3, [1, 2, 5], xs, 0.85)
+size = immix._lib.ImmixFlatTransportSize(3)
+worst = 0
+for k in range(9):
+    one, st = np.empty(size), np.zeros(3, dtype=np.intc)
+    m, a, xk = np.array([1.0, 2, 5]), np.full(6, 0.85), np.ascontiguousarray(xs[k])
+    rc = immix._lib.ImmixFlatTransport(immix._ctx, 3, 3, immix._ptr(m), immix._ptr(xk), immix._ptr(a), immix._ptr(one), st.ctypes.data_as(immix._ip))
+    flat = np.concatenate([np.atleast_1d(tv[n][k]).ravel() for n, _ in immix._transport_layout(3)])
+    worst = max(worst, 0 if rc == 0 and np.array_equal(flat, one) else 1)
+check("transport over 9 points in one library call = 9 per-point C calls, bit for bit", worst == 0)
+try:
+    immix.hcs(3, [1, 2, 5], [[0.2, 0.3, 0.5], [0.2, 0.3, 0.9], [0.1, 0.2, 0.7]], 0.9)
+    check("a bad point among many refused", False, "no error")
+except immix.ImmixError as e:
+    check("a bad point among many: refused naming it: %s" % e, str(e).startswith("point 1: ") and "\n" not in str(e), str(e))
 print("python_check: %d passed, %d failed" % (npass, nfail))
 sys.exit(1 if nfail else 0)

@@ -1,6 +1,7 @@
 """immix: exact kinetic theory of granular mixtures of inelastic Maxwell particles.
 
-A thin ctypes binding over libimmix.so (include/immix/flat.h); numpy arrays in and out.
+A thin ctypes binding over libimmix.so (include/immix/flat.h); numpy arrays in and out, all
+state points of a call computed by one library call (ImmixFlatHCSMany, ImmixFlatTransportMany).
 
     import numpy as np, immix
     hcs = immix.hcs(d=3, masses=[1, 2, 5], x=[0.2, 0.3, 0.5], alpha=0.9)
@@ -65,6 +66,8 @@ _lib.ImmixFlatTransport.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int,
 _lib.ImmixFlatTransportSize.argtypes = [ctypes.c_int]
 _lib.ImmixFlatHCSModel.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp]
 _lib.ImmixFlatTransportModel.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip]
+_lib.ImmixFlatHCSMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip]
+_lib.ImmixFlatTransportMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip, _ip]
 
 _ctx = ctypes.c_void_p()
 if _lib.ImmixFlatInitialize(ctypes.byref(_ctx)):
@@ -142,6 +145,16 @@ def _model(collision, diameters, s):
     return str(collision).encode(), sg
 
 
+def _many(n, s, m, xs, a, md):
+    """The per-point arrays of the library's one-call path (include/immix/flat.h *Many): masses,
+    restitution and diameters repeated for each of the n points, C-contiguous."""
+    mm = np.ascontiguousarray(np.tile(m, n))
+    xx = np.ascontiguousarray(xs, dtype=float).reshape(-1)
+    aa = np.ascontiguousarray(np.tile(a, n))
+    sg = None if md is None or md[1] is None else np.ascontiguousarray(np.tile(md[1], n))
+    return mm, xx, aa, sg
+
+
 def hcs(d, masses, x, alpha, collision="maxwell", diameters=None):
     """Homogeneous cooling state at each state point: dict of arrays
     lambda, xi, fourth_exists (npoints), p, T, Lambda4 (npoints x s).
@@ -151,14 +164,11 @@ def hcs(d, masses, x, alpha, collision="maxwell", diameters=None):
     s, m, xs, a = _points(masses, x, alpha)
     md = _model(collision, diameters, s)
     n = xs.shape[0]
+    mm, xx, aa, sg = _many(n, s, m, xs, a, md)
     out = np.empty((n, HCS_NSCALAR + 3 * s))
-    for k in range(n):
-        xk = np.ascontiguousarray(xs[k])
-        if md is None:
-            _check(_lib.ImmixFlatHCS(_ctx, dd, s, _ptr(m), _ptr(xk), _ptr(a), _ptr(out[k])))
-        else:
-            _check(_lib.ImmixFlatHCSModel(_ctx, md[0], dd, s, _ptr(m), _ptr(xk), _ptr(a),
-                                          None if md[1] is None else _ptr(md[1]), _ptr(out[k])))
+    err = np.zeros(n, dtype=np.intc)
+    _check(_lib.ImmixFlatHCSMany(_ctx, None if md is None else md[0], dd, s, n, _ptr(mm), _ptr(xx), _ptr(aa),
+                                 None if sg is None else _ptr(sg), _ptr(out), err.ctypes.data_as(_ip)))
     return {"lambda": out[:, 0], "xi": out[:, 1], "fourth_exists": out[:, 2] > 0,
             "p": out[:, 3:3 + s], "T": out[:, 3 + s:3 + 2 * s], "Lambda4": out[:, 3 + 2 * s:]}
 
@@ -180,17 +190,13 @@ def transport(d, masses, x, alpha, collision="maxwell", diameters=None):
     md = _model(collision, diameters, s)
     n = xs.shape[0]
     size = _lib.ImmixFlatTransportSize(s)
+    mm, xx, aa, sg = _many(n, s, m, xs, a, md)
     out = np.empty((n, size))
     st = np.zeros((n, 3), dtype=np.intc)
-    for k in range(n):
-        xk = np.ascontiguousarray(xs[k])
-        if md is None:
-            _check(_lib.ImmixFlatTransport(_ctx, dd, s, _ptr(m), _ptr(xk), _ptr(a), _ptr(out[k]),
-                                           st[k].ctypes.data_as(_ip)))
-        else:
-            _check(_lib.ImmixFlatTransportModel(_ctx, md[0], dd, s, _ptr(m), _ptr(xk), _ptr(a),
-                                                None if md[1] is None else _ptr(md[1]), _ptr(out[k]),
-                                                st[k].ctypes.data_as(_ip)))
+    err = np.zeros(n, dtype=np.intc)
+    _check(_lib.ImmixFlatTransportMany(_ctx, None if md is None else md[0], dd, s, n, _ptr(mm), _ptr(xx), _ptr(aa),
+                                       None if sg is None else _ptr(sg), _ptr(out), st.ctypes.data_as(_ip),
+                                       err.ctypes.data_as(_ip)))
     res, off = {}, 0
     for name, shape in _transport_layout(s):
         w = int(np.prod(shape)) if shape else 1
