@@ -122,10 +122,11 @@ if [ $rc -ne 0 ] && [ $rc -ne 124 ] && grep -q "$tmp/lm.0 is in use by another r
 kill -TERM $mpid 2> /dev/null; wait $mpid 2> /dev/null
 expect_error dsmc-spatial "-collision maxwell_improved" "cell kernels of maxwell and hard_spheres only (this model has no DSMC kernel)"
 expect_error dsmc-spatial "-collision hard_spheres -d 1 -dsmcs_wave none -N 4000 -replicas 2" "hard spheres: dimension d = 1 not allowed"
-# hard spheres (SD.12): the theory header of the collision model and its eta in the exact column
+# hard spheres (SD.12): the theory header of the collision model and its eta in the exact column;
+# the run is short, so its fit window (tau 2 to 3) is flagged shortfit
 $B dsmc-spatial -collision hard_spheres -d 3 -alpha 1 -mu 1 -x1 0.5 -N 4000 -replicas 2 -dsmcs_cells 40 -dsmcs_L 4 -dsmcs_dt 0.05 -tau_equil 0.5 -tau_run 3 -dsmcs_modes 1 -dsmcs_amp 0.1 -o "$tmp/hs.tsv" 2> "$tmp/e" || bad "hard-sphere run failed: $(head -3 "$tmp/e")"
 eta=$($B transport -collision hard_spheres -d 3 -alpha 1 -mu 1 -x1 0.5 2> /dev/null | grep -v '^#' | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) if($i=="eta") c=i; next} {print $c}')
-if grep -q "^# hard-sphere cell kernel (SD.12" "$tmp/hs.tsv" && [ -n "$eta" ] && close "$(col "$tmp/hs.tsv" exact)" "$eta" 1e-9 && [ "$(col "$tmp/hs.tsv" flags)" = ok ]; then ok "-collision hard_spheres: cell kernel run, exact column = immix transport -collision hard_spheres eta = $eta, flags ok"; else bad "hard-sphere run: exact '$(col "$tmp/hs.tsv" exact)' vs '$eta', flags '$(col "$tmp/hs.tsv" flags)'"; fi
+if grep -q "^# hard-sphere cell kernel (SD.12" "$tmp/hs.tsv" && [ -n "$eta" ] && close "$(col "$tmp/hs.tsv" exact)" "$eta" 1e-9 && [ "$(col "$tmp/hs.tsv" flags)" = shortfit ]; then ok "-collision hard_spheres: cell kernel run, exact column = immix transport -collision hard_spheres eta = $eta, flags shortfit (a 1-tau window: -tau_run 3 after -dsmcs_fit_t0 2)"; else bad "hard-sphere run: exact '$(col "$tmp/hs.tsv" exact)' vs '$eta', flags '$(col "$tmp/hs.tsv" flags)'"; fi
 # heat waves (SD.14): a coefficient only for an elastic gas of equivalent species; the cooling
 # mixture's heat rows keep the rate, print no kappa_eff and are flagged nocoef with a warning
 $B dsmc-spatial $F3 $SMALL -dsmcs_L 10 -dsmcs_cells 20 -dsmcs_wave heat -dsmcs_modes 1 -dsmcs_amp 0.05 -o "$tmp/h3.tsv" 2> "$tmp/e" || bad "heat run failed: $(head -3 "$tmp/e")"
@@ -134,4 +135,10 @@ case "$hv" in *" inf inf inf "*nocoef*) if grep -q "^# WARNING: heat wave in a c
 $B dsmc-spatial -d 3 -mu 1 -x1 0.5 -alpha 1 $SMALL -dsmcs_L 10 -dsmcs_cells 20 -dsmcs_wave heat -dsmcs_modes 1 -dsmcs_amp 0.05 -o "$tmp/he.tsv" 2> "$tmp/e" || bad "elastic heat run failed: $(head -3 "$tmp/e")"
 hv=$(grep -v '^#' "$tmp/he.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["wave"]=="heat"{print $c["value"], $c["exact"], $c["flags"]}')
 case "$hv" in inf*|*nocoef*) bad "elastic equivalent species: heat coefficient missing ($hv)";; *" 9.375 "*) ok "elastic gas of equivalent species: kappa_eff printed against 75/8 ($hv)";; *) bad "elastic heat row '$hv'";; esac
+# the NS response column (ImmixDSMCSpatialTheoryResponseRate over the fit's samples): for equivalent
+# species the concentration wave is one NS mode, so ns_response = ns_rate; dev_ns recomputed
+$B dsmc-spatial -d 3 -mu 1 -x1 0.5 -alpha 0.9 -N 8000 -replicas 2 -dsmcs_wave concentration -dsmcs_L 20 -dsmcs_cells 40 -tau_equil 1 -tau_run 12 -seed 4 -o "$tmp/eq.tsv" 2> /dev/null
+nr=$(col "$tmp/eq.tsv" ns_response); ne=$(col "$tmp/eq.tsv" ns_rate); r=$(col "$tmp/eq.tsv" rate); re=$(col "$tmp/eq.tsv" rate_err); dv=$(col "$tmp/eq.tsv" dev_ns)
+if [ -n "$nr" ] && close "$nr" "$ne" 1e-8 && awk -v r="$r" -v re="$re" -v nr="$nr" -v dv="$dv" 'BEGIN{w=(r-nr)/re; d=w-dv; if(d<0)d=-d; exit !(re > 0 && d <= 1e-6*(w<0?-w:w)+1e-9)}'; then ok "ns_response: equivalent species, concentration = the NS eigenvalue ($nr), dev_ns = (rate - ns_response)/rate_err = $dv"
+else bad "ns_response '$nr' vs ns_rate '$ne', dev_ns '$dv' (rate $r +- $re)"; fi
 finish cli_dsmc_spatial

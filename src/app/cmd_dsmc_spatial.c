@@ -196,7 +196,9 @@ static PetscErrorCode Columns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "ns_value", "the coefficient the NS mode rate implies through the same formula (couplings included)"));
   PetscCall(ImmixTableAddColumn(t, "D_self", "self-diffusion of tagged impurities (docs/dsmc.md), concentration rows only, units of D"));
   PetscCall(ImmixTableAddColumn(t, "z_exact", "(value - exact)/value_err"));
-  PetscCall(ImmixTableAddColumn(t, "flags", "ok | unstable (box longer than the NS instability length) | Lunchecked (no NS theory here: the box is not checked against the instability length) | nonlinear (second amplitude differs > 3 sigma, or amplitude above -dsmcs_amp_max unchecked) | fewppc (N/cells below -dsmcs_min_ppc) | nofit | nocoef (heat wave of a cooling gas or unequal species: no coefficient implied, SD.14); msd row: unstable, Lunchecked, fewppc as above, wave (positions redrawn by the wave), shortMSD (half the run < 10 velocity correlation times 1/(r + lambda/2): not yet diffusive)"));
+  PetscCall(ImmixTableAddColumn(t, "flags", "ok | unstable (box longer than the NS instability length) | Lunchecked (no NS theory here: the box is not checked against the instability length) | nonlinear (second amplitude differs > 3 sigma, or amplitude above -dsmcs_amp_max unchecked) | fewppc (N/cells below -dsmcs_min_ppc) | nofit | shortfit (fit window shorter than 2 tau) | nocoef (heat wave of a cooling gas or unequal species: no coefficient implied, SD.14); msd row: unstable, Lunchecked, fewppc as above, wave (positions redrawn by the wave), shortMSD (half the run < 10 velocity correlation times 1/(r + lambda/2): not yet diffusive)"));
+  PetscCall(ImmixTableAddColumn(t, "ns_response", "Navier-Stokes initial-value response of the same observable from the same initial state (every coupled mode), fitted like rate over the same samples (ImmixDSMCSpatialTheoryResponseRate), units nu; inf where no NS theory or no fit"));
+  PetscCall(ImmixTableAddColumn(t, "dev_ns", "(rate - ns_response)/rate_err: deviation from the NS response in jackknife errors (the fit window held fixed)"));
   PetscFunctionReturn(0);
 }
 
@@ -418,7 +420,7 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
     if (!coefok) PetscCall(ImmixTableAddComment(t, "WARNING: heat wave in a cooling gas or a mixture of unequal species: the isobaric state is not one NS mode (it excites the density mode too, docs/dsmc_spatial.md sect. 5 and SD.14), so no kappa_eff is implied by the rate alone (value, exact, ns_value inf; flag nocoef); compare the measured rate with the NS response of the same observable, examples/ex6_ns_wave_response.c"));
     for (PetscInt n = 0; n < dat.nmodes; n++) {
       const PetscReal k = dat.k[n];
-      PetscReal       ns, v, ve, ex = ExactCoefficient(&th, &hs, par.wave);
+      PetscReal       ns, v, ve, nsr, ex = ExactCoefficient(&th, &hs, par.wave);
       char            flags[128] = "";
       if (hs.on) ns = hs.ok && par.wave == IMMIX_DSMCS_SHEAR ? -hs.eta * mix.mbar * k * k / (2 * mix.rho) - 0.5 * hs.lambda : IMMIX_INF; /* SD.8 inverted */
       else PetscCall(ImmixDSMCSpatialTheoryRate(&mix, &th, par.wave, k, &ns));
@@ -430,6 +432,13 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
       if (nonlin[n]) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
       if (!okf[n]) PetscCall(PetscStrlcat(flags, "nofit,", sizeof(flags)));
+      else if (t1[n] - o.t0 < 2) PetscCall(PetscStrlcat(flags, "shortfit,", sizeof(flags)));
+      nsr = IMMIX_INF;
+      if (okf[n] && !hs.on && th.ok) { /* the NS response over the samples of the DSMC's fit */
+        PetscBool okr;
+        PetscCall(ImmixDSMCSpatialTheoryResponseRate(&mix, &th, par.wave, k, dat.sample_dt, (PetscInt)llround(o.t0 / dat.sample_dt), (PetscInt)llround(t1[n] / dat.sample_dt), &nsr, &okr));
+        if (!okr) nsr = IMMIX_INF;
+      }
       if (!coefok) PetscCall(PetscStrlcat(flags, "nocoef,", sizeof(flags)));
       if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
       if (!flags[0]) PetscCall(PetscStrcpy(flags, "ok"));
@@ -453,6 +462,8 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
       PetscCall(ImmixTableSetReal(t, "D_self", par.wave == IMMIX_DSMCS_CONCENTRATION && th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF));
       PetscCall(ImmixTableSetReal(t, "z_exact", okf[n] && !PetscIsInfReal(ex) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
       PetscCall(ImmixTableSetString(t, "flags", flags));
+      PetscCall(ImmixTableSetReal(t, "ns_response", nsr));
+      PetscCall(ImmixTableSetReal(t, "dev_ns", !PetscIsInfReal(nsr) && err[n] > 0 ? (rate[n] - nsr) / err[n] : IMMIX_INF));
       PetscCall(ImmixTableEndRow(t));
       if (okf[n] && coefok && ve > 0) {
         x[nfit]   = k * k;
@@ -491,6 +502,8 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
       PetscCall(ImmixTableSetReal(t, "D_self", par.wave == IMMIX_DSMCS_CONCENTRATION && th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF));
       PetscCall(ImmixTableSetReal(t, "z_exact", !PetscIsInfReal(ex) && c00 > 0 ? (c0 - ex) / sqrt(c00) : IMMIX_INF));
       PetscCall(ImmixTableSetString(t, "flags", flags));
+      PetscCall(ImmixTableSetReal(t, "ns_response", IMMIX_INF));
+      PetscCall(ImmixTableSetReal(t, "dev_ns", IMMIX_INF));
       PetscCall(ImmixTableEndRow(t));
     }
   }
@@ -529,6 +542,8 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
       else fl[strlen(fl) - 1] = 0;
       PetscCall(ImmixTableSetString(t, "flags", fl));
     }
+    PetscCall(ImmixTableSetReal(t, "ns_response", IMMIX_INF));
+    PetscCall(ImmixTableSetReal(t, "dev_ns", IMMIX_INF));
     PetscCall(ImmixTableEndRow(t));
   }
   PetscCall(ImmixDSMCSpatialDataFree(&dat));
