@@ -4,10 +4,11 @@
 # may only fall.  Measured on main: 24 upward uses (issue "one house"); 17 once the theory
 # columns of the spatial DSMC moved to src/compare; 2 once the collision models supply rates and
 # the HCS and transport layers solve them; circles 2 -> 1 when the binary result (D0, Finish) left
-# assemble.c for result.c.  Lower the limits when the redesign removes more.
+# assemble.c for result.c, 0 when -table_digits moved from app.c to table.c.  Lower the limits when
+# the redesign removes more.
 cd "$(dirname "$0")/.." || exit 1
 . tests/cli_lib.sh
-MAX_UP=2 MAX_CIRCLES=1
+MAX_UP=2 MAX_CIRCLES=0
 out=$(python3 scripts/layers.py --max $MAX_UP 2>&1); rc=$?
 n=$(echo "$out" | sed -n 's/^layers: \([0-9]*\) upward uses, \([0-9]*\) circles.*/\1 \2/p')
 up=${n% *}; circ=${n#* }

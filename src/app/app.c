@@ -54,20 +54,6 @@ PetscErrorCode ImmixAppCollision(const char command[], ImmixCollisionCap need, c
   PetscFunctionReturn(0);
 }
 
-/* significant digits of table cells: -table_digits (range checked where -help lists it, in
-   ImmixAppGetOutput; checked again here for tables made without it) */
-PetscErrorCode ImmixAppTableDigits(int *digits)
-{
-  PetscInt  n = IMMIX_TABLE_DIGITS;
-  PetscBool set;
-
-  PetscFunctionBegin;
-  PetscCall(PetscOptionsGetInt(NULL, NULL, "-table_digits", &n, &set));
-  PetscCheck(n >= 1 && n <= 17, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -table_digits: %" PetscInt_FMT " digits; allowed 1..17", n);
-  *digits = (int)n;
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len)
 {
   PetscInt digits = IMMIX_TABLE_DIGITS;
