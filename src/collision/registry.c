@@ -96,6 +96,15 @@ static PetscErrorCode ResetType(ImmixCollision coll)
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixCollisionCreate - a collision model (a PETSc object of class IMMIX_COLLISION_CLASSID),
+   of type maxwell until ImmixCollisionSetType or -collision changes it
+
+   Input: comm - its communicator (PETSC_COMM_SELF for one mixture per rank)
+   Output: out - the model; destroy it with ImmixCollisionDestroy
+
+.seealso: ImmixCollisionSetType(), ImmixCollisionSetFromOptions(), ImmixCollisionRegister()
+@*/
 PetscErrorCode ImmixCollisionCreate(MPI_Comm comm, ImmixCollision *out)
 {
   ImmixCollision coll;
@@ -112,6 +121,14 @@ PetscErrorCode ImmixCollisionCreate(MPI_Comm comm, ImmixCollision *out)
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixCollisionSetType - the model's type by its registered name (maxwell, maxwell_improved,
+   hard_spheres, or one added by ImmixCollisionRegister); setting the current type is a no-op
+
+   Errors: PETSC_ERR_USER_INPUT for a name not registered, naming the registered ones
+
+.seealso: ImmixCollisionGetType(), ImmixCollisionRegister(), -collision
+@*/
 PetscErrorCode ImmixCollisionSetType(ImmixCollision coll, ImmixCollisionType type)
 {
   PetscErrorCode (*create)(ImmixCollision) = NULL;
@@ -167,6 +184,15 @@ PetscErrorCode ImmixCollisionGetSonineOrder(ImmixCollision coll, PetscInt *M)
 
 /* errors (unknown type, order out of range) are raised after PetscOptionsEnd: nothing of the
    options block is left allocated on the error path */
+/*@
+   ImmixCollisionSetFromOptions - reads -collision, -sonine_order and the type's own options
+   (under the model's options prefix); -collision_view views the model
+
+   Errors: PETSC_ERR_USER_INPUT for an unknown type or an order outside 0..IMMIX_SONINE_MAX,
+   raised after the options block (nothing leaks)
+
+.seealso: ImmixCollisionSetOptionsPrefix(), ImmixCollisionView()
+@*/
 PetscErrorCode ImmixCollisionSetFromOptions(ImmixCollision coll)
 {
   char      type[64];
@@ -219,6 +245,12 @@ PetscErrorCode ImmixCollisionReference(ImmixCollision coll)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionDestroy - drops one reference; the last one frees the type's data and the
+   objects composed with the model (its transport solver); *pcoll = NULL; NULL is a no-op
+
+.seealso: ImmixCollisionCreate(), ImmixCollisionReference()
+@*/
 PetscErrorCode ImmixCollisionDestroy(ImmixCollision *pcoll)
 {
   PetscFunctionBegin;
@@ -286,6 +318,15 @@ PetscErrorCode ImmixCollisionFrequencies(ImmixCollision coll, const ImmixMixture
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixCollisionGetRates - what an inelastic Maxwell model supplies to the layers that solve it
+
+   Output: imm - PETSC_TRUE for a model defined by its pair rates omega_ij = x_j w_ij(T);
+           fn, ctx - the rate function and its context (NULL: the plain IMM, w_ij = 1);
+           tol - the tolerance of the HCS fixed point in the temperature ratios (MR.5)
+
+.seealso: ImmixCollisionHCS(), ImmixCollisionTransport(), ImmixCollisionModelHCS()
+@*/
 PetscErrorCode ImmixCollisionGetRates(ImmixCollision coll, ImmixMultiRatesFn *fn, void **ctx, PetscReal *tol, PetscBool *imm)
 {
   PetscFunctionBegin;

@@ -18,6 +18,14 @@ struct _p_ImmixHCSSolver {
   ImmixMultiHCS  hcs;
 };
 
+/*@
+   ImmixHCSSolverCreate - the HCS of a mixture as an object (class IMMIX_HCS_CLASSID)
+
+   Output: out - the solver; without ImmixHCSSolverSetCollision it uses a maxwell model
+           configured from the options under the solver's prefix
+
+.seealso: ImmixHCSSolverSetFromOptions(), ImmixHCSSolverSolve(), ImmixHCSSolverDestroy()
+@*/
 PetscErrorCode ImmixHCSSolverCreate(MPI_Comm comm, ImmixHCSSolver *out)
 {
   ImmixHCSSolver h;
@@ -94,6 +102,15 @@ PetscErrorCode ImmixHCSSolverSetFromOptions(ImmixHCSSolver h)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverSolve - the homogeneous cooling state of mix under the solver's model (logged
+   as ImmixHCSSolve); the getters then return T_i/T, p_i*, zeta*, a2_i, phases
+
+   Errors: PETSC_ERR_SUP when the model provides no HCS (naming the models that do); the
+   model's solver errors (a Newton that does not converge) otherwise
+
+.seealso: ImmixHCSSolverGetTemperatures(), ImmixHCSSolverGetCoolingRate(), ImmixCollisionHCS()
+@*/
 PetscErrorCode ImmixHCSSolverSolve(ImmixHCSSolver h, const ImmixMixture *mix)
 {
   ImmixCollisionType type;
@@ -250,6 +267,10 @@ PetscErrorCode ImmixHCSSolverView(ImmixHCSSolver h, PetscViewer v)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverDestroy - drops one reference (the last frees the solver and its reference to
+   the model); *ph = NULL; NULL is a no-op
+@*/
 PetscErrorCode ImmixHCSSolverDestroy(ImmixHCSSolver *ph)
 {
   PetscFunctionBegin;

@@ -39,6 +39,14 @@ struct _p_ImmixMultiTransport {
   ImmixMultiHCS          rateshcs;
 };
 
+/*@
+   ImmixMultiTransportCreate - the Navier-Stokes coefficients of s species as an object (class
+   IMMIX_TRANSPORT_CLASSID): one dense Mat and KSP per system, reused over state points
+
+   Output: out - the solver (plain IMM until ImmixMultiTransportSetRates)
+
+.seealso: ImmixMultiTransportSetFromOptions(), ImmixMultiTransportSolve(), ImmixCollisionTransport()
+@*/
 PetscErrorCode ImmixMultiTransportCreate(MPI_Comm comm, ImmixMultiTransport *out)
 {
   ImmixMultiTransport t;
@@ -222,6 +230,15 @@ static PetscErrorCode SetStatus(ImmixMultiTransport t, const PetscBool failed[3]
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixMultiTransportSolve - assembles and solves the mass, viscosity and heat systems at mix
+   (logged as ImmixTransportSolve); statuses mark the systems that diverge or do not exist
+
+   Errors: the HCS solver's (with rates: a Newton that does not converge); a singular system is
+   a status, not an error
+
+.seealso: ImmixMultiTransportGetCoefficients(), ImmixMultiTransportView(), -transport_view
+@*/
 PetscErrorCode ImmixMultiTransportSolve(ImmixMultiTransport t, const ImmixMixture *mix)
 {
   ImmixMultiSystems *sys = &t->sys;
