@@ -452,6 +452,7 @@ PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
   PetscCall(ImmixOptionsIntMacro("-seed", "Seed of replica 0 (replica r uses seed + r)", 0, 2147483647, &seed, NULL));
   PetscOptionsEnd();
   par.seed = (unsigned long)seed;
+  par.comm = PETSC_COMM_WORLD; /* replicas spread over the ranks; the statistics do not depend on their number */
   if (par.kernel == IMMIX_DSMC_KERNEL_MAXWELL) PetscCall(PetscSNPrintf(comment, sizeof(comment), "DSMC of s species (docs/dsmc.md): N = %" PetscInt_FMT ", %" PetscInt_FMT " replicas, tau %g + %g, seeds %lu + r; theory: exact HCS at the realised fractions x_k = N_k/N", par.N, par.replicas, (double)par.tau_equil, (double)par.tau_sample, par.seed));
   else {
     PetscInt M;
