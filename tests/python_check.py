@@ -117,5 +117,19 @@ try:
     check("a bad point among many refused", False, "no error")
 except immix.ImmixError as e:
     check("a bad point among many: refused naming it: %s" % e, str(e).startswith("point 1: ") and "\n" not in str(e), str(e))
+# the DSMC: the program's statistics, digit for digit, with the same parameters and seed
+for c in ("maxwell", "hard_spheres"):
+    ds = immix.dsmc(3, [1, 2, 5], [0.2, 0.3, 0.5], 0.8, N=3000, replicas=3, tau_equil=5, tau_sample=10, seed=21, collision=c)
+    rows = table("dsmc", "-species 3 -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.8 -N 3000 -replicas 3 -tau_equil 5 -tau_sample 10 -seed 21 -collision %s -table_digits 17" % c)
+    r0 = rows[0]
+    same = all(abs(ds["T"][k] / float(r0["T_%d" % (k + 1)]) - 1) < 1e-15 and abs(ds["a2_err"][k] - float(r0["a2_%d_err" % (k + 1)])) <= 1e-15 * abs(ds["a2_err"][k]) for k in range(3))
+    same = same and abs(ds["lambda"] / float(r0["lambda"]) - 1) < 1e-15 and abs(ds["lambda_err"] / float(r0["lambda_err"]) - 1) < 1e-15
+    check("dsmc(%s) = immix dsmc -species 3 -collision %s (same seed; T_k, a2_k errors, lambda and its error)" % (c, c), same and ds["N"].sum() == 3000)
+for bad, text in (({"replicas": 1}, "replicas"), ({"N": 2.5}, "N must be an integer"), ({"collision": "maxwell_improved"}, "DSMC kernel")):
+    try:
+        immix.dsmc(3, [1, 2, 5], [0.2, 0.3, 0.5], 0.8, **bad)
+        check("dsmc %s refused" % bad, False, "no error")
+    except immix.ImmixError as e:
+        check("dsmc: bad argument refused: %s" % e, text in str(e) and "\n" not in str(e), str(e))
 print("python_check: %d passed, %d failed" % (npass, nfail))
 sys.exit(1 if nfail else 0)

@@ -47,4 +47,19 @@ int ImmixFlatTransportModel(ImmixContext ctx, const char model[], int d, int s, 
 int ImmixFlatHCSMany(ImmixContext ctx, const char model[], int d, int s, int n, const double m[], const double x[], const double alpha_upper[], const double sigma[], double out[], int err[]);
 int ImmixFlatTransportMany(ImmixContext ctx, const char model[], int d, int s, int n, const double m[], const double x[], const double alpha_upper[], const double sigma[], double out[], int status[], int err[]);
 
+/* the homogeneous DSMC of s species (immix/dsmc_multi.h): model NULL or "maxwell" (the pair
+   rate does not depend on velocities) or "hard_spheres" (diameters sigma, NULL: equal); N
+   particles, replicas (>= 2) with seeds seed + r, tau_equil + tau_sample collisions per
+   particle each.  out[IMMIX_FLAT_DSMC_NSCALAR + 7 s]: the scalars below, then per species k
+   N_k, T_k/T, its error, Lambda4_k, its error, a2_k, its error (errors: over the replicas) */
+enum {
+  IMMIX_FLAT_DSMC_LAMBDA = 0, /* d ln T/d tau                          */
+  IMMIX_FLAT_DSMC_LAMBDA_ERR,
+  IMMIX_FLAT_DSMC_RATE,       /* collisions per particle per tau        */
+  IMMIX_FLAT_DSMC_RATE_ERR,
+  IMMIX_FLAT_DSMC_SPEED,      /* collisions per wall-clock second       */
+  IMMIX_FLAT_DSMC_NSCALAR
+};
+int ImmixFlatDSMC(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double alpha_upper[], const double sigma[], int N, int replicas, double tau_equil, double tau_sample, unsigned long seed, double out[]);
+
 #endif

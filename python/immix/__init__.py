@@ -19,7 +19,7 @@ import os
 
 import numpy as np
 
-__all__ = ["hcs", "transport", "ImmixError", "library_path"]
+__all__ = ["hcs", "transport", "dsmc", "ImmixError", "library_path"]
 
 
 class ImmixError(RuntimeError):
@@ -66,6 +66,8 @@ _lib.ImmixFlatTransport.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int,
 _lib.ImmixFlatTransportSize.argtypes = [ctypes.c_int]
 _lib.ImmixFlatHCSModel.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp]
 _lib.ImmixFlatTransportModel.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip]
+_lib.ImmixFlatDSMC.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp,
+                               ctypes.c_int, ctypes.c_int, ctypes.c_double, ctypes.c_double, ctypes.c_ulong, _dp]
 _lib.ImmixFlatHCSMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip]
 _lib.ImmixFlatTransportMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip, _ip]
 
@@ -207,3 +209,37 @@ def transport(d, masses, x, alpha, collision="maxwell", diameters=None):
         mu = m[0] / m[1]
         res.update(D=mu * res["D_ij"][:, 0, 0], Dp=res["Dp_i"][:, 0], Dprime=res["DT_i"][:, 0], Dpp=res["Dpp_j"][:, 0])
     return res
+
+
+def _count(v, name, lo, hi):
+    """an integer argument in [lo, hi] (not bool), checked before ctypes could truncate it"""
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, np.integer)):
+        raise ImmixError("%s must be an integer, got %r" % (name, v))
+    if not lo <= int(v) <= hi:
+        raise ImmixError("%s = %d is out of range [%d, %d]" % (name, int(v), lo, hi))
+    return int(v)
+
+
+def dsmc(d, masses, x, alpha, N=20000, replicas=8, tau_equil=50.0, tau_sample=200.0, seed=1,
+         collision="maxwell", diameters=None):
+    """Homogeneous DSMC of s species at one state point (immix/dsmc_multi.h; the replicas run one
+    after the other): dict with lambda, lambda_err, rate, rate_err (collisions per particle per
+    tau), collisions_per_second, and per species (arrays of s) N, T, T_err, Lambda4, Lambda4_err,
+    a2, a2_err; errors are standard errors over the independent replicas (seeds seed + r).
+    collision: "maxwell" (plain IMM) or "hard_spheres" (time unit 1/nu_HS, lambda = -zeta*)."""
+    dd = _dim(d)
+    s, m, xs, a = _points(masses, x, alpha)
+    if xs.shape[0] != 1:
+        raise ImmixError("dsmc: one state point per call (x of shape (%d, %d) given)" % xs.shape)
+    md = _model(collision, diameters, s)
+    n, r = _count(N, "N", 2, 2**31 - 1), _count(replicas, "replicas", 2, 100000)
+    sd = _count(seed, "seed", 0, 2**31 - 1)
+    out = np.empty(5 + 7 * s)
+    xk = np.ascontiguousarray(xs[0])
+    _check(_lib.ImmixFlatDSMC(_ctx, None if md is None else md[0], dd, s, _ptr(m), _ptr(xk), _ptr(a),
+                              None if md is None or md[1] is None else _ptr(md[1]), n, r,
+                              float(tau_equil), float(tau_sample), sd, _ptr(out)))
+    sp = out[5:].reshape(s, 7)
+    return {"lambda": out[0], "lambda_err": out[1], "rate": out[2], "rate_err": out[3],
+            "collisions_per_second": out[4], "N": sp[:, 0].astype(int), "T": sp[:, 1], "T_err": sp[:, 2],
+            "Lambda4": sp[:, 3], "Lambda4_err": sp[:, 4], "a2": sp[:, 5], "a2_err": sp[:, 6]}

@@ -3,6 +3,7 @@
 #include <immix/flat.h>
 #include <immix/multi.h>
 #include <immix/collision.h>
+#include <immix/dsmc_multi.h>
 #include <string.h>
 
 /* the flat layer's state, kept in the context: the message of the last failure (the
@@ -290,4 +291,46 @@ int ImmixFlatTransportMany(ImmixContext ctx, const char model[], int d, int s, i
 
   PetscFunctionBegin;
   FLAT_MANY(FlatTransportPoint(ctx, coll, d, s, m + (size_t)i * s, x + (size_t)i * s, a + (size_t)i * na, sigma ? sigma + (size_t)i * s : NULL, out + (size_t)i * no, status + (size_t)i * 3));
+}
+
+/* ---- the homogeneous DSMC of s species (immix/dsmc_multi.h ImmixDSMCMultiRun) ---- */
+static PetscErrorCode FlatDSMC(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double a[], const double sigma[], int N, int replicas, double tau_equil, double tau_sample, unsigned long seed, double out[])
+{
+  ImmixMixture         mix;
+  ImmixCollision       coll;
+  ImmixDSMCMultiParams par;
+  ImmixDSMCMultiStats  st;
+  PetscErrorCode       ierr = 0;
+
+  PetscFunctionBegin;
+  PetscCall(FlatMixture(ctx, d, s, m, x, a, &mix));
+  if (sigma) PetscCall(FlatDiameters(sigma, &mix));
+  PetscCall(ImmixDSMCMultiParamsSetDefaults(&par));
+  par.N = N, par.replicas = replicas, par.tau_equil = tau_equil, par.tau_sample = tau_sample, par.seed = seed;
+  PetscCall(FlatModel(model, &coll));
+  if (coll) ierr = ImmixCollisionGetDSMCKernel(coll, &par.kernel);
+  PetscCall(ImmixCollisionDestroy(&coll));
+  PetscCall(ierr);
+  PetscCall(ImmixDSMCMultiRun(&mix, &par, &st));
+  out[IMMIX_FLAT_DSMC_LAMBDA]     = st.lambda;
+  out[IMMIX_FLAT_DSMC_LAMBDA_ERR] = st.lambda_err;
+  out[IMMIX_FLAT_DSMC_RATE]       = st.rate;
+  out[IMMIX_FLAT_DSMC_RATE_ERR]   = st.rate_err;
+  out[IMMIX_FLAT_DSMC_SPEED]      = st.collisions_per_second;
+  for (int k = 0; k < s; k++) {
+    double *o = out + IMMIX_FLAT_DSMC_NSCALAR + 7 * k;
+    o[0] = (double)st.Nk[k], o[1] = st.T[k], o[2] = st.T_err[k], o[3] = st.Lambda4[k], o[4] = st.Lambda4_err[k], o[5] = st.a2[k], o[6] = st.a2_err[k];
+  }
+  PetscFunctionReturn(0);
+}
+
+int ImmixFlatDSMC(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double a[], const double sigma[], int N, int replicas, double tau_equil, double tau_sample, unsigned long seed, double out[])
+{
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(FlatBegin(ctx));
+  ierr = FlatDSMC(ctx, model, d, s, m, x, a, sigma, N, replicas, tau_equil, tau_sample, seed, out);
+  PetscCall(PetscPopErrorHandler());
+  return (int)ierr;
 }
