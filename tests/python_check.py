@@ -117,6 +117,12 @@ try:
     check("a bad point among many refused", False, "no error")
 except immix.ImmixError as e:
     check("a bad point among many: refused naming it: %s" % e, str(e).startswith("point 1: ") and "\n" not in str(e), str(e))
+# the spectrum: the program's table of immix spectrum -species 3, mode by mode
+sp = immix.spectrum(3, [1, 2, 5], [0.2, 0.3, 0.5], 0.8, degree=4)
+rows = table("spectrum", "-species 3 -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.8 -degree 4 -table_digits 17")
+same = len(rows) == len(sp["re"]) and all(float(r["re"]) == sp["re"][k] and float(r["im"]) == sp["im"][k] and int(r["degree"]) == sp["degree"][k]
+                                          and int(r["ell"]) == sp["ell"][k] and (r["kind"] == "hydrodynamic") == sp["hydrodynamic"][k] for k, r in enumerate(rows))
+check("spectrum() = immix spectrum -species 3 -degree 4, %d modes, digit for digit" % len(sp["re"]), same)
 # the DSMC: the program's statistics, digit for digit, with the same parameters and seed
 for c in ("maxwell", "hard_spheres"):
     ds = immix.dsmc(3, [1, 2, 5], [0.2, 0.3, 0.5], 0.8, N=3000, replicas=3, tau_equil=5, tau_sample=10, seed=21, collision=c)

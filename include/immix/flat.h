@@ -60,6 +60,12 @@ enum {
   IMMIX_FLAT_DSMC_SPEED,      /* collisions per wall-clock second       */
   IMMIX_FLAT_DSMC_NSCALAR
 };
+/* the spectrum of the linearised homogeneous operator (immix/spectrum.h, block assembly in the
+   Sonine basis) of the plain IMM, moments of degree <= degree: *nmodes eigenvalues re + i im
+   (units nu) with info[4 r ..] = degree q, sector ell, hydrodynamic (1) or kinetic (0),
+   multiplicity; maxmodes >= ImmixFlatSpectrumSize(s, degree) */
+int ImmixFlatSpectrumSize(int s, int degree);
+int ImmixFlatSpectrum(ImmixContext ctx, int d, int s, const double m[], const double x[], const double alpha_upper[], int degree, int maxmodes, int *nmodes, double re[], double im[], int info[]);
 int ImmixFlatDSMC(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double alpha_upper[], const double sigma[], int N, int replicas, double tau_equil, double tau_sample, unsigned long seed, double out[]);
 
 #endif

@@ -19,7 +19,7 @@ import os
 
 import numpy as np
 
-__all__ = ["hcs", "transport", "dsmc", "ImmixError", "library_path"]
+__all__ = ["hcs", "transport", "spectrum", "dsmc", "ImmixError", "library_path"]
 
 
 class ImmixError(RuntimeError):
@@ -68,6 +68,9 @@ _lib.ImmixFlatHCSModel.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_in
 _lib.ImmixFlatTransportModel.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip]
 _lib.ImmixFlatDSMC.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp,
                                ctypes.c_int, ctypes.c_int, ctypes.c_double, ctypes.c_double, ctypes.c_ulong, _dp]
+_lib.ImmixFlatSpectrumSize.argtypes = [ctypes.c_int, ctypes.c_int]
+_lib.ImmixFlatSpectrum.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, ctypes.c_int, ctypes.c_int,
+                                   _ip, _dp, _dp, _ip]
 _lib.ImmixFlatHCSMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip]
 _lib.ImmixFlatTransportMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip, _ip]
 
@@ -243,3 +246,23 @@ def dsmc(d, masses, x, alpha, N=20000, replicas=8, tau_equil=50.0, tau_sample=20
     return {"lambda": out[0], "lambda_err": out[1], "rate": out[2], "rate_err": out[3],
             "collisions_per_second": out[4], "N": sp[:, 0].astype(int), "T": sp[:, 1], "T_err": sp[:, 2],
             "Lambda4": sp[:, 3], "Lambda4_err": sp[:, 4], "a2": sp[:, 5], "a2_err": sp[:, 6]}
+
+
+def spectrum(d, masses, x, alpha, degree=4):
+    """Eigenvalues of the linearised scaled Boltzmann operator about the HCS (plain IMM,
+    docs/spectrum.md), moments of degree <= degree, at one state point: dict of arrays re, im
+    (units nu), degree, ell, hydrodynamic (bool), multiplicity."""
+    dd = _dim(d)
+    s, m, xs, a = _points(masses, x, alpha)
+    if xs.shape[0] != 1:
+        raise ImmixError("spectrum: one state point per call (x of shape (%d, %d) given)" % xs.shape)
+    q = _count(degree, "degree", 0, 60)
+    nmax = _lib.ImmixFlatSpectrumSize(s, q)
+    re, im, info = np.empty(nmax), np.empty(nmax), np.zeros(4 * nmax, dtype=np.intc)
+    nm = ctypes.c_int(0)
+    xk = np.ascontiguousarray(xs[0])
+    _check(_lib.ImmixFlatSpectrum(_ctx, dd, s, _ptr(m), _ptr(xk), _ptr(a), q, nmax, ctypes.byref(nm), _ptr(re), _ptr(im),
+                                  info.ctypes.data_as(_ip)))
+    n, inf = nm.value, info.reshape(-1, 4)
+    return {"re": re[:n], "im": im[:n], "degree": inf[:n, 0].copy(), "ell": inf[:n, 1].copy(),
+            "hydrodynamic": inf[:n, 2] > 0, "multiplicity": inf[:n, 3].copy()}

@@ -4,6 +4,7 @@
 #include <immix/multi.h>
 #include <immix/collision.h>
 #include <immix/dsmc_multi.h>
+#include <immix/spectrum.h>
 #include <string.h>
 
 /* the flat layer's state, kept in the context: the message of the last failure (the
@@ -11,6 +12,7 @@
 typedef struct {
   char                message[512];
   ImmixMultiTransport tr;
+  ImmixSpectrum       sp; /* created on the first spectrum call, reused */
 } FlatErrors;
 
 static PetscErrorCode FlatErrorsDestroy(void *p)
@@ -19,6 +21,7 @@ static PetscErrorCode FlatErrorsDestroy(void *p)
 
   PetscFunctionBegin;
   PetscCall(ImmixMultiTransportDestroy(&e->tr));
+  PetscCall(ImmixSpectrumDestroy(&e->sp));
   PetscCall(PetscFree(p));
   PetscFunctionReturn(0);
 }
@@ -331,6 +334,54 @@ int ImmixFlatDSMC(ImmixContext ctx, const char model[], int d, int s, const doub
   PetscFunctionBegin;
   PetscCall(FlatBegin(ctx));
   ierr = FlatDSMC(ctx, model, d, s, m, x, a, sigma, N, replicas, tau_equil, tau_sample, seed, out);
+  PetscCall(PetscPopErrorHandler());
+  return (int)ierr;
+}
+
+/* ---- the spectrum of the linearised homogeneous operator (immix/spectrum.h) ---- */
+static PetscErrorCode FlatSpectrum(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], int degree, int maxmodes, int *nmodes, double re[], double im[], int info[])
+{
+  ImmixMixture     mix;
+  FlatErrors      *e;
+  const ImmixMode *md;
+  PetscInt         nm;
+
+  PetscFunctionBegin;
+  PetscCall(FlatMixture(ctx, d, s, m, x, a, &mix));
+  PetscCall(ImmixContextGetCache(ctx, IMMIX_CACHE_ERRORS, (void **)&e));
+  PetscCheck(e, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONGSTATE, "context not created by ImmixFlatInitialize");
+  if (!e->sp) PetscCall(ImmixSpectrumCreate(PETSC_COMM_SELF, &e->sp));
+  PetscCall(ImmixSpectrumSetDegree(e->sp, degree));
+  PetscCall(ImmixSpectrumCompute(e->sp, &mix));
+  PetscCall(ImmixSpectrumGetModes(e->sp, &nm, &md));
+  PetscCheck(nm <= maxmodes, PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ, "spectrum: %" PetscInt_FMT " modes, room for %d (ImmixFlatSpectrumSize)", nm, maxmodes);
+  *nmodes = (int)nm;
+  for (PetscInt r = 0; r < nm; r++) {
+    re[r]           = md[r].re;
+    im[r]           = md[r].im;
+    info[4 * r]     = (int)md[r].degree;
+    info[4 * r + 1] = (int)md[r].ell;
+    info[4 * r + 2] = md[r].hydrodynamic ? 1 : 0;
+    info[4 * r + 3] = (int)md[r].multiplicity;
+  }
+  PetscFunctionReturn(0);
+}
+
+int ImmixFlatSpectrumSize(int s, int degree)
+{
+  /* the block assembly: s modes per (q, ell) block, q = 0..N, ell = q mod 2 .. q in steps of 2 */
+  int n = 0;
+  for (int q = 0; q <= degree; q++) n += s * (q / 2 + 1);
+  return n;
+}
+
+int ImmixFlatSpectrum(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], int degree, int maxmodes, int *nmodes, double re[], double im[], int info[])
+{
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(FlatBegin(ctx));
+  ierr = FlatSpectrum(ctx, d, s, m, x, a, degree, maxmodes, nmodes, re, im, info);
   PetscCall(PetscPopErrorHandler());
   return (int)ierr;
 }
