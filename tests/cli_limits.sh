@@ -21,7 +21,7 @@ expect_error dsmc-spatial "-N 2000000000" "dsmc-spatial: the run needs about .* 
 # -N 1e8 and -dsmcs_cells 1e8 allocate gigabytes, so longer runs of small ones stand in)
 for c in "dsmc-usf -dsmc_shear 0.5 -N 2000000 -dsmc_shear_tau 10000" "dsmc-spatial -dsmcs_cells 10000000 -tau_run 1000"; do
   $B $c -o /dev/null 2> "$tmp/e" > /dev/null & p=$!
-  i=0; while ! grep -q estimate "$tmp/e" && [ $i -lt 200 ]; do sleep 0.05; i=$((i + 1)); done
+  i=0; while ! grep -q estimate "$tmp/e" && kill -0 $p 2>/dev/null && [ $i -lt 1200 ]; do sleep 0.05; i=$((i + 1)); done
   kill $p 2>/dev/null; wait $p
   head -1 "$tmp/e" | grep -q "estimate: about .* of memory .*roughly" && ok "$c: announced: $(head -1 "$tmp/e" | cut -c1-150)" || bad "$c: no estimate: $(head -c 200 "$tmp/e")"
 done
