@@ -182,9 +182,19 @@ static const PathOption path_options[] = {
   {"hcs",       "relax_tau_max",          PETSC_TRUE },
   {"hcs",       "relax_M0",               PETSC_TRUE },
   {"spectrum",  "spectrum_table",         PETSC_TRUE },
-  {"transport", "multi_cumulant",         PETSC_FALSE},
-  {"transport", "multi_monitor",          PETSC_FALSE},
 };
+
+/* options renamed when the binary and s-species transport solvers got one vocabulary
+   (2026-12-22): -multi_cumulant, -multi_monitor, -multi_mass_* ... */
+static PetscBool RenamedOption(const char name[], char msg[], size_t len)
+{
+  if (strncasecmp(name, "multi_", 6)) return PETSC_FALSE;
+  if (!strcasecmp(name, "multi_cumulant")) snprintf(msg, len, "option -%s was renamed -hcs_cumulant (one option vocabulary for every number of species)", name);
+  else if (!strcasecmp(name, "multi_monitor")) snprintf(msg, len, "option -%s was renamed -transport_monitor (one option vocabulary for every number of species)", name);
+  else if (!strcasecmp(name, "multi_transport_view")) snprintf(msg, len, "option -%s was renamed -transport_view", name);
+  else snprintf(msg, len, "option -%s was renamed -%s (the KSP prefixes are mass_, visc_, heat_ for every number of species)", name, name + 6);
+  return PETSC_TRUE;
+}
 
 /* the path-option entry of name for this command, or NULL */
 static const PathOption *PathOptionOf(const char name[])
@@ -223,6 +233,7 @@ PetscErrorCode ImmixOptionsCheckUnused(void)
   for (PetscInt i = 0; i < N; i++) {
     const PathOption *po;
     if (OptionIsPetscInternal(names[i])) continue;
+    if (!other[0] && RenamedOption(names[i], other, sizeof(other))) continue;
     if ((po = PathOptionOf(names[i])) && !other[0]) { /* the first such option, named with the path it needs */
       PetscErrorCode ierr = RunPath(path, sizeof(path));
       if (ierr) {

@@ -288,7 +288,21 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
   PetscCall(CheckTracer(base, coll));
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
-  PetscCall(ImmixMultiTransportSetFromOptions(tr)); /* also with a model: -multi_* are read (and listed) once, here */
+  PetscCall(ImmixMultiTransportSetFromOptions(tr)); /* also with a model: -hcs_cumulant, -transport_monitor, KSP options read (and listed) once, here */
+  if (coll) { /* a model that solves its own systems (hard spheres) has no cumulant choice and no KSPs */
+    ImmixMultiRatesFn fn;
+    void             *ctx;
+    PetscReal         tol;
+    PetscBool         imm, given;
+    PetscCall(ImmixCollisionGetRates(coll, &fn, &ctx, &tol, &imm));
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-hcs_cumulant", &given));
+    if (!imm && given) {
+      ImmixCollisionType type;
+      PetscCall(ImmixCollisionGetType(coll, &type));
+      PetscCall(ImmixMultiTransportDestroy(&tr));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -hcs_cumulant is not available with -collision %s (its Sonine solution has no cumulant choice)", type);
+    }
+  }
   PetscCall(BeginTable("transport", base, &sweep, coll, "j_i = -sum_j (m_i m_j n/rho) D_ij grad x_j - (rho/p) Dp_i grad p - (rho/T) DT_i grad T (j = 1..s-1, x_s = 1 - sum); q = -T^2 sum_j Dpp_j grad x_j - L grad p - kappa grad T (docs/multicomponent.md)", out, sizeof(out), &t));
   if (!t) { /* -help */
     PetscCall(ImmixMultiTransportDestroy(&tr));
