@@ -21,39 +21,6 @@
   #define DSMCRNG_UNROLL
   #define DSMCRNG_INLINE   static inline
   #define DSMCRNG_UNLIKELY(x) (x)
-
-/* ---- the pipelined draws of the collision loops (docs/dsmc.md, Performance): pairs and
-   directions of the next block of collisions are drawn while the current block collides and
-   the velocities of the next are prefetched.  The draws do not depend on the velocities, so
-   drawing ahead changes neither the random stream nor the arithmetic. ---- */
-#ifndef DSMC_BLOCK
-  #define DSMC_BLOCK 64 /* collisions per block (-DDSMC_BLOCK=1 for the benchmark comparison: one collision ahead) */
-#endif
-DSMCRNG_INLINE void Draw(DSMCRngGet get, void *st, gsl_rng *rng, uint32_t N, const int D, uint32_t *i, uint32_t *j, double sg[])
-{
-  *i = DSMCRandBelow(get, st, N);
-  *j = DSMCRandBelow(get, st, N - 1);
-  *j += (*j >= *i);
-  DSMCRandSphere(get, st, rng, D, sg);
-}
-
-/* the next nb collisions: pairs and directions (sg: D numbers per collision) */
-typedef struct {
-  uint32_t i[DSMC_BLOCK], j[DSMC_BLOCK];
-  double   sg[DSMC_BLOCK * 8];
-} DrawBlock;
-
-DSMCRNG_INLINE void DrawN(DSMCRngGet get, void *st, gsl_rng *rng, uint32_t N, const int D, unsigned nb, DrawBlock *b)
-{
-  for (unsigned c = 0; c < nb; c++) Draw(get, st, rng, N, D, &b->i[c], &b->j[c], b->sg + c * D);
-}
-
-DSMCRNG_INLINE void Prefetch(const double *u, const int ST, const DrawBlock *b, unsigned c)
-{
-  __builtin_prefetch(u + (size_t)b->i[c] * ST, 1);
-  __builtin_prefetch(u + (size_t)b->j[c] * ST, 1);
-}
-
 #endif
 
 typedef unsigned long (*DSMCRngGet)(void *);
@@ -111,7 +78,6 @@ DSMCRNG_INLINE void DSMCRandSphere(DSMCRngGet get, void *st, gsl_rng *rng, const
     s[1]            = 2.0 * x * y * iq;
   } else gsl_ran_dir_nd(rng, (size_t)D, s);
 }
-
 
 /* ---- the pipelined draws of the collision loops (docs/dsmc.md, Performance): pairs and
    directions of the next block of collisions are drawn while the current block collides and
