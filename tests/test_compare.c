@@ -4,7 +4,8 @@
    concentration wave are single NS modes (exp(rate tau), docs/spatial.md X.9); in the fig. 3
    gas at x1 = 0.2 the concentration and heat responses equal the same observable of
    exp(A tau) y0 with the matrix exponential computed here by scaling and squaring of a Taylor
-   series (no ODE); the fitted rate of a pure exponential is its exponent; bad times refused.
+   series (no ODE); the fitted rate of a pure exponential is its exponent; the critical shear
+   wave number is the closed form of X.6; bad times refused.
 */
 #include <immix.h>
 #include <immix/compare.h>
@@ -117,6 +118,12 @@ int main(int argc, char **argv)
     CheckTrue(name, ok && PetscAbsReal(fit - A[0]) <= 1e-12 * PetscAbsReal(A[0]));
     PetscCall(ImmixDSMCSpatialTheoryResponseRate(&mix, &th, IMMIX_DSMCS_SHEAR, 0.3, 0.5, 1, 2, &fit, &ok));
     CheckTrue("a window of 2 samples gives no rate (ok FALSE, +inf)", !ok && PetscIsInfReal(fit));
+  }
+  { /* the shear instability: s(k) = -eta mbar k^2/(2 rho) - lambda/2 (X.6, SD.8) vanishes at
+       k_c = sqrt(-lambda rho/(eta mbar)); the longitudinal k_c comes from another sector */
+    const PetscReal kc = PetscSqrtReal(-th.hcs.lambda * mix.rho / (th.tr.eta * mix.mbar));
+    PetscCall(PetscSNPrintf(name, sizeof(name), "fig. 3 gas x1 = 0.2: critical shear wave number %.10g = sqrt(-lambda rho/(eta mbar)) = %.10g", (double)th.kc_shear, (double)kc));
+    CheckTrue(name, PetscAbsReal(th.kc_shear / kc - 1) < 1e-9 && th.kc_long != th.kc_shear);
   }
   {
     void          *p[2] = {&mix, &th};
