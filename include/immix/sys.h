@@ -35,5 +35,12 @@ PETSC_EXTERN PetscErrorCode ImmixInitializePackage(void);
 int  ImmixTempCreate(const char target[], char tmp[], size_t len);
 void ImmixTempRelease(const char tmp[]); /* after the rename, or after unlinking the file */
 void ImmixTempRemoveAll(void);
+/* writes target through body(fp, tmp, ctx) into a new temporary beside it, then renames it over
+   target; on a failure the temporary is removed and target stays.  *stage says where it
+   stopped (IMMIX_TEMP_DONE: written), *err the errno of that failure; an error of body is
+   returned (after the clean-up).  The callers' checkpoint writers share it. */
+#include <stdio.h>
+typedef enum { IMMIX_TEMP_DONE = 0, IMMIX_TEMP_CREATE, IMMIX_TEMP_OPEN, IMMIX_TEMP_WRITE } ImmixTempStage;
+PetscErrorCode ImmixTempWrite(const char target[], PetscErrorCode (*body)(FILE *, const char[], void *), void *ctx, char tmp[], size_t len, ImmixTempStage *stage, int *err);
 
 #endif

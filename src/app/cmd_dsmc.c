@@ -577,31 +577,32 @@ static PetscErrorCode WriteFile(const Run *r, FILE *fp, const char tmp[], PetscI
 }
 
 /* the file of this rank: written to a new FILE.tmpXXXXXX in the same folder, fsync'd, renamed */
+typedef struct {
+  const Run *r;
+  PetscInt   cur;
+  ImmixDSMC  sim;
+} WriteFileCtx;
+
+static PetscErrorCode WriteFileBody(FILE *fp, const char tmp[], void *p)
+{
+  const WriteFileCtx *c = (const WriteFileCtx *)p;
+  return WriteFile(c->r, fp, tmp, c->cur, c->sim);
+}
+
 static PetscErrorCode WriteCheckpoint(const Run *r, PetscInt cur, ImmixDSMC sim)
 {
-  char           name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 32], dir[PETSC_MAX_PATH_LEN], *slash;
-  FILE          *fp;
-  int            fd, err;
-  PetscErrorCode ierr;
+  char name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 32], dir[PETSC_MAX_PATH_LEN], *slash;
+  int  fd, err;
 
   PetscFunctionBegin;
   PetscCall(CheckpointName(r, r->o.ckpt, r->rank, name, sizeof(name)));
-  fd = ImmixTempCreate(name, tmp, sizeof(tmp)); /* a new FILE.tmpXXXXXX (O_EXCL: never a planted link's target) */
-  PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create a temporary checkpoint file beside %s: %s", name, strerror(errno));
-  fp = fdopen(fd, "wb");
-  if (!fp) {
-    err = errno;
-    close(fd);
-    unlink(tmp);
-    ImmixTempRelease(tmp);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
+  {
+    WriteFileCtx   c = {r, cur, sim};
+    ImmixTempStage stage;
+    PetscCall(ImmixTempWrite(name, WriteFileBody, &c, tmp, sizeof(tmp), &stage, &err)); /* the last good checkpoint stays on a failure */
+    PetscCheck(stage != IMMIX_TEMP_CREATE, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create a temporary checkpoint file beside %s: %s", name, strerror(err));
+    PetscCheck(stage != IMMIX_TEMP_OPEN, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
   }
-  ierr = WriteFile(r, fp, tmp, cur, sim);
-  err  = fclose(fp) ? errno : 0;
-  if (!ierr && !err && rename(tmp, name)) err = errno;
-  if (ierr || err) unlink(tmp); /* the last good checkpoint stays */
-  ImmixTempRelease(tmp);
-  PetscCall(ierr);
   PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", name, strerror(err));
   /* the rename itself reaches the disk with the folder */
   PetscCall(PetscStrncpy(dir, name, sizeof(dir)));

@@ -91,3 +91,40 @@ void ImmixTempRemoveAll(void)
       temp_used[i] = 0;
     }
 }
+
+/* the write-then-rename of a side file, once for every checkpoint writer: a new temporary
+   beside target (ImmixTempCreate), body(fp, tmp, ctx), fclose, rename over target; on any
+   failure the temporary is removed and target (the last good file) stays */
+PetscErrorCode ImmixTempWrite(const char target[], PetscErrorCode (*body)(FILE *, const char[], void *), void *ctx, char tmp[], size_t len, ImmixTempStage *stage, int *err)
+{
+  FILE          *fp;
+  int            fd;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  *stage = IMMIX_TEMP_CREATE;
+  *err   = 0;
+  fd     = ImmixTempCreate(target, tmp, len); /* O_EXCL: never a planted link's target */
+  if (fd < 0) {
+    *err = errno;
+    PetscFunctionReturn(0);
+  }
+  *stage = IMMIX_TEMP_OPEN;
+  fp     = fdopen(fd, "wb");
+  if (!fp) {
+    *err = errno;
+    close(fd);
+    unlink(tmp);
+    ImmixTempRelease(tmp);
+    PetscFunctionReturn(0);
+  }
+  *stage = IMMIX_TEMP_WRITE;
+  ierr   = (*body)(fp, tmp, ctx);
+  *err   = fclose(fp) ? errno : 0;
+  if (!ierr && !*err && rename(tmp, target)) *err = errno;
+  if (ierr || *err) unlink(tmp);
+  ImmixTempRelease(tmp);
+  PetscCall(ierr);
+  if (!*err) *stage = IMMIX_TEMP_DONE;
+  PetscFunctionReturn(0);
+}

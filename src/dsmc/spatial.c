@@ -1363,34 +1363,25 @@ static PetscErrorCode WriteStream(Slots *sl, FILE *fp, const char tmp[])
   PetscFunctionReturn(0);
 }
 
+static PetscErrorCode WriteStreamBody(FILE *fp, const char tmp[], void *sl)
+{
+  return WriteStream((Slots *)sl, fp, tmp);
+}
+
 /* a new FILE.tmpXXXXXX, fsync'd, renamed over FILE: a failure leaves the last good checkpoint */
 static PetscErrorCode CheckpointWrite(Slots *sl)
 {
   char           name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 32];
-  FILE          *fp;
   struct stat    sb;
-  PetscErrorCode ierr;
-  int            err, fd;
+  ImmixTempStage stage;
+  int            err;
 
   PetscFunctionBegin;
   PetscCall(CheckpointName(sl, sl->ctl->checkpoint, name, sizeof(name)));
   PetscCheck(lstat(name, &sb) != 0 || S_ISREG(sb.st_mode), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s exists and is not a regular file", name);
-  fd = ImmixTempCreate(name, tmp, sizeof(tmp)); /* a new FILE.tmpXXXXXX (O_EXCL: never a planted link's target) */
-  PetscCheck(fd >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot create a temporary checkpoint file beside %s: %s", name, strerror(errno));
-  fp = fdopen(fd, "wb");
-  if (!fp) {
-    err = errno;
-    close(fd);
-    unlink(tmp);
-    ImmixTempRelease(tmp);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
-  }
-  ierr = WriteStream(sl, fp, tmp);
-  err  = fclose(fp) ? errno : 0;
-  if (!ierr && !err && rename(tmp, name)) err = errno;
-  if (ierr || err) unlink(tmp);
-  ImmixTempRelease(tmp);
-  PetscCall(ierr);
+  PetscCall(ImmixTempWrite(name, WriteStreamBody, sl, tmp, sizeof(tmp), &stage, &err));
+  PetscCheck(stage != IMMIX_TEMP_CREATE, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot create a temporary checkpoint file beside %s: %s", name, strerror(err));
+  PetscCheck(stage != IMMIX_TEMP_OPEN, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
   PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot write the checkpoint %s: %s", name, strerror(err));
   PetscCall(PetscTime(&sl->last));
   PetscFunctionReturn(0);
