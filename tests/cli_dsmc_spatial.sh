@@ -141,4 +141,12 @@ $B dsmc-spatial -d 3 -mu 1 -x1 0.5 -alpha 0.9 -N 8000 -replicas 2 -dsmcs_wave co
 nr=$(col "$tmp/eq.tsv" ns_response); ne=$(col "$tmp/eq.tsv" ns_rate); r=$(col "$tmp/eq.tsv" rate); re=$(col "$tmp/eq.tsv" rate_err); dv=$(col "$tmp/eq.tsv" dev_ns)
 if [ -n "$nr" ] && close "$nr" "$ne" 1e-8 && awk -v r="$r" -v re="$re" -v nr="$nr" -v dv="$dv" 'BEGIN{w=(r-nr)/re; d=w-dv; if(d<0)d=-d; exit !(re > 0 && d <= 1e-6*(w<0?-w:w)+1e-9)}'; then ok "ns_response: equivalent species, concentration = the NS eigenvalue ($nr), dev_ns = (rate - ns_response)/rate_err = $dv"
 else bad "ns_response '$nr' vs ns_rate '$ne', dev_ns '$dv' (rate $r +- $re)"; fi
+# the NS response curves of -dsmcs_curves (ns_n): equivalent species, concentration = one NS mode,
+# so ns_1(tau) = exp(ns_rate tau) at every sample; the second harmonic's column too
+$B dsmc-spatial -d 3 -mu 1 -x1 0.5 -alpha 0.9 -N 8000 -replicas 2 -dsmcs_wave concentration -dsmcs_modes 2 -dsmcs_L 20 -dsmcs_cells 40 -tau_equil 1 -tau_run 6 -seed 5 -dsmcs_curves "$tmp/eq.curves" -o "$tmp/eq2.tsv" 2> /dev/null
+nr1=$(grep -v '^#' "$tmp/eq2.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["n"]==1{print $c["ns_rate"]}')
+nr2=$(grep -v '^#' "$tmp/eq2.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["n"]==2{print $c["ns_rate"]}')
+if [ -n "$nr1" ] && [ -n "$nr2" ] && grep -q "ns_1	ns_2$" "$tmp/eq.curves" && awk -F'\t' -v r1="$nr1" -v r2="$nr2" '!/^#/ { n++; e1 = $7 - exp(r1 * $1); e2 = $8 - exp(r2 * $1); if (e1 < 0) e1 = -e1; if (e2 < 0) e2 = -e2; if (e1 > m) m = e1; if (e2 > m) m = e2 } END { exit !(n >= 10 && m < 1e-8) }' "$tmp/eq.curves"
+then ok "curves: ns_n(tau) = exp(ns_rate tau) for equivalent species (rates $nr1, $nr2)"
+else bad "curves: ns_n columns differ from exp(ns_rate tau) (rates '$nr1' '$nr2'): $(sed -n 2,4p "$tmp/eq.curves")"; fi
 finish cli_dsmc_spatial

@@ -129,20 +129,28 @@ static PetscErrorCode BoltzmannRates(const ImmixMixture *mix, const ImmixDSMCSpa
 }
 
 /* the curves through the table's safe write (temporary file beside it, renamed; a read-only
-   file refused): 0 or the errno of the first failed write */
+   file refused): 0 or the errno of the first failed write.  ns holds the NS initial-value
+   response a_n(tau)/a_n(0) of each harmonic at the sample times (NULL: no theory) */
+typedef struct {
+  const ImmixDSMCSpatialData *dat;
+  const PetscReal            *ns;
+} CurvesCtx;
+
 static int CurvesStream(FILE *f, void *ctx)
 {
-  const ImmixDSMCSpatialData *dat = (const ImmixDSMCSpatialData *)ctx;
+  const CurvesCtx            *c   = (const CurvesCtx *)ctx;
+  const ImmixDSMCSpatialData *dat = c->dat;
 
   errno = 0;
 #define PUT(...) \
   do { \
     if (fprintf(f, __VA_ARGS__) < 0) return errno ? errno : EIO; \
   } while (0)
-  PUT("# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11); tau after the wave\n# tau");
+  PUT("# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11), the Navier-Stokes initial-value response ns_n = a_n(tau)/a_n(0) of the same observable from the same initial state, every coupled mode (ImmixDSMCSpatialTheoryResponse; inf: no theory); tau after the wave\n# tau");
   for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\ta_%d", (int)n + 1);
   PUT("\tmsd1");
   for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\tff_%d", (int)n + 1);
+  for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\tns_%d", (int)n + 1);
   PUT("\n");
   for (PetscInt i = 0; i < dat->nsamp; i++) {
     double m = 0;
@@ -159,6 +167,10 @@ static int CurvesStream(FILE *f, void *ctx)
       for (PetscInt r = 0; r < dat->nrep; r++) a += dat->ff[(r * dat->nmodes + n) * dat->nsamp + i] / dat->nrep;
       PUT("\t%.8g", a);
     }
+    for (PetscInt n = 0; n < dat->nmodes; n++) {
+      if (c->ns && !PetscIsInfReal(c->ns[n * dat->nsamp + i])) PUT("\t%.10g", (double)c->ns[n * dat->nsamp + i]);
+      else PUT("\tinf");
+    }
     PUT("\n");
   }
 #undef PUT
@@ -166,14 +178,24 @@ static int CurvesStream(FILE *f, void *ctx)
   return 0;
 }
 
-static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData *dat)
+static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData *dat, const ImmixMixture *mix, const ImmixDSMCSpatialTheory *th, ImmixDSMCSpatialWave wave)
 {
   PetscMPIInt rank;
+  CurvesCtx   c = {dat, NULL};
+  PetscReal  *ns = NULL, *t = NULL;
 
   PetscFunctionBegin;
   if (!file[0] || !dat->nrep) PetscFunctionReturn(0); /* no finished replica (interrupted): no curves */
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
-  if (!rank) PetscCall(ImmixWriteFileSafely(file, "-dsmcs_curves", "the curves", CurvesStream, (void *)dat));
+  if (rank) PetscFunctionReturn(0);
+  if (th && th->ok) {
+    PetscCall(PetscMalloc2(dat->nmodes * dat->nsamp, &ns, dat->nsamp, &t));
+    for (PetscInt i = 0; i < dat->nsamp; i++) t[i] = i * dat->sample_dt;
+    for (PetscInt n = 0; n < dat->nmodes; n++) PetscCall(ImmixDSMCSpatialTheoryResponse(mix, th, wave, dat->k[n], dat->nsamp, t, ns + n * dat->nsamp));
+    c.ns = ns;
+  }
+  PetscCall(ImmixWriteFileSafely(file, "-dsmcs_curves", "the curves", CurvesStream, (void *)&c));
+  PetscCall(PetscFree2(ns, t));
   PetscFunctionReturn(0);
 }
 
@@ -376,7 +398,7 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
     }
   }
   PetscCall(BoltzmannRates(&mix, &th, par.wave, degree, dat.nmodes, dat.k, boltz));
-  PetscCall(WriteCurves(o.curves, &dat));
+  PetscCall(WriteCurves(o.curves, &dat, &mix, hs.on ? NULL : &th, par.wave));
 
   PetscCall(ImmixAppTableHeader(t, "dsmc-spatial", &mix));
   PetscCall(ImmixTableAddComment(t, "simulation: N = %" PetscInt_FMT " (N1 = %" PetscInt_FMT "), %" PetscInt_FMT " cells, L = %g l, %" PetscInt_FMT " replicas (seeds %lu + r), h = %g, tau_equil %g, tau_run %g, wave %s, A = %g x %" PetscInt_FMT " harmonics, theta_tau %g%s", par.N, dat.Nk[0], par.ncells, (double)par.L, par.replicas, par.seed, (double)par.dt, (double)par.tau_equil, (double)par.tau_run, ImmixDSMCSpatialWaves[par.wave], (double)par.amp, par.nmodes, (double)par.theta_tau, par.fixed_rate ? ", FIXED RATE (check mode)" : ""));
