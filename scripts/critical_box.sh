@@ -1,6 +1,6 @@
 #!/bin/sh
 # Critical box size of the HCS shear instability, measured (docs/dsmc_spatial.md sect. 6b, 6d):
-# one `immix dsmc-spatial` run per box length (cells of 0.125 l), the measured rate s(k_1) of
+# one `immix dsmc-spatial` run per box length (cells of CB_CELL l), the measured rate s(k_1) of
 # the shear harmonic, a weighted fit s = a - b k^2 over the boxes (SD.13), k_c = sqrt(a/b) with
 # its standard error from the fit's covariance, against the NS instability length the command
 # prints and, where the moment hierarchy gives one, the zero of the Boltzmann shear mode
@@ -11,6 +11,7 @@
 #   CB_ARGS   further options for every run (e.g. "-mu 15 -seed 7301")
 #   CB_OUT    output folder (build/experiment/critical-box)
 #   CB_BOLTZ  options of the `immix spatial` run for the Boltzmann mode; "none" skips it
+#   CB_CELL   cell length in l (0.125)
 set -e
 cd "$(dirname "$0")/.."
 out=${CB_OUT:-build/experiment/critical-box}
@@ -20,7 +21,7 @@ mkdir -p "$out"
 boxes="$*"
 [ -n "$boxes" ] || boxes="22 26 30.5 35 40"
 for L in $boxes; do
-  cells=$(awk -v L="$L" 'BEGIN { printf "%d", L / 0.125 + 0.5 }')
+  cells=$(awk -v L="$L" -v h="${CB_CELL:-0.125}" 'BEGIN { printf "%d", L / h + 0.5 }')
   [ -s "$out/L$L.tsv" ] && continue # resume: a finished box is kept
   # shellcheck disable=SC2086
   nice -n 10 ./bin/immix dsmc-spatial -options_file "$opts" $args -dsmcs_L "$L" -dsmcs_cells "$cells" -o "$out/L$L.tsv"

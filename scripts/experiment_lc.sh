@@ -5,20 +5,26 @@
 # seed, their mean, standard error over seeds and the NS value, in build/experiment/lc/lc.tsv.
 # Finished boxes are kept (an interrupted scan resumes).  Usage: sh scripts/experiment_lc.sh
 # Environment: LC_MU (default "0.02 2 15"), LC_X1 ("1e-2 1e-3"), LC_SEEDS ("7301 7302 7303 7304"),
-# LC_BOXES ("12 13 14 15 16 18 20 22"). Cost: about 6 CPU s per box and seed.
+# LC_BOXES ("12.5 13.5 14.5 15.5 16.5 18.5 20.5 22.5", in units of the host gas's length
+# l_2 = sqrt(2T/m_2)/nu, the same physical boxes for every mass ratio: the program's unit
+# l = v0/nu, v0 = sqrt(2T/mbar), mbar = m1 m2/(m1 + m2), is l_2 sqrt(m_2/mbar); cells of 0.125 l_2).
+# Cost: about 6 CPU s per box and seed.
 set -e
 cd "$(dirname "$0")/.."
 mus=${LC_MU:-0.02 2 15}
 x1s=${LC_X1:-1e-2 1e-3}
 seeds=${LC_SEEDS:-7301 7302 7303 7304}
-boxes=${LC_BOXES:-12 13 14 15 16 18 20 22}
+boxes=${LC_BOXES:-12.5 13.5 14.5 15.5 16.5 18.5 20.5 22.5}
+# f = l_2/l = sqrt(mbar/m_2) = sqrt(mu/(1 + mu)): box L l_2 is L f in the program's unit
+scale() { awk -v mu="$1" -v L="$2" 'BEGIN { printf "%.4g", L * sqrt(mu / (1 + mu)) }'; }
 top=build/experiment/lc
 mkdir -p "$top"
 for mu in $mus; do
   for x1 in $x1s; do
     for seed in $seeds; do
-      CB_BASE=options/experiments/critical-box/fig3.opts CB_OUT="$top/mu$mu-x$x1-s$seed" \
-        CB_ARGS="-mu $mu -x1 $x1 -seed $seed" CB_BOLTZ=none sh scripts/critical_box.sh $boxes > /dev/null
+      lb=; for L in $boxes; do lb="$lb $(scale "$mu" "$L")"; done
+      CB_BASE=options/experiments/critical-box/fig3.opts CB_OUT="$top/mu$mu-x$x1-s$seed" CB_CELL=$(scale "$mu" 0.125) \
+        CB_ARGS="-mu $mu -x1 $x1 -seed $seed" CB_BOLTZ=none sh scripts/critical_box.sh $lb > /dev/null 2>&1
     done
   done
 done
@@ -26,8 +32,9 @@ res="$top/lc.tsv"
 {
   echo "# Measured critical box L_c of the HCS shear instability, fig. 3 system (d = 2, alpha11 = alpha12 = 0.9, alpha22 = 0.6)"
   echo "# scripts/experiment_lc.sh: boxes $boxes l, seeds $seeds (one scripts/critical_box.sh fit per seed; N = 50000, 16 replicas)"
-  echo "# units: lengths in l = v0/nu. columns: mu, x1; Lc_<seed> per seed (fit error); Lc mean over seeds, Lc_sem its standard error (spread/sqrt(n)); Lc_ns the NS value; ratio Lc/Lc_ns"
-  printf "mu\tx1"; for seed in $seeds; do printf "\tLc_%s\terr_%s" "$seed" "$seed"; done; printf "\tLc\tLc_sem\tLc_ns\tratio\n"
+  echo "# units: lengths in l = v0/nu (v0 = sqrt(2T/mbar), mbar = m1 m2/(m1+m2)); Lc_host in l_2 = sqrt(2T/m_2)/nu"
+  echo "# columns: mu, x1; Lc_<seed> per seed (fit error err_<seed>); Lc mean over seeds, Lc_sem its standard error (spread/sqrt(n)); Lc_ns the NS value; ratio Lc/Lc_ns; Lc_host = Lc in l_2"
+  printf "mu\tx1"; for seed in $seeds; do printf "\tLc_%s\terr_%s" "$seed" "$seed"; done; printf "\tLc\tLc_sem\tLc_ns\tratio\tLc_host\n"
   for mu in $mus; do
     for x1 in $x1s; do
       printf "%s\t%s" "$mu" "$x1"
@@ -40,10 +47,10 @@ res="$top/lc.tsv"
         vals="$vals $(echo "$v" | cut -f1)"
         ns=$(sed -n 's/^# NS (exact coefficients): L_c = \([0-9.eE+-]*\) l.*/\1/p' "$f")
       done
-      echo "$vals" | awk -v ns="$ns" '{ n = 0; for (i = 1; i <= NF; i++) if ($i != "inf") { n++; s += $i; q += $i * $i }
-        if (n < 2) { printf "\tinf\tinf\t%s\tinf\n", ns; exit }
+      echo "$vals" | awk -v ns="$ns" -v mu="$mu" '{ n = 0; for (i = 1; i <= NF; i++) if ($i != "inf") { n++; s += $i; q += $i * $i }
+        if (n < 2) { printf "\tinf\tinf\t%s\tinf\tinf\n", ns; exit }
         m = s / n; v = (q - n * m * m) / (n - 1); if (v < 0) v = 0
-        printf "\t%.3f\t%.3f\t%s\t%.4f\n", m, sqrt(v / n), ns, m / ns }'
+        printf "\t%.4g\t%.2g\t%s\t%.4f\t%.4g\n", m, sqrt(v / n), ns, m / ns, m / sqrt(mu / (1 + mu)) }'
     done
   done
 } > "$res"

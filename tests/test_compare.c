@@ -108,6 +108,43 @@ int main(int argc, char **argv)
     PetscCall(PetscSNPrintf(name, sizeof(name), "fig. 3 gas x1 = 0.2, %s wave, k l = 0.25: response = observable of exp(A tau) y0 (max abs. dev. %.1e over tau 0-30)", w ? "heat" : "concentration", (double)worst));
     CheckTrue(name, worst < 1e-8);
   }
+  /* the ordered phase (mu = 15, x1 = 1e-2): a stiff NS matrix (kappa + L ~ -1e3); the response at
+     the samples of a run (dt 0.1, tau 0-20) against exp(A 0.1)^i y0 of the Taylor series above
+     (an explicit ODE method needed ~1e6 steps per tau here); the NS modes grow there as
+     exp(5.8 tau) while oscillating at 82/tau, so the deviation is relative to max(1, |a|) */
+  {
+    ImmixMixture           mo;
+    ImmixDSMCSpatialTheory to;
+    PetscReal              A[16], E[16], y0[4] = {0, 0, 0, 0}, ts[201], as[201], wmax = 0, big = 0;
+    PetscInt               n;
+    PetscCall(Setup(ctx, 2, 15, 1e-2, 0.9, 0.6, 0.9, &mo, &to));
+    {
+      const PetscReal x1 = mo.x1, x2 = 1 - x1, T1 = to.hcs.p1_over_x1, T2 = (1 - x1 * T1) / x2, k = 0.9;
+      PetscCall(ImmixSpatialNavierStokesMatrix(&mo, &to.tr, IMMIX_SPATIAL_LONGITUDINAL, k, &n, A));
+      for (PetscInt i = 0; i < n * n; i++) big = PetscMax(big, PetscAbsReal(A[i]));
+      y0[0] = x1 * x2, y0[2] = x1 * x2 * (T1 - T2);
+      for (PetscInt i = 0; i <= 200; i++) ts[i] = 0.1 * i;
+      PetscCall(ImmixDSMCSpatialTheoryResponse(&mo, &to, IMMIX_DSMCS_CONCENTRATION, k, 201, ts, as));
+      { /* the reference propagates sample to sample with the Taylor exponential of A 0.1 */
+        PetscReal y[4], z[4];
+        for (PetscInt r = 0; r < n; r++) y[r] = y0[r];
+        Expm(n, A, 0.1, E);
+        for (PetscInt i = 1; i <= 200; i++) {
+          for (PetscInt r = 0; r < n; r++) {
+            z[r] = 0;
+            for (PetscInt c = 0; c < n; c++) z[r] += E[r * n + c] * y[c];
+          }
+          for (PetscInt r = 0; r < n; r++) y[r] = z[r];
+          wmax = PetscMax(wmax, PetscAbsReal(as[i] - y[0] / y0[0]) / PetscMax(1, PetscAbsReal(y[0] / y0[0])));
+        }
+      }
+    }
+    PetscCall(PetscSNPrintf(name, sizeof(name), "ordered phase mu = 15, x1 = 1e-2, k l = 0.9 (max |A_ij| = %.3g): concentration response = observable of exp(A tau) y0 (max deviation relative to max(1, |a|) %.1e over tau 0-20)", (double)big, (double)wmax));
+    /* tolerance: the two exponentials of A 0.1 (||A 0.1|| ~ 8e3: 2^14 scaling, 14 squarings of a
+       non-normal matrix) differ by 2.3e-8 relative (measured); 1e-6 still catches any wrong term of
+       either approximant, which the squarings amplify far beyond it */
+    CheckTrue(name, big > 100 && wmax < 1e-6);
+  }
   /* the shear wave is one mode; the fit of an exponential is its exponent */
   {
     PetscReal A[16];

@@ -10,12 +10,14 @@
        ImmixSpatialNavierStokesMatrix); observable delta n1/n1 - delta n2/n2 = delta x1/(x1 x2);
      heat: isobaric, rn(0) = -A, theta(0) = A (pi = 0); observable the entropy wave
        (d/(d+2)) pi - rn (SD.5).
-   The linear ODE is integrated with GSL's rk8pd (relative tolerance 1e-12).
+   The linear ODE y' = A y is propagated exactly between samples, y(t + h) = exp(A h) y(t), with
+   exp(A h) by scaling and squaring of the diagonal (6,6) Pade approximant (Golub & Van Loan,
+   Matrix Computations, alg. 11.3.1): in the ordered phase the NS matrix is stiff (|A_ij| ~ 1e5
+   at k l ~ 1), where an explicit ODE method needs ~1e6 steps per tau.
 */
 #include <immix/compare.h>
 #include <immix/spatial.h>
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_odeiv2.h>
+#include <immix/dense.h>
 #include <gsl/gsl_fit.h>
 
 typedef struct {
@@ -23,14 +25,48 @@ typedef struct {
   PetscReal A[16];
 } Lin;
 
-static int Rhs(double t, const double y[], double f[], void *p)
+/* E = exp(A h) for the n x n matrix A (n <= 4): scaling and squaring of the (6,6) Pade approximant */
+static PetscErrorCode Expm(PetscInt n, const PetscReal A[], PetscReal h, PetscReal E[])
 {
-  const Lin *l = (const Lin *)p;
-  for (PetscInt i = 0; i < l->n; i++) {
-    f[i] = 0;
-    for (PetscInt j = 0; j < l->n; j++) f[i] += l->A[i * l->n + j] * y[j];
+  PetscReal      X[16], P[16], Nm[16], Dm[16], T[16], c = 1, nrm = 0;
+  PetscInt       sq = 0;
+  PetscBool      singular;
+  const PetscInt q = 6;
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < n; i++) { /* infinity norm of A h */
+    PetscReal r = 0;
+    for (PetscInt j = 0; j < n; j++) r += PetscAbsReal(A[i * n + j] * h);
+    nrm = PetscMax(nrm, r);
   }
-  return GSL_SUCCESS;
+  while (nrm > 0.5 && sq < 1000) nrm /= 2, sq++;
+  for (PetscInt i = 0; i < n * n; i++) X[i] = A[i] * h / PetscPowReal(2.0, (PetscReal)sq);
+  for (PetscInt i = 0; i < n * n; i++) P[i] = (i % (n + 1) == 0) ? 1 : 0; /* X^0 */
+  for (PetscInt i = 0; i < n * n; i++) Nm[i] = Dm[i] = P[i];
+  for (PetscInt j = 1; j <= q; j++) { /* c_j = c_{j-1} (q - j + 1)/(j (2q - j + 1)) */
+    c *= (PetscReal)(q - j + 1) / (PetscReal)(j * (2 * q - j + 1));
+    for (PetscInt r = 0; r < n; r++) /* P = X P */
+      for (PetscInt s = 0; s < n; s++) {
+        T[r * n + s] = 0;
+        for (PetscInt m = 0; m < n; m++) T[r * n + s] += X[r * n + m] * P[m * n + s];
+      }
+    for (PetscInt i = 0; i < n * n; i++) P[i] = T[i], Nm[i] += c * P[i], Dm[i] += ((j % 2) ? -c : c) * P[i];
+  }
+  for (PetscInt r = 0; r < n; r++) /* right-hand sides: the columns of N (rows of its transpose) */
+    for (PetscInt s = 0; s < n; s++) T[s * n + r] = Nm[r * n + s];
+  PetscCall(ImmixDenseSolve(n, Dm, n, T, X, NULL, &singular));
+  PetscCheck(!singular, PETSC_COMM_SELF, PETSC_ERR_LIB, "NS response: singular Pade denominator");
+  for (PetscInt r = 0; r < n; r++) /* X's row s is column s of E */
+    for (PetscInt s = 0; s < n; s++) E[r * n + s] = X[s * n + r];
+  for (PetscInt k = 0; k < sq; k++) {
+    for (PetscInt r = 0; r < n; r++)
+      for (PetscInt s = 0; s < n; s++) {
+        T[r * n + s] = 0;
+        for (PetscInt m = 0; m < n; m++) T[r * n + s] += E[r * n + m] * E[m * n + s];
+      }
+    for (PetscInt i = 0; i < n * n; i++) E[i] = T[i];
+  }
+  PetscFunctionReturn(0);
 }
 
 /*@C
@@ -43,15 +79,15 @@ static int Rhs(double t, const double y[], double f[], void *p)
    Output: a[] - the observable relative to its initial value; +inf where the theory does not
            exist (!th->ok, or w none)
 
-   Errors: PETSC_ERR_ARG_OUTOFRANGE for decreasing or negative times; PETSC_ERR_LIB if the ODE
-   integration fails
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for decreasing or negative times; PETSC_ERR_LIB if the Pade
+   denominator of the matrix exponential is singular
 
 .seealso: ImmixDSMCSpatialTheoryResponseRate(), ImmixDSMCSpatialTheoryRate() (the eigenvalue only)
 @*/
 PetscErrorCode ImmixDSMCSpatialTheoryResponse(const ImmixMixture *mix, const ImmixDSMCSpatialTheory *th, ImmixDSMCSpatialWave w, PetscReal k, PetscInt nt, const PetscReal t[], PetscReal a[])
 {
   Lin       lin;
-  double    y[4] = {0, 0, 0, 0}, tc = 0, a0;
+  PetscReal y[4] = {0, 0, 0, 0}, tc = 0, a0;
   PetscBool conc = (PetscBool)(w == IMMIX_DSMCS_CONCENTRATION);
 
   PetscFunctionBegin;
@@ -71,16 +107,22 @@ PetscErrorCode ImmixDSMCSpatialTheoryResponse(const ImmixMixture *mix, const Imm
 #define OBS(v) (conc ? (v)[0] / (x1 * x2) : (d / (d + 2)) * (v)[2] - (v)[1])
     a0 = OBS(y);
     {
-      gsl_odeiv2_system  sys = {Rhs, NULL, (size_t)lin.n, &lin};
-      gsl_odeiv2_driver *drv = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-12, 0);
-      int                st  = GSL_SUCCESS;
-      PetscCheck(drv, PETSC_COMM_SELF, PETSC_ERR_MEM, "NS response: no GSL ODE driver");
-      for (PetscInt i = 0; i < nt && st == GSL_SUCCESS; i++) {
-        if (t[i] > tc) st = gsl_odeiv2_driver_apply(drv, &tc, t[i], y);
+      PetscReal E[16], h = -1, z[4];
+      for (PetscInt i = 0; i < nt; i++) {
+        if (t[i] > tc) {
+          if (PetscAbsReal((t[i] - tc) - h) > 1e-14 * (t[i] - tc)) { /* a new step: its exponential */
+            h = t[i] - tc;
+            PetscCall(Expm(lin.n, lin.A, h, E));
+          }
+          for (PetscInt r = 0; r < lin.n; r++) {
+            z[r] = 0;
+            for (PetscInt c = 0; c < lin.n; c++) z[r] += E[r * lin.n + c] * y[c];
+          }
+          for (PetscInt r = 0; r < lin.n; r++) y[r] = z[r];
+          tc = t[i];
+        }
         a[i] = OBS(y) / a0;
       }
-      gsl_odeiv2_driver_free(drv);
-      PetscCheck(st == GSL_SUCCESS, PETSC_COMM_SELF, PETSC_ERR_LIB, "NS response: GSL's ODE driver failed (%s) at k l = %g", gsl_strerror(st), (double)k);
     }
 #undef OBS
   }
