@@ -93,10 +93,10 @@ def unit(name):
         return table[key]
     return None  # dimensionless or an input
 
-UNITNAME = {(1, 0, 0, 0): 'n', (0, 1, 0, 0): 'T', (0, 1, -1, -1): 'T/(m_s nu_HS)',
-            (0, 0, 0, 1): 'nu_HS', (0, 0, 0, 0): '1', (1, 1, 0, 0): 'n T',
-            (1, 1, 0, -1): 'n T/nu_HS', (1, 1, -1, -1): 'n T/(m_s nu_HS)',
-            (1, 0, 0, -1): 'n/nu_HS', (1, 0, -1, -1): 'n/(m_s nu_HS)'}
+UNITNAME = {(1, 0, 0, 0): 'n', (0, 1, 0, 0): 'T', (0, 1, -1, -1): 'T/(m_s*nu_HS)',
+            (0, 0, 0, 1): 'nu_HS', (0, 0, 0, 0): '1', (1, 1, 0, 0): 'n*T',
+            (1, 1, 0, -1): 'n*T/nu_HS', (1, 1, -1, -1): 'n*T/(m_s*nu_HS)',
+            (1, 0, 0, -1): 'n/nu_HS', (1, 0, -1, -1): 'n/(m_s*nu_HS)'}
 
 def lines(points, s):
     out = []
