@@ -4,7 +4,7 @@
 #   make bench  benchmarks (ratios measured in one run)
 #   make bench-mpi  2 MPI ranks against 1 on one DSMC problem (a few minutes)
 #   make validate  long statistical DSMC validation
-#   make experiment  spatially resolved DSMC: NS coefficients from wave decays (docs/dsmc_spatial.md)
+#   make experiment  the decisive experiment: wave decays against NS and Boltzmann responses (docs/dsmc_spatial.md 6d)
 #   make mutate  mutation testing: 63 planted bugs, the score of the tests (tests/mutate/README.md)
 # Builds with Debian's PETSc/SLEPc/GSL through pkg-config; PETSC_DIR / SLEPC_DIR are
 # honoured when set (their lib/pkgconfig is searched first).
@@ -113,8 +113,9 @@ validate: deps
 	@$(MAKE) --no-print-directory build
 	@sh tests/validate.sh
 
-# the spatially resolved DSMC experiments (docs/dsmc_spatial.md; about 1 h on 2 shared cores) and the
-# uniform shear flow runs usf-*.opts (docs/dsmc_usf.md; about 13 min more)
+# the decisive experiment (docs/dsmc_spatial.md sect. 6d: measured instability lengths, waves in
+# boxes below them, 4 seeds, fit-window family, NS and Boltzmann responses; CPU time in
+# build/experiment/cost.log); the single runs of options/experiments/: sh scripts/experiment.sh NAME|all
 experiment: deps
 	@$(MAKE) --no-print-directory build
 	@sh scripts/experiment.sh

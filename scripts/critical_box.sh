@@ -58,7 +58,7 @@ awk -F'\t' -v nsLc="$nsLc" -v kb="$kb" 'NR > 1 && !/^#/ && !/^L/ && $3 != "inf" 
     for (i = 1; i <= n; i++) chi2 += ((s[i] - a + b * k[i] * k[i]) / e[i]) ^ 2
     if (n < 3) { print "# fit: fewer than 3 boxes with a measured rate: no critical box measured"; exit }
     printf "# fit s = a - b k^2 over %d boxes: a = %.5f +- %.5f, b = %.4f +- %.4f, chi2 = %.2f for %d degrees of freedom\n", n, a, sqrt(Caa), b, sqrt(Cbb), chi2, n - 2
-    printf "# measured k_c l = %.4f +- %.4f, L_c = %.2f +- %.2f l\n", kc, ekc, 2 * pi / kc, 2 * pi / (kc * kc) * ekc
+    printf "# measured k_c l = %.5g +- %.2g, L_c = %.5g +- %.2g l\n", kc, ekc, 2 * pi / kc, 2 * pi / (kc * kc) * ekc
     if (kb != "") printf "# NS (exact coefficients): L_c = %s l; Boltzmann shear mode: k_c l = %s, L_c = %.2f l\n", nsLc, kb, 2 * pi / kb
     else printf "# NS (exact coefficients): L_c = %s l; Boltzmann shear mode: not computed\n", nsLc
   }' "$res" >> "$res"

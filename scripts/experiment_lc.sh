@@ -5,7 +5,7 @@
 # seed, their mean, standard error over seeds and the NS value, in build/experiment/lc/lc.tsv.
 # Finished boxes are kept (an interrupted scan resumes).  Usage: sh scripts/experiment_lc.sh
 # Environment: LC_MU (default "0.02 2 15"), LC_X1 ("1e-2 1e-3"), LC_SEEDS ("7301 7302 7303 7304"),
-# LC_BOXES ("12.5 13.5 14.5 15.5 16.5 18.5 20.5 22.5", in units of the host gas's length
+# LC_BOXES ("14.5 15.5 16.5 18.5 20.5 22.5", in units of the host gas's length
 # l_2 = sqrt(2T/m_2)/nu, the same physical boxes for every mass ratio: the program's unit
 # l = v0/nu, v0 = sqrt(2T/mbar), mbar = m1 m2/(m1 + m2), is l_2 sqrt(m_2/mbar); cells of 0.125 l_2).
 # Cost: about 6 CPU s per box and seed.
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 mus=${LC_MU:-0.02 2 15}
 x1s=${LC_X1:-1e-2 1e-3}
 seeds=${LC_SEEDS:-7301 7302 7303 7304}
-boxes=${LC_BOXES:-12.5 13.5 14.5 15.5 16.5 18.5 20.5 22.5}
+boxes=${LC_BOXES:-14.5 15.5 16.5 18.5 20.5 22.5}
 # f = l_2/l = sqrt(mbar/m_2) = sqrt(mu/(1 + mu)): box L l_2 is L f in the program's unit
 scale() { awk -v mu="$1" -v L="$2" 'BEGIN { printf "%.4g", L * sqrt(mu / (1 + mu)) }'; }
 top=build/experiment/lc
@@ -29,6 +29,8 @@ for mu in $mus; do
   done
 done
 res="$top/lc.tsv"
+# rows of an earlier scan for other (mu, x1) are kept
+old=$(grep -v '^#' "$res" 2> /dev/null | tail -n +2 | awk -F'\t' -v mus=" $mus " -v x1s=" $x1s " 'index(mus, " " $1 " ") == 0 || index(x1s, " " $2 " ") == 0') || true
 {
   echo "# Measured critical box L_c of the HCS shear instability, fig. 3 system (d = 2, alpha11 = alpha12 = 0.9, alpha22 = 0.6)"
   echo "# scripts/experiment_lc.sh: boxes $boxes l, seeds $seeds (one scripts/critical_box.sh fit per seed; N = 50000, 16 replicas)"
@@ -41,7 +43,7 @@ res="$top/lc.tsv"
       vals=
       for seed in $seeds; do
         f="$top/mu$mu-x$x1-s$seed/critical-box.tsv"
-        v=$(sed -n 's/^# measured k_c l = .*, L_c = \([0-9.]*\) +- \([0-9.]*\) l$/\1\t\2/p' "$f")
+        v=$(sed -n 's/^# measured k_c l = .*, L_c = \([0-9.eE+-]*\) +- \([0-9.eE+-]*\) l$/\1\t\2/p' "$f")
         [ -n "$v" ] || v="inf	inf"
         printf "\t%s" "$v"
         vals="$vals $(echo "$v" | cut -f1)"
@@ -53,5 +55,7 @@ res="$top/lc.tsv"
         printf "\t%.4g\t%.2g\t%s\t%.4f\t%.4g\n", m, sqrt(v / n), ns, m / ns, m / sqrt(mu / (1 + mu)) }'
     done
   done
-} > "$res"
+  [ -z "$old" ] || echo "$old"
+} > "$res.tmp"
+mv "$res.tmp" "$res"
 cat "$res"
