@@ -117,8 +117,10 @@ def main():
             rate, rate_e, chi2, dof = combine([(r['rate'], r['err']) for r in recs])
             dns, dns_e, _, _ = combine([(r['rate'] - r['nsr'], r['err']) for r in recs])
             dbz, dbz_e, _, _ = combine([(r['rate'] - r['br'], r['err']) for r in recs])
-            nsr = sum(r['nsr'] for r in recs) / len(recs)
-            br = sum(r['br'] for r in recs) / len(recs)
+            fin = [r['nsr'] for r in recs if math.isfinite(r['nsr'])]
+            nsr = sum(fin) / len(fin) if fin else INF  # seeds' windows end at slightly different tau
+            fin = [r['br'] for r in recs if math.isfinite(r['br'])]
+            br = sum(fin) / len(fin) if fin else INF
             # the fit-window systematic: half the spread of the seed-combined deviations over the windows
             allw = set().union(*[set(r['wins']) for r in recs])
             dw_ns, dw_bz = [], []
