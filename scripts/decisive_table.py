@@ -73,7 +73,7 @@ def main():
     if os.path.exists(lcpath):
         rows, _ = read_table(lcpath)
         for r in rows:
-            lc[(r['mu'], r['x1'])] = (num(r['Lc']), num(r['Lc_sem']), num(r['Lc_ns']))
+            lc[(r['mu'], r['x1'])] = (num(r['Lc']), num(r['Lc_sem']), num(r['Lc_ns']))  # scripts/experiment_lc.sh
     pat = re.compile(r'^mu(?P<mu>[^-]+)-x(?P<x1>.+)-(?P<wave>concentration|shear|heat)-s(?P<seed>\d+)$')
     runs = {}
     for name in sorted(os.listdir(top)):

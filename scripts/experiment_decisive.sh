@@ -31,7 +31,7 @@ mkdir -p "$top"
 [ -s "$lc" ] || LC_MU="$mus" LC_X1="$x1s" sh scripts/experiment_lc.sh > /dev/null
 for mu in $mus; do
   for x1 in $x1s; do
-    Lc=$(awk -F'\t' -v mu="$mu" -v x="$x1" '!/^#/ && $1 == mu && $2 == x { print $(NF - 4) }' "$lc")
+    Lc=$(awk -F'\t' -v mu="$mu" -v x="$x1" '!/^#/ && $1 == mu && $2 == x { print $6 }' "$lc")
     [ -n "$Lc" ] && [ "$Lc" != inf ] || { echo "experiment: no measured L_c for mu = $mu, x1 = $x1 in $lc" >&2; exit 1; }
     # box: EX_BOX of the measured L_c, in whole cells of 1/4 of the fig. 3 cell (0.25 l_2 in the host's unit)
     h=$(awk -v mu="$mu" 'BEGIN { printf "%.6g", 0.25 * sqrt(mu / (1 + mu)) }')

@@ -33,26 +33,27 @@ res="$top/lc.tsv"
 old=$(grep -v '^#' "$res" 2> /dev/null | tail -n +2 | awk -F'\t' -v mus=" $mus " -v x1s=" $x1s " 'index(mus, " " $1 " ") == 0 || index(x1s, " " $2 " ") == 0') || true
 {
   echo "# Measured critical box L_c of the HCS shear instability, fig. 3 system (d = 2, alpha11 = alpha12 = 0.9, alpha22 = 0.6)"
-  echo "# scripts/experiment_lc.sh: boxes $boxes l, seeds $seeds (one scripts/critical_box.sh fit per seed; N = 50000, 16 replicas)"
+  echo "# scripts/experiment_lc.sh: boxes $boxes l_2 per seed, one scripts/critical_box.sh fit per seed (N = 50000, 16 replicas, options/experiments/critical-box/fig3.opts)"
   echo "# units: lengths in l = v0/nu (v0 = sqrt(2T/mbar), mbar = m1 m2/(m1+m2)); Lc_host in l_2 = sqrt(2T/m_2)/nu"
-  echo "# columns: mu, x1; Lc_<seed> per seed (fit error err_<seed>); Lc mean over seeds, Lc_sem its standard error (spread/sqrt(n)); Lc_ns the NS value; ratio Lc/Lc_ns; Lc_host = Lc in l_2"
-  printf "mu\tx1"; for seed in $seeds; do printf "\tLc_%s\terr_%s" "$seed" "$seed"; done; printf "\tLc\tLc_sem\tLc_ns\tratio\tLc_host\n"
+  echo "# columns: mu, x1; seeds; Lc_seeds, Lc_errs the fit of each seed; Lc mean over seeds, Lc_sem its standard error (spread/sqrt(n)); Lc_ns the NS value; ratio Lc/Lc_ns; Lc_host = Lc in l_2"
+  printf "mu\tx1\tseeds\tLc_seeds\tLc_errs\tLc\tLc_sem\tLc_ns\tratio\tLc_host\n"
   for mu in $mus; do
     for x1 in $x1s; do
-      printf "%s\t%s" "$mu" "$x1"
-      vals=
+      vals=; errs=; ns=inf
       for seed in $seeds; do
         f="$top/mu$mu-x$x1-s$seed/critical-box.tsv"
-        v=$(sed -n 's/^# measured k_c l = .*, L_c = \([0-9.eE+-]*\) +- \([0-9.eE+-]*\) l$/\1\t\2/p' "$f")
-        [ -n "$v" ] || v="inf	inf"
-        printf "\t%s" "$v"
-        vals="$vals $(echo "$v" | cut -f1)"
-        ns=$(sed -n 's/^# NS (exact coefficients): L_c = \([0-9.eE+-]*\) l.*/\1/p' "$f")
+        v=$(sed -n 's/^# measured k_c l = .*, L_c = \([0-9.eE+-]*\) +- \([0-9.eE+-]*\) l$/\1 \2/p' "$f")
+        [ -n "$v" ] || v="inf inf"
+        vals="$vals${vals:+,}${v%% *}"; errs="$errs${errs:+,}${v#* }"
+        n=$(sed -n 's/^# NS (exact coefficients): L_c = \([0-9.eE+-]*\) l.*/\1/p' "$f")
+        [ -z "$n" ] || ns=$n
       done
-      echo "$vals" | awk -v ns="$ns" -v mu="$mu" '{ n = 0; for (i = 1; i <= NF; i++) if ($i != "inf") { n++; s += $i; q += $i * $i }
+      echo "$vals" | awk -F, -v ns="$ns" -v mu="$mu" -v x1="$x1" -v seeds="$(echo $seeds | tr ' ' ,)" -v vals="$vals" -v errs="$errs" '{
+        n = 0; for (i = 1; i <= NF; i++) if ($i != "inf") { n++; s += $i; q += $i * $i }
+        printf "%s\t%s\t%s\t%s\t%s", mu, x1, seeds, vals, errs
         if (n < 2) { printf "\tinf\tinf\t%s\tinf\tinf\n", ns; exit }
         m = s / n; v = (q - n * m * m) / (n - 1); if (v < 0) v = 0
-        printf "\t%.4g\t%.2g\t%s\t%.4f\t%.4g\n", m, sqrt(v / n), ns, m / ns, m / sqrt(mu / (1 + mu)) }'
+        printf "\t%.5g\t%.2g\t%s\t%.4f\t%.5g\n", m, sqrt(v / n), ns, m / ns, m / sqrt(mu / (1 + mu)) }'
     done
   done
   [ -z "$old" ] || echo "$old"

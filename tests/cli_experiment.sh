@@ -26,7 +26,7 @@ row "$syn/mu15-x1e-3-concentration-s1/w0-1.tsv" -0.09 0.01 -0.12
 row "$syn/mu15-x1e-3-concentration-s2/w0-1.tsv" -0.13 0.02 -0.12
 row "$syn/mu15-x1e-3-concentration-s1/w1-1.5.tsv" -0.10 0.01 -0.12
 row "$syn/mu15-x1e-3-concentration-s2/w1-1.5.tsv" -0.14 0.02 -0.12
-printf '# lc\nmu\tx1\tLc_1\terr_1\tLc\tLc_sem\tLc_ns\tratio\tLc_host\n15\t1e-3\t17.5\t0.1\t17.5\t0.1\t49.7\t0.35\t18.1\n' > "$tmp/lc.tsv"
+printf '# lc\nmu\tx1\tseeds\tLc_seeds\tLc_errs\tLc\tLc_sem\tLc_ns\tratio\tLc_host\n15\t1e-3\t1\t17.5\t0.1\t17.5\t0.1\t49.7\t0.35\t18.1\n' > "$tmp/lc.tsv"
 $PY scripts/decisive_table.py "$syn" "$tmp/lc.tsv" > /dev/null 2> "$tmp/e" || bad "decisive_table.py failed: $(head -3 "$tmp/e")"
 t="$syn/decisive.tsv"
 r=$(col "$t" rate); re=$(col "$t" rate_err); sy=$(col "$t" sys_ns); sg=$(col "$t" sig_ns); st=$(col "$t" stable); ns=$(col "$t" seeds)
@@ -36,7 +36,7 @@ else bad "table statistics: rate '$r' +- '$re', sys '$sy', sig '$sg', stable '$s
 n=$(grep -vc '^#' "$syn/seeds.tsv")
 if [ "$n" -eq 3 ]; then ok "seeds.tsv: one row per seed (+ header)"; else bad "seeds.tsv has $n lines"; fi
 # a box longer than 0.8 L_c is not stable
-printf '# lc\nmu\tx1\tLc_1\terr_1\tLc\tLc_sem\tLc_ns\tratio\tLc_host\n15\t1e-3\t17\t0.1\t17\t0.1\t49.7\t0.34\t17.6\n' > "$tmp/lc2.tsv"
+printf '# lc\nmu\tx1\tseeds\tLc_seeds\tLc_errs\tLc\tLc_sem\tLc_ns\tratio\tLc_host\n15\t1e-3\t1\t17\t0.1\t17\t0.1\t49.7\t0.34\t17.6\n' > "$tmp/lc2.tsv"
 $PY scripts/decisive_table.py "$syn" "$tmp/lc2.tsv" > /dev/null 2>&1
 st=$(col "$t" stable)
 if [ "$st" = no ]; then ok "box 14 l > 0.8 x 17 l: stable = no"; else bad "box 14 l, L_c 17 l: stable '$st'"; fi
