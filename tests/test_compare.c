@@ -145,6 +145,22 @@ int main(int argc, char **argv)
        either approximant, which the squarings amplify far beyond it */
     CheckTrue(name, big > 100 && wmax < 1e-6);
   }
+  /* mu = 15, x1 = 1e-3 at k l = 0.4475 (the box of 0.8 L_c): the NS response grows as exp(29 tau)
+     and overflows; it is +inf from there on, never NaN, and its fitted rate is "no rate" */
+  {
+    ImmixMixture           mo;
+    ImmixDSMCSpatialTheory to;
+    PetscReal              ts[401], as[401], r;
+    PetscInt               nnan = 0, ninf = 0;
+    PetscBool              okr;
+    PetscCall(Setup(ctx, 2, 15, 1e-3, 0.9, 0.6, 0.9, &mo, &to));
+    for (PetscInt i = 0; i <= 400; i++) ts[i] = 0.1 * i;
+    PetscCall(ImmixDSMCSpatialTheoryResponse(&mo, &to, IMMIX_DSMCS_CONCENTRATION, 0.4475, 401, ts, as));
+    for (PetscInt i = 0; i <= 400; i++) nnan += PetscIsNanReal(as[i]) ? 1 : 0, ninf += PetscIsInfReal(as[i]) ? 1 : 0;
+    PetscCall(ImmixDSMCSpatialTheoryResponseRate(&mo, &to, IMMIX_DSMCS_CONCENTRATION, 0.4475, 0.1, 10, 400, &r, &okr));
+    PetscCall(PetscSNPrintf(name, sizeof(name), "ordered phase mu = 15, x1 = 1e-3, k l = 0.4475, tau 0-40: the overflowing NS response is +inf at %d samples, NaN at %d; its fit over tau 1-40 gives no rate", (int)ninf, (int)nnan));
+    CheckTrue(name, nnan == 0 && ninf > 0 && !okr && PetscIsInfReal(r));
+  }
   /* the shear wave is one mode; the fit of an exponential is its exponent */
   {
     PetscReal A[16];

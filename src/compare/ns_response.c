@@ -77,7 +77,8 @@ static PetscErrorCode Expm(PetscInt n, const PetscReal A[], PetscReal h, PetscRe
           w - the wave; k - wave number (units 1/l); nt, t[] - times after the wave (tau,
           increasing, >= 0)
    Output: a[] - the observable relative to its initial value; +inf where the theory does not
-           exist (!th->ok, or w none)
+           exist (!th->ok, or w none) and where the response overflows (it grows explosively in
+           the ordered phase, e.g. Re lambda = +29 at k l = 0.45 for mu = 15, x1 = 1e-3)
 
    Errors: PETSC_ERR_ARG_OUTOFRANGE for decreasing or negative times; PETSC_ERR_LIB if the Pade
    denominator of the matrix exponential is singular
@@ -122,6 +123,7 @@ PetscErrorCode ImmixDSMCSpatialTheoryResponse(const ImmixMixture *mix, const Imm
           tc = t[i];
         }
         a[i] = OBS(y) / a0;
+        if (PetscIsInfOrNanReal(a[i])) a[i] = IMMIX_INF; /* overflow of a growing NS response (ordered phase: Re lambda ~ 30) */
       }
     }
 #undef OBS
