@@ -35,4 +35,11 @@ PetscErrorCode ImmixDSMCSpatialTheoryRate(const ImmixMixture *, const ImmixDSMCS
 PetscErrorCode ImmixDSMCSpatialTheoryResponse(const ImmixMixture *, const ImmixDSMCSpatialTheory *, ImmixDSMCSpatialWave, PetscReal k, PetscInt nt, const PetscReal t[], PetscReal a[]);
 PetscErrorCode ImmixDSMCSpatialTheoryResponseRate(const ImmixMixture *, const ImmixDSMCSpatialTheory *, ImmixDSMCSpatialWave, PetscReal k, PetscReal dt, PetscInt i0, PetscInt i1, PetscReal *rate, PetscBool *ok);
 
+/* the linearised-Boltzmann counterpart (src/compare/boltz_response.c): the moment hierarchy of
+   degree N (immix spatial) evolved from the moments of the same initial state (SD.4, X.10),
+   every mode, the same observable a(tau)/a(0), and its rate fitted over the same samples;
+   +inf / ok FALSE where the hierarchy does not exist (HCS moments of degree N not steady) */
+PetscErrorCode ImmixDSMCSpatialBoltzmannResponse(const ImmixMixture *, PetscInt degree, ImmixDSMCSpatialWave, PetscReal k, PetscInt nt, const PetscReal t[], PetscReal a[]);
+PetscErrorCode ImmixDSMCSpatialBoltzmannResponseRate(const ImmixMixture *, PetscInt degree, ImmixDSMCSpatialWave, PetscReal k, PetscReal dt, PetscInt i0, PetscInt i1, PetscReal *rate, PetscBool *ok);
+
 #endif

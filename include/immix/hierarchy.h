@@ -57,6 +57,9 @@ PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *, PetscInt nmax, ImmixH
 /* the same with the coefficients of the monomial engine (ImmixCollisionMomentIsotropic):
    the route before Z.2, kept as the independent check and for -spectrum_basis monomial */
 PetscErrorCode ImmixHierarchyComputeMonomial(const ImmixMixture *, PetscInt nmax, ImmixHierarchy *);
+/* the HCS moment of a Cartesian monomial, M_i[c^e] = w(e) M_{|e|/2}^(i) (ImmixIsotropicWeight;
+   0 for any odd exponent); species i 0-based */
+PetscErrorCode ImmixHierarchyCartesianMoment(const ImmixHierarchy *, PetscInt d, PetscInt i, const PetscInt e[], PetscReal *v);
 
 
 #endif

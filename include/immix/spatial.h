@@ -37,6 +37,11 @@
 
 typedef enum { IMMIX_SPATIAL_LONGITUDINAL, IMMIX_SPATIAL_TRANSVERSE, IMMIX_SPATIAL_FULL } ImmixSpatialSector;
 extern const char *const ImmixSpatialSectors[];
+/* closure of the streaming term at degree N (X.11): zero (moments of degree N + 1 set to
+   zero, the default) or hermite (their Hermite part about each species' Maxwellian set to
+   zero: Grad's closure, which keeps the truncated streaming symmetric for a Maxwellian) */
+typedef enum { IMMIX_SPATIAL_CLOSURE_ZERO, IMMIX_SPATIAL_CLOSURE_HERMITE } ImmixSpatialClosure;
+extern const char *const ImmixSpatialClosures[];
 
 #define IMMIX_SPATIAL_MAXHYDRO (IMMIX_MAXS + IMMIX_MAXD + 1) /* s densities, d momenta, temperature */
 
@@ -79,9 +84,13 @@ PetscErrorCode ImmixSpatialSetDegree(ImmixSpatial, PetscInt N);
 PetscErrorCode ImmixSpatialGetDegree(ImmixSpatial, PetscInt *N);
 PetscErrorCode ImmixSpatialSetSector(ImmixSpatial, ImmixSpatialSector);
 PetscErrorCode ImmixSpatialGetSector(ImmixSpatial, ImmixSpatialSector *);
+/* the closure (X.11; takes effect at the next ImmixSpatialSetState) */
+PetscErrorCode ImmixSpatialSetClosure(ImmixSpatial, ImmixSpatialClosure);
+PetscErrorCode ImmixSpatialGetClosure(ImmixSpatial, ImmixSpatialClosure *);
 /* largest k step of the continuation that follows the hydrodynamic modes (default 0.01) */
 PetscErrorCode ImmixSpatialSetTrackStep(ImmixSpatial, PetscReal dk);
-/* -spatial_degree N, -spatial_sector longitudinal|transverse|full, -spatial_track_dk;
+/* -spatial_degree N, -spatial_sector longitudinal|transverse|full, -spatial_closure zero|hermite,
+   -spatial_track_dk;
    the EPS reads -eps_* when it is created (ImmixSpatialSetState) */
 PetscErrorCode ImmixSpatialSetFromOptions(ImmixSpatial);
 /* the state point: HCS hierarchy, A0 (Cartesian, spectrum.c), streaming, transport
@@ -100,6 +109,34 @@ PetscErrorCode ImmixSpatialGetNavierStokes(ImmixSpatial, const ImmixSpatialNSCoe
 PetscErrorCode ImmixSpatialSolve(ImmixSpatial, PetscReal k, PetscInt *n, const PetscReal **re, const PetscReal **im);
 /* hydrodynamic modes at the nk increasing wave numbers k[] (continuation from k = 0) */
 PetscErrorCode ImmixSpatialHydroModes(ImmixSpatial, PetscInt nk, const PetscReal k[], ImmixSpatialHydro out[]);
+
+/* the hierarchy as a linear system d y/d tau = A(k) y (docs/dsmc_spatial.md, "Boltzmann
+   initial-value response").  Basis: index a = 0..n-1 is the moment of species species[a]
+   (0-based) of the monomial c^e, e = exps[a*d .. a*d+d-1] (c_1 along k), in the order of the
+   Cartesian rows (ImmixSpectrumCartesianMonomials) restricted to the sector, real form X.3:
+   y_a = delta m_i[c^e] (e_1 even) or i delta m_i[c^e] (e_1 odd), delta m_i[psi] =
+   (1/n) int dv psi(V/v0) delta f_i (per unit total density) */
+PetscErrorCode ImmixSpatialGetBasis(ImmixSpatial, PetscInt *n, const PetscInt **species, const PetscInt **exps);
+/* index of delta m_i[c^e] in that basis, -1 if not in the sector or above the degree */
+PetscErrorCode ImmixSpatialGetIndex(ImmixSpatial, PetscInt species, const PetscInt e[], PetscInt *a);
+/* A(k) = A0 + k Sr (X.3), row-major n x n, caller's storage (the matrix of ImmixSpatialSolve) */
+PetscErrorCode ImmixSpatialGetMatrix(ImmixSpatial, PetscReal k, PetscReal A[]);
+/* a deformation of the HCS (X.10): delta f_i = [dn_i + dT_i (-(d/2) - (1/2) c.grad_c)
+   - u.grad_c] f_i^HCS, i.e. species i at density n_i (1 + dn_i), velocities scaled by
+   sqrt(1 + dT_i) and shifted by u (units v0; u[0] along k enters as W = i u_1/v0 of X.7) */
+typedef struct {
+  PetscReal dn[IMMIX_MAXS], dT[IMMIX_MAXS], u[IMMIX_MAXD];
+} ImmixSpatialPerturbation;
+/* its moment vector: delta m_i[c^e] = (dn_i + (|e|/2) dT_i) M_i[c^e] + sum_j u_j e_j M_i[c^(e-e_j)] */
+PetscErrorCode ImmixSpatialInitialVector(ImmixSpatial, const ImmixSpatialPerturbation *, PetscReal y[]);
+/* y(t[i]) = exp(A(k) t[i]) y0 (rows of Y, nt x n): matrix exponential (scaling and squaring)
+   or GSL's rk8pd; the two agree (tests/test_boltz_response.c) */
+typedef enum { IMMIX_SPATIAL_EXPM, IMMIX_SPATIAL_ODE } ImmixSpatialPropagator;
+extern const char *const ImmixSpatialPropagators[];
+PetscErrorCode ImmixSpatialEvolve(ImmixSpatial, PetscReal k, ImmixSpatialPropagator, const PetscReal y0[], PetscInt nt, const PetscReal t[], PetscReal Y[]);
+/* whether the hierarchy of degree N exists for the mixture (steady HCS moments up to degree
+   N; not in the ordered phase beyond N = 3), and the highest steady degree */
+PetscErrorCode ImmixSpatialExists(const ImmixMixture *, PetscInt N, PetscBool *exists, PetscInt *steady);
 
 /* building blocks (also used by the tests) */
 /* the linearised Navier-Stokes equations of s species about the HCS in the scaled frame

@@ -12,7 +12,7 @@
        (d/(d+2)) pi - rn (SD.5).
    The linear ODE is integrated with GSL's rk8pd (relative tolerance 1e-12).
 */
-#include <immix/compare.h>
+#include "compareimpl.h"
 #include <immix/spatial.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -101,16 +101,28 @@ PetscErrorCode ImmixDSMCSpatialTheoryResponseRate(const ImmixMixture *mix, const
 {
   const PetscInt n = i1 - i0 + 1;
   PetscReal     *t, *a;
-  double        *x, *y, c0, c1, c00, c01, c11, ss;
 
   PetscFunctionBegin;
   *rate = IMMIX_INF;
   *ok   = PETSC_FALSE;
   if (n < 3 || i0 < 0 || !(dt > 0) || !th->ok) PetscFunctionReturn(0);
-  PetscCall(PetscMalloc4(n, &t, n, &a, n, &x, n, &y));
+  PetscCall(PetscMalloc2(n, &t, n, &a));
   for (PetscInt i = 0; i < n; i++) t[i] = (i0 + i) * dt;
   PetscCall(ImmixDSMCSpatialTheoryResponse(mix, th, w, k, n, t, a));
-  *ok = PETSC_TRUE;
+  PetscCall(ImmixCompareFitLogSlope(n, t, a, rate, ok));
+  PetscCall(PetscFree2(t, a));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCompareFitLogSlope(PetscInt n, const PetscReal t[], const PetscReal a[], PetscReal *rate, PetscBool *ok)
+{
+  double *x, *y, c0, c1, c00, c01, c11, ss;
+
+  PetscFunctionBegin;
+  *rate = IMMIX_INF;
+  *ok   = (PetscBool)(n >= 3);
+  if (!*ok) PetscFunctionReturn(0);
+  PetscCall(PetscMalloc2(n, &x, n, &y));
   for (PetscInt i = 0; i < n; i++) {
     if (!(a[i] > 0) || PetscIsInfReal(a[i])) *ok = PETSC_FALSE;
     x[i] = (double)t[i];
@@ -120,6 +132,6 @@ PetscErrorCode ImmixDSMCSpatialTheoryResponseRate(const ImmixMixture *mix, const
     gsl_fit_linear(x, 1, y, 1, (size_t)n, &c0, &c1, &c00, &c01, &c11, &ss);
     *rate = c1;
   }
-  PetscCall(PetscFree4(t, a, x, y));
+  PetscCall(PetscFree2(x, y));
   PetscFunctionReturn(0);
 }

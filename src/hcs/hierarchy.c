@@ -328,3 +328,26 @@ PetscErrorCode ImmixHierarchyComputeGeneral(const ImmixMixture *mix, PetscInt nm
   PetscCall(HierarchyCompute(mix, nmax, PETSC_TRUE, ZonalCoefficients, H));
   PetscFunctionReturn(0);
 }
+
+/*@C
+   ImmixHierarchyCartesianMoment - the HCS moment of one Cartesian monomial of species i,
+   M_i[c^e] = (1/n) int dv c^e f_i = w(e) M_{|e|/2}^(i) (w: ImmixIsotropicWeight, zero unless
+   every exponent is even)
+
+   Input: H - the hierarchy; d - dimension; i - species (0-based); e[d] - the exponents
+   Output: v - the moment (+inf where M_{|e|/2} has no steady value; 0 for any odd exponent)
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE if |e|/2 > H->nmax
+@*/
+PetscErrorCode ImmixHierarchyCartesianMoment(const ImmixHierarchy *H, PetscInt d, PetscInt i, const PetscInt e[], PetscReal *v)
+{
+  PetscReal w;
+  PetscInt  q = 0;
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < d; k++) q += e[k];
+  PetscCall(ImmixIsotropicWeight(d, e, &w));
+  PetscCheck(w == 0 || q / 2 <= H->nmax, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "HCS hierarchy: the moment of degree %" PetscInt_FMT " was not computed (up to %" PetscInt_FMT ")", q, 2 * H->nmax);
+  *v = w == 0 ? 0 : w * H->M[i][q / 2];
+  PetscFunctionReturn(0);
+}

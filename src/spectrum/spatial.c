@@ -16,9 +16,11 @@
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
 #include <string.h>
 
 const char *const ImmixSpatialSectors[] = {"longitudinal", "transverse", "full", "ImmixSpatialSector", "IMMIX_SPATIAL_", NULL};
+const char *const ImmixSpatialClosures[] = {"zero", "hermite", "ImmixSpatialClosure", "IMMIX_SPATIAL_CLOSURE_", NULL};
 
 /* a PETSc object (PETSCHEADER: communicator, options prefix, references) */
 struct _p_ImmixSpatial {
@@ -35,6 +37,10 @@ struct _p_ImmixSpatial {
   PetscInt          *rows;  /* sector index -> Cartesian row (2 r + i) */
   PetscInt          *scol;  /* streaming: sector column of c_1 c^e (same species), -1 beyond N */
   PetscReal         *ssign; /* X.3: +1 if e_1 odd, -1 if even */
+  PetscReal         *S;     /* streaming with the closure, row-major n x n (X.3, X.11) */
+  ImmixSpatialClosure closure;
+  PetscInt          *sspc;  /* sector index -> species (0-based) */
+  PetscInt          *sexp;  /* sector index -> monomial exponents, n x d */
   PetscReal         *A0;    /* n x n, column-major (the layout of MATSEQDENSE) */
   Mat                A;
   EPS                eps;
@@ -72,6 +78,9 @@ static PetscErrorCode DestroyObjects(ImmixSpatial sp)
   PetscCall(PetscFree(sp->rows));
   PetscCall(PetscFree(sp->scol));
   PetscCall(PetscFree(sp->ssign));
+  PetscCall(PetscFree(sp->sspc));
+  PetscCall(PetscFree(sp->S));
+  PetscCall(PetscFree(sp->sexp));
   PetscCall(PetscFree(sp->A0));
   PetscCall(PetscFree(sp->re));
   PetscCall(PetscFree(sp->im));
@@ -122,6 +131,21 @@ PetscErrorCode ImmixSpatialGetSector(ImmixSpatial sp, ImmixSpatialSector *s)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode ImmixSpatialSetClosure(ImmixSpatial sp, ImmixSpatialClosure c)
+{
+  PetscFunctionBegin;
+  if (c != sp->closure) sp->have_state = PETSC_FALSE; /* the streaming matrix is rebuilt by ImmixSpatialSetState */
+  sp->closure = c;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixSpatialGetClosure(ImmixSpatial sp, ImmixSpatialClosure *c)
+{
+  PetscFunctionBegin;
+  *c = sp->closure;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixSpatialSetTrackStep(ImmixSpatial sp, PetscReal dk)
 {
   PetscFunctionBegin;
@@ -135,17 +159,20 @@ PetscErrorCode ImmixSpatialSetFromOptions(ImmixSpatial sp)
   PetscInt           N  = sp->N;
   ImmixSpatialSector s  = sp->sector;
   PetscReal          dk = sp->track_dk;
+  ImmixSpatialClosure cl = sp->closure;
 
   PetscFunctionBegin;
   PetscValidHeaderSpecific(sp, IMMIX_SPATIAL_CLASSID, 1);
   PetscOptionsBegin(PetscObjectComm((PetscObject)sp), NULL, "immix spatial: linearised Boltzmann operator about the HCS with streaming, A(k) = A0 - i k S", NULL);
   PetscCall(ImmixOptionsIntMacro("-spatial_degree", "Truncation: moments of degree <= N (both species); the streaming term couples degree N to N + 1, which is dropped", 1, IMMIX_SPECTRUM_MONOMIAL_MAXDEGREE - 1, &N, NULL));
   PetscCall(PetscOptionsEnum("-spatial_sector", "Reflection-parity sector (k along axis 1): longitudinal (transverse exponents even), transverse (e_2 odd: shear), full", "ImmixSpatialSetSector", ImmixSpatialSectors, (PetscEnum)s, (PetscEnum *)&s, NULL));
+  PetscCall(PetscOptionsEnum("-spatial_closure", "Closure of the streaming term at degree N: zero (moments of degree N + 1 set to zero) or hermite (their Hermite part of degree N + 1 about each species' Maxwellian set to zero, X.11)", "ImmixSpatialSetClosure", ImmixSpatialClosures, (PetscEnum)cl, (PetscEnum *)&cl, NULL));
   PetscCall(ImmixOptionsRealMacro("-spatial_track_dk", "Largest k step of the continuation that follows the hydrodynamic modes from k = 0", 0, PETSC_TRUE, 1, &dk, NULL));
   PetscOptionsEnd();
   PetscCall(ImmixSpatialSetDegree(sp, N));
   PetscCall(ImmixSpatialSetSector(sp, s));
   PetscCall(ImmixSpatialSetTrackStep(sp, dk));
+  PetscCall(ImmixSpatialSetClosure(sp, cl));
   PetscFunctionReturn(0);
 }
 
@@ -184,9 +211,13 @@ static PetscErrorCode SetUpObjects(ImmixSpatial sp, PetscInt d, PetscInt s)
   sp->n = cnt;
   PetscCall(PetscMalloc1(sp->n, &sp->scol));
   PetscCall(PetscMalloc1(sp->n, &sp->ssign));
+  PetscCall(PetscMalloc1(sp->n, &sp->sspc));
+  PetscCall(PetscMalloc1(sp->n * d, &sp->sexp));
   for (PetscInt a = 0; a < sp->n; a++) {
     PetscInt        r = sp->rows[a] / s, i = sp->rows[a] % s, q = 0;
     const PetscInt *e = &exps[r * d];
+    sp->sspc[a] = i;
+    for (PetscInt j = 0; j < d; j++) sp->sexp[a * d + j] = e[j];
     for (PetscInt j = 0; j < d; j++) q += e[j];
     sp->scol[a]  = -1;
     sp->ssign[a] = (e[0] % 2) ? 1.0 : -1.0;
@@ -205,6 +236,7 @@ static PetscErrorCode SetUpObjects(ImmixSpatial sp, PetscInt d, PetscInt s)
   }
   PetscCall(PetscFree(exps));
   PetscCall(PetscMalloc1(sp->n * sp->n, &sp->A0));
+  PetscCall(PetscMalloc1(sp->n * sp->n, &sp->S));
   PetscCall(PetscMalloc1(sp->n, &sp->re));
   PetscCall(PetscMalloc1(sp->n, &sp->im));
   PetscCall(MatCreateSeqDense(PETSC_COMM_SELF, sp->csize, sp->csize, NULL, &sp->Acart));
@@ -257,6 +289,97 @@ static PetscErrorCode SetNavierStokes(ImmixSpatial sp, const ImmixMixture *mix)
   PetscFunctionReturn(0);
 }
 
+static PetscErrorCode IndexOf(ImmixSpatial sp, PetscInt species, const PetscInt e[], PetscInt *a)
+{
+  PetscFunctionBegin;
+  *a = -1;
+  for (PetscInt b = 0; b < sp->n && *a < 0; b++) {
+    PetscBool eq = (PetscBool)(sp->sspc[b] == species);
+    for (PetscInt j = 0; j < sp->d && eq; j++) eq = (PetscBool)(sp->sexp[b * sp->d + j] == e[j]);
+    if (eq) *a = b;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* coefficient of sigma^(2m) c^(n-2m) in sigma^n He_n(c/sigma) (probabilists' Hermite):
+   (-1)^m n!/(m! 2^m (n-2m)!) */
+static PetscReal HermiteCoefficient(PetscInt n, PetscInt m)
+{
+  PetscReal v = (m % 2) ? -1 : 1;
+  for (PetscInt t = n - 2 * m + 1; t <= n; t++) v *= t;
+  for (PetscInt t = 1; t <= m; t++) v /= 2.0 * t;
+  return v;
+}
+
+/* the streaming matrix Sr of X.3 with the closure of the rows of degree N (X.11): the
+   dropped moment delta m_i[c^E], E = e + e_1 of degree N + 1, is zero (closure zero) or, with
+   the Hermite part of degree N + 1 about species i's Maxwellian (variance sigma_i^2 =
+   <c_j^2>_i = M_1^(i)/(d x_i) per component; the gas temperature mbar/(2 m_i) at x_i = 0) set
+   to zero, delta m_i[c^E] = sum_{m != 0, 2m <= E} -prod_j h(E_j, m_j) sigma_i^(2|m|)
+   delta m_i[c^(E - 2m)] (closure hermite; degrees N - 1, N - 3, ...: Grad's closure) */
+static PetscErrorCode BuildStreaming(ImmixSpatial sp)
+{
+  const PetscInt n = sp->n, d = sp->d;
+
+  PetscFunctionBegin;
+  for (PetscInt t = 0; t < n * n; t++) sp->S[t] = 0;
+  for (PetscInt a = 0; a < n; a++) {
+    const PetscInt  i = sp->sspc[a], *e = &sp->sexp[a * d];
+    PetscInt        E[IMMIX_MAXD], m[IMMIX_MAXD] = {0}, f[IMMIX_MAXD];
+    PetscReal       s2;
+    if (sp->scol[a] >= 0) {
+      sp->S[a * n + sp->scol[a]] = sp->ssign[a];
+      continue;
+    }
+    if (sp->closure == IMMIX_SPATIAL_CLOSURE_ZERO) continue;
+    s2 = sp->mix.x[i] > 0 ? sp->H.M[i][1] / (d * sp->mix.x[i]) : sp->mix.mbar / (2 * sp->mix.m[i]);
+    for (PetscInt j = 0; j < d; j++) E[j] = e[j] + (j == 0);
+    for (;;) { /* every m with 0 <= 2 m_j <= E_j, m != 0 */
+      PetscInt j = 0, mm = 0, b;
+      while (j < d && 2 * (m[j] + 1) > E[j]) m[j++] = 0;
+      if (j == d) break;
+      m[j]++;
+      {
+        PetscReal c = -1;
+        for (PetscInt l = 0; l < d; l++) c *= HermiteCoefficient(E[l], m[l]), mm += m[l], f[l] = E[l] - 2 * m[l];
+        c *= PetscPowRealInt(s2, mm);
+        PetscCall(IndexOf(sp, i, f, &b));
+        PetscCheck(b >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "spatial: Hermite closure term not in the sector");
+        sp->S[a * n + b] += sp->ssign[a] * c;
+      }
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+/* the HCS moments of the hierarchy of degree N (the monomial engine's route, degree <= N) */
+static PetscErrorCode SpatialHierarchy(const ImmixMixture *mix, PetscInt N, ImmixHierarchy *H)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixHierarchyComputeMonomial(mix, PetscMin(IMMIX_HIERARCHY_MAXN, PetscMax(1, N / 2)), H));
+  PetscFunctionReturn(0);
+}
+
+/*@C
+   ImmixSpatialExists - whether the moment hierarchy of degree N exists for a mixture: its
+   matrix needs the steady HCS moments up to degree N (even part), which diverge beyond
+   degree 2 in the ordered phase and near mu+- (docs/spectrum.md sect. 1)
+
+   Output: exists - PETSC_TRUE if ImmixSpatialSetState() can build A(k) at degree N;
+           steady - highest degree with steady HCS moments (may be NULL)
+@*/
+PetscErrorCode ImmixSpatialExists(const ImmixMixture *mix, PetscInt N, PetscBool *exists, PetscInt *steady)
+{
+  ImmixHierarchy H;
+
+  PetscFunctionBegin;
+  PetscCheck(N >= 1 && N <= IMMIX_SPECTRUM_MONOMIAL_MAXDEGREE - 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial: degree N = %" PetscInt_FMT " outside [1, %d]", N, IMMIX_SPECTRUM_MONOMIAL_MAXDEGREE - 1);
+  PetscCall(SpatialHierarchy(mix, N, &H));
+  *exists = (PetscBool)(N / 2 <= H.nexist);
+  if (steady) *steady = 2 * H.nexist;
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixSpatialSetState(ImmixSpatial sp, const ImmixMixture *mix)
 {
   const PetscScalar *a;
@@ -265,13 +388,15 @@ PetscErrorCode ImmixSpatialSetState(ImmixSpatial sp, const ImmixMixture *mix)
   PetscCall(SetUpObjects(sp, mix->d, mix->s));
   sp->mix = *mix;
   /* the whole matrix comes from the monomial engine (degree <= 15): so do the HCS moments */
-  PetscCall(ImmixHierarchyComputeMonomial(mix, PetscMin(IMMIX_HIERARCHY_MAXN, PetscMax(1, sp->N / 2)), &sp->H));
+  PetscCall(SpatialHierarchy(mix, sp->N, &sp->H));
+  PetscCheck(sp->N / 2 <= sp->H.nexist, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial: the moment hierarchy of degree %" PetscInt_FMT " does not exist for this mixture: it needs steady HCS moments of degree %" PetscInt_FMT ", and they are steady only up to degree %" PetscInt_FMT " here (ordered phase or near mu+-, docs/spectrum.md sect. 1); lower -spatial_degree to %" PetscInt_FMT " or less", sp->N, 2 * (sp->N / 2), 2 * sp->H.nexist, 2 * sp->H.nexist + 1);
   /* A0 exactly as the homogeneous spectrum defines it (S.1-S.2) */
   PetscCall(ImmixSpectrumCartesianMatrix(mix, &sp->H, sp->N, sp->Acart, NULL));
   PetscCall(MatDenseGetArrayRead(sp->Acart, &a));
   for (PetscInt c = 0; c < sp->n; c++)
     for (PetscInt r = 0; r < sp->n; r++) sp->A0[c * sp->n + r] = PetscRealPart(a[sp->rows[c] * sp->csize + sp->rows[r]]);
   PetscCall(MatDenseRestoreArrayRead(sp->Acart, &a));
+  PetscCall(BuildStreaming(sp));
   /* Navier-Stokes coefficients with the exact HCS fourth moments (the Boltzmann operator
      uses the exact HCS moments; docs/spatial.md, "Navier-Stokes") */
   PetscCall(SetNavierStokes(sp, mix));
@@ -314,6 +439,12 @@ PetscErrorCode ImmixSpatialGetNavierStokes(ImmixSpatial sp, const ImmixSpatialNS
   PetscFunctionReturn(0);
 }
 
+/* entry (r, c) of A(k) = A0 + k Sr (X.3) in the sector basis */
+static inline PetscReal Entry(ImmixSpatial sp, PetscReal k, PetscInt r, PetscInt c)
+{
+  return sp->A0[c * sp->n + r] + k * sp->S[r * sp->n + c];
+}
+
 PetscErrorCode ImmixSpatialSolve(ImmixSpatial sp, PetscReal k, PetscInt *n, const PetscReal **re, const PetscReal **im)
 {
   PetscScalar *a;
@@ -323,9 +454,8 @@ PetscErrorCode ImmixSpatialSolve(ImmixSpatial sp, PetscReal k, PetscInt *n, cons
   PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
   PetscCall(PetscLogEventBegin(IMMIX_SPATIAL_Solve, sp, 0, 0, 0));
   PetscCall(MatDenseGetArrayWrite(sp->A, &a));
-  for (PetscInt t = 0; t < sp->n * sp->n; t++) a[t] = sp->A0[t];
-  for (PetscInt r = 0; r < sp->n; r++) /* X.3: real form of -i k S */
-    if (sp->scol[r] >= 0) a[sp->scol[r] * sp->n + r] += k * sp->ssign[r];
+  for (PetscInt c = 0; c < sp->n; c++)
+    for (PetscInt r = 0; r < sp->n; r++) a[c * sp->n + r] = Entry(sp, k, r, c);
   PetscCall(MatDenseRestoreArrayWrite(sp->A, &a));
   PetscCall(MatAssemblyBegin(sp->A, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(sp->A, MAT_FINAL_ASSEMBLY));
@@ -347,6 +477,225 @@ PetscErrorCode ImmixSpatialSolve(ImmixSpatial sp, PetscReal k, PetscInt *n, cons
   *n  = PetscMin(sp->nconv, sp->n);
   *re = sp->re;
   *im = sp->im;
+  PetscFunctionReturn(0);
+}
+
+/* ---- the hierarchy as a linear system: basis, matrix, initial vectors, evolution ---- */
+/*@C
+   ImmixSpatialGetBasis - the basis of the sector: index a = 0..n-1 holds the moment of species
+   species[a] (0-based) of the monomial c^e, e = exps[a*d .. a*d+d-1] (c_1 along k), in the
+   real form of X.3: y_a = delta m_i[c^e] for e_1 even, i delta m_i[c^e] for e_1 odd, with
+   delta m_i[psi] = (1/n) int dv psi(V/v0) delta f_i (per unit total density, docs/spatial.md)
+
+   Output: n - sector size; species, exps - arrays owned by the object (valid until the degree,
+           sector, d or s change)
+
+   Errors: PETSC_ERR_ORDER before ImmixSpatialSetState()
+@*/
+PetscErrorCode ImmixSpatialGetBasis(ImmixSpatial sp, PetscInt *n, const PetscInt **species, const PetscInt **exps)
+{
+  PetscFunctionBegin;
+  PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
+  *n = sp->n;
+  if (species) *species = sp->sspc;
+  if (exps) *exps = sp->sexp;
+  PetscFunctionReturn(0);
+}
+
+/*@C
+   ImmixSpatialGetIndex - the sector index of the moment delta m_i[c^e]
+
+   Output: a - its index in the basis of ImmixSpatialGetBasis(); -1 if the monomial is not in
+           the sector or above the degree
+@*/
+PetscErrorCode ImmixSpatialGetIndex(ImmixSpatial sp, PetscInt species, const PetscInt e[], PetscInt *a)
+{
+  PetscFunctionBegin;
+  PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
+  PetscCall(IndexOf(sp, species, e, a));
+  PetscFunctionReturn(0);
+}
+
+/*@C
+   ImmixSpatialGetMatrix - the hierarchy matrix A(k) = A0 + k Sr of X.3 at wave number k l in
+   the basis of ImmixSpatialGetBasis() (the matrix ImmixSpatialSolve() diagonalises)
+
+   Output: A[] - row-major n x n (n of ImmixSpatialGetSize()), caller's storage
+@*/
+PetscErrorCode ImmixSpatialGetMatrix(ImmixSpatial sp, PetscReal k, PetscReal A[])
+{
+  PetscFunctionBegin;
+  PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
+  for (PetscInt r = 0; r < sp->n; r++)
+    for (PetscInt c = 0; c < sp->n; c++) A[r * sp->n + c] = Entry(sp, k, r, c);
+  PetscFunctionReturn(0);
+}
+
+/*@C
+   ImmixSpatialInitialVector - the moment vector of a deformation of the HCS (X.10):
+     delta f_i = [dn_i + dT_i (-(d/2) - (1/2) c.grad_c) - sum_j u_j d/dc_j] f_i^HCS,
+   i.e. each species' HCS distribution with its density changed by dn_i = delta n_i/n_i, its
+   velocities scaled by sqrt(1 + dT_i) (delta T_i/T_i = dT_i at fixed n_i) and shifted by u
+   (units v0), all with the same spatial profile; moments
+     delta m_i[c^e] = (dn_i + (q/2) dT_i) M_i[c^e] + sum_j u_j e_j M_i[c^(e - e_j)],  q = |e|,
+   with the HCS moments M_i of ImmixHierarchyCartesianMoment().  u[0] (along k) is W = i u_1/v0
+   of X.7: the real form X.3 carries the factor i on the moments odd in c_1
+
+   Input: p - the deformation (dn, dT per species, u[d]); components outside the sector are
+          refused (dn, dT, u[0]: longitudinal; u[1]: transverse; u[j >= 2]: full only)
+   Output: y[] - n entries in the basis of ImmixSpatialGetBasis()
+@*/
+PetscErrorCode ImmixSpatialInitialVector(ImmixSpatial sp, const ImmixSpatialPerturbation *p, PetscReal y[])
+{
+  const PetscInt d = sp->d;
+  PetscBool      lon = PETSC_FALSE, tra = PETSC_FALSE, oth = PETSC_FALSE;
+
+  PetscFunctionBegin;
+  PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
+  for (PetscInt i = 0; i < sp->s; i++) lon = (PetscBool)(lon || p->dn[i] != 0 || p->dT[i] != 0);
+  lon = (PetscBool)(lon || p->u[0] != 0);
+  if (d >= 2) tra = (PetscBool)(p->u[1] != 0);
+  for (PetscInt j = 2; j < d; j++) oth = (PetscBool)(oth || p->u[j] != 0);
+  PetscCheck(sp->sector == IMMIX_SPATIAL_FULL || ((!lon || sp->sector == IMMIX_SPATIAL_LONGITUDINAL) && (!tra || sp->sector == IMMIX_SPATIAL_TRANSVERSE) && !oth), PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG, "spatial: the perturbation has components outside the %s sector (density/temperature/u_1: longitudinal, u_2: transverse, u_3..: full)", ImmixSpatialSectors[sp->sector]);
+  for (PetscInt a = 0; a < sp->n; a++) {
+    const PetscInt  i = sp->sspc[a], *e = &sp->sexp[a * d];
+    PetscInt        q = 0, f[IMMIX_MAXD];
+    PetscReal       M, v;
+    for (PetscInt j = 0; j < d; j++) q += e[j], f[j] = e[j];
+    PetscCall(ImmixHierarchyCartesianMoment(&sp->H, d, i, e, &M));
+    v = (p->dn[i] + 0.5 * q * p->dT[i]) * M;
+    for (PetscInt j = 0; j < d; j++) {
+      if (!e[j] || p->u[j] == 0) continue;
+      f[j]--;
+      PetscCall(ImmixHierarchyCartesianMoment(&sp->H, d, i, f, &M));
+      f[j]++;
+      v += p->u[j] * e[j] * M;
+    }
+    y[a] = v;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* ---- evolution of d y/d tau = A y ---- */
+typedef struct {
+  PetscInt         n;
+  const PetscReal *A;
+} Linear;
+
+static int LinearRhs(double t, const double y[], double f[], void *ctx)
+{
+  const Linear *l = (const Linear *)ctx;
+  (void)t;
+  for (PetscInt r = 0; r < l->n; r++) {
+    double v = 0;
+    for (PetscInt c = 0; c < l->n; c++) v += l->A[r * l->n + c] * y[c];
+    f[r] = v;
+  }
+  return GSL_SUCCESS;
+}
+
+/* C = A B, row-major n x n */
+static void MatMul(PetscInt n, const PetscReal A[], const PetscReal B[], PetscReal C[])
+{
+  for (PetscInt t = 0; t < n * n; t++) C[t] = 0;
+  for (PetscInt r = 0; r < n; r++)
+    for (PetscInt q = 0; q < n; q++) {
+      const PetscReal a = A[r * n + q];
+      if (a == 0) continue;
+      for (PetscInt c = 0; c < n; c++) C[r * n + c] += a * B[q * n + c];
+    }
+}
+
+/* E = exp(A h) by scaling and squaring: h A / 2^s has 1-norm <= 1/2, Taylor series to
+   rounding (at most 30 terms: the remainder is below 0.5^31/31! of the sum), then s squarings;
+   W: 3 n^2 workspace */
+static void Expm(PetscInt n, const PetscReal A[], PetscReal h, PetscReal E[], PetscReal W[])
+{
+  PetscReal *M = W, *T = W + n * n, *S = W + 2 * n * n, nrm = 0, sc;
+  PetscInt   sq = 0;
+  for (PetscInt c = 0; c < n; c++) {
+    PetscReal col = 0;
+    for (PetscInt r = 0; r < n; r++) col += PetscAbsReal(A[r * n + c]);
+    nrm = PetscMax(nrm, col * PetscAbsReal(h));
+  }
+  while (nrm > 0.5) nrm *= 0.5, sq++;
+  sc = h / PetscPowRealInt(2, sq);
+  for (PetscInt t = 0; t < n * n; t++) M[t] = A[t] * sc, E[t] = T[t] = (t % (n + 1) == 0);
+  for (PetscInt k = 1; k <= 30; k++) { /* T = T M / k, E += T */
+    PetscReal tn = 0;
+    MatMul(n, T, M, S);
+    for (PetscInt t = 0; t < n * n; t++) {
+      T[t] = S[t] / k;
+      E[t] += T[t];
+      tn = PetscMax(tn, PetscAbsReal(T[t]));
+    }
+    if (tn < 1e-18) break;
+  }
+  for (PetscInt s = 0; s < sq; s++) {
+    MatMul(n, E, E, S);
+    for (PetscInt t = 0; t < n * n; t++) E[t] = S[t];
+  }
+}
+
+const char *const ImmixSpatialPropagators[] = {"expm", "ode", "ImmixSpatialPropagator", "IMMIX_SPATIAL_", NULL};
+
+/*@C
+   ImmixSpatialEvolve - the solution y(tau) = exp(A(k) tau) y0 of the truncated hierarchy
+   (X.1, real form X.3) at the times t[]
+
+   Input: k - wave number k l; prop - IMMIX_SPATIAL_EXPM (matrix exponential by scaling and
+          squaring of the Taylor series, one per distinct time step, applied step by step) or
+          IMMIX_SPATIAL_ODE (GSL rk8pd, relative tolerance 1e-12, absolute 1e-14 of max|y0|);
+          y0[n]; nt, t[] - times, >= 0 and increasing
+   Output: Y[] - nt x n, row i = y(t[i])
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for negative or decreasing times; PETSC_ERR_LIB if the ODE
+   driver fails
+@*/
+PetscErrorCode ImmixSpatialEvolve(ImmixSpatial sp, PetscReal k, ImmixSpatialPropagator prop, const PetscReal y0[], PetscInt nt, const PetscReal t[], PetscReal Y[])
+{
+  const PetscInt n = sp->n;
+  PetscReal     *A, *y, *E = NULL, *W = NULL, tc = 0, hprev = -1, ymax = 0;
+
+  PetscFunctionBegin;
+  PetscCheck(sp->have_state, PETSC_COMM_SELF, PETSC_ERR_ORDER, "ImmixSpatialSetState first");
+  for (PetscInt i = 0; i < nt; i++) PetscCheck(t[i] >= 0 && (i == 0 || t[i] >= t[i - 1]), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "spatial: times must be >= 0 and increasing (t[%" PetscInt_FMT "] = %g)", i, (double)t[i]);
+  PetscCall(PetscMalloc2(n * n, &A, n, &y));
+  PetscCall(ImmixSpatialGetMatrix(sp, k, A));
+  for (PetscInt r = 0; r < n; r++) y[r] = y0[r], ymax = PetscMax(ymax, PetscAbsReal(y0[r]));
+  if (prop == IMMIX_SPATIAL_EXPM) {
+    PetscCall(PetscMalloc2(n * n, &E, 3 * n * n, &W));
+    for (PetscInt i = 0; i < nt; i++) {
+      const PetscReal h = t[i] - tc;
+      if (h > 0) {
+        if (PetscAbsReal(h - hprev) > 1e-13 * h) Expm(n, A, h, E, W), hprev = h; /* equal steps: one exponential */
+        for (PetscInt r = 0; r < n; r++) {
+          PetscReal v = 0;
+          for (PetscInt c = 0; c < n; c++) v += E[r * n + c] * y[c];
+          W[r] = v;
+        }
+        for (PetscInt r = 0; r < n; r++) y[r] = W[r];
+        tc = t[i];
+      }
+      for (PetscInt r = 0; r < n; r++) Y[i * n + r] = y[r];
+    }
+    PetscCall(PetscFree2(E, W));
+  } else {
+    Linear             lin = {n, A};
+    gsl_odeiv2_system  sys = {LinearRhs, NULL, (size_t)n, &lin};
+    gsl_odeiv2_driver *drv = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3, 1e-14 * (ymax > 0 ? ymax : 1), 1e-12);
+    int                st  = GSL_SUCCESS;
+    double             tt  = 0;
+    PetscCheck(drv, PETSC_COMM_SELF, PETSC_ERR_MEM, "spatial: no GSL ODE driver");
+    for (PetscInt i = 0; i < nt && st == GSL_SUCCESS; i++) {
+      if (t[i] > tt) st = gsl_odeiv2_driver_apply(drv, &tt, t[i], y);
+      for (PetscInt r = 0; r < n; r++) Y[i * n + r] = y[r];
+    }
+    gsl_odeiv2_driver_free(drv);
+    if (st != GSL_SUCCESS) PetscCall(PetscFree2(A, y));
+    PetscCheck(st == GSL_SUCCESS, PETSC_COMM_SELF, PETSC_ERR_LIB, "spatial: GSL's ODE driver failed (%s) at k l = %g", gsl_strerror(st), (double)k);
+  }
+  PetscCall(PetscFree2(A, y));
   PetscFunctionReturn(0);
 }
 

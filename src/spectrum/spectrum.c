@@ -248,19 +248,6 @@ PetscErrorCode ImmixSpectrumCartesianMonomials(PetscInt d, PetscInt N, PetscInt 
   PetscFunctionReturn(0);
 }
 
-/* HCS moment of the monomial c^e: w(e) M_{|e|/2} */
-static PetscErrorCode HCSMonomial(const ImmixHierarchy *H, PetscInt d, PetscInt i, const PetscInt e[], PetscReal *v)
-{
-  PetscReal w;
-  PetscInt  q = 0;
-
-  PetscFunctionBegin;
-  for (PetscInt k = 0; k < d; k++) q += e[k];
-  PetscCall(ImmixIsotropicWeight(d, e, &w));
-  *v = w == 0 ? 0 : w * H->M[i][q / 2];
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt N, Mat A, PetscInt degree_of_row[])
 {
   MonomialList   L;
@@ -288,8 +275,8 @@ PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const Immix
           PetscInt        cb = s * L.index[MonoKey(&L, b)] + i, cc = s * L.index[MonoKey(&L, c)] + j;
           PetscScalar     v;
           /* coef <c^b>_i <c^c>_j, linearised: delta m_i[b] M_j[c] + M_i[b] delta m_j[c] */
-          PetscCall(HCSMonomial(H, d, j, c, &Hj));
-          PetscCall(HCSMonomial(H, d, i, b, &Hi));
+          PetscCall(ImmixHierarchyCartesianMoment(H, d, j, c, &Hj));
+          PetscCall(ImmixHierarchyCartesianMoment(H, d, i, b, &Hi));
           if (Hj != 0) {
             v = B.coef[t] * Hj;
             PetscCall(MatSetValues(A, 1, &row, 1, &cb, &v, ADD_VALUES));
@@ -305,7 +292,7 @@ PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const Immix
         PetscScalar v = -0.5 * q * H->lambda; /* scaling, S.1 */
         PetscReal   Me;
         PetscCall(MatSetValues(A, 1, &row, 1, &row, &v, ADD_VALUES));
-        PetscCall(HCSMonomial(H, d, i, e, &Me));
+        PetscCall(ImmixHierarchyCartesianMoment(H, d, i, e, &Me));
         if (q > 0 && Me != 0) { /* nu perturbation, S.1-S.2 */
           PetscReal f = 0.5 * 0.5 * q * H->lambda * Me;
           for (PetscInt j = 0; j < s; j++) {
