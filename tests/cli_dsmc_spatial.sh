@@ -141,4 +141,23 @@ $B dsmc-spatial -d 3 -mu 1 -x1 0.5 -alpha 0.9 -N 8000 -replicas 2 -dsmcs_wave co
 nr=$(col "$tmp/eq.tsv" ns_response); ne=$(col "$tmp/eq.tsv" ns_rate); r=$(col "$tmp/eq.tsv" rate); re=$(col "$tmp/eq.tsv" rate_err); dv=$(col "$tmp/eq.tsv" dev_ns)
 if [ -n "$nr" ] && close "$nr" "$ne" 1e-8 && awk -v r="$r" -v re="$re" -v nr="$nr" -v dv="$dv" 'BEGIN{w=(r-nr)/re; d=w-dv; if(d<0)d=-d; exit !(re > 0 && d <= 1e-6*(w<0?-w:w)+1e-9)}'; then ok "ns_response: equivalent species, concentration = the NS eigenvalue ($nr), dev_ns = (rate - ns_response)/rate_err = $dv"
 else bad "ns_response '$nr' vs ns_rate '$ne', dev_ns '$dv' (rate $r +- $re)"; fi
+# the Boltzmann response columns (ImmixDSMCSpatialBoltzmannResponseRate over the same samples) come
+# after every earlier column (scripts read positions up to 24); dev_boltz recomputed; at k l = 0.31 the
+# hierarchy is converged in the degree (4 and 6 agree to 1e-3; measured 3e-4); in the ordered phase
+# (mu = 15) the hierarchy of degree 4 does not exist (inf) while degree 3 does
+hdr=$(grep -v '^#' "$tmp/eq.tsv" | head -1 | tr '\t' ' ')
+want="mu x1 alpha11 alpha22 alpha12 d wave n k rate rate_err fit_end ns_rate boltz_rate coef value value_err exact ns_value D_self z_exact flags ns_response dev_ns boltz_response dev_boltz"
+[ "$hdr" = "$want" ] && ok "columns: 1-24 unchanged, boltz_response and dev_boltz at 25, 26" || bad "columns '$hdr'"
+br=$(col "$tmp/eq.tsv" boltz_response); db=$(col "$tmp/eq.tsv" dev_boltz)
+if [ -n "$br" ] && [ "$br" != inf ] && awk -v r="$r" -v re="$re" -v b="$br" -v dv="$db" 'BEGIN{w=(r-b)/re; d=w-dv; if(d<0)d=-d; exit !(re > 0 && d <= 1e-6*(w<0?-w:w)+1e-9)}'; then ok "boltz_response $br (ns_response $nr), dev_boltz = (rate - boltz_response)/rate_err = $db"
+else bad "boltz_response '$br', dev_boltz '$db' (rate $r +- $re)"; fi
+grep -q '^# Boltzmann modes: .*boltz_response: the same hierarchy with the Hermite closure' "$tmp/eq.tsv" && ok "header documents boltz_response" || bad "no boltz_response header line"
+$B dsmc-spatial -d 3 -mu 1 -x1 0.5 -alpha 0.9 -N 8000 -replicas 2 -dsmcs_wave concentration -dsmcs_L 20 -dsmcs_cells 40 -tau_equil 1 -tau_run 12 -seed 4 -dsmcs_boltz_degree 6 -o "$tmp/eq6.tsv" 2> /dev/null
+b6=$(col "$tmp/eq6.tsv" boltz_response)
+[ -n "$b6" ] && close "$b6" "$br" 1e-3 && [ "$b6" != "$br" ] && ok "-dsmcs_boltz_degree 6: boltz_response $b6 against $br at degree 4 (converged at k l = 0.31)" || bad "degree 6 boltz_response '$b6' vs degree 4 '$br'"
+ORD="-d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 15 -x1 0.01 -N 4000 -replicas 2 -tau_equil 1 -tau_run 6 -dsmcs_sample_dt 0.5 -dsmcs_wave shear -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.1 -dsmcs_modes 1 -dsmcs_fit_t0 0"
+$B dsmc-spatial $ORD -dsmcs_boltz_degree 4 -o "$tmp/o4.tsv" 2> /dev/null; $B dsmc-spatial $ORD -dsmcs_boltz_degree 3 -o "$tmp/o3.tsv" 2> /dev/null
+o4=$(col "$tmp/o4.tsv" boltz_response); d4=$(col "$tmp/o4.tsv" dev_boltz); o3=$(col "$tmp/o3.tsv" boltz_response); r4=$(col "$tmp/o4.tsv" rate)
+if [ "$o4" = inf ] && [ "$d4" = inf ] && [ -n "$o3" ] && [ "$o3" != inf ] && [ "$r4" != inf ]; then ok "ordered phase mu = 15: boltz_response inf at degree 4 (no steady HCS moments of degree 4), $o3 at degree 3 (rate $r4)"
+else bad "ordered phase: boltz_response '$o4' (dev '$d4') at degree 4, '$o3' at 3, rate '$r4'"; fi
 finish cli_dsmc_spatial

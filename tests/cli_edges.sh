@@ -81,6 +81,10 @@ $B spatial -tracer > "$tmp/out" 2> "$tmp/err"; rc=$?
 [ $rc -eq 1 ] && [ "$(wc -l < "$tmp/err")" -eq 1 ] && grep -q "option -tracer" "$tmp/err" && ! grep -q "use -tracer" "$tmp/err" && ok "spatial -tracer: one line naming -tracer, no 'use -tracer'" || bad "spatial -tracer: exit $rc, $(head -c 300 "$tmp/err")"
 expect_error spatial "-x1 0" "option -x1 = 0"
 expect_error spatial "-x1 1" "option -x1 = 1"
+# the ordered phase: the spatial hierarchy needs HCS moments of degree N, steady only up to 2 here;
+# the message names the spatial command's own remedy (not immix spectrum's -spectrum_assembly)
+expect_error spatial "-d 2 -mu 15 -x1 1e-3 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -spatial_degree 4" "spatial: the moment hierarchy of degree 4 does not exist for this mixture: .*steady only up to degree 2 here (ordered phase.*lower -spatial_degree to 3 or less"
+grep -q spectrum_assembly "$tmp/err" && bad "spatial: the ordered-phase message names -spectrum_assembly, an option of immix spectrum" || ok "spatial: the ordered-phase message does not name -spectrum_assembly"
 
 # ---- 5. -help helps -------------------------------------------------------------------
 # options that would take minutes to compute: -help must list and exit 0 at once

@@ -199,6 +199,8 @@ static PetscErrorCode Columns(ImmixTable t)
   PetscCall(ImmixTableAddColumn(t, "flags", "ok | unstable (box longer than the NS instability length) | Lunchecked (no NS theory here: the box is not checked against the instability length) | nonlinear (second amplitude differs > 3 sigma, or amplitude above -dsmcs_amp_max unchecked) | fewppc (N/cells below -dsmcs_min_ppc) | nofit | shortfit (fit window shorter than 2 tau) | nocoef (heat wave of a cooling gas or unequal species: no coefficient implied, SD.14); msd row: unstable, Lunchecked, fewppc as above, wave (positions redrawn by the wave), shortMSD (half the run < 10 velocity correlation times 1/(r + lambda/2): not yet diffusive)"));
   PetscCall(ImmixTableAddColumn(t, "ns_response", "Navier-Stokes initial-value response of the same observable from the same initial state (every coupled mode), fitted like rate over the same samples (ImmixDSMCSpatialTheoryResponseRate), units nu; inf where no NS theory or no fit"));
   PetscCall(ImmixTableAddColumn(t, "dev_ns", "(rate - ns_response)/rate_err: deviation from the NS response in jackknife errors (the fit window held fixed)"));
+  PetscCall(ImmixTableAddColumn(t, "boltz_response", "linearised-Boltzmann initial-value response of the same observable from the same initial state (moment hierarchy of degree -dsmcs_boltz_degree, every mode, Hermite closure), fitted like rate over the same samples (ImmixDSMCSpatialBoltzmannResponseRate), units nu; inf where the HCS moments of that degree do not exist (ordered phase) or no fit"));
+  PetscCall(ImmixTableAddColumn(t, "dev_boltz", "(rate - boltz_response)/rate_err: deviation from the Boltzmann response in jackknife errors (the fit window held fixed)"));
   PetscFunctionReturn(0);
 }
 
@@ -409,7 +411,7 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
     if (nnl) PetscCall(ImmixTableAddComment(t, "WARNING: the rates at A = %g and A = %g differ by more than 3 sigma (or the second has no fit) at %" PetscInt_FMT " of %" PetscInt_FMT " wave numbers: outside the linear regime (flag nonlinear)", (double)par.amp, (double)o.amp2, nnl, dat.nmodes));
   }
   if (!have2 && par.amp * par.nmodes > o.amp_max) PetscCall(ImmixTableAddComment(t, "WARNING: amplitude %g x %" PetscInt_FMT " above %g and not checked by -dsmcs_amp2 (flag nonlinear)", (double)par.amp, par.nmodes, (double)o.amp_max));
-  PetscCall(ImmixTableAddComment(t, "Boltzmann modes: moments of degree <= %" PetscInt_FMT " (immix spatial; k l > 0.1 is not converged in the degree, docs/spatial.md sect. 5)", degree));
+  PetscCall(ImmixTableAddComment(t, "Boltzmann modes: moments of degree <= %" PetscInt_FMT " (immix spatial; k l > 0.1 is not converged in the degree, docs/spatial.md sect. 5); boltz_response: the same hierarchy with the Hermite closure (X.11), evolved from the wave's initial moments (docs/dsmc_spatial.md, \"Boltzmann initial-value response\": its convergence in the degree)", degree));
   PetscCall(Columns(t));
 
   if (par.wave != IMMIX_DSMCS_NONE) {
@@ -420,7 +422,7 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
     if (!coefok) PetscCall(ImmixTableAddComment(t, "WARNING: heat wave in a cooling gas or a mixture of unequal species: the isobaric state is not one NS mode (it excites the density mode too, docs/dsmc_spatial.md sect. 5 and SD.14), so no kappa_eff is implied by the rate alone (value, exact, ns_value inf; flag nocoef); compare the measured rate with the NS response of the same observable, examples/ex6_ns_wave_response.c"));
     for (PetscInt n = 0; n < dat.nmodes; n++) {
       const PetscReal k = dat.k[n];
-      PetscReal       ns, v, ve, nsr, ex = ExactCoefficient(&th, &hs, par.wave);
+      PetscReal       ns, v, ve, nsr, bzr, ex = ExactCoefficient(&th, &hs, par.wave);
       char            flags[128] = "";
       if (hs.on) ns = hs.ok && par.wave == IMMIX_DSMCS_SHEAR ? -hs.eta * mix.mbar * k * k / (2 * mix.rho) - 0.5 * hs.lambda : IMMIX_INF; /* SD.8 inverted */
       else PetscCall(ImmixDSMCSpatialTheoryRate(&mix, &th, par.wave, k, &ns));
@@ -433,11 +435,16 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
       if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
       if (!okf[n]) PetscCall(PetscStrlcat(flags, "nofit,", sizeof(flags)));
       else if (t1[n] - o.t0 < 2) PetscCall(PetscStrlcat(flags, "shortfit,", sizeof(flags)));
-      nsr = IMMIX_INF;
+      nsr = bzr = IMMIX_INF;
       if (okf[n] && !hs.on && th.ok) { /* the NS response over the samples of the DSMC's fit */
         PetscBool okr;
         PetscCall(ImmixDSMCSpatialTheoryResponseRate(&mix, &th, par.wave, k, dat.sample_dt, (PetscInt)llround(o.t0 / dat.sample_dt), (PetscInt)llround(t1[n] / dat.sample_dt), &nsr, &okr));
         if (!okr) nsr = IMMIX_INF;
+      }
+      if (okf[n] && !hs.on) { /* the Boltzmann response over the same samples (any s; inf where the hierarchy does not exist) */
+        PetscBool okr;
+        PetscCall(ImmixDSMCSpatialBoltzmannResponseRate(&mix, degree, par.wave, k, dat.sample_dt, (PetscInt)llround(o.t0 / dat.sample_dt), (PetscInt)llround(t1[n] / dat.sample_dt), &bzr, &okr));
+        if (!okr) bzr = IMMIX_INF;
       }
       if (!coefok) PetscCall(PetscStrlcat(flags, "nocoef,", sizeof(flags)));
       if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
@@ -464,6 +471,8 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
       PetscCall(ImmixTableSetString(t, "flags", flags));
       PetscCall(ImmixTableSetReal(t, "ns_response", nsr));
       PetscCall(ImmixTableSetReal(t, "dev_ns", !PetscIsInfReal(nsr) && err[n] > 0 ? (rate[n] - nsr) / err[n] : IMMIX_INF));
+      PetscCall(ImmixTableSetReal(t, "boltz_response", bzr));
+      PetscCall(ImmixTableSetReal(t, "dev_boltz", !PetscIsInfReal(bzr) && err[n] > 0 ? (rate[n] - bzr) / err[n] : IMMIX_INF));
       PetscCall(ImmixTableEndRow(t));
       if (okf[n] && coefok && ve > 0) {
         x[nfit]   = k * k;
@@ -504,6 +513,8 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
       PetscCall(ImmixTableSetString(t, "flags", flags));
       PetscCall(ImmixTableSetReal(t, "ns_response", IMMIX_INF));
       PetscCall(ImmixTableSetReal(t, "dev_ns", IMMIX_INF));
+      PetscCall(ImmixTableSetReal(t, "boltz_response", IMMIX_INF));
+      PetscCall(ImmixTableSetReal(t, "dev_boltz", IMMIX_INF));
       PetscCall(ImmixTableEndRow(t));
     }
   }
@@ -544,6 +555,8 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
     }
     PetscCall(ImmixTableSetReal(t, "ns_response", IMMIX_INF));
     PetscCall(ImmixTableSetReal(t, "dev_ns", IMMIX_INF));
+    PetscCall(ImmixTableSetReal(t, "boltz_response", IMMIX_INF));
+    PetscCall(ImmixTableSetReal(t, "dev_boltz", IMMIX_INF));
     PetscCall(ImmixTableEndRow(t));
   }
   PetscCall(ImmixDSMCSpatialDataFree(&dat));

@@ -14,7 +14,8 @@
      concentration  delta m_1[1]/x_1 - sum_{i>1} delta m_i[1]/(1 - x_1)
      heat           (d/(d+2)) pi - rn,  rn = sum_i delta m_i[1],
                     pi = (2/(d mbar)) sum_i m_i delta m_i[c^2]            (entropy wave)
-   a(tau)/a(0), evolved by the matrix exponential (ImmixSpatialEvolve, IMMIX_SPATIAL_EXPM).
+   a(tau)/a(0), evolved by the matrix exponential (ImmixSpatialEvolve, IMMIX_SPATIAL_EXPM), with
+   the Hermite closure of the streaming term (X.11, IMMIX_SPATIAL_CLOSURE_HERMITE).
 */
 #include "compareimpl.h"
 #include <immix/spatial.h>
@@ -85,11 +86,8 @@ static PetscErrorCode WaveVectors(ImmixSpatial sp, const ImmixMixture *mix, Immi
 @*/
 PetscErrorCode ImmixDSMCSpatialBoltzmannResponse(const ImmixMixture *mix, PetscInt degree, ImmixDSMCSpatialWave w, PetscReal k, PetscInt nt, const PetscReal t[], PetscReal a[])
 {
-  ImmixSpatialClosure closure = IMMIX_SPATIAL_CLOSURE_HERMITE;
   ImmixSpatial sp;
   PetscBool    exists;
-  char         cl[16];
-  PetscBool    set;
   PetscInt     n;
   PetscReal   *y0, *wo, *Y, a0 = 0;
 
@@ -97,14 +95,12 @@ PetscErrorCode ImmixDSMCSpatialBoltzmannResponse(const ImmixMixture *mix, PetscI
   for (PetscInt i = 0; i < nt; i++) PetscCheck(t[i] >= 0 && (i == 0 || t[i] >= t[i - 1]), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Boltzmann response: times must be >= 0 and increasing (t[%" PetscInt_FMT "] = %g)", i, (double)t[i]);
   for (PetscInt i = 0; i < nt; i++) a[i] = IMMIX_INF;
   if (w == IMMIX_DSMCS_NONE || (w == IMMIX_DSMCS_SHEAR && mix->d < 2)) PetscFunctionReturn(0);
-  PetscCall(PetscOptionsGetString(NULL, NULL, "-bz_closure", cl, sizeof(cl), &set));
-  if (set && !strcmp(cl, "zero")) closure = IMMIX_SPATIAL_CLOSURE_ZERO;
   PetscCall(ImmixSpatialExists(mix, degree, &exists, NULL));
   if (!exists) PetscFunctionReturn(0);
   PetscCall(ImmixSpatialCreate(PETSC_COMM_SELF, &sp));
   PetscCall(ImmixSpatialSetDegree(sp, degree));
   PetscCall(ImmixSpatialSetSector(sp, w == IMMIX_DSMCS_SHEAR ? IMMIX_SPATIAL_TRANSVERSE : IMMIX_SPATIAL_LONGITUDINAL));
-  PetscCall(ImmixSpatialSetClosure(sp, closure));
+  PetscCall(ImmixSpatialSetClosure(sp, IMMIX_SPATIAL_CLOSURE_HERMITE)); /* X.11: converges where the zero closure does not (docs/dsmc_spatial.md) */
   PetscCall(ImmixSpatialSetState(sp, mix));
   PetscCall(ImmixSpatialGetSize(sp, &n));
   PetscCall(PetscMalloc3(n, &y0, n, &wo, n * PetscMax(nt, 1), &Y));
