@@ -15,12 +15,16 @@
    (c) the degree convergence at fixed k: the elastic gas (converged), the disordered control
        of the experiment (mu = 2, x1 = 1e-3, printed; one point asserted);
    (d) matrix exponential and GSL's rk8pd agree;
-   (e) the ordered phase: no hierarchy of degree 4, ok FALSE, +inf.
+   (e) the ordered phase: no hierarchy of degree 4, ok FALSE, +inf;
+   (g) the Hermite closure X.11: the truncated streaming matrix Sr = (A(k) - A(0))/k has the
+       eigenvalues i sigma_i z, z the zeros of He_(N + 1 - e_2) (Gauss-Hermite nodes, GSL), for
+       each species and transverse exponent e_2: free streaming in the Hermite basis.
 */
 #include <immix.h>
 #include <immix/compare.h>
 #include <immix/spatial.h>
 #include "check.h"
+#include <gsl/gsl_sf_hermite.h>
 
 #define NT 401
 
@@ -198,6 +202,46 @@ int main(int argc, char **argv)
       PetscCall(PetscSNPrintf(name, sizeof(name), "%s wave: relative rate difference over %s %.2e -> %.2e, falls by %.3f when k halves (O(k^2): 4)", ImmixDSMCSpatialWaves[w], w == IMMIX_DSMCS_SHEAR ? "one NS e-fold" : "tau 2-20", (double)dr[0], (double)dr[1], (double)(dr[0] / dr[1])));
       CheckTrue(name, dr[0] / dr[1] > 3.5 && dr[0] / dr[1] < 4.7);
     }
+  }
+
+  /* (g) the Hermite closure: spectrum of the streaming matrix = sigma_i x Gauss-Hermite nodes
+     (fig. 3 gas x1 = 0.2, mu = 2, d = 2, longitudinal sector, N = 6: species temperatures differ) */
+  {
+    ImmixSpatial sp;
+    PetscInt     n, N = 6, cnt = 0;
+    PetscReal   *A0, *A1, *re, *im, *want, worst = 0, reworst = 0;
+    PetscCall(Hierarchy(&mix, N, IMMIX_SPATIAL_LONGITUDINAL, &sp));
+    PetscCall(ImmixSpatialGetSize(sp, &n));
+    PetscCall(PetscMalloc5(n * n, &A0, n * n, &A1, n, &re, n, &im, n, &want));
+    PetscCall(ImmixSpatialGetMatrix(sp, 0, A0));
+    PetscCall(ImmixSpatialGetMatrix(sp, 1, A1));
+    for (PetscInt t = 0; t < n * n; t++) A1[t] -= A0[t];
+    PetscCall(ImmixSpatialEig(n, A1, re, im, NULL, NULL));
+    for (PetscInt i = 0; i < 2; i++) {
+      const PetscReal sig = PetscSqrtReal(mix.mbar * (i ? (1 - mix.x1 * th.hcs.p1_over_x1) / (1 - mix.x1) : th.hcs.p1_over_x1) / (2 * mix.m[i])); /* <c_1^2>_i = mbar T_i/(2 m_i) */
+      for (PetscInt r = 0; r <= N; r += 2) {
+        const PetscInt q = N + 1 - r;
+        for (PetscInt z = 1; z <= q / 2; z++) want[cnt++] = sig * gsl_sf_hermite_prob_zero((int)q, (int)z), want[cnt++] = -sig * gsl_sf_hermite_prob_zero((int)q, (int)z);
+        if (q % 2) want[cnt++] = 0;
+      }
+    }
+    CheckTrue("Hermite closure: as many Gauss-Hermite nodes as moments", cnt == n);
+    PetscCall(PetscSortReal(n, im));
+    PetscCall(PetscSortReal(cnt, want));
+    for (PetscInt a = 0; a < PetscMin(n, cnt); a++) worst = PetscMax(worst, PetscAbsReal(im[a] - want[a])), reworst = PetscMax(reworst, PetscAbsReal(re[a]));
+    PetscCall(PetscSNPrintf(name, sizeof(name), "Hermite closure, N = 6, %" PetscInt_FMT " moments: eigenvalues of Sr = i sigma_i x zeros of He_(7 - e_2) (max dev. %.1e in Im, %.1e in Re)", n, (double)worst, (double)reworst));
+    CheckTrue(name, worst < 1e-10 && reworst < 1e-10);
+    PetscCall(ImmixSpatialSetClosure(sp, IMMIX_SPATIAL_CLOSURE_ZERO));
+    PetscCall(ImmixSpatialSetState(sp, &mix));
+    PetscCall(ImmixSpatialGetMatrix(sp, 0, A0));
+    PetscCall(ImmixSpatialGetMatrix(sp, 1, A1));
+    for (PetscInt t = 0; t < n * n; t++) A1[t] -= A0[t];
+    PetscCall(ImmixSpatialEig(n, A1, re, im, NULL, NULL));
+    reworst = 0;
+    for (PetscInt a = 0; a < n; a++) reworst = PetscMax(reworst, PetscAbsReal(re[a]) + PetscAbsReal(im[a]));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "# (g) zero closure (default of immix spatial): Sr is nilpotent (raises the degree; max |eigenvalue| %.1e), so the truncated free streaming has no oscillation of its own\n", (double)reworst));
+    PetscCall(PetscFree5(A0, A1, re, im, want));
+    PetscCall(ImmixSpatialDestroy(&sp));
   }
 
   /* (d) matrix exponential against GSL's rk8pd (fig. 3 gas x1 = 0.2, N = 6, k l = 0.3) */
