@@ -160,4 +160,9 @@ $B dsmc-spatial $ORD -dsmcs_boltz_degree 4 -o "$tmp/o4.tsv" 2> /dev/null; $B dsm
 o4=$(col "$tmp/o4.tsv" boltz_response); d4=$(col "$tmp/o4.tsv" dev_boltz); o3=$(col "$tmp/o3.tsv" boltz_response); r4=$(col "$tmp/o4.tsv" rate)
 if [ "$o4" = inf ] && [ "$d4" = inf ] && [ -n "$o3" ] && [ "$o3" != inf ] && [ "$r4" != inf ]; then ok "ordered phase mu = 15: boltz_response inf at degree 4 (no steady HCS moments of degree 4), $o3 at degree 3 (rate $r4)"
 else bad "ordered phase: boltz_response '$o4' (dev '$d4') at degree 4, '$o3' at 3, rate '$r4'"; fi
+# near mu+ (mu = 9, x1 = 0.01) the HCS moments stop at degree 4: -dsmcs_boltz_degree 6 prints inf in both
+# Boltzmann columns instead of failing after the run (it did: the eigenvalue column checked the fourth moments only)
+$B dsmc-spatial -d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 9 -x1 0.01 -N 4000 -replicas 2 -tau_equil 1 -tau_run 4 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -dsmcs_boltz_degree 6 -o "$tmp/m9.tsv" 2> "$tmp/e"; rc=$?
+if [ $rc -eq 0 ] && [ "$(col "$tmp/m9.tsv" boltz_rate)" = inf ] && [ "$(col "$tmp/m9.tsv" boltz_response)" = inf ] && grep -q "^# note: no Boltzmann hierarchy of degree 6 here: the HCS moments are steady only up to degree 4" "$tmp/m9.tsv"; then ok "mu = 9 (HCS moments steady up to degree 4), -dsmcs_boltz_degree 6: boltz_rate and boltz_response inf, the run completes"
+else bad "mu = 9, degree 6: exit $rc, boltz_rate '$(col "$tmp/m9.tsv" boltz_rate)', boltz_response '$(col "$tmp/m9.tsv" boltz_response)': $(head -2 "$tmp/e")"; fi
 finish cli_dsmc_spatial

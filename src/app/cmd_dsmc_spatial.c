@@ -110,10 +110,13 @@ static PetscErrorCode BoltzmannRates(const ImmixMixture *mix, const ImmixDSMCSpa
   ImmixSpatial       sp;
   ImmixSpatialHydro *hm;
   const char        *want = w == IMMIX_DSMCS_SHEAR ? "shear" : (w == IMMIX_DSMCS_CONCENTRATION ? "diffusion" : "temperature");
+  PetscBool          exists;
 
   PetscFunctionBegin;
   for (PetscInt j = 0; j < nk; j++) out[j] = IMMIX_INF;
-  if (!th->ok || !th->hcs.fourth_exists || w == IMMIX_DSMCS_NONE) PetscFunctionReturn(0);
+  if (!th->ok || w == IMMIX_DSMCS_NONE) PetscFunctionReturn(0);
+  PetscCall(ImmixSpatialExists(mix, degree, &exists, NULL)); /* HCS moments of this degree (not only the fourth: near mu+- they stop at 4 or 6) */
+  if (!exists) PetscFunctionReturn(0);
   PetscCall(ImmixSpatialCreate(PETSC_COMM_SELF, &sp));
   PetscCall(ImmixSpatialSetDegree(sp, degree));
   PetscCall(ImmixSpatialSetSector(sp, w == IMMIX_DSMCS_SHEAR ? IMMIX_SPATIAL_TRANSVERSE : IMMIX_SPATIAL_LONGITUDINAL));
@@ -412,6 +415,12 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
   }
   if (!have2 && par.amp * par.nmodes > o.amp_max) PetscCall(ImmixTableAddComment(t, "WARNING: amplitude %g x %" PetscInt_FMT " above %g and not checked by -dsmcs_amp2 (flag nonlinear)", (double)par.amp, par.nmodes, (double)o.amp_max));
   PetscCall(ImmixTableAddComment(t, "Boltzmann modes: moments of degree <= %" PetscInt_FMT " (immix spatial; k l > 0.1 is not converged in the degree, docs/spatial.md sect. 5); boltz_response: the same hierarchy with the Hermite closure (X.11), evolved from the wave's initial moments (docs/dsmc_spatial.md, \"Boltzmann initial-value response\": its convergence in the degree)", degree));
+  if (!hs.on) {
+    PetscBool bex;
+    PetscInt  steady;
+    PetscCall(ImmixSpatialExists(&mix, degree, &bex, &steady));
+    if (!bex) PetscCall(ImmixTableAddComment(t, "note: no Boltzmann hierarchy of degree %" PetscInt_FMT " here: the HCS moments are steady only up to degree %" PetscInt_FMT " (ordered phase or near mu+-): boltz_rate and boltz_response inf (-dsmcs_boltz_degree %" PetscInt_FMT " or less would exist)", degree, steady, steady + 1));
+  }
   PetscCall(Columns(t));
 
   if (par.wave != IMMIX_DSMCS_NONE) {
