@@ -21,5 +21,7 @@ PetscErrorCode ImmixDenseEigenMax(PetscInt n, const PetscReal A[], PetscReal *re
 PetscErrorCode ImmixDenseSolve(PetscInt n, const PetscReal A[], PetscInt nrhs, const PetscReal B[], PetscReal X[], PetscReal *cond, PetscBool *singular);
 /* x = A^{-1} b by LU with partial pivoting; *singular (x = inf) when a pivot vanishes */
 PetscErrorCode ImmixDenseLUSolve(PetscInt n, PetscInt lda, const PetscReal A[], const PetscReal b[], PetscReal x[], PetscBool *singular);
+/* E = exp(A h), n x n row-major: scaling and squaring of the (6,6) Pade approximant */
+PetscErrorCode ImmixDenseExpm(PetscInt n, const PetscReal A[], PetscReal h, PetscReal E[]);
 
 #endif

@@ -11,11 +11,10 @@
      heat: isobaric, rn(0) = -A, theta(0) = A (pi = 0); observable the entropy wave
        (d/(d+2)) pi - rn (SD.5).
    The linear ODE y' = A y is propagated exactly between samples, y(t + h) = exp(A h) y(t), with
-   exp(A h) by scaling and squaring of the diagonal (6,6) Pade approximant (Golub & Van Loan,
-   Matrix Computations, alg. 11.3.1): in the ordered phase the NS matrix is stiff (|A_ij| ~ 1e5
+   exp(A h) from ImmixDenseExpm (scaling and squaring of the (6,6) Pade approximant): in the ordered phase the NS matrix is stiff (|A_ij| ~ 1e5
    at k l ~ 1), where an explicit ODE method needs ~1e6 steps per tau.
 */
-#include <immix/compare.h>
+#include "compareimpl.h"
 #include <immix/spatial.h>
 #include <immix/dense.h>
 #include <gsl/gsl_fit.h>
@@ -24,50 +23,6 @@ typedef struct {
   PetscInt  n;
   PetscReal A[16];
 } Lin;
-
-/* E = exp(A h) for the n x n matrix A (n <= 4): scaling and squaring of the (6,6) Pade approximant */
-static PetscErrorCode Expm(PetscInt n, const PetscReal A[], PetscReal h, PetscReal E[])
-{
-  PetscReal      X[16], P[16], Nm[16], Dm[16], T[16], c = 1, nrm = 0;
-  PetscInt       sq = 0;
-  PetscBool      singular;
-  const PetscInt q = 6;
-
-  PetscFunctionBegin;
-  for (PetscInt i = 0; i < n; i++) { /* infinity norm of A h */
-    PetscReal r = 0;
-    for (PetscInt j = 0; j < n; j++) r += PetscAbsReal(A[i * n + j] * h);
-    nrm = PetscMax(nrm, r);
-  }
-  while (nrm > 0.5 && sq < 1000) nrm /= 2, sq++;
-  for (PetscInt i = 0; i < n * n; i++) X[i] = A[i] * h / PetscPowReal(2.0, (PetscReal)sq);
-  for (PetscInt i = 0; i < n * n; i++) P[i] = (i % (n + 1) == 0) ? 1 : 0; /* X^0 */
-  for (PetscInt i = 0; i < n * n; i++) Nm[i] = Dm[i] = P[i];
-  for (PetscInt j = 1; j <= q; j++) { /* c_j = c_{j-1} (q - j + 1)/(j (2q - j + 1)) */
-    c *= (PetscReal)(q - j + 1) / (PetscReal)(j * (2 * q - j + 1));
-    for (PetscInt r = 0; r < n; r++) /* P = X P */
-      for (PetscInt s = 0; s < n; s++) {
-        T[r * n + s] = 0;
-        for (PetscInt m = 0; m < n; m++) T[r * n + s] += X[r * n + m] * P[m * n + s];
-      }
-    for (PetscInt i = 0; i < n * n; i++) P[i] = T[i], Nm[i] += c * P[i], Dm[i] += ((j % 2) ? -c : c) * P[i];
-  }
-  for (PetscInt r = 0; r < n; r++) /* right-hand sides: the columns of N (rows of its transpose) */
-    for (PetscInt s = 0; s < n; s++) T[s * n + r] = Nm[r * n + s];
-  PetscCall(ImmixDenseSolve(n, Dm, n, T, X, NULL, &singular));
-  PetscCheck(!singular, PETSC_COMM_SELF, PETSC_ERR_LIB, "NS response: singular Pade denominator");
-  for (PetscInt r = 0; r < n; r++) /* X's row s is column s of E */
-    for (PetscInt s = 0; s < n; s++) E[r * n + s] = X[s * n + r];
-  for (PetscInt k = 0; k < sq; k++) {
-    for (PetscInt r = 0; r < n; r++)
-      for (PetscInt s = 0; s < n; s++) {
-        T[r * n + s] = 0;
-        for (PetscInt m = 0; m < n; m++) T[r * n + s] += E[r * n + m] * E[m * n + s];
-      }
-    for (PetscInt i = 0; i < n * n; i++) E[i] = T[i];
-  }
-  PetscFunctionReturn(0);
-}
 
 /*@C
    ImmixDSMCSpatialTheoryResponse - the Navier-Stokes response a(tau)/a(0) of the observable of
@@ -81,7 +36,7 @@ static PetscErrorCode Expm(PetscInt n, const PetscReal A[], PetscReal h, PetscRe
            the ordered phase, e.g. Re lambda = +29 at k l = 0.45 for mu = 15, x1 = 1e-3)
 
    Errors: PETSC_ERR_ARG_OUTOFRANGE for decreasing or negative times; PETSC_ERR_LIB if the Pade
-   denominator of the matrix exponential is singular
+   denominator of ImmixDenseExpm is singular
 
 .seealso: ImmixDSMCSpatialTheoryResponseRate(), ImmixDSMCSpatialTheoryRate() (the eigenvalue only)
 @*/
@@ -113,7 +68,7 @@ PetscErrorCode ImmixDSMCSpatialTheoryResponse(const ImmixMixture *mix, const Imm
         if (t[i] > tc) {
           if (PetscAbsReal((t[i] - tc) - h) > 1e-14 * (t[i] - tc)) { /* a new step: its exponential */
             h = t[i] - tc;
-            PetscCall(Expm(lin.n, lin.A, h, E));
+            PetscCall(ImmixDenseExpm(lin.n, lin.A, h, E));
           }
           for (PetscInt r = 0; r < lin.n; r++) {
             z[r] = 0;
@@ -145,16 +100,28 @@ PetscErrorCode ImmixDSMCSpatialTheoryResponseRate(const ImmixMixture *mix, const
 {
   const PetscInt n = i1 - i0 + 1;
   PetscReal     *t, *a;
-  double        *x, *y, c0, c1, c00, c01, c11, ss;
 
   PetscFunctionBegin;
   *rate = IMMIX_INF;
   *ok   = PETSC_FALSE;
   if (n < 3 || i0 < 0 || !(dt > 0) || !th->ok) PetscFunctionReturn(0);
-  PetscCall(PetscMalloc4(n, &t, n, &a, n, &x, n, &y));
+  PetscCall(PetscMalloc2(n, &t, n, &a));
   for (PetscInt i = 0; i < n; i++) t[i] = (i0 + i) * dt;
   PetscCall(ImmixDSMCSpatialTheoryResponse(mix, th, w, k, n, t, a));
-  *ok = PETSC_TRUE;
+  PetscCall(ImmixCompareFitLogSlope(n, t, a, rate, ok));
+  PetscCall(PetscFree2(t, a));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCompareFitLogSlope(PetscInt n, const PetscReal t[], const PetscReal a[], PetscReal *rate, PetscBool *ok)
+{
+  double *x, *y, c0, c1, c00, c01, c11, ss;
+
+  PetscFunctionBegin;
+  *rate = IMMIX_INF;
+  *ok   = (PetscBool)(n >= 3);
+  if (!*ok) PetscFunctionReturn(0);
+  PetscCall(PetscMalloc2(n, &x, n, &y));
   for (PetscInt i = 0; i < n; i++) {
     if (!(a[i] > 0) || PetscIsInfReal(a[i])) *ok = PETSC_FALSE;
     x[i] = (double)t[i];
@@ -164,6 +131,6 @@ PetscErrorCode ImmixDSMCSpatialTheoryResponseRate(const ImmixMixture *mix, const
     gsl_fit_linear(x, 1, y, 1, (size_t)n, &c0, &c1, &c00, &c01, &c11, &ss);
     *rate = c1;
   }
-  PetscCall(PetscFree4(t, a, x, y));
+  PetscCall(PetscFree2(x, y));
   PetscFunctionReturn(0);
 }

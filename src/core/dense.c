@@ -197,3 +197,73 @@ PetscErrorCode ImmixDenseEigenMax(PetscInt n, const PetscReal A[], PetscReal *re
   if (w != ws) PetscCall(PetscFree(w));
   PetscFunctionReturn(0);
 }
+
+/*@C
+   ImmixDenseExpm - the matrix exponential E = exp(A h) of a dense n x n matrix
+
+   Not collective
+
+   Input Parameters:
++  n - the order
+.  A - the matrix, row-major
+-  h - the time step (any sign)
+
+   Output Parameter:
+.  E - exp(A h), row-major (may not alias A)
+
+   Notes:
+   Scaling and squaring of the diagonal (6,6) Pade approximant (Golub & Van Loan, Matrix
+   Computations, alg. 11.3.1): A h / 2^s has infinity norm <= 1/2, N(X)/D(X) with
+   c_j = c_{j-1} (q - j + 1)/(j (2q - j + 1)), q = 6, then s squarings.  Stable for the stiff,
+   decaying NS and moment-hierarchy matrices of the spatial comparisons (|A_ij h| ~ 1e4), where
+   an explicit ODE method needs ~1e6 steps per unit time.
+
+   Errors: PETSC_ERR_LIB if the Pade denominator is singular (not for a finite A)
+
+.seealso: ImmixDenseSolve()
+@*/
+PetscErrorCode ImmixDenseExpm(PetscInt n, const PetscReal A[], PetscReal h, PetscReal E[])
+{
+  PetscReal     *X, *P, *Nm, *Dm, *T, c = 1, nrm = 0;
+  PetscInt       sq = 0;
+  PetscBool      singular;
+  const PetscInt q = 6;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc5(n * n, &X, n * n, &P, n * n, &Nm, n * n, &Dm, n * n, &T));
+  for (PetscInt i = 0; i < n; i++) { /* infinity norm of A h */
+    PetscReal r = 0;
+    for (PetscInt j = 0; j < n; j++) r += PetscAbsReal(A[i * n + j] * h);
+    nrm = PetscMax(nrm, r);
+  }
+  while (nrm > 0.5 && sq < 1000) nrm /= 2, sq++;
+  for (PetscInt i = 0; i < n * n; i++) X[i] = A[i] * h / PetscPowReal(2.0, (PetscReal)sq);
+  for (PetscInt i = 0; i < n * n; i++) P[i] = Nm[i] = Dm[i] = (i % (n + 1) == 0) ? 1 : 0; /* X^0 */
+  for (PetscInt j = 1; j <= q; j++) {
+    c *= (PetscReal)(q - j + 1) / (PetscReal)(j * (2 * q - j + 1));
+    for (PetscInt r = 0; r < n; r++) /* T = X P */
+      for (PetscInt s = 0; s < n; s++) {
+        PetscReal v = 0;
+        for (PetscInt m = 0; m < n; m++) v += X[r * n + m] * P[m * n + s];
+        T[r * n + s] = v;
+      }
+    for (PetscInt i = 0; i < n * n; i++) P[i] = T[i], Nm[i] += c * P[i], Dm[i] += ((j % 2) ? -c : c) * P[i];
+  }
+  for (PetscInt r = 0; r < n; r++) /* right-hand sides: the columns of N (rows of its transpose) */
+    for (PetscInt s = 0; s < n; s++) T[s * n + r] = Nm[r * n + s];
+  PetscCall(ImmixDenseSolve(n, Dm, n, T, X, NULL, &singular));
+  PetscCheck(!singular, PETSC_COMM_SELF, PETSC_ERR_LIB, "matrix exponential: singular Pade denominator");
+  for (PetscInt r = 0; r < n; r++) /* X's row s is column s of E */
+    for (PetscInt s = 0; s < n; s++) E[r * n + s] = X[s * n + r];
+  for (PetscInt k = 0; k < sq; k++) {
+    for (PetscInt r = 0; r < n; r++)
+      for (PetscInt s = 0; s < n; s++) {
+        PetscReal v = 0;
+        for (PetscInt m = 0; m < n; m++) v += E[r * n + m] * E[m * n + s];
+        T[r * n + s] = v;
+      }
+    for (PetscInt i = 0; i < n * n; i++) E[i] = T[i];
+  }
+  PetscCall(PetscFree5(X, P, Nm, Dm, T));
+  PetscFunctionReturn(0);
+}
