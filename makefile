@@ -5,7 +5,7 @@
 #   make bench-mpi  2 MPI ranks against 1 on one DSMC problem (a few minutes)
 #   make validate  long statistical DSMC validation
 #   make experiment  the decisive experiment: wave decays against NS and Boltzmann responses (docs/dsmc_spatial.md 6d)
-#   make mutate  mutation testing: 68 planted bugs, the score of the tests (tests/mutate/README.md)
+#   make mutate  mutation testing: 69 planted bugs, the score of the tests (tests/mutate/README.md)
 # Builds with Debian's PETSc/SLEPc/GSL through pkg-config; PETSC_DIR / SLEPC_DIR are
 # honoured when set (their lib/pkgconfig is searched first).
 
