@@ -146,9 +146,16 @@ else bad "ns_response '$nr' vs ns_rate '$ne', dev_ns '$dv' (rate $r +- $re)"; fi
 $B dsmc-spatial -d 3 -mu 1 -x1 0.5 -alpha 0.9 -N 8000 -replicas 2 -dsmcs_wave concentration -dsmcs_modes 2 -dsmcs_L 20 -dsmcs_cells 40 -tau_equil 1 -tau_run 6 -seed 5 -dsmcs_curves "$tmp/eq.curves" -o "$tmp/eq2.tsv" 2> /dev/null
 nr1=$(grep -v '^#' "$tmp/eq2.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["n"]==1{print $c["ns_rate"]}')
 nr2=$(grep -v '^#' "$tmp/eq2.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["n"]==2{print $c["ns_rate"]}')
-if [ -n "$nr1" ] && [ -n "$nr2" ] && grep -q "ns_1	ns_2$" "$tmp/eq.curves" && awk -F'\t' -v r1="$nr1" -v r2="$nr2" '!/^#/ { n++; e1 = $7 - exp(r1 * $1); e2 = $8 - exp(r2 * $1); if (e1 < 0) e1 = -e1; if (e2 < 0) e2 = -e2; if (e1 > m) m = e1; if (e2 > m) m = e2 } END { exit !(n >= 10 && m < 1e-8) }' "$tmp/eq.curves"
+if [ -n "$nr1" ] && [ -n "$nr2" ] && grep -q "ns_1	ns_2	bz_1	bz_2$" "$tmp/eq.curves" && awk -F'\t' -v r1="$nr1" -v r2="$nr2" '!/^#/ { n++; e1 = $7 - exp(r1 * $1); e2 = $8 - exp(r2 * $1); if (e1 < 0) e1 = -e1; if (e2 < 0) e2 = -e2; if (e1 > m) m = e1; if (e2 > m) m = e2 } END { exit !(n >= 10 && m < 1e-8) }' "$tmp/eq.curves"
 then ok "curves: ns_n(tau) = exp(ns_rate tau) for equivalent species (rates $nr1, $nr2)"
 else bad "curves: ns_n columns differ from exp(ns_rate tau) (rates '$nr1' '$nr2'): $(sed -n 2,4p "$tmp/eq.curves")"; fi
+# bz_n: the least-squares slope of ln bz_1 over the fit window's samples [t0 = 2, fit_end] is the
+# table's boltz_response (the same estimator, two output routes); bz_n(0) = 1
+br1=$(grep -v '^#' "$tmp/eq2.tsv" | awk -F'\t' 'NR==1{for(i=1;i<=NF;i++) c[$i]=i; next} $c["n"]==1{print $c["boltz_response"], $c["fit_end"]}')
+sl=$(awk -F'\t' -v te="${br1#* }" '!/^#/ { if ($1 == 0 && ($9 != 1 || $10 != 1)) bad0 = 1; if ($1 >= 2 - 1e-9 && $1 <= te + 1e-9) { n++; x = $1; y = log($9); Sx += x; Sy += y; Sxx += x * x; Sxy += x * y } }
+  END { if (bad0 || n < 3) print "none"; else printf "%.12g", (n * Sxy - Sx * Sy) / (n * Sxx - Sx * Sx) }' "$tmp/eq.curves")
+if [ "$sl" != none ] && close "$sl" "${br1% *}" 1e-6; then ok "curves: bz_n(0) = 1, slope of ln bz_1 over the window = boltz_response ($sl, ${br1% *})"
+else bad "curves: bz_1 slope '$sl' vs boltz_response '${br1% *}' (window end ${br1#* })"; fi
 # the Boltzmann response columns (ImmixDSMCSpatialBoltzmannResponseRate over the same samples) come
 # after every earlier column (scripts read positions up to 24); dev_boltz recomputed; at k l = 0.31 the
 # hierarchy is converged in the degree (4 and 6 agree to 1e-3; measured 3e-4); in the ordered phase

@@ -136,7 +136,7 @@ static PetscErrorCode BoltzmannRates(const ImmixMixture *mix, const ImmixDSMCSpa
    response a_n(tau)/a_n(0) of each harmonic at the sample times (NULL: no theory) */
 typedef struct {
   const ImmixDSMCSpatialData *dat;
-  const PetscReal            *ns;
+  const PetscReal            *ns, *bz; /* NS and Boltzmann responses, nmodes x nsamp (NULL: none) */
 } CurvesCtx;
 
 static int CurvesStream(FILE *f, void *ctx)
@@ -149,11 +149,12 @@ static int CurvesStream(FILE *f, void *ctx)
   do { \
     if (fprintf(f, __VA_ARGS__) < 0) return errno ? errno : EIO; \
   } while (0)
-  PUT("# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11), the Navier-Stokes initial-value response ns_n = a_n(tau)/a_n(0) of the same observable from the same initial state, every coupled mode (ImmixDSMCSpatialTheoryResponse; inf: no theory); tau after the wave\n# tau");
+  PUT("# replica-mean Fourier amplitudes a_n(tau) (SD.5), the species-1 MSD (units l^2), the ballistic reference ff_n = <cos(k_n c_z tau)> of the species-1 velocities at the wave (SD.11), the Navier-Stokes initial-value response ns_n = a_n(tau)/a_n(0) of the same observable from the same initial state, every coupled mode (ImmixDSMCSpatialTheoryResponse; inf: no theory), and bz_n the linearised-Boltzmann response at the degree of -dsmcs_boltz_degree (ImmixDSMCSpatialBoltzmannResponse; inf: the hierarchy does not exist); tau after the wave\n# tau");
   for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\ta_%d", (int)n + 1);
   PUT("\tmsd1");
   for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\tff_%d", (int)n + 1);
   for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\tns_%d", (int)n + 1);
+  for (PetscInt n = 0; n < dat->nmodes; n++) PUT("\tbz_%d", (int)n + 1);
   PUT("\n");
   for (PetscInt i = 0; i < dat->nsamp; i++) {
     double m = 0;
@@ -171,7 +172,11 @@ static int CurvesStream(FILE *f, void *ctx)
       PUT("\t%.8g", a);
     }
     for (PetscInt n = 0; n < dat->nmodes; n++) {
-      if (c->ns && !PetscIsInfReal(c->ns[n * dat->nsamp + i])) PUT("\t%.10g", (double)c->ns[n * dat->nsamp + i]);
+      if (c->ns && !PetscIsInfOrNanReal(c->ns[n * dat->nsamp + i])) PUT("\t%.10g", (double)c->ns[n * dat->nsamp + i]);
+      else PUT("\tinf");
+    }
+    for (PetscInt n = 0; n < dat->nmodes; n++) {
+      if (c->bz && !PetscIsInfOrNanReal(c->bz[n * dat->nsamp + i])) PUT("\t%.10g", (double)c->bz[n * dat->nsamp + i]);
       else PUT("\tinf");
     }
     PUT("\n");
@@ -181,24 +186,26 @@ static int CurvesStream(FILE *f, void *ctx)
   return 0;
 }
 
-static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData *dat, const ImmixMixture *mix, const ImmixDSMCSpatialTheory *th, ImmixDSMCSpatialWave wave)
+static PetscErrorCode WriteCurves(const char file[], const ImmixDSMCSpatialData *dat, const ImmixMixture *mix, const ImmixDSMCSpatialTheory *th, ImmixDSMCSpatialWave wave, PetscInt degree)
 {
   PetscMPIInt rank;
-  CurvesCtx   c = {dat, NULL};
-  PetscReal  *ns = NULL, *t = NULL;
+  CurvesCtx   c = {dat, NULL, NULL};
+  PetscReal  *ns = NULL, *bz = NULL, *t = NULL;
 
   PetscFunctionBegin;
   if (!file[0] || !dat->nrep) PetscFunctionReturn(0); /* no finished replica (interrupted): no curves */
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   if (rank) PetscFunctionReturn(0);
   if (th && th->ok) {
-    PetscCall(PetscMalloc2(dat->nmodes * dat->nsamp, &ns, dat->nsamp, &t));
+    PetscCall(PetscMalloc3(dat->nmodes * dat->nsamp, &ns, dat->nmodes * dat->nsamp, &bz, dat->nsamp, &t));
     for (PetscInt i = 0; i < dat->nsamp; i++) t[i] = i * dat->sample_dt;
     for (PetscInt n = 0; n < dat->nmodes; n++) PetscCall(ImmixDSMCSpatialTheoryResponse(mix, th, wave, dat->k[n], dat->nsamp, t, ns + n * dat->nsamp));
+    for (PetscInt n = 0; n < dat->nmodes; n++) PetscCall(ImmixDSMCSpatialBoltzmannResponse(mix, degree, wave, dat->k[n], dat->nsamp, t, bz + n * dat->nsamp));
     c.ns = ns;
+    c.bz = bz;
   }
   PetscCall(ImmixWriteFileSafely(file, "-dsmcs_curves", "the curves", CurvesStream, (void *)&c));
-  PetscCall(PetscFree2(ns, t));
+  PetscCall(PetscFree3(ns, bz, t));
   PetscFunctionReturn(0);
 }
 
@@ -403,7 +410,7 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
     }
   }
   PetscCall(BoltzmannRates(&mix, &th, par.wave, degree, dat.nmodes, dat.k, boltz));
-  PetscCall(WriteCurves(o.curves, &dat, &mix, hs.on ? NULL : &th, par.wave));
+  PetscCall(WriteCurves(o.curves, &dat, &mix, hs.on ? NULL : &th, par.wave, degree));
 
   PetscCall(ImmixAppTableHeader(t, "dsmc-spatial", &mix));
   PetscCall(ImmixTableAddComment(t, "simulation: N = %" PetscInt_FMT " (N1 = %" PetscInt_FMT "), %" PetscInt_FMT " cells, L = %g l, %" PetscInt_FMT " replicas (seeds %lu + r), h = %g, tau_equil %g, tau_run %g, wave %s, A = %g x %" PetscInt_FMT " harmonics, theta_tau %g%s", par.N, dat.Nk[0], par.ncells, (double)par.L, par.replicas, par.seed, (double)par.dt, (double)par.tau_equil, (double)par.tau_run, ImmixDSMCSpatialWaves[par.wave], (double)par.amp, par.nmodes, (double)par.theta_tau, par.fixed_rate ? ", FIXED RATE (check mode)" : ""));
