@@ -19,4 +19,9 @@ case "$out" in *ImmixHCSSolverCreate*|*"immix.ImmixError"*) bad "docs checker: f
 missing=""
 for h in include/immix/*.h; do grep -q "#include <immix/$(basename "$h")>" include/immix.h || missing="$missing $(basename "$h")"; done
 if [ -z "$missing" ]; then ok "include/immix.h includes every public header ($(ls include/immix/*.h | wc -l))"; else bad "include/immix.h omits:$missing"; fi
+# every public function carries a PETSc-style man page (/*@ ... @*/ above its definition,
+# scripts/manpages.py); a ratchet: at most MANMAX lack one (lower it as pages are written)
+MANMAX=274
+out=$(python3 scripts/manpages.py --max $MANMAX 2>&1); rc=$?
+if [ $rc -eq 0 ]; then ok "man pages: $(echo "$out" | tail -n 1) (ratchet $MANMAX)"; else bad "man pages: $(echo "$out" | tr '\n' ';')"; fi
 finish cli_docs
