@@ -39,6 +39,21 @@ PetscErrorCode ImmixHCSSolverCreate(MPI_Comm comm, ImmixHCSSolver *out)
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixHCSSolverSetOptionsPrefix - sets the prefix of the solver's options (-PREFIXhcs_view, ...)
+
+   Logically collective
+
+   Input Parameters:
++  h - the solver
+-  prefix - the prefix (no leading hyphen); NULL or "" removes it
+
+   Notes:
+   A collision model the solver created itself (the default maxwell model) takes the same
+   prefix; a model given by ImmixHCSSolverSetCollision() keeps its own.
+
+.seealso: ImmixHCSSolverGetOptionsPrefix(), ImmixHCSSolverSetFromOptions(), ImmixCollisionSetOptionsPrefix()
+@*/
 PetscErrorCode ImmixHCSSolverSetOptionsPrefix(ImmixHCSSolver h, const char prefix[])
 {
   PetscFunctionBegin;
@@ -48,6 +63,19 @@ PetscErrorCode ImmixHCSSolverSetOptionsPrefix(ImmixHCSSolver h, const char prefi
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixHCSSolverGetOptionsPrefix - the prefix of the solver's options
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameter:
+.  prefix - the prefix (borrowed, NULL if none)
+
+.seealso: ImmixHCSSolverSetOptionsPrefix()
+@*/
 PetscErrorCode ImmixHCSSolverGetOptionsPrefix(ImmixHCSSolver h, const char *prefix[])
 {
   PetscFunctionBegin;
@@ -56,6 +84,26 @@ PetscErrorCode ImmixHCSSolverGetOptionsPrefix(ImmixHCSSolver h, const char *pref
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverSetCollision - sets the collision model whose HCS the solver computes
+
+   Logically collective
+
+   Input Parameters:
++  h - the solver
+-  coll - the model (ImmixCollisionCreate()), used as configured
+
+   Notes:
+   The model is referenced (ImmixCollisionReference()), so the caller may destroy its own
+   reference at once; setting the model the solver already has is safe.  The solver's
+   previous model is released and a solved state is forgotten.  Without a model,
+   ImmixHCSSolverGetCollision(), ImmixHCSSolverSetFromOptions() or ImmixHCSSolverSolve()
+   creates a maxwell model under the solver's prefix.
+
+   Errors: PETSC_ERR_ARG_NULL for a NULL model.
+
+.seealso: ImmixHCSSolverGetCollision(), ImmixCollisionCreate(), ImmixCollisionSetType()
+@*/
 PetscErrorCode ImmixHCSSolverSetCollision(ImmixHCSSolver h, ImmixCollision coll)
 {
   PetscFunctionBegin;
@@ -81,6 +129,23 @@ static PetscErrorCode DefaultCollision(ImmixHCSSolver h)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverGetCollision - the solver's collision model
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameter:
+.  coll - the model (borrowed: do not destroy it)
+
+   Notes:
+   If the solver has no model yet, a maxwell model is created under the solver's prefix,
+   not yet configured from the options (ImmixHCSSolverSetFromOptions() does that).
+
+.seealso: ImmixHCSSolverSetCollision(), ImmixHCSSolverSetFromOptions()
+@*/
 PetscErrorCode ImmixHCSSolverGetCollision(ImmixHCSSolver h, ImmixCollision *coll)
 {
   PetscFunctionBegin;
@@ -89,6 +154,25 @@ PetscErrorCode ImmixHCSSolverGetCollision(ImmixHCSSolver h, ImmixCollision *coll
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverSetFromOptions - configures the solver (and a model it created) from the options database
+
+   Collective
+
+   Input Parameter:
+.  h - the solver
+
+   Options Database Keys:
++  -hcs_view - view the state (ImmixHCSSolverView()) after each solve
+.  -collision <maxwell,maxwell_improved,hard_spheres> - the model (only a model the solver created)
+-  -sonine_order <M> - the Sonine order of the model (likewise)
+
+   Notes:
+   A model given by ImmixHCSSolverSetCollision() is used as configured and not read from the
+   options.  A solved state is forgotten.
+
+.seealso: ImmixHCSSolverSetOptionsPrefix(), ImmixCollisionSetFromOptions()
+@*/
 PetscErrorCode ImmixHCSSolverSetFromOptions(ImmixHCSSolver h)
 {
   PetscFunctionBegin;
@@ -143,6 +227,21 @@ static PetscErrorCode CheckSolved(ImmixHCSSolver h, const char what[])
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverGetNumSpecies - the number of species s of the solved mixture
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameter:
+.  s - the number of species (the length of the arrays of the other getters)
+
+   Errors: PETSC_ERR_ORDER before the first successful ImmixHCSSolverSolve().
+
+.seealso: ImmixHCSSolverSolve(), ImmixHCSSolverGetTemperatures()
+@*/
 PetscErrorCode ImmixHCSSolverGetNumSpecies(ImmixHCSSolver h, PetscInt *s)
 {
   PetscFunctionBegin;
@@ -159,6 +258,26 @@ static ImmixHCSPhase Phase(const ImmixHCSSolver h, PetscInt i)
   return h->hcs.degenerate ? IMMIX_HCS_PHASE_CRITICAL : IMMIX_HCS_PHASE_ORDERED;
 }
 
+/*@
+   ImmixHCSSolverGetTemperatures - the partial temperatures T_i/T of the solved HCS
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameters:
++  T - T_i/T, length s (units T = 1); +inf for an ordered or critical impurity
+-  status - per species IMMIX_COEF_OK, or IMMIX_COEF_DIVERGES where T_i/T = inf (may be NULL)
+
+   Notes:
+   The exact Perron state for the Maxwell models (docs/multicomponent.md M.2), the Sonine
+   approximation of the model otherwise (HS.8-HS.9).
+
+   Errors: PETSC_ERR_ORDER before the first successful ImmixHCSSolverSolve().
+
+.seealso: ImmixHCSSolverGetPressures(), ImmixHCSSolverGetPhases(), ImmixHCSSolverGetCoolingRate()
+@*/
 PetscErrorCode ImmixHCSSolverGetTemperatures(ImmixHCSSolver h, PetscReal T[], ImmixCoefStatus status[])
 {
   PetscFunctionBegin;
@@ -170,6 +289,25 @@ PetscErrorCode ImmixHCSSolverGetTemperatures(ImmixHCSSolver h, PetscReal T[], Im
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverGetPressures - the partial pressures p_i* = n_i T_i/p of the solved HCS
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameter:
+.  p - p_i*, length s (sum 1); an ordered impurity carries a finite share
+
+   Notes:
+   In an ordered phase (seed sect. 3.1) the impurity has x_i = 0 but T_i/T = inf, and its
+   pressure share p_i* > 0 is the finite quantity.
+
+   Errors: PETSC_ERR_ORDER before the first successful ImmixHCSSolverSolve().
+
+.seealso: ImmixHCSSolverGetTemperatures(), ImmixHCSSolverGetPhases()
+@*/
 PetscErrorCode ImmixHCSSolverGetPressures(ImmixHCSSolver h, PetscReal p[])
 {
   PetscFunctionBegin;
@@ -178,6 +316,22 @@ PetscErrorCode ImmixHCSSolverGetPressures(ImmixHCSSolver h, PetscReal p[])
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverGetCoolingRate - the cooling rate zeta* of the solved HCS
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameter:
+.  zeta - zeta* = zeta/nu = -lambda, in the model's time unit (1/nu for maxwell, 1/nu_HS for
+          maxwell_improved and hard_spheres): T ∝ exp(-zeta* tau)
+
+   Errors: PETSC_ERR_ORDER before the first successful ImmixHCSSolverSolve().
+
+.seealso: ImmixHCSSolverGetTemperatures(), ImmixHCSSolverGetFourthEigenvalue()
+@*/
 PetscErrorCode ImmixHCSSolverGetCoolingRate(ImmixHCSSolver h, PetscReal *zeta)
 {
   PetscFunctionBegin;
@@ -186,6 +340,27 @@ PetscErrorCode ImmixHCSSolverGetCoolingRate(ImmixHCSSolver h, PetscReal *zeta)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverGetPhases - the phase of each species in the solved HCS
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameter:
+.  phase - length s: IMMIX_HCS_PHASE_GAS (x_i > 0), _DISORDERED (impurity with finite T_i/T),
+           _ORDERED (impurity with T_i/T = inf) or _CRITICAL (T_i/T = inf at a degenerate
+           cooling rate)
+
+   Notes:
+   The phase is read from the state alone (x_i, T_i/T and the degeneracy flag), so it means
+   the same for every model (seed sect. 3.1; docs/multicomponent.md M.2.2).
+
+   Errors: PETSC_ERR_ORDER before the first successful ImmixHCSSolverSolve().
+
+.seealso: ImmixHCSSolverGetTemperatures(), ImmixHCSPhases
+@*/
 PetscErrorCode ImmixHCSSolverGetPhases(ImmixHCSSolver h, ImmixHCSPhase phase[])
 {
   PetscFunctionBegin;
@@ -194,6 +369,28 @@ PetscErrorCode ImmixHCSSolverGetPhases(ImmixHCSSolver h, ImmixHCSPhase phase[])
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverGetCumulants - the fourth cumulants a2_i of the solved HCS
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameters:
++  a2 - a2_i = d <V^4>_i/((d+2) <V^2>_i^2) - 1, length s; +inf where it does not exist
+-  status - per species IMMIX_COEF_OK, IMMIX_COEF_DIVERGES where T_i/T = inf, or
+            IMMIX_COEF_NOT_EXIST where the steady fourth moments do not exist (xi >= 0);
+            may be NULL
+
+   Notes:
+   Exact for the Maxwell types (M.3); the Sonine approximation of the model otherwise, 0 at
+   Sonine order 0.
+
+   Errors: PETSC_ERR_ORDER before the first successful ImmixHCSSolverSolve().
+
+.seealso: ImmixHCSSolverGetFourthEigenvalue(), ImmixCollisionSetSonineOrder()
+@*/
 PetscErrorCode ImmixHCSSolverGetCumulants(ImmixHCSSolver h, PetscReal a2[], ImmixCoefStatus status[])
 {
   PetscFunctionBegin;
@@ -205,6 +402,25 @@ PetscErrorCode ImmixHCSSolverGetCumulants(ImmixHCSSolver h, PetscReal a2[], Immi
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverGetFourthEigenvalue - the largest real part xi of the eigenvalues of the fourth-degree HCS matrix
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameters:
++  xi - the eigenvalue, in the model's time unit (docs/multicomponent.md M.3)
+-  status - IMMIX_COEF_OK (xi < 0: the steady fourth moments exist) or IMMIX_COEF_NOT_EXIST
+            (xi >= 0); may be NULL
+
+   Errors: PETSC_ERR_ORDER before the first successful ImmixHCSSolverSolve(); PETSC_ERR_SUP,
+   naming the models that have one, when the model provides no fourth-degree matrix
+   (IMMIX_COLLISION_CAP_FOURTH).
+
+.seealso: ImmixHCSSolverGetCumulants(), ImmixCollisionHas()
+@*/
 PetscErrorCode ImmixHCSSolverGetFourthEigenvalue(ImmixHCSSolver h, PetscReal *xi, ImmixCoefStatus *status)
 {
   PetscBool has;
@@ -224,6 +440,21 @@ PetscErrorCode ImmixHCSSolverGetFourthEigenvalue(ImmixHCSSolver h, PetscReal *xi
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverGetMultiHCS - every field of the solved state
+
+   Not collective
+
+   Input Parameter:
+.  h - the solver
+
+   Output Parameter:
+.  hcs - a copy of the state (immix/multi.h)
+
+   Errors: PETSC_ERR_ORDER before the first successful ImmixHCSSolverSolve().
+
+.seealso: ImmixHCSSolverGetTemperatures(), ImmixMultiHCSCompute()
+@*/
 PetscErrorCode ImmixHCSSolverGetMultiHCS(ImmixHCSSolver h, ImmixMultiHCS *hcs)
 {
   PetscFunctionBegin;
@@ -246,6 +477,22 @@ static PetscErrorCode ViewState(ImmixHCSSolver h, PetscViewer v)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHCSSolverView - prints the solver: its model, and once solved the mixture and the state with units
+
+   Collective
+
+   Input Parameters:
++  h - the solver
+-  v - an ASCII viewer (NULL: PETSC_VIEWER_STDOUT_ of the solver's communicator)
+
+   Notes:
+   Prints zeta*, xi (or a note where the model has no fourth-degree matrix) and per species
+   x_i, T_i/T, p_i*, a2_i and the phase; other viewer types print nothing.  -hcs_view calls
+   it after each solve.
+
+.seealso: ImmixHCSSolverSetFromOptions(), ImmixCollisionView(), ImmixMixtureView()
+@*/
 PetscErrorCode ImmixHCSSolverView(ImmixHCSSolver h, PetscViewer v)
 {
   PetscBool ascii;

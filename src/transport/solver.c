@@ -40,6 +40,25 @@ struct _p_ImmixTransportSolver {
   PetscInt      npoints;
 };
 
+/*@
+   ImmixTransportSolverCreate - the PETSc path of the binary Navier-Stokes coefficients: one dense Mat, two Vecs and one KSP per system (class IMMIX_TRANSPORT_CLASSID)
+
+   Collective
+
+   Input Parameter:
+.  comm - the communicator of the object (the Mats, Vecs and KSPs are sequential)
+
+   Output Parameter:
+.  out - the solver; destroy it with ImmixTransportSolverDestroy()
+
+   Notes:
+   The three systems (docs/transport.md T.3-T.5: mass 3x3, visc 2x2, heat 6x6) are created
+   once and refilled in place at every ImmixTransportSolverSolve(), so a sweep reuses them.
+   Defaults: -ksp_type preonly -pc_type lu, cumulant gaussian, pole tolerance
+   IMMIX_TRANSPORT_POLE_TOL, no monitor.
+
+.seealso: ImmixTransportSolverSetFromOptions(), ImmixTransportSolverSolve(), ImmixTransportComputeDirect()
+@*/
 PetscErrorCode ImmixTransportSolverCreate(MPI_Comm comm, ImmixTransportSolver *out)
 {
   ImmixTransportSolver s;
@@ -71,6 +90,19 @@ PetscErrorCode ImmixTransportSolverCreate(MPI_Comm comm, ImmixTransportSolver *o
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportSolverSetCumulant - the HCS fourth moments used in the heat-flux right-hand side Y
+
+   Not collective
+
+   Input Parameters:
++  s - the solver
+-  c - IMMIX_CUMULANT_GAUSSIAN (without the fourth cumulant, the paper's b16-b18) or
+       IMMIX_CUMULANT_EXACT (the exact HCS fourth moments; the heat coefficients are +inf
+       where they do not exist, xi >= 0)
+
+.seealso: ImmixTransportSolverGetCumulant(), ImmixTransportSolverSetFromOptions() (-hcs_cumulant)
+@*/
 PetscErrorCode ImmixTransportSolverSetCumulant(ImmixTransportSolver s, ImmixCumulant c)
 {
   PetscFunctionBegin;
@@ -78,6 +110,19 @@ PetscErrorCode ImmixTransportSolverSetCumulant(ImmixTransportSolver s, ImmixCumu
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportSolverGetCumulant - the cumulant choice of the heat-flux right-hand side
+
+   Not collective
+
+   Input Parameter:
+.  s - the solver
+
+   Output Parameter:
+.  c - IMMIX_CUMULANT_GAUSSIAN or IMMIX_CUMULANT_EXACT
+
+.seealso: ImmixTransportSolverSetCumulant()
+@*/
 PetscErrorCode ImmixTransportSolverGetCumulant(ImmixTransportSolver s, ImmixCumulant *c)
 {
   PetscFunctionBegin;
@@ -85,6 +130,17 @@ PetscErrorCode ImmixTransportSolverGetCumulant(ImmixTransportSolver s, ImmixCumu
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportSolverSetMonitor - prints, after each solve, the condition estimate and relative residual of each system
+
+   Not collective
+
+   Input Parameters:
++  s - the solver
+-  flg - PETSC_TRUE to print one '#' line per point (-transport_monitor)
+
+.seealso: ImmixTransportSolverGetMonitor(), ImmixTransportSolverSetFromOptions()
+@*/
 PetscErrorCode ImmixTransportSolverSetMonitor(ImmixTransportSolver s, PetscBool flg)
 {
   PetscFunctionBegin;
@@ -92,6 +148,19 @@ PetscErrorCode ImmixTransportSolverSetMonitor(ImmixTransportSolver s, PetscBool 
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportSolverGetMonitor - whether the solver prints its per-point monitor line
+
+   Not collective
+
+   Input Parameter:
+.  s - the solver
+
+   Output Parameter:
+.  flg - the monitor flag
+
+.seealso: ImmixTransportSolverSetMonitor()
+@*/
 PetscErrorCode ImmixTransportSolverGetMonitor(ImmixTransportSolver s, PetscBool *flg)
 {
   PetscFunctionBegin;
@@ -99,6 +168,20 @@ PetscErrorCode ImmixTransportSolverGetMonitor(ImmixTransportSolver s, PetscBool 
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportSolverSetPoleTolerance - the relative distance to a zero of a determinant factor within which a coefficient is reported as a pole
+
+   Not collective
+
+   Input Parameters:
++  s - the solver
+-  tol - the relative pole tolerance (docs/transport.md sect. 11); 0 disables the pole
+         flags; default IMMIX_TRANSPORT_POLE_TOL
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for tol < 0.
+
+.seealso: ImmixTransportSolverGetPoleTolerance(), ImmixTransportSetStatus(), ImmixTransportFlagPoles()
+@*/
 PetscErrorCode ImmixTransportSolverSetPoleTolerance(ImmixTransportSolver s, PetscReal tol)
 {
   PetscFunctionBegin;
@@ -107,6 +190,19 @@ PetscErrorCode ImmixTransportSolverSetPoleTolerance(ImmixTransportSolver s, Pets
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportSolverGetPoleTolerance - the solver's relative pole tolerance
+
+   Not collective
+
+   Input Parameter:
+.  s - the solver
+
+   Output Parameter:
+.  tol - the tolerance
+
+.seealso: ImmixTransportSolverSetPoleTolerance()
+@*/
 PetscErrorCode ImmixTransportSolverGetPoleTolerance(ImmixTransportSolver s, PetscReal *tol)
 {
   PetscFunctionBegin;
@@ -133,6 +229,28 @@ static PetscErrorCode AnyViewerOption(PetscBool *any)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportSolverSetFromOptions - configures the solver and its three KSPs from the options database
+
+   Collective
+
+   Input Parameter:
+.  s - the solver
+
+   Options Database Keys:
++  -hcs_cumulant <gaussian,exact> - the HCS fourth moments in the heat-flux Y
+.  -transport_monitor - print condition estimate and relative residual of each system
+.  -ksp_view - view the three KSPs after each solve
+.  -ksp_type, -pc_type, ... - (plain) apply to all three systems
+-  -mass_ksp_type, -visc_ksp_type, -heat_ksp_type, ... - per system; take precedence
+
+   Notes:
+   Each KSP is configured twice, first without prefix, then with its system's prefix
+   (mass_, visc_, heat_).  When no option of the database names a viewer, PETSc's viewer
+   look-ups inside KSPSolve are switched off around the solves (they could find nothing).
+
+.seealso: ImmixTransportSolverCreate(), ImmixTransportSolverSetCumulant(), ImmixTransportSolverSetMonitor()
+@*/
 PetscErrorCode ImmixTransportSolverSetFromOptions(ImmixTransportSolver s)
 {
   const char *cums[] = {"gaussian", "exact"};
@@ -210,6 +328,31 @@ static PetscErrorCode SolveOne(ImmixTransportSolver s, int k, const PetscReal A[
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportSolverSolve - the Navier-Stokes coefficients of a binary mixture by the three KSP solves (logged as IMMIX_TRANSPORT_Solve)
+
+   Not collective
+
+   Input Parameters:
++  s - the solver
+-  mix - the binary mixture
+
+   Output Parameter:
+.  t - every coefficient (D, Dp, D', eta_i, D''_i, L_i, kappa_i, reduced forms), the HCS
+       they come from, the statuses, the poles and cond/resid of each system; units
+       n = T = m2 = nu = 1
+
+   Notes:
+   Assembles the systems (ImmixTransportAssemble(), docs/transport.md T.3-T.5), solves mass
+   and viscosity, builds the heat right-hand side from the mass solution
+   (ImmixTransportHeatRHS()) and solves the heat system, then ImmixTransportFinish() and
+   ImmixTransportSetStatus().  With the exact cumulant where the HCS fourth moments do not
+   exist the heat system is not solved and its coefficients are +inf.  A failed KSP or an LU
+   singular by ImmixDenseSolve()'s condition estimate marks its system as failed (a status,
+   not an error).
+
+.seealso: ImmixTransportSolverCreate(), ImmixTransportComputeDirect(), ImmixTransportSetStatus()
+@*/
 PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver s, const ImmixMixture *mix, ImmixTransport *t)
 {
   ImmixTransportSystems sys;
@@ -239,6 +382,16 @@ PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver s, const ImmixMixt
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportSolverDestroy - drops one reference; the last frees the Mats, Vecs and KSPs
+
+   Collective
+
+   Input Parameter:
+.  ps - the solver; set to NULL (NULL is a no-op)
+
+.seealso: ImmixTransportSolverCreate()
+@*/
 PetscErrorCode ImmixTransportSolverDestroy(ImmixTransportSolver *ps)
 {
   ImmixTransportSolver s;
