@@ -45,6 +45,22 @@ static PetscErrorCode ImmixCollisionFinalizePackage(void)
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixCollisionRegister - adds a collision model type to the registry, in the manner of KSPRegister()
+
+   Not collective
+
+   Input Parameters:
++  name - the type's name (as given to ImmixCollisionSetType() or -collision)
+-  create - its create function, which fills the operations table and the capabilities
+            (src/collision/collisionimpl.h)
+
+   Notes:
+   Registers the built-in types first (ImmixCollisionRegisterAll()); the list is freed at
+   PetscFinalize().
+
+.seealso: ImmixCollisionRegisterAll(), ImmixCollisionSetType(), ImmixCollisionTypesWith()
+@*/
 PetscErrorCode ImmixCollisionRegister(const char name[], PetscErrorCode (*create)(ImmixCollision))
 {
   PetscFunctionBegin;
@@ -53,6 +69,17 @@ PetscErrorCode ImmixCollisionRegister(const char name[], PetscErrorCode (*create
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionRegisterAll - registers the built-in collision models maxwell, maxwell_improved and hard_spheres
+
+   Not collective
+
+   Notes:
+   Called by ImmixCollisionCreate() and ImmixCollisionRegister(); a second call is a no-op.
+   Registers a finalizer that frees the list at PetscFinalize().
+
+.seealso: ImmixCollisionRegister(), docs/collision_models.md
+@*/
 PetscErrorCode ImmixCollisionRegisterAll(void)
 {
   PetscFunctionBegin;
@@ -151,6 +178,19 @@ PetscErrorCode ImmixCollisionSetType(ImmixCollision coll, ImmixCollisionType typ
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixCollisionGetType - the model's type name
+
+   Not collective
+
+   Input Parameter:
+.  coll - the model
+
+   Output Parameter:
+.  type - the name (borrowed), e.g. IMMIX_COLLISION_MAXWELL
+
+.seealso: ImmixCollisionSetType()
+@*/
 PetscErrorCode ImmixCollisionGetType(ImmixCollision coll, ImmixCollisionType *type)
 {
   PetscFunctionBegin;
@@ -159,6 +199,17 @@ PetscErrorCode ImmixCollisionGetType(ImmixCollision coll, ImmixCollisionType *ty
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixCollisionSetOptionsPrefix - the prefix of the model's options (-PREFIXcollision, -PREFIXsonine_order, ...)
+
+   Logically collective
+
+   Input Parameters:
++  coll - the model
+-  prefix - the prefix (no leading hyphen), or NULL
+
+.seealso: ImmixCollisionSetFromOptions(), ImmixHCSSolverSetOptionsPrefix()
+@*/
 PetscErrorCode ImmixCollisionSetOptionsPrefix(ImmixCollision coll, const char prefix[])
 {
   PetscFunctionBegin;
@@ -167,6 +218,24 @@ PetscErrorCode ImmixCollisionSetOptionsPrefix(ImmixCollision coll, const char pr
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionSetSonineOrder - the Sonine order M of the hard-sphere approximations
+
+   Not collective
+
+   Input Parameters:
++  coll - the model
+-  M - 0 (Maxwellian: HCS only), 1 (the first Sonine approximation of the literature), up
+       to IMMIX_SONINE_MAX
+
+   Notes:
+   Stored for every type; the hard-sphere type uses it (HCS in the Maxwellian or first
+   Sonine approximation, Navier-Stokes coefficients at order M).
+
+   Errors: PETSC_ERR_USER_INPUT for M outside 0..IMMIX_SONINE_MAX.
+
+.seealso: ImmixCollisionGetSonineOrder(), ImmixCollisionSetFromOptions() (-sonine_order)
+@*/
 PetscErrorCode ImmixCollisionSetSonineOrder(ImmixCollision coll, PetscInt M)
 {
   PetscFunctionBegin;
@@ -175,6 +244,19 @@ PetscErrorCode ImmixCollisionSetSonineOrder(ImmixCollision coll, PetscInt M)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionGetSonineOrder - the model's Sonine order M
+
+   Not collective
+
+   Input Parameter:
+.  coll - the model
+
+   Output Parameter:
+.  M - the order (default 1)
+
+.seealso: ImmixCollisionSetSonineOrder()
+@*/
 PetscErrorCode ImmixCollisionGetSonineOrder(ImmixCollision coll, PetscInt *M)
 {
   PetscFunctionBegin;
@@ -216,6 +298,17 @@ PetscErrorCode ImmixCollisionSetFromOptions(ImmixCollision coll)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionView - prints the model's type, Sonine order and capabilities, then the type's own view
+
+   Collective
+
+   Input Parameters:
++  coll - the model
+-  v - an ASCII viewer (NULL: PETSC_VIEWER_STDOUT_SELF)
+
+.seealso: ImmixCollisionSetFromOptions() (-collision_view), ImmixCollisionHas()
+@*/
 PetscErrorCode ImmixCollisionView(ImmixCollision coll, PetscViewer v)
 {
   const char *capname[6] = {"HCS", "transport", "moments", "spectrum", "DSMC", "fourth-degree HCS"};
@@ -236,6 +329,21 @@ PetscErrorCode ImmixCollisionView(ImmixCollision coll, PetscViewer v)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionReference - adds a reference to the model (an object that keeps a model references it)
+
+   Not collective
+
+   Input Parameter:
+.  coll - the model
+
+   Notes:
+   ImmixCollisionDestroy() frees the model with the last reference.
+
+   Errors: PETSC_ERR_ARG_NULL for a NULL model.
+
+.seealso: ImmixCollisionDestroy(), ImmixHCSSolverSetCollision()
+@*/
 PetscErrorCode ImmixCollisionReference(ImmixCollision coll)
 {
   PetscFunctionBegin;
@@ -260,6 +368,24 @@ PetscErrorCode ImmixCollisionDestroy(ImmixCollision *pcoll)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionHas - whether the model provides a capability
+
+   Not collective
+
+   Input Parameters:
++  coll - the model
+-  cap - an ImmixCollisionCap (IMMIX_COLLISION_CAP_HCS, _TRANSPORT, _MOMENTS, _SPECTRUM,
+         _DSMC, _FOURTH), or several or-ed together
+
+   Output Parameter:
+.  has - PETSC_TRUE when the model provides all of them
+
+   Notes:
+   The upper layers ask this, never which model they run.
+
+.seealso: ImmixCollisionTypesWith(), ImmixCollisionView()
+@*/
 PetscErrorCode ImmixCollisionHas(ImmixCollision coll, ImmixCollisionCap cap, PetscBool *has)
 {
   PetscFunctionBegin;
@@ -267,6 +393,23 @@ PetscErrorCode ImmixCollisionHas(ImmixCollision coll, ImmixCollisionCap cap, Pet
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionGetDSMCKernel - the DSMC collision rule and rate of the model
+
+   Not collective
+
+   Input Parameter:
+.  coll - the model
+
+   Output Parameter:
+.  kernel - IMMIX_DSMC_KERNEL_MAXWELL (velocity-independent pair selection) or
+            IMMIX_DSMC_KERNEL_HARD_SPHERES (|g.sigma|-weighted through a majorant)
+
+   Errors: PETSC_ERR_SUP, naming the models that have one, when the model has no DSMC kernel
+   (IMMIX_COLLISION_CAP_DSMC).
+
+.seealso: ImmixCollisionHas(), ImmixDSMCMultiRun()
+@*/
 PetscErrorCode ImmixCollisionGetDSMCKernel(ImmixCollision coll, ImmixDSMCKernel *kernel)
 {
   char names[256];
@@ -280,6 +423,24 @@ PetscErrorCode ImmixCollisionGetDSMCKernel(ImmixCollision coll, ImmixDSMCKernel 
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixCollisionTypesWith - the registered types that provide a capability, as "a, b" (for error messages)
+
+   Not collective
+
+   Input Parameters:
++  cap - the capability (or several or-ed together)
+-  len - the size of names
+
+   Output Parameter:
+.  names - the names, comma separated ("" if none); truncated to len
+
+   Notes:
+   The capabilities of a type are recorded when it is first set; a type never set yet is
+   created once to learn them.
+
+.seealso: ImmixCollisionHas(), ImmixCollisionRegister()
+@*/
 PetscErrorCode ImmixCollisionTypesWith(ImmixCollisionCap cap, char names[], size_t len)
 {
   const char **list = NULL;
@@ -310,6 +471,27 @@ PetscErrorCode ImmixCollisionTypesWith(ImmixCollisionCap cap, char names[], size
 #define IMMIX_COLLISION_PROVIDES(coll, op, what) \
   PetscCheck((coll)->ops->op, PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s does not provide %s (-collision)", ((PetscObject)(coll))->type_name, what)
 
+/*@
+   ImmixCollisionFrequencies - the model's pair frequencies omega_ij at given partial temperatures
+
+   Not collective
+
+   Input Parameters:
++  coll - the model
+.  mix - the mixture
+-  T - T_i/T, length s
+
+   Output Parameter:
+.  omega - omega_ij (row i, column j), in the model's time unit
+
+   Notes:
+   The IMM-like rate (int dv psi J_ij = omega_ij n_i <<...>>) for the Maxwell types; for
+   hard spheres the Maxwellian-approximation factor of immix/collision.h (HS.1).
+
+   Errors: PETSC_ERR_SUP when the model provides no pair frequencies.
+
+.seealso: ImmixHardSpheresPairFrequencies(), ImmixCollisionGetRates()
+@*/
 PetscErrorCode ImmixCollisionFrequencies(ImmixCollision coll, const ImmixMixture *mix, const PetscReal T[], PetscReal omega[][IMMIX_MAXS])
 {
   PetscFunctionBegin;
@@ -339,6 +521,25 @@ PetscErrorCode ImmixCollisionGetRates(ImmixCollision coll, ImmixMultiRatesFn *fn
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionModelHCS - the model's own HCS solution, for a model that is not an inelastic Maxwell model
+
+   Not collective
+
+   Input Parameters:
++  coll - the model
+-  mix - the mixture
+
+   Output Parameters:
++  hcs - the state (filled only when done)
+-  done - PETSC_FALSE when the model has no HCS operation of its own (nothing is computed)
+
+   Notes:
+   Hard spheres solve their HCS in the Maxwellian or first Sonine approximation (HS.8-HS.9).
+   Callers use ImmixCollisionHCS(), which chooses between the pair rates and this.
+
+.seealso: ImmixCollisionHCS(), ImmixCollisionGetRates(), ImmixCollisionModelTransport()
+@*/
 PetscErrorCode ImmixCollisionModelHCS(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiHCS *hcs, PetscBool *done)
 {
   PetscFunctionBegin;
@@ -348,6 +549,24 @@ PetscErrorCode ImmixCollisionModelHCS(ImmixCollision coll, const ImmixMixture *m
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionModelTransport - the model's own Navier-Stokes solution, for a model that is not an inelastic Maxwell model
+
+   Not collective
+
+   Input Parameters:
++  coll - the model
+-  mix - the mixture
+
+   Output Parameters:
++  coef - the coefficients (filled only when done)
+-  done - PETSC_FALSE when the model has no transport operation of its own
+
+   Notes:
+   Hard spheres solve their Sonine systems of order M.  Callers use ImmixCollisionTransport().
+
+.seealso: ImmixCollisionTransport(), ImmixCollisionModelHCS()
+@*/
 PetscErrorCode ImmixCollisionModelTransport(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiCoefficients *coef, PetscBool *done)
 {
   PetscFunctionBegin;
@@ -358,6 +577,20 @@ PetscErrorCode ImmixCollisionModelTransport(ImmixCollision coll, const ImmixMixt
 }
 
 /* the one-line error of a model that provides neither an IMM form nor its own solution */
+/*@C
+   ImmixCollisionNotProvided - raises the error "collision model X does not provide WHAT (-collision)"
+
+   Not collective
+
+   Input Parameters:
++  coll - the model
+-  what - what it lacks, e.g. "the homogeneous cooling state"
+
+   Notes:
+   Always returns PETSC_ERR_SUP; for a model with neither an IMM form nor its own solution.
+
+.seealso: ImmixCollisionHas(), ImmixCollisionHCS()
+@*/
 PetscErrorCode ImmixCollisionNotProvided(ImmixCollision coll, const char what[])
 {
   PetscFunctionBegin;

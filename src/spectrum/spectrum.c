@@ -52,6 +52,21 @@ struct _p_ImmixSpectrum {
   PetscInt              nblocks, maxblocks;
 };
 
+/*@
+   ImmixHarmonicDimension - the dimension of the space of harmonic polynomials of degree ell in d dimensions
+
+   Not collective
+
+   Input Parameters:
++  d - the dimension
+-  ell - the degree
+
+   Notes:
+   C(ell+d-1, d-1) - C(ell+d-3, d-1); for d = 1: 1 for ell <= 1, else 0.  It is the
+   multiplicity of each mode of sector ell (ImmixMode.multiplicity).
+
+.seealso: ImmixSpectrumCompute(), ImmixMode
+@*/
 PetscInt ImmixHarmonicDimension(PetscInt d, PetscInt ell)
 {
   if (d == 1) return ell <= 1 ? 1 : 0;
@@ -104,6 +119,32 @@ static PetscErrorCode SonineBlock(const ImmixMixture *mix, PetscInt ell, PetscIn
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumDiagonalBlock - the s x s diagonal block (q, ell) of the linearised operator A
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+.  H - its HCS moment hierarchy (ImmixHierarchyCompute(); lambda and the lowest moments enter)
+.  basis - IMMIX_BASIS_SONINE (closed-form top coefficients, Z.5) or IMMIX_BASIS_MONOMIAL
+           (the monomial engine)
+.  q - the degree (0 <= q <= IMMIX_SPECTRUM_MAXDEGREE, resp. IMMIX_SPECTRUM_MONOMIAL_MAXDEGREE)
+-  ell - the rotational sector, ell <= q, q - ell even
+
+   Output Parameter:
+.  A - the block in the basis delta m_i[Y_ell c^(q-ell)], species i = 1..s; rates in units nu
+
+   Notes:
+   The collision part, minus (q/2) lambda on the diagonal (scaling by v0^q), plus the
+   perturbation of nu in block (2, 0) (docs/spectrum.md S.1-S.2).  The block is the same in
+   the Sonine basis (the change of basis is triangular in the degree).
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for a (q, ell) that is not a block of the basis, or
+   ell >= 2 in d = 1.
+
+.seealso: ImmixSpectrumTopCoefficients(), ImmixSpectrumSectorMatrix(), ImmixSpectrumCompute()
+@*/
 PetscErrorCode ImmixSpectrumDiagonalBlock(const ImmixMixture *mix, const ImmixHierarchy *H, ImmixSpectrumBasis basis, PetscInt q, PetscInt ell, PetscReal A[IMMIX_MAXS][IMMIX_MAXS])
 {
   PetscReal      M[IMMIX_MAXS][IMMIX_HIERARCHY_MAXN + 1];
@@ -130,11 +171,45 @@ PetscErrorCode ImmixSpectrumDiagonalBlock(const ImmixMixture *mix, const ImmixHi
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumSectorSize - the size of the sector matrix of ell up to degree N: s ((N - ell)/2 + 1), 0 if N < ell
+
+   Not collective
+
+   Input Parameters:
++  s - the number of species
+.  ell - the sector
+-  N - the degree
+
+.seealso: ImmixSpectrumSectorMatrix()
+@*/
 PetscInt ImmixSpectrumSectorSize(PetscInt s, PetscInt ell, PetscInt N)
 {
   return N < ell ? 0 : s * ((N - ell) / 2 + 1);
 }
 
+/*@
+   ImmixSpectrumSectorMatrix - the full lower-triangular matrix of sector ell, every degree q = ell + 2k <= N and every species
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+.  H - its HCS moment hierarchy, with the moments up to degree N - ell
+.  ell - the sector
+.  N - the truncation degree (ell <= N <= IMMIX_SPECTRUM_MONOMIAL_MAXDEGREE)
+-  A - a Mat of size ImmixSpectrumSectorSize(s, ell, N), zeroed and filled
+
+   Notes:
+   Row/column index s k + i.  Built with the monomial engine (docs/spectrum.md S.1-S.2),
+   so its eigenvectors are complete.
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for N outside [ell, 15]; PETSC_ERR_USER_INPUT when the
+   HCS moments needed do not exist (steady only to a lower degree; the message proposes
+   -spectrum_assembly block).
+
+.seealso: ImmixSpectrumSectorSize(), ImmixSpectrumDiagonalBlock()
+@*/
 PetscErrorCode ImmixSpectrumSectorMatrix(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt ell, PetscInt N, Mat A)
 {
   PetscInt       K = (N - ell) / 2;
@@ -230,6 +305,21 @@ static PetscErrorCode MonomialListDestroy(MonomialList *L)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumCartesianSize - the size of the unreduced Cartesian matrix: s C(N + d, d)
+
+   Not collective
+
+   Input Parameters:
++  s - the number of species
+.  d - the dimension
+-  N - the degree
+
+   Output Parameter:
+.  size - s times the number of monomials of degree <= N in d variables
+
+.seealso: ImmixSpectrumCartesianMatrix(), ImmixSpectrumCartesianMonomials()
+@*/
 PetscErrorCode ImmixSpectrumCartesianSize(PetscInt s, PetscInt d, PetscInt N, PetscInt *size)
 {
   PetscFunctionBegin;
@@ -237,6 +327,21 @@ PetscErrorCode ImmixSpectrumCartesianSize(PetscInt s, PetscInt d, PetscInt N, Pe
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumCartesianMonomials - the monomial of each row pair of the Cartesian matrix
+
+   Not collective
+
+   Input Parameters:
++  d - the dimension
+-  N - the degree
+
+   Output Parameter:
+.  exps - exps[r d + k] is the exponent of c_k in monomial r, r = 0 .. size/s - 1 (rows s r + i),
+          in the order of ImmixSpectrumCartesianMatrix()
+
+.seealso: ImmixSpectrumCartesianSize(), ImmixSpectrumCartesianMatrix()
+@*/
 PetscErrorCode ImmixSpectrumCartesianMonomials(PetscInt d, PetscInt N, PetscInt exps[])
 {
   MonomialList L;
@@ -261,6 +366,30 @@ static PetscErrorCode HCSMonomial(const ImmixHierarchy *H, PetscInt d, PetscInt 
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumCartesianMatrix - the unreduced matrix of A on every Cartesian monomial c^e, |e| <= N, of every species
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+.  H - its HCS moment hierarchy, with the moments up to degree N
+.  N - the degree (<= IMMIX_SPECTRUM_MONOMIAL_MAXDEGREE)
+-  A - a Mat of size ImmixSpectrumCartesianSize(), zeroed and filled
+
+   Output Parameter:
+.  degree_of_row - the degree |e| of each row (may be NULL)
+
+   Notes:
+   Row s r + i for monomial r of ImmixSpectrumCartesianMonomials() and species i: the
+   linearised engine moments, the scaling term and the perturbation of nu (docs/spectrum.md
+   S.1-S.2), without the rotational reduction; a check of the block and sector assemblies.
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for N > 15; PETSC_ERR_USER_INPUT when the HCS moments of
+   degree N do not exist.
+
+.seealso: ImmixSpectrumCartesianSize(), ImmixSpectrumSectorMatrix()
+@*/
 PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const ImmixHierarchy *H, PetscInt N, Mat A, PetscInt degree_of_row[])
 {
   MonomialList   L;
@@ -332,6 +461,19 @@ PetscErrorCode ImmixSpectrumCartesianMatrix(const ImmixMixture *mix, const Immix
 }
 
 /* ---- object ---- */
+/*@
+   ImmixSpectrumCreate - the spectrum of the linearised homogeneous Boltzmann operator about the HCS, as an object (class IMMIX_SPECTRUM_CLASSID)
+
+   Collective
+
+   Input Parameter:
+.  comm - the communicator (the Mats and EPSs are sequential)
+
+   Output Parameter:
+.  sp - the object: degree 4, block assembly, sonine basis; destroy with ImmixSpectrumDestroy()
+
+.seealso: ImmixSpectrumSetFromOptions(), ImmixSpectrumCompute(), ImmixSpectrumGetModes()
+@*/
 PetscErrorCode ImmixSpectrumCreate(MPI_Comm comm, ImmixSpectrum *sp)
 {
   PetscFunctionBegin;
@@ -366,6 +508,16 @@ static PetscErrorCode DestroyObjects(ImmixSpectrum sp)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumDestroy - drops one reference; the last frees the Mats, EPSs and results
+
+   Collective
+
+   Input Parameter:
+.  sp - the object; set to NULL (NULL is a no-op)
+
+.seealso: ImmixSpectrumCreate()
+@*/
 PetscErrorCode ImmixSpectrumDestroy(ImmixSpectrum *sp)
 {
   PetscFunctionBegin;
@@ -377,6 +529,22 @@ PetscErrorCode ImmixSpectrumDestroy(ImmixSpectrum *sp)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumSetDegree - the truncation: moments of degree <= N of every species
+
+   Logically collective
+
+   Input Parameters:
++  sp - the object
+-  N - 0 <= N <= IMMIX_SPECTRUM_MAXDEGREE (N > 15 only with the block assembly in the sonine basis)
+
+   Notes:
+   A changed degree frees the Mat/EPS objects; the next Compute recreates them.
+
+   Errors: PETSC_ERR_USER_INPUT for N outside [0, IMMIX_SPECTRUM_MAXDEGREE].
+
+.seealso: ImmixSpectrumGetDegree(), ImmixSpectrumSetFromOptions() (-degree)
+@*/
 PetscErrorCode ImmixSpectrumSetDegree(ImmixSpectrum sp, PetscInt N)
 {
   PetscFunctionBegin;
@@ -386,6 +554,22 @@ PetscErrorCode ImmixSpectrumSetDegree(ImmixSpectrum sp, PetscInt N)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumSetAssembly - how A is assembled: block, sector or cartesian
+
+   Logically collective
+
+   Input Parameters:
++  sp - the object
+-  a - IMMIX_ASSEMBLY_BLOCK (one s x s matrix per (q, ell), the default), IMMIX_ASSEMBLY_SECTOR
+       (one lower-triangular matrix per ell) or IMMIX_ASSEMBLY_CARTESIAN (every monomial,
+       no reduction)
+
+   Notes:
+   A changed assembly frees the Mat/EPS objects.
+
+.seealso: ImmixSpectrumGetAssembly(), ImmixSpectrumSetBasis(), -spectrum_assembly
+@*/
 PetscErrorCode ImmixSpectrumSetAssembly(ImmixSpectrum sp, ImmixSpectrumAssembly a)
 {
   PetscFunctionBegin;
@@ -394,6 +578,20 @@ PetscErrorCode ImmixSpectrumSetAssembly(ImmixSpectrum sp, ImmixSpectrumAssembly 
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumSetBasis - the basis of the diagonal blocks: sonine (closed form, degree <= 60) or monomial (the engine, degree <= 15)
+
+   Logically collective
+
+   Input Parameters:
++  sp - the object
+-  b - IMMIX_BASIS_SONINE or IMMIX_BASIS_MONOMIAL
+
+   Notes:
+   The sector and cartesian assemblies always use the engine.
+
+.seealso: ImmixSpectrumGetBasis(), ImmixSpectrumDiagonalBlock(), -spectrum_basis
+@*/
 PetscErrorCode ImmixSpectrumSetBasis(ImmixSpectrum sp, ImmixSpectrumBasis b)
 {
   PetscFunctionBegin;
@@ -401,6 +599,19 @@ PetscErrorCode ImmixSpectrumSetBasis(ImmixSpectrum sp, ImmixSpectrumBasis b)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumGetBasis - the basis of the diagonal blocks
+
+   Not collective
+
+   Input Parameter:
+.  sp - the object
+
+   Output Parameter:
+.  b - IMMIX_BASIS_SONINE or IMMIX_BASIS_MONOMIAL
+
+.seealso: ImmixSpectrumSetBasis()
+@*/
 PetscErrorCode ImmixSpectrumGetBasis(ImmixSpectrum sp, ImmixSpectrumBasis *b)
 {
   PetscFunctionBegin;
@@ -408,6 +619,19 @@ PetscErrorCode ImmixSpectrumGetBasis(ImmixSpectrum sp, ImmixSpectrumBasis *b)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumGetDegree - the truncation degree N
+
+   Not collective
+
+   Input Parameter:
+.  sp - the object
+
+   Output Parameter:
+.  N - the degree
+
+.seealso: ImmixSpectrumSetDegree()
+@*/
 PetscErrorCode ImmixSpectrumGetDegree(ImmixSpectrum sp, PetscInt *N)
 {
   PetscFunctionBegin;
@@ -415,6 +639,19 @@ PetscErrorCode ImmixSpectrumGetDegree(ImmixSpectrum sp, PetscInt *N)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumGetAssembly - the assembly of A
+
+   Not collective
+
+   Input Parameter:
+.  sp - the object
+
+   Output Parameter:
+.  a - IMMIX_ASSEMBLY_BLOCK, _SECTOR or _CARTESIAN
+
+.seealso: ImmixSpectrumSetAssembly()
+@*/
 PetscErrorCode ImmixSpectrumGetAssembly(ImmixSpectrum sp, ImmixSpectrumAssembly *a)
 {
   PetscFunctionBegin;
@@ -422,6 +659,28 @@ PetscErrorCode ImmixSpectrumGetAssembly(ImmixSpectrum sp, ImmixSpectrumAssembly 
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumSetFromOptions - reads the truncation, assembly, basis and view options
+
+   Collective
+
+   Input Parameter:
+.  sp - the object
+
+   Options Database Keys:
++  -degree <N> - moments of degree <= N (0..60)
+.  -spectrum_assembly <block,sector,cartesian> - the assembly
+.  -spectrum_basis <sonine,monomial> - the basis of the diagonal blocks
+-  -spectrum_view - view the modes after each ImmixSpectrumCompute()
+
+   Notes:
+   The EPS objects read -eps_* when they are created (at the first Compute).
+
+   Errors: PETSC_ERR_USER_INPUT for -degree > 15 other than with the block assembly in the
+   sonine basis.
+
+.seealso: ImmixSpectrumSetDegree(), ImmixSpectrumSetAssembly(), ImmixSpectrumSetBasis()
+@*/
 PetscErrorCode ImmixSpectrumSetFromOptions(ImmixSpectrum sp)
 {
   PetscInt              N = sp->N;
@@ -498,6 +757,25 @@ static PetscErrorCode SpectrumSetUp(ImmixSpectrum sp, PetscInt d, PetscInt s)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumSetUp - creates the Mat/EPS objects of the assembly for dimension d
+
+   Collective
+
+   Input Parameters:
++  sp - the object
+-  d - the dimension (1..IMMIX_MAXD)
+
+   Notes:
+   Called by ImmixSpectrumCompute() when needed; the objects are recreated when d or the
+   number of species changes.  Each EPS is a dense nonsymmetric LAPACK solve of all
+   eigenvalues, then configured from -eps_*.
+
+   Errors: PETSC_ERR_USER_INPUT for d outside [1, IMMIX_MAXD] or a degree > 15 other than
+   with the block assembly in the sonine basis.
+
+.seealso: ImmixSpectrumCompute()
+@*/
 PetscErrorCode ImmixSpectrumSetUp(ImmixSpectrum sp, PetscInt d)
 {
   PetscFunctionBegin;
@@ -631,6 +909,29 @@ static PetscErrorCode Summarise(ImmixSpectrum sp)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumCompute - assembles and diagonalises A at a state point (logged as ImmixSpectrumSolve)
+
+   Collective
+
+   Input Parameters:
++  sp - the object
+-  mix - the mixture
+
+   Notes:
+   Computes the HCS moment hierarchy, then the eigenvalues of every diagonal block (block),
+   of every sector matrix (sector; the degree of a mode is matched to the diagonal blocks)
+   or of the Cartesian matrix (cartesian; degree from the eigenvector, ell unresolved).
+   Each mode is labelled: hydrodynamic modes (density 0, momentum -lambda/2, temperature
+   lambda/2) are recognised by their exact values, every other one is kinetic
+   (docs/spectrum.md).  Rates in units nu.  The objects are reused across calls.
+   -spectrum_view views the result.
+
+   Errors: those of ImmixSpectrumSetUp(), ImmixSpectrumSectorMatrix() and
+   ImmixSpectrumCartesianMatrix() (moments that do not exist at this state point).
+
+.seealso: ImmixSpectrumGetModes(), ImmixSpectrumGetBlocks(), ImmixSpectrumView()
+@*/
 PetscErrorCode ImmixSpectrumCompute(ImmixSpectrum sp, const ImmixMixture *mix)
 {
   PetscInt nmax = PetscMin(IMMIX_HIERARCHY_MAXN, PetscMax(1, sp->N / 2)), lmax = mix->d == 1 ? PetscMin(1, sp->N) : sp->N;
@@ -767,6 +1068,21 @@ PetscErrorCode ImmixSpectrumView(ImmixSpectrum sp, PetscViewer v)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumGetModes - the modes of the last ImmixSpectrumCompute()
+
+   Not collective
+
+   Input Parameter:
+.  sp - the object
+
+   Output Parameters:
++  n - the number of modes
+-  m - the modes (borrowed; valid until the next Compute or Destroy): block (q, ell),
+       eigenvalue re + i im in units nu, hydrodynamic flag, name, multiplicity
+
+.seealso: ImmixSpectrumCompute(), ImmixSpectrumGetBlocks()
+@*/
 PetscErrorCode ImmixSpectrumGetModes(ImmixSpectrum sp, PetscInt *n, const ImmixMode **m)
 {
   PetscFunctionBegin;
@@ -775,6 +1091,21 @@ PetscErrorCode ImmixSpectrumGetModes(ImmixSpectrum sp, PetscInt *n, const ImmixM
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumGetBlocks - one summary per block (q, ell) of the last ImmixSpectrumCompute()
+
+   Not collective
+
+   Input Parameter:
+.  sp - the object
+
+   Output Parameters:
++  n - the number of blocks
+-  b - the summaries (borrowed): the block's hydrodynamic rate (the slowest if several) and
+       its slowest kinetic rate (largest real part), each with a flag
+
+.seealso: ImmixSpectrumGetModes()
+@*/
 PetscErrorCode ImmixSpectrumGetBlocks(ImmixSpectrum sp, PetscInt *n, const ImmixBlockSummary **b)
 {
   PetscFunctionBegin;
@@ -783,6 +1114,19 @@ PetscErrorCode ImmixSpectrumGetBlocks(ImmixSpectrum sp, PetscInt *n, const Immix
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpectrumGetHierarchy - the HCS moment hierarchy of the last ImmixSpectrumCompute()
+
+   Not collective
+
+   Input Parameter:
+.  sp - the object
+
+   Output Parameter:
+.  H - the hierarchy (borrowed)
+
+.seealso: ImmixHierarchyCompute(), ImmixSpectrumCompute()
+@*/
 PetscErrorCode ImmixSpectrumGetHierarchy(ImmixSpectrum sp, const ImmixHierarchy **H)
 {
   PetscFunctionBegin;

@@ -46,6 +46,30 @@ static PetscReal ParallelAverage(PetscInt d, PetscInt ell, PetscInt n)
   return v;
 }
 
+/*@
+   ImmixSpectrumTopCoefficients - the top-degree coefficients P, Q of the linearised collision moment of Y_ell V^(2n)
+
+   Not collective
+
+   Input Parameters:
++  d - the dimension
+.  a - mu_ji (1 + alpha_ij)
+.  ell - the sector (ell <= 1 for d = 1)
+-  n - the Sonine index: degree q = ell + 2n < IMMIX_ZONAL_MAXNODES
+
+   Output Parameters:
++  P - species i perturbed (includes the loss term -1), eq. Z.3
+-  Q - species j perturbed, eq. Z.4
+
+   Notes:
+   By Funk-Hecke (docs/spectrum.md sect. 7): Z.3 by the Gauss rule of the sphere marginal
+   with q + 1 nodes (exact for its polynomial integrand), Z.4 in closed form.  Equal to
+   P[n], Q[n] of ImmixCollisionMomentLinear() with iso[0] = 1.  Both are 0 for q = 0.
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for a degree out of range or ell >= 2 in d = 1.
+
+.seealso: ImmixSpectrumDiagonalBlock(), ImmixSphereMarginalRule()
+@*/
 PetscErrorCode ImmixSpectrumTopCoefficients(PetscInt d, PetscReal a, PetscInt ell, PetscInt n, PetscReal *P, PetscReal *Q)
 {
   PetscReal      t[IMMIX_ZONAL_MAXNODES], w[IMMIX_ZONAL_MAXNODES], b = a * (2 - a);

@@ -329,7 +329,7 @@ static PetscErrorCode SolveOne(ImmixTransportSolver s, int k, const PetscReal A[
 }
 
 /*@
-   ImmixTransportSolverSolve - the Navier-Stokes coefficients of a binary mixture by the three KSP solves (logged as IMMIX_TRANSPORT_Solve)
+   ImmixTransportSolverSolve - the Navier-Stokes coefficients of a binary mixture by the three KSP solves (logged as ImmixTransportSolve)
 
    Not collective
 
