@@ -4,6 +4,20 @@
 #include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 
+/*@
+   ImmixBinomial - the binomial coefficient C(n, k) as a real
+
+   Not collective
+
+   Input Parameters:
++  n - the upper index
+-  k - the lower index
+
+   Notes:
+   Returns 0 unless 0 <= k <= n; computed as the product of the k ratios (n - k + i)/i.
+
+.seealso: ImmixSpectrumCartesianSize(), ImmixHarmonicDimension()
+@*/
 PetscReal ImmixBinomial(PetscInt n, PetscInt k)
 {
   PetscReal r = 1;
@@ -12,12 +26,28 @@ PetscReal ImmixBinomial(PetscInt n, PetscInt k)
   return r;
 }
 
-/* real pair m +- sqrt(h^2 + a12 a21), h = (a11 - a22)/2, without the cancellation of
-   m + sqrt(...) when the off-diagonal product is small: with r = sqrt(h^2 + a12 a21),
-   r - |h| = a12 a21/(r + |h|), so for h >= 0
+/*@
+   ImmixEig2 - the eigenvalues of a real 2x2 matrix, without cancellation
+
+   Not collective
+
+   Input Parameter:
+.  A - the matrix
+
+   Output Parameters:
++  re - the real parts, re[0] >= re[1]
+-  im - |imaginary part| (0 for a real pair; a complex pair has re[0] = re[1])
+
+   Notes:
+   The real pair m +- sqrt(h^2 + a12 a21), h = (a11 - a22)/2, is computed without the
+   cancellation of m + sqrt(...) when the off-diagonal product is small: with
+   r = sqrt(h^2 + a12 a21), r - |h| = a12 a21/(r + |h|), so for h >= 0
      re[0] = a11 + a12 a21/(h + r),   re[1] = a22 - a12 a21/(h + r),
-   and for h < 0 the same with a11 <-> a22 (the binary HCS formula, seed eq. 3.7: the
-   dominant eigenvalue keeps full relative accuracy as x_i -> 0, where a12 a21 = O(x_i)) */
+   and for h < 0 the same with a11 <-> a22.  This is the binary HCS formula (seed eq. 3.7):
+   the dominant eigenvalue keeps full relative accuracy as x_i -> 0, where a12 a21 = O(x_i).
+
+.seealso: ImmixEigenvalues(), ImmixTransportEig2()
+@*/
 PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im)
 {
   PetscReal h = 0.5 * (A[0][0] - A[1][1]), bc = A[0][1] * A[1][0], disc = h * h + bc;
@@ -42,6 +72,28 @@ PetscErrorCode ImmixEig2(const PetscReal A[2][2], PetscReal re[2], PetscReal *im
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixEigenvalues - the eigenvalues of a real n x n matrix, sorted by decreasing real part
+
+   Not collective
+
+   Input Parameters:
++  n - the order
+.  lda - the leading dimension (row-major, lda >= n)
+-  A - the matrix
+
+   Output Parameters:
++  re - the real parts, length n, decreasing
+-  im - the imaginary parts, length n (a complex pair as +e, -e)
+
+   Notes:
+   n = 1 directly, n = 2 by ImmixEig2(), otherwise GSL's nonsymmetric eigensolver with
+   balancing.
+
+   Errors: PETSC_ERR_MEM if GSL cannot allocate; PETSC_ERR_LIB if the GSL eigensolver fails.
+
+.seealso: ImmixEig2(), ImmixDenseEigenMax()
+@*/
 PetscErrorCode ImmixEigenvalues(PetscInt n, PetscInt lda, const PetscReal A[], PetscReal re[], PetscReal im[])
 {
   gsl_matrix                  *M;
@@ -135,6 +187,29 @@ static void LUSubstitute(PetscInt n, const PetscReal lu[], const PetscInt piv[],
   }
 }
 
+/*@
+   ImmixDenseSolve - solves A X = B for several right-hand sides by LU with partial pivoting, with the exact 1-norm condition number
+
+   Not collective
+
+   Input Parameters:
++  n - the order
+.  A - the matrix, row-major, lda = n
+.  nrhs - the number of right-hand sides (0: only the factorisation and cond)
+-  B - the right-hand sides one after the other, B[r n + k]
+
+   Output Parameters:
++  X - the solutions, same layout as B (+inf when singular)
+.  cond - ||A||_1 ||A^-1||_1, exact from n extra solves (+inf when singular); may be NULL
+-  singular - PETSC_TRUE on an exactly zero pivot
+
+   Notes:
+   Doolittle LU in place on a copy, the first row of largest |a_rk| as the pivot, multipliers
+   by division.  A singular matrix is a flag, not an error: the callers turn it into a
+   status (ImmixCoefStatus).
+
+.seealso: ImmixDenseLUSolve(), ImmixTransportSetStatus()
+@*/
 PetscErrorCode ImmixDenseSolve(PetscInt n, const PetscReal A[], PetscInt nrhs, const PetscReal B[], PetscReal X[], PetscReal *cond, PetscBool *singular)
 {
   PetscReal lus[24 * 24], works[24], *lu = lus, *work = works;
@@ -172,6 +247,23 @@ PetscErrorCode ImmixDenseSolve(PetscInt n, const PetscReal A[], PetscInt nrhs, c
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDenseLUSolve - x = A^{-1} b by LU with partial pivoting, for a matrix with a leading dimension
+
+   Not collective
+
+   Input Parameters:
++  n - the order
+.  lda - the leading dimension (row-major, lda >= n)
+.  A - the matrix
+-  b - the right-hand side
+
+   Output Parameters:
++  x - the solution (+inf when singular)
+-  singular - PETSC_TRUE when a pivot vanishes exactly
+
+.seealso: ImmixDenseSolve()
+@*/
 PetscErrorCode ImmixDenseLUSolve(PetscInt n, PetscInt lda, const PetscReal A[], const PetscReal b[], PetscReal x[], PetscBool *singular)
 {
   PetscReal as[24 * 24], *a = as;
@@ -185,6 +277,23 @@ PetscErrorCode ImmixDenseLUSolve(PetscInt n, PetscInt lda, const PetscReal A[], 
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDenseEigenMax - the eigenvalue of largest real part of a row-major n x n matrix
+
+   Not collective
+
+   Input Parameters:
++  n - the order
+-  A - the matrix (lda = n)
+
+   Output Parameters:
++  re - the largest real part
+-  im - |imaginary part| of that eigenvalue
+
+   Errors: those of ImmixEigenvalues().
+
+.seealso: ImmixEigenvalues()
+@*/
 PetscErrorCode ImmixDenseEigenMax(PetscInt n, const PetscReal A[], PetscReal *re, PetscReal *im)
 {
   PetscReal ws[2 * 24], *w = ws;
