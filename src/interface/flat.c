@@ -33,6 +33,21 @@ static PetscErrorCode FlatErrorHandler(MPI_Comm comm, int line, const char *fun,
   return n;
 }
 
+/*@
+   ImmixFlatInitialize - initialises PETSc/SLEPc (no command line) and creates a context for the flat interface
+
+   Not collective
+
+   Output Parameter:
+.  ctx - an opaque handle; pass it to every ImmixFlat* call, free it with ImmixFlatFinalize()
+
+   Notes:
+   The context holds the message of the last failure (ImmixFlatLastError()) and the
+   transport solver and spectrum object reused over the calls.  Returns a PETSc error code
+   (0: ok), as every function of the flat interface.
+
+.seealso: ImmixFlatFinalize(), ImmixFlatLastError(), ImmixInitialize()
+@*/
 int ImmixFlatInitialize(ImmixContext *ctx)
 {
   FlatErrors *e;
@@ -45,6 +60,16 @@ int ImmixFlatInitialize(ImmixContext *ctx)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixFlatFinalize - destroys a context of the flat interface and what it holds
+
+   Not collective
+
+   Input Parameter:
+.  ctx - the context; set to NULL
+
+.seealso: ImmixFlatInitialize()
+@*/
 int ImmixFlatFinalize(ImmixContext *ctx)
 {
   PetscFunctionBegin;
@@ -52,6 +77,21 @@ int ImmixFlatFinalize(ImmixContext *ctx)
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixFlatLastError - the one-line message of the last failed call on a context
+
+   Not collective
+
+   Input Parameter:
+.  ctx - the context
+
+   Notes:
+   Returns "" if no call has failed since the last call began, or if the context was not
+   created by ImmixFlatInitialize().  For the Many calls the message names the first
+   failing point ("point i: ...").  The string is owned by the context.
+
+.seealso: ImmixFlatInitialize(), ImmixFlatHCSMany()
+@*/
 const char *ImmixFlatLastError(ImmixContext ctx)
 {
   void *e = NULL;
@@ -144,6 +184,30 @@ static PetscErrorCode FlatHCS(ImmixContext ctx, const char model[], int d, int s
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixFlatHCS - the homogeneous cooling state of the plain IMM, with plain arrays
+
+   Not collective
+
+   Input Parameters:
++  ctx - the context (ImmixFlatInitialize())
+.  d - the dimension
+.  s - the number of species, 1..IMMIX_MAXS
+.  m - masses, length s (any unit; rescaled to m_s = 1)
+.  x - mole fractions, length s (sum 1)
+-  alpha_upper - restitution coefficients a11, a12, ..., a1s, a22, ..., length s (s+1)/2
+
+   Output Parameter:
+.  out - IMMIX_FLAT_HCS_NSCALAR + 3 s doubles: lambda (T ∝ exp(lambda tau)), xi, 1 if the
+         steady fourth moments exist (else 0), then p_i* (s), T_i/T (s), Lambda4_i (s; +inf
+         where the fourth moments do not exist); units n = T = m_s = nu = 1
+
+   Notes:
+   The exact Perron state (ImmixMultiHCSCompute(), docs/multicomponent.md M.2-M.3).  Returns
+   the error code (0: ok); the message is ImmixFlatLastError().
+
+.seealso: ImmixFlatHCSModel(), ImmixFlatHCSMany(), ImmixHCSSolverSolve()
+@*/
 int ImmixFlatHCS(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], double out[])
 {
   PetscErrorCode ierr;
@@ -155,6 +219,25 @@ int ImmixFlatHCS(ImmixContext ctx, int d, int s, const double m[], const double 
   return (int)ierr;
 }
 
+/*@C
+   ImmixFlatHCSModel - the homogeneous cooling state of a mixture under a collision model given by name
+
+   Not collective
+
+   Input Parameters:
++  ctx, d, s, m, x, alpha_upper - as in ImmixFlatHCS()
+.  model - "maxwell", "maxwell_improved", "hard_spheres", ... (docs/collision_models.md);
+           NULL: the plain IMM
+-  sigma - diameters, length s (NULL: equal)
+
+   Output Parameter:
+.  out - as in ImmixFlatHCS(); the time unit of the hard-sphere-based models is 1/nu_HS
+
+   Notes:
+   ImmixCollisionHCS() of a model created for the call.  Returns the error code (0: ok).
+
+.seealso: ImmixFlatHCS(), ImmixCollisionHCS()
+@*/
 int ImmixFlatHCSModel(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double a[], const double sigma[], double out[])
 {
   PetscErrorCode ierr;
@@ -166,6 +249,20 @@ int ImmixFlatHCSModel(ImmixContext ctx, const char model[], int d, int s, const 
   return (int)ierr;
 }
 
+/*@
+   ImmixFlatTransportSize - the number of doubles of one transport point of s species
+
+   Not collective
+
+   Input Parameter:
+.  s - the number of species
+
+   Notes:
+   The layout: D_ij (s x (s-1), row-major), Dp_i (s), DT_i (s), eta, eta_i (s), Dpp_j (s-1),
+   L, kappa, kappa_i (s) (immix/multi.h, docs/multicomponent.md).
+
+.seealso: ImmixFlatTransport()
+@*/
 int ImmixFlatTransportSize(int s)
 {
   return s * (s - 1) + 2 * s + 1 + s + (s - 1) + 2 + s;
@@ -219,6 +316,26 @@ static PetscErrorCode FlatTransport(ImmixContext ctx, const char model[], int d,
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixFlatTransport - the Navier-Stokes coefficients of the plain IMM, with plain arrays
+
+   Not collective
+
+   Input Parameters:
+.  ctx, d, s, m, x, alpha_upper - as in ImmixFlatHCS()
+
+   Output Parameters:
++  out - ImmixFlatTransportSize(s) doubles in its layout; +inf where a coefficient diverges;
+         units n = T = m_s = nu = 1
+-  status - 3 ints: mass, viscosity, heat system (0 ok, 1 diverges, 2 does not exist, as
+            ImmixCoefStatus)
+
+   Notes:
+   Solved by the ImmixMultiTransport kept in the context (created on the first call).
+   Returns the error code (0: ok).
+
+.seealso: ImmixFlatTransportModel(), ImmixFlatTransportMany(), ImmixMultiTransportSolve()
+@*/
 int ImmixFlatTransport(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], double out[], int status[])
 {
   PetscErrorCode ierr;
@@ -230,6 +347,24 @@ int ImmixFlatTransport(ImmixContext ctx, int d, int s, const double m[], const d
   return (int)ierr;
 }
 
+/*@C
+   ImmixFlatTransportModel - the Navier-Stokes coefficients under a collision model given by name
+
+   Not collective
+
+   Input Parameters:
++  ctx, d, s, m, x, alpha_upper - as in ImmixFlatHCS()
+.  model - the model's name (NULL: the plain IMM with the context's solver)
+-  sigma - diameters, length s (NULL: equal)
+
+   Output Parameters:
+.  out, status - as in ImmixFlatTransport(); time unit 1/nu_HS for the hard-sphere-based models
+
+   Notes:
+   ImmixCollisionTransport() of a model created for the call.  Returns the error code.
+
+.seealso: ImmixFlatTransport(), ImmixCollisionTransport()
+@*/
 int ImmixFlatTransportModel(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double a[], const double sigma[], double out[], int status[])
 {
   PetscErrorCode ierr;
@@ -280,6 +415,30 @@ static void FlatFirstFailure(ImmixContext ctx, int i, char first[], size_t len)
     return (int)(ierr ? ierr : firsterr); \
   } while (0)
 
+/*@C
+   ImmixFlatHCSMany - the HCS of n state points in one call, one model object for all
+
+   Not collective
+
+   Input Parameters:
++  ctx, d, s - as in ImmixFlatHCS(); s and the model are common to all points
+.  model - the model's name (NULL: the plain IMM)
+.  n - the number of points
+.  m, x - point i at m + i s, x + i s
+.  alpha_upper - point i at alpha_upper + i s(s+1)/2
+-  sigma - point i at sigma + i s (NULL: equal diameters)
+
+   Output Parameters:
++  out - point i at out + i (IMMIX_FLAT_HCS_NSCALAR + 3 s), layout of ImmixFlatHCS()
+-  err - the error code of each point (0: ok; a failed point's outputs are not defined)
+
+   Notes:
+   Returns the first failing point's code (0: every point ok); ImmixFlatLastError() names
+   that point ("point i: ...").  A model name that does not exist fails the call before any
+   point.
+
+.seealso: ImmixFlatHCS(), ImmixFlatTransportMany()
+@*/
 int ImmixFlatHCSMany(ImmixContext ctx, const char model[], int d, int s, int n, const double m[], const double x[], const double a[], const double sigma[], double out[], int err[])
 {
   const int na = s * (s + 1) / 2, no = IMMIX_FLAT_HCS_NSCALAR + 3 * s;
@@ -288,6 +447,25 @@ int ImmixFlatHCSMany(ImmixContext ctx, const char model[], int d, int s, int n, 
   FLAT_MANY(FlatHCSPoint(ctx, coll, d, s, m + (size_t)i * s, x + (size_t)i * s, a + (size_t)i * na, sigma ? sigma + (size_t)i * s : NULL, out + (size_t)i * no));
 }
 
+/*@C
+   ImmixFlatTransportMany - the Navier-Stokes coefficients of n state points in one call
+
+   Not collective
+
+   Input Parameters:
+.  ctx, model, d, s, n, m, x, alpha_upper, sigma - as in ImmixFlatHCSMany()
+
+   Output Parameters:
++  out - point i at out + i ImmixFlatTransportSize(s), layout of ImmixFlatTransport()
+.  status - point i at status + 3 i
+-  err - the error code of each point
+
+   Notes:
+   One model object (or, for model NULL, the context's transport solver) for all points.
+   Returns the first failing point's code; ImmixFlatLastError() names that point.
+
+.seealso: ImmixFlatTransport(), ImmixFlatHCSMany()
+@*/
 int ImmixFlatTransportMany(ImmixContext ctx, const char model[], int d, int s, int n, const double m[], const double x[], const double a[], const double sigma[], double out[], int status[], int err[])
 {
   const int na = s * (s + 1) / 2, no = ImmixFlatTransportSize(s);
@@ -327,6 +505,33 @@ static PetscErrorCode FlatDSMC(ImmixContext ctx, const char model[], int d, int 
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixFlatDSMC - the homogeneous DSMC of s species, with plain arrays
+
+   Not collective
+
+   Input Parameters:
++  ctx, d, s, m, x, alpha_upper - as in ImmixFlatHCS()
+.  model - NULL or "maxwell" (pair rate independent of the velocities) or "hard_spheres"
+.  sigma - diameters, length s (NULL: equal)
+.  N - the number of particles
+.  replicas - the number of replicas (>= 2), seeds seed + r
+.  tau_equil - collisions per particle before sampling
+.  tau_sample - collisions per particle sampled
+-  seed - the base seed
+
+   Output Parameter:
+.  out - IMMIX_FLAT_DSMC_NSCALAR + 7 s doubles: lambda = d ln T/d tau and its error,
+         collisions per particle per tau and its error, collisions per wall-clock second,
+         then per species N_k, T_k/T, its error, Lambda4_k, its error, a2_k, its error
+         (errors over the replicas)
+
+   Notes:
+   ImmixDSMCMultiRun() with the model's DSMC kernel (ImmixCollisionGetDSMCKernel()).
+   Returns the error code (0: ok); a model without a DSMC kernel is an error.
+
+.seealso: ImmixDSMCMultiRun(), ImmixFlatHCSModel()
+@*/
 int ImmixFlatDSMC(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double a[], const double sigma[], int N, int replicas, double tau_equil, double tau_sample, unsigned long seed, double out[])
 {
   PetscErrorCode ierr;
@@ -367,6 +572,21 @@ static PetscErrorCode FlatSpectrum(ImmixContext ctx, int d, int s, const double 
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixFlatSpectrumSize - room for the modes of ImmixFlatSpectrum(): s (q/2 + 1) per degree q <= degree
+
+   Not collective
+
+   Input Parameters:
++  s - the number of species
+-  degree - the truncation degree
+
+   Notes:
+   The count of the block assembly in d >= 2 (s modes per block (q, ell)); an upper bound
+   for d = 1.
+
+.seealso: ImmixFlatSpectrum()
+@*/
 int ImmixFlatSpectrumSize(int s, int degree)
 {
   /* the block assembly: s modes per (q, ell) block, q = 0..N, ell = q mod 2 .. q in steps of 2 */
@@ -375,6 +595,28 @@ int ImmixFlatSpectrumSize(int s, int degree)
   return n;
 }
 
+/*@
+   ImmixFlatSpectrum - the spectrum of the linearised homogeneous operator of the plain IMM, with plain arrays
+
+   Not collective
+
+   Input Parameters:
++  ctx, d, s, m, x, alpha_upper - as in ImmixFlatHCS()
+.  degree - moments of degree <= degree
+-  maxmodes - the room of re, im and info/4 (>= ImmixFlatSpectrumSize(s, degree))
+
+   Output Parameters:
++  nmodes - the number of modes
+.  re, im - the eigenvalues, units nu
+-  info - per mode r: info[4 r] the degree q, info[4 r + 1] the sector ell, info[4 r + 2] 1 if
+          hydrodynamic (0 kinetic), info[4 r + 3] the multiplicity
+
+   Notes:
+   The ImmixSpectrum kept in the context (block assembly, Sonine basis).  Returns the error
+   code; PETSC_ERR_ARG_SIZ if there are more modes than maxmodes.
+
+.seealso: ImmixSpectrumCompute(), ImmixFlatSpectrumSize()
+@*/
 int ImmixFlatSpectrum(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], int degree, int maxmodes, int *nmodes, double re[], double im[], int info[])
 {
   PetscErrorCode ierr;
