@@ -79,6 +79,19 @@ struct _p_ImmixDSMC {
   double         *res;                 /* result record                         */
 };
 
+/*@
+   ImmixDSMCParamsSetDefaults - the default parameters of the binary homogeneous DSMC
+
+   Not collective
+
+   Output Parameter:
+.  p - N = 1e5, tau_sample = 1000, sample_dt = 0.1, full_dt = 2, rescale_dt = 10, nlag = 200,
+       ntrack = 100, nblocks = 10, seed 1, generator taus2; tau_equil, lag_max and
+       ens_window -1 (auto: the caller sets them; ImmixDSMCCreate() refuses tau_equil < 0 and
+       lag_max <= 0, ens_window <= 0 means the automatic window)
+
+.seealso: ImmixDSMCCreate(), docs/dsmc.md
+@*/
 PetscErrorCode ImmixDSMCParamsSetDefaults(ImmixDSMCParams *p)
 {
   PetscFunctionBegin;
@@ -99,17 +112,58 @@ PetscErrorCode ImmixDSMCParamsSetDefaults(ImmixDSMCParams *p)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCImpurities - the number of impurities N1 = round(x1 N) of a run of N particles
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+-  N - the number of particles
+
+   Notes:
+   The command refuses N1 < 1; the simulated mole fraction is N1/N.
+
+.seealso: ImmixDSMCCreate()
+@*/
 PetscInt ImmixDSMCImpurities(const ImmixMixture *mix, PetscInt N)
 {
   return (PetscInt)llround((double)mix->x1 * (double)N);
 }
 
+/*@
+   ImmixDSMCResultSize - the number of doubles in the result record of one replica
+
+   Not collective
+
+   Input Parameter:
+.  par - the parameters
+
+   Notes:
+   nblocks records, each of IMMIX_DSMC_NMOM moments and the MSD, VACF and count per lag.
+
+.seealso: ImmixDSMCGetResult(), ImmixDSMCStatistics()
+@*/
 PetscInt ImmixDSMCResultSize(const ImmixDSMCParams *par)
 {
   return par->nblocks * DSMC_NLAGREC(par);
 }
 
-/* splitmix64 finaliser: decorrelates neighbouring (seed, replica) pairs */
+/*@
+   ImmixDSMCReplicaSeed - the seed given to gsl_rng_set() for replica r: a 64-bit mix of the base seed and r
+
+   Not collective
+
+   Input Parameters:
++  seed - the base seed
+-  replica - the replica index
+
+   Notes:
+   The splitmix64 finaliser decorrelates neighbouring (seed, replica) pairs; the result is
+   truncated to 32 bits (GSL generators use 32 bits of the seed) and never 0.
+
+.seealso: ImmixDSMCCreate()
+@*/
 unsigned long ImmixDSMCReplicaSeed(unsigned long seed, PetscInt replica)
 {
   uint64_t z = (uint64_t)seed * 0x9E3779B97F4A7C15ULL + (uint64_t)replica + 1;
@@ -249,6 +303,24 @@ DSMC_INLINE void BoundDrawN(DSMCRngGet get, void *st, uint32_t N, const int D, u
   }
 }
 
+/*@
+   ImmixDSMCBoundLoop - the time-critical loop without the physics, the bound of the DSMC's speed
+
+   Not collective
+
+   Input Parameters:
++  s - the replica
+-  ncoll - the number of collisions to imitate
+
+   Output Parameter:
+.  checksum - a sum of what was read, so the loop is not optimised away
+
+   Notes:
+   Draws the same random numbers and touches the same memory as ImmixDSMCRun() (docs/dsmc.md);
+   it changes the generator's state.
+
+.seealso: ImmixDSMCRun()
+@*/
 PetscErrorCode ImmixDSMCBoundLoop(ImmixDSMC s, uint64_t n, double *checksum)
 {
   DSMCRngGet     get = (DSMCRngGet)s->rng->type->get;
@@ -443,6 +515,25 @@ static inline uint64_t NextMultiple(uint64_t n, uint64_t every)
   return (n / every + 1) * every;
 }
 
+/*@
+   ImmixDSMCRun - advances the replica by at most maxcoll collisions (logged as ImmixDSMCRun)
+
+   Not collective
+
+   Input Parameters:
++  s - the replica
+-  maxcoll - the most collisions in this call
+
+   Output Parameter:
+.  done - PETSC_TRUE when equilibration and sampling are complete
+
+   Notes:
+   Each collision picks a pair uniformly among all N particles (omega_ij = x_j nu) and
+   advances tau by 2/N.  Rescaling, samples and lags are placed by collision count, so how a
+   run is chopped into calls never changes its trajectory.
+
+.seealso: ImmixDSMCCreate(), ImmixDSMCGetProgress(), ImmixDSMCGetResult(), ImmixDSMCSave()
+@*/
 PetscErrorCode ImmixDSMCRun(ImmixDSMC s, uint64_t maxcoll, PetscBool *done)
 {
   uint64_t stop;
@@ -473,6 +564,21 @@ PetscErrorCode ImmixDSMCRun(ImmixDSMC s, uint64_t maxcoll, PetscBool *done)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCGetProgress - how far the replica has run
+
+   Not collective
+
+   Input Parameter:
+.  s - the replica
+
+   Output Parameters:
++  ncoll - collisions so far (may be NULL)
+.  ntotal - collisions of the whole run, equilibration and sampling (may be NULL)
+-  sampling - PETSC_TRUE once equilibration is over (may be NULL)
+
+.seealso: ImmixDSMCRun()
+@*/
 PetscErrorCode ImmixDSMCGetProgress(ImmixDSMC s, uint64_t *n, uint64_t *nt, PetscBool *sampling)
 {
   PetscFunctionBegin;
@@ -482,6 +588,19 @@ PetscErrorCode ImmixDSMCGetProgress(ImmixDSMC s, uint64_t *n, uint64_t *nt, Pets
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCGetResult - copies the replica's accumulated result record
+
+   Not collective
+
+   Input Parameter:
+.  s - the replica
+
+   Output Parameter:
+.  res - ImmixDSMCResultSize() doubles
+
+.seealso: ImmixDSMCStatistics(), ImmixDSMCResultSize()
+@*/
 PetscErrorCode ImmixDSMCGetResult(ImmixDSMC s, double res[])
 {
   PetscFunctionBegin;
@@ -613,6 +732,31 @@ static PetscErrorCode Allocate(ImmixDSMC *out, const ImmixMixture *mix0, const I
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCCreate - one replica of the homogeneous DSMC of a binary inelastic Maxwell mixture (class IMMIX_DSMC_CLASSID)
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+.  par - the parameters (every auto value resolved)
+-  replica - the replica index (its seed: ImmixDSMCReplicaSeed())
+
+   Output Parameter:
+.  out - the replica: Maxwellian start at equal temperatures, zero total momentum; destroy
+         it with ImmixDSMCDestroy()
+
+   Notes:
+   The simulated mole fraction is N1/N (ImmixDSMCImpurities()).  The collision rule is seed
+   eq. 2.4 with sigma uniform on the unit sphere (docs/dsmc.md).
+
+   Errors: PETSC_ERR_USER_INPUT for a mixture that is not binary, an unknown generator, no
+   impurity or no gas particle (N1 = 0 or N1 = N), N outside [2, 2^31-1] or d > 8;
+   PETSC_ERR_ARG_OUTOFRANGE for parameters not set up (lag_max, nlag, nblocks, tau_equil,
+   tau_sample); PETSC_ERR_SUP for a generator without full 32-bit output.
+
+.seealso: ImmixDSMCParamsSetDefaults(), ImmixDSMCRun(), ImmixDSMCLoad()
+@*/
 PetscErrorCode ImmixDSMCCreate(const ImmixMixture *mix, const ImmixDSMCParams *par, PetscInt replica, ImmixDSMC *out)
 {
   ImmixDSMC s;
@@ -636,6 +780,16 @@ PetscErrorCode ImmixDSMCCreate(const ImmixMixture *mix, const ImmixDSMCParams *p
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCDestroy - drops one reference; the last frees the replica
+
+   Not collective
+
+   Input Parameter:
+.  ps - the replica; set to NULL (NULL is a no-op)
+
+.seealso: ImmixDSMCCreate()
+@*/
 PetscErrorCode ImmixDSMCDestroy(ImmixDSMC *ps)
 {
   ImmixDSMC s;
@@ -660,6 +814,20 @@ PetscErrorCode ImmixDSMCDestroy(ImmixDSMC *ps)
 #define FNV_OFFSET 0xcbf29ce484222325ULL
 #define FNV_PRIME  0x100000001b3ULL
 
+/*@C
+   ImmixDSMCStreamInit - starts a checkpoint stream on a FILE, with an empty running checksum
+
+   Not collective
+
+   Input Parameters:
++  fp - the file, open for reading or writing
+-  name - its name for messages (NULL: "(checkpoint)"; borrowed)
+
+   Output Parameter:
+.  st - the stream
+
+.seealso: ImmixDSMCStreamWrite(), ImmixDSMCStreamRead(), ImmixDSMCStreamChecksum()
+@*/
 PetscErrorCode ImmixDSMCStreamInit(ImmixDSMCStream *st, FILE *fp, const char name[])
 {
   PetscFunctionBegin;
@@ -672,6 +840,22 @@ PetscErrorCode ImmixDSMCStreamInit(ImmixDSMCStream *st, FILE *fp, const char nam
 
 /* FNV-1a over 64-bit little-endian words (a flipped bit changes every later state: each step
    is a bijection of the 64-bit state); bytes that do not fill a word wait in tail[] */
+/*@
+   ImmixDSMCStreamHash - adds bytes to the stream's checksum without I/O
+
+   Not collective
+
+   Input Parameters:
++  st - the stream
+.  buf - the bytes
+-  n - their number
+
+   Notes:
+   FNV-1a over 64-bit little-endian words (each step is a bijection of the 64-bit state, so
+   a flipped bit changes every later state); bytes that do not fill a word wait for the next.
+
+.seealso: ImmixDSMCStreamChecksum()
+@*/
 void ImmixDSMCStreamHash(ImmixDSMCStream *st, const void *buf, size_t n)
 {
   const unsigned char *p = (const unsigned char *)buf;
@@ -694,6 +878,16 @@ void ImmixDSMCStreamHash(ImmixDSMCStream *st, const void *buf, size_t n)
   while (n--) st->tail[st->ntail++] = *p++;
 }
 
+/*@
+   ImmixDSMCStreamChecksum - the checksum of everything through the stream so far, byte count included
+
+   Not collective
+
+   Input Parameter:
+.  st - the stream (unchanged)
+
+.seealso: ImmixDSMCStreamHash(), ImmixDSMCStreamWriteFramed()
+@*/
 uint64_t ImmixDSMCStreamChecksum(const ImmixDSMCStream *st)
 {
   uint64_t h = st->hash, w = 0;
@@ -704,6 +898,20 @@ uint64_t ImmixDSMCStreamChecksum(const ImmixDSMCStream *st)
   return (h ^ st->nbytes) * FNV_PRIME; /* the length too */
 }
 
+/*@
+   ImmixDSMCStreamWrite - writes bytes to the stream and adds them to its checksum
+
+   Not collective
+
+   Input Parameters:
++  st - the stream
+.  buf - the bytes
+-  n - their number
+
+   Errors: PETSC_ERR_FILE_OPEN naming the file and strerror(errno) on a failed write.
+
+.seealso: ImmixDSMCStreamRead()
+@*/
 PetscErrorCode ImmixDSMCStreamWrite(ImmixDSMCStream *st, const void *buf, size_t n)
 {
   PetscFunctionBegin;
@@ -714,6 +922,22 @@ PetscErrorCode ImmixDSMCStreamWrite(ImmixDSMCStream *st, const void *buf, size_t
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCStreamRead - reads bytes from the stream and adds them to its checksum
+
+   Not collective
+
+   Input Parameters:
++  st - the stream
+-  n - the number of bytes
+
+   Output Parameter:
+.  buf - the bytes
+
+   Errors: PETSC_ERR_USER_INPUT ("truncated or unreadable") on a short read.
+
+.seealso: ImmixDSMCStreamWrite()
+@*/
 PetscErrorCode ImmixDSMCStreamRead(ImmixDSMCStream *st, void *buf, size_t n)
 {
   PetscFunctionBegin;
@@ -723,9 +947,27 @@ PetscErrorCode ImmixDSMCStreamRead(ImmixDSMCStream *st, void *buf, size_t n)
   PetscFunctionReturn(0);
 }
 
-/* a checkpoint file fp (named name): magic[32], the length, the payload written by body,
-   the checksum over magic, length and payload; the length is written last, then fflush and
-   fsync (shared by immix dsmc and dsmc-spatial) */
+/*@C
+   ImmixDSMCStreamWriteFramed - writes a framed checkpoint file: magic, length, payload, checksum
+
+   Not collective
+
+   Input Parameters:
++  fp - the file, open for writing at its start
+.  name - its name for messages
+.  magic - 32 bytes naming the format
+.  body - writes the payload to the stream it is given
+-  ctx - body's context
+
+   Notes:
+   The layout is magic[32], the total length, the payload written by body, and the checksum
+   over payload, magic and length.  The length is written last (it is 0 until the
+   checkpoint is complete), then fflush and fsync.  Shared by immix dsmc and dsmc-spatial.
+
+   Errors: PETSC_ERR_FILE_OPEN on a failed write, seek, flush or sync; body's errors.
+
+.seealso: ImmixDSMCStreamInit(), ImmixDSMCSave()
+@*/
 PetscErrorCode ImmixDSMCStreamWriteFramed(FILE *fp, const char name[], const char magic_in[32], ImmixDSMCStreamBodyFn body, void *ctx)
 {
   char            magic[32];
@@ -922,6 +1164,23 @@ static PetscErrorCode StateIO(ImmixDSMC s, ImmixDSMCStream *st, PetscBool save)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCSave - writes the replica's binary state, everything needed to continue bit for bit
+
+   Not collective
+
+   Input Parameters:
++  s - the replica
+-  st - the stream (ImmixDSMCStreamInit())
+
+   Notes:
+   A magic string, the scalars of the state (with those that follow from the mixture and
+   parameters, checked on load), the generator's name and state, and the arrays.
+
+   Errors: those of ImmixDSMCStreamWrite().
+
+.seealso: ImmixDSMCLoad(), ImmixDSMCStreamWriteFramed()
+@*/
 PetscErrorCode ImmixDSMCSave(ImmixDSMC s, ImmixDSMCStream *st)
 {
   PetscFunctionBegin;
@@ -929,6 +1188,27 @@ PetscErrorCode ImmixDSMCSave(ImmixDSMC s, ImmixDSMCStream *st)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCLoad - creates a replica from a state written by ImmixDSMCSave()
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture of this run
+.  par - its parameters
+.  replica - the replica index
+-  st - the stream
+
+   Output Parameter:
+.  out - the replica, continuing bit for bit
+
+   Errors: PETSC_ERR_USER_INPUT, naming the quantity, for a state written with other
+   parameters (N, N1, d, seed, mu, x1, alphas, replica, tau lengths, sampling intervals, lag
+   and block layout, generator), for no DSMC state where one is expected, or a short read;
+   the errors of ImmixDSMCCreate().
+
+.seealso: ImmixDSMCSave(), ImmixDSMCCreate()
+@*/
 PetscErrorCode ImmixDSMCLoad(const ImmixMixture *mix, const ImmixDSMCParams *par, PetscInt replica, ImmixDSMCStream *st, ImmixDSMC *out)
 {
   ImmixDSMC      s;
@@ -947,6 +1227,21 @@ PetscErrorCode ImmixDSMCLoad(const ImmixMixture *mix, const ImmixDSMCParams *par
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCMemory - the memory one replica allocates, for the up-front estimate of the command
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+-  par - the parameters
+
+   Output Parameter:
+.  bytes - velocities, displacements, lag buffers, result record, energy ring and object
+           (an estimate, in bytes)
+
+.seealso: ImmixDSMCCreate()
+@*/
 PetscErrorCode ImmixDSMCMemory(const ImmixMixture *mix, const ImmixDSMCParams *par, double *bytes)
 {
   const double N = (double)par->N, N1 = (double)ImmixDSMCImpurities(mix, par->N), d = (double)mix->d, st = mix->d == 3 ? 4 : d;
@@ -963,6 +1258,21 @@ PetscErrorCode ImmixDSMCMemory(const ImmixMixture *mix, const ImmixDSMCParams *p
 }
 
 /* ---------------------------------------------------------------- kernel access for tests */
+/*@
+   ImmixDSMCGetTotals - the replica's total energy and momentum from the stored velocities (for tests)
+
+   Not collective
+
+   Input Parameter:
+.  s - the replica
+
+   Output Parameters:
++  E - the total kinetic energy, in the stored velocity units (may be NULL)
+.  P - the total momentum, d components
+-  Pscale - the sum of |m u| over particles and components, the scale of P (may be NULL)
+
+.seealso: ImmixDSMCCollide()
+@*/
 PetscErrorCode ImmixDSMCGetTotals(ImmixDSMC s, double *E, double P[], double *Pscale)
 {
   double e;
@@ -990,6 +1300,22 @@ static double ImpuritySum(const ImmixDSMC s) /* S1 = sum m1 u^2 over the impurit
   return S1;
 }
 
+/*@
+   ImmixDSMCGetEnergies - the replica's time, unscaled energy and impurity energy fraction now
+
+   Not collective
+
+   Input Parameter:
+.  s - the replica
+
+   Output Parameters:
++  tau - the time (collisions times 2/N); may be NULL
+.  lnE - ln(E_true(tau)/E_true(0)) of the unscaled total energy (the product of all
+         rescaling factors; E_true(0) is the same for every replica of this N); may be NULL
+-  E1_E - E1/E; may be NULL
+
+.seealso: ImmixDSMCGetImpurityEnergies()
+@*/
 PetscErrorCode ImmixDSMCGetEnergies(ImmixDSMC s, double *tau, double *lnE, double *E1_E)
 {
   PetscFunctionBegin;
@@ -999,6 +1325,19 @@ PetscErrorCode ImmixDSMCGetEnergies(ImmixDSMC s, double *tau, double *lnE, doubl
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCGetImpurityEnergies - the energy of each impurity in units of (d/2) T
+
+   Not collective
+
+   Input Parameter:
+.  s - the replica
+
+   Output Parameter:
+.  e - e_i = (m1 |u_i|^2/2)/((d/2) T), i < N1 (their mean is T1/T, their sum over N is E1/E)
+
+.seealso: ImmixDSMCGetEnergies()
+@*/
 PetscErrorCode ImmixDSMCGetImpurityEnergies(ImmixDSMC s, double e[])
 {
   const double T = 2.0 * s->E / ((double)s->N * s->d);
@@ -1013,6 +1352,29 @@ PetscErrorCode ImmixDSMCGetImpurityEnergies(ImmixDSMC s, double e[])
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCCollide - one collision of particles i and j with a given direction (for tests)
+
+   Not collective
+
+   Input Parameters:
++  s - the replica
+.  i, j - the particles, i != j
+-  sigma - the unit vector
+
+   Output Parameters:
++  dE_direct - the energy change from the stored velocities, after minus before (direct sums)
+.  dE_formula - the energy change of the formula -(m_i m_j/(2(m_i+m_j)))(1 - alpha_ij^2)(sigma.g)^2
+-  dP - the change of total momentum (max over components)
+
+   Notes:
+   The collision rule of seed eq. 2.4; the replica's running energy is updated by the
+   formula, as in ImmixDSMCRun().
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for a bad pair.
+
+.seealso: ImmixDSMCGetTotals()
+@*/
 PetscErrorCode ImmixDSMCCollide(ImmixDSMC s, PetscInt i, PetscInt j, const double sigma[], double *dE_direct, double *dE_formula, double *dP)
 {
   const int p  = ((i >= s->N1) << 1) | (j >= s->N1);
@@ -1043,6 +1405,28 @@ PetscErrorCode ImmixDSMCCollide(ImmixDSMC s, PetscInt i, PetscInt j, const doubl
 }
 
 /* ---------------------------------------------------------------- statistics */
+/*@
+   ImmixDSMCDiffusion - the D/D0 estimators of one record's (or one block's) lag arrays
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+.  par - the parameters of the run
+.  msd - summed mean-square displacements per lag, nlag + 1
+.  vacf - summed velocity autocorrelations per lag
+-  cnt - the counts per lag
+
+   Output Parameters:
++  D_msd - D/D0 = (4/d) slope/(2d), the slope of the MSD fitted (gsl_fit_linear) over the
+           second half of the lags
+-  D_vacf - D/D0 = (4/d^2) int <c(0).c(s)> ds by the trapezoidal rule
+
+   Notes:
+   Both 0 when a lag has no count (docs/dsmc.md).
+
+.seealso: ImmixDSMCStatistics(), ImmixTransportSelfDiffusion()
+@*/
 PetscErrorCode ImmixDSMCDiffusion(const ImmixMixture *mix, const ImmixDSMCParams *par, const double msd[], const double vacf[], const double cnt[], double *D_msd, double *D_vacf)
 {
   const PetscInt L  = par->nlag, k0 = L / 2, n = L - k0 + 1;
@@ -1072,6 +1456,29 @@ static void MeanErr(const double *v, size_t n, PetscReal *mean, PetscReal *err)
   *err  = n >= 2 ? gsl_stats_sd_m(v, 1, n, *mean) / sqrt((double)n) : (PetscReal)INFINITY;
 }
 
+/*@
+   ImmixDSMCStatistics - means and standard errors of a set of result records
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+.  par - the parameters of the run
+.  nrep - the number of records (replicas)
+-  results - nrep records of ImmixDSMCResultSize() doubles, one after the other
+
+   Output Parameter:
+.  st - T1/T2, T1/T, E1/E, Lambda4, lambda, D/D0 (MSD and VACF), the windowed ensemble
+        estimators and the relaxation check, each with its standard error
+
+   Notes:
+   The units are the replicas (nrep >= 2) or the blocks of the single replica; units
+   without samples (an interrupted replica's empty blocks) are left out.  The relaxation
+   check compares T1/T and Lambda4^(1) of the second half of the sampling with the first
+   (z and two-sided Student-t p-values).  docs/dsmc.md, "Two estimators".
+
+.seealso: ImmixDSMCGetResult(), ImmixDSMCDiffusion()
+@*/
 PetscErrorCode ImmixDSMCStatistics(const ImmixMixture *mix0, const ImmixDSMCParams *par, PetscInt nrep, const double *res, ImmixDSMCStats *st)
 {
   const PetscInt B = par->nblocks, rec = DSMC_NLAGREC(par), L = par->nlag, size = ImmixDSMCResultSize(par);
