@@ -750,10 +750,10 @@ static PetscErrorCode Allocate(ImmixDSMC *out, const ImmixMixture *mix0, const I
    The simulated mole fraction is N1/N (ImmixDSMCImpurities()).  The collision rule is seed
    eq. 2.4 with sigma uniform on the unit sphere (docs/dsmc.md).
 
-   Errors: PETSC_ERR_USER_INPUT for a mixture that is not binary, an unknown generator, no
-   impurity or no gas particle (N1 = 0 or N1 = N), N outside [2, 2^31-1] or d > 8;
-   PETSC_ERR_ARG_OUTOFRANGE for parameters not set up (lag_max, nlag, nblocks, tau_equil,
-   tau_sample); PETSC_ERR_SUP for a generator without full 32-bit output.
+   Errors: PETSC_ERR_SUP for a mixture that is not binary or a generator without full
+   32-bit output; PETSC_ERR_USER_INPUT for an unknown generator, no impurity or no gas
+   particle (N1 = 0 or N1 = N), N outside [2, 2^31-1] or d > 8; PETSC_ERR_ARG_OUTOFRANGE for
+   parameters not set up (lag_max, nlag, nblocks, tau_equil, tau_sample).
 
 .seealso: ImmixDSMCParamsSetDefaults(), ImmixDSMCRun(), ImmixDSMCLoad()
 @*/

@@ -411,6 +411,36 @@ static PetscErrorCode Relocate(ImmixDSMCSpatialSwarm g)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCSpatialSwarmCreate - the spatially resolved DSMC gas decomposed over the ranks of a communicator: a periodic 1-D DMDA of the z-cells and a DMSwarm of the particles
+
+   Collective
+
+   Input Parameters:
++  comm - the communicator (every rank needs at least one cell)
+.  mix - the mixture
+.  par - the parameters of the spatial DSMC (immix/dsmc_spatial.h)
+.  migrate - IMMIX_DSMCS_MIGRATE_NEIGHBOUR (one message to each neighbouring rank) or
+             IMMIX_DSMCS_MIGRATE_DMSWARM (DMSwarmMigrate)
+-  seed - the key of the counter-based random streams
+
+   Output Parameter:
+.  gp - the gas: particles uniform in z, Maxwellian at the temperatures T0 of par, moved to
+        the owners of their cells and rescaled to T = 1; free it with
+        ImmixDSMCSpatialSwarmDestroy()
+
+   Notes:
+   The DMDA and DMSwarm read options under the prefix dsmcs_.  Every random number comes
+   from a Philox4x32-10 stream named by what it is for (particle, cell and step), within a
+   cell the particles are sorted by id, and every global sum is formed per cell and added on
+   rank 0 in cell order, so results are identical to the last bit for any number of ranks
+   (docs/dsmc_spatial.md sect. 9).
+
+   Errors: PETSC_ERR_USER_INPUT for d outside [1, IMMIX_MAXD], fewer cells than ranks, or
+   species counts that the checks of the single-rank gas refuse.
+
+.seealso: ImmixDSMCSpatialSwarmStream(), ImmixDSMCSpatialSwarmCollide(), ImmixDSMCSpatialRunDecomposed()
+@*/
 PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mix, const ImmixDSMCSpatialParams *par, ImmixDSMCSpatialMigrate migrate, unsigned long seed, ImmixDSMCSpatialSwarm *gp)
 {
   ImmixDSMCSpatialSwarm g;
@@ -519,6 +549,16 @@ PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mi
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCSpatialSwarmDestroy - frees the decomposed gas (its DMDA, DMSwarm, buffers and generator)
+
+   Collective
+
+   Input Parameter:
+.  gp - the gas; NULL is a no-op
+
+.seealso: ImmixDSMCSpatialSwarmCreate()
+@*/
 PetscErrorCode ImmixDSMCSpatialSwarmDestroy(ImmixDSMCSpatialSwarm *gp)
 {
   ImmixDSMCSpatialSwarm g = *gp;
@@ -542,6 +582,18 @@ PetscErrorCode ImmixDSMCSpatialSwarmDestroy(ImmixDSMCSpatialSwarm *gp)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCSpatialSwarmStream - free streaming over a step, then migration to the owners of the new cells and the sort into cells by particle id
+
+   Collective
+
+   Input Parameters:
++  g - the gas
+.  h - the step, in tau
+-  lambda - the cooling rate that sets the flight time of the step (SD.1)
+
+.seealso: ImmixDSMCSpatialSwarmCollide(), ImmixDSMCSpatialSwarmGetStats()
+@*/
 PetscErrorCode ImmixDSMCSpatialSwarmStream(ImmixDSMCSpatialSwarm g, PetscReal h, PetscReal lambda)
 {
   const double f = ImmixDSMCSpatialFlightTime(h, lambda) / g->v0, L = g->L;
@@ -592,6 +644,24 @@ static void CellMoments(const ImmixDSMCSpatialSwarm g, PetscInt n, const double 
 
 /* SD.2-SD.3 per cell, the cell's stream (COLLIDE, global cell, step); then the per-cell sums
    M, P, sum m u^2, the dissipated energy, (theta_c - 1)^2 and the pairs (step_tot) */
+/*@
+   ImmixDSMCSpatialSwarmCollide - the cell temperatures and the collisions of one step (SD.2-SD.3)
+
+   Collective
+
+   Input Parameters:
++  g - the gas
+-  h - the step, in tau
+
+   Output Parameter:
+.  ncoll - the number of pairs that collided, summed over all ranks
+
+   Notes:
+   The cell kernel of the single-rank gas (Maxwell or hard spheres, par->kernel) with the
+   cell's stream (COLLIDE, global cell, step); then the per-cell sums are reduced in cell order.
+
+.seealso: ImmixDSMCSpatialSwarmStream(), ImmixDSMCSpatialSwarmRescale()
+@*/
 PetscErrorCode ImmixDSMCSpatialSwarmCollide(ImmixDSMCSpatialSwarm g, PetscReal h, PetscReal *ncoll)
 {
   const PetscInt d = g->d, nq = g->nq_step;
@@ -677,6 +747,19 @@ static PetscErrorCode MomentSums(ImmixDSMCSpatialSwarm g, double tot[])
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCSpatialSwarmRescale - removes the total momentum and rescales the velocities to T = 1
+
+   Collective
+
+   Input Parameter:
+.  g - the gas
+
+   Output Parameter:
+.  T - the temperature before the rescaling
+
+.seealso: ImmixDSMCSpatialSwarmTotals()
+@*/
 PetscErrorCode ImmixDSMCSpatialSwarmRescale(ImmixDSMCSpatialSwarm g, PetscReal *T)
 {
   double tot[IMMIX_MAXD + 2];
@@ -687,6 +770,22 @@ PetscErrorCode ImmixDSMCSpatialSwarmRescale(ImmixDSMCSpatialSwarm g, PetscReal *
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCSpatialSwarmTotals - the global totals of the decomposed gas, the same on every rank and for any layout
+
+   Collective
+
+   Input Parameter:
+.  g - the gas
+
+   Output Parameters:
++  M - the total mass
+.  P - the total momentum, d components
+.  E - the kinetic energy sum m u^2/2
+-  Elost - the energy dissipated in collisions so far
+
+.seealso: ImmixDSMCSpatialGasTotals(), ImmixDSMCSpatialSwarmRescale()
+@*/
 PetscErrorCode ImmixDSMCSpatialSwarmTotals(ImmixDSMCSpatialSwarm g, PetscReal *M, PetscReal P[], PetscReal *E, PetscReal *Elost)
 {
   double tot[IMMIX_MAXD + 2];
@@ -702,6 +801,24 @@ PetscErrorCode ImmixDSMCSpatialSwarmTotals(ImmixDSMCSpatialSwarm g, PetscReal *M
 
 /* SD.4 per particle, the particle's stream (WAVE, id); then relocation (positions change) and
    the rescaling to T = 1; the unwrapped displacements restart and cz := u_z/v0 (SD.11) */
+/*@
+   ImmixDSMCSpatialSwarmImposeWave - imposes the wave of the parameters on every particle (SD.4)
+
+   Collective
+
+   Input Parameter:
+.  g - the gas
+
+   Notes:
+   Each particle's displacement uses its own stream (WAVE, id); then the particles move to
+   their new cells' owners, the gas is rescaled to T = 1, the unwrapped displacements restart
+   and cz = u_z/v0 (SD.11).  The traffic statistics are left as they were.
+
+   Errors: PETSC_ERR_USER_INPUT when the amplitude times the number of modes exceeds 1, or for
+   the shear wave in d = 1.
+
+.seealso: ImmixDSMCSpatialSwarmCreate(), ImmixDSMCSpatialRunDecomposed()
+@*/
 PetscErrorCode ImmixDSMCSpatialSwarmImposeWave(ImmixDSMCSpatialSwarm g)
 {
   const double x1 = (double)g->Nk[0] / g->N;
@@ -735,6 +852,20 @@ PetscErrorCode ImmixDSMCSpatialSwarmImposeWave(ImmixDSMCSpatialSwarm g)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCSpatialSwarmLocalCheck - the particles on this rank and whether each lies in a cell this rank owns (for tests)
+
+   Not collective
+
+   Input Parameter:
+.  g - the gas
+
+   Output Parameters:
++  nlocal - the number of particles on this rank
+-  owned - PETSC_TRUE when every one is inside the box and in a cell of this rank
+
+.seealso: ImmixDSMCSpatialSwarmStream()
+@*/
 PetscErrorCode ImmixDSMCSpatialSwarmLocalCheck(ImmixDSMCSpatialSwarm g, PetscInt *nlocal, PetscBool *owned)
 {
   double *z;
@@ -751,6 +882,20 @@ PetscErrorCode ImmixDSMCSpatialSwarmLocalCheck(ImmixDSMCSpatialSwarm g, PetscInt
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixDSMCSpatialSwarmGetStats - the decomposition and traffic statistics of the gas
+
+   Not collective
+
+   Input Parameter:
+.  g - the gas
+
+   Output Parameter:
+.  st - ranks, cells per rank, steps, particles sent, bytes per particle, wall times of the
+        migration, the reductions and the steps (rank 0)
+
+.seealso: ImmixDSMCSpatialRunDecomposed()
+@*/
 PetscErrorCode ImmixDSMCSpatialSwarmGetStats(ImmixDSMCSpatialSwarm g, ImmixDSMCSpatialSwarmStats *st)
 {
   PetscFunctionBegin;
@@ -849,6 +994,32 @@ static PetscErrorCode Replica(MPI_Comm comm, const ImmixMixture *mix, const Immi
 
 const char *const ImmixDSMCSpatialMigrates[] = {"neighbour", "dmswarm", "ImmixDSMCSpatialMigrate", "IMMIX_DSMCS_MIGRATE_", NULL};
 
+/*@
+   ImmixDSMCSpatialRunDecomposed - the spatial DSMC run of ImmixDSMCSpatialRun() with the box decomposed over the ranks
+
+   Collective
+
+   Input Parameters:
++  comm - the communicator; every replica runs on all of it, one after the other
+.  mix - the mixture
+.  par - the parameters (replicas >= 2, 1..IMMIX_DSMCS_MAXMODES modes)
+-  migrate - how particles change rank
+
+   Output Parameters:
++  dat - the amplitudes, form factors and MSD per replica and sample, the cooling rates and
+         their mean and error, the collision count and speed (collisions per second per rank)
+-  st - the decomposition statistics of the last replica (may be NULL)
+
+   Notes:
+   Replica r uses seed par->seed + r.  No checkpoints: dat->complete is always true.  The
+   results do not depend on the number of ranks; they differ from ImmixDSMCSpatialRun()'s
+   (other random streams, the same algorithm).
+
+   Errors: PETSC_ERR_USER_INPUT for fewer than 2 replicas, a number of modes out of range, or
+   the shear wave in d = 1; those of ImmixDSMCSpatialSwarmCreate().
+
+.seealso: ImmixDSMCSpatialRun(), ImmixDSMCSpatialSwarmCreate()
+@*/
 PetscErrorCode ImmixDSMCSpatialRunDecomposed(MPI_Comm comm, const ImmixMixture *mix0, const ImmixDSMCSpatialParams *par, ImmixDSMCSpatialMigrate migrate, ImmixDSMCSpatialData *dat, ImmixDSMCSpatialSwarmStats *st)
 {
   ImmixMixture   mix;
