@@ -57,6 +57,23 @@ static void SecondDegreeMatrix(const ImmixMixture *mix, const PetscReal w[NS][NS
   }
 }
 
+/*@
+   ImmixMultiHCSSecondDegreeMatrix - the second-degree matrix Q of the plain IMM, d p_i/d tau = sum_j Q_ij p_j (M.2)
+
+   Not collective
+
+   Input Parameter:
+.  mix - the mixture (s species)
+
+   Output Parameter:
+.  Q - Q_ii = sum_j x_j C^{ij}[1] + x_i C^{ii}[0], Q_ij = x_i (m_i/m_j) C^{ij}[0] (i != j),
+       with C^{ij} = ImmixCollisionMomentIsotropic(d, a_ij, 1); units nu
+
+   Notes:
+   Q is a Metzler matrix; the HCS is its Perron pair (ImmixMultiHCSCompute()).
+
+.seealso: ImmixMultiHCSCompute(), ImmixCollisionMomentIsotropic()
+@*/
 PetscErrorCode ImmixMultiHCSSecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[IMMIX_MAXS][IMMIX_MAXS])
 {
   PetscReal C[NS][NS][3], q[NS][NS], w[NS][NS];
@@ -271,6 +288,28 @@ static void FourthCumulants(const ImmixMixture *mix, ImmixMultiHCS *h)
   }
 }
 
+/*@
+   ImmixMultiHCSComputeRates - the HCS of an IMM at fixed pair rates omega_ij = x_j w_ij nu
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+-  rates - the reduced rates w_ij (NULL: the plain IMM, w_ij = 1, bit for bit
+           ImmixMultiHCSCompute())
+
+   Output Parameter:
+.  h - every field of ImmixMultiHCS: lambda, Q, p_i*, T_i/T, impurity phases, the fourth
+       degree (L, D, xi, Lambda4, V4) and a2_i; units n = T = m_s = nu = 1
+
+   Notes:
+   The Perron pair of Q (M.2, with pair rates MR.1): lambda from the gas block and the
+   impurities' own eigenvalues (M.2.2), the eigenvector by inverse iteration and Newton on the
+   bordered system (M.2.3), T_i from the rows without cancellation (M.2.4); the fourth degree
+   M.3 and the cumulants M.3.3.  Any s, any d, any x_i in [0, 1].
+
+.seealso: ImmixMultiHCSCompute(), ImmixMultiHCSSolveRates()
+@*/
 PetscErrorCode ImmixMultiHCSComputeRates(const ImmixMixture *mix, const ImmixMultiRates *rates, ImmixMultiHCS *h)
 {
   PetscReal C[NS][NS][3], q[NS][NS], w[NS][NS];
@@ -292,6 +331,21 @@ PetscErrorCode ImmixMultiHCSComputeRates(const ImmixMixture *mix, const ImmixMul
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixMultiHCSCompute - the exact homogeneous cooling state of the plain IMM of s species (docs/multicomponent.md M.2-M.3)
+
+   Not collective
+
+   Input Parameter:
+.  mix - the mixture: any s, any d, any x_i in [0, 1] (zero fractions are impurities)
+
+   Output Parameter:
+.  h - lambda (T ∝ exp(lambda tau), the Perron root of Q), p_i* (sum 1), T_i/T (+inf for an
+       ordered impurity), phases, the fourth degree (xi, Lambda4_i where xi < 0) and a2_i;
+       units n = T = m_s = nu = 1
+
+.seealso: ImmixMultiHCSComputeRates(), ImmixHCSSolverSolve(), ImmixMultiHCSView()
+@*/
 PetscErrorCode ImmixMultiHCSCompute(const ImmixMixture *mix, ImmixMultiHCS *h)
 {
   PetscFunctionBegin;
@@ -473,6 +527,30 @@ static PetscErrorCode PressureDerivatives(const ImmixMixture *mix, const ImmixMu
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixMultiHCSDerivativesRates - exact x_j-derivatives of the HCS at constant p, T along e_j - e_s, with pair rates
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+.  rates - the pair rates w(T) at the HCS (NULL: the plain IMM, pressure form of M.4)
+.  h - the HCS of mix at those rates
+-  cum - IMMIX_CUMULANT_GAUSSIAN (W_i = (d+2)/2 p_i T_i/m_i) or IMMIX_CUMULANT_EXACT (the exact
+         fourth moments and their derivatives, M.4.2)
+
+   Output Parameter:
+.  der - d(p_i*)/dx_j, dlambda/dx_j, W_i, dW_i/dx_j, and with rates d(T_i/T)/dx_j
+
+   Notes:
+   With rates, the temperature form MR.4 (dw/dx through T'), which needs finite T_i.
+
+   Errors: PETSC_ERR_USER_INPUT when lambda is degenerate (critical point of an impurity),
+   when a T_i/T is not finite (with rates), or when the fourth-degree matrix is singular
+   (exact cumulant).
+
+.seealso: ImmixMultiHCSDerivatives(), ImmixMultiAssembleRates()
+@*/
 PetscErrorCode ImmixMultiHCSDerivativesRates(const ImmixMixture *mix, const ImmixMultiRates *rates, const ImmixMultiHCS *h, ImmixCumulant cum, ImmixMultiHCSDerivs *der)
 {
   const PetscInt s = mix->s;
@@ -497,6 +575,26 @@ PetscErrorCode ImmixMultiHCSDerivativesRates(const ImmixMixture *mix, const Immi
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixMultiHCSDerivatives - exact x_j-derivatives of the plain-IMM HCS at constant p, T along e_j - e_s (M.4)
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+.  h - its HCS (ImmixMultiHCSCompute())
+-  cum - the cumulant of W_i (gaussian or exact)
+
+   Output Parameter:
+.  der - dp[j][i] = d(p_i*)/dx_j, dlambda[j], W_i, dW[j][i], j = 0..s-2
+
+   Notes:
+   The bordered system [Q - lambda I, -p; 1^T, 0] (p', lambda') = (-Q' p, 0).
+
+   Errors: those of ImmixMultiHCSDerivativesRates().
+
+.seealso: ImmixMultiHCSDerivativesRates(), ImmixMultiAssemble()
+@*/
 PetscErrorCode ImmixMultiHCSDerivatives(const ImmixMixture *mix, const ImmixMultiHCS *h, ImmixCumulant cum, ImmixMultiHCSDerivs *der)
 {
   PetscFunctionBegin;
@@ -504,17 +602,35 @@ PetscErrorCode ImmixMultiHCSDerivatives(const ImmixMixture *mix, const ImmixMult
   PetscFunctionReturn(0);
 }
 
-/*
-   MR.5: HCS of an IMM whose rates depend on the temperature ratios (the improved Maxwell
-   model): Newton on (ln T_i, lambda) for the equations F_i/T_i = 0 (differences of cooling
-   rates: F_i itself is not monotone in T_i and Newton on it can run to the wrong side) with
-   the Jacobian MR.3 (rescaled), each step
-   limited to a factor e^2 in any T_i and halved until the relative residual decreases
-   (T_i spans many decades in the tracer limit: T_1/T ~ mu^3 for heavy impurities); start:
-   the HCS at the rates of equal temperatures (T_i = 1 where that state is ordered).  Then
-   the Perron HCS at the converged rates w(T*) fills every field (M.2-M.3) and must give
-   the same T (checked).  Failure (no convergence in 100 steps): an error naming it.
-*/
+/*@
+   ImmixMultiHCSSolveRates - the HCS of an IMM whose pair rates depend on the temperature ratios (the improved Maxwell model, MR.5)
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+.  fn - the rates w(T) at the temperature ratios T_i/T
+.  ctx - fn's context
+-  tol - the relative residual at which Newton stops
+
+   Output Parameters:
++  rates - w(T*) at the solution
+-  h - the HCS: every field, the T_i/T and lambda of the Newton solution
+
+   Notes:
+   Newton on (ln T_i, lambda) for the equations F_i/T_i = 0 (differences of cooling rates:
+   F_i itself is not monotone in T_i and Newton on it can run to the wrong side) with the
+   Jacobian MR.3 (rescaled); each step is limited to a factor e^2 in any T_i and halved until
+   the relative residual decreases (T_i spans many decades in the tracer limit: T_1/T ~ mu^3
+   for heavy impurities).  Start: the HCS at the rates of equal temperatures (T_i = 1 where
+   that state is ordered).  Then the Perron HCS at the converged rates w(T*) fills every
+   field (M.2-M.3) and must give the same lambda with no ordered species (checked).
+
+   Errors: PETSC_ERR_NOT_CONVERGED after 100 Newton steps, on a singular Jacobian, when Newton
+   stalls above 100 tol, or when the Perron check fails; fn's errors.
+
+.seealso: ImmixMultiHCSComputeRates(), ImmixMultiHCSResidualRates(), ImmixCollisionHCS()
+@*/
 PetscErrorCode ImmixMultiHCSSolveRates(const ImmixMixture *mix, ImmixMultiRatesFn fn, void *ctx, PetscReal tol, ImmixMultiRates *rates, ImmixMultiHCS *h)
 {
   const PetscInt s = mix->s, n = s + 1, maxit = 100;
@@ -589,7 +705,21 @@ PetscErrorCode ImmixMultiHCSSolveRates(const ImmixMixture *mix, ImmixMultiRatesF
   PetscFunctionReturn(0);
 }
 
-/* the residual of MR.2 at an HCS (relative to the terms, as in TemperatureSystem) */
+/*@
+   ImmixMultiHCSResidualRates - the largest residual of the HCS equations MR.2 at a state
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+.  rates - the pair rates (NULL: the plain IMM)
+-  h - the state (its T_i/T and lambda are used)
+
+   Output Parameter:
+.  res - the maximum over the equations, each relative to the size of its terms
+
+.seealso: ImmixMultiHCSSolveRates()
+@*/
 PetscErrorCode ImmixMultiHCSResidualRates(const ImmixMixture *mix, const ImmixMultiRates *rates, const ImmixMultiHCS *h, PetscReal *res)
 {
   const PetscInt s = mix->s;
@@ -604,6 +734,18 @@ PetscErrorCode ImmixMultiHCSResidualRates(const ImmixMixture *mix, const ImmixMu
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixMultiHCSView - prints an HCS of s species: lambda (and of the gas block), xi, and per species x, m, p*, T_i/T, Lambda4 and phase
+
+   Collective
+
+   Input Parameters:
++  mix - the mixture
+.  h - its HCS
+-  v - an ASCII viewer
+
+.seealso: ImmixMultiHCSCompute(), ImmixHCSSolverView()
+@*/
 PetscErrorCode ImmixMultiHCSView(const ImmixMixture *mix, const ImmixMultiHCS *h, PetscViewer v)
 {
   PetscFunctionBegin;
