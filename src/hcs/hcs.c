@@ -16,6 +16,21 @@
 #include <immix/multi.h>
 #include "binary.h"
 
+/*@
+   ImmixHCSSecondDegreeMatrix - the binary second-degree matrix Q, d p_i/d tau = sum_j Q_ij p_j (Q = -A/d of seed eqs. 3.5-3.6)
+
+   Not collective
+
+   Input Parameter:
+.  mix - the binary mixture
+
+   Output Parameter:
+.  Q - the matrix, units nu (assembled from the engine by ImmixMultiHCSSecondDegreeMatrix())
+
+   Errors: PETSC_ERR_SUP for a mixture that is not binary.
+
+.seealso: ImmixMultiHCSSecondDegreeMatrix(), ImmixHCSCompute()
+@*/
 PetscErrorCode ImmixHCSSecondDegreeMatrix(const ImmixMixture *mix, PetscReal Q[2][2])
 {
   PetscReal Qs[IMMIX_MAXS][IMMIX_MAXS];
@@ -66,6 +81,28 @@ static void TracerPhase(const ImmixMixture *mix, ImmixHCS *h)
   if (!PetscIsInfReal(h->mu_plus)) h->dist_critical = PetscMin(h->dist_critical, PetscAbsReal(PetscLogReal(mix->mu / h->mu_plus)));
 }
 
+/*@
+   ImmixHCSCompute - the exact homogeneous cooling state of the binary IMM, for any x1 in [0, 1] (seed sect. 3)
+
+   Not collective
+
+   Input Parameter:
+.  mix - the binary mixture
+
+   Output Parameter:
+.  h - lambda (eq. 3.7), p_i*, gamma = T1/T2, E1/E, the fourth degree L, D, xi, Lambda4
+       (eqs. 3.10-3.20; -L^{-1} D where xi < 0, eq. 3.19 has a misprint), and the tracer-phase
+       labels (lambda_i^(0), mu_minus, mu_plus, ordered, dist_critical); units
+       n = T = m2 = nu = 1
+
+   Notes:
+   The s-species solver (ImmixMultiHCSCompute(), M.2-M.3) for s = 2, stable down to x1 = 0.
+   The paper's closed forms are ImmixHCSTracer(), an independent check.
+
+   Errors: PETSC_ERR_SUP for a mixture that is not binary.
+
+.seealso: ImmixHCSTracer(), ImmixMultiHCSCompute(), ImmixHCSSolverSolve()
+@*/
 PetscErrorCode ImmixHCSCompute(const ImmixMixture *mix, ImmixHCS *h)
 {
   ImmixMultiHCS m;
@@ -85,6 +122,29 @@ PetscErrorCode ImmixHCSCompute(const ImmixMixture *mix, ImmixHCS *h)
    Ordered: lambda = lambda1^(0), E1/E eq. 3.23, gamma = inf, xi eq. 3.25 (> 0): the
    fourth moments grow without bound.
 */
+/*@
+   ImmixHCSTracer - the tracer-limit (x1 -> 0) closed forms of the binary HCS (seed sect. 3.1, eqs. 3.20.1-3.26)
+
+   Not collective
+
+   Input Parameter:
+.  mix - the binary mixture (x1 is not used)
+
+   Output Parameter:
+.  h - the HCS at x1 -> 0: disordered (lambda2^(0) > lambda1^(0)): lambda = lambda2^(0), E1/E = 0,
+       gamma eq. 3.22, xi eq. 3.24, Lambda4^(2) eq. 3.26; ordered: lambda = lambda1^(0), E1/E
+       eq. 3.23, gamma = inf, xi eq. 3.25 (> 0)
+
+   Notes:
+   Coded independently of the engine.  At x1 = 0 the limits x1 -> 0 and tau -> inf do not
+   commute: taking x1 -> 0 first, the gas moment is steady when omega22 < 0 (eq. 3.26), the
+   impurity moment Lambda4^(1) is 0 if omega11 < 0 and +inf otherwise; in the ordered phase
+   both are +inf (Lambda4_gas_steady tells which).
+
+   Errors: PETSC_ERR_SUP for a mixture that is not binary.
+
+.seealso: ImmixHCSCompute(), ImmixTransportTracer()
+@*/
 PetscErrorCode ImmixHCSTracer(const ImmixMixture *mix, ImmixHCS *h)
 {
   PetscReal d = (PetscReal)mix->d, a11 = mix->alpha[0][0], a22 = mix->alpha[1][1], a12 = mix->alpha[0][1];
@@ -127,7 +187,27 @@ PetscErrorCode ImmixHCSTracer(const ImmixMixture *mix, ImmixHCS *h)
   PetscFunctionReturn(0);
 }
 
-/* eq. 3.18: M(tau) = exp(L tau) [M(0) - M(inf)] + M(inf), 2x2 exponential in closed form */
+/*@
+   ImmixHCSFourthRelax - the relaxation of the fourth moments, eq. 3.18: Lambda4(tau) from Lambda4(0)
+
+   Not collective
+
+   Input Parameters:
++  h - the HCS (its L and D)
+.  M0 - Lambda4^(i) at tau = 0
+-  tau - the time, units 1/nu
+
+   Output Parameter:
+.  M - Lambda4^(i)(tau) = exp(L tau) [M(0) - M(inf)] + M(inf)
+
+   Notes:
+   The 2x2 exponential in closed form, exp(L tau) = exp(t tau) [cosh(q tau) I +
+   sinh(q tau)/q (L - t I)], t = tr L/2, q = sqrt(max(t^2 - det L, 0)).
+
+   Errors: PETSC_ERR_USER_INPUT when L is singular (no particular solution M(inf)).
+
+.seealso: ImmixHCSCompute()
+@*/
 PetscErrorCode ImmixHCSFourthRelax(const ImmixHCS *h, const PetscReal M0[2], PetscReal tau, PetscReal M[2])
 {
   PetscReal t = 0.5 * (h->L[0][0] + h->L[1][1]), det = h->L[0][0] * h->L[1][1] - h->L[0][1] * h->L[1][0];

@@ -12,6 +12,28 @@
 #include <immix/dense.h>
 #include <gsl/gsl_integration.h>
 
+/*@
+   ImmixSphereMarginalRule - the Gauss rule of t = sigma.e, the marginal of a uniform unit vector in d dimensions
+
+   Not collective
+
+   Input Parameters:
++  d - the dimension
+-  m - in: the number of nodes wanted, 1..IMMIX_ZONAL_MAXNODES (ignored for d = 1)
+
+   Output Parameters:
++  m - out: the number of nodes (d = 1: always 2, t = +-1)
+.  t - the nodes
+-  w - the weights, summing to 1
+
+   Notes:
+   Gauss-Gegenbauer for the density ∝ (1 - t^2)^((d-3)/2) (GSL); exact for polynomials of
+   degree <= 2 m - 1 (d >= 2).
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for d < 1 or m out of range; PETSC_ERR_LIB if GSL fails.
+
+.seealso: ImmixIsotropicCoefficients(), ImmixSpectrumTopCoefficients()
+@*/
 PetscErrorCode ImmixSphereMarginalRule(PetscInt d, PetscInt *m, PetscReal t[], PetscReal w[])
 {
   gsl_integration_fixed_workspace *ws;
@@ -42,13 +64,31 @@ PetscErrorCode ImmixSphereMarginalRule(PetscInt d, PetscInt *m, PetscReal t[], P
   PetscFunctionReturn(0);
 }
 
-/* eq. Z.2: with V1 = r1 e1, V2 = r2 e2 and sigma fixed, u = sigma.e1 and w = sigma.e2 are
-   independent with the marginal density, and
+/*@
+   ImmixIsotropicCoefficients - the collision coefficients C[k] of ImmixCollisionMomentIsotropic() in rotation-reduced form (eq. Z.2)
+
+   Not collective
+
+   Input Parameters:
++  d - the dimension
+.  a - mu_ji (1 + alpha_ij) of the collision rule (eq. 2.4)
+-  n - the isotropic index, 0 <= n < IMMIX_ZONAL_MAXNODES
+
+   Output Parameter:
+.  C - C[k], k = 0..n
+
+   Notes:
+   With V1 = r1 e1, V2 = r2 e2 and sigma fixed, u = sigma.e1 and w = sigma.e2 are independent
+   with the marginal density, and
      |V1'|^2 = r1^2 (1 - b u^2) + 2 a (1 - a) r1 r2 u w + a^2 r2^2 w^2,   b = a (2 - a),
    so the multinomial expansion of |V1'|^(2n) gives, per power r1^(2k) r2^(2(n-k)),
      C[k] = sum_{j even} n!/(i! j! l!) (2a(1-a))^j a^(2l) <u^j (1 - b u^2)^i> <w^(j+2l)> - delta_kn,
-   i = k - j/2, l = n - k - j/2: every term is >= 0 (b <= 1), so nothing cancels except the
-   loss term -1 of C[n]. */
+   i = k - j/2, l = n - k - j/2.  Every term is >= 0 (b <= 1), so nothing cancels except the
+   loss term -1 of C[n].  The averages by ImmixSphereMarginalRule() with n + 1 nodes (exact).
+   Polynomial cost in n; docs/spectrum.md sect. 7.
+
+.seealso: ImmixCollisionMomentIsotropic(), ImmixHierarchyCompute()
+@*/
 PetscErrorCode ImmixIsotropicCoefficients(PetscInt d, PetscReal a, PetscInt n, PetscReal C[])
 {
   PetscReal t[IMMIX_ZONAL_MAXNODES], w[IMMIX_ZONAL_MAXNODES], b = a * (2 - a), c = 2 * a * (1 - a);
@@ -307,6 +347,28 @@ static PetscErrorCode HierarchyCompute(const ImmixMixture *mix, PetscInt nmax, P
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHierarchyCompute - the isotropic HCS moments M_n^(i), n = 0..nmax, of s species
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture (x_i = 0 allowed)
+-  nmax - the highest index, 1..IMMIX_HIERARCHY_MAXN (degree 2 nmax <= 14)
+
+   Output Parameter:
+.  H - lambda, M_n^(i) (+inf where no steady value), L_n, D_n, xi_n, nexist, p_i*
+
+   Notes:
+   M_n = -L_n^{-1} D_n where every lower moment is steady and xi_n < 0 (include/immix/
+   hierarchy.h); coefficients from eq. Z.2 (ImmixIsotropicCoefficients()).  No closed form
+   of the paper is used, so degree 2 and 4 check the HCS module (eqs. 3.4-3.7, 3.12-3.17,
+   3.26).
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for nmax out of range.
+
+.seealso: ImmixHierarchyComputeMonomial(), ImmixHierarchyComputeGeneral(), ImmixSpectrumCompute()
+@*/
 PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, ImmixHierarchy *H)
 {
   PetscFunctionBegin;
@@ -314,6 +376,24 @@ PetscErrorCode ImmixHierarchyCompute(const ImmixMixture *mix, PetscInt nmax, Imm
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHierarchyComputeMonomial - the HCS moment hierarchy with the coefficients of the monomial engine
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+-  nmax - the highest index, 1..IMMIX_HIERARCHY_MAXN
+
+   Output Parameter:
+.  H - as ImmixHierarchyCompute()
+
+   Notes:
+   ImmixCollisionMomentIsotropic() instead of eq. Z.2: the route before Z.2, kept as the
+   independent check and for -spectrum_basis monomial.
+
+.seealso: ImmixHierarchyCompute()
+@*/
 PetscErrorCode ImmixHierarchyComputeMonomial(const ImmixMixture *mix, PetscInt nmax, ImmixHierarchy *H)
 {
   PetscFunctionBegin;
@@ -321,7 +401,23 @@ PetscErrorCode ImmixHierarchyComputeMonomial(const ImmixMixture *mix, PetscInt n
   PetscFunctionReturn(0);
 }
 
-/* for tests: the general path also for s = 2 (against the binary closed forms) */
+/*@
+   ImmixHierarchyComputeGeneral - the HCS moment hierarchy by the general s-species route also for s = 2 (for tests)
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture
+-  nmax - the highest index, 1..IMMIX_HIERARCHY_MAXN
+
+   Output Parameter:
+.  H - as ImmixHierarchyCompute()
+
+   Notes:
+   The tests compare it with the binary route of ImmixHierarchyCompute().
+
+.seealso: ImmixHierarchyCompute()
+@*/
 PetscErrorCode ImmixHierarchyComputeGeneral(const ImmixMixture *mix, PetscInt nmax, ImmixHierarchy *H)
 {
   PetscFunctionBegin;
