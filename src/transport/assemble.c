@@ -8,14 +8,35 @@
 #include <immix/multi.h>
 #include "../hcs/binary.h"
 
-/*
-   The s = 2 systems of the s-species assembly (src/transport/multi_assemble.c, M.8-M.13)
-   in the binary unknowns.  The mass system there is on the fluxes
-   j1^b = -sigma_b X_b with X = (D, Dp, D') and sigma = (m1 m2/rho, rho, rho) (T.3:
-   j1 = -(m1 m2 n/rho) D grad x1 - (rho/p) Dp grad p - (rho/T) D' grad T; m2 = n = p = T = 1),
-   so A j = R becomes (A diag(sigma)) X = -R; the viscosity and heat systems are the same
-   (heat unknowns X = -(q^A, q^B, q^C), index 2 b + i).
-*/
+/*@
+   ImmixTransportAssemble - the three Navier-Stokes moment systems of a binary mixture at one state point (docs/transport.md T.3-T.5)
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture, 0 < x1 < 1
+-  cum - the cumulant of the heat-flux right-hand side (gaussian: seed b16-b18; exact)
+
+   Output Parameter:
+.  s - the HCS and its x1-derivatives, the collision matrices (Lmass, nu_D, tau, chi, Bmass,
+       B) and the systems mass (3x3, X = (D, Dp, D')), visc (2x2, X = (eta1, eta2)), heat
+       (6x6, X = (D''_i, L_i, kappa_i)) with their right-hand sides (heat: Y0); row-major,
+       units n = T = m2 = nu = 1
+
+   Notes:
+   The s = 2 systems of the s-species assembly (ImmixMultiAssemble(), M.8-M.13) in the
+   binary unknowns.  The mass system there is on the fluxes j1^b = -sigma_b X_b with
+   sigma = (m1 m2/rho, rho, rho) (T.3), so A j = R becomes (A diag(sigma)) X = -R; the
+   viscosity and heat systems are the same (heat unknowns X = -(q^A, q^B, q^C), index
+   2 b + i).  With the
+   exact cumulant where xi >= 0, Y0 is infinite and the heat system is not to be solved.
+
+   Errors: PETSC_ERR_SUP for a mixture that is not binary; PETSC_ERR_USER_INPUT for x1 outside
+   (0, 1) (the closed forms ImmixTransportTracer() are the x1 -> 0 limit) or a degenerate HCS
+   eigenvalue (critical point).
+
+.seealso: ImmixTransportHeatRHS(), ImmixTransportComputeDirect(), ImmixTransportSolverSolve()
+@*/
 PetscErrorCode ImmixTransportAssemble(const ImmixMixture *mix, ImmixCumulant cum, ImmixTransportSystems *s)
 {
   PetscReal         buf[9 + 3 + 4 + 2 + 36 + 6], rho = mix->rho;
@@ -68,7 +89,21 @@ PetscErrorCode ImmixTransportAssemble(const ImmixMixture *mix, ImmixCumulant cum
   PetscFunctionReturn(0);
 }
 
-/* Y = Y0 - Bmass j (M.13) with the binary mass solution X = (D, Dp, D') as fluxes j1 = -sigma X */
+/*@
+   ImmixTransportHeatRHS - the right-hand side Y of the binary heat system from the mass-flux solution
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+.  s - its systems (ImmixTransportAssemble())
+-  Xm - the mass solution (D, Dp, D')
+
+   Output Parameter:
+.  Y - Y = Y0 - Bmass j with the fluxes j1 = -sigma X (M.13; seed b16-b18)
+
+.seealso: ImmixTransportAssemble(), ImmixMultiHeatRHS()
+@*/
 PetscErrorCode ImmixTransportHeatRHS(const ImmixMixture *mix, const ImmixTransportSystems *s, const PetscReal Xm[3], PetscReal Y[6])
 {
   ImmixMultiSystems ms;
@@ -95,17 +130,33 @@ static PetscBool AllFinite(PetscInt n, const PetscReal v[])
   return PETSC_TRUE;
 }
 
-/*
-   Status of one state point from the three solves: a system whose LU fails or whose
-   1-norm condition estimate exceeds IMMIX_TRANSPORT_COND_MAX is reported as diverging
-   (its coefficients become +inf), since the physical coefficient then has a vanishing
-   denominator; non-finite results likewise.  The heat system inherits a diverging mass
-   system (Y contains D, Dp, D').  With -hcs_cumulant exact and xi >= 0 the heat
-   coefficients do not exist (no steady HCS fourth moments).  Then the poles (sect. 11):
-   the analytic determinant factors (T.11.1-T.11.4) within pole_tol flag their
-   coefficients as IMMIX_COEF_POLE (ImmixTransportFlagPoles) -- the condition number
-   cannot see them.
-*/
+/*@
+   ImmixTransportSetStatus - the statuses, +inf for diverging coefficients, the note and the pole flags of one binary state point
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+.  s - its systems
+.  failed - per system (mass, visc, heat): its solve failed
+-  pole_tol - the relative pole tolerance (sect. 11; 0 disables the pole flags)
+
+   Output Parameter:
+.  t - the result, with t->cond and the coefficients of ImmixTransportFinish() on input;
+       statuses, HCS inputs (lambda, p1, dp1/dx1, dlambda/dx1), poles, note on output
+
+   Notes:
+   A system whose solve fails or whose 1-norm condition exceeds IMMIX_TRANSPORT_COND_MAX is
+   reported as diverging (its coefficients become +inf), since the physical coefficient then
+   has a vanishing denominator; non-finite results likewise.  The heat system inherits a
+   diverging mass system (Y contains D, Dp, D').  With the exact cumulant and xi >= 0 the
+   heat coefficients do not exist (IMMIX_COEF_NOT_EXIST).  Then the poles: the analytic
+   determinant factors (T.11.1-T.11.4) within pole_tol flag their coefficients as
+   IMMIX_COEF_POLE (ImmixTransportFlagPoles()), which the condition number cannot see; a
+   pole within pole_tol explains an ill-conditioned system and is reported as the pole.
+
+.seealso: ImmixTransportFlagPoles(), ImmixTransportPolesCompute(), ImmixTransportComputeDirect()
+@*/
 PetscErrorCode ImmixTransportSetStatus(const ImmixMixture *mix, const ImmixTransportSystems *s, const PetscBool failed[3], PetscReal pole_tol, ImmixTransport *t)
 {
   PetscBool bad[3], reach[IMMIX_POLESYS_N];
@@ -148,6 +199,20 @@ PetscErrorCode ImmixTransportSetStatus(const ImmixMixture *mix, const ImmixTrans
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportComputeDirect - the binary Navier-Stokes coefficients by the direct path (dense LU), pole tolerance IMMIX_TRANSPORT_POLE_TOL
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture, 0 < x1 < 1
+-  cum - the cumulant of the heat-flux right-hand side
+
+   Output Parameter:
+.  t - the coefficients, statuses and poles (as ImmixTransportSolverSolve())
+
+.seealso: ImmixTransportComputeDirectTol(), ImmixTransportSolverSolve()
+@*/
 PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *mix, ImmixCumulant cum, ImmixTransport *t)
 {
   PetscFunctionBegin;
@@ -155,6 +220,28 @@ PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *mix, ImmixCumulan
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportComputeDirectTol - the binary Navier-Stokes coefficients by the direct path with a given pole tolerance
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture, 0 < x1 < 1
+.  cum - the cumulant of the heat-flux right-hand side
+-  pole_tol - the relative pole tolerance (0 disables the pole flags)
+
+   Output Parameter:
+.  t - the coefficients (units n = T = m2 = nu = 1), statuses, poles, condition numbers
+
+   Notes:
+   The same assembly as the PETSc path (ImmixTransportAssemble()), solved with
+   ImmixDenseSolve(); with the exact cumulant where xi >= 0 the heat system is not solved
+   (its coefficients are +inf, status IMMIX_COEF_NOT_EXIST).
+
+   Errors: those of ImmixTransportAssemble().
+
+.seealso: ImmixTransportComputeDirect(), ImmixTransportSetStatus()
+@*/
 PetscErrorCode ImmixTransportComputeDirectTol(const ImmixMixture *mix, ImmixCumulant cum, PetscReal pole_tol, ImmixTransport *t)
 {
   ImmixTransportSystems s;
