@@ -23,8 +23,26 @@
 #include <immix/hcs.h>
 #include <immix/moments.h>
 
-/* s = 1^T Q (1,-1) and K (T.10.3), the latter from the row of the majority species
-   (both rows are equal in exact arithmetic; the majority row has no small differences) */
+/*@
+   ImmixTransportScalarOperator - the scalar operator of the sum-free partial pressures: s = 1^T Q (1, -1) and K = tr Q - lambda (T.10.3)
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+.  Q - the HCS second-degree matrix
+-  p - the HCS p_i*
+
+   Output Parameters:
++  s - Q11 + Q21 - Q12 - Q22
+-  K - Q11 - Q12 - p1* s = Q22 - Q21 + p2* s, the kinetic eigenvalue of the second-degree block
+
+   Notes:
+   K is formed from the row of the majority species (both rows are equal in exact
+   arithmetic; the majority row has no small differences).
+
+.seealso: ImmixTransportFirstOrderCooling(), ImmixTransportSecondOrderCoolingTol(), ImmixTransportPolesCompute()
+@*/
 void ImmixTransportScalarOperator(const ImmixMixture *mix, const PetscReal Q[2][2], const PetscReal p[2], PetscReal *s, PetscReal *K)
 {
   *s = Q[0][0] + Q[1][0] - Q[0][1] - Q[1][1];
@@ -50,6 +68,29 @@ void ImmixTransportScalarOperator(const ImmixMixture *mix, const PetscReal Q[2][
    forms both terms independently (n_i T_i from the HCS per-particle moment
    <V^2>_i = d T_i/m_i, p_i* from the eigenvector), divided by x_i (stable as x_i -> 0).
 */
+/*@
+   ImmixTransportFirstOrderCooling - the first-order cooling rate zeta^(1) = zeta_U div u and partial temperatures T_i^(1) = varpi_i div u (T.10.2-T.10.5)
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+-  h - its HCS (ImmixHCSCompute())
+
+   Output Parameters:
++  zetaU - zeta_U (dimensionless)
+-  varpi - varpi_i, units T/nu (x1 varpi_1 + x2 varpi_2 = 0)
+
+   Notes:
+   (d/2)(lambda/2 - K) x_i varpi_i = S_i with S_i = -((d+2)/2)[n_i T_i - p_i* p] (T.10.4).
+   Both terms of S_i are formed independently (n_i T_i from the per-particle HCS moment, p_i*
+   from the eigenvector), divided by x_i (stable as x_i -> 0); they agree, so varpi_i = 0 and
+   zeta_U = 0 for every IMM mixture (T.10.5), to rounding.
+
+   Errors: PETSC_ERR_FP when lambda/2 = K (singular scalar system).
+
+.seealso: ImmixTransportScalarOperator(), ImmixMultiFirstOrderCooling()
+@*/
 PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *mix, const ImmixHCS *h, PetscReal *zetaU, PetscReal varpi[2])
 {
   PetscReal Q[2][2], s, K, d = (PetscReal)mix->d, pox[2], Ti[2], den;
@@ -92,6 +133,21 @@ PetscErrorCode ImmixTransportFirstOrderCooling(const ImmixMixture *mix, const Im
    d_t^(0) acting on y ∝ p^-1 T^2, p^-2 T^2, p^-1 T and on lap x1, lap p, lap T, exactly as in
    T.1.3 with k = 2), and Z = -s y (T.10.9).  Needs the partial coefficients of tr.
 */
+/*@
+   ImmixTransportSecondOrderCooling - the linear part of the second-order cooling rate zeta^(2) (T.10.6-T.10.9), pole tolerance IMMIX_TRANSPORT_POLE_TOL
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+-  tr - its Navier-Stokes coefficients (the partial D''_1, L_1, kappa_1 and D, Dp, D')
+
+   Output Parameters:
++  Z - zeta^(2) = Z[0] lap x1 + Z[1] lap p/p + Z[2] lap T/T (units p = T = nu = 1)
+-  y - delta p_1^(2) = y[0] lap x1 + y[1] lap p + y[2] lap T
+
+.seealso: ImmixTransportSecondOrderCoolingTol()
+@*/
 PetscErrorCode ImmixTransportSecondOrderCooling(const ImmixMixture *mix, const ImmixTransport *tr, PetscReal Z[3], PetscReal y[3])
 {
   ImmixCoefStatus st;
@@ -107,13 +163,32 @@ static PetscBool AtPole(PetscReal a, PetscReal b, PetscReal tol)
   return (PetscBool)(a + b == 0 || PetscAbsReal(a + b) < tol * (PetscAbsReal(a) + PetscAbsReal(b)));
 }
 
-/*
-   (T.10.8) is block triangular like T.3: det = (d/2)^3 (lambda - K)^2 (3 lambda/2 - K)
+/*@
+   ImmixTransportSecondOrderCoolingTol - the linear part of zeta^(2) with a pole tolerance and a status
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+.  tr - its Navier-Stokes coefficients
+-  pole_tol - the relative pole tolerance
+
+   Output Parameters:
++  Z - as in ImmixTransportSecondOrderCooling()
+.  y - likewise
+-  status - IMMIX_COEF_OK; the status of tr where its mass or heat coefficients are not ok;
+            IMMIX_COEF_POLE within pole_tol of lambda = K or 3 lambda/2 = K; Z = y = +inf
+            unless ok
+
+   Notes:
+   The system T.10.8 is block triangular like T.3: det = (d/2)^3 (lambda - K)^2 (3 lambda/2 - K)
    (T.11.4).  lambda - K vanishes only where lambda is degenerate (the tracer critical
-   points); 3 lambda/2 = K is a genuine pole of zeta^(2) (sect. 11).  Within pole_tol of
-   either, or where tr is not ok (its inputs diverge or do not exist), Z = y = +inf and
-   *status says why.
-*/
+   points); 3 lambda/2 = K is a genuine pole of zeta^(2) (sect. 11).  The right-hand sides are
+   T.10.7 from the partial coefficients of tr; Z = -s y (T.10.9).  The x1 row divides by
+   lambda - K.
+
+.seealso: ImmixTransportSecondOrderCooling(), ImmixTransportScalarOperator()
+@*/
 PetscErrorCode ImmixTransportSecondOrderCoolingTol(const ImmixMixture *mix, const ImmixTransport *tr, PetscReal pole_tol, PetscReal Z[3], PetscReal y[3], ImmixCoefStatus *status)
 {
   ImmixHCS  h;

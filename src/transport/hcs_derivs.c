@@ -22,7 +22,28 @@ void ImmixHCSDerivsFromMulti(const ImmixMultiHCS *m, const ImmixMultiHCSDerivs *
   }
 }
 
-/* h must be ImmixHCSCompute(mix): the s-species state is recomputed from mix (same numbers) */
+/*@
+   ImmixTransportHCSDerivs - exact x1-derivatives of the binary HCS at constant p, T (docs/transport.md T.6)
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+.  h - its HCS; must be ImmixHCSCompute(mix) (the s-species state is recomputed from mix)
+-  cum - the cumulant of W_i (gaussian or exact)
+
+   Output Parameter:
+.  der - d(p1*)/dx1, dlambda/dx1, W_i, dW_i/dx1, the fourth-moment flag and Q
+
+   Notes:
+   The s-species derivatives (ImmixMultiHCSDerivatives(), M.4) along e_1 - e_2: the bordered
+   system (T.6.2) and, for the exact cumulant, Lambda' = -L^{-1}(L' Lambda + D') (T.6.3).
+
+   Errors: PETSC_ERR_SUP for a mixture that is not binary; PETSC_ERR_USER_INPUT where lambda is
+   degenerate (critical point at x1 = 0); those of ImmixMultiHCSDerivatives().
+
+.seealso: ImmixMultiHCSDerivatives(), ImmixTransportAssemble()
+@*/
 PetscErrorCode ImmixTransportHCSDerivs(const ImmixMixture *mix, const ImmixHCS *h, ImmixCumulant cum, ImmixHCSDerivs *der)
 {
   ImmixMultiHCS       m;

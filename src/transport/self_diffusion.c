@@ -18,6 +18,28 @@
 #include <immix/transport.h>
 #include <immix/moments.h>
 
+/*@
+   ImmixTransportSelfDiffusion - the exact self-diffusion coefficient of tagged impurities, D_self/D0, and their velocity correlation time
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+.  lambda - the HCS cooling exponent (T ∝ exp(lambda tau))
+-  T1_T - T1/T of the impurities
+
+   Output Parameters:
++  Dself_D0 - (2 mu21/d)(T1/T)/(r + lambda/2), D0 of eq. 5.1; +inf where r + lambda/2 <= 0 (may be NULL)
+-  tcorr - 1/(r + lambda/2), units 1/nu; +inf where r + lambda/2 <= 0 (may be NULL)
+
+   Notes:
+   d<c>/dtau = -(r + lambda/2) <c> exactly for the tagged particles, r = -sum_j x_j P^{1j}_0
+   with the engine's ell = 1, n = 0 coefficient (ImmixCollisionMomentLinear()).  This is what
+   the DSMC's mean-square displacement measures (docs/dsmc.md): eq. 4.4 in the disordered
+   tracer limit, but growing as 1/x1 in the ordered phase, unlike the mutual D.
+
+.seealso: ImmixDSMCDiffusion(), ImmixTransportTracerDiffusion()
+@*/
 PetscErrorCode ImmixTransportSelfDiffusion(const ImmixMixture *mix, PetscReal lambda, PetscReal T1_T, PetscReal *Dself_D0, PetscReal *tcorr)
 {
   const PetscReal one[1] = {1};

@@ -24,6 +24,20 @@
 */
 #include <immix/transport.h>
 
+/*@
+   ImmixTransportTracer - the tracer-limit (x1 -> 0) Navier-Stokes coefficients of seed sect. 4, corrected (docs/transport.md sect. 8), pole tolerance IMMIX_TRANSPORT_POLE_TOL
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture (x1 is not used)
+-  crit_tol - points with |ln(mu/mu_pm)| < crit_tol are reported as diverging (gamma, D, D'')
+
+   Output Parameter:
+.  t - the coefficients, statuses, poles and note; units n = T = m2 = nu = 1
+
+.seealso: ImmixTransportTracerTol(), ImmixTransportComputeDirect()
+@*/
 PetscErrorCode ImmixTransportTracer(const ImmixMixture *mix, PetscReal crit_tol, ImmixTransport *t)
 {
   PetscFunctionBegin;
@@ -68,6 +82,31 @@ static PetscErrorCode GuardNonFinite(ImmixTransport *t)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportTracerTol - the tracer-limit Navier-Stokes coefficients with a given pole tolerance
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture (x1 is not used)
+.  crit_tol - the distance |ln(mu/mu_pm)| to a critical mass ratio within which gamma, D and D'' are +inf
+-  pole_tol - the relative distance to a zero of a denominator of the closed forms (sect. 11)
+
+   Output Parameter:
+.  t - the coefficients, statuses, poles, note and the HCS (ImmixHCSTracer())
+
+   Notes:
+   The closed forms of seed sect. 4, coded independently of the moment engine, with the
+   misprints corrected (eqs. 4.25, 4.29, 4.20; docs/transport.md sect. 8).  Disordered
+   phase: D eq. 4.4, Dp = D' = 0, eta = eta_dis eq. 4.16, L, kappa eqs. 4.21-4.22, D''_i eqs.
+   4.24-4.25.  Ordered phase: D eq. 4.13, Dp eq. 4.14, D' eq. 4.15, eta_i eqs. 4.17-4.18;
+   D'', L, kappa diverge as 1/x1^2, 1/x1 (+inf with status IMMIX_COEF_DIVERGES).  Any other
+   non-finite value is flagged as a vanishing denominator.
+
+   Errors: PETSC_ERR_SUP for a mixture that is not binary.
+
+.seealso: ImmixTransportTracer(), ImmixTransportTracerPolesCompute(), ImmixHCSTracer()
+@*/
 PetscErrorCode ImmixTransportTracerTol(const ImmixMixture *mix, PetscReal crit_tol, PetscReal pole_tol, ImmixTransport *t)
 {
   ImmixHCS  h;
@@ -153,6 +192,19 @@ PetscErrorCode ImmixTransportTracerTol(const ImmixMixture *mix, PetscReal crit_t
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixTransportTracerDiffusion - the tracer-limit D/D0: eq. 4.4 (disordered), eq. 4.13 (ordered)
+
+   Not collective
+
+   Input Parameter:
+.  mix - the binary mixture
+
+   Output Parameter:
+.  D_D0 - D/D0, D0 = d p/(2 mbar nu) (eq. 5.1); +inf at the critical mass ratios
+
+.seealso: ImmixTransportTracer(), ImmixTransportD0()
+@*/
 PetscErrorCode ImmixTransportTracerDiffusion(const ImmixMixture *mix, PetscReal *D_D0)
 {
   ImmixTransport t;
