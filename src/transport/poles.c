@@ -28,22 +28,74 @@ static const char *const factor_names[IMMIX_POLE_NFACTORS] = {"nu_D+lambda/2", "
 static const ImmixPoleSystem factor_sys[IMMIX_POLE_NFACTORS] = {IMMIX_POLESYS_MASS, IMMIX_POLESYS_MASS, IMMIX_POLESYS_VISC, IMMIX_POLESYS_VISC, IMMIX_POLESYS_HEAT, IMMIX_POLESYS_HEAT, IMMIX_POLESYS_HEAT, IMMIX_POLESYS_HEAT, IMMIX_POLESYS_COOLING2, IMMIX_POLESYS_COOLING2};
 static const char *const sys_names[IMMIX_POLESYS_N] = {"mass", "visc", "heat", "cooling2"};
 
+/*@C
+   ImmixTransportPoleName - the name of a determinant factor, e.g. "nu_D+lambda"
+
+   Not collective
+
+   Input Parameter:
+.  f - the factor (ImmixPoleFactor)
+
+   Notes:
+   Returns "none" for a value outside the factors (IMMIX_POLE_NFACTORS: no nearest pole).
+
+.seealso: ImmixTransportPoleSystem(), ImmixTransportFlagPoles()
+@*/
 const char *ImmixTransportPoleName(ImmixPoleFactor f)
 {
   return (f >= 0 && f < IMMIX_POLE_NFACTORS) ? factor_names[f] : "none";
 }
 
+/*@
+   ImmixTransportPoleSystem - the system whose determinant has a given factor
+
+   Not collective
+
+   Input Parameter:
+.  f - the factor, 0 <= f < IMMIX_POLE_NFACTORS (not checked)
+
+   Notes:
+   IMMIX_POLESYS_MASS (T.11.1), _VISC (T.11.2), _HEAT (T.11.3) or _COOLING2 (T.11.4).
+
+.seealso: ImmixTransportPoleSystemName(), ImmixTransportPoleName()
+@*/
 ImmixPoleSystem ImmixTransportPoleSystem(ImmixPoleFactor f)
 {
   return factor_sys[f];
 }
 
+/*@C
+   ImmixTransportPoleSystemName - the name of a pole system: "mass", "visc", "heat", "cooling2" ("none" out of range)
+
+   Not collective
+
+   Input Parameter:
+.  s - the system
+
+.seealso: ImmixTransportPoleSystem()
+@*/
 const char *ImmixTransportPoleSystemName(ImmixPoleSystem s)
 {
   return (s >= 0 && s < IMMIX_POLESYS_N) ? sys_names[s] : "none";
 }
 
-/* eigenvalues of a real 2x2 matrix (ImmixEig2, immix/dense.h) in the order c_min, c_max; complex pair: real part, |imaginary part| */
+/*@
+   ImmixTransportEig2 - the eigenvalues of a real 2x2 matrix in the order c_min, c_max (the collision matrices tau and chi)
+
+   Not collective
+
+   Input Parameter:
+.  A - the matrix
+
+   Output Parameters:
++  c - c[0] <= c[1] when real; a complex pair as real part c[0], |imaginary part| c[1]
+-  complex_pair - PETSC_TRUE for a complex pair
+
+   Notes:
+   By ImmixEig2() (without cancellation).
+
+.seealso: ImmixEig2(), ImmixTransportPolesCompute()
+@*/
 void ImmixTransportEig2(const PetscReal A[2][2], PetscReal c[2], PetscBool *complex_pair)
 {
   PetscReal re[2], im;
@@ -88,7 +140,30 @@ static void SetAbsent(ImmixTransportPoles *P)
   }
 }
 
-/* (T.11.1)-(T.11.4) at finite x1 */
+/*@
+   ImmixTransportPolesCompute - every analytic determinant factor of the finite-x1 binary systems (T.11.1-T.11.4)
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+-  s - its systems (ImmixTransportAssemble(); Q kept by the HCS derivatives gives K)
+
+   Output Parameter:
+.  P - per factor its signed value (the real part for a complex pair) and relative distance
+       |a + b|/(|a| + |b|) (for a complex pair the moduli)
+
+   Notes:
+   A condition number cannot tell a pole from a well-posed point (near nu_D + lambda = 0 the
+   mass matrix has condition ~1/|nu_D + lambda| only relative to its O(1) entries).  Each
+   system is block triangular with blocks that are polynomials in one collision matrix, so
+   its determinant factorises: det T.3 = m1 rho (nu_D + lambda/2)^2 (nu_D + lambda), det T.4 =
+   (tau_min + lambda/2)(tau_max + lambda/2), det T.5 = det(chi + 3 lambda/2)^2
+   det(chi + 2 lambda), det T.10.8 = (d/2)^3 (lambda - K)^2 (3 lambda/2 - K)
+   (docs/transport.md sect. 11).
+
+.seealso: ImmixTransportFlagPoles(), ImmixTransportTracerPolesCompute(), ImmixTransportSetStatus()
+@*/
 PetscErrorCode ImmixTransportPolesCompute(const ImmixMixture *mix, const ImmixTransportSystems *s, ImmixTransportPoles *P)
 {
   PetscReal lam = s->hcs.lambda, sQ, K;
@@ -106,17 +181,29 @@ PetscErrorCode ImmixTransportPolesCompute(const ImmixMixture *mix, const ImmixTr
   PetscFunctionReturn(0);
 }
 
-/*
-   Denominators of the tracer closed forms (tracer.c): disordered phase (lambda =
-   lambda2^(0)): D eq. 4.4 ~ 1/(nu_D + lambda/2); L2, kappa2 eqs. 4.21-4.22 ~
-   1/[(chi22 + 3lambda/2)(chi22 + 2lambda)] (their den factorises as T.11.3);
-   D''_1 eq. 4.24 ~ 1/(chi11 + 3lambda/2), D''_2 eq. 4.25 ~ 1/(chi22 + 3lambda/2).
-   Ordered phase (lambda = lambda1^(0)): D eq. 4.13 ~ 1/(nu_D + lambda/2); Dp, D' eqs.
-   4.14-4.15: nu_D + 3lambda/2 + lambda^2/(2 nu_D) = (nu_D + lambda/2)(nu_D + lambda)/nu_D;
-   eta1, eta2 eqs. 4.17-4.18 ~ 1/[(lambda + 2 tau11)(lambda + 2 tau22)].  At x1 -> 0 the
-   eigenvalues of tau and chi are their diagonal entries (tau12, chi12 = O(x1)).  The
-   critical points (gamma, lambda' ~ 1/(lambda1 - lambda2)) are flagged by tracer.c.
-*/
+/*@
+   ImmixTransportTracerPolesCompute - the determinant factors of the tracer closed forms
+
+   Not collective
+
+   Input Parameters:
++  mix - the binary mixture
+-  h - its tracer HCS (ImmixHCSTracer())
+
+   Output Parameter:
+.  P - the factors present (absent ones: value and distance +inf)
+
+   Notes:
+   Disordered phase: D eq. 4.4 ~ 1/(nu_D + lambda/2); L2, kappa2 eqs. 4.21-4.22 ~
+   1/[(chi22 + 3 lambda/2)(chi22 + 2 lambda)]; D''_1 eq. 4.24 ~ 1/(chi11 + 3 lambda/2), D''_2
+   eq. 4.25 ~ 1/(chi22 + 3 lambda/2).  Ordered phase: D eq. 4.13 ~ 1/(nu_D + lambda/2); Dp, D'
+   eqs. 4.14-4.15 ~ 1/[(nu_D + lambda/2)(nu_D + lambda)]; eta_i eqs. 4.17-4.18 ~
+   1/[(lambda + 2 tau11)(lambda + 2 tau22)] (tau22 of eq. 4.20 corrected).  At x1 -> 0 the
+   eigenvalues of tau and chi are their diagonal entries.  The critical points are flagged
+   by ImmixTransportTracerTol().
+
+.seealso: ImmixTransportPolesCompute(), ImmixTransportTracerTol()
+@*/
 PetscErrorCode ImmixTransportTracerPolesCompute(const ImmixMixture *mix, const ImmixHCS *h, ImmixTransportPoles *P)
 {
   PetscReal d = (PetscReal)mix->d, a22 = mix->alpha[1][1], b12 = mix->beta[0][1];
@@ -166,7 +253,22 @@ static PoleReach Reach(ImmixPoleFactor f)
   return r;
 }
 
-/* which systems (IMMIX_POLESYS_*) have a coefficient reached by a factor within tol */
+/*@
+   ImmixTransportPolesReach - which systems have a coefficient reached by a factor within a tolerance
+
+   Not collective
+
+   Input Parameters:
++  P - the factors
+-  tol - the relative pole tolerance
+
+   Output Parameter:
+.  reach - reach[IMMIX_POLESYS_MASS, _VISC, _HEAT, _COOLING2]: some factor with distance < tol
+           makes a coefficient of that system diverge (block structure of T.3, T.5, T.10.8:
+           nu_D + lambda/2 reaches D, D'' and zeta^(2); nu_D + lambda also Dp, D', L, kappa)
+
+.seealso: ImmixTransportFlagPoles(), ImmixTransportSetStatus()
+@*/
 void ImmixTransportPolesReach(const ImmixTransportPoles *P, PetscReal tol, PetscBool reach[IMMIX_POLESYS_N])
 {
   for (int k = 0; k < IMMIX_POLESYS_N; k++) reach[k] = PETSC_FALSE;
@@ -201,13 +303,27 @@ static const char *ReachText(ImmixPoleFactor f)
   }
 }
 
-/*
-   Flag the poles of t->poles: every factor with relative distance < pole_tol sets the
-   status of the systems it reaches to IMMIX_COEF_POLE (an existing DIVERGES or NOT_EXIST
-   is kept), makes the coefficients whose denominators contain it +inf, and prepends
-   "pole:<system> <factor>=0 (dist ...): ... inf; " to the note.  Also fills pole_dist and
-   pole_nearest (over all factors, flagged or not).  pole_tol = 0 flags nothing.
-*/
+/*@
+   ImmixTransportFlagPoles - flags the factors of t->poles within the pole tolerance
+
+   Not collective
+
+   Input Parameters:
++  pole_tol - the relative pole tolerance (0 flags nothing)
+-  t - a result with its poles
+
+   Output Parameter:
+.  t - statuses, coefficients, note, pole_dist and pole_nearest
+
+   Notes:
+   Every factor with relative distance < pole_tol sets the status of the systems it reaches
+   to IMMIX_COEF_POLE (an existing DIVERGES or NOT_EXIST is kept), makes the coefficients
+   whose denominators contain it +inf (totals and reduced forms follow), and prepends
+   "pole:<system> <factor>=0 (dist ...): ... inf; " to the note.  pole_dist and pole_nearest
+   are over all factors, flagged or not.
+
+.seealso: ImmixTransportPolesCompute(), ImmixTransportPolesReach(), ImmixTransportPoleName()
+@*/
 PetscErrorCode ImmixTransportFlagPoles(PetscReal pole_tol, ImmixTransport *t)
 {
   char      note[sizeof(t->note)] = "";
