@@ -11,6 +11,27 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
+/*@
+   ImmixUSFSetUp - the coefficients of the exact second-moment equations of an s-species IMM in uniform shear flow (USF.1-USF.2)
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture, d >= 2
+.  coll - NULL or a maxwell model (the equations are closed only for it)
+.  a0 - the reduced shear rate a*(0) >= 0
+-  protocol - IMMIX_USF_PHYSICAL (a constant in physical time, q = 1/2) or IMMIX_USF_REDUCED
+              (a* constant in tau, q = 0)
+
+   Output Parameter:
+.  u - Q (M.2), tau_ij (M.10), the HCS p_i* and lambda, a0, the protocol, rtol = 1e-11;
+       units n = T(0) = m_s = nu(T(0)) = 1
+
+   Errors: PETSC_ERR_SUP for a model other than maxwell; PETSC_ERR_USER_INPUT for d < 2,
+   a0 < 0 or an unknown protocol.
+
+.seealso: ImmixUSFEvolve(), ImmixUSFRHS(), docs/dsmc_usf.md
+@*/
 PetscErrorCode ImmixUSFSetUp(const ImmixMixture *mix, ImmixCollision coll, PetscReal a0, ImmixUSFProtocol protocol, ImmixUSF *u)
 {
   ImmixMultiSystems sys;
@@ -99,6 +120,21 @@ static int GSLRHS(double t, const double y[], double f[], void *ctx)
   return GSL_SUCCESS;
 }
 
+/*@
+   ImmixUSFRHS - the right-hand side of USF.1-USF.2 at a state
+
+   Not collective
+
+   Input Parameters:
++  u - the coefficients (ImmixUSFSetUp())
+-  P - the tensors of the s species, T(0) taken as 1 for a*
+
+   Output Parameter:
+.  dP - dP_i,ab/dtau = delta_ab sum_j Q_ij p_j - sum_j tau_ij Pi_j,ab - a* (delta_ax P_i,yb +
+        delta_bx P_i,ya)
+
+.seealso: ImmixUSFEvolve()
+@*/
 PetscErrorCode ImmixUSFRHS(const ImmixUSF *u, const ImmixUSFTensor P[], ImmixUSFTensor dP[])
 {
   PetscFunctionBegin;
@@ -106,6 +142,21 @@ PetscErrorCode ImmixUSFRHS(const ImmixUSF *u, const ImmixUSFTensor P[], ImmixUSF
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixUSFStateFinish - a*, P*_xy and eta_usf of a state from its tensors and T/T(0)
+
+   Not collective
+
+   Input Parameters:
++  u - the coefficients
+-  st - a state with P[] and T = T/T(0) set
+
+   Output Parameter:
+.  st - astar = a*(T) (USF.2), Pxy = sum_i P_i,xy/p, eta = -Pxy/a* (USF.3; NaN where a* = 0),
+        units p/nu(T(tau))
+
+.seealso: ImmixUSFEvolve()
+@*/
 PetscErrorCode ImmixUSFStateFinish(const ImmixUSF *u, ImmixUSFState *st)
 {
   PetscReal p, Pxy = 0;
@@ -120,6 +171,29 @@ PetscErrorCode ImmixUSFStateFinish(const ImmixUSF *u, ImmixUSFState *st)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixUSFEvolve - integrates the USF second moments to the given times
+
+   Not collective
+
+   Input Parameters:
++  u - the coefficients
+.  P0 - the initial tensors (NULL: the HCS, P_i = p_i* I)
+.  n - the number of output times
+-  tau - the times, >= 0 and increasing
+
+   Output Parameter:
+.  out - out[k] at tau[k]: the tensors, T/T(0), a*, P*_xy, eta_usf
+
+   Notes:
+   GSL odeiv2 rk8pd with relative tolerance u->rtol.  Tends to the Chapman-Enskog eta for the
+   physical protocol as a*_0 -> 0 after the stress transient.
+
+   Errors: PETSC_ERR_USER_INPUT for a non-positive initial temperature or times not
+   increasing; PETSC_ERR_LIB if the integrator fails; PETSC_ERR_MEM without a driver.
+
+.seealso: ImmixUSFSetUp(), ImmixUSFStateFinish()
+@*/
 PetscErrorCode ImmixUSFEvolve(const ImmixUSF *u, const ImmixUSFTensor P0[], PetscInt n, const PetscReal tau[], ImmixUSFState out[])
 {
   const PetscInt     s = u->s;
