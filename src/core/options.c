@@ -28,6 +28,33 @@ static void HelpText(char buf[], size_t len, const char text[], const char range
   snprintf(buf, len, "%s; allowed %s", text, range);
 }
 
+/*@C
+   ImmixOptionsReal - reads a real option with a checked value and a one-line error naming the option and its range
+
+   Collective
+
+   Input Parameters:
++  PetscOptionsObject - the options block (use ImmixOptionsRealMacro() between PetscOptionsBegin/End)
+.  name - the option, e.g. "-alpha"
+.  text - its meaning, for -help
+.  lo, lo_open - the lower bound, exclusive if lo_open
+.  hi - the upper bound (inclusive; PETSC_MAX_REAL: none)
+-  value - the default
+
+   Output Parameters:
++  value - the value
+-  set - whether it was given (may be NULL)
+
+   Notes:
+   The string is validated before PetscOptionsReal() registers it (so -help lists the
+   default and the range): a value that is not a number, not finite, below the smallest
+   normal double (other than 0), beyond the largest double, outside the range or longer than
+   IMMIX_OPTIONS_MAX_VALUE characters is refused, never cut.
+
+   Errors: PETSC_ERR_USER_INPUT, one line.
+
+.seealso: ImmixOptionsInt()
+@*/
 PetscErrorCode ImmixOptionsReal(PetscOptionItems *PetscOptionsObject, const char name[], const char text[], PetscReal lo, PetscBool lo_open, PetscReal hi, PetscReal *value, PetscBool *set)
 {
   const char *raw;
@@ -57,6 +84,27 @@ PetscErrorCode ImmixOptionsReal(PetscOptionItems *PetscOptionsObject, const char
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixOptionsInt - reads an integer option with a checked value and a one-line error naming the option and its range
+
+   Collective
+
+   Input Parameters:
++  PetscOptionsObject - the options block (ImmixOptionsIntMacro())
+.  name - the option
+.  text - its meaning, for -help
+.  lo, hi - the closed range
+-  value - the default
+
+   Output Parameters:
++  value - the value
+-  set - whether it was given (may be NULL)
+
+   Errors: PETSC_ERR_USER_INPUT, one line, for a value that is not an integer (base 10, in
+   full), outside [lo, hi] or longer than IMMIX_OPTIONS_MAX_VALUE characters.
+
+.seealso: ImmixOptionsReal()
+@*/
 PetscErrorCode ImmixOptionsInt(PetscOptionItems *PetscOptionsObject, const char name[], const char text[], PetscInt lo, PetscInt hi, PetscInt *value, PetscBool *set)
 {
   const char *raw;
