@@ -20,6 +20,24 @@ static PetscReal DoubleFactorialOdd(PetscInt n) /* n!! for odd n >= -1 */
   return r;
 }
 
+/*@
+   ImmixSphereAverage - the average over the unit sphere in d dimensions of prod_k sigma_k^k[k]
+
+   Not collective
+
+   Input Parameters:
++  d - the dimension
+-  k - the exponents, d of them
+
+   Output Parameter:
+.  avg - prod_k (k_k - 1)!! / [d (d+2) ... (d + 2J - 2)], J = sum_k k_k/2; 0 unless every
+         exponent is even
+
+   Notes:
+   Exact (a ratio of integers in floating point); the averages of the moment engine.
+
+.seealso: ImmixIsotropicWeight(), ImmixCollisionMomentMonomial()
+@*/
 PetscErrorCode ImmixSphereAverage(PetscInt d, const PetscInt k[], PetscReal *avg)
 {
   PetscInt  J   = 0;
@@ -37,6 +55,20 @@ PetscErrorCode ImmixSphereAverage(PetscInt d, const PetscInt k[], PetscReal *avg
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixIsotropicWeight - the weight w with <V^e> = w <|V|^|e|> for an isotropic distribution
+
+   Not collective
+
+   Input Parameters:
++  d - the dimension
+-  e - the exponents of the monomial V^e
+
+   Output Parameter:
+.  w - avg_sigma sigma^e (ImmixSphereAverage()); 0 unless every e_k is even
+
+.seealso: ImmixSphereAverage()
+@*/
 PetscErrorCode ImmixIsotropicWeight(PetscInt d, const PetscInt e[], PetscReal *w)
 {
   PetscFunctionBegin;
@@ -44,6 +76,16 @@ PetscErrorCode ImmixIsotropicWeight(PetscInt d, const PetscInt e[], PetscReal *w
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixBilinearDestroy - frees the terms of a bilinear form and empties it
+
+   Not collective
+
+   Input Parameter:
+.  B - the form (ImmixCollisionMomentMonomial())
+
+.seealso: ImmixCollisionMomentMonomial()
+@*/
 PetscErrorCode ImmixBilinearDestroy(ImmixBilinear *B)
 {
   PetscFunctionBegin;
@@ -214,6 +256,30 @@ static PetscErrorCode ExpandMonomial(PetscInt d, const PetscInt e[], ImmixBiline
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionMomentMonomial - the collisional moment of the monomial V^e as exact bilinear terms coef <V^b>_i <V^c>_j
+
+   Not collective
+
+   Input Parameters:
++  d - the dimension, 1..IMMIX_MAXD
+.  a - mu_ji (1 + alpha_ij) of the collision rule (seed eq. 2.4)
+-  e - the exponents, degree |e| < 16
+
+   Output Parameter:
+.  B - the terms, without the common factor omega_ij n_i: int dv V^e J_ij =
+       omega_ij n_i sum_t coef[t] <V^b_t>_i <V^c_t>_j; free it with ImmixBilinearDestroy()
+
+   Notes:
+   psi(V1') with V1' = V1 - a (sigma.g) sigma expanded by the binomial and multinomial
+   theorems and averaged over sigma (ImmixSphereAverage()); the m = 0 term cancels the loss
+   term exactly and is skipped; equal monomials are merged, exact zeros dropped.  No
+   truncation, no quadrature (include/immix/moments.h).
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for d outside [1, IMMIX_MAXD] or degree >= 16.
+
+.seealso: ImmixCollisionMomentIsotropic(), ImmixCollisionMomentLinear(), ImmixBilinearDestroy()
+@*/
 PetscErrorCode ImmixCollisionMomentMonomial(PetscInt d, PetscReal a, const PetscInt e[], ImmixBilinear *B)
 {
   PetscInt *apow;
@@ -354,6 +420,29 @@ static PetscErrorCode IsotropicTable(ImmixContext ctx, PetscInt d, PetscInt n, P
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionMomentIsotropic - the isotropic collisional moment of V^(2n): int dv V^(2n) J_ij = omega_ij n_i sum_k C[k] <V^(2k)>_i <V^(2(n-k))>_j
+
+   Not collective
+
+   Input Parameters:
++  ctx - the context whose cache keeps the polynomial table (NULL: expanded anew)
+.  d - the dimension
+.  a - mu_ji (1 + alpha_ij)
+-  n - the index (degree 2n < 16)
+
+   Output Parameter:
+.  C - C[k], k = 0..n
+
+   Notes:
+   Each C[k] is a polynomial in a, expanded once per (d, n) from
+   ImmixCollisionMomentMonomial() and evaluated by Horner's rule, so a sweep in a costs no
+   re-expansion.  The second- and fourth-degree HCS matrices (M.2-M.3) are built from it.
+
+   Errors: those of ImmixCollisionMomentMonomial().
+
+.seealso: ImmixIsotropicCoefficients() (the same numbers, eq. Z.2), ImmixMultiHCSSecondDegreeMatrix()
+@*/
 PetscErrorCode ImmixCollisionMomentIsotropic(ImmixContext ctx, PetscInt d, PetscReal a, PetscInt n, PetscReal C[])
 {
   PolyTable *T, scratch;
@@ -365,6 +454,28 @@ PetscErrorCode ImmixCollisionMomentIsotropic(ImmixContext ctx, PetscInt d, Petsc
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixHarmonic - the harmonic polynomial Y_ell of the rotational sector ell as monomials
+
+   Not collective
+
+   Input Parameters:
++  d - the dimension (ell >= 2 needs d >= 2)
+-  ell - the degree, 0 <= ell < 16
+
+   Output Parameters:
++  nmono - the number of monomials
+.  coef - their coefficients
+-  exps - their exponents, nmono x d
+
+   Notes:
+   Y_0 = 1, Y_1 = V_1, Y_2 = V_1 V_2, and Re (V_1 + i V_2)^ell for ell >= 3 (harmonic in any
+   d >= 2).
+
+   Errors: PETSC_ERR_ARG_OUTOFRANGE for ell out of range or ell >= 2 in d = 1.
+
+.seealso: ImmixCollisionMomentLinear()
+@*/
 PetscErrorCode ImmixHarmonic(PetscInt d, PetscInt ell, PetscInt *nmono, PetscReal coef[], PetscInt exps[])
 {
   PetscFunctionBegin;
@@ -477,6 +588,35 @@ static PetscErrorCode LinearTable(ImmixContext ctx, PetscInt d, PetscInt ell, Pe
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixCollisionMomentLinear - the linearised collisional moments of Y_ell V^(2n) about isotropic distributions
+
+   Not collective
+
+   Input Parameters:
++  ctx - the context whose cache keeps the table (NULL: expanded anew)
+.  d - the dimension
+.  a - mu_ji (1 + alpha_ij)
+.  ell - the rotational sector (ImmixHarmonic())
+.  n - the index, degree ell + 2n < 16
+.  iso_i - <V^(2k)>_i, k = 0..n, of f_i^(0) (iso[0] = 1; the result is linear in each array,
+           so moments normalised to another density also work)
+-  iso_j - the same for f_j^(0)
+
+   Output Parameters:
++  P - P[k], k = 0..n: the coefficient of <Y_ell V^(2k)>^(1)_i (species i perturbed, loss term included)
+-  Q - Q[k]: the coefficient of <Y_ell V^(2k)>^(1)_j (species j perturbed)
+
+   Notes:
+   int dv Y_ell V^(2n) (J_ij[df_i, f_j] + J_ij[f_i, df_j]) = omega_ij n_i sum_k (P[k] <Y_ell
+   V^(2k)>^(1)_i + Q[k] <Y_ell V^(2k)>^(1)_j) for perturbations of the form Y_ell(V)
+   phi(|V|).  For i = j (a = (1 + alpha_ii)/2) the caller adds P and Q.  Polynomials in a,
+   cached per (d, ell, n).
+
+   Errors: those of ImmixCollisionMomentMonomial() and ImmixHarmonic().
+
+.seealso: ImmixSpectrumTopCoefficients(), ImmixTransportSelfDiffusion(), ImmixCollisionMomentIsotropic()
+@*/
 PetscErrorCode ImmixCollisionMomentLinear(ImmixContext ctx, PetscInt d, PetscReal a, PetscInt ell, PetscInt n, const PetscReal iso_i[], const PetscReal iso_j[], PetscReal P[], PetscReal Q[])
 {
   PolyTable     *T, scratch;
