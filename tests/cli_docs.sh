@@ -21,7 +21,18 @@ for h in include/immix/*.h; do grep -q "#include <immix/$(basename "$h")>" inclu
 if [ -z "$missing" ]; then ok "include/immix.h includes every public header ($(ls include/immix/*.h | wc -l))"; else bad "include/immix.h omits:$missing"; fi
 # every public function carries a PETSc-style man page (/*@ ... @*/ above its definition,
 # scripts/manpages.py); a ratchet: at most MANMAX lack one (lower it as pages are written)
-MANMAX=274
+MANMAX=91
 out=$(python3 scripts/manpages.py --max $MANMAX 2>&1); rc=$?
 if [ $rc -eq 0 ]; then ok "man pages: $(echo "$out" | tail -n 1) (ratchet $MANMAX)"; else bad "man pages: $(echo "$out" | tr '\n' ';')"; fi
+# the man-page checker on a planted tree: a page naming its function counts, a plain comment,
+# a page naming another function and a function without a definition do not
+mkdir -p "$tmp/mp/include/immix" "$tmp/mp/src/core"
+printf 'PetscErrorCode ImmixA(int);\nPetscReal ImmixB(void);\nvoid ImmixC(void);\nint ImmixD(void);\n' > "$tmp/mp/include/immix/x.h"
+printf '/*@\n   ImmixA - has one\n@*/\nPetscErrorCode ImmixA(int k)\n{\n  return 0;\n}\n\n/* ImmixB - a plain comment */\nPetscReal ImmixB(void)\n{\n  return 0;\n}\n\n/*@\n   ImmixA - names another function\n@*/\nvoid ImmixC(void)\n{\n}\n' > "$tmp/mp/src/core/x.c"
+here=$(pwd)
+out=$(cd "$tmp/mp" && python3 "$here/scripts/manpages.py" --list --max 2 2>&1); rc=$?
+case "$out" in
+  *"4 public functions: 1 with a man page, 3 without"*) [ $rc -ne 0 ] && ok "man-page checker: planted tree 1 with, 3 without (plain comment, wrong name, no definition), --max 2 exits $rc" || bad "man-page checker: --max 2 passed with 3 missing";;
+  *) bad "man-page checker on the planted tree: $(echo "$out" | tr '\n' ';')";;
+esac
 finish cli_docs

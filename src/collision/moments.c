@@ -34,7 +34,7 @@ static PetscReal DoubleFactorialOdd(PetscInt n) /* n!! for odd n >= -1 */
          exponent is even
 
    Notes:
-   Exact (a ratio of integers in floating point); the averages of the moment engine.
+   The sphere averages of the moment engine.
 
 .seealso: ImmixIsotropicWeight(), ImmixCollisionMomentMonomial()
 @*/
