@@ -124,11 +124,18 @@ static PetscErrorCode ResetType(ImmixCollision coll)
 }
 
 /*@C
-   ImmixCollisionCreate - a collision model (a PETSc object of class IMMIX_COLLISION_CLASSID),
-   of type maxwell until ImmixCollisionSetType or -collision changes it
+   ImmixCollisionCreate - a collision model (a PETSc object of class IMMIX_COLLISION_CLASSID), of type maxwell until ImmixCollisionSetType() or -collision changes it
 
-   Input: comm - its communicator (PETSC_COMM_SELF for one mixture per rank)
-   Output: out - the model; destroy it with ImmixCollisionDestroy
+   Collective
+
+   Input Parameter:
+.  comm - its communicator (PETSC_COMM_SELF for one mixture per rank)
+
+   Output Parameter:
+.  out - the model, Sonine order 1; destroy it with ImmixCollisionDestroy()
+
+   Notes:
+   Registers the package and the built-in types on first use.
 
 .seealso: ImmixCollisionSetType(), ImmixCollisionSetFromOptions(), ImmixCollisionRegister()
 @*/
@@ -149,12 +156,21 @@ PetscErrorCode ImmixCollisionCreate(MPI_Comm comm, ImmixCollision *out)
 }
 
 /*@C
-   ImmixCollisionSetType - the model's type by its registered name (maxwell, maxwell_improved,
-   hard_spheres, or one added by ImmixCollisionRegister); setting the current type is a no-op
+   ImmixCollisionSetType - sets the model's type by its registered name
 
-   Errors: PETSC_ERR_USER_INPUT for a name not registered, naming the registered ones
+   Logically collective
 
-.seealso: ImmixCollisionGetType(), ImmixCollisionRegister(), -collision
+   Input Parameters:
++  coll - the model
+-  type - maxwell, maxwell_improved, hard_spheres, or one added by ImmixCollisionRegister()
+
+   Notes:
+   Setting the current type is a no-op; otherwise the previous type's data is destroyed and
+   the new type's create function fills the operations table and the capabilities.
+
+   Errors: PETSC_ERR_USER_INPUT for a name not registered, naming the registered ones.
+
+.seealso: ImmixCollisionGetType(), ImmixCollisionRegister(), ImmixCollisionSetFromOptions() (-collision)
 @*/
 PetscErrorCode ImmixCollisionSetType(ImmixCollision coll, ImmixCollisionType type)
 {
@@ -264,16 +280,24 @@ PetscErrorCode ImmixCollisionGetSonineOrder(ImmixCollision coll, PetscInt *M)
   PetscFunctionReturn(0);
 }
 
-/* errors (unknown type, order out of range) are raised after PetscOptionsEnd: nothing of the
-   options block is left allocated on the error path */
 /*@
-   ImmixCollisionSetFromOptions - reads -collision, -sonine_order and the type's own options
-   (under the model's options prefix); -collision_view views the model
+   ImmixCollisionSetFromOptions - configures the model from the options database, under its options prefix
+
+   Collective
+
+   Input Parameter:
+.  coll - the model
+
+   Options Database Keys:
++  -collision <maxwell,maxwell_improved,hard_spheres> - the type
+.  -sonine_order <M> - the Sonine order of the hard-sphere approximations (0..IMMIX_SONINE_MAX)
+.  -collision_view - view the model (ImmixCollisionView())
+-  the type's own options
 
    Errors: PETSC_ERR_USER_INPUT for an unknown type or an order outside 0..IMMIX_SONINE_MAX,
-   raised after the options block (nothing leaks)
+   raised after the options block (nothing of it is left allocated on the error path).
 
-.seealso: ImmixCollisionSetOptionsPrefix(), ImmixCollisionView()
+.seealso: ImmixCollisionSetOptionsPrefix(), ImmixCollisionView(), ImmixCollisionSetType()
 @*/
 PetscErrorCode ImmixCollisionSetFromOptions(ImmixCollision coll)
 {
@@ -354,8 +378,12 @@ PetscErrorCode ImmixCollisionReference(ImmixCollision coll)
 }
 
 /*@
-   ImmixCollisionDestroy - drops one reference; the last one frees the type's data and the
-   objects composed with the model (its transport solver); *pcoll = NULL; NULL is a no-op
+   ImmixCollisionDestroy - drops one reference; the last one frees the type's data and the objects composed with the model (its transport solver)
+
+   Collective
+
+   Input Parameter:
+.  pcoll - the model; set to NULL (NULL is a no-op)
 
 .seealso: ImmixCollisionCreate(), ImmixCollisionReference()
 @*/
@@ -501,11 +529,22 @@ PetscErrorCode ImmixCollisionFrequencies(ImmixCollision coll, const ImmixMixture
 }
 
 /*@C
-   ImmixCollisionGetRates - what an inelastic Maxwell model supplies to the layers that solve it
+   ImmixCollisionGetRates - what an inelastic Maxwell model supplies to the layers that solve it: its pair rates
 
-   Output: imm - PETSC_TRUE for a model defined by its pair rates omega_ij = x_j w_ij(T);
-           fn, ctx - the rate function and its context (NULL: the plain IMM, w_ij = 1);
-           tol - the tolerance of the HCS fixed point in the temperature ratios (MR.5)
+   Not collective
+
+   Input Parameter:
+.  coll - the model
+
+   Output Parameters:
++  fn - the rate function w_ij(T) (NULL: the plain IMM, w_ij = 1)
+.  ctx - fn's context
+.  tol - the tolerance of the HCS fixed point in the temperature ratios (MR.5)
+-  imm - PETSC_TRUE for a model defined by its pair rates omega_ij = x_j w_ij(T)
+
+   Notes:
+   A model that is not an inelastic Maxwell model (imm FALSE) solves its own HCS and NS
+   systems (ImmixCollisionModelHCS(), ImmixCollisionModelTransport()).
 
 .seealso: ImmixCollisionHCS(), ImmixCollisionTransport(), ImmixCollisionModelHCS()
 @*/

@@ -21,7 +21,15 @@ static PetscErrorCode ImmixFinalizePackage(void)
 /*@C
    ImmixInitializePackage - registers the class ids and log events of immix (idempotent)
 
-   Errors: those of PetscClassIdRegister, PetscLogEventRegister
+   Not collective
+
+   Notes:
+   The classes Collision Model, HCS Solver, Transport Solver, Spectrum, Spatial Modes, DSMC
+   and the events ImmixHCSSolve, ImmixTransportSolve, ImmixSpectrumSolve, ImmixSpatialSolve,
+   ImmixDSMCRun (-log_view); a finalizer resets it at PetscFinalize().  Every Create calls
+   it: a host need not.
+
+   Errors: those of PetscClassIdRegister(), PetscLogEventRegister().
 
 .seealso: ImmixInitialize(), ImmixFinalize()
 @*/

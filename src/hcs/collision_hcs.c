@@ -9,13 +9,25 @@
 #include <immix/sys.h>
 
 /*@C
-   ImmixCollisionHCS - the homogeneous cooling state of a mixture under a collision model
+   ImmixCollisionHCS - the homogeneous cooling state of a mixture under a collision model (logged as ImmixHCSSolve)
 
-   Input: coll - the model; mix - the mixture (set up)
-   Output: hcs - T_i/T, p_i*, lambda, a2_i, phases (immix/multi.h ImmixMultiHCS)
+   Not collective
+
+   Input Parameters:
++  coll - the model
+-  mix - the mixture (set up)
+
+   Output Parameter:
+.  hcs - T_i/T, p_i*, lambda, a2_i, phases (immix/multi.h ImmixMultiHCS)
+
+   Notes:
+   The HCS layer solves what the model supplies (ImmixCollisionGetRates()): the plain IMM by
+   the exact Perron state (ImmixMultiHCSCompute(), M.2-M.3), temperature-dependent rates by
+   the fixed point in the temperature ratios (ImmixMultiHCSSolveRates(), MR.5); a model with
+   an HCS of its own computes it (ImmixCollisionModelHCS()).
 
    Errors: PETSC_ERR_SUP when the model provides no HCS; the solver's (a Newton that does
-   not converge, a singular system) otherwise
+   not converge, a singular system) otherwise.
 
 .seealso: ImmixHCSSolverSolve(), ImmixCollisionGetRates(), ImmixCollisionTransport()
 @*/

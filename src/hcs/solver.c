@@ -19,10 +19,18 @@ struct _p_ImmixHCSSolver {
 };
 
 /*@
-   ImmixHCSSolverCreate - the HCS of a mixture as an object (class IMMIX_HCS_CLASSID)
+   ImmixHCSSolverCreate - the homogeneous cooling state of a mixture as an object (class IMMIX_HCS_CLASSID)
 
-   Output: out - the solver; without ImmixHCSSolverSetCollision it uses a maxwell model
-           configured from the options under the solver's prefix
+   Collective
+
+   Input Parameter:
+.  comm - the communicator
+
+   Output Parameter:
+.  out - the solver; without ImmixHCSSolverSetCollision() it uses a maxwell model configured
+         from the options under the solver's prefix
+
+   Errors: PETSC_ERR_ARG_NULL for a NULL out.
 
 .seealso: ImmixHCSSolverSetFromOptions(), ImmixHCSSolverSolve(), ImmixHCSSolverDestroy()
 @*/
@@ -187,11 +195,23 @@ PetscErrorCode ImmixHCSSolverSetFromOptions(ImmixHCSSolver h)
 }
 
 /*@
-   ImmixHCSSolverSolve - the homogeneous cooling state of mix under the solver's model (logged
-   as ImmixHCSSolve); the getters then return T_i/T, p_i*, zeta*, a2_i, phases
+   ImmixHCSSolverSolve - the homogeneous cooling state of a mixture under the solver's model (logged as ImmixHCSSolve)
 
-   Errors: PETSC_ERR_SUP when the model provides no HCS (naming the models that do); the
-   model's solver errors (a Newton that does not converge) otherwise
+   Collective
+
+   Input Parameters:
++  h - the solver
+-  mix - the mixture (copied: it may change after the call)
+
+   Notes:
+   The model's HCS operation (ImmixCollisionHCS()): the exact Perron state of the plain IMM
+   (M.2-M.3), the fixed point in the temperature ratios of maxwell_improved (MR.5), or hard
+   spheres in the Maxwellian or first Sonine approximation (HS.8-HS.9).  The getters then
+   return T_i/T, p_i*, zeta*, a2_i and the phases; -hcs_view views the state.
+
+   Errors: PETSC_ERR_ARG_NULL for a NULL mixture; PETSC_ERR_SUP when the model provides no
+   HCS (naming the models that do); the model's solver errors (a Newton that does not
+   converge) otherwise.  After an error the getters refuse (PETSC_ERR_ORDER).
 
 .seealso: ImmixHCSSolverGetTemperatures(), ImmixHCSSolverGetCoolingRate(), ImmixCollisionHCS()
 @*/
@@ -515,8 +535,14 @@ PetscErrorCode ImmixHCSSolverView(ImmixHCSSolver h, PetscViewer v)
 }
 
 /*@
-   ImmixHCSSolverDestroy - drops one reference (the last frees the solver and its reference to
-   the model); *ph = NULL; NULL is a no-op
+   ImmixHCSSolverDestroy - drops one reference; the last frees the solver and its reference to the model
+
+   Collective
+
+   Input Parameter:
+.  ph - the solver; set to NULL (NULL is a no-op)
+
+.seealso: ImmixHCSSolverCreate()
 @*/
 PetscErrorCode ImmixHCSSolverDestroy(ImmixHCSSolver *ph)
 {

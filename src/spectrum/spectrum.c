@@ -1042,12 +1042,19 @@ PetscErrorCode ImmixSpectrumCompute(ImmixSpectrum sp, const ImmixMixture *mix)
 }
 
 /*@C
-   ImmixSpectrumView - the truncation (degree, assembly, basis) and, once computed, every mode
-   (block q, ell; eigenvalue in units nu; label)
+   ImmixSpectrumView - prints the truncation (degree, assembly, basis) and, once computed, every mode
 
-   Input: sp - the spectrum; v - an ASCII viewer (NULL: standard output of its communicator)
+   Collective
 
-.seealso: ImmixSpectrumCompute(), ImmixSpectrumGetModes(), -spectrum_view
+   Input Parameters:
++  sp - the spectrum
+-  v - an ASCII viewer (NULL: standard output of its communicator)
+
+   Notes:
+   One line per mode: block q, ell, the eigenvalue in units nu, the label and whether it is
+   hydrodynamic.  -spectrum_view calls it after each ImmixSpectrumCompute().
+
+.seealso: ImmixSpectrumCompute(), ImmixSpectrumGetModes(), ImmixSpectrumSetFromOptions()
 @*/
 PetscErrorCode ImmixSpectrumView(ImmixSpectrum sp, PetscViewer v)
 {

@@ -12,10 +12,24 @@
 /*@C
    ImmixCollisionTransport - the Navier-Stokes coefficients of a mixture under a collision model
 
-   Input: coll - the model; mix - the mixture (set up)
-   Output: coef - coefficients and statuses (immix/multi.h ImmixMultiCoefficients)
+   Not collective
 
-   Errors: PETSC_ERR_SUP when the model provides no transport coefficients; the HCS solver's
+   Input Parameters:
++  coll - the model
+-  mix - the mixture (set up)
+
+   Output Parameter:
+.  coef - coefficients and statuses (immix/multi.h ImmixMultiCoefficients)
+
+   Notes:
+   An inelastic Maxwell model is solved by an ImmixMultiTransport (M.8-M.15, with the rates
+   of MR.4-MR.6), composed with the model on first use under the model's options prefix and
+   reused for every later point; it goes with the model.  A model with its own NS systems
+   (hard spheres, Sonine order M) solves them (ImmixCollisionModelTransport(), logged as
+   ImmixTransportSolve).
+
+   Errors: PETSC_ERR_SUP when the model provides no transport coefficients; the HCS
+   solver's.
 
 .seealso: ImmixMultiTransportSolve(), ImmixCollisionGetRates(), ImmixCollisionHCS()
 @*/
