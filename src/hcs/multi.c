@@ -305,7 +305,8 @@ static void FourthCumulants(const ImmixMixture *mix, ImmixMultiHCS *h)
    Notes:
    The Perron pair of Q (M.2, with pair rates MR.1): lambda from the gas block and the
    impurities' own eigenvalues (M.2.2), the eigenvector by inverse iteration and Newton on the
-   bordered system (M.2.3), T_i from the rows without cancellation (M.2.4); the fourth degree
+   bordered system (M.2.3; s = 2 with a simple root: the 2x2 pair directly), T_i from the
+   rows without cancellation (M.2.4); the fourth degree
    M.3 and the cumulants M.3.3.  Any s, any d, any x_i in [0, 1].
 
 .seealso: ImmixMultiHCSCompute(), ImmixMultiHCSSolveRates()

@@ -922,9 +922,9 @@ static PetscErrorCode Summarise(ImmixSpectrum sp)
    Computes the HCS moment hierarchy, then the eigenvalues of every diagonal block (block),
    of every sector matrix (sector; the degree of a mode is matched to the diagonal blocks)
    or of the Cartesian matrix (cartesian; degree from the eigenvector, ell unresolved).
-   Each mode is labelled: hydrodynamic modes (density 0, momentum -lambda/2, temperature
-   lambda/2) are recognised by their exact values, every other one is kinetic
-   (docs/spectrum.md).  Rates in units nu.  The objects are reused across calls.
+   Each mode is labelled: in each block the modes nearest the exact hydrodynamic values
+   (density 0, momentum -lambda/2, temperature lambda/2) are the hydrodynamic ones, every
+   other one is kinetic, named by its block (docs/spectrum.md).  Rates in units nu.  The objects are reused across calls.
    -spectrum_view views the result.
 
    Errors: those of ImmixSpectrumSetUp(), ImmixSpectrumSectorMatrix() and
