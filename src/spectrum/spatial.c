@@ -132,6 +132,23 @@ PetscErrorCode ImmixSpatialGetSector(ImmixSpatial sp, ImmixSpatialSector *s)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpatialSetClosure - how the hierarchy of degree N closes the streaming term, which
+   couples degree N to N + 1
+
+   Not collective
+
+   Input Parameters:
++  sp - the spatial-modes object
+-  c - IMMIX_SPATIAL_CLOSURE_ZERO (moments of degree N + 1 set to zero; the default and the
+       eigenvalues of immix spatial) or the Hermite (Grad) closure (docs/spatial.md X.11; the
+       Boltzmann initial-value response uses it)
+
+   Options Database Key:
+.  -spatial_closure zero|hermite
+
+.seealso: ImmixSpatialGetClosure(), ImmixSpatialSetDegree(), ImmixSpatialEvolve()
+@*/
 PetscErrorCode ImmixSpatialSetClosure(ImmixSpatial sp, ImmixSpatialClosure c)
 {
   PetscFunctionBegin;
@@ -140,6 +157,19 @@ PetscErrorCode ImmixSpatialSetClosure(ImmixSpatial sp, ImmixSpatialClosure c)
   PetscFunctionReturn(0);
 }
 
+/*@
+   ImmixSpatialGetClosure - the closure of the hierarchy (ImmixSpatialSetClosure())
+
+   Not collective
+
+   Input Parameter:
+.  sp - the spatial-modes object
+
+   Output Parameter:
+.  c - the closure
+
+.seealso: ImmixSpatialSetClosure()
+@*/
 PetscErrorCode ImmixSpatialGetClosure(ImmixSpatial sp, ImmixSpatialClosure *c)
 {
   PetscFunctionBegin;
