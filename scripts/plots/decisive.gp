@@ -13,7 +13,8 @@ set terminal pngcairo size 700*nw,420*nx enhanced font "Sans,10"
 set datafile columnheaders
 set datafile missing "inf"
 set multiplot layout nx,nw title "decisive experiment, fig. 3 system, {/Symbol m} = ".mu.": DSMC (points, seeds' mean), NS response (solid), Boltzmann response (dashed)"
-set logscale y
+set yrange [-0.4:1.3]  # linear: the decays are short and noisy (a log axis drops the negative samples); NS/Boltzmann curves that grow leave the frame
+set xzeroaxis
 set xlabel "{/Symbol t} after the wave (collisions per particle)"
 set ylabel "a_n({/Symbol t})/a_n(0)"
 set key bottom left box opaque
@@ -23,7 +24,7 @@ do for [x1 in x1s] {
     set title w.", x_1 = ".x1
     if (system("test -s ".f." && echo 1") eq "1") {
       nm = (w eq "concentration") ? 3 : 2
-      plot for [n=1:nm] f using 1:(column(2+4*(n-1))):(column(3+4*(n-1))) every 5 with yerrorbars lc n pt 7 ps 0.4 title sprintf("DSMC n = %d", n), \
+      plot for [n=1:nm] f using 1:(column(2+4*(n-1))):(column(3+4*(n-1))) every 2 with yerrorbars lc n pt 7 ps 0.4 title sprintf("DSMC n = %d", n), \
            for [n=1:nm] f using 1:(column(4+4*(n-1))) with lines lc n lw 2 notitle, \
            for [n=1:nm] f using 1:(column(5+4*(n-1))) with lines lc n dt 2 lw 2 notitle
     } else {
