@@ -108,6 +108,12 @@ PetscErrorCode ImmixCollisionTransport(ImmixCollision, const ImmixMixture *, Imm
 PetscErrorCode ImmixCollisionGetRates(ImmixCollision, ImmixMultiRatesFn *fn, void **ctx, PetscReal *tol, PetscBool *imm);
 PetscErrorCode ImmixCollisionModelHCS(ImmixCollision, const ImmixMixture *, ImmixMultiHCS *, PetscBool *done);
 PetscErrorCode ImmixCollisionModelTransport(ImmixCollision, const ImmixMixture *, ImmixMultiCoefficients *, PetscBool *done);
+/* whether the model has a dense (Enskog) form at packing fraction phi > 0, its pair rates
+   times chi_ij (docs/enskog.md): hard_spheres */
+PetscErrorCode ImmixCollisionHasDenseForm(ImmixCollision, PetscBool *);
+/* the error "-packing_fraction applies to -collision hard_spheres only" unless mix->phi = 0 or
+   the model has a dense form */
+PetscErrorCode ImmixCollisionCheckPackingFraction(ImmixCollision, const ImmixMixture *);
 /* the error "collision model X does not provide WHAT (-collision)" */
 PetscErrorCode ImmixCollisionNotProvided(ImmixCollision, const char what[]);
 

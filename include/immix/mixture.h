@@ -40,6 +40,9 @@ typedef struct {
   PetscReal sigma[IMMIX_MAXS];            /* diameters (hard spheres, improved Maxwell model; the plain
                                              IMM ignores them), any positive unit: rescaled to sigma_s = 1 */
   PetscBool tracer;      /* use the x1 -> 0 closed forms where a module offers them    */
+  PetscReal phi;         /* total solid packing fraction (Enskog, docs/enskog.md): 0 = dilute
+                            (-packing_fraction; hard spheres only); 0 <= phi < the limit of the rdf */
+  char      rdf[32];     /* pair correlation at contact (-rdf, immix/rdf.h); "" = the default of d */
   ImmixContext ctx;      /* caches (borrowed, may be NULL): ImmixMixtureSetContext      */
   char      prefix[64];  /* options prefix of ImmixMixtureSetFromOptions ("" = none)    */
   /* derived by ImmixMixtureSetUp() */
@@ -48,6 +51,9 @@ typedef struct {
   PetscReal sigmaij[IMMIX_MAXS][IMMIX_MAXS]; /* sigma_ij = (sigma_i + sigma_j)/2 (unit sigma_s = 1)  */
   PetscReal mbar;        /* velocity unit mass: m_1 m_s/(m_1 + m_s) (the binary reduced mass; m/2 for s = 1) */
   PetscReal rho;         /* mass density sum_i x_i m_i (n = 1)                          */
+  PetscReal chi[IMMIX_MAXS][IMMIX_MAXS];  /* chi_ij, pair correlation at contact (1 when phi = 0) */
+  PetscReal nsd;         /* n sigma_s^d = phi/(v_d sum_i x_i sigma_i^d), v_d the volume of the
+                            unit-diameter sphere in d dimensions (0 when phi = 0)      */
 } ImmixMixture;
 
 PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *);
@@ -73,6 +79,17 @@ PetscErrorCode ImmixMixtureCheckBinary(const ImmixMixture *, const char module[]
 PetscErrorCode ImmixMixtureSwapSpecies(const ImmixMixture *, ImmixMixture *);
 PetscErrorCode ImmixMixtureSetParameter(ImmixMixture *, const char name[], PetscReal value);
 PetscErrorCode ImmixMixtureGetParameter(const ImmixMixture *, const char name[], PetscReal *value);
+/* chi_ij sigma_ij^(d-1): the factor of every hard-sphere pair rate (collision integrals, pair
+   frequencies, DSMC); sigma_ij^(d-1) in the dilute case phi = 0 (src/core/rdf.c) */
+PetscReal      ImmixMixtureContactFactor(const ImmixMixture *, PetscInt i, PetscInt j);
+/* the Enskog equation of state at the partial temperatures T_i/T of a homogeneous state:
+   p/(nT) = sum_i x_i T_i + (pi^(d/2)/(d Gamma(d/2))) n sigma_s^d
+            sum_ij mu_ji (1+alpha_ij) x_i x_j sigma_ij^d chi_ij T_i   (docs/enskog.md E.3);
+   kin = the first sum (NULL: not wanted); needs d >= 1 */
+PetscErrorCode ImmixMixturePressure(const ImmixMixture *, const PetscReal T[], PetscReal *p, PetscReal *kin);
+/* the error "WHAT not implemented at phi > 0 (-packing_fraction ...)" unless mix->phi = 0: the
+   parts of immix that solve the dilute (Boltzmann) equation only */
+PetscErrorCode ImmixMixtureCheckDilute(const ImmixMixture *, const char what[]);
 /* ASCII: species, masses, fractions, restitution, diameters (NULL: PETSC_VIEWER_STDOUT_WORLD) */
 PetscErrorCode ImmixMixtureView(const ImmixMixture *, PetscViewer);
 

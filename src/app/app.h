@@ -31,6 +31,9 @@ PetscErrorCode ImmixAppSetContext(ImmixContext);
    PETSC_ERR_USER_INPUT.  *plain: the model is maxwell (the command's own, unchanged path);
    then *coll is NULL, else the caller destroys it. */
 PetscErrorCode ImmixAppCollision(const char command[], ImmixCollisionCap need, const char what[], ImmixCollision *coll, PetscBool *plain);
+/* at phi > 0 (-packing_fraction, -sweep/-series phi): only immix hcs and immix dsmc with a model
+   that has a dense form; one-line error otherwise (src/app/dense.c) */
+PetscErrorCode ImmixAppCheckDense(const char command[]);
 /* shared by the commands: -o FILE */
 PetscErrorCode ImmixAppGetOutput(char file[], size_t len);
 #define IMMIX_TABLE_DIGITS 12 /* default significant digits of table cells */

@@ -210,16 +210,42 @@ static PetscErrorCode FailedRow(ImmixTable t, const ImmixMixture *mix, ImmixColl
   PetscFunctionReturn(0);
 }
 
+/* a model with a dense (Enskog) form: the packing fraction, chi_ij at contact and the
+   equation of state at the HCS partial temperatures (docs/enskog.md) */
+static PetscErrorCode DenseColumns(ImmixTable t, PetscInt s)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTableAddColumn(t, "phi", "total solid packing fraction (-packing_fraction; 0: dilute)"));
+  for (PetscInt i = 0; i < s; i++)
+    for (PetscInt j = i; j < s; j++) PetscCall(Column(t, "chi_%d%d", i, j, "pair correlation at contact chi_ij (-rdf; 1 at phi = 0)"));
+  PetscCall(ImmixTableAddColumn(t, "pressure", "p/(n T): kinetic sum_i x_i T_i/T = 1 plus collisional transfer (Enskog equation of state, docs/enskog.md E.3)"));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode DenseValues(ImmixTable t, const ImmixMixture *mix, const ImmixMultiHCS *h)
+{
+  PetscReal p;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTableSetReal(t, "phi", mix->phi));
+  for (PetscInt i = 0; i < mix->s; i++)
+    for (PetscInt j = i; j < mix->s; j++) PetscCall(SetColumn(t, "chi_%d%d", i, j, mix->chi[i][j]));
+  PetscCall(ImmixMixturePressure(mix, h->T, &p, NULL));
+  PetscCall(ImmixTableSetReal(t, "pressure", p));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision coll)
 {
   ImmixSweep sweep;
   ImmixTable t;
   char       out[PETSC_MAX_PATH_LEN];
   PetscInt   n, s = base->s;
-  PetscBool  fourth_matrix = PETSC_TRUE;
+  PetscBool  fourth_matrix = PETSC_TRUE, dense = PETSC_FALSE;
 
   PetscFunctionBegin;
   PetscCall(CheckTracer(base, coll));
+  if (coll) PetscCall(ImmixCollisionHasDenseForm(coll, &dense)); /* phi, chi_ij, pressure columns */
   PetscCall(ImmixSweepSetFromOptions(&sweep));
   PetscCall(BeginTable("hcs", base, &sweep, coll, coll ? "HCS of the collision model (docs/collision_models.md): for maxwell_improved the fixed point of the temperature ratios (Newton, MR.5), then the Perron pair at the converged rates and the exact fourth moments of that IMM" : "exact HCS of s species (docs/multicomponent.md M.2-M.3): Perron pair of the second-degree matrix, fourth moments -L^{-1} D where xi < 0", out, sizeof(out), &t));
   if (!t) PetscFunctionReturn(0);
@@ -232,6 +258,7 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
   if (coll)
     for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "a2_%d", i, -1, "fourth cumulant d <V^4>_i/((d+2) <V^2>_i^2) - 1 (dimensionless; inf: fourth moment does not exist)"));
   if (coll) PetscCall(ImmixCollisionHas(coll, IMMIX_COLLISION_CAP_FOURTH, &fourth_matrix));
+  if (dense) PetscCall(DenseColumns(t, s));
   PetscCall(ImmixTableStream(t, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt k = 0; k < n; k++) {
@@ -254,6 +281,7 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
     PetscCall(ImmixAppSetSpeciesValues(t, &mix, coll));
     if (coll)
       for (PetscInt i = 0; i < s; i++) PetscCall(SetColumn(t, "a2_%d", i, -1, h.a2[i]));
+    if (dense) PetscCall(DenseValues(t, &mix, &h));
     PetscCall(ImmixTableSetReal(t, "lambda", h.lambda));
     for (PetscInt i = 0; i < s; i++) {
       char nm[32];

@@ -107,7 +107,8 @@ int main(int argc, char **argv)
     PetscCall(ImmixContextCreate(PETSC_COMM_WORLD, &ctx));
     PetscCall(ImmixAppSetContext(ctx));
     ImmixAppSetCommandName(cmd->name);
-    ierr = cmd->run();
+    ierr = ImmixAppCheckDense(cmd->name); /* phi > 0: the homogeneous Enskog state only (src/app/dense.c) */
+    if (!ierr) ierr = cmd->run();
     PetscCall(ImmixAppSetContext(NULL));
     PetscCall(ImmixContextDestroy(&ctx));
   }

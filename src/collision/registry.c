@@ -310,9 +310,37 @@ PetscErrorCode ImmixCollisionTypesWith(ImmixCollisionCap cap, char names[], size
 #define IMMIX_COLLISION_PROVIDES(coll, op, what) \
   PetscCheck((coll)->ops->op, PETSC_COMM_SELF, PETSC_ERR_SUP, "collision model %s does not provide %s (-collision)", ((PetscObject)(coll))->type_name, what)
 
+/*@C
+   ImmixCollisionCheckPackingFraction - refuses a dense mixture (mix->phi > 0) for a model
+   without an Enskog form (the Maxwell models: their rates have no pair correlation)
+
+   Errors: PETSC_ERR_USER_INPUT, one line naming -packing_fraction and the models that take it
+@*/
+PetscErrorCode ImmixCollisionCheckPackingFraction(ImmixCollision coll, const ImmixMixture *mix)
+{
+  PetscBool dense;
+
+  PetscFunctionBegin;
+  if (!(mix->phi > 0)) PetscFunctionReturn(0);
+  PetscCall(ImmixCollisionHasDenseForm(coll, &dense));
+  PetscCheck(dense, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-packing_fraction %g applies to -collision %s only, not -collision %s", (double)mix->phi, IMMIX_COLLISION_HARD_SPHERES, ((PetscObject)coll)->type_name);
+  PetscFunctionReturn(0);
+}
+
+/* the one model whose pair rates carry chi_ij (every hard-sphere rate goes through
+   ImmixMixtureContactFactor); the Maxwell models' rates have no pair correlation */
+PetscErrorCode ImmixCollisionHasDenseForm(ImmixCollision coll, PetscBool *dense)
+{
+  PetscFunctionBegin;
+  PetscValidHeaderSpecific(coll, IMMIX_COLLISION_CLASSID, 1);
+  PetscCall(PetscObjectTypeCompare((PetscObject)coll, IMMIX_COLLISION_HARD_SPHERES, dense));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixCollisionFrequencies(ImmixCollision coll, const ImmixMixture *mix, const PetscReal T[], PetscReal omega[][IMMIX_MAXS])
 {
   PetscFunctionBegin;
+  PetscCall(ImmixCollisionCheckPackingFraction(coll, mix));
   IMMIX_COLLISION_PROVIDES(coll, frequencies, "pair frequencies");
   PetscCall((*coll->ops->frequencies)(coll, mix, T, omega));
   PetscFunctionReturn(0);

@@ -1,6 +1,8 @@
 /* Mixture parameters, their validation and derived quantities (seed sect. 2). */
 #include <immix/mixture.h>
 #include <immix/options.h>
+#include <immix/rdf.h>
+#include "rdfimpl.h"
 #include <errno.h>
 #include <float.h>
 #include <stdlib.h>
@@ -182,6 +184,8 @@ PetscErrorCode ImmixMixtureSetFromOptions(ImmixMixture *mix)
     mix->alpha[1][0] = mix->alpha[0][1];
   }
   PetscCall(PetscOptionsBool("-tracer", "Use the tracer-limit (x1 -> 0) closed forms", NULL, mix->tracer, &mix->tracer, NULL));
+  PetscCall(ImmixOptionsRealMacro("-packing_fraction", "Total solid packing fraction phi (Enskog theory, -collision hard_spheres; 0 = dilute; below the close-packing limit of -rdf; docs/enskog.md)", 0.0, PETSC_FALSE, 1.0, &mix->phi, NULL));
+  PetscCall(PetscOptionsString("-rdf", "Pair correlation at contact chi_ij at phi > 0: bmcsl (d = 3), jenkins_mancini (d = 2); default: the one of the dimension (immix/rdf.h)", NULL, mix->rdf, mix->rdf, sizeof(mix->rdf), NULL));
   PetscOptionsEnd();
   PetscCall(ImmixMixtureSetUp(mix));
   PetscFunctionReturn(0);
@@ -232,6 +236,7 @@ PetscErrorCode ImmixMixtureSetUp(ImmixMixture *mix)
   mix->mbar = mix->m[0] * mix->m[s - 1] / (mix->m[0] + mix->m[s - 1]);
   mix->rho  = 0;
   for (PetscInt i = 0; i < s; i++) mix->rho += mix->x[i] * mix->m[i];
+  PetscCall(ImmixMixtureSetUpDense(mix)); /* chi_ij, n sigma_s^d (src/core/rdf.c) */
   PetscFunctionReturn(0);
 }
 
@@ -356,7 +361,9 @@ PetscErrorCode ImmixMixtureSetParameter(ImmixMixture *mix, const char name[], Pe
   if (match) { mix->alpha[1][1] = v; goto done; }
   PetscCall(PetscStrcmp(name, "alpha12", &match));
   if (match) { mix->alpha[0][1] = mix->alpha[1][0] = v; goto done; }
-  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -sweep = %s: allowed parameters are mu, x1, alpha, alpha11, alpha22, alpha12 and, per species, m_i, x_i, sigma_i (i = 1..s-1) and alpha_ij (i, j = 1..s; alpha_i,j when s > 9)", name);
+  PetscCall(PetscStrcmp(name, "phi", &match));
+  if (match) { mix->phi = v; goto done; }
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -sweep = %s: allowed parameters are mu, x1, alpha, alpha11, alpha22, alpha12, phi (packing fraction) and, per species, m_i, x_i, sigma_i (i = 1..s-1) and alpha_ij (i, j = 1..s; alpha_i,j when s > 9)", name);
 done:
   PetscCall(ImmixMixtureSetUp(mix));
   PetscFunctionReturn(0);
@@ -382,6 +389,8 @@ PetscErrorCode ImmixMixtureGetParameter(const ImmixMixture *mix, const char name
   if (match) { *v = mix->alpha[0][0]; PetscFunctionReturn(0); }
   PetscCall(PetscStrcmp(name, "alpha22", &match));
   if (match) { *v = mix->alpha[1][1]; PetscFunctionReturn(0); }
+  PetscCall(PetscStrcmp(name, "phi", &match));
+  if (match) { *v = mix->phi; PetscFunctionReturn(0); }
   *v = mix->alpha[0][1]; /* alpha, alpha12 */
   PetscFunctionReturn(0);
 }
@@ -417,6 +426,16 @@ PetscErrorCode ImmixMixtureView(const ImmixMixture *mix, PetscViewer v)
   PetscCall(ViewList(v, "mole fractions x_i", mix->s, mix->x));
   PetscCall(ViewList(v, "restitution alpha_ij (a11, a12, ..., a1s, a22, ..., ass)", k, upper));
   PetscCall(ViewList(v, "diameters sigma_i/sigma_s (hard-sphere-based models)", mix->s, mix->sigma));
+  if (mix->phi > 0 || mix->rdf[0]) {
+    ImmixRDFType type = mix->rdf;
+    PetscReal    chi[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2];
+    if (!type[0]) PetscCall(ImmixRDFGetDefault(mix->d, &type));
+    PetscCall(PetscViewerASCIIPrintf(v, "packing fraction phi = %.15g, n sigma_s^d = %.15g, pair correlation at contact -rdf %s%s\n", (double)mix->phi, (double)mix->nsd, type ? type : "(none)", mix->rdf[0] ? "" : " (default of d)"));
+    k = 0;
+    for (PetscInt i = 0; i < mix->s; i++)
+      for (PetscInt j = i; j < mix->s; j++) chi[k++] = mix->chi[i][j];
+    PetscCall(ViewList(v, "chi_ij at contact (c11, c12, ..., c1s, c22, ..., css)", k, chi));
+  }
   PetscCall(PetscViewerASCIIPopTab(v));
   PetscFunctionReturn(0);
 }

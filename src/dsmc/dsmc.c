@@ -619,6 +619,7 @@ PetscErrorCode ImmixDSMCCreate(const ImmixMixture *mix, const ImmixDSMCParams *p
 
   PetscFunctionBegin;
   PetscCall(ImmixMixtureCheckBinary(mix, "the DSMC"));
+  PetscCall(ImmixMixtureCheckDilute(mix, "the binary Maxwell DSMC"));
   PetscCall(Allocate(&s, mix, par, replica));
   /* Maxwellian start at equal temperatures, zero total momentum, v0_u = 1 */
   for (PetscInt i = 0; i < s->N; i++) {
@@ -937,6 +938,7 @@ PetscErrorCode ImmixDSMCLoad(const ImmixMixture *mix, const ImmixDSMCParams *par
   PetscFunctionBegin;
   *out = NULL;
   PetscCall(ImmixMixtureCheckBinary(mix, "the DSMC"));
+  PetscCall(ImmixMixtureCheckDilute(mix, "the binary Maxwell DSMC"));
   PetscCall(Allocate(&s, mix, par, replica));
   ierr = StateIO(s, st, PETSC_FALSE);
   if (ierr) {

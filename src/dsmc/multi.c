@@ -574,7 +574,7 @@ static PetscErrorCode HSCreate(const ImmixMixture *mix, const ImmixDSMCMultiPara
       k->i     = i;
       k->j     = j;
       k->P     = i == j ? 0.5 * Nk[i] * (double)Nk[i] / V : Nk[i] * (double)Nk[j] / V;
-      k->s1    = PetscPowRealInt(mix->sigmaij[i][j], d - 1);
+      k->s1    = ImmixMixtureContactFactor(mix, i, j); /* chi_ij sigma_ij^(d-1): the homogeneous Enskog rate */
       k->ai    = ImmixMomentumFactor(mix, i, j);
       k->aj    = ImmixMomentumFactor(mix, j, i);
       k->M     = mix->m[i] * mix->m[j] / (mix->m[i] + mix->m[j]);
@@ -725,6 +725,7 @@ PetscErrorCode ImmixDSMCMultiRun(const ImmixMixture *mix0, const ImmixDSMCMultiP
   PetscCheck(par->kernel == IMMIX_DSMC_KERNEL_MAXWELL || par->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: unknown kernel %d; allowed maxwell, hard_spheres", (int)par->kernel);
   PetscCheck(par->msd_window <= 0 || par->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the mean-square displacement (msd_window = %g) is measured by the hard_spheres kernel only", (double)par->msd_window);
   PetscCheck(par->N < 4294967295LL, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: N = %" PetscInt_FMT " exceeds the 32-bit particle index", par->N);
+  PetscCheck(mix0->phi == 0 || par->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: -packing_fraction %g applies to the hard_spheres kernel only (the Maxwell kernel has no pair correlation)", (double)mix0->phi);
   PetscCall(PetscMemzero(st, sizeof(*st)));
   PetscCall(ImmixDSMCMultiSpeciesCounts(mix0, par->N, st->Nk));
   PetscCall(ImmixDSMCMultiRealisedMixture(mix0, par->N, &mix));
@@ -876,6 +877,7 @@ PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCM
   PetscFunctionBegin;
   PetscCheck(R >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: error bars need at least 2 replicas, got %" PetscInt_FMT, R);
   PetscCheck(par->kernel == IMMIX_DSMC_KERNEL_MAXWELL, PETSC_COMM_SELF, PETSC_ERR_SUP, "dsmc: uniform shear flow is implemented for the Maxwell kernel only");
+  PetscCall(ImmixMixtureCheckDilute(mix0, "dsmc: uniform shear flow (Enskog DSMC with collisional transfer)"));
   PetscCheck(mix0->d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: shear flow needs d >= 2, got d = %" PetscInt_FMT, mix0->d);
   PetscCheck(sh->a0 > 0 && sh->dt > 0 && sh->tau > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: shear rate %g, step %g and length %g must be positive", (double)sh->a0, (double)sh->dt, (double)sh->tau);
   nstep = (long)llround(par->sample_dt / sh->dt);

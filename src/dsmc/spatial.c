@@ -128,7 +128,7 @@ PetscErrorCode ImmixDSMCSpatialHSSet(const ImmixMixture *mix, ImmixDSMCSpatialHS
   hs->s1max = 0;
   for (PetscInt i = 0; i < mix->s; i++)
     for (PetscInt j = 0; j < mix->s; j++) {
-      s1[i][j]  = PetscPowRealInt(mix->sigmaij[i][j], mix->d - 1);
+      s1[i][j]  = ImmixMixtureContactFactor(mix, i, j);
       hs->s1max = PetscMax(hs->s1max, s1[i][j]);
     }
   for (PetscInt i = 0; i < mix->s; i++)
@@ -147,6 +147,7 @@ PetscErrorCode ImmixDSMCSpatialGasCreate(const ImmixMixture *mix, const ImmixDSM
   PetscFunctionBegin;
   PetscCheck(mix->d >= 1 && mix->d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: d = %" PetscInt_FMT " outside [1, %d]", mix->d, IMMIX_MAXD);
   PetscCheck(par->ncells >= 1 && par->N >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: need N >= 2 and at least one cell");
+  PetscCall(ImmixMixtureCheckDilute(mix, "dsmc-spatial: the Enskog DSMC (partner displaced by sigma_ij)"));
   PetscCall(PetscNew(&g));
   g->par = *par;
   g->N   = par->N;

@@ -425,6 +425,7 @@ PetscErrorCode ImmixDSMCSpatialSwarmCreate(MPI_Comm comm, const ImmixMixture *mi
 
   PetscFunctionBegin;
   PetscCheck(mix->d >= 1 && mix->d <= IMMIX_MAXD, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: d = %" PetscInt_FMT " outside [1, %d]", mix->d, IMMIX_MAXD);
+  PetscCall(ImmixMixtureCheckDilute(mix, "dsmc-spatial: the Enskog DSMC (partner displaced by sigma_ij)"));
   PetscCall(PetscNew(&g));
   g->comm = comm;
   PetscCallMPI(MPI_Comm_rank(comm, &g->rank));

@@ -28,6 +28,7 @@ PetscErrorCode ImmixCollisionHCS(ImmixCollision coll, const ImmixMixture *mix, I
 
   PetscFunctionBegin;
   PetscCall(ImmixInitializePackage());
+  PetscCall(ImmixCollisionCheckPackingFraction(coll, mix)); /* phi > 0: hard spheres only (chi_ij-scaled rates) */
   PetscCall(PetscLogEventBegin(IMMIX_HCS_Solve, coll, 0, 0, 0));
   PetscCall(ImmixCollisionGetRates(coll, &fn, &ctx, &tol, &imm));
   if (imm && !fn) PetscCall(ImmixMultiHCSCompute(mix, hcs));

@@ -27,6 +27,8 @@ PetscErrorCode ImmixCollisionTransport(ImmixCollision coll, const ImmixMixture *
   PetscBool         imm, done;
 
   PetscFunctionBegin;
+  PetscCall(ImmixCollisionCheckPackingFraction(coll, mix));
+  PetscCall(ImmixMixtureCheckDilute(mix, "Enskog transport")); /* issue 18: the dense NS coefficients are another module */
   PetscCall(ImmixCollisionGetRates(coll, &fn, &ctx, &tol, &imm));
   if (imm) {
     PetscObject         obj;
