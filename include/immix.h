@@ -9,6 +9,7 @@
 
    Layers (data flow one way):
      mixture (species, masses, fractions, restitution)      immix/mixture.h
+       and, dense (Enskog), its pair correlation at contact    immix/rdf.h
      -> collisional moments (the exact Maxwell engine)      immix/moments.h
      -> homogeneous cooling state                           immix/hcs_solver.h (any s, any
         collision model), immix/hcs.h, immix/multi.h, immix/hierarchy.h
@@ -27,6 +28,7 @@
 #include <immix/context.h>
 #include <immix/options.h>
 #include <immix/mixture.h>
+#include <immix/rdf.h>
 #include <immix/dense.h>
 #include <immix/moments.h>
 #include <immix/hcs.h>

@@ -1,46 +1,75 @@
 #!/bin/sh
-# The homogeneous Enskog check of docs/enskog.md (issue 18): the HCS of a binary mixture of
-# inelastic hard spheres of unequal diameters at packing fractions phi, DSMC with chi_ij-scaled
-# pair rates (immix dsmc -collision hard_spheres -packing_fraction phi) against the theory at
-# Sonine order M = 0 (Maxwellian) and M = 1 (first Sonine; the HCS at M >= 2 equals M = 1 in
-# immix, docs/hard_spheres.md).  Four independent runs per phi (seeds S, S+1, ..., S+R-1 with
-# S = 1, 1001, 2001, 3001), combined: mean of the run means, error sqrt(sum err_k^2)/4.
-# Prints a markdown table.  ENSKOG_N, ENSKOG_R, ENSKOG_TAU, ENSKOG_EQUIL, ENSKOG_PHI,
-# ENSKOG_MIX override the defaults (about 20 minutes on one shared core).
+# The homogeneous Enskog check of docs/enskog.md (issue 18): the HCS of binary mixtures of
+# inelastic hard spheres at packing fractions phi, simulated by the homogeneous DSMC with
+# chi_ij-scaled pair rates (immix dsmc -collision hard_spheres -packing_fraction phi).
+# Table 1, unequal diameters: DSMC against the theory at Sonine order M = 0 (Maxwellian) and
+# M = 1 (first Sonine; the HCS at M >= 2 equals M = 1 in immix, docs/hard_spheres.md), and the
+# relative residual DSMC/M1 - 1, which must not depend on phi if the DSMC and the theory carry
+# the same chi_ij.  Table 2, equal diameters (chi_ij common): the DSMC at phi against the DSMC
+# at phi = 0, a check free of any Sonine truncation: T1/T2 and a2 unchanged, lambda/chi equal.
+# Four independent runs per point (seeds S..S+R-1, S = 1, 1001, 2001, 3001), combined: mean of
+# the run means, error sqrt(sum err_k^2)/4.  Prints markdown tables.  ENSKOG_N, ENSKOG_R,
+# ENSKOG_TAU, ENSKOG_EQUIL, ENSKOG_PHI, ENSKOG_MIX (table 1; table 2 uses it with
+# -diameters 1,1) override the defaults.
 cd "$(dirname "$0")/.." || exit 1
 B=${IMMIX_BIN:-bin/immix}
 N=${ENSKOG_N:-20000}; R=${ENSKOG_R:-4}; TAU=${ENSKOG_TAU:-100}; EQ=${ENSKOG_EQUIL:-10}
 PHIS=${ENSKOG_PHI:-0 0.1 0.25 0.4}
-MIX=${ENSKOG_MIX:--d 3 -mu 2 -x1 0.5 -diameters 2,1 -alpha 0.8 -collision hard_spheres}
+MIX=${ENSKOG_MIX:--d 3 -mu 2 -x1 0.5 -alpha 0.8 -collision hard_spheres}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 col() { awk -F'\t' -v c="$2" '/^#/ {next} !h {for (i = 1; i <= NF; i++) if ($i == c) k = i; h = 1; next} {print $k}' "$1"; }
-echo "| phi | chi_11 | chi_12 | chi_22 | T1/T2 DSMC | M=0 | M=1 | lambda DSMC | M=0 | M=1 | p/(nT) (M=1) |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|"
-for phi in $PHIS; do
+# point DIAMETERS PHI: one line "phi chi11 chi12 chi22 p | T1 eT1 T2 lam elam a2_1 ea2_1 (per run) | T1 T2 lam (M=0) | T1 T2 lam (M=1)"
+point() {
+  line="$2"
+  for M in 1; do $B hcs $MIX -diameters "$1" -packing_fraction "$2" -sonine_order $M > "$tmp/h$M.tsv" || exit 1; done
+  line="$line $(col "$tmp/h1.tsv" chi_11) $(col "$tmp/h1.tsv" chi_12) $(col "$tmp/h1.tsv" chi_22) $(col "$tmp/h1.tsv" pressure)"
   for S in 1 1001 2001 3001; do
-    $B dsmc $MIX -packing_fraction "$phi" -N "$N" -replicas "$R" -tau_equil "$EQ" -tau_sample "$TAU" -seed "$S" > "$tmp/d$S.tsv" || exit 1
+    $B dsmc $MIX -diameters "$1" -packing_fraction "$2" -N "$N" -replicas "$R" -tau_equil "$EQ" -tau_sample "$TAU" -seed "$S" > "$tmp/d.tsv" || exit 1
+    for c in T_1 T_1_err T_2 lambda lambda_err a2_1 a2_1_err; do line="$line $(col "$tmp/d.tsv" $c)"; done
   done
-  for M in 0 1; do $B hcs $MIX -packing_fraction "$phi" -sonine_order $M > "$tmp/h$M.tsv" || exit 1; done
-  for S in 1 1001 2001 3001; do
-    printf '%s %s %s %s %s\n' "$(col "$tmp/d$S.tsv" T_1)" "$(col "$tmp/d$S.tsv" T_1_err)" "$(col "$tmp/d$S.tsv" T_2)" "$(col "$tmp/d$S.tsv" lambda)" "$(col "$tmp/d$S.tsv" lambda_err)"
-  done > "$tmp/runs"
-  /usr/bin/python3 - "$tmp/runs" "$phi" \
-    "$(col "$tmp/h0.tsv" T_1) $(col "$tmp/h0.tsv" T_2) $(col "$tmp/h0.tsv" lambda)" \
-    "$(col "$tmp/h1.tsv" T_1) $(col "$tmp/h1.tsv" T_2) $(col "$tmp/h1.tsv" lambda) $(col "$tmp/h1.tsv" chi_11) $(col "$tmp/h1.tsv" chi_12) $(col "$tmp/h1.tsv" chi_22) $(col "$tmp/h1.tsv" pressure)" <<'PY'
+  $B hcs $MIX -diameters "$1" -packing_fraction "$2" -sonine_order 0 > "$tmp/h0.tsv" || exit 1
+  for M in 0 1; do for c in T_1 T_2 lambda a2_1; do line="$line $(col "$tmp/h$M.tsv" $c)"; done; done
+  echo "$line"
+}
+for phi in $PHIS; do point 2,1 "$phi"; done > "$tmp/t1"
+for phi in $PHIS; do point 1,1 "$phi"; done > "$tmp/t2"
+echo "N = $N, $R replicas x 4 seeds (1, 1001, 2001, 3001 + r), tau $EQ + $TAU (unit 1/nu_HS), $MIX"
+/usr/bin/python3 - "$tmp/t1" "$tmp/t2" <<'PY'
 import sys, math
-rows = [list(map(float, l.split())) for l in open(sys.argv[1])]
-phi = sys.argv[2]
-t0 = list(map(float, sys.argv[3].split())); t1 = list(map(float, sys.argv[4].split()))
-n = len(rows)
-# T_1 + T_2 = 2 (x1 = 1/2): the ratio g = T1/T2 = T1/(2 - T1), dg/dT1 = 2/(2 - T1)^2
-T1 = sum(r[0] for r in rows) / n; eT1 = math.sqrt(sum(r[1] ** 2 for r in rows)) / n
-lam = sum(r[3] for r in rows) / n; elam = math.sqrt(sum(r[4] ** 2 for r in rows)) / n
-T2 = sum(r[2] for r in rows) / n
-g = T1 / T2; eg = eT1 * (1 / T2 + T1 / T2 ** 2)
-spread = max(r[0] / r[2] for r in rows) - min(r[0] / r[2] for r in rows)
-f = lambda v, e, th: "%.2f" % ((v - th) / e)
-print("| %s | %.4f | %.4f | %.4f | %.5f(%d) | %.5f (%s) | %.5f (%s) | %.5f(%d) | %.5f (%s) | %.5f (%s) | %.4f |" % (
-    phi, t1[3], t1[4], t1[5], g, round(eg * 1e5), t0[0] / t0[1], f(g, eg, t0[0] / t0[1]), t1[0] / t1[1], f(g, eg, t1[0] / t1[1]),
-    lam, round(elam * 1e5), t0[2], f(lam, elam, t0[2]), t1[2], f(lam, elam, t1[2]), t1[6]))
+def load(path):
+    out = []
+    for l in open(path):
+        v = list(map(float, l.split()))
+        phi, c11, c12, c22, p = v[:5]
+        runs = [v[5 + 7 * k:12 + 7 * k] for k in range(4)]
+        th = v[33:]
+        n = len(runs)
+        T1 = sum(r[0] for r in runs) / n; eT1 = math.sqrt(sum(r[1] ** 2 for r in runs)) / n
+        T2 = sum(r[2] for r in runs) / n
+        lam = sum(r[3] for r in runs) / n; elam = math.sqrt(sum(r[4] ** 2 for r in runs)) / n
+        a2 = sum(r[5] for r in runs) / n; ea2 = math.sqrt(sum(r[6] ** 2 for r in runs)) / n
+        g = T1 / T2; eg = eT1 * (1 / T2 + T1 / T2 ** 2)  # T1 + T2 = 2 (x1 = 1/2): dT2 = -dT1
+        out.append(dict(phi=phi, c=(c11, c12, c22), p=p, g=g, eg=eg, lam=lam, elam=elam, a2=a2, ea2=ea2,
+                        g0=th[0] / th[1], l0=th[2], g1=th[4] / th[5], l1=th[6], a21=th[7]))
+    return out
+t1, t2 = load(sys.argv[1]), load(sys.argv[2])
+z = lambda v, e, t: "%+.1f" % ((v - t) / e)
+print("\nTable 1: sigma_1/sigma_2 = 2.  (z) = (DSMC - theory)/sigma; res = DSMC/M1 - 1 in units of 1e-3\n")
+print("| phi | chi_11 | chi_12 | chi_22 | p/(nT) | T1/T2 DSMC | M=0 (z) | M=1 (z) | res | lambda DSMC | M=0 (z) | M=1 (z) | res | a2_1 DSMC | a2_1 M=1 |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+for r in t1:
+    print("| %g | %.4f | %.4f | %.4f | %.4f | %.5f ± %.5f | %.5f (%s) | %.5f (%s) | %+.2f ± %.2f | %.5f ± %.5f | %.5f (%s) | %.5f (%s) | %+.2f ± %.2f | %.4f ± %.4f | %.4f |" % (
+        r['phi'], *r['c'], r['p'], r['g'], r['eg'], r['g0'], z(r['g'], r['eg'], r['g0']), r['g1'], z(r['g'], r['eg'], r['g1']),
+        1e3 * (r['g'] / r['g1'] - 1), 1e3 * r['eg'] / r['g1'], r['lam'], r['elam'], r['l0'], z(r['lam'], r['elam'], r['l0']),
+        r['l1'], z(r['lam'], r['elam'], r['l1']), 1e3 * (r['lam'] / r['l1'] - 1), 1e3 * r['elam'] / abs(r['l1']), r['a2'], r['ea2'], r['a21']))
+b = t2[0]
+print("\nTable 2: equal diameters (chi_ij = chi for all pairs), DSMC at phi against the DSMC at phi = 0; (z) = difference/sigma\n")
+print("| phi | chi | T1/T2 DSMC | T1/T2 (phi = 0) (z) | lambda DSMC | lambda/chi | lambda(phi = 0) (z) | a2_1 DSMC | a2_1 (phi = 0) (z) | lambda M=1 |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for r in t2:
+    c = r['c'][0]
+    print("| %g | %.4f | %.5f ± %.5f | %.5f (%s) | %.5f ± %.5f | %.5f ± %.5f | %.5f (%s) | %.4f ± %.4f | %.4f (%s) | %.5f |" % (
+        r['phi'], c, r['g'], r['eg'], b['g'], "%+.1f" % ((r['g'] - b['g']) / math.hypot(r['eg'], b['eg'])) if r is not b else "-",
+        r['lam'], r['elam'], r['lam'] / c, r['elam'] / c, b['lam'], "%+.1f" % ((r['lam'] / c - b['lam']) / math.hypot(r['elam'] / c, b['elam'])) if r is not b else "-",
+        r['a2'], r['ea2'], b['a2'], "%+.1f" % ((r['a2'] - b['a2']) / math.hypot(r['ea2'], b['ea2'])) if r is not b else "-", r['l1']))
 PY
-done

@@ -388,6 +388,7 @@ static PetscErrorCode Refusals(void)
     PetscCall(ImmixMixtureSetParameter(&mix, "phi", 0.2));
     PetscCall(ImmixMixtureGetParameter(&mix, "phi", &v));
     CheckTrue("sweep parameter phi: set, read back, chi from it", v == 0.2 && PetscAbsReal(mix.chi[0][0] - CarnahanStarling(0.2)) < 1e-14);
+    PetscCall(ImmixMixtureView(&mix, PETSC_VIEWER_STDOUT_SELF)); /* phi, n sigma_s^d, rdf, chi_ij lines */
   }
   PetscFunctionReturn(0);
 }

@@ -25,7 +25,7 @@ static PetscErrorCode ParameterOption(PetscOptionItems *PetscOptionsObject, cons
 PetscErrorCode ImmixSweepSetFromOptions(ImmixSweep *s)
 {
   PetscBool   set;
-  const char *names = "mu, x1, alpha, alpha11, alpha22, alpha12; per species m_i, x_i, sigma_i (i < s; in units of m_s, sigma_s), alpha_ij";
+  const char *names = "mu, x1, alpha, alpha11, alpha22, alpha12, phi (packing fraction, hard spheres); per species m_i, x_i, sigma_i (i < s; in units of m_s, sigma_s), alpha_ij";
 
   PetscFunctionBegin;
   PetscCall(PetscMemzero(s, sizeof(*s)));
