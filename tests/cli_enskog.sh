@@ -37,6 +37,11 @@ cmp -s "$tmp/a" "$tmp/b" && ok "-rdf bmcsl = the default of d = 3" || bad "-rdf 
 $B dsmc $HS -packing_fraction 0.3 -N 400 -replicas 2 -tau_equil 1 -tau_sample 2 > "$tmp/m.tsv" 2> "$tmp/err" && ok "dsmc $HS -packing_fraction 0.3: table" || bad "dsmc at phi: $(head -c 300 "$tmp/err")"
 $B hcs $HS -packing_fraction 0.3 > "$tmp/t.tsv"
 close "$(col "$tmp/m.tsv" lambda_theory)" "$(col "$tmp/t.tsv" lambda)" 1e-9 && ok "dsmc theory column at phi = 0.3 = immix hcs at phi = 0.3" || bad "dsmc lambda_theory $(col "$tmp/m.tsv" lambda_theory) vs hcs $(col "$tmp/t.tsv" lambda)"
+close "$(col "$tmp/m.tsv" pressure_theory)" "$(col "$tmp/t.tsv" pressure)" 1e-9 && ok "dsmc pressure_theory at phi = 0.3 = immix hcs pressure" || bad "dsmc pressure_theory $(col "$tmp/m.tsv" pressure_theory) vs hcs $(col "$tmp/t.tsv" pressure)"
+# the virial of the simulated collisions: for equivalent species T_i = T, so E.3 is exact whatever
+# the Sonine order; N = 4000, 8 replicas (seeds 1..8), tau 2 + 10, 4 sigma
+$B dsmc $HS -packing_fraction 0.3 -N 4000 -replicas 8 -tau_equil 2 -tau_sample 10 > "$tmp/v.tsv" 2> "$tmp/err" || bad "dsmc virial run: $(head -c 300 "$tmp/err")"
+awk -v p="$(col "$tmp/v.tsv" pressure)" -v e="$(col "$tmp/v.tsv" pressure_err)" -v t="$(col "$tmp/t.tsv" pressure)" 'BEGIN{d=p-t; if(d<0)d=-d; exit !(e>0 && d<4*e)}' && ok "dsmc virial pressure $(col "$tmp/v.tsv" pressure) +- $(col "$tmp/v.tsv" pressure_err) = E.3 $(col "$tmp/t.tsv" pressure) (4 sigma)" || bad "dsmc virial pressure $(col "$tmp/v.tsv" pressure) +- $(col "$tmp/v.tsv" pressure_err) vs E.3 $(col "$tmp/t.tsv" pressure)"
 # refusals: one line each, exit 1, no table
 expect_error hcs "$HS -packing_fraction -0.1" "packing_fraction"
 expect_error hcs "$HS -packing_fraction 0.64" "close-packing limit 0.64"

@@ -435,6 +435,23 @@ static PetscErrorCode DSMC(void)
   CheckTrue(name, PetscAbsReal(s1.T[0] - h.T[0]) < 4 * s1.T_err[0]);
   PetscCall(PetscSNPrintf(name, sizeof(name), "DSMC sigma 2:1, phi = 0.25: lambda %.5f(%.5f) vs first Sonine %.5f", (double)s1.lambda, (double)s1.lambda_err, (double)h.lambda));
   CheckTrue(name, PetscAbsReal(s1.lambda - h.lambda) < 4 * s1.lambda_err);
+  /* the collisional pressure from the virial of the simulated collisions against E.3 at the
+     simulated partial temperatures: E.3 holds for any isotropic distributions (the a2_i of
+     the DSMC are not those of first Sonine), so no Sonine allowance, 4 sigma; d = 3 and 2 */
+  {
+    PetscReal p, kin;
+    PetscCall(ImmixMixturePressure(&mix, s1.T, &p, &kin));
+    PetscCall(PetscSNPrintf(name, sizeof(name), "DSMC d = 3 sigma 2:1, phi = 0.25: virial p_c/(nT) %.5f(%.5f) vs E.3 at the DSMC's T_i %.5f", (double)s1.pc, (double)s1.pc_err, (double)(p - kin)));
+    CheckTrue(name, s1.pc_err > 0 && PetscAbsReal(s1.pc - (p - kin)) < 4 * s1.pc_err);
+    PetscCall(Mix(2, 3, (PetscReal[]){0.5, 4, 1}, (PetscReal[]){0.2, 0.3, 0.5}, (PetscReal[]){0.9, 0.8, 0.7, 0.6, 0.95, 0.85}, (PetscReal[]){0.6, 2.5, 1}, 0.3, &mix));
+    par.seed = 401;
+    PetscCall(ImmixDSMCMultiRun(&mix, &par, &s1));
+    PetscCall(ImmixMixturePressure(&mix, s1.T, &p, &kin));
+    PetscCall(PetscSNPrintf(name, sizeof(name), "DSMC d = 2 ternary, phi = 0.3: virial p_c/(nT) %.5f(%.5f) vs E.3 at the DSMC's T_i %.5f", (double)s1.pc, (double)s1.pc_err, (double)(p - kin)));
+    CheckTrue(name, s1.pc_err > 0 && PetscAbsReal(s1.pc - (p - kin)) < 4 * s1.pc_err);
+    PetscCall(ImmixDSMCMultiRun(&dil, &par, &s0));
+    CheckTrue("DSMC phi = 0: no collisional pressure (virial 0)", s0.pc == 0);
+  }
   PetscFunctionReturn(0);
 }
 

@@ -65,6 +65,11 @@ typedef struct {
   PetscReal a2[IMMIX_MAXS], a2_err[IMMIX_MAXS];
   /* accepted collisions per particle per unit tau during sampling */
   PetscReal rate, rate_err;
+  /* hard spheres: the collisional pressure p_c/(nT) from the virial of the collisions, the
+     sum over collisions of sigma_ij m_ij (1+alpha_ij) |g.sigma| per d V T and unit time
+     (docs/enskog.md E.3: the Enskog collisional transfer of the homogeneous state, no positions
+     needed); 0 at phi = 0 */
+  PetscReal pc, pc_err;
   /* hard spheres with msd_window > 0: D_k = slope of <|Delta r|^2>_k in tau / (2 d), lengths in
      units l = 1/(n sigma_s^(d-1)), i.e. D_k/(n sigma_s^(d-1))^-2/nu_HS (HSD.8); else 0 */
   PetscReal D[IMMIX_MAXS], D_err[IMMIX_MAXS];

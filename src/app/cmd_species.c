@@ -472,8 +472,10 @@ PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
   char                 out[PETSC_MAX_PATH_LEN], comment[512];
   PetscInt             n, s, seed;
   ImmixCollisionType   type = IMMIX_COLLISION_MAXWELL;
+  PetscBool            dense = PETSC_FALSE;
 
   PetscFunctionBegin;
+  if (coll) PetscCall(ImmixCollisionHasDenseForm(coll, &dense)); /* phi and the virial pressure columns */
   PetscCall(ImmixMixtureSetDefaults(&base));
   PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
@@ -517,6 +519,12 @@ PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
     PetscCall(Column(t, "a2_%d_err", k, -1, "standard error over the replicas"));
     PetscCall(Column(t, "a2_%d_theory", k, -1, "a2_k of the theory (inf: fourth moment does not exist)"));
   }
+  if (dense) {
+    PetscCall(ImmixTableAddColumn(t, "phi", "total solid packing fraction (-packing_fraction)"));
+    PetscCall(ImmixTableAddColumn(t, "pressure", "p/(n T) = 1 + collisional virial of the simulated collisions (docs/enskog.md E.3; 1 at phi = 0)"));
+    PetscCall(ImmixTableAddColumn(t, "pressure_err", "standard error over the replicas"));
+    PetscCall(ImmixTableAddColumn(t, "pressure_theory", "E.3 at the theory's partial temperatures"));
+  }
   PetscCall(ImmixTableAddColumn(t, "collisions_per_second", "wall-clock rate of this run"));
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt p = 0; p < n; p++) {
@@ -544,6 +552,14 @@ PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
       PetscCall(SetColumn(t, "a2_%d", k, -1, st.a2[k]));
       PetscCall(SetColumn(t, "a2_%d_err", k, -1, st.a2_err[k]));
       PetscCall(SetColumn(t, "a2_%d_theory", k, -1, h.a2[k]));
+    }
+    if (dense) {
+      PetscReal pth;
+      PetscCall(ImmixMixturePressure(&real, h.T, &pth, NULL));
+      PetscCall(ImmixTableSetReal(t, "phi", real.phi));
+      PetscCall(ImmixTableSetReal(t, "pressure", 1 + st.pc));
+      PetscCall(ImmixTableSetReal(t, "pressure_err", st.pc_err));
+      PetscCall(ImmixTableSetReal(t, "pressure_theory", pth));
     }
     PetscCall(ImmixTableSetReal(t, "collisions_per_second", st.collisions_per_second));
     PetscCall(ImmixTableEndRow(t));

@@ -202,6 +202,7 @@ static double Rescale(Gas *g)
 typedef struct {
   double T[IMMIX_MAXS], L4[IMMIX_MAXS], a2[IMMIX_MAXS], D[IMMIX_MAXS];
   double lambda, rate;
+  double pc; /* hard spheres at phi > 0: collisional pressure p_c/(nT) from the virial (docs/enskog.md E.5) */
 } ReplicaResult;
 
 /* a2 = d <V^4>/((d+2) <V^2>^2) - 1 from the time averages of T_k = m_k <V^2>_k/d and <V^4>_k */
@@ -325,6 +326,7 @@ typedef struct {
   double   eloss;    /* (M/2)(1 - alpha_ij^2), M = m_i m_j/(m_i + m_j)    */
   double   M;
   double   G, G2;    /* majorant of |g|: vmax_i + vmax_j, and its square  */
+  double   vir;      /* Enskog virial factor sigma_ij n sigma_s^d M (1 + alpha_ij) in units l (0 at phi = 0) */
 } HSClass;
 
 typedef struct {
@@ -338,6 +340,7 @@ typedef struct {
   PetscBool  check;
   double    *r, *tl;                                   /* MSD: displacement since the window origin, time of the last flight update (NULL: off) */
   double     cand, acc, exceeded, raised;
+  double     vir;                                      /* sum over collisions of vir |g.sigma|/(2 E) (E.5) */
   double     err_P, err_E, err_bound;
 } HSGas;
 
@@ -453,7 +456,7 @@ DSMCRNG_INLINE void HSRunD(HSGas *h, double tau_end, const int D)
   DSMCRngGet     get = (DSMCRngGet)h->g.rng->type->get;
   void          *st  = h->g.rng->state;
   double        *v   = h->g.v;
-  double         dtau = sqrt(h->E) * h->dtau_per_sqrtE, dt = 1.0 / h->Lambda, t = h->t, tau = h->tau, E = h->E;
+  double         dtau = sqrt(h->E) * h->dtau_per_sqrtE, dt = 1.0 / h->Lambda, t = h->t, tau = h->tau, E = h->E, vir = 0;
   uint64_t       ncand = 0, nacc = 0;
   HSPending      ring[HS_AHEAD];
   unsigned       head = 0;
@@ -511,6 +514,7 @@ DSMCRNG_INLINE void HSRunD(HSGas *h, double tau_end, const int D)
       }
       if (DSMCRNG_UNLIKELY(h->check)) HSCheck(h, k, vp0, vq0, vp, vq, gs2);
       nacc++;
+      if (k->vir > 0) vir += k->vir * sqrt(gs2) / (2 * E); /* E.5: r.Delta p/(2E) of the collision */
       if (k->eloss > 0) {
         E -= k->eloss * gs2; /* HSD.6 */
         dtau = sqrt(E) * h->dtau_per_sqrtE;
@@ -530,6 +534,7 @@ DSMCRNG_INLINE void HSRunD(HSGas *h, double tau_end, const int D)
   h->E = E;
   h->cand += (double)ncand;
   h->acc += (double)nacc;
+  h->vir += vir;
 }
 
 static void HSRun(HSGas *h, double tau_end)
@@ -579,6 +584,7 @@ static PetscErrorCode HSCreate(const ImmixMixture *mix, const ImmixDSMCMultiPara
       k->aj    = ImmixMomentumFactor(mix, j, i);
       k->M     = mix->m[i] * mix->m[j] / (mix->m[i] + mix->m[j]);
       k->eloss = 0.5 * k->M * (1 - mix->alpha[i][j] * mix->alpha[i][j]);
+      k->vir   = mix->sigmaij[i][j] * mix->nsd * k->M * (1 + mix->alpha[i][j]); /* sigma_ij in units l = 1/(n sigma_s^(d-1)) times M (1 + alpha_ij) */
       h->nc++;
     }
   PetscCheck(h->nc > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: N = %" PetscInt_FMT " particles make no colliding pair", par->N);
@@ -632,7 +638,7 @@ static PetscErrorCode ReplicaHardSpheres(const ImmixMixture *mix, const ImmixDSM
   MSD            msd = {0};
   const PetscInt s = mix->s, d = mix->d;
   const long     nequil = (long)llround(par->tau_equil / par->sample_dt), nsample = (long)llround(par->tau_sample / par->sample_dt);
-  double         Tk[IMMIX_MAXS], V4[IMMIX_MAXS], V4avg[IMMIX_MAXS], lnT = 0, tau_samp = 0, tau_win = 0, acc0 = 0, v02 = 2.0 / mix->mbar;
+  double         Tk[IMMIX_MAXS], V4[IMMIX_MAXS], V4avg[IMMIX_MAXS], lnT = 0, tau_samp = 0, tau_win = 0, acc0 = 0, v02 = 2.0 / mix->mbar, t_samp = 0, vir0 = 0;
   PetscInt       nsamp = 0;
 
   PetscFunctionBegin;
@@ -647,9 +653,10 @@ static PetscErrorCode ReplicaHardSpheres(const ImmixMixture *mix, const ImmixDSM
   for (long b = 0; b < nequil + nsample; b++) {
     double Tb, tau_b, scale;
     h.tau = 0;
-    if (b == nequil) acc0 = h.acc;
+    if (b == nequil) acc0 = h.acc, vir0 = h.vir;
     HSRun(&h, par->sample_dt);
     tau_b = h.tau;
+    if (b >= nequil) t_samp += h.t; /* simulation time of the interval, units l/sqrt(T_r/m_s) with T_r = 1 at its start */
     if (h.r) HSFlightAll(&h);
     Tb    = Rescale(&h.g); /* T at the end of the interval (T = 1 at its start) */
     scale = 1 / sqrt(Tb);
@@ -689,6 +696,7 @@ static PetscErrorCode ReplicaHardSpheres(const ImmixMixture *mix, const ImmixDSM
   }
   res->lambda = lnT / tau_samp;
   res->rate   = 2.0 * (h.acc - acc0) / (par->N * tau_samp);
+  res->pc     = (h.vir - vir0) / t_samp; /* E.5 */
   if (h.r) PetscCall(MSDSlopes(&msd, s, d, res->D));
   st->candidates += h.cand;
   st->accepted += h.acc;
@@ -763,6 +771,7 @@ PetscErrorCode ImmixDSMCMultiRun(const ImmixMixture *mix0, const ImmixDSMCMultiP
   }
   STAT(lambda, 0, st->lambda, st->lambda_err);
   STAT(rate, 0, st->rate, st->rate_err);
+  STAT(pc, 0, st->pc, st->pc_err);
 #undef STAT
   if (par->kernel == IMMIX_DSMC_KERNEL_MAXWELL) st->collisions_per_second = R * (par->tau_equil + par->tau_sample) * par->N / 2 / (t1 - t0);
   else st->collisions_per_second = st->accepted / (t1 - t0);
