@@ -8,7 +8,7 @@
 # the same chi_ij.  Table 2, equal diameters (chi_ij common): the DSMC at phi against the DSMC
 # at phi = 0, a check free of any Sonine truncation: T1/T2 and a2 unchanged, lambda/chi equal.
 # Table 1 also has the collisional pressure, the virial of the simulated collisions
-# (docs/enskog.md E.5), against E.3 at the first-Sonine temperatures.
+# (docs/enskog.md E.5), against E.3 at the first-Sonine and at the measured temperatures.
 # Four independent runs per point (seeds S..S+R-1, S = 1, 1001, 2001, 3001), combined: mean of
 # the run means, error sqrt(sum err_k^2)/4.  Prints markdown tables.  ENSKOG_N, ENSKOG_R,
 # ENSKOG_TAU, ENSKOG_EQUIL, ENSKOG_PHI, ENSKOG_MIX (table 1; table 2 uses it with
@@ -27,7 +27,7 @@ point() {
   line="$line $(col "$tmp/h1.tsv" chi_11) $(col "$tmp/h1.tsv" chi_12) $(col "$tmp/h1.tsv" chi_22) $(col "$tmp/h1.tsv" pressure)"
   for S in 1 1001 2001 3001; do
     $B dsmc $MIX -diameters "$1" -packing_fraction "$2" -N "$N" -replicas "$R" -tau_equil "$EQ" -tau_sample "$TAU" -seed "$S" > "$tmp/d.tsv" || exit 1
-    for c in T_1 T_1_err T_2 lambda lambda_err a2_1 a2_1_err pressure pressure_err; do line="$line $(col "$tmp/d.tsv" $c)"; done
+    for c in T_1 T_1_err T_2 lambda lambda_err a2_1 a2_1_err pressure pressure_err pressure_at_T; do line="$line $(col "$tmp/d.tsv" $c)"; done
   done
   $B hcs $MIX -diameters "$1" -packing_fraction "$2" -sonine_order 0 > "$tmp/h0.tsv" || exit 1
   for M in 0 1; do for c in T_1 T_2 lambda a2_1; do line="$line $(col "$tmp/h$M.tsv" $c)"; done; done
@@ -43,27 +43,29 @@ def load(path):
     for l in open(path):
         v = list(map(float, l.split()))
         phi, c11, c12, c22, p = v[:5]
-        runs = [v[5 + 9 * k:14 + 9 * k] for k in range(4)]
-        th = v[41:]
+        runs = [v[5 + 10 * k:15 + 10 * k] for k in range(4)]
+        th = v[45:]
         n = len(runs)
         T1 = sum(r[0] for r in runs) / n; eT1 = math.sqrt(sum(r[1] ** 2 for r in runs)) / n
         T2 = sum(r[2] for r in runs) / n
         lam = sum(r[3] for r in runs) / n; elam = math.sqrt(sum(r[4] ** 2 for r in runs)) / n
         a2 = sum(r[5] for r in runs) / n; ea2 = math.sqrt(sum(r[6] ** 2 for r in runs)) / n
         pd = sum(r[7] for r in runs) / n; epd = math.sqrt(sum(r[8] ** 2 for r in runs)) / n
+        pT = sum(r[9] for r in runs) / n
         g = T1 / T2; eg = eT1 * (1 / T2 + T1 / T2 ** 2)  # T1 + T2 = 2 (x1 = 1/2): dT2 = -dT1
-        out.append(dict(phi=phi, c=(c11, c12, c22), p=p, pd=pd, epd=epd, g=g, eg=eg, lam=lam, elam=elam, a2=a2, ea2=ea2,
+        out.append(dict(phi=phi, c=(c11, c12, c22), p=p, pd=pd, epd=epd, pT=pT, g=g, eg=eg, lam=lam, elam=elam, a2=a2, ea2=ea2,
                         g0=th[0] / th[1], l0=th[2], g1=th[4] / th[5], l1=th[6], a21=th[7]))
     return out
 t1, t2 = load(sys.argv[1]), load(sys.argv[2])
 z = lambda v, e, t: "%+.1f" % ((v - t) / e)
 print("\nTable 1: sigma_1/sigma_2 = 2.  (z) = (DSMC - theory)/sigma; res = DSMC/M1 - 1 in units of 1e-3\n")
-print("| phi | chi_11 | chi_12 | chi_22 | p/(nT) DSMC (virial) | E.3 at M=1 (z) | T1/T2 DSMC | M=0 (z) | M=1 (z) | res | lambda DSMC | M=0 (z) | M=1 (z) | res | a2_1 DSMC | a2_1 M=1 |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("| phi | chi_11 | chi_12 | chi_22 | p/(nT) DSMC (virial) | E.3 at M=1 (z) | E.3 at DSMC T_i (z) | T1/T2 DSMC | M=0 (z) | M=1 (z) | res | lambda DSMC | M=0 (z) | M=1 (z) | res | a2_1 DSMC | a2_1 M=1 |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for r in t1:
     zp = "%+.1f" % ((r['pd'] - r['p']) / r['epd']) if r['epd'] > 0 else "-"
-    print("| %g | %.4f | %.4f | %.4f | %.5f ± %.5f | %.5f (%s) | %.5f ± %.5f | %.5f (%s) | %.5f (%s) | %+.2f ± %.2f | %.5f ± %.5f | %.5f (%s) | %.5f (%s) | %+.2f ± %.2f | %.4f ± %.4f | %.4f |" % (
-        r['phi'], *r['c'], r['pd'], r['epd'], r['p'], zp, r['g'], r['eg'], r['g0'], z(r['g'], r['eg'], r['g0']), r['g1'], z(r['g'], r['eg'], r['g1']),
+    zT = "%+.1f" % ((r['pd'] - r['pT']) / r['epd']) if r['epd'] > 0 else "-"
+    print("| %g | %.4f | %.4f | %.4f | %.5f ± %.5f | %.5f (%s) | %.5f (%s) | %.5f ± %.5f | %.5f (%s) | %.5f (%s) | %+.2f ± %.2f | %.5f ± %.5f | %.5f (%s) | %.5f (%s) | %+.2f ± %.2f | %.4f ± %.4f | %.4f |" % (
+        r['phi'], *r['c'], r['pd'], r['epd'], r['p'], zp, r['pT'], zT, r['g'], r['eg'], r['g0'], z(r['g'], r['eg'], r['g0']), r['g1'], z(r['g'], r['eg'], r['g1']),
         1e3 * (r['g'] / r['g1'] - 1), 1e3 * r['eg'] / r['g1'], r['lam'], r['elam'], r['l0'], z(r['lam'], r['elam'], r['l0']),
         r['l1'], z(r['lam'], r['elam'], r['l1']), 1e3 * (r['lam'] / r['l1'] - 1), 1e3 * r['elam'] / abs(r['l1']), r['a2'], r['ea2'], r['a21']))
 b = t2[0]

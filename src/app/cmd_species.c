@@ -524,6 +524,7 @@ PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
     PetscCall(ImmixTableAddColumn(t, "pressure", "p/(n T) = 1 + collisional virial of the simulated collisions (docs/enskog.md E.3; 1 at phi = 0)"));
     PetscCall(ImmixTableAddColumn(t, "pressure_err", "standard error over the replicas"));
     PetscCall(ImmixTableAddColumn(t, "pressure_theory", "E.3 at the theory's partial temperatures"));
+    PetscCall(ImmixTableAddColumn(t, "pressure_at_T", "E.3 at the measured partial temperatures T_k (E.3 holds for any isotropic distributions)"));
   }
   PetscCall(ImmixTableAddColumn(t, "collisions_per_second", "wall-clock rate of this run"));
   PetscCall(ImmixSweepGetSize(&sweep, &n));
@@ -560,6 +561,8 @@ PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
       PetscCall(ImmixTableSetReal(t, "pressure", 1 + st.pc));
       PetscCall(ImmixTableSetReal(t, "pressure_err", st.pc_err));
       PetscCall(ImmixTableSetReal(t, "pressure_theory", pth));
+      PetscCall(ImmixMixturePressure(&real, st.T, &pth, NULL));
+      PetscCall(ImmixTableSetReal(t, "pressure_at_T", pth));
     }
     PetscCall(ImmixTableSetReal(t, "collisions_per_second", st.collisions_per_second));
     PetscCall(ImmixTableEndRow(t));
