@@ -46,6 +46,10 @@ typedef struct {
   PetscReal mred[IMMIX_MAXS][IMMIX_MAXS]; /* mu_ij = m_i/(m_i+m_j)                      */
   PetscReal beta[IMMIX_MAXS][IMMIX_MAXS]; /* beta_ij = 2 mu_ji (1 + alpha_ij) - 1 (eq. 2.20) */
   PetscReal sigmaij[IMMIX_MAXS][IMMIX_MAXS]; /* sigma_ij = (sigma_i + sigma_j)/2 (unit sigma_s = 1)  */
+  PetscReal phi;         /* total packing fraction (Enskog; option -packing_fraction, default 0 = dilute) */
+  char      rdf[32];     /* pair correlation at contact type (option -rdf; "" = the default of d)   */
+  PetscReal chi[IMMIX_MAXS][IMMIX_MAXS]; /* pair correlation at contact chi_ij (1 at phi = 0)        */
+  PetscReal nsd;         /* n sigma_s^d = phi/(v_d sum_i x_i sigma_i^d), v_d the unit-diameter d-ball volume */
   PetscReal mbar;        /* velocity unit mass: m_1 m_s/(m_1 + m_s) (the binary reduced mass; m/2 for s = 1) */
   PetscReal rho;         /* mass density sum_i x_i m_i (n = 1)                          */
 } ImmixMixture;

@@ -564,7 +564,7 @@ static PetscReal Evaluate(const ImmixMixture *mix, PetscInt i, PetscInt j, const
   PetscReal      thg = thi * thj / (thi + thj), Cv = PetscSqrtReal(thi / (thi + thj)), Sv = PetscSqrtReal(thj / (thi + thj));
   PetscReal      kv = mix->mred[j][i] * (1 + mix->alpha[i][j]) / Sv;
   PetscReal      Nl = ell == 0 ? 1.0 : (ell == 1 ? (PetscReal)d : (PetscReal)((d - 1) * (d + 2)));
-  return PetscPowRealInt(mix->sigmaij[i][j], d - 1) / PETSC_SQRT2 / PetscSqrtReal(thg) * PetscPowReal(thi, -0.5 * (ell + 2 * n)) * PetscPowReal(thp, -0.5 * (ell + 2 * q)) * EvalParam(P, Cv, Sv, kv) / Nl;
+  return mix->chi[i][j] * PetscPowRealInt(mix->sigmaij[i][j], d - 1) / PETSC_SQRT2 / PetscSqrtReal(thg) * PetscPowReal(thi, -0.5 * (ell + 2 * n)) * PetscPowReal(thp, -0.5 * (ell + 2 * q)) * EvalParam(P, Cv, Sv, kv) / Nl;
 }
 
 static PetscErrorCode CheckArgs(PetscInt ell, PetscInt n, PetscInt side, PetscInt q, PetscInt a, PetscInt b)

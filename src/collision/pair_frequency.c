@@ -38,7 +38,7 @@ PetscErrorCode ImmixHardSpheresPairRates(const ImmixMixture *mix, const PetscRea
     PetscCheck(T[i] > 0 && PetscIsNormalReal(T[i]), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "hard-sphere pair frequency: temperature T_%" PetscInt_FMT "/T = %g must be positive and finite", i + 1, (double)T[i]);
     for (PetscInt j = 0; j < s; j++) {
       PetscReal S = T[i] / mix->m[i] + T[j] / mix->m[j];
-      r->w[i][j]    = 0.5 * d * Kd * PetscPowRealInt(mix->sigmaij[i][j], d - 1) * PetscSqrtReal(S); /* HS.1 / x_j */
+      r->w[i][j]    = 0.5 * d * Kd * mix->chi[i][j] * PetscPowRealInt(mix->sigmaij[i][j], d - 1) * PetscSqrtReal(S); /* HS.1 / x_j */
       r->dwdT[i][j] = i == j ? r->w[i][j] / (2 * T[i]) : r->w[i][j] / (2 * mix->m[i] * S);           /* HS.2 */
     }
   }

@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+PetscErrorCode ImmixEnskogTmpSetChi(ImmixMixture *); /* TEMPORARY: src/core/enskog_tmp.c */
+
 PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *mix)
 {
   PetscFunctionBegin;
@@ -182,6 +184,8 @@ PetscErrorCode ImmixMixtureSetFromOptions(ImmixMixture *mix)
     mix->alpha[1][0] = mix->alpha[0][1];
   }
   PetscCall(PetscOptionsBool("-tracer", "Use the tracer-limit (x1 -> 0) closed forms", NULL, mix->tracer, &mix->tracer, NULL));
+  PetscCall(ImmixOptionsRealMacro("-packing_fraction", "Total packing (solid volume) fraction phi of the Enskog theory (0 = dilute)", 0.0, PETSC_FALSE, 1.0, &mix->phi, NULL));
+  PetscCall(PetscOptionsString("-rdf", "Pair correlation at contact chi_ij (d = 3: bmcsl, d = 2: jenkins_mancini)", NULL, mix->rdf, mix->rdf, sizeof(mix->rdf), NULL));
   PetscOptionsEnd();
   PetscCall(ImmixMixtureSetUp(mix));
   PetscFunctionReturn(0);
@@ -232,6 +236,7 @@ PetscErrorCode ImmixMixtureSetUp(ImmixMixture *mix)
   mix->mbar = mix->m[0] * mix->m[s - 1] / (mix->m[0] + mix->m[s - 1]);
   mix->rho  = 0;
   for (PetscInt i = 0; i < s; i++) mix->rho += mix->x[i] * mix->m[i];
+  PetscCall(ImmixEnskogTmpSetChi(mix)); /* TEMPORARY (src/core/enskog_tmp.c): chi_ij, n sigma_s^d */
   PetscFunctionReturn(0);
 }
 
