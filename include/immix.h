@@ -34,6 +34,7 @@
 #include <immix/transport.h>
 #include <immix/multi.h>
 #include <immix/hard_spheres.h>
+#include <immix/enskog.h>
 #include <immix/collision.h>
 #include <immix/hcs_solver.h>
 #include <immix/spectrum.h>

@@ -29,6 +29,10 @@ struct _p_ImmixCollision {
   void                     *data;         /* the type's own state (freed by ops->destroy) */
 };
 
+/* HS.10 collision matrix of sector ell on n = 0..nb-1 at temperatures T[] and a2[] (NULL: 0),
+   row-major s nb x s nb (hard_spheres.c; used by the Enskog module enskog.c) */
+PetscErrorCode ImmixHardSpheresSectorMatrixInternal(const ImmixMixture *, const PetscReal T[], const PetscReal a2[], PetscInt ell, PetscInt nb, PetscReal *Lmom);
+
 /* the registered types' create functions */
 PETSC_EXTERN PetscErrorCode ImmixCollisionCreate_Maxwell(ImmixCollision);
 PETSC_EXTERN PetscErrorCode ImmixCollisionCreate_MaxwellImproved(ImmixCollision);

@@ -334,6 +334,18 @@ static PetscErrorCode SectorMatrix(const ImmixMixture *mix, const HSRef *r, Pets
   PetscFunctionReturn(0);
 }
 
+/* the sector matrix of HS.10 at given temperatures and a2 (internal: the Enskog module, enskog.c) */
+PetscErrorCode ImmixHardSpheresSectorMatrixInternal(const ImmixMixture *mix, const PetscReal T[], const PetscReal a2[], PetscInt ell, PetscInt nb, PetscReal *Lmom)
+{
+  HSRef r;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(&r, sizeof(r)));
+  for (PetscInt i = 0; i < mix->s; i++) { r.T[i] = T[i]; r.a2[i] = a2 ? a2[i] : 0; }
+  PetscCall(SectorMatrix(mix, &r, ell, nb, Lmom));
+  PetscFunctionReturn(0);
+}
+
 /* Phi_(i,k) = int V^(2k) f_i^(0) = x_i th_i^-k G_k (1 + a2_i k(k-1)/2) and its derivative along e_j - e_s */
 static PetscReal Phi(const ImmixMixture *mix, const HSRef *r, PetscInt i, PetscInt k)
 {

@@ -1,0 +1,46 @@
+#ifndef IMMIX_ENSKOG_H
+#define IMMIX_ENSKOG_H
+/*
+   Dense mixtures of inelastic hard spheres: the Enskog Navier-Stokes coefficients at packing
+   fraction mix->phi (pair correlation at contact mix->chi, n sigma_s^3 = mix->nsd) in the first
+   Sonine approximation (M = 1), d = 3: the theory of Garzo, Hrenya & Dufty (PRE 76, 031303 and
+   031304, 2007, "GHD") with the Maxwellian HCS (partial temperatures of the chi-scaled
+   hard-sphere HCS of order 0, a2_i = 0).  Derivation and sources: docs/enskog.md (labels EN.n).
+
+   Units: those of immix/hard_spheres.h (n = T = m_s = sigma_s = 1, time 1/nu_HS,
+   nu_HS = n sigma_s^2 sqrt(2T/m_s)); pressure in units n T; viscosities in n T/nu_HS;
+   conductivity in n T/(nu_HS m_s) per unit T (as kappa of the dilute code); zeta_U dimensionless.
+   Gradients: GHD's basis (grad T at constant densities n_j, grad u):
+     j_i = -rho D^T_i grad ln T + ...,  P = p I - eta (grad u + grad u^T - (2/3) div u I) - kappa div u I,
+     q = -lambda grad T + ...,  zeta = zeta0 + zeta_U div u.
+   phi = 0: eta_i, D^T_i and lambda equal those of ImmixHardSpheresTransportTriangular(mix, 0, .)
+   (eta_i, Dp_i + DT_i, kappa + L) to rounding (EN.9).
+*/
+#include <immix/mixture.h>
+
+typedef struct {
+  PetscInt  s;
+  PetscReal phi, nsd;             /* packing fraction, n sigma_s^3                             */
+  PetscReal T[IMMIX_MAXS];        /* HCS temperature ratios T_i/T (Maxwellian HCS at phi)      */
+  PetscReal zeta0;                /* HCS cooling rate (units nu_HS)                            */
+  PetscReal p, p_kin, p_col;      /* pressure p/(n T) = sum x_i T_i/T + collisional part       */
+  PetscReal eta, eta_kin, eta_col;/* shear viscosity: total, kinetic, collisional transfer     */
+  PetscReal eta_i[IMMIX_MAXS];    /* kinetic partial viscosities (sum = eta_kin)               */
+  PetscReal bulk;                 /* bulk viscosity kappa (collisional, from f^(0))            */
+  PetscReal zetaU, zeta10, zeta11;/* zeta_U = zeta10 (f^(0) collisional) + zeta11 (kinetic; not computed: 0) */
+  PetscReal DT[IMMIX_MAXS];       /* thermal diffusion D^T_i (grad T at constant n_j)          */
+  PetscReal lambda, lambda_kin, lambda_col; /* thermal conductivity (grad T at constant n_j)   */
+  PetscReal lambda_i[IMMIX_MAXS]; /* kinetic partial conductivities (sum = lambda_kin)         */
+  PetscReal cond;                 /* largest 1-norm condition number of the linear systems     */
+  char      note[160];
+} ImmixEnskogCoefficients;
+
+/*
+   ImmixEnskogTransport - the Enskog Navier-Stokes coefficients of GHD at M = 1 (d = 3) of the
+   mixture (mix->phi, mix->chi as set up by ImmixMixtureSetUp); phi = 0 gives the dilute values.
+*/
+PetscErrorCode ImmixEnskogTransport(const ImmixMixture *, ImmixEnskogCoefficients *);
+/* ImmixEnskogView - the coefficients as a table with units (NULL viewer: stdout) */
+PetscErrorCode ImmixEnskogView(const ImmixEnskogCoefficients *, PetscViewer);
+
+#endif

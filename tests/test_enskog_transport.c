@@ -1,0 +1,205 @@
+/*
+   Enskog Navier-Stokes coefficients (GHD, M = 1, d = 3; src/collision/enskog.c, docs/enskog.md):
+   - phi -> 0 equals the dilute first-Sonine code (ImmixHardSpheresTransportTriangular on the
+     Maxwellian HCS): eta_i, D^T_i = Dp_i + DT_i, lambda = kappa + L;
+   - one species: Garzo & Dufty 1999's closed forms (a2 = c = 0, the Maxwellian reference of
+     this module), written out here;
+   - elastic one species: Chapman & Cowling ch. 16 (first approximation), written out here;
+   - splitting a species into identical halves and permuting species change nothing;
+   - chi_ij of one species: Carnahan-Starling (d = 3), Henderson (d = 2).
+*/
+#include <immix.h>
+#include "check.h"
+
+static PetscErrorCode Mixture(ImmixMixture *mix, PetscInt s, const PetscReal m[], const PetscReal x[], const PetscReal au[], const PetscReal sg[], PetscReal phi)
+{
+  PetscFunctionBeginUser;
+  PetscCall(ImmixMixtureSetSpecies(mix, 3, s, m, x, au));
+  PetscCall(ImmixMixtureSetDiameters(mix, sg));
+  mix->phi = phi;
+  PetscCall(ImmixMixtureSetUp(mix));
+  PetscFunctionReturn(0);
+}
+
+/* phi = 0 and phi = 1e-9 against the dilute code */
+static PetscErrorCode DiluteLimit(void)
+{
+  const PetscReal m[3] = {2, 0.5, 1}, x[3] = {0.3, 0.2, 0.5}, sg[3] = {1.5, 0.7, 1}, au[6] = {0.8, 0.7, 0.9, 0.6, 0.85, 0.75};
+  char            name[128];
+
+  PetscFunctionBeginUser;
+  for (PetscInt s = 2; s <= 3; s++)
+    for (int k = 0; k < 2; k++) {
+      ImmixMixture            mix;
+      ImmixEnskogCoefficients e;
+      ImmixMultiCoefficients  c;
+      PetscReal               phi = k == 0 ? 0 : 1e-9, tol = k == 0 ? 1e-12 : 1e-8;
+      const PetscReal         bu[3] = {0.8, 0.7, 0.9};
+      PetscCall(Mixture(&mix, s, s == 3 ? m : (PetscReal[]){2, 1}, s == 3 ? x : (PetscReal[]){0.3, 0.7}, s == 3 ? au : bu, s == 3 ? sg : (PetscReal[]){1.5, 1}, phi));
+      PetscCall(ImmixEnskogTransport(&mix, &e));
+      PetscCall(ImmixHardSpheresTransportTriangular(&mix, 0, &c));
+      for (PetscInt i = 0; i < s; i++) {
+        PetscCall(PetscSNPrintf(name, sizeof(name), "s = %d phi = %g: eta_%d = dilute eta_i", (int)s, (double)phi, (int)i + 1));
+        CheckClose(name, e.eta_i[i], c.eta_i[i], tol, 0);
+        PetscCall(PetscSNPrintf(name, sizeof(name), "s = %d phi = %g: D^T_%d = dilute Dp_i + DT_i", (int)s, (double)phi, (int)i + 1));
+        CheckClose(name, e.DT[i], c.Dp[i] + c.DT[i], tol, 1e-14);
+      }
+      PetscCall(PetscSNPrintf(name, sizeof(name), "s = %d phi = %g: lambda = dilute kappa + L", (int)s, (double)phi));
+      CheckClose(name, e.lambda, c.kappa + c.L, tol, 0);
+      PetscCall(PetscSNPrintf(name, sizeof(name), "s = %d phi = %g: eta = dilute eta", (int)s, (double)phi));
+      CheckClose(name, e.eta, c.eta, tol, 0);
+      PetscCall(PetscSNPrintf(name, sizeof(name), "s = %d phi = %g: zeta0 = -lambda of the dilute code", (int)s, (double)phi));
+      CheckClose(name, e.zeta0, -c.lambda, tol, 0);
+      PetscCall(PetscSNPrintf(name, sizeof(name), "s = %d phi = %g: p = 1, bulk viscosity, zeta_U, collisional parts -> 0", (int)s, (double)phi));
+      CheckTrue(name, PetscAbsReal(e.p - 1) < 1e-8 && PetscAbsReal(e.bulk) < 1e-15 && PetscAbsReal(e.zetaU) < 1e-8 && PetscAbsReal(e.eta_col) < 1e-8 && PetscAbsReal(e.lambda_col) < 1e-8);
+    }
+  PetscFunctionReturn(0);
+}
+
+/* Garzo & Dufty 1999 (d = 3, one species, c = 0), reduced by eta_0, kappa_0 = (15/4) eta_0/m, nu_0 = p/eta_0 */
+static PetscErrorCode GD99(void)
+{
+  const PetscReal eta0 = 5.0 / 16 * PetscSqrtReal(2 / PETSC_PI); /* (5/(16 sigma^2)) sqrt(m T/pi) in units sqrt(m T)/(sqrt2 sigma^2) */
+  const PetscReal kap0 = 15.0 / 4 * eta0;
+  char            name[160];
+
+  PetscFunctionBeginUser;
+  for (int ia = 0; ia < 4; ia++)
+    for (int ip = 0; ip < 3; ip++) {
+      PetscReal               al = (PetscReal[]){0.5, 0.7, 0.9, 1.0}[ia], phi = (PetscReal[]){0.05, 0.2, 0.4}[ip];
+      PetscReal               chi = (1 - 0.5 * phi) / PetscPowRealInt(1 - phi, 3), xi = phi * chi;
+      PetscReal               zs = 5.0 / 12 * chi * (1 - al * al), nue = chi * (3 - al) * (1 + al) / 4;
+      PetscReal               nuk = chi * (1 + al) / 3 * (1 + 33.0 / 16 * (1 - al));
+      PetscReal               etak = (1 - 0.4 * (1 + al) * (1 - 3 * al) * xi) / (nue - 0.5 * zs);
+      PetscReal               kb = 128 / (5 * PETSC_PI) * phi * xi * (1 + al);
+      PetscReal               eta = etak * (1 + 0.8 * xi * (1 + al)) + 0.6 * kb;
+      PetscReal               lk = 2.0 / 3 * (1 + 0.6 * xi * (1 + al) * (1 + al) * (2 * al - 1)) / (nuk - 2 * zs);
+      PetscReal               lam = lk * (1 + 1.2 * xi * (1 + al)) + 256 / (25 * PETSC_PI) * phi * xi * (1 + al);
+      ImmixMixture            mix;
+      ImmixEnskogCoefficients e;
+      PetscCall(Mixture(&mix, 1, (PetscReal[]){1}, (PetscReal[]){1}, (PetscReal[]){al}, (PetscReal[]){1}, phi));
+      PetscCall(ImmixEnskogTransport(&mix, &e));
+#define GDCHECK(what, got, want) do { PetscCall(PetscSNPrintf(name, sizeof(name), "GD99 alpha = %g phi = %g: %s", (double)al, (double)phi, what)); CheckClose(name, got, want, 1e-12, 1e-15); } while (0)
+      GDCHECK("chi = Carnahan-Starling", mix.chi[0][0], chi);
+      GDCHECK("n sigma^3 = 6 phi/pi", mix.nsd, 6 * phi / PETSC_PI);
+      GDCHECK("p* = 1 + 2 (1+alpha) phi chi", e.p, 1 + 2 * (1 + al) * xi);
+      GDCHECK("zeta0 = zeta* nu_0, zeta* = (5/12) chi (1-alpha^2)", e.zeta0 * eta0, zs);
+      GDCHECK("eta_k* = (1 - (2/5)(1+alpha)(1-3alpha) phi chi)/(nu_eta* - zeta*/2)", e.eta_kin / eta0, etak);
+      GDCHECK("bulk viscosity kappa* = (128/(5 pi)) phi^2 chi (1+alpha)", e.bulk / eta0, kb);
+      GDCHECK("eta* = eta_k* (1 + (4/5) phi chi (1+alpha)) + (3/5) kappa*", e.eta / eta0, eta);
+      GDCHECK("lambda_k* = (2/3)(1 + (3/5) phi chi (1+alpha)^2 (2alpha-1))/(nu_kappa* - 2 zeta*)", e.lambda_kin / kap0, lk);
+      GDCHECK("lambda* = lambda_k* (1 + (6/5) phi chi (1+alpha)) + (256/(25 pi)) phi^2 chi (1+alpha)", e.lambda / kap0, lam);
+      GDCHECK("zeta_10 = -2 phi chi (1 - alpha^2)", e.zeta10, -2 * xi * (1 - al * al));
+#undef GDCHECK
+    }
+  PetscFunctionReturn(0);
+}
+
+/* Chapman & Cowling ch. 16, elastic one species, first approximation: y = b rho chi = (2 pi/3) n sigma^3 chi,
+   eta = (eta_0/chi)(1 + (2/5) y)^2 + (3/5) kappa, lambda = (lambda_0/chi)(1 + (3/5) y)^2 + (3/(2m)) kappa,
+   kappa = (4/9) sqrt(pi) n^2 sigma^4 chi sqrt(m T) (bulk viscosity); units sqrt(mT)/(sqrt2 sigma^2) */
+static PetscErrorCode ChapmanCowling(void)
+{
+  const PetscReal eta0 = 5.0 / 16 * PetscSqrtReal(2 / PETSC_PI), lam0 = 15.0 / 4 * eta0;
+  char            name[128];
+
+  PetscFunctionBeginUser;
+  for (int ip = 0; ip < 4; ip++) {
+    PetscReal               phi = (PetscReal[]){0.01, 0.1, 0.3, 0.45}[ip], n = 6 * phi / PETSC_PI, chi = (1 - 0.5 * phi) / PetscPowRealInt(1 - phi, 3);
+    PetscReal               y = 2 * PETSC_PI / 3 * n * chi, kb = PETSC_SQRT2 * 4.0 / 9 * PetscSqrtReal(PETSC_PI) * n * n * chi;
+    ImmixMixture            mix;
+    ImmixEnskogCoefficients e;
+    PetscCall(Mixture(&mix, 1, (PetscReal[]){1}, (PetscReal[]){1}, (PetscReal[]){1}, (PetscReal[]){1}, phi));
+    PetscCall(ImmixEnskogTransport(&mix, &e));
+    PetscCall(PetscSNPrintf(name, sizeof(name), "Chapman-Cowling phi = %g: bulk viscosity (4/9) sqrt(pi) n^2 sigma^4 chi sqrt(mT)", (double)phi));
+    CheckClose(name, e.bulk, kb, 1e-12, 0);
+    PetscCall(PetscSNPrintf(name, sizeof(name), "Chapman-Cowling phi = %g: eta = (eta_0/chi)(1 + 2y/5)^2 + 3 kappa/5", (double)phi));
+    CheckClose(name, e.eta, eta0 / chi * PetscSqr(1 + 0.4 * y) + 0.6 * kb, 1e-12, 0);
+    PetscCall(PetscSNPrintf(name, sizeof(name), "Chapman-Cowling phi = %g: lambda = (lambda_0/chi)(1 + 3y/5)^2 + 3 kappa/(2m)", (double)phi));
+    CheckClose(name, e.lambda, lam0 / chi * PetscSqr(1 + 0.6 * y) + 1.5 * kb, 1e-12, 0);
+    PetscCall(PetscSNPrintf(name, sizeof(name), "Chapman-Cowling phi = %g: p = nT(1 + y), zeta0 = zeta_U = 0", (double)phi));
+    CheckTrue(name, PetscAbsReal(e.p - 1 - y) < 1e-12 * (1 + y) && PetscAbsReal(e.zeta0) < 1e-14 && e.zetaU == 0);
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Compare(const char *what, const ImmixEnskogCoefficients *a, const ImmixEnskogCoefficients *b, const PetscInt map[], PetscInt sa)
+{
+  char      name[160];
+  PetscReal sa_eta[IMMIX_MAXS] = {0}, sa_DT[IMMIX_MAXS] = {0}, sa_l[IMMIX_MAXS] = {0};
+
+  PetscFunctionBeginUser;
+  const PetscReal ga[] = {a->p, a->zeta0, a->eta, a->eta_kin, a->eta_col, a->bulk, a->lambda, a->lambda_kin, a->lambda_col, a->zetaU};
+  const PetscReal gb[] = {b->p, b->zeta0, b->eta, b->eta_kin, b->eta_col, b->bulk, b->lambda, b->lambda_kin, b->lambda_col, b->zetaU};
+  const char     *nm[] = {"p", "zeta0", "eta", "eta_kin", "eta_col", "bulk", "lambda", "lambda_kin", "lambda_col", "zeta_U"};
+  for (int k = 0; k < 10; k++) {
+    PetscCall(PetscSNPrintf(name, sizeof(name), "%s: %s unchanged", what, nm[k]));
+    CheckClose(name, ga[k], gb[k], 1e-11, 1e-15);
+  }
+  /* b's species k is a's species map[k]: sum b's per-species quantities onto a's species */
+  for (PetscInt k = 0; k < b->s; k++) {
+    sa_eta[map[k]] += b->eta_i[k];
+    sa_DT[map[k]] += b->DT[k];
+    sa_l[map[k]] += b->lambda_i[k];
+  }
+  for (PetscInt i = 0; i < sa; i++) {
+    PetscCall(PetscSNPrintf(name, sizeof(name), "%s: species %d eta_i, D^T_i, lambda_i, T_i unchanged", what, (int)i + 1));
+    PetscReal Ti = 0;
+    for (PetscInt k = 0; k < b->s; k++)
+      if (map[k] == i) Ti = b->T[k];
+    CheckTrue(name, PetscAbsReal(sa_eta[i] - a->eta_i[i]) < 1e-11 * PetscAbsReal(a->eta) && PetscAbsReal(sa_DT[i] - a->DT[i]) < 1e-11 * (PetscAbsReal(a->DT[i]) + 1e-3) && PetscAbsReal(sa_l[i] - a->lambda_i[i]) < 1e-11 * PetscAbsReal(a->lambda) && PetscAbsReal(Ti - a->T[i]) < 1e-11);
+  }
+  PetscFunctionReturn(0);
+}
+
+/* splitting species 1 of a binary into two identical halves; permuting species 1 and 2 of a ternary */
+static PetscErrorCode SplitPermute(void)
+{
+  ImmixMixture            m2, m3, p3;
+  ImmixEnskogCoefficients a, b, c;
+  const PetscInt          split[3] = {0, 0, 1}, perm[3] = {1, 0, 2};
+
+  PetscFunctionBeginUser;
+  for (int ip = 0; ip < 2; ip++) {
+    PetscReal phi = ip ? 0.35 : 0.1;
+    PetscCall(Mixture(&m2, 2, (PetscReal[]){3, 1}, (PetscReal[]){0.4, 0.6}, (PetscReal[]){0.7, 0.8, 0.9}, (PetscReal[]){2, 1}, phi));
+    PetscCall(Mixture(&m3, 3, (PetscReal[]){3, 3, 1}, (PetscReal[]){0.25, 0.15, 0.6}, (PetscReal[]){0.7, 0.7, 0.8, 0.7, 0.8, 0.9}, (PetscReal[]){2, 2, 1}, phi));
+    PetscCall(ImmixEnskogTransport(&m2, &a));
+    PetscCall(ImmixEnskogTransport(&m3, &b));
+    PetscCall(Compare(phi > 0.2 ? "split binary phi = 0.35" : "split binary phi = 0.1", &a, &b, split, 2));
+  }
+  PetscCall(Mixture(&m3, 3, (PetscReal[]){2, 0.5, 1}, (PetscReal[]){0.3, 0.2, 0.5}, (PetscReal[]){0.8, 0.7, 0.9, 0.6, 0.85, 0.75}, (PetscReal[]){1.5, 0.7, 1}, 0.3));
+  PetscCall(Mixture(&p3, 3, (PetscReal[]){0.5, 2, 1}, (PetscReal[]){0.2, 0.3, 0.5}, (PetscReal[]){0.6, 0.7, 0.85, 0.8, 0.9, 0.75}, (PetscReal[]){0.7, 1.5, 1}, 0.3));
+  PetscCall(ImmixEnskogTransport(&m3, &a));
+  PetscCall(ImmixEnskogTransport(&p3, &c));
+  PetscCall(Compare("ternary phi = 0.3, species 1 <-> 2", &a, &c, perm, 3));
+  /* the density changes something: a check that the dense terms are not inert */
+  CheckTrue("ternary phi = 0.3: eta_col/eta > 0.2 and bulk > 0", a.eta_col > 0.2 * a.eta && a.bulk > 0);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RDF2D(void)
+{
+  ImmixMixture mix;
+
+  PetscFunctionBeginUser;
+  PetscCall(ImmixMixtureSetSpecies(&mix, 2, 1, (PetscReal[]){1}, (PetscReal[]){1}, (PetscReal[]){0.9}));
+  mix.phi = 0.3;
+  PetscCall(ImmixMixtureSetUp(&mix));
+  CheckClose("d = 2, one species: chi = Henderson (1 - 7 phi/16)/(1 - phi)^2", mix.chi[0][0], (1 - 7 * 0.3 / 16) / PetscSqr(1 - 0.3), 1e-14, 0);
+  CheckClose("d = 2: n sigma^2 = 4 phi/pi", mix.nsd, 4 * 0.3 / PETSC_PI, 1e-14, 0);
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  PetscCall(DiluteLimit());
+  PetscCall(GD99());
+  PetscCall(ChapmanCowling());
+  PetscCall(SplitPermute());
+  PetscCall(RDF2D());
+  PetscCall(PetscFinalize());
+  return CheckSummary("test_enskog_transport");
+}
