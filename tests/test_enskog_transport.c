@@ -37,7 +37,12 @@ static PetscErrorCode DiluteLimit(void)
       const PetscReal         bu[3] = {0.8, 0.7, 0.9};
       PetscCall(Mixture(&mix, s, s == 3 ? m : (PetscReal[]){2, 1}, s == 3 ? x : (PetscReal[]){0.3, 0.7}, s == 3 ? au : bu, s == 3 ? sg : (PetscReal[]){1.5, 1}, phi));
       PetscCall(ImmixEnskogTransport(&mix, &e));
-      PetscCall(ImmixHardSpheresTransportTriangular(&mix, 0, &c));
+      { /* the dilute code on the same mixture at phi = 0 (it refuses phi > 0) */
+        ImmixMixture dil = mix;
+        dil.phi = 0;
+        PetscCall(ImmixMixtureSetUp(&dil));
+        PetscCall(ImmixHardSpheresTransportTriangular(&dil, 0, &c));
+      }
       for (PetscInt i = 0; i < s; i++) {
         PetscCall(PetscSNPrintf(name, sizeof(name), "s = %d phi = %g: eta_%d = dilute eta_i", (int)s, (double)phi, (int)i + 1));
         CheckClose(name, e.eta_i[i], c.eta_i[i], tol, 0);
@@ -200,6 +205,16 @@ int main(int argc, char **argv)
   PetscCall(ChapmanCowling());
   PetscCall(SplitPermute());
   PetscCall(RDF2D());
+  { /* the dilute Sonine code refuses phi > 0 */
+    ImmixMixture           mix;
+    ImmixMultiCoefficients c;
+    PetscErrorCode         ierr;
+    PetscCall(Mixture(&mix, 2, (PetscReal[]){2, 1}, (PetscReal[]){0.3, 0.7}, (PetscReal[]){0.8, 0.7, 0.9}, (PetscReal[]){1.5, 1}, 0.2));
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = ImmixHardSpheresTransport(&mix, 1, &c);
+    PetscCall(PetscPopErrorHandler());
+    CheckTrue("ImmixHardSpheresTransport refuses phi = 0.2 (PETSC_ERR_USER_INPUT)", ierr == PETSC_ERR_USER_INPUT);
+  }
   PetscCall(PetscFinalize());
   return CheckSummary("test_enskog_transport");
 }

@@ -9,6 +9,7 @@
 #include <immix/options.h>
 #include "sweep.h"
 #include <immix/transport.h>
+#include <immix/enskog.h>
 
 typedef struct {
   PetscReal crit_tol, pole_tol;
@@ -205,6 +206,35 @@ static PetscErrorCode Run(ImmixTransportSolver solver, ImmixTable tab, const Imm
   PetscFunctionReturn(0);
 }
 
+/* -packing_fraction phi > 0: the Enskog Navier-Stokes coefficients (hard spheres, M = 1) */
+static PetscErrorCode EnskogRun(const ImmixMixture *mix, ImmixCollision coll)
+{
+  ImmixCollisionType      type;
+  PetscInt                M;
+  PetscBool               hs, help = PETSC_FALSE;
+  ImmixEnskogCoefficients e;
+
+  PetscFunctionBegin;
+  PetscCheck(coll, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-packing_fraction %g: the Enskog transport needs -collision hard_spheres (not %s)", (double)mix->phi, IMMIX_COLLISION_MAXWELL);
+  PetscCall(ImmixCollisionGetType(coll, &type));
+  PetscCall(PetscStrcmp(type, IMMIX_COLLISION_HARD_SPHERES, &hs));
+  PetscCheck(hs, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-packing_fraction %g: the Enskog transport needs -collision hard_spheres (not %s)", (double)mix->phi, type);
+  PetscCall(ImmixCollisionGetSonineOrder(coll, &M));
+  PetscCheck(M == 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-packing_fraction %g: the Enskog transport is available at Sonine order 1 only (-sonine_order %" PetscInt_FMT ")", (double)mix->phi, M);
+  PetscCall(ImmixOptionsCheckUnused());
+  PetscCall(ImmixAppHelpOnly(&help));
+  if (help) PetscFunctionReturn(0);
+  PetscCall(ImmixEnskogTransport(mix, &e));
+  { /* stdout carries the result (PETSC_STDOUT is stderr in the program) */
+    PetscViewer v;
+    PetscCall(PetscViewerASCIIOpenWithFILE(PETSC_COMM_SELF, stdout, &v));
+    PetscCall(PetscFPrintf(PETSC_COMM_SELF, stdout, "# immix transport, dense (Enskog): -packing_fraction %g, docs/enskog.md\n", (double)mix->phi));
+    PetscCall(ImmixEnskogView(&e, v));
+    PetscCall(PetscViewerDestroy(&v));
+  }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixCommandTransport(void)
 {
   ImmixMixture         base;
@@ -224,6 +254,12 @@ PetscErrorCode ImmixCommandTransport(void)
     ImmixCollision coll;
     PetscBool      plain;
     PetscCall(ImmixAppCollision("transport", IMMIX_COLLISION_CAP_TRANSPORT, "Navier-Stokes transport coefficients", &coll, &plain));
+    if (base.phi > 0) { /* dense: the Enskog coefficients of GHD (M = 1, d = 3), docs/enskog.md */
+      ierr = EnskogRun(&base, coll);
+      PetscCall(ImmixCollisionDestroy(&coll));
+      PetscCall(ierr);
+      PetscFunctionReturn(0);
+    }
     if (base.s != 2 || !plain) { /* s species or another collision model: the general command */
       ierr = ImmixCommandTransportSpecies(&base, coll);
       PetscCall(ImmixCollisionDestroy(&coll));

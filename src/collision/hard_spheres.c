@@ -537,6 +537,7 @@ static PetscErrorCode TransportSolve(const ImmixMixture *mix, PetscInt M, PetscI
   PetscCheck(M >= 1 && M <= IMMIX_SONINE_MAX, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "hard-sphere transport: Sonine order M = %" PetscInt_FMT " not allowed (1 <= M <= %d; 0 is the Maxwellian HCS only)", M, IMMIX_SONINE_MAX);
   PetscCheck(hcs_order == 0 || hcs_order == 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "hard-sphere transport: reference HCS order %" PetscInt_FMT " not allowed (0 = Maxwellian, 1 = first Sonine)", hcs_order);
   PetscCall(CheckMixture(mix));
+  PetscCheck(mix->phi == 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "hard-sphere transport: packing fraction phi = %g > 0 needs the Enskog coefficients (ImmixEnskogTransport, M = 1); the dilute Sonine solution has no collisional transfer", (double)mix->phi);
   PetscCall(PetscMemzero(c, sizeof(*c)));
   c->s = s;
   PetscCall(Reference(mix, hcs_order, &r));
