@@ -12,7 +12,7 @@
    One species: Carnahan-Starling (1 - phi/2)/(1-phi)^3 and Henderson (1 - 7 phi/16)/(1-phi)^2.
    n sigma_s^d = phi/(v_d sum_i x_i s_i^d), v_d = pi^(d/2)/(2^d Gamma(d/2+1)).
 */
-#include <immix/mixture.h>
+#include "enskog_tmp.h"
 #include <gsl/gsl_sf_gamma.h>
 
 PetscErrorCode ImmixEnskogTmpSetChi(ImmixMixture *mix)

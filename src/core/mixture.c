@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-PetscErrorCode ImmixEnskogTmpSetChi(ImmixMixture *); /* TEMPORARY: src/core/enskog_tmp.c */
+#include "enskog_tmp.h" /* TEMPORARY: src/core/enskog_tmp.c */
 
 PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *mix)
 {
