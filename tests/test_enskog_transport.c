@@ -10,6 +10,8 @@
 */
 #include <immix.h>
 #include "check.h"
+#include <gsl/gsl_rng.h>
+#include <gsl/gsl_randist.h>
 
 static PetscErrorCode Mixture(ImmixMixture *mix, PetscInt s, const PetscReal m[], const PetscReal x[], const PetscReal au[], const PetscReal sg[], PetscReal phi)
 {
@@ -196,6 +198,91 @@ static PetscErrorCode RDF2D(void)
   PetscFunctionReturn(0);
 }
 
+/* Monte Carlo quadrature of the Enskog gradient term: the source of species i from j per unit
+   x_i x_j nsd chi_ij sigma_ij^3 is E[4 pi Theta(s.g)(s.g)(s.W)(psi(V1') + psi(V1))] over V1 ~ F_i,
+   V2 ~ F_j, s uniform on the sphere, W = (grad f_j)/f_j per unit gradient (first-order expansion of
+   f_j(r -+ sigma_ij s) in the gain and loss terms; the gain term moved to direct collisions). This
+   is the definition of EN.12, evaluated independently of its closed forms. */
+static PetscReal Psi(int k, PetscReal mi, PetscReal Ti, const double V[3])
+{
+  PetscReal V2 = V[0] * V[0] + V[1] * V[1] + V[2] * V[2], X = 0.5 * mi * V2 / Ti;
+  switch (k) {
+  case 0: return mi * V[0] * V[1];
+  case 1: return mi * V[0];
+  case 2: return (0.5 * mi * V2 - 2.5 * Ti) * V[0];
+  default: return 0.5 * X * X - 2.5 * X + 15.0 / 8;
+  }
+}
+
+static PetscErrorCode SourcesMC(void)
+{
+  ImmixMixture mix;
+  PetscReal    T[2] = {1.1, 0.9};
+  gsl_rng     *r = gsl_rng_alloc(gsl_rng_mt19937);
+  const long   N = 4000000;
+  const char  *what[4] = {"shear (m V_x V_y)", "grad ln T (m V_x)", "grad ln T (S_i)", "div u (S_2)"};
+  char         name[160];
+
+  PetscFunctionBeginUser;
+  PetscCall(Mixture(&mix, 2, (PetscReal[]){2, 1}, (PetscReal[]){0.4, 0.6}, (PetscReal[]){0.6, 0.7, 0.8}, (PetscReal[]){1.5, 1}, 0.2));
+  for (PetscInt i = 0; i < 2; i++)
+    for (PetscInt j = 0; j < 2; j++) {
+      PetscReal K[4], mi = mix.m[i], mj = mix.m[j], mji = mix.mred[j][i], a = mix.alpha[i][j];
+      double    sum[4] = {0, 0, 0, 0}, sum2[4] = {0, 0, 0, 0};
+      PetscCall(ImmixEnskogPairSources(&mix, T, i, j, K));
+      gsl_rng_set(r, 777 + 10 * i + j);
+      for (long n = 0; n < N; n++) {
+        double V1[3], V2[3], e[3], g[3], V1p[3], sg = 0, W[4][3];
+        for (int c = 0; c < 3; c++) { V1[c] = gsl_ran_gaussian(r, PetscSqrtReal(T[i] / mi)); V2[c] = gsl_ran_gaussian(r, PetscSqrtReal(T[j] / mj)); }
+        gsl_ran_dir_3d(r, &e[0], &e[1], &e[2]);
+        for (int c = 0; c < 3; c++) { g[c] = V1[c] - V2[c]; sg += e[c] * g[c]; }
+        if (sg <= 0) continue;
+        for (int c = 0; c < 3; c++) V1p[c] = V1[c] - mji * (1 + a) * sg * e[c];
+        {
+          double v2 = V2[0] * V2[0] + V2[1] * V2[1] + V2[2] * V2[2], f = mj / T[j];
+          W[0][0] = 0.5 * f * V2[1]; W[0][1] = 0.5 * f * V2[0]; W[0][2] = 0;           /* d_x u_y = d_y u_x = 1/2 */
+          W[1][0] = W[2][0] = -1.5 + 0.5 * mj * v2 / T[j]; W[1][1] = W[1][2] = W[2][1] = W[2][2] = 0; /* d_x ln T = 1, T d f_j/dT */
+          for (int c = 0; c < 3; c++) W[3][c] = f * V2[c] / 3;                          /* d_a u_b = delta_ab/3 */
+        }
+        for (int k = 0; k < 4; k++) {
+          double h = 4 * PETSC_PI * sg * (e[0] * W[k][0] + e[1] * W[k][1] + e[2] * W[k][2]) * (Psi(k, mi, T[i], V1p) + Psi(k, mi, T[i], V1));
+          sum[k] += h; sum2[k] += h * h;
+        }
+      }
+      for (int k = 0; k < 4; k++) {
+        double mean = sum[k] / N, err = PetscSqrtReal((sum2[k] / N - mean * mean) / N);
+        PetscCall(PetscSNPrintf(name, sizeof(name), "EN.12 pair (%d,%d) %s: closed form = Monte Carlo (%.3g +- %.2g) within 5 sigma", (int)i + 1, (int)j + 1, what[k], mean, err));
+        CheckClose(name, K[k], mean, 0, 5 * err);
+      }
+    }
+  gsl_rng_free(r);
+  PetscFunctionReturn(0);
+}
+
+/* zeta11 = sum_i x_i T_i sum_k (d zeta_i/d a_k) a_k (brackets) against MFIX cooling_rate_tc.f's closed form
+   (sqrt(pi) v0^3/(2 n T)) sum_ij e_i n_i n_j sigma_ij^2 chi_ij m_j mu_ij (1 - alpha_ij^2) sqrt(th_j/(th_i^3 (th_i + th_j)))
+   with its amplitude e_i = a_i/2 (GHD's polynomial 2 S_2), in units nu_HS: (sqrt(pi)/2) sum_ij a_i x_i x_j ... */
+static PetscErrorCode Zeta11Normalisation(void)
+{
+  ImmixMixture mix;
+  PetscReal    T[3] = {1.2, 0.7, 1.05}, zt[3], dz[IMMIX_MAXS][IMMIX_MAXS], a[3] = {0.3, -0.5, 0.8};
+
+  PetscFunctionBeginUser;
+  PetscCall(Mixture(&mix, 3, (PetscReal[]){2, 0.5, 1}, (PetscReal[]){0.3, 0.2, 0.5}, (PetscReal[]){0.8, 0.7, 0.9, 0.6, 0.85, 0.75}, (PetscReal[]){1.5, 0.7, 1}, 0.25));
+  PetscCall(ImmixHardSpheresCoolingRates(&mix, T, NULL, zt, dz));
+  for (int k = 0; k < 3; k++) {
+    PetscReal got = 0, want = 0;
+    for (PetscInt i = 0; i < 3; i++) {
+      got += mix.x[i] * T[i] * dz[i][k] * a[k];
+      PetscInt  ii = k;
+      PetscReal thi = mix.m[ii] / T[ii], thj = mix.m[i] / T[i];
+      want += 0.5 * PetscSqrtReal(PETSC_PI) * a[k] * mix.x[ii] * mix.x[i] * PetscSqr(mix.sigmaij[ii][i]) * mix.chi[ii][i] * mix.m[i] * mix.mred[ii][i] * (1 - PetscSqr(mix.alpha[ii][i])) * PetscSqrtReal(thj / (thi * thi * thi * (thi + thj)));
+    }
+    CheckClose(k == 0 ? "zeta11 coefficient of a_1: brackets = MFIX closed form with e = a/2" : (k == 1 ? "zeta11 coefficient of a_2: brackets = MFIX closed form" : "zeta11 coefficient of a_3: brackets = MFIX closed form"), got, want, 1e-12, 0);
+  }
+  PetscFunctionReturn(0);
+}
+
 int main(int argc, char **argv)
 {
   PetscFunctionBeginUser;
@@ -205,6 +292,8 @@ int main(int argc, char **argv)
   PetscCall(ChapmanCowling());
   PetscCall(SplitPermute());
   PetscCall(RDF2D());
+  PetscCall(SourcesMC());
+  PetscCall(Zeta11Normalisation());
   { /* the dilute Sonine code refuses phi > 0 */
     ImmixMixture           mix;
     ImmixMultiCoefficients c;

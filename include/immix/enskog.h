@@ -27,7 +27,8 @@ typedef struct {
   PetscReal eta, eta_kin, eta_col;/* shear viscosity: total, kinetic, collisional transfer     */
   PetscReal eta_i[IMMIX_MAXS];    /* kinetic partial viscosities (sum = eta_kin)               */
   PetscReal bulk;                 /* bulk viscosity kappa (collisional, from f^(0))            */
-  PetscReal zetaU, zeta10, zeta11;/* zeta_U = zeta10 (f^(0) collisional) + zeta11 (kinetic; not computed: 0) */
+  PetscReal zetaU, zeta10, zeta11;/* zeta_U = zeta10 (collisional, from f^(0)) + zeta11 (kinetic, from a2U) */
+  PetscReal a2U[IMMIX_MAXS];      /* first-order S_2 amplitudes per unit div u (units 1/nu_HS): f_i^(1) = n_i a2U_i F_i S_2 div u */
   PetscReal DT[IMMIX_MAXS];       /* thermal diffusion D^T_i (grad T at constant n_j)          */
   PetscReal lambda, lambda_kin, lambda_col; /* thermal conductivity (grad T at constant n_j)   */
   PetscReal lambda_i[IMMIX_MAXS]; /* kinetic partial conductivities (sum = lambda_kin)         */
@@ -40,6 +41,13 @@ typedef struct {
    mixture (mix->phi, mix->chi as set up by ImmixMixtureSetUp); phi = 0 gives the dilute values.
 */
 PetscErrorCode ImmixEnskogTransport(const ImmixMixture *, ImmixEnskogCoefficients *);
+/*
+   ImmixEnskogPairSources - the collisional-transfer source terms of species i from collisions
+   with j at the temperatures T[] (EN.12), per unit x_i x_j (n sigma_s^3) chi_ij sigma_ij^3:
+   K[0] shear (test m_i V_x V_y, per unit d_x u_y + d_y u_x), K[1] grad ln T (m_i V_x),
+   K[2] grad ln T (S_i = (m_i V^2/2 - (5/2) T_i) V_x), K[3] div u (S_2(m_i V^2/(2 T_i)))
+*/
+PetscErrorCode ImmixEnskogPairSources(const ImmixMixture *, const PetscReal T[], PetscInt i, PetscInt j, PetscReal K[4]);
 /* ImmixEnskogView - the coefficients as a table with units (NULL viewer: stdout) */
 PetscErrorCode ImmixEnskogView(const ImmixEnskogCoefficients *, PetscViewer);
 

@@ -27,6 +27,39 @@ static void Pressure(const ImmixMixture *mix, const PetscReal T[], PetscReal *pk
   *pc *= mix->nsd * 2 * PETSC_PI / 3;
 }
 
+/* EN.12: the collisional-transfer source terms per pair, K_ij[...] of the Enskog gradient expansion
+   projected on the M = 1 trial polynomials of species i, per unit x_i x_j nsd chi_ij sigma_ij^3 */
+PetscErrorCode ImmixEnskogPairSources(const ImmixMixture *mix, const PetscReal T[], PetscInt i, PetscInt j, PetscReal K[4])
+{
+  const PetscReal mij = mix->mred[i][j], mji = mix->mred[j][i], a = mix->alpha[i][j], mi = mix->m[i], mj = mix->m[j];
+  const PetscReal thi = mi / T[i], thj = mj / T[j], r = (thi + thj) / thj;
+
+  PetscFunctionBegin;
+  PetscCheck(i >= 0 && i < mix->s && j >= 0 && j < mix->s, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "Enskog pair sources: species pair (%" PetscInt_FMT ", %" PetscInt_FMT ") outside 1..%" PetscInt_FMT, i + 1, j + 1, mix->s);
+  /* shear, m_i V_x V_y per unit (d_x u_y + d_y u_x) (EN.3) */
+  K[0] = -2 * PETSC_PI / 15 * mi * mji * (1 + a) * (mji * (3 * a - 1) * (T[i] / mi + T[j] / mj) - 4 * (T[i] - T[j]) / (mi + mj));
+  /* grad ln T at constant n: m_i V_x (EN.5) and S_i = (m_i V^2/2 - (5/2) T_i) V_x (EN.7) */
+  K[1] = -2 * PETSC_PI / 3 * mij * T[j] * (1 + a);
+  K[2] = -PETSC_PI / 3 * mij * T[j] * (1 + a) * (T[i] / mi * (5 * (mij * mij - 1) + (1 - 9 * a) * mij * mji + (2 + 3 * a + 6 * a * a) * mji * mji) + 6 * T[j] / mj * mji * mji * (1 + a) * (1 + a));
+  /* div u: S_2(X_i), X_i = m_i V^2/(2 T_i) (EN.11) */
+  K[3] = -PETSC_PI / 12 * mji * (1 + a) * (40 * (mij - 1) + 4 * (19 + 9 * a) * mji - 48 * mji * mji * r * (1 + a) * (1 + a) + 15 * mji * mji * mji * r * r * PetscPowRealInt(1 + a, 3));
+  PetscFunctionReturn(0);
+}
+
+/* sum_j x_i x_j nsd chi_ij sigma_ij^3 K_ij[k] */
+static PetscErrorCode SourceSum(const ImmixMixture *mix, const PetscReal T[], PetscInt i, PetscInt k, PetscReal *sum)
+{
+  PetscReal K[4];
+
+  PetscFunctionBegin;
+  *sum = 0;
+  for (PetscInt j = 0; j < mix->s; j++) {
+    PetscCall(ImmixEnskogPairSources(mix, T, i, j, K));
+    *sum += mix->x[i] * mix->x[j] * mix->nsd * mix->chi[i][j] * PetscPowRealInt(mix->sigmaij[i][j], 3) * K[k];
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Solve(PetscInt n, const PetscReal *A, const PetscReal *b, PetscReal *x, PetscReal *cond)
 {
   PetscBool sing;
@@ -64,14 +97,10 @@ static PetscErrorCode EnskogSolve(const ImmixMixture *mix, ImmixEnskogCoefficien
   /* EN.3/EN.4: shear viscosity. (L_2 - zeta0/2) eta^k = x_i T_i + nsd S2_i */
   PetscCall(ImmixHardSpheresSectorMatrixInternal(mix, T, NULL, 2, 1, L1));
   for (PetscInt i = 0; i < s; i++) {
-    PetscReal S2 = 0;
-    for (PetscInt j = 0; j < s; j++) {
-      PetscReal mji = mix->mred[j][i], a = mix->alpha[i][j];
-      S2 += mix->x[j] * mji * PetscPowRealInt(mix->sigmaij[i][j], 3) * mix->chi[i][j] * (1 + a) * (mji * (3 * a - 1) * (T[i] / mix->m[i] + T[j] / mix->m[j]) - 4 * (T[i] - T[j]) / (mix->m[i] + mix->m[j]));
-    }
-    S2 *= 2 * PETSC_PI / 15 * mix->m[i] * mix->x[i] * nsd;
+    PetscReal S2;
+    PetscCall(SourceSum(mix, T, i, 0, &S2));
     for (PetscInt k = 0; k < s; k++) A[i * s + k] = L1[i * s + k] + (i == k ? 0.5 * lam : 0);
-    B[i] = mix->x[i] * T[i] + S2;
+    B[i] = mix->x[i] * T[i] - S2;
   }
   PetscCall(Solve(s, A, B, c->eta_i, &c->cond));
   /* EN.6: bulk viscosity from f^(0) */
@@ -92,9 +121,9 @@ static PetscErrorCode EnskogSolve(const ImmixMixture *mix, ImmixEnskogCoefficien
   if (s > 1) {
     PetscCall(ImmixHardSpheresSectorMatrixInternal(mix, T, NULL, 1, 1, L1));
     for (PetscInt i = 0; i < s; i++) {
-      PetscReal K = 0;
-      for (PetscInt j = 0; j < s; j++) K += mix->x[j] * mix->mred[i][j] * mix->chi[i][j] * PetscPowRealInt(mix->sigmaij[i][j], 3) * T[j] * (1 + mix->alpha[i][j]);
-      B[i] = c->p * mix->x[i] * mix->m[i] / rho - mix->x[i] * T[i] - nsd * 2 * PETSC_PI / 3 * mix->x[i] * K;
+      PetscReal K;
+      PetscCall(SourceSum(mix, T, i, 1, &K));
+      B[i] = c->p * mix->x[i] * mix->m[i] / rho - mix->x[i] * T[i] + K;
       for (PetscInt k = 0; k < s; k++) A[i * s + k] = L1[i * s + k] + (i == k ? lam : 0);
     }
     for (PetscInt k = 0; k < s; k++) A[(s - 1) * s + k] = 1;
@@ -109,13 +138,9 @@ static PetscErrorCode EnskogSolve(const ImmixMixture *mix, ImmixEnskogCoefficien
     const PetscInt N = 2 * s;
     for (PetscInt i = 0; i < s; i++) {
       PetscInt  r0 = i * 2, r1 = i * 2 + 1;
-      PetscReal ci = 2.5 * T[i] / mix->m[i], S4 = 0;
-      for (PetscInt j = 0; j < s; j++) {
-        PetscReal mij = mix->mred[i][j], mji = mix->mred[j][i], a = mix->alpha[i][j];
-        S4 += mix->x[j] * mij * mix->chi[i][j] * PetscPowRealInt(mix->sigmaij[i][j], 3) * T[j] * (1 + a) * (T[i] / mix->m[i] * (5 * (mij * mij - 1) + (1 - 9 * a) * mij * mji + (2 + 3 * a + 6 * a * a) * mji * mji) + 6 * T[j] / mix->m[j] * mji * mji * (1 + a) * (1 + a));
-      }
-      S4 *= 2 * PETSC_PI * mix->x[i] * nsd;
-      B[i] = -2.5 * mix->x[i] * T[i] * T[i] / mix->m[i] - S4 / 6;
+      PetscReal ci = 2.5 * T[i] / mix->m[i], S4;
+      PetscCall(SourceSum(mix, T, i, 2, &S4));
+      B[i] = -2.5 * mix->x[i] * T[i] * T[i] / mix->m[i] + S4;
       for (PetscInt k = 0; k < s; k++) {
         PetscInt  c0 = k * 2, c1 = k * 2 + 1;
         PetscReal a11 = L2[r1 * N + c1] + (r1 == c1 ? 2 * lam : 0), a01 = L2[r0 * N + c1];
@@ -146,7 +171,35 @@ static PetscErrorCode EnskogSolve(const ImmixMixture *mix, ImmixEnskogCoefficien
   for (PetscInt i = 0; i < s; i++)
     for (PetscInt j = 0; j < s; j++) c->zeta10 -= mix->x[i] * mix->x[j] * mix->mred[j][i] * PetscPowRealInt(mix->sigmaij[i][j], 3) * mix->chi[i][j] * (1 - mix->alpha[i][j] * mix->alpha[i][j]) * T[i];
   c->zeta10 *= nsd * 2 * PETSC_PI / 3;
-  c->zeta11 = 0;
+  /* EN.11: kinetic part, f_k^(1) = n_k a_k F_k S_2(X_k) div u (S_2 = X^2/2 - 5X/2 + 15/8), the rows
+     projected on S_2(X_i): -(3/2) zeta0 N2 x_i a_i - sum_k C_ik a_k = src_i, N2 = <S_2^2> = 15/8,
+     C_ik = x_i d<S_2(X_i) J>_i/d a_k (brackets), src_i = int S_2(X_i) J^(1)_i = x_i ebar_i/2 */
+  {
+    PetscReal dz[NS][NS], zt[NS], av[NS], N2 = d * (d + 2) / 8.0;
+    for (PetscInt i = 0; i < s; i++) {
+      PetscReal thi = 0.5 * mix->m[i] / T[i], dv1[NS], dv2[NS];
+      for (PetscInt k = 0; k < s; k++) dv1[k] = dv2[k] = 0;
+      for (PetscInt j = 0; j < s; j++) {
+        PetscReal b;
+        for (PetscInt on = 1; on <= 2; on++) {
+          PetscInt kk = on == 1 ? i : j;
+          PetscCall(ImmixHardSpheresBracketS2(mix, i, j, T, 0, 1, 1, 0, on, &b));
+          dv1[kk] += mix->x[j] * b;
+          PetscCall(ImmixHardSpheresBracketS2(mix, i, j, T, 0, 2, 1, 0, on, &b));
+          dv2[kk] += mix->x[j] * b;
+        }
+      }
+      for (PetscInt k = 0; k < s; k++) A[i * s + k] = -mix->x[i] * (0.5 * thi * thi * dv2[k] - 2.5 * thi * dv1[k]) - (i == k ? 1.5 * c->zeta0 * N2 * mix->x[i] : 0);
+      PetscCall(SourceSum(mix, T, i, 3, &B[i]));
+    }
+    PetscCall(Solve(s, A, B, av, &c->cond));
+    PetscCall(ImmixHardSpheresCoolingRates(mix, T, NULL, zt, dz));
+    c->zeta11 = 0;
+    for (PetscInt i = 0; i < s; i++) {
+      c->a2U[i] = av[i];
+      for (PetscInt k = 0; k < s; k++) c->zeta11 += mix->x[i] * T[i] * dz[i][k] * av[k];
+    }
+  }
   c->zetaU  = c->zeta10 + c->zeta11;
   PetscCall(PetscSNPrintf(c->note, sizeof(c->note), "Enskog (GHD) first Sonine, Maxwellian HCS, phi = %g; units n = T = m_s = sigma_s = 1, time 1/nu_HS", (double)mix->phi));
   PetscFunctionReturn(0);
@@ -179,7 +232,7 @@ PetscErrorCode ImmixEnskogView(const ImmixEnskogCoefficients *c, PetscViewer v)
   PetscCall(PetscViewerASCIIPrintf(v, "# shear viscosity [nT/nu_HS]: total %.10g  kinetic %.10g  collisional %.10g\n", (double)c->eta, (double)c->eta_kin, (double)c->eta_col));
   PetscCall(PetscViewerASCIIPrintf(v, "# bulk viscosity [nT/nu_HS]: %.10g\n", (double)c->bulk));
   PetscCall(PetscViewerASCIIPrintf(v, "# conductivity lambda [nT/(nu_HS m_s T)]: total %.10g  kinetic %.10g  collisional %.10g\n", (double)c->lambda, (double)c->lambda_kin, (double)c->lambda_col));
-  PetscCall(PetscViewerASCIIPrintf(v, "# zeta_U (zeta = zeta0 + zeta_U div u): %.10g  (zeta10 %.10g, zeta11 not computed)\n", (double)c->zetaU, (double)c->zeta10));
+  PetscCall(PetscViewerASCIIPrintf(v, "# zeta_U (zeta = zeta0 + zeta_U div u): %.10g  (zeta10 %.10g, zeta11 %.10g)\n", (double)c->zetaU, (double)c->zeta10, (double)c->zeta11));
   PetscCall(PetscViewerASCIIPrintf(v, "# species  T_i/T  eta_i  D^T_i  lambda_i\n"));
   for (PetscInt i = 0; i < c->s; i++) PetscCall(PetscViewerASCIIPrintf(v, "%" PetscInt_FMT " %.10g %.10g %.10g %.10g\n", i + 1, (double)c->T[i], (double)c->eta_i[i], (double)c->DT[i], (double)c->lambda_i[i]));
   PetscFunctionReturn(0);
