@@ -283,6 +283,120 @@ static PetscErrorCode Zeta11Normalisation(void)
   PetscFunctionReturn(0);
 }
 
+/* EN.13: GHD's closed-form frequencies (ImmixEnskogTransportClosedForm) against immix's brackets
+   (ImmixEnskogTransport): every output, binaries and a ternary, phi = 0 .. 0.45 */
+static PetscErrorCode ClosedVsBrackets(void)
+{
+  const PetscReal phis[4] = {0, 0.1, 0.3, 0.45};
+  PetscReal       worst = 0;
+  char            name[160];
+
+  PetscFunctionBeginUser;
+  for (int ic = 0; ic < 4; ic++)
+    for (int ip = 0; ip < 4; ip++) {
+      ImmixMixture            mix;
+      ImmixEnskogCoefficients a, b;
+      if (ic == 0) PetscCall(Mixture(&mix, 2, (PetscReal[]){2, 1}, (PetscReal[]){0.3, 0.7}, (PetscReal[]){0.8, 0.7, 0.9}, (PetscReal[]){1.5, 1}, phis[ip]));
+      else if (ic == 1) PetscCall(Mixture(&mix, 2, (PetscReal[]){0.1, 1}, (PetscReal[]){0.6, 0.4}, (PetscReal[]){0.5, 0.95, 0.6}, (PetscReal[]){0.5, 1}, phis[ip]));
+      else if (ic == 2) PetscCall(Mixture(&mix, 3, (PetscReal[]){2, 0.5, 1}, (PetscReal[]){0.3, 0.2, 0.5}, (PetscReal[]){0.8, 0.7, 0.9, 0.6, 0.85, 0.75}, (PetscReal[]){1.5, 0.7, 1}, phis[ip]));
+      else PetscCall(Mixture(&mix, 1, (PetscReal[]){1}, (PetscReal[]){1}, (PetscReal[]){0.6}, (PetscReal[]){1}, phis[ip]));
+      PetscCall(ImmixEnskogTransport(&mix, &a));
+      PetscCall(ImmixEnskogTransportClosedForm(&mix, &b));
+      {
+        PetscReal ga[64], gb[64], sc[64];
+        int       n = 0;
+#define ADD(x, y, scale) do { ga[n] = (x); gb[n] = (y); sc[n++] = (scale); } while (0)
+        ADD(a.zeta0, b.zeta0, a.zeta0 + 1e-300); ADD(a.p, b.p, a.p); ADD(a.eta, b.eta, a.eta); ADD(a.bulk, b.bulk, a.eta);
+        ADD(a.lambda, b.lambda, a.lambda); ADD(a.lambda_col, b.lambda_col, a.lambda); ADD(a.eta_col, b.eta_col, a.eta);
+        ADD(a.zeta11, b.zeta11, PetscAbsReal(a.zetaU) + PetscAbsReal(a.zeta11) + 1e-300); ADD(a.zetaU, b.zetaU, PetscAbsReal(a.zetaU) + PetscAbsReal(a.zeta11) + 1e-300);
+        for (PetscInt i = 0; i < mix.s; i++) {
+          ADD(a.T[i], b.T[i], 1); ADD(a.eta_i[i], b.eta_i[i], a.eta); ADD(a.lambda_i[i], b.lambda_i[i], a.lambda);
+          ADD(a.DT[i], b.DT[i], PetscAbsReal(a.DT[0]) + 1e-300); ADD(a.a2U[i], b.a2U[i], PetscAbsReal(a.a2U[0]) + PetscAbsReal(a.a2U[mix.s - 1]) + 1e-300);
+        }
+#undef ADD
+        PetscReal w = 0;
+        int       bad = -1;
+        for (int k = 0; k < n; k++) {
+          PetscReal e = PetscAbsReal(ga[k] - gb[k]) / sc[k];
+          if (!(e <= w)) { w = e; bad = k; }
+        }
+        worst = PetscMax(worst, w);
+        PetscCall(PetscSNPrintf(name, sizeof(name), "closed forms = brackets (case %d, s = %d, phi = %g): every output to 1e-10 (worst %.2g at item %d)", ic, (int)mix.s, (double)phis[ip], (double)w, bad));
+        CheckTrue(name, w < 1e-10);
+      }
+    }
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "closed forms vs brackets: largest relative difference %.3g\n", (double)worst));
+  PetscFunctionReturn(0);
+}
+
+/* the SI closure against the reduced coefficients: binary (unit conversion), a cell without species 1
+   (= the one-species mixture), an empty cell (zeros), warm start irrelevant to the result */
+static PetscErrorCode ClosureSI(void)
+{
+  const PetscReal         sg[2] = {3e-3, 2e-3}, rh[2] = {2500, 1200}, au[3] = {0.8, 0.7, 0.9};
+  const PetscReal         phi[8] = {0.1, 0.15, 0, 0.3, 0, 0, 0.2, 0.05}, T[4] = {1e-6, 2e-6, 3e-6, 5e-7};
+  ImmixEnskogClosure      cl;
+  ImmixEnskogSI           o[4], o2;
+  PetscReal               m[2];
+  char                    name[160];
+
+  PetscFunctionBeginUser;
+  PetscCall(ImmixEnskogClosureSetUp(&cl, 2, sg, rh, au));
+  PetscCall(ImmixEnskogClosureEvaluate(&cl, 4, phi, T, o));
+  for (int i = 0; i < 2; i++) m[i] = rh[i] * PETSC_PI / 6 * PetscPowRealInt(sg[i], 3);
+  for (int k = 0; k < 4; k++) {
+    if (k == 2) {
+      CheckTrue("closure: a cell without solids gives zeros", o[k].p == 0 && o[k].eta == 0 && o[k].lambda == 0 && o[k].zeta0 == 0);
+      continue;
+    }
+    {
+      PetscInt                s = phi[2 * k] > 0 ? 2 : 1, off = 2 - s;
+      PetscReal               n[2], nt = 0, nu, ms = m[1], ss = sg[1], phit = 0;
+      ImmixMixture            mix;
+      ImmixEnskogCoefficients c;
+      for (int i = 0; i < 2; i++) { n[i] = 6 * phi[2 * k + i] / (PETSC_PI * PetscPowRealInt(sg[i], 3)); nt += n[i]; phit += phi[2 * k + i]; }
+      if (s == 2) PetscCall(Mixture(&mix, 2, m, (PetscReal[]){n[0] / nt, n[1] / nt}, au, sg, phit));
+      else PetscCall(Mixture(&mix, 1, (PetscReal[]){m[1]}, (PetscReal[]){1}, (PetscReal[]){au[2]}, (PetscReal[]){sg[1]}, phit));
+      PetscCall(ImmixEnskogTransport(&mix, &c));
+      nu = nt * ss * ss * PetscSqrtReal(2 * T[k] / ms);
+      PetscCall(PetscSNPrintf(name, sizeof(name), "closure cell %d (s = %d): p, eta, bulk, lambda, zeta0, zeta_U, D^T, T_i in SI = reduced x units (1e-10)", k, (int)s));
+      PetscBool ok = PETSC_TRUE;
+      ok = ok && PetscAbsReal(o[k].p - c.p * nt * T[k]) < 1e-10 * o[k].p;
+      ok = ok && PetscAbsReal(o[k].eta - c.eta * nt * T[k] / nu) < 1e-10 * o[k].eta;
+      ok = ok && PetscAbsReal(o[k].bulk - c.bulk * nt * T[k] / nu) < 1e-10 * o[k].eta;
+      ok = ok && PetscAbsReal(o[k].lambda - c.lambda * nt * T[k] / (ms * nu)) < 1e-10 * o[k].lambda;
+      ok = ok && PetscAbsReal(o[k].zeta0 - c.zeta0 * nu) < 1e-10 * o[k].zeta0;
+      ok = ok && PetscAbsReal(o[k].zetaU - c.zetaU) < 1e-10 * PetscAbsReal(c.zetaU);
+      for (PetscInt i = 0; i < s; i++) {
+        ok = ok && PetscAbsReal(o[k].T[i + off] - c.T[i] * T[k]) < 1e-10 * T[k];
+        if (s == 2) ok = ok && PetscAbsReal(o[k].DT[i] - c.DT[i] * T[k] / (ms * nu)) < 1e-10 * PetscAbsReal(o[k].DT[0]);
+      }
+      CheckTrue(name, ok);
+    }
+  }
+  /* cold start gives the same as the warm-started evaluation */
+  {
+    ImmixEnskogClosure cold;
+    PetscCall(ImmixEnskogClosureSetUp(&cold, 2, sg, rh, au));
+    PetscCall(ImmixEnskogClosureEvaluate(&cold, 1, phi + 6, T + 3, &o2));
+    CheckClose("closure: cold start = warm start (eta, cell 3)", o2.eta, o[3].eta, 1e-12, 0);
+  }
+  /* one species in SI: GD99 eta with eta_0 = (5/(16 sigma^2)) sqrt(m T/pi) */
+  {
+    const PetscReal    al = 0.7, ph = 0.25, sgm = 1e-3, rho = 2600, Tj = 4e-7;
+    PetscReal          mm = rho * PETSC_PI / 6 * sgm * sgm * sgm, chi = (1 - 0.5 * ph) / PetscPowRealInt(1 - ph, 3), xi = ph * chi;
+    PetscReal          eta0 = 5 / (16 * sgm * sgm) * PetscSqrtReal(mm * Tj / PETSC_PI), zs = 5.0 / 12 * chi * (1 - al * al), nue = chi * (3 - al) * (1 + al) / 4;
+    PetscReal          ek = (1 - 0.4 * (1 + al) * (1 - 3 * al) * xi) / (nue - 0.5 * zs), kb = 128 / (5 * PETSC_PI) * ph * xi * (1 + al);
+    ImmixEnskogClosure one;
+    PetscCall(ImmixEnskogClosureSetUp(&one, 1, &sgm, &rho, &al));
+    PetscCall(ImmixEnskogClosureEvaluate(&one, 1, &ph, &Tj, &o2));
+    CheckClose("closure, one species SI: eta = GD99 eta* eta_0", o2.eta, (ek * (1 + 0.8 * xi * (1 + al)) + 0.6 * kb) * eta0, 1e-12, 0);
+    CheckClose("closure, one species SI: bulk = GD99 kappa* eta_0", o2.bulk, kb * eta0, 1e-12, 0);
+    CheckClose("closure, one species SI: p = n T (1 + 2(1+alpha) phi chi)", o2.p, 6 * ph / (PETSC_PI * sgm * sgm * sgm) * Tj * (1 + 2 * (1 + al) * xi), 1e-12, 0);
+  }
+  PetscFunctionReturn(0);
+}
+
 int main(int argc, char **argv)
 {
   PetscFunctionBeginUser;
@@ -294,6 +408,8 @@ int main(int argc, char **argv)
   PetscCall(RDF2D());
   PetscCall(SourcesMC());
   PetscCall(Zeta11Normalisation());
+  PetscCall(ClosedVsBrackets());
+  PetscCall(ClosureSI());
   { /* the dilute Sonine code refuses phi > 0 */
     ImmixMixture           mix;
     ImmixMultiCoefficients c;

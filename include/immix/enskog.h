@@ -51,4 +51,43 @@ PetscErrorCode ImmixEnskogPairSources(const ImmixMixture *, const PetscReal T[],
 /* ImmixEnskogView - the coefficients as a table with units (NULL viewer: stdout) */
 PetscErrorCode ImmixEnskogView(const ImmixEnskogCoefficients *, PetscViewer);
 
+/*
+   ImmixEnskogTransportClosedForm - the same coefficients as ImmixEnskogTransport from GHD's closed
+   forms of the collision frequencies and a Newton solve of the Maxwellian HCS (EN.13): no
+   bracket polynomials, no allocation; agrees with ImmixEnskogTransport to rounding (tested)
+*/
+PetscErrorCode ImmixEnskogTransportClosedForm(const ImmixMixture *, ImmixEnskogCoefficients *);
+
+/*
+   The closure for CFD codes (issue 18 item 5): SI units, arrays of cells, no allocation per
+   cell, thread-safe with one ImmixEnskogClosure per thread (it keeps the last HCS temperature
+   ratios as the warm start of the next cell).  d = 3, M = 1 (GHD), s species.
+     parameters: diameters sigma_i [m], material densities rho_i [kg/m^3] (m_i = rho_i pi sigma_i^3/6),
+                 restitution alpha_ij (upper triangle row by row);
+     per cell:   volume fractions phi_i (cell-major: phi[cell*s + i]), granular temperature T [J]
+                 (T = sum_i n_i T_i / n, energy per particle; one species: T = m Theta, Theta in m^2/s^2);
+     out:        ImmixEnskogSI per cell (zero where no species is present).
+   A species with phi_i = 0 in a cell is left out of that cell's mixture.
+*/
+typedef struct {
+  PetscInt  s;
+  PetscReal sigma[IMMIX_MAXS], mass[IMMIX_MAXS], alpha[IMMIX_MAXS][IMMIX_MAXS];
+  PetscReal ywarm[IMMIX_MAXS]; /* warm start ln(T_i/T_s) of the HCS */
+} ImmixEnskogClosure;
+
+typedef struct {
+  PetscReal p;                 /* pressure [Pa]                                                  */
+  PetscReal eta, bulk;         /* shear and bulk viscosity [Pa s]                                */
+  PetscReal lambda;            /* thermal conductivity, q = -lambda grad T (T in J) [1/(m s)]    */
+  PetscReal DT[IMMIX_MAXS];    /* thermal diffusion, j_i = -rho D^T_i grad ln T, rho = sum n_i m_i [m^2/s] */
+  PetscReal T[IMMIX_MAXS];     /* HCS partial temperatures T_i [J]                               */
+  PetscReal zeta0;             /* cooling rate [1/s]                                             */
+  PetscReal zetaU;             /* zeta = zeta0 + zeta_U div u [1]                                */
+} ImmixEnskogSI;
+
+/* ImmixEnskogClosureSetUp - the closure's species: s, sigma_i [m], rho_i [kg/m^3], alpha upper triangle */
+PetscErrorCode ImmixEnskogClosureSetUp(ImmixEnskogClosure *, PetscInt s, const PetscReal sigma[], const PetscReal rho_s[], const PetscReal alpha_upper[]);
+/* ImmixEnskogClosureEvaluate - ncell cells: phi[ncell*s], T[ncell] in; out[ncell] */
+PetscErrorCode ImmixEnskogClosureEvaluate(ImmixEnskogClosure *, PetscInt ncell, const PetscReal phi[], const PetscReal T[], ImmixEnskogSI out[]);
+
 #endif
