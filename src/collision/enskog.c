@@ -18,6 +18,9 @@
 
 #define NS IMMIX_MAXS
 
+static inline PetscReal P15(PetscReal x) { return x * PetscSqrtReal(x); }     /* x^(3/2) */
+static inline PetscReal P25(PetscReal x) { return x * x * PetscSqrtReal(x); } /* x^(5/2) */
+
 /* EN.2: p/(nT) = sum_i x_i T_i + nsd (2 pi/3) sum_ij mu_ji (1 + alpha_ij) sigma_ij^3 chi_ij x_i x_j T_i */
 static void Pressure(const ImmixMixture *mix, const PetscReal T[], PetscReal *pk, PetscReal *pc)
 {
@@ -48,16 +51,17 @@ PetscErrorCode ImmixEnskogPairSources(const ImmixMixture *mix, const PetscReal T
   PetscFunctionReturn(0);
 }
 
-/* sum_j x_i x_j nsd chi_ij sigma_ij^3 K_ij[k] */
-static PetscErrorCode SourceSum(const ImmixMixture *mix, const PetscReal T[], PetscInt i, PetscInt k, PetscReal *sum)
+/* sum_j x_i x_j nsd chi_ij sigma_ij^3 K_ij[k], k = 0..3 */
+static PetscErrorCode SourceSums(const ImmixMixture *mix, const PetscReal T[], PetscInt i, PetscReal sum[4])
 {
   PetscReal K[4];
 
   PetscFunctionBegin;
-  *sum = 0;
+  for (int k = 0; k < 4; k++) sum[k] = 0;
   for (PetscInt j = 0; j < mix->s; j++) {
+    PetscReal w = mix->x[i] * mix->x[j] * mix->nsd * mix->chi[i][j] * PetscPowRealInt(mix->sigmaij[i][j], 3);
     PetscCall(ImmixEnskogPairSources(mix, T, i, j, K));
-    *sum += mix->x[i] * mix->x[j] * mix->nsd * mix->chi[i][j] * PetscPowRealInt(mix->sigmaij[i][j], 3) * K[k];
+    for (int k = 0; k < 4; k++) sum[k] += w * K[k];
   }
   PetscFunctionReturn(0);
 }
@@ -68,6 +72,12 @@ static PetscErrorCode Solve(PetscInt n, const PetscReal *A, const PetscReal *b, 
   PetscReal c;
 
   PetscFunctionBegin;
+  if (n == 1) { /* one species: no LU */
+    PetscCheck(A[0] != 0, PETSC_COMM_SELF, PETSC_ERR_CONV_FAILED, "Enskog transport: singular 1 x 1 system");
+    x[0]  = b[0] / A[0];
+    *cond = PetscMax(*cond, 1);
+    PetscFunctionReturn(0);
+  }
   PetscCall(ImmixDenseSolve(n, A, 1, b, x, &c, &sing));
   PetscCheck(!sing, PETSC_COMM_SELF, PETSC_ERR_CONV_FAILED, "Enskog transport: singular linear system (size %" PetscInt_FMT ")", n);
   *cond = PetscMax(*cond, c);
@@ -142,16 +152,16 @@ static void FreqClosed(const ImmixMixture *mix, const PetscReal T[], Freq *F)
       PetscReal C = 5 * (2 * b - ti) + mji * tt * (5 * (1 - a) + (14 * a - 22) * b / tj) - 18 * b * b / tj - 2 * mji * mji * q * tt * tt / tj + 5 * tt;
       PetscReal Fm = 2 * PetscSqr(mji * tt / tj) * q * (8 * ti + 5 * tj) - mji * tt * (b / (tj * tj) * (8 * ti + 5 * tj) * (14 * a - 22) + ti / tj * (20 + 3 * (15 - 7 * a) + 9 * (1 - a) - 28 * a) + 25 * (1 - a)) + 18 * PetscSqr(b / tj) * (8 * ti + 5 * tj) - 2 * b / tj * (66 * ti + 25 * tj) + 5 * ti / tj * (6 * ti + 11 * tj) - 5 * tt / tj * (6 * ti + 5 * tj);
       if (i != j) {
-        s1[i] += mix->x[j] * g2 * mji * (1 + a) * PetscPowReal(ti, 1.5) / PetscSqrtReal(tj) * (6 * b / (ti * ti * PetscSqrtReal(tt)) + 0.5 * (9 - 3 * a) * mji / (ti * ti) * PetscSqrtReal(tt) + 5 / (ti * PetscSqrtReal(tt)));
+        s1[i] += mix->x[j] * g2 * mji * (1 + a) * P15(ti) / PetscSqrtReal(tj) * (6 * b / (ti * ti * PetscSqrtReal(tt)) + 0.5 * (9 - 3 * a) * mji / (ti * ti) * PetscSqrtReal(tt) + 5 / (ti * PetscSqrtReal(tt)));
         s2[i] += mix->x[j] * g2 * mji * v0 * (1 + a) * PetscSqrtReal(tt / (ti * tj));
-        sh1[i] += mix->x[j] * g2 * v0 * mji * (1 + a) * PetscPowReal(ti / (tj * tt), 1.5) * (E - 5 * tt / ti * A);
+        sh1[i] += mix->x[j] * g2 * v0 * mji * (1 + a) * P15(ti / (tj * tt)) * (E - 5 * tt / ti * A);
         sh2[i] += mix->x[j] * g2 * v0 * mji * (1 + a) * PetscSqrtReal(ti / (tt * tj * tj * tj)) * A;
-        sp[i] += 0.5 * spi * mix->x[j] * g2 * v0 * w / PetscSqrtReal(ti * tj) / PetscPowReal(tt, 2.5) * (-2 * (90 * tj * tj * tj + 231 * ti * tj * tj + 184 * ti * ti * tj + 40 * ti * ti * ti) + 3 * w * tt * (70 * tj * tj + 117 * ti * tj + 44 * ti * ti) - 24 * w * w * tt * tt * (5 * tj + 4 * ti) + 30 * w * w * w * tt * tt * tt + 5 * tj * tt * (2 * (4 * ti + 3 * tj) - 3 * w * tt));
-        F->Mv[i * s + j] = 8 * spi / 15 * v0 * mix->x[i] * g2 * mij * PetscPowReal(tj, 1.5) / PetscSqrtReal(ti) * (1 + a) * (6 * b / (tj * tj * PetscSqrtReal(tt)) + 0.5 * (9 - 3 * a) * mji / (tj * tj) * PetscSqrtReal(tt) - 5 / (tj * PetscSqrtReal(tt)));
+        sp[i] += 0.5 * spi * mix->x[j] * g2 * v0 * w / PetscSqrtReal(ti * tj) / P25(tt) * (-2 * (90 * tj * tj * tj + 231 * ti * tj * tj + 184 * ti * ti * tj + 40 * ti * ti * ti) + 3 * w * tt * (70 * tj * tj + 117 * ti * tj + 44 * ti * ti) - 24 * w * w * tt * tt * (5 * tj + 4 * ti) + 30 * w * w * w * tt * tt * tt + 5 * tj * tt * (2 * (4 * ti + 3 * tj) - 3 * w * tt));
+        F->Mv[i * s + j] = 8 * spi / 15 * v0 * mix->x[i] * g2 * mij * P15(tj) / PetscSqrtReal(ti) * (1 + a) * (6 * b / (tj * tj * PetscSqrtReal(tt)) + 0.5 * (9 - 3 * a) * mji / (tj * tj) * PetscSqrtReal(tt) - 5 / (tj * PetscSqrtReal(tt)));
         F->Mm[i * s + j] = -4 * spi / 3 * mix->x[i] * g2 * mij * v0 * (1 + a) * PetscSqrtReal(tt / (ti * tj));
-        F->Lh[i * s + j] = -2.0 / 15 * spi * mix->x[i] * g2 * v0 * mij * (1 + a) * PetscPowReal(tj / (ti * tt), 1.5) * (Fm + 5 * tt / tj * C);
+        F->Lh[i * s + j] = -2.0 / 15 * spi * mix->x[i] * g2 * v0 * mij * (1 + a) * P15(tj / (ti * tt)) * (Fm + 5 * tt / tj * C);
         om[i][j] = 4 * spi / 15 * mix->x[j] * g2 * v0 * mji * (1 + a) * PetscSqrtReal(ti / (tt * tj * tj * tj)) * C;
-        F->Ms[i * s + j] = -2.0 / 15 * 0.5 * spi * mix->x[j] * g2 * v0 * w * PetscPowReal(ti / tj, 1.5) / PetscPowReal(tt, 2.5) * ((2 * tj + 5 * ti) * (2 * tj + 3 * w * tt) - 24 * w * w * tt * tt + 30 * w * w * w * tt * tt * tt / tj - 5 * tt * (2 * tj + 3 * w * tt));
+        F->Ms[i * s + j] = -2.0 / 15 * 0.5 * spi * mix->x[j] * g2 * v0 * w * P15(ti / tj) / P25(tt) * ((2 * tj + 5 * ti) * (2 * tj + 3 * w * tt) - 24 * w * w * tt * tt + 30 * w * w * w * tt * tt * tt / tj - 5 * tt * (2 * tj + 3 * w * tt));
       }
     }
   }
@@ -182,7 +192,7 @@ static PetscErrorCode Assemble(const ImmixMixture *mix, const PetscReal Tin[], P
 {
   const PetscInt  s = mix->s, d = mix->d;
   const PetscReal nsd = mix->nsd, rho = mix->rho, sq2 = PETSC_SQRT2, spi = PetscSqrtReal(PETSC_PI), lam = -zeta0, N2 = d * (d + 2) / 8.0;
-  PetscReal      *T = c->T, th[NS], X0[NS], Y[NS], A[NS * NS], B[NS], pk, pc;
+  PetscReal      *T = c->T, th[NS], X0[NS], Y[NS], A[NS * NS], B[NS], pk, pc, Ks[NS][4];
 
   PetscFunctionBegin;
   PetscCheck(d == 3, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "Enskog transport: dimension d = %" PetscInt_FMT " not available (d = 3 only, as GHD's first Sonine forms here)", d);
@@ -196,11 +206,11 @@ static PetscErrorCode Assemble(const ImmixMixture *mix, const PetscReal Tin[], P
   for (PetscInt i = 0; i < s; i++) { T[i] = Tin[i]; th[i] = mix->m[i] / T[i]; } /* theta_i with the velocity-unit mass 1 */
   Pressure(mix, T, &pk, &pc);
   c->p_kin = pk; c->p_col = pc; c->p = pk + pc;
+  for (PetscInt i = 0; i < s; i++) PetscCall(SourceSums(mix, T, i, Ks[i]));
 
   /* EN.3/EN.4: shear viscosity. (Mv - zeta0/2) eta^k = x_i T_i - sum_j (source K0) */
   for (PetscInt i = 0; i < s; i++) {
-    PetscReal S2;
-    PetscCall(SourceSum(mix, T, i, 0, &S2));
+    PetscReal S2 = Ks[i][0];
     for (PetscInt k = 0; k < s; k++) A[i * s + k] = F->Mv[i * s + k] + (i == k ? 0.5 * lam : 0);
     B[i] = mix->x[i] * T[i] - S2;
   }
@@ -222,8 +232,7 @@ static PetscErrorCode Assemble(const ImmixMixture *mix, const PetscReal Tin[], P
   for (PetscInt i = 0; i < s; i++) X0[i] = 0;
   if (s > 1) {
     for (PetscInt i = 0; i < s; i++) {
-      PetscReal K;
-      PetscCall(SourceSum(mix, T, i, 1, &K));
+      PetscReal K = Ks[i][1];
       B[i] = c->p * mix->x[i] * mix->m[i] / rho - mix->x[i] * T[i] + K;
       for (PetscInt k = 0; k < s; k++) A[i * s + k] = F->Mm[i * s + k] + (i == k ? lam : 0);
     }
@@ -236,8 +245,7 @@ static PetscErrorCode Assemble(const ImmixMixture *mix, const PetscReal Tin[], P
   /* EN.7: heat flux on Y_k = q_k - c_k j_k (rows projected on S_i, mass fluxes fixed: triangular),
      (Lh + 2 lambda) Y + (Lhj + lambda c_i delta) j = source, c_i = (5/2) T_i/m_i */
   for (PetscInt i = 0; i < s; i++) {
-    PetscReal ci = 2.5 * T[i] / mix->m[i], S4;
-    PetscCall(SourceSum(mix, T, i, 2, &S4));
+    PetscReal ci = 2.5 * T[i] / mix->m[i], S4 = Ks[i][2];
     B[i] = -2.5 * mix->x[i] * T[i] * T[i] / mix->m[i] + S4 - lam * ci * X0[i];
     for (PetscInt k = 0; k < s; k++) {
       A[i * s + k] = F->Lh[i * s + k] + (i == k ? 2 * lam : 0);
@@ -254,7 +262,7 @@ static PetscErrorCode Assemble(const ImmixMixture *mix, const PetscReal Tin[], P
       PetscReal mij = mix->mred[i][j], mji = mix->mred[j][i], a = mix->alpha[i][j], mi = mix->m[i], mj = mix->m[j];
       PetscReal rDj = -X0[j], lk = c->lambda_i[j], pre = (1 + a) / 8 * mj * mij * PetscPowRealInt(mix->sigmaij[i][j], 3) * mix->chi[i][j];
       PetscReal tt = th[i] + th[j], b = mij * th[j] - mji * th[i], v3 = 2 * sq2;
-      PetscReal CT = -4.0 / 3 * spi * mix->x[i] * mix->x[j] * v3 / PetscSqrtReal(tt * PetscPowRealInt(th[i] * th[j], 3)) * (2 * b * b + th[i] * th[j] + tt * (tt * mij * mji + b * (1 + mji))) - spi * mix->x[i] * mix->x[j] * v3 * (1 - a) * (mji - mij) * PetscPowReal(tt / (th[i] * th[j]), 1.5) * (mji + b / tt);
+      PetscReal CT = -4.0 / 3 * spi * mix->x[i] * mix->x[j] * v3 / PetscSqrtReal(tt * PetscPowRealInt(th[i] * th[j], 3)) * (2 * b * b + th[i] * th[j] + tt * (tt * mij * mji + b * (1 + mji))) - spi * mix->x[i] * mix->x[j] * v3 * (1 - a) * (mji - mij) * P15(tt / (th[i] * th[j])) * (mji + b / tt);
       c->lambda_col += nsd * pre * mix->x[i] * (4 * PETSC_PI / 5 * (1 - a) * (mij - mji) * (2 / mj * lk + 5 * T[i] / (mi * mj) * rDj) + 48 * PETSC_PI / 15 * (2 * mij / mj * lk - 5 * T[i] / (mi * mj) * (2 * mij - mji) * rDj));
       c->lambda_col += sq2 * nsd * nsd * pre * mix->sigmaij[i][j] * (-CT);
     }
@@ -269,13 +277,12 @@ static PetscErrorCode Assemble(const ImmixMixture *mix, const PetscReal Tin[], P
      (Ms - (3/2) zeta0 N2 x_i delta) a = src_i (EN.12), zeta11 = sum_k Zc_k a_k */
   for (PetscInt i = 0; i < s; i++) {
     for (PetscInt k = 0; k < s; k++) A[i * s + k] = F->Ms[i * s + k] - (i == k ? 1.5 * zeta0 * N2 * mix->x[i] : 0);
-    PetscCall(SourceSum(mix, T, i, 3, &B[i]));
+    B[i] = Ks[i][3];
   }
   PetscCall(Solve(s, A, B, c->a2U, &c->cond));
   c->zeta11 = 0;
   for (PetscInt k = 0; k < s; k++) c->zeta11 += F->Zc[k] * c->a2U[k];
   c->zetaU = c->zeta10 + c->zeta11;
-  PetscCall(PetscSNPrintf(c->note, sizeof(c->note), "Enskog (GHD) first Sonine, Maxwellian HCS, phi = %g; units n = T = m_s = sigma_s = 1, time 1/nu_HS", (double)mix->phi));
   PetscFunctionReturn(0);
 }
 
@@ -289,6 +296,7 @@ static PetscErrorCode EnskogSolve(const ImmixMixture *mix, ImmixEnskogCoefficien
   PetscCall(ImmixHardSpheresHCS(mix, 0, &h)); /* EN.1: the Maxwellian HCS with chi-scaled rates */
   PetscCall(FreqBrackets(mix, h.T, &F));
   PetscCall(Assemble(mix, h.T, -h.lambda, &F, c));
+  PetscCall(PetscSNPrintf(c->note, sizeof(c->note), "Enskog (GHD) first Sonine, Maxwellian HCS, phi = %g; units n = T = m_s = sigma_s = 1, time 1/nu_HS", (double)mix->phi));
   PetscFunctionReturn(0);
 }
 
@@ -398,6 +406,7 @@ PetscErrorCode ImmixEnskogTransportClosedForm(const ImmixMixture *mix, ImmixEnsk
   PetscCall(MaxwellHCS(mix, y, T, &zeta0));
   FreqClosed(mix, T, &F);
   PetscCall(Assemble(mix, T, zeta0, &F, c));
+  PetscCall(PetscSNPrintf(c->note, sizeof(c->note), "Enskog (GHD) first Sonine, closed forms, Maxwellian HCS, phi = %g; units n = T = m_s = sigma_s = 1, time 1/nu_HS", (double)mix->phi));
   PetscFunctionReturn(0);
 }
 

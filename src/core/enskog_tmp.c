@@ -28,7 +28,7 @@ PetscErrorCode ImmixEnskogTmpSetChi(ImmixMixture *mix)
     for (PetscInt l = 1; l <= 3; l++) M[l] += mix->x[k] * PetscPowRealInt(mix->sigma[k], l);
     Md += mix->x[k] * PetscPowRealInt(mix->sigma[k], d);
   }
-  vd       = PetscPowReal(PETSC_PI, 0.5 * d) / (PetscPowRealInt(2.0, d) * gsl_sf_gamma(0.5 * d + 1));
+  vd       = d == 3 ? PETSC_PI / 6 : (d == 2 ? PETSC_PI / 4 : PetscPowReal(PETSC_PI, 0.5 * d) / (PetscPowRealInt(2.0, d) * gsl_sf_gamma(0.5 * d + 1)));
   mix->nsd = phi / (vd * Md);
   for (PetscInt i = 0; i < s; i++)
     for (PetscInt j = 0; j < s; j++) {
