@@ -337,13 +337,15 @@ PetscErrorCode ImmixEnskogView(const ImmixEnskogCoefficients *c, PetscViewer v)
 
 /* Maxwellian cooling rates zeta_i (units nu_HS), HS.1: zeta_i = (2/d) sum_j omega_ij mu_ji (1+alpha_ij)
    [1 - (mu_ji/2)(1+alpha_ij)(1 + m_i T_j/(m_j T_i))] */
-static PetscErrorCode MaxwellZeta(const ImmixMixture *mix, const PetscReal T[], PetscReal zeta[])
+static PetscErrorCode MaxwellZeta(const ImmixMixture *mix, const PetscReal T[], PetscReal zeta[], PetscReal *scale)
 {
   PetscReal om[NS][NS];
 
   PetscFunctionBegin;
   PetscCall(ImmixHardSpheresPairFrequencies(mix, T, om));
+  *scale = 0; /* a collision frequency: the residual scale (zeta = 0 in the elastic limit) */
   for (PetscInt i = 0; i < mix->s; i++) {
+    *scale += om[mix->s - 1][i];
     zeta[i] = 0;
     for (PetscInt j = 0; j < mix->s; j++) {
       PetscReal a = mix->mred[j][i] * (1 + mix->alpha[i][j]);
@@ -367,30 +369,30 @@ static void TemperaturesFromLog(const ImmixMixture *mix, const PetscReal y[], Pe
 static PetscErrorCode MaxwellHCS(const ImmixMixture *mix, PetscReal y[], PetscReal T[], PetscReal *zeta0)
 {
   const PetscInt s = mix->s, n = s - 1;
-  PetscReal      z[NS], f[NS], J[NS * NS], dy[NS], Tp[NS], zp[NS], yp[NS], res = 0;
+  PetscReal      z[NS], f[NS], J[NS * NS], dy[NS], Tp[NS], zp[NS], yp[NS], res = 0, sc = 1;
   PetscBool      sing;
   PetscInt       it;
 
   PetscFunctionBegin;
   for (it = 0; it < 60; it++) {
     TemperaturesFromLog(mix, y, T);
-    PetscCall(MaxwellZeta(mix, T, z));
+    PetscCall(MaxwellZeta(mix, T, z, &sc));
     res = 0;
-    for (PetscInt i = 0; i < n; i++) { f[i] = z[i] - z[s - 1]; res = PetscMax(res, PetscAbsReal(f[i]) / PetscAbsReal(z[s - 1]) + 0 * res); }
+    for (PetscInt i = 0; i < n; i++) { f[i] = z[i] - z[s - 1]; res = PetscMax(res, PetscAbsReal(f[i]) / sc); }
     if (n == 0 || res < 1e-14) break;
     for (PetscInt k = 0; k < n; k++) {
       PetscReal h = 1e-7 * (1 + PetscAbsReal(y[k]));
       for (PetscInt i = 0; i < n; i++) yp[i] = y[i];
       yp[k] += h;
       TemperaturesFromLog(mix, yp, Tp);
-      PetscCall(MaxwellZeta(mix, Tp, zp));
+      PetscCall(MaxwellZeta(mix, Tp, zp, &sc));
       for (PetscInt i = 0; i < n; i++) J[i * n + k] = ((zp[i] - zp[s - 1]) - f[i]) / h;
     }
     PetscCall(ImmixDenseSolve(n, J, 1, f, dy, NULL, &sing));
     PetscCheck(!sing, PETSC_COMM_SELF, PETSC_ERR_CONV_FAILED, "Enskog closure: singular Jacobian of the HCS temperature ratios");
     for (PetscInt i = 0; i < n; i++) y[i] -= PetscMax(-2.0, PetscMin(2.0, dy[i]));
   }
-  PetscCheck(n == 0 || res < 1e-12, PETSC_COMM_SELF, PETSC_ERR_CONV_FAILED, "Enskog closure: HCS equal cooling rates not reached (relative residual %g)", (double)res);
+  PetscCheck(n == 0 || res < 1e-12, PETSC_COMM_SELF, PETSC_ERR_CONV_FAILED, "Enskog closure: HCS equal cooling rates not reached (residual %g of the collision frequency)", (double)res);
   *zeta0 = z[s - 1];
   PetscFunctionReturn(0);
 }
