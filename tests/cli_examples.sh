@@ -76,4 +76,13 @@ O5="-d 2 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -mu 15 -x1 1e-3 -N 10000 -R 40 -
 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 mpiexec -n 2 "$tmp/ex5_dsmc_ensemble" $O5 -o "$tmp/e5b.tsv" > "$tmp/e5b" 2>&1
 if [ -s "$tmp/e5a.tsv" ] && cmp -s "$tmp/e5a.tsv" "$tmp/e5b.tsv" && cmp -s "$tmp/e5a" "$tmp/e5b" && grep -q '^E1_E_annealed' "$tmp/e5a"; then ok "ex5: 1 and 2 MPI ranks give the same table and summary ($(grep -c . "$tmp/e5a.tsv") lines)"
 else bad "ex5: 1 vs 2 ranks differ: $(diff "$tmp/e5a" "$tmp/e5b" | head -4)"; fi
+# ex7: the Enskog closure over a field; its one-species cell against Garzo-Dufty 1999 (c = 0)
+# closed forms computed here: eta/eta_0 = eta_k*(1 + (4/5) phi chi (1+a)) + (3/5) kappa*
+"$tmp/ex7_enskog_closure" -n 20000 -alpha 0.9 > "$tmp/ex7" 2>&1
+e7=$(val "$tmp/ex7" single_eta_over_eta0); b7=$(val "$tmp/ex7" single_bulk_over_eta0)
+awk -v e="$e7" -v b="$b7" -v f="$(val "$tmp/ex7" single_phi)" -v a="$(val "$tmp/ex7" single_alpha)" 'BEGIN {
+  pi = atan2(0, -1); chi = (1 - f/2)/(1 - f)^3; xi = f*chi; zs = 5/12*chi*(1 - a*a); nue = chi*(3 - a)*(1 + a)/4
+  ek = (1 - 0.4*(1 + a)*(1 - 3*a)*xi)/(nue - zs/2); k = 128/(5*pi)*f*xi*(1 + a); w = ek*(1 + 0.8*xi*(1 + a)) + 0.6*k
+  exit !(e != "" && (e - w)^2 < (1e-10*w)^2 && (b - k)^2 < (1e-10*k)^2) }' && ok "ex7: one-species cell eta/eta_0 = $e7, bulk/eta_0 = $b7 = GD99 closed forms" || bad "ex7: eta/eta_0 '$e7', bulk '$b7' not GD99: $(head -c 300 "$tmp/ex7")"
+awk -v r="$(val "$tmp/ex7" mid_T1_T2)" -v p="$(val "$tmp/ex7" mid_p_Pa)" 'BEGIN{exit !(r != "" && r != 1 && p > 0)}' && ok "ex7: binary cell T1/T2 = $(val "$tmp/ex7" mid_T1_T2) (unequal sizes: not 1), p > 0" || bad "ex7: binary cell: $(grep mid "$tmp/ex7" | tr '\n' ' ')"
 finish cli_examples
