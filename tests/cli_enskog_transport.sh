@@ -38,4 +38,18 @@ refused "Sonine order 2 with phi > 0" "Sonine order 1 only" $B transport -collis
 refused "d = 2 Enskog transport" "d = 3 only" $B transport -collision hard_spheres -d 2 -packing_fraction 0.2
 refused "phi = 1" "packing fraction" $B transport -collision hard_spheres -packing_fraction 1
 refused "d = 4 with phi > 0" "no pair correlation" $B transport -collision hard_spheres -d 4 -packing_fraction 0.1
+# immix enskog-table: the SI grid; one species against GD99 in SI (eta_0 = (5/(16 sigma^2)) sqrt(m T/pi))
+$B enskog-table -sigma_m 1e-3 -rho_s 2500 -restitution 0.8 -phi_min 0.1 -phi_max 0.4 -phi_n 4 -T_min 1e-9 -T_max 1e-7 -T_n 3 -o "$tmp/tab" 2> "$tmp/err" && ok "enskog-table: runs" || bad "enskog-table failed: $(head -c 300 "$tmp/err")"
+[ "$(grep -vc '^#' "$tmp/tab")" = 12 ] && grep -q '^# units: .*\[Pa s\]' "$tmp/tab" && ok "enskog-table: 4 x 3 grid rows, units in the header" || bad "enskog-table: $(grep -vc '^#' "$tmp/tab") rows"
+awk -v a=0.8 'BEGIN { pi = atan2(0, -1); m = 2500*pi/6*1e-9; bad = 0; n = 0 }
+  !/^#/ { f = $1; T = $2; chi = (1 - f/2)/(1 - f)^3; xi = f*chi; e0 = 5/(16*1e-6)*sqrt(m*T/pi)
+          zs = 5/12*chi*(1 - a*a); nue = chi*(3 - a)*(1 + a)/4
+          ek = (1 - 0.4*(1 + a)*(1 - 3*a)*xi)/(nue - zs/2); k = 128/(5*pi)*f*xi*(1 + a); w = (ek*(1 + 0.8*xi*(1 + a)) + 0.6*k)*e0
+          p = 6*f/(pi*1e-9)*T*(1 + 2*(1 + a)*xi); n++
+          if ((($4 - w)/w)^2 > 1e-16 || (($3 - p)/p)^2 > 1e-16) bad++ }
+  END { exit !(n == 12 && bad == 0) }' "$tmp/tab" && ok "enskog-table: one species eta and p = GD99 in SI at all 12 points (1e-8, the 10 printed digits)" || bad "enskog-table: not GD99: $(grep -v '^#' "$tmp/tab" | head -2)"
+$B enskog-table -species 2 -sigma_m 1e-3,2e-3 -rho_s 2500,2500 -solids_fractions 0.3,0.7 -phi_n 2 -T_n 1 > "$tmp/tab2" 2> "$tmp/err" && awk '!/^#/ { n++; d = $9 + $10; if (d < 0) d = -d; a = $9 < 0 ? -$9 : $9; if (a == 0 || d > 1e-12 * a) bad++ } END { exit !(n == 2 && !bad) }' "$tmp/tab2" && ok "enskog-table binary: 2 rows, DT_1 + DT_2 = 0 (sum of mass fluxes)" || bad "enskog-table binary: $(cat "$tmp/err" "$tmp/tab2" | head -c 400)"
+refused "enskog-table without -sigma_m" "sigma_m is required" $B enskog-table -rho_s 2500
+refused "enskog-table shares not summing to 1" "must sum to 1" $B enskog-table -species 2 -sigma_m 1e-3,2e-3 -rho_s 2500,2500 -solids_fractions 0.3,0.6
+refused "enskog-table phi_max >= 1" "phi_max" $B enskog-table -sigma_m 1e-3 -rho_s 2500 -phi_max 1
 finish cli_enskog_transport

@@ -22,10 +22,12 @@ static const char help[] = "immix: kinetic theory of granular mixtures of s spec
                            "  spectrum   spectrum of the linearised collision operator (SLEPc)\n"
                            "  spatial    k-dependent hydrodynamic modes about the HCS vs Navier-Stokes (SLEPc)\n"
                            "  dsmc-spatial  DSMC in a periodic box along z: decay of shear, concentration, heat waves\n"
-                           "  dsmc-usf   DSMC of uniform shear flow against the exact second moments (eta at k = 0)\n";
+                           "  dsmc-usf   DSMC of uniform shear flow against the exact second moments (eta at k = 0)\n"
+                           "  enskog-table  dense (Enskog, GHD M = 1) coefficients on a (phi, T) grid in SI units, for CFD codes\n";
 
 PetscErrorCode ImmixCommandDSMCSpatial(void); /* cmd_dsmc_spatial.c */
 PetscErrorCode ImmixCommandDSMCUSF(void);     /* cmd_dsmc_usf.c */
+PetscErrorCode ImmixCommandEnskogTable(void); /* cmd_enskog_table.c */
 
 typedef struct {
   const char *name;
@@ -40,6 +42,7 @@ static const Command commands[] = {
   {"spatial",   ImmixCommandSpatial  },
   {"dsmc-spatial", ImmixCommandDSMCSpatial}, /* src/app/cmd_dsmc_spatial.c */
   {"dsmc-usf",  ImmixCommandDSMCUSF  }, /* src/app/cmd_dsmc_usf.c */
+  {"enskog-table", ImmixCommandEnskogTable}, /* src/app/cmd_enskog_table.c */
 };
 
 /* SIGINT, SIGTERM, SIGHUP outside the DSMC commands' own handling (which write a last

@@ -240,7 +240,7 @@ static PetscErrorCode Assemble(const ImmixMixture *mix, const PetscReal Tin[], P
     B[s - 1] = 0;
     PetscCall(Solve(s, A, B, X0, &c->cond));
   }
-  for (PetscInt i = 0; i < s; i++) c->DT[i] = -X0[i] / rho;
+  for (PetscInt i = 0; i < s; i++) c->DT[i] = s > 1 ? -X0[i] / rho : 0;
 
   /* EN.7: heat flux on Y_k = q_k - c_k j_k (rows projected on S_i, mass fluxes fixed: triangular),
      (Lh + 2 lambda) Y + (Lhj + lambda c_i delta) j = source, c_i = (5/2) T_i/m_i */
