@@ -27,7 +27,7 @@ int main(int argc, char **argv)
   if (!fp) {
     printf("SKIP %s not found (the MFIX reference table of branch mfix)\n", path);
     PetscCall(PetscFinalize());
-    return 0;
+    return CheckSummary("test_enskog_mfix"); /* 0 passed, 0 failed */
   }
   while (fgets(line, sizeof(line), fp)) {
     double v[200];

@@ -97,6 +97,14 @@ static PetscErrorCode GD99(void)
       GDCHECK("lambda_k* = (2/3)(1 + (3/5) phi chi (1+alpha)^2 (2alpha-1))/(nu_kappa* - 2 zeta*)", e.lambda_kin / kap0, lk);
       GDCHECK("lambda* = lambda_k* (1 + (6/5) phi chi (1+alpha)) + (256/(25 pi)) phi^2 chi (1+alpha)", e.lambda / kap0, lam);
       GDCHECK("zeta_10 = -2 phi chi (1 - alpha^2)", e.zeta10, -2 * xi * (1 - al * al));
+      { /* kinetic part: zeta_11 = (3/16) zeta0 a with a = src/(N2 (psi - (3/2) zeta0)): the cooling-rate
+           response of an S_2 perturbation (zeta = zeta_M (1 + 3 a/16)), the collisional source
+           (3/8) phi chi (1+alpha)^2 (1-alpha)(5 alpha - 1), N2 = 15/8, and MFIX's psi_11 reduced to one
+           species, (sqrt(pi)/60)(1+alpha) chi (241 - 177 alpha + 30 alpha^2 - 30 alpha^3) (units n sigma^2 sqrt(T/m)) */
+        PetscReal z0 = zs / eta0, psi = PetscSqrtReal(PETSC_PI) / 60 * (1 + al) * chi * (241 - 177 * al + 30 * al * al - 30 * al * al * al) / PETSC_SQRT2;
+        PetscReal src = 3.0 / 8 * xi * PetscSqr(1 + al) * (1 - al) * (5 * al - 1);
+        GDCHECK("zeta_11 = (3/16) zeta0 src/(N2 (psi_11 - 3 zeta0/2))", e.zeta11, 3.0 / 16 * z0 * src / (15.0 / 8 * (psi - 1.5 * z0)));
+      }
 #undef GDCHECK
     }
   PetscFunctionReturn(0);
