@@ -54,7 +54,8 @@ expect_error hcs "-packing_fraction 0.2" "applies to -collision hard_spheres onl
 expect_error hcs "-collision maxwell_improved -packing_fraction 0.2" "applies to -collision hard_spheres only"
 expect_error dsmc "-packing_fraction 0.2" "applies to -collision hard_spheres only"
 expect_error hcs "-sweep phi -sweep_min 0 -sweep_max 0.2" "applies to -collision hard_spheres only"
-expect_error transport "$HS -packing_fraction 0.2" "Enskog transport not implemented at phi > 0"
+# the Enskog transport (first Sonine, d = 3; part 2 of docs/enskog.md) runs at phi > 0 (it was refused before it landed)
+$B transport $HS -packing_fraction 0.2 > "$tmp/o" 2> "$tmp/err" && grep -q "eta" "$tmp/o" && ok "transport $HS -packing_fraction 0.2: the Enskog coefficients" || bad "transport at phi = 0.2: $(head -2 "$tmp/err")"
 expect_error spatial "$HS -packing_fraction 0.2" "not implemented at phi > 0"
 expect_error dsmc-spatial "$HS -packing_fraction 0.2" "not implemented at phi > 0"
 expect_error dsmc-usf "$HS -packing_fraction 0.2" "not implemented at phi > 0"

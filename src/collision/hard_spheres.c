@@ -334,6 +334,18 @@ static PetscErrorCode SectorMatrix(const ImmixMixture *mix, const HSRef *r, Pets
   PetscFunctionReturn(0);
 }
 
+/* the sector matrix of HS.10 at given temperatures and a2 (internal: the Enskog module, enskog.c) */
+PetscErrorCode ImmixHardSpheresSectorMatrixInternal(const ImmixMixture *mix, const PetscReal T[], const PetscReal a2[], PetscInt ell, PetscInt nb, PetscReal *Lmom)
+{
+  HSRef r;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(&r, sizeof(r)));
+  for (PetscInt i = 0; i < mix->s; i++) { r.T[i] = T[i]; r.a2[i] = a2 ? a2[i] : 0; }
+  PetscCall(SectorMatrix(mix, &r, ell, nb, Lmom));
+  PetscFunctionReturn(0);
+}
+
 /* Phi_(i,k) = int V^(2k) f_i^(0) = x_i th_i^-k G_k (1 + a2_i k(k-1)/2) and its derivative along e_j - e_s */
 static PetscReal Phi(const ImmixMixture *mix, const HSRef *r, PetscInt i, PetscInt k)
 {
@@ -525,6 +537,7 @@ static PetscErrorCode TransportSolve(const ImmixMixture *mix, PetscInt M, PetscI
   PetscCheck(M >= 1 && M <= IMMIX_SONINE_MAX, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "hard-sphere transport: Sonine order M = %" PetscInt_FMT " not allowed (1 <= M <= %d; 0 is the Maxwellian HCS only)", M, IMMIX_SONINE_MAX);
   PetscCheck(hcs_order == 0 || hcs_order == 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "hard-sphere transport: reference HCS order %" PetscInt_FMT " not allowed (0 = Maxwellian, 1 = first Sonine)", hcs_order);
   PetscCall(CheckMixture(mix));
+  PetscCheck(mix->phi == 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "hard-sphere transport: packing fraction phi = %g > 0 needs the Enskog coefficients (ImmixEnskogTransport, M = 1); the dilute Sonine solution has no collisional transfer", (double)mix->phi);
   PetscCall(PetscMemzero(c, sizeof(*c)));
   c->s = s;
   PetscCall(Reference(mix, hcs_order, &r));

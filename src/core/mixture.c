@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+
 PetscErrorCode ImmixMixtureSetDefaults(ImmixMixture *mix)
 {
   PetscFunctionBegin;
