@@ -34,6 +34,27 @@ static void Pressure(const ImmixMixture *mix, const PetscReal T[], PetscReal *pk
 
 /* EN.12: the collisional-transfer source terms per pair, K_ij[...] of the Enskog gradient expansion
    projected on the M = 1 trial polynomials of species i, per unit x_i x_j nsd chi_ij sigma_ij^3 */
+/*@C
+   ImmixEnskogPairSources - the collisional-transfer source terms of species i from collisions
+   with species j (EN.12), per unit x_i x_j n sigma_s^3 chi_ij sigma_ij^3
+
+   Not collective
+
+   Input Parameters:
++  mix - the mixture (d = 3)
+.  T - the partial temperatures T_i/T
+-  i, j - the pair (0-based)
+
+   Output Parameter:
+.  K - K[0] shear (test m_i V_x V_y), K[1] grad ln T (m_i V_x), K[2] grad ln T (the heat
+       polynomial S_i), K[3] div u (S_2)
+
+   Notes:
+   Each collisional-transfer source exists here once; tests/test_enskog_transport.c checks all
+   16 against a Monte Carlo quadrature of the Enskog gradient term.
+
+.seealso: ImmixEnskogTransport()
+@*/
 PetscErrorCode ImmixEnskogPairSources(const ImmixMixture *mix, const PetscReal T[], PetscInt i, PetscInt j, PetscReal K[4])
 {
   const PetscReal mij = mix->mred[i][j], mji = mix->mred[j][i], a = mix->alpha[i][j], mi = mix->m[i], mj = mix->m[j];
@@ -300,6 +321,29 @@ static PetscErrorCode EnskogSolve(const ImmixMixture *mix, ImmixEnskogCoefficien
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixEnskogTransport - the Enskog Navier-Stokes coefficients of an s-species mixture of
+   inelastic hard spheres at packing fraction mix->phi, first Sonine (GHD), d = 3
+
+   Not collective
+
+   Input Parameter:
+.  mix - the mixture after ImmixMixtureSetUp() (phi, chi_ij, n sigma_s^3)
+
+   Output Parameter:
+.  c - pressure, shear viscosity (kinetic, collisional), bulk viscosity, thermal conductivity
+       (kinetic, collisional), thermal diffusion D^T_i, zeta0 and zeta_U, the Maxwellian HCS
+       temperatures; units of immix/enskog.h
+
+   Notes:
+   The kinetic part from the hard-sphere bracket integrals with chi_ij-scaled rates, the
+   collisional-transfer sources from ImmixEnskogPairSources() (docs/enskog.md EN.1-EN.12); at
+   phi = 0 the dilute triangular first-Sonine values to rounding.
+
+   Errors: PETSC_ERR_USER_INPUT for d != 3
+
+.seealso: ImmixEnskogTransportClosedForm(), ImmixEnskogView(), ImmixEnskogClosureEvaluate()
+@*/
 PetscErrorCode ImmixEnskogTransport(const ImmixMixture *mix, ImmixEnskogCoefficients *c)
 {
   ImmixMixture   local = *mix;
@@ -317,6 +361,17 @@ PetscErrorCode ImmixEnskogTransport(const ImmixMixture *mix, ImmixEnskogCoeffici
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixEnskogView - prints the Enskog coefficients as a table with units
+
+   Collective on the viewer
+
+   Input Parameters:
++  c - the coefficients (ImmixEnskogTransport())
+-  v - the viewer (NULL: stdout)
+
+.seealso: ImmixEnskogTransport()
+@*/
 PetscErrorCode ImmixEnskogView(const ImmixEnskogCoefficients *c, PetscViewer v)
 {
   PetscFunctionBegin;
@@ -397,6 +452,23 @@ static PetscErrorCode MaxwellHCS(const ImmixMixture *mix, PetscReal y[], PetscRe
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixEnskogTransportClosedForm - the coefficients of ImmixEnskogTransport() from GHD's closed
+   forms of the collision frequencies and a Newton solve of the Maxwellian HCS (EN.13)
+
+   Not collective
+
+   Input Parameter:
+.  mix - the mixture after ImmixMixtureSetUp()
+
+   Output Parameter:
+.  c - the coefficients (agree with ImmixEnskogTransport() to rounding, tested)
+
+   Notes:
+   No bracket polynomials and no allocation: the route of the CFD closure.
+
+.seealso: ImmixEnskogTransport(), ImmixEnskogClosureEvaluate()
+@*/
 PetscErrorCode ImmixEnskogTransportClosedForm(const ImmixMixture *mix, ImmixEnskogCoefficients *c)
 {
   PetscReal y[NS] = {0}, T[NS], zeta0;
@@ -412,6 +484,22 @@ PetscErrorCode ImmixEnskogTransportClosedForm(const ImmixMixture *mix, ImmixEnsk
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixEnskogClosureSetUp - the species of the CFD closure, in SI units
+
+   Not collective
+
+   Input Parameters:
++  s - number of solid species
+.  sigma - diameters sigma_i [m]
+.  rho_s - material densities rho_i [kg/m^3] (m_i = rho_i pi sigma_i^3/6)
+-  alpha_upper - restitution coefficients alpha_ij, upper triangle row by row
+
+   Output Parameter:
+.  cl - the closure (one per thread)
+
+.seealso: ImmixEnskogClosureEvaluate()
+@*/
 PetscErrorCode ImmixEnskogClosureSetUp(ImmixEnskogClosure *cl, PetscInt s, const PetscReal sigma[], const PetscReal rho_s[], const PetscReal alpha_upper[])
 {
   PetscFunctionBegin;
@@ -496,6 +584,29 @@ static PetscErrorCode ClosureCell(ImmixEnskogClosure *cl, const PetscReal phi[],
   PetscFunctionReturn(0);
 }
 
+/*@C
+   ImmixEnskogClosureEvaluate - the Enskog (GHD, first Sonine) closure of ncell cells, SI units
+
+   Not collective; thread-safe with one closure per thread
+
+   Input Parameters:
++  cl - the closure (ImmixEnskogClosureSetUp()); keeps the last HCS as the next cell's warm start
+.  ncell - number of cells
+.  phi - volume fractions, cell-major phi[cell*s + i]
+-  T - granular temperature per cell [J] (energy per particle)
+
+   Output Parameter:
+.  out - per cell: pressure [Pa], shear and bulk viscosity [Pa s], conductivity [1/(m s)],
+         thermal diffusion D^T_i [m^2/s], partial temperatures [J], zeta0 [1/s], zeta_U
+
+   Notes:
+   No allocation per cell; species with phi_i = 0 in a cell are left out of that cell's
+   mixture; a cell without solids gives zeros.
+
+   Errors: PETSC_ERR_USER_INPUT for a negative phi_i or a non-positive T
+
+.seealso: ImmixEnskogClosureSetUp(), ImmixEnskogTransportClosedForm()
+@*/
 PetscErrorCode ImmixEnskogClosureEvaluate(ImmixEnskogClosure *cl, PetscInt ncell, const PetscReal phi[], const PetscReal T[], ImmixEnskogSI out[])
 {
   PetscFunctionBegin;
