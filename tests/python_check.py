@@ -137,5 +137,24 @@ for bad, text in (({"replicas": 1}, "replicas"), ({"N": 2.5}, "N must be an inte
         check("dsmc %s refused" % bad, False, "no error")
     except immix.ImmixError as e:
         check("dsmc: bad argument refused: %s" % e, text in str(e) and "\n" not in str(e), str(e))
+# the Enskog closure over a field of cells (immix.enskog_closure, SI): one species, pressure
+# p = n T (1 + 2 (1 + alpha) phi chi), chi = (1 - phi/2)/(1 - phi)^3 (Carnahan-Starling),
+# n = 6 phi/(pi sigma^3), written out here; a binary field: shapes, a cell without solids = 0
+phi1 = np.linspace(0.01, 0.5, 1000)
+sg, rho, al, Tg = 1e-3, 2500.0, 0.9, 2e-7
+ec = immix.enskog_closure([sg], [rho], al, phi1, Tg)
+nn = 6 * phi1 / (np.pi * sg ** 3)
+pcs = nn * Tg * (1 + 2 * (1 + al) * phi1 * (1 - phi1 / 2) / (1 - phi1) ** 3)
+dp = np.max(np.abs(ec["p"] / pcs - 1))
+check("enskog_closure: one species p = n T (1 + 2 (1+alpha) phi chi_CS) over 1000 cells", dp < 1e-12, "max rel diff %.2e" % dp)
+check("enskog_closure: one species T_i = T", np.allclose(ec["T_i"][:, 0], Tg, rtol=1e-14, atol=0))
+phi2 = np.array([[0.1, 0.2], [0.0, 0.0], [0.3, 0.05]])
+eb = immix.enskog_closure([1e-3, 2e-3], [2500, 1500], [0.9, 0.85, 0.8], phi2, [1e-7, 1e-7, 3e-7])
+check("enskog_closure: binary field shapes, the empty cell is zero", eb["DT"].shape == (3, 2) and eb["p"][1] == 0 and eb["eta"][1] == 0 and eb["p"][0] > 0 and eb["eta"][2] > 0)
+try:
+    immix.enskog_closure([1e-3], [2500], 0.9, [-0.1], 1e-7)
+    check("enskog_closure: negative phi refused", False, "no error")
+except immix.ImmixError as e:
+    check("enskog_closure: negative phi refused: %s" % e, "phi" in str(e) and "\n" not in str(e))
 print("python_check: %d passed, %d failed" % (npass, nfail))
 sys.exit(1 if nfail else 0)

@@ -67,5 +67,20 @@ enum {
 int ImmixFlatSpectrumSize(int s, int degree);
 int ImmixFlatSpectrum(ImmixContext ctx, int d, int s, const double m[], const double x[], const double alpha_upper[], int degree, int maxmodes, int *nmodes, double re[], double im[], int info[]);
 int ImmixFlatDSMC(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double alpha_upper[], const double sigma[], int N, int replicas, double tau_equil, double tau_sample, unsigned long seed, double out[]);
+/* The Enskog (GHD, first Sonine, d = 3) closure for CFD codes in SI units (immix/enskog.h,
+   docs/enskog.md): s solid species of diameters sigma[s] [m], material densities rho_s[s]
+   [kg/m^3], restitution alpha_upper; ncell cells of volume fractions phi[ncell s] (cell-major)
+   and granular temperature T[ncell] [J]; out[ncell (IMMIX_FLAT_ENSKOG_NSCALAR + 2 s)]: per cell
+   the scalars below, then D^T_i [m^2/s] (s) and T_i [J] (s) */
+enum {
+  IMMIX_FLAT_ENSKOG_P = 0, /* pressure [Pa]                     */
+  IMMIX_FLAT_ENSKOG_ETA,   /* shear viscosity [Pa s]            */
+  IMMIX_FLAT_ENSKOG_BULK,  /* bulk viscosity [Pa s]             */
+  IMMIX_FLAT_ENSKOG_LAMBDA,/* conductivity [1/(m s)], q = -lambda grad T (T in J) */
+  IMMIX_FLAT_ENSKOG_ZETA0, /* cooling rate [1/s]                */
+  IMMIX_FLAT_ENSKOG_ZETAU, /* zeta = zeta0 + zeta_U div u [1]   */
+  IMMIX_FLAT_ENSKOG_NSCALAR
+};
+int ImmixFlatEnskogClosure(ImmixContext ctx, int s, const double sigma[], const double rho_s[], const double alpha_upper[], int ncell, const double phi[], const double T[], double out[]);
 
 #endif

@@ -72,6 +72,7 @@ _lib.ImmixFlatSpectrumSize.argtypes = [ctypes.c_int, ctypes.c_int]
 _lib.ImmixFlatSpectrum.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, ctypes.c_int, ctypes.c_int,
                                    _ip, _dp, _dp, _ip]
 _lib.ImmixFlatHCSMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip]
+_lib.ImmixFlatEnskogClosure.argtypes = [ctypes.c_void_p, ctypes.c_int, _dp, _dp, _dp, ctypes.c_int, _dp, _dp, _dp]
 _lib.ImmixFlatTransportMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip, _ip]
 
 _ctx = ctypes.c_void_p()
@@ -266,3 +267,33 @@ def spectrum(d, masses, x, alpha, degree=4):
     n, inf = nm.value, info.reshape(-1, 4)
     return {"re": re[:n], "im": im[:n], "degree": inf[:n, 0].copy(), "ell": inf[:n, 1].copy(),
             "hydrodynamic": inf[:n, 2] > 0, "multiplicity": inf[:n, 3].copy()}
+
+
+def enskog_closure(sigma, rho_s, alpha, phi, T):
+    """The Enskog closure for CFD codes (GHD, first Sonine, d = 3; docs/enskog.md), SI units, over
+    a field of cells in one call: sigma[s] diameters [m], rho_s[s] material densities [kg/m^3],
+    alpha restitution (a number, or the upper triangle a11, a12, ..., ass), phi volume fractions
+    of shape (ncell, s) (or (ncell,) for one species), T granular temperature per cell [J]
+    (energy per particle).  Returns a dict of arrays over the cells: p [Pa], eta and bulk [Pa s],
+    lambda [1/(m s)] (q = -lambda grad T), zeta0 [1/s], zetaU, and DT [m^2/s] and T_i [J] of
+    shape (ncell, s).  A cell without solids gives zeros."""
+    sg = np.ascontiguousarray(np.atleast_1d(np.asarray(sigma, dtype=float)))
+    rs = np.ascontiguousarray(np.atleast_1d(np.asarray(rho_s, dtype=float)))
+    s = sg.shape[0]
+    if sg.ndim != 1 or rs.shape != (s,):
+        raise ImmixError("enskog_closure: sigma and rho_s must be 1-d arrays of the same length s")
+    a = _upper(alpha, s)
+    ph = np.asarray(phi, dtype=float)
+    if ph.ndim == 1 and s == 1:
+        ph = ph.reshape(-1, 1)
+    if ph.ndim != 2 or ph.shape[1] != s:
+        raise ImmixError("enskog_closure: phi must have shape (ncell, %d), got %r" % (s, ph.shape))
+    ph = np.ascontiguousarray(ph)
+    n = ph.shape[0]
+    tt = np.ascontiguousarray(np.broadcast_to(np.asarray(T, dtype=float), (n,)))
+    w = 6 + 2 * s
+    out = np.empty(n * w)
+    _check(_lib.ImmixFlatEnskogClosure(_ctx, s, _ptr(sg), _ptr(rs), _ptr(a), n, _ptr(ph), _ptr(tt), _ptr(out)))
+    o = out.reshape(n, w)
+    return {"p": o[:, 0].copy(), "eta": o[:, 1].copy(), "bulk": o[:, 2].copy(), "lambda": o[:, 3].copy(),
+            "zeta0": o[:, 4].copy(), "zetaU": o[:, 5].copy(), "DT": o[:, 6:6 + s].copy(), "T_i": o[:, 6 + s:].copy()}

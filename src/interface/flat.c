@@ -1,6 +1,7 @@
 /* The flat interface for other languages (include/immix/flat.h). */
 #include <immix.h>
 #include <immix/flat.h>
+#include <immix/enskog.h>
 #include <immix/multi.h>
 #include <immix/collision.h>
 #include <immix/dsmc_multi.h>
@@ -624,6 +625,69 @@ int ImmixFlatSpectrum(ImmixContext ctx, int d, int s, const double m[], const do
   PetscFunctionBegin;
   PetscCall(FlatBegin(ctx));
   ierr = FlatSpectrum(ctx, d, s, m, x, a, degree, maxmodes, nmodes, re, im, info);
+  PetscCall(PetscPopErrorHandler());
+  return (int)ierr;
+}
+
+static PetscErrorCode FlatEnskog(int s, const double sigma[], const double rho_s[], const double a[], int ncell, const double phi[], const double T[], double out[])
+{
+  ImmixEnskogClosure cl;
+  ImmixEnskogSI      o[64];
+  const int          w = IMMIX_FLAT_ENSKOG_NSCALAR + 2 * s;
+
+  PetscFunctionBegin;
+  PetscCheck(s >= 1 && s <= IMMIX_MAXS, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "number of species s = %d must be in [1, %d]", s, IMMIX_MAXS);
+  PetscCheck(ncell >= 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "number of cells %d must be >= 0", ncell);
+  PetscCall(ImmixEnskogClosureSetUp(&cl, s, sigma, rho_s, a));
+  for (int c0 = 0; c0 < ncell; c0 += 64) { /* blocks of 64 cells: no allocation */
+    const int nb = ncell - c0 < 64 ? ncell - c0 : 64;
+    PetscCall(ImmixEnskogClosureEvaluate(&cl, nb, phi + (size_t)c0 * s, T + c0, o));
+    for (int c = 0; c < nb; c++) {
+      double *v = out + (size_t)(c0 + c) * w;
+      v[IMMIX_FLAT_ENSKOG_P]      = o[c].p;
+      v[IMMIX_FLAT_ENSKOG_ETA]    = o[c].eta;
+      v[IMMIX_FLAT_ENSKOG_BULK]   = o[c].bulk;
+      v[IMMIX_FLAT_ENSKOG_LAMBDA] = o[c].lambda;
+      v[IMMIX_FLAT_ENSKOG_ZETA0]  = o[c].zeta0;
+      v[IMMIX_FLAT_ENSKOG_ZETAU]  = o[c].zetaU;
+      for (int i = 0; i < s; i++) v[IMMIX_FLAT_ENSKOG_NSCALAR + i] = o[c].DT[i], v[IMMIX_FLAT_ENSKOG_NSCALAR + s + i] = o[c].T[i];
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+/*@C
+   ImmixFlatEnskogClosure - the Enskog (GHD, first Sonine, d = 3) closure of ncell cells in SI
+   units, for the bindings (python/immix: immix.enskog_closure)
+
+   Not collective
+
+   Input Parameters:
++  ctx - the context of ImmixFlatInitialize()
+.  s - number of solid species
+.  sigma, rho_s - diameters [m] and material densities [kg/m^3] (s each)
+.  alpha_upper - restitution coefficients, upper triangle row by row
+.  ncell - number of cells
+.  phi - volume fractions, cell-major phi[cell s + i]
+-  T - granular temperature per cell [J]
+
+   Output Parameter:
+.  out - ncell (IMMIX_FLAT_ENSKOG_NSCALAR + 2 s) doubles: p, eta, bulk, lambda, zeta0, zeta_U,
+         then D^T_i and T_i per cell (immix/flat.h)
+
+   Notes:
+   Calls ImmixEnskogClosureEvaluate() on blocks of 64 cells (no allocation); returns the PETSc
+   error code of the first bad input, with the message in ImmixFlatLastError().
+
+.seealso: ImmixEnskogClosureEvaluate(), ImmixEnskogClosureSetUp()
+@*/
+int ImmixFlatEnskogClosure(ImmixContext ctx, int s, const double sigma[], const double rho_s[], const double alpha_upper[], int ncell, const double phi[], const double T[], double out[])
+{
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(FlatBegin(ctx));
+  ierr = FlatEnskog(s, sigma, rho_s, alpha_upper, ncell, phi, T, out);
   PetscCall(PetscPopErrorHandler());
   return (int)ierr;
 }
