@@ -52,4 +52,9 @@ $B enskog-table -species 2 -sigma_m 1e-3,2e-3 -rho_s 2500,2500 -solids_fractions
 refused "enskog-table without -sigma_m" "sigma_m is required" $B enskog-table -rho_s 2500
 refused "enskog-table shares not summing to 1" "must sum to 1" $B enskog-table -species 2 -sigma_m 1e-3,2e-3 -rho_s 2500,2500 -solids_fractions 0.3,0.6
 refused "enskog-table phi_max >= 1" "phi_max" $B enskog-table -sigma_m 1e-3 -rho_s 2500 -phi_max 1
+# -help lists every option of enskog-table (nothing is required then); -o goes through the safe
+# write: a target in a missing directory fails with one line and leaves no file behind
+help_lists enskog-table -species -sigma_m -rho_s -restitution -solids_fractions -phi_min -phi_max -phi_n -T_min -T_max -T_n -o
+$B enskog-table -sigma_m 1e-3 -rho_s 2500 -phi_n 2 -T_n 1 -o "$tmp/nodir/tab" > /dev/null 2> "$tmp/err"; rc=$?
+[ $rc -ne 0 ] && [ "$(wc -l < "$tmp/err")" -eq 1 ] && [ ! -e "$tmp/nodir" ] && ok "enskog-table -o into a missing directory: one line ($(cat "$tmp/err"))" || bad "enskog-table -o missing dir: rc $rc, $(head -c 200 "$tmp/err")"
 finish cli_enskog_transport
