@@ -148,7 +148,9 @@ def main():
             elif length < 2:
                 verdict = 'window < 2 tau'
             elif not math.isfinite(sig_ns):
-                verdict = 'no NS theory'
+                # binary IMM: the theory exists; an inf response is one that grows or changes sign
+                # in the window (the ordered phase's coupled NS modes, Re lambda > 0), so no decay
+                verdict = 'NS: no decaying response'
             elif abs(sig_ns) <= 2 and decay >= 1 and (not math.isfinite(sig_bz) or abs(sig_bz) <= 2):
                 verdict = 'hydrodynamic' if math.isfinite(sig_bz) else 'NS holds (no Boltzmann moments)'
             elif abs(sig_ns) <= 2:
