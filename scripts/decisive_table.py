@@ -151,6 +151,9 @@ def main():
                 # binary IMM: the theory exists; an inf response is one that grows or changes sign
                 # in the window (the ordered phase's coupled NS modes, Re lambda > 0), so no decay
                 verdict = 'NS: no decaying response'
+            elif math.isfinite(tot_ns) and tot_ns > (abs(nsr - br) if math.isfinite(br) else abs(rate)) / 2:
+                # the error (statistics and window) cannot tell NS from Boltzmann apart (no Boltzmann: swamps the rate)
+                verdict = 'undecided: error > |NS - Boltzmann|/2' if math.isfinite(br) else 'undecided: error > |rate|/2'
             elif abs(sig_ns) <= 2 and decay >= 1 and (not math.isfinite(sig_bz) or abs(sig_bz) <= 2):
                 verdict = 'hydrodynamic' if math.isfinite(sig_bz) else 'NS holds (no Boltzmann moments)'
             elif abs(sig_ns) <= 2:
@@ -174,7 +177,7 @@ def main():
         f.write('# columns: L box; Lc measured instability length (scripts/experiment_lc.sh); stable: L <= 0.8 Lc; seeds; rate, rate_err: seeds combined (inverse variance, Birge-inflated), chi2/dof of the seeds;\n')
         f.write('#   ns_response: NS initial-value response rate (every coupled mode, same window); sig_ns = (rate - ns_response)/sqrt(stat^2 + sys_ns^2), sys_ns half the spread over the fit windows (t0, decay) of the family;\n')
         f.write('#   boltz_response, sig_bz the same for the linearised Boltzmann response (inf: the HCS moments it needs do not exist, ordered phase); window: fit length in tau; decay: |rate| x window\n')
-        f.write('# verdict: hydrodynamic = |sig_ns| <= 2 over a decay >= 1 and |sig_bz| <= 2\n')
+        f.write('# verdict: hydrodynamic = |sig_ns| <= 2 over a decay >= 1 and |sig_bz| <= 2; undecided where the NS error (stat + window) exceeds half of |NS - Boltzmann| (no Boltzmann: of |rate|)\n')
         f.write('\t'.join(['mu', 'x1', 'wave', 'n', 'k', 'L', 'Lc', 'stable', 'seeds', 'rate', 'rate_err', 'chi2', 'dof', 'ns_response', 'sig_ns', 'sys_ns',
                            'boltz_response', 'sig_bz', 'window', 'decay', 'flags', 'verdict']) + '\n')
         for r in lines:

@@ -40,6 +40,22 @@ printf '# lc\nmu\tx1\tseeds\tLc_seeds\tLc_errs\tLc\tLc_sem\tLc_ns\tratio\tLc_hos
 $PY scripts/decisive_table.py "$syn" "$tmp/lc2.tsv" > /dev/null 2>&1
 st=$(col "$t" stable)
 if [ "$st" = no ]; then ok "box 14 l > 0.8 x 17 l: stable = no"; else bad "box 14 l, L_c 17 l: stable '$st'"; fi
+# the verdict rule with a Boltzmann response: rate -0.20 +- 0.01 (both seeds), NS -0.40, Boltzmann
+# -0.21: NS 20 sigma off, Boltzmann 1 sigma -> kinetic; the same with errors 0.2: the error exceeds
+# |NS - Boltzmann|/2 = 0.095 -> undecided
+rowb() { # rowb FILE RATE ERR
+  { echo "# simulation: N = 1000 (N1 = 1), 56 cells, L = 14 l, 8 replicas"
+    printf "mu\tx1\twave\tn\tk\trate\trate_err\tfit_end\tflags\tns_response\tdev_ns\tboltz_response\tdev_boltz\n"
+    printf "2\t0.001\tconcentration\t1\t0.45\t%s\t%s\t6\tok\t-0.40\t0\t-0.21\t0\n" "$2" "$3"; } > "$1"; }
+for e in 0.01 0.2; do
+  sb="$tmp/synb$e"
+  for sd in 1 2; do mkdir -p "$sb/mu2-x1e-3-concentration-s$sd"; rowb "$sb/mu2-x1e-3-concentration-s$sd/run.tsv" -0.20 "$e"; rowb "$sb/mu2-x1e-3-concentration-s$sd/w0-1.tsv" -0.20 "$e"; rowb "$sb/mu2-x1e-3-concentration-s$sd/w1-1.5.tsv" -0.20 "$e"; done
+  printf '# lc\nmu\tx1\tseeds\tLc_seeds\tLc_errs\tLc\tLc_sem\tLc_ns\tratio\tLc_host\n2\t1e-3\t1\t17.5\t0.1\t17.5\t0.1\t20\t0.8\t21\n' > "$sb/lc.tsv"
+  $PY scripts/decisive_table.py "$sb" "$sb/lc.tsv" > /dev/null 2>&1
+  eval "v_$(echo $e | tr -d .)=\"\$(grep -v '^#' "$sb/decisive.tsv" | tail -1 | awk -F'\t' '{print \$NF}')\""
+done
+if [ "$v_001" = "kinetic: Boltzmann, not NS" ] && [ "$v_02" = "undecided: error > |NS - Boltzmann|/2" ]; then ok "verdicts: '$v_001' (error 0.01), '$v_02' (error 0.2)"
+else bad "verdicts: '$v_001' (error 0.01; want kinetic), '$v_02' (error 0.2; want undecided)"; fi
 # (2) a tiny real run: 2 seeds, 2 windows of each kind, the shear wave only
 out="$tmp/ex"
 EX_OUT="$out" EX_LC="$tmp/lc.tsv" EX_MU=15 EX_X1=1e-3 EX_WAVES=shear EX_SEEDS="1 2" EX_T0="0 1" EX_DECAY="1 2" \
