@@ -8,10 +8,18 @@
    -x1 (5e-5), -bench_tau (tau of each timed run at -N, 100), -bench_tau_large (2),
    -bench_repeat (5; the best run of each size is reported), -dsmc_rng (taus2).
    Rates are per second of CPU time of the process (CLOCK_PROCESS_CPUTIME_ID).
+   When the environment variable SPARTA names a SPARTA binary (spa_serial), the single-cell
+   elastic Maxwell deck tests/sparta/in.mm_single_cell (1e5 particles, one collision per
+   particle per step, 200 steps) runs there, interleaved -bench_sparta_rounds (6) times with
+   the same problem in immix (one elastic species: mu = 1, all alpha = 1, N = 1e5, 200
+   collisions per particle), and the per-core ratio immix/SPARTA of collisions per CPU second
+   is printed per round and as the median (issue 17 item 6 asks for 3.4x).
    Prints "key value" lines.
 */
+#define _DEFAULT_SOURCE /* mkdtemp, popen (bench_common.h) */
 #include <immix/dsmc.h>
 #include <immix/mixture.h>
+#include "bench_common.h"
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
@@ -20,12 +28,7 @@
 
 /* CPU time of this process: on a shared machine the wall time also counts the time the
    scheduler gives to other jobs (shared caches and memory bandwidth still count) */
-static double Now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
+#define Now CPUNow
 
 /* kB of transparent huge pages this process holds (Linux; -1 where unknown) */
 static double HugePagesKB(void)
@@ -85,6 +88,35 @@ static PetscErrorCode SizeTime(Size *z, double *chk)
   PetscFunctionReturn(0);
 }
 
+/* immix against SPARTA on the single-cell elastic Maxwell deck, rounds interleaved */
+static PetscErrorCode AgainstSparta(const char *sparta, const ImmixDSMCParams *par0, PetscInt rounds)
+{
+  ImmixMixture mix;
+  Size         z;
+  double       ratio[64], chk = 0;
+
+  PetscFunctionBegin;
+  PetscCheck(rounds >= 1 && rounds <= 64, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-bench_sparta_rounds %" PetscInt_FMT " must be in [1, 64]", rounds);
+  PetscCall(ImmixMixtureSetDefaults(&mix));
+  mix.d  = 3;
+  mix.mu = 1;
+  mix.x1 = 0.5;
+  mix.alpha[0][0] = mix.alpha[1][1] = mix.alpha[0][1] = mix.alpha[1][0] = 1;
+  PetscCall(ImmixMixtureSetUp(&mix));
+  PetscCall(SizeCreate(&mix, par0, 100000, 200, rounds, &z)); /* 200 collisions per particle, as the deck */
+  for (PetscInt k = 0; k < rounds; k++) {
+    double occurs, loop, cpu;
+    PetscCall(SizeTime(&z, &chk));
+    PetscCheck(!SpartaRun(sparta, "in.mm_single_cell", &occurs, &loop, &cpu) && occurs > 0 && cpu > 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "SPARTA %s did not run tests/sparta/in.mm_single_cell", sparta);
+    ratio[k] = z.last / (occurs / cpu);
+    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "sparta_round %" PetscInt_FMT " immix %.4g sparta %.4g collisions per cpu second (sparta %.0f collisions) ratio %.2f\n", k, z.last, occurs / cpu, occurs, ratio[k]));
+  }
+  gsl_sort(ratio, 1, (size_t)rounds);
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "dsmc_ratio_to_sparta median %.2f min %.2f max %.2f (%" PetscInt_FMT " interleaved rounds, elastic single cell N 1e5) goal_3.4x %s\n", gsl_stats_median_from_sorted_data(ratio, 1, (size_t)rounds), ratio[0], ratio[rounds - 1], rounds, gsl_stats_median_from_sorted_data(ratio, 1, (size_t)rounds) >= 3.4 ? "met" : "not-met"));
+  PetscCall(ImmixDSMCDestroy(&z.sim));
+  PetscFunctionReturn(0);
+}
+
 int main(int argc, char **argv)
 {
   ImmixMixture    mix;
@@ -136,6 +168,13 @@ int main(int argc, char **argv)
     PetscCall(ImmixDSMCDestroy(&large.sim));
   }
   PetscCall(ImmixDSMCDestroy(&small.sim));
+  {
+    const char *sparta = getenv("SPARTA");
+    PetscInt    rounds = 6;
+    PetscCall(PetscOptionsGetInt(NULL, NULL, "-bench_sparta_rounds", &rounds, NULL));
+    if (sparta && *sparta) PetscCall(AgainstSparta(sparta, &par, rounds));
+    else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "sparta: set SPARTA to a SPARTA binary (spa_serial) for the ratio on tests/sparta/in.mm_single_cell\n"));
+  }
   PetscCall(PetscFinalize());
   return 0;
 }
