@@ -1,6 +1,7 @@
 #!/bin/sh
 # make bench: every benchmark program build/tests/bench_* prints its own measured numbers
-# and ratios (all measured in the same run, on this machine).  bench_dsmc_hs also runs
+# and ratios (all measured in the same run, on this machine).  bench_dsmc runs SPARTA on
+# tests/sparta/in.mm_single_cell (interleaved rounds, per-core ratio), bench_dsmc_hs
 # SPARTA on tests/sparta/in.hs_single_cell, bench_dsmc_spatial on in.mm_periodic_1d and
 # in.hs_periodic_1d, when SPARTA names its binary (SPARTA=/path/spa_serial); without it they
 # print the ratios to immix's homogeneous kernels only.
@@ -11,7 +12,7 @@ for b in build/tests/bench_*; do
   [ -x "$b" ] || continue
   echo "== $(basename "$b")"
   "$b" || status=1
-  case "$b" in */bench_dsmc) echo "== bench_dsmc -d 2"; "$b" -d 2 || status=1;; esac
+  case "$b" in */bench_dsmc) echo "== bench_dsmc -d 2"; SPARTA= "$b" -d 2 || status=1;; esac
   case "$b" in */bench_dsmc_hs) echo "== bench_dsmc_hs -d 2"; SPARTA= "$b" -d 2 || status=1;; esac
 done
 # the command line: a 20000-point transport sweep, net of start-up (a 2-point sweep), in one run
