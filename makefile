@@ -12,7 +12,7 @@
 PKGS      := PETSc SLEPc gsl
 # MPI's own pkg-config name (Debian's PETSc.pc lacks MPI's include path)
 MPI_PC    := $(firstword $(shell for p in ompi-c mpich mpi; do pkg-config --exists $$p 2>/dev/null && echo $$p; done))
-DEB_PKGS  := pkg-config petsc-dev slepc-dev libgsl-dev gnuplot-nox python3-numpy
+DEB_PKGS  := pkg-config petsc-dev slepc-dev libgsl-dev gnuplot-nox python3-numpy python3-matplotlib
 PKG_CONFIG_PATH := $(if $(PETSC_DIR),$(PETSC_DIR)/lib/pkgconfig:$(PETSC_DIR)/$(PETSC_ARCH)/lib/pkgconfig:)$(if $(SLEPC_DIR),$(SLEPC_DIR)/lib/pkgconfig:$(SLEPC_DIR)/$(PETSC_ARCH)/lib/pkgconfig:)$(PKG_CONFIG_PATH)
 export PKG_CONFIG_PATH
 HAVE_PKGS := $(shell pkg-config --exists $(PKGS) 2>/dev/null && echo yes)
@@ -54,7 +54,7 @@ all: build
 
 # Install Debian's packages when something is missing (as root, or through sudo).
 deps:
-	@if ! pkg-config --exists $(PKGS) 2>/dev/null || ! command -v gnuplot >/dev/null 2>&1 || ! /usr/bin/python3 -c "import numpy" >/dev/null 2>&1; then \
+	@if ! pkg-config --exists $(PKGS) 2>/dev/null || ! command -v gnuplot >/dev/null 2>&1 || ! /usr/bin/python3 -c "import numpy, matplotlib" >/dev/null 2>&1; then \
 	  echo "immix: installing $(DEB_PKGS) from Debian's archive"; \
 	  SUDO=; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
 	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q $(DEB_PKGS) openmpi-bin; \
