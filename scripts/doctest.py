@@ -22,13 +22,16 @@ expected output matches any number of lines.  The tolerance is stated in the inf
 `console norun` blocks are shown, not run (make run, make test: long, and the doc-tests are
 part of make test).  A fenced block whose info string carries `file=PATH` (PATH under
 build/guide/) is written to PATH before the command blocks after it run, so the C and Python
-programs of the guide are the ones compiled and run.  Blocks with another info string (sh,
+programs of the guide are the ones compiled and run (every file block is written before
+the first command block runs; command blocks must not depend on each other's files, since
+they run two at a time).  Blocks with another info string (sh,
 c, python without file=, text) are not run; the runner refuses sh/bash blocks whose lines
 start with "$ " (a command block must say `console`).
 
 --bin PROGRAM replaces "bin/immix" in the commands (the sanitizer build).  Prints one PASS or
 FAIL line per command and "N passed, M failed"; exit status 1 if any failed.
 """
+import concurrent.futures
 import math
 import os
 import re
@@ -127,6 +130,30 @@ def match(got, want, rtol, atol):
     return 'got %d lines %r, want %d' % (len(got), got[:4], len(want))
 
 
+def run_block(cmds, prog):
+    """run the commands of one block in one shell; their outputs (by index) and the tail"""
+    mark = '@@doctest-%d@@' % os.getpid()
+    script = ''
+    for k, (cmd, _) in enumerate(cmds):
+        if prog:
+            cmd = re.sub(r'(?<![\w/.-])bin/immix\b', prog, cmd)
+        script += '%s\nprintf "\\n%s %d\\n"\n' % (cmd, mark, k)
+    env = dict(os.environ, LC_ALL='C', OMPI_ALLOW_RUN_AS_ROOT='1', OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
+    r = subprocess.run(['/bin/sh', '-c', script + 'exit 0\n'], cwd=ROOT, env=env, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
+    parts, cur = {}, []
+    for line in r.stdout.split('\n'):
+        m = re.match(re.escape(mark) + r' (\d+)$', line)
+        if m:
+            if cur and cur[-1] == '':
+                cur.pop()
+            parts[int(m.group(1))] = cur
+            cur = []
+        else:
+            cur.append(line)
+    return parts, cur
+
+
 def main(argv):
     verbose = '-v' in argv
     prog = None
@@ -138,13 +165,14 @@ def main(argv):
         else:
             docs.append(a)
     npass = nfail = nskip = 0
+    jobs = []  # (where, commands, rtol, atol) of the blocks to run
     for doc in docs:
         for lineno, info, body in blocks(doc):
             words = info.split()
             lang = words[0] if words else ''
             opts = options(info)
             where = '%s:%d' % (doc, lineno)
-            if 'file' in opts:
+            if 'file' in opts:  # written now: every file exists before any block runs
                 path = opts['file']
                 if not path.startswith('build/guide/') or '..' in path:
                     print('FAIL %s: file=%s is not under build/guide/' % (where, path))
@@ -168,33 +196,17 @@ def main(argv):
                 print('FAIL %s: a console block without a "$ " command' % where)
                 nfail += 1
                 continue
-            rtol = float(opts.get('rtol', 0))
-            atol = float(opts.get('atol', 0))
-            # one shell per block: the commands run in order, each one's output captured
-            # between markers
-            mark = '@@doctest-%d@@' % os.getpid()
-            script = ''
-            for k, (cmd, _) in enumerate(cmds):
-                if prog:
-                    cmd = re.sub(r'(?<![\w/.-])bin/immix\b', prog, cmd)
-                script += '%s\nprintf "\\n%s %d\\n"\n' % (cmd, mark, k)
-            env = dict(os.environ, LC_ALL='C', OMPI_ALLOW_RUN_AS_ROOT='1', OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
-            r = subprocess.run(['/bin/sh', '-c', script + 'exit 0\n'], cwd=ROOT, env=env, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, universal_newlines=True, timeout=600)
-            parts, cur = {}, []
-            for line in r.stdout.split('\n'):
-                m = re.match(re.escape(mark) + r' (\d+)$', line)
-                if m:
-                    if cur and cur[-1] == '':
-                        cur.pop()
-                    parts[int(m.group(1))] = cur
-                    cur = []
-                else:
-                    cur.append(line)
+            jobs.append((where, cmds, float(opts.get('rtol', 0)), float(opts.get('atol', 0))))
+    # blocks are independent of each other (one shell each; the files they share are written
+    # above): two at a time, reported in order
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        results = [pool.submit(run_block, cmds, prog) for _, cmds, _, _ in jobs]
+        for (where, cmds, rtol, atol), fut in zip(jobs, results):
+            parts, tail = fut.result()
             for k, (cmd, want) in enumerate(cmds):
                 label = '%s: $ %s' % (where, cmd.split('\n')[0][:90])
                 if k not in parts:
-                    print('FAIL %s: the block stopped before this command: %r' % (label, cur[-5:]))
+                    print('FAIL %s: the block stopped before this command: %r' % (label, tail[-5:]))
                     nfail += 1
                     continue
                 msg = match(parts[k], want, rtol, atol)

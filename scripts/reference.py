@@ -11,6 +11,7 @@ units, read from the "# columns" block that heads every table, for the variants 
 command listed in VARIANTS below (small, fast runs: the columns are the point, not the
 numbers).  --check regenerates into memory and exits 1 (with a diff) if the file differs.
 """
+import concurrent.futures
 import difflib
 import os
 import re
@@ -146,6 +147,12 @@ def generate(prog):
            'everywhere and are listed by `immix CMD -help petsc`, not here.  "Range" is the allowed range',
            'that the program checks (a value outside it is a one-line error, exit status 1).', '']
     cmds = commands(prog)
+    # the program's runs, two at a time (MPI/PETSc start-up dominates their cost)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        helps = {n: pool.submit(options, prog, n) for n, _ in cmds}
+        tables = {(c, o): pool.submit(columns, prog, c, o) for c, _, o in VARIANTS}
+        helps = {n: f.result() for n, f in helps.items()}
+        tables = {k: f.result() for k, f in tables.items()}
     out.append('| command | what it computes |')
     out.append('|---|---|')
     for name, what in cmds:
@@ -158,7 +165,7 @@ def generate(prog):
         out.append('')
         out.append('### Options')
         out.append('')
-        for title, opts in options(prog, name):
+        for title, opts in helps[name]:
             out.append('**%s**' % md(title))
             out.append('')
             out.append('| option | default | range | meaning |')
@@ -172,7 +179,7 @@ def generate(prog):
             out.append('')
             seen = {}
             for v, o in variants:
-                units, cols = columns(prog, name, o)
+                units, cols = tables[(name, o)]
                 new = [(c, dsc) for c, dsc in cols if seen.get(c) != dsc]
                 out.append('**%s** (`immix %s %s`; %s):' % (md(v), name, o, md(units)))
                 out.append('')
@@ -192,7 +199,7 @@ def generate(prog):
 
 
 def main(argv):
-    prog, dest, check = os.path.join(ROOT, 'bin/immix'), os.path.join(ROOT, 'docs/reference.md'), False
+    prog, dest, check = os.path.join(ROOT, 'bin/immix'), 'docs/reference.md', False
     it = iter(argv)
     for a in it:
         if a == '--bin':
@@ -202,6 +209,8 @@ def main(argv):
         elif a == '--check':
             check = True
     text = generate(prog)
+    if not os.path.isabs(dest) and not os.path.exists(os.path.dirname(dest) or '.'):
+        dest = os.path.join(ROOT, dest)
     if check:
         old = open(dest).read() if os.path.exists(dest) else ''
         if old != text:
