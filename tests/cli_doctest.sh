@@ -1,6 +1,6 @@
 #!/bin/sh
 # The user's documentation cannot go stale:
-#  1. every command block of docs/guide.md and README.md runs and prints what the text shows
+#  1. every command block of docs/guide.md, docs/findings.md and README.md runs and prints what the text shows
 #     (scripts/doctest.py: words equal, numbers within the block's stated rtol/atol);
 #  2. docs/reference.md is what scripts/reference.py generates from the program's -help and
 #     the tables' column headers;
@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.." || exit 1
 PY=/usr/bin/python3
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 bin=; [ "$B" = bin/immix ] || bin="--bin $B"
-for doc in docs/guide.md README.md; do
+for doc in docs/guide.md docs/findings.md README.md; do
   $PY scripts/doctest.py $bin "$doc" > "$tmp/dt" 2>&1; rc=$?
   sum=$(tail -n 1 "$tmp/dt")
   n=$(echo "$sum" | sed -n 's/^\([0-9]*\) passed, \([0-9]*\) failed$/\1 \2/p')
