@@ -166,6 +166,7 @@ def main(argv):
             docs.append(a)
     npass = nfail = nskip = 0
     jobs = []  # (where, commands, rtol, atol) of the blocks to run
+    os.makedirs(os.path.join(ROOT, 'build/guide'), exist_ok=True)  # where the blocks write
     for doc in docs:
         for lineno, info, body in blocks(doc):
             words = info.split()
