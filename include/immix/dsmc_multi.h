@@ -101,6 +101,18 @@ PetscErrorCode ImmixDSMCMultiRun(const ImmixMixture *, const ImmixDSMCMultiParam
    momentum is removed and T rescaled to 1 (both commute with the linear shear map, which
    conserves a zero total momentum), then P_i,ab/p are sampled.  Per sample k (tau = k
    sample_dt, k = 0..n-1): means and standard errors over the replicas of per-replica values.
+
+   Hard-sphere kernel (ESMC, docs/enskog.md part 3, ES.1-ES.5), any packing fraction mix->phi:
+   the same Strang split with the hard-sphere clock (tau in 1/nu_HS, nu_HS = n sigma_s^(d-1)
+   sqrt(2T/m_s), no chi; a* = a/nu_HS(T)), HCS equilibration with the weighted sampler, then
+   collisions with k uniform over the whole sphere accepted with (g.k)/G, where the relative
+   velocity is shifted by the flow at the partner's contact point, g = V_p - V_q - a sigma_ij k_y x
+   (partner at r + sigma_ij k; rate chi_ij sigma_ij^(d-1) (g.k) Theta(g.k); majorant
+   vmax_i + vmax_j + a sigma_ij/2).  Pressures in units of the kinetic pressure nT: Pxy and eta
+   are kinetic + collisional (P^c_xy from the impulses of the collisions, ES.3, time averaged over
+   the interval before each sample); eta in units nT/nu_HS (immix transport's units).  The
+   tensors P and shares p are the kinetic ones.  The step count checks of the Maxwell kernel
+   (whole numbers of collisions per step) do not apply.
 */
 typedef struct {
   PetscReal        a0;       /* a*(0) > 0                                  */
@@ -124,9 +136,21 @@ typedef struct {
   PetscReal  eta_win, eta_win_err;       /* mean and standard error over the replicas of the
                                             per-replica window average of eta_usf               */
   PetscReal  collisions_per_second;
+  /* hard spheres (zero for the Maxwell kernel): per sample, the collisional shear stress
+     P^c_xy/(nT) and eta_c = -P^c_xy/(nT a*) (ES.3, ES.5: averages over the interval before the
+     sample; 0 at tau = 0), the collisional pressure p_c/(nT) (E.5 over the same interval; at
+     tau = 0 the last HCS interval), the kinetic eta_k = -P^k_xy/(nT a*) (eta = eta_k + eta_c) and
+     P^k_xy/(nT) (Pxy = P^k_xy + P^c_xy) */
+  PetscReal *Pxy_c, *Pxy_c_err, *eta_c, *eta_c_err, *pc, *pc_err, *eta_k, *eta_k_err, *Pxy_k, *Pxy_k_err;
+  /* hard spheres: window averages of eta_k, eta_c, a*, p_c (as eta_win) */
+  PetscReal  eta_k_win, eta_k_win_err, eta_c_win, eta_c_win_err, astar_win, astar_win_err, pc_win, pc_win_err;
 } ImmixDSMCMultiShearResult;
 
 PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *, const ImmixDSMCMultiParams *, const ImmixDSMCMultiShear *, ImmixDSMCMultiShearResult *);
 PetscErrorCode ImmixDSMCMultiShearResultDestroy(ImmixDSMCMultiShearResult *);
+/* whether tau lies in the window of sh (the samples eta_win averages) */
+PetscBool      ImmixDSMCMultiShearInWindow(const ImmixDSMCMultiShear *, PetscReal tau);
+/* the mean of v[0..res->n) over the window's samples (e.g. an exact evolution or a theory column) */
+PetscErrorCode ImmixDSMCMultiShearWindowMean(const ImmixDSMCMultiShear *, const ImmixDSMCMultiShearResult *, const PetscReal v[], PetscReal *mean);
 
 #endif

@@ -2,7 +2,8 @@
    The dense (Enskog) mixture in bin/immix (docs/enskog.md): at a packing fraction phi > 0
    (-packing_fraction, or a sweep or series over phi) immix computes the homogeneous state
    (immix hcs: partial temperatures, cooling rate, a2_i, pressure; immix dsmc) and the Enskog
-   Navier-Stokes coefficients (immix transport: first Sonine, d = 3, src/collision/enskog.c),
+   Navier-Stokes coefficients (immix transport: first Sonine, d = 3, src/collision/enskog.c) and the Enskog DSMC of uniform
+   shear flow (immix dsmc-usf -collision hard_spheres, docs/enskog.md part 3),
    with a collision model that has a dense form (-collision hard_spheres).  Every other command, and
    the Maxwell models, are refused here with one line before anything is computed; the library
    refuses the same inputs on its own (ImmixCollisionCheckPackingFraction, ImmixMixtureCheckDilute).
@@ -18,7 +19,6 @@ static const struct {
   {"spectrum",     "the Enskog spectrum"                                    },
   {"spatial",      "the Enskog hydrodynamic modes"                          },
   {"dsmc-spatial", "the Enskog DSMC (partner displaced by sigma_ij)"        },
-  {"dsmc-usf",     "Enskog uniform shear flow (DSMC with collisional transfer)"},
 };
 
 static PetscErrorCode NamesPhi(const char option[], PetscBool *phi)
@@ -60,6 +60,6 @@ PetscErrorCode ImmixAppCheckDense(const char command[])
   PetscCall(PetscSNPrintf(given, sizeof(given), "%s%s%s%s", dense ? "-packing_fraction " : "", dense ? raw : "", dense && (sw || se) ? ", " : "", sw || se ? "-sweep/-series phi" : ""));
   PetscCheck(ok, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-packing_fraction applies to -collision %s only, not -collision %s (%s)", IMMIX_COLLISION_HARD_SPHERES, coll, given);
   for (size_t k = 0; k < sizeof(Unsupported) / sizeof(Unsupported[0]); k++)
-    PetscCheck(strcmp(command, Unsupported[k].command), PETSC_COMM_SELF, PETSC_ERR_SUP, "immix %s: %s not implemented at phi > 0 (%s); at phi > 0 use immix hcs, immix transport or immix dsmc", command, Unsupported[k].what, given);
+    PetscCheck(strcmp(command, Unsupported[k].command), PETSC_COMM_SELF, PETSC_ERR_SUP, "immix %s: %s not implemented at phi > 0 (%s); at phi > 0 use immix hcs, immix transport, immix dsmc or immix dsmc-usf", command, Unsupported[k].what, given);
   PetscFunctionReturn(0);
 }

@@ -327,6 +327,8 @@ typedef struct {
   double   M;
   double   G, G2;    /* majorant of |g|: vmax_i + vmax_j, and its square  */
   double   vir;      /* Enskog virial factor sigma_ij n sigma_s^d M (1 + alpha_ij) in units l (0 at phi = 0) */
+  double   shift;    /* uniform shear flow (ESMC, docs/enskog.md ES.1): a sigma_ij, the partner's flow velocity at
+                        the contact point minus the particle's per unit k_y (units of the velocities); 0 otherwise */
 } HSClass;
 
 typedef struct {
@@ -341,6 +343,9 @@ typedef struct {
   double    *r, *tl;                                   /* MSD: displacement since the window origin, time of the last flight update (NULL: off) */
   double     cand, acc, exceeded, raised;
   double     vir;                                      /* sum over collisions of vir |g.sigma|/(2 E) (E.5) */
+  PetscBool  shear;                                    /* ESMC of uniform shear flow (ES.1-ES.4): k uniform over the whole sphere */
+  double     ashear;                                   /* shear rate a in the kernel's units (1/t) while shear is on */
+  double     Pc[3];                                    /* sums over collisions of vir (g.k) k_a k_b/(2 E), ab = xx, xy, yy (ES.3) */
   double     err_P, err_E, err_bound;
 } HSGas;
 
@@ -351,6 +356,7 @@ static void HSRates(HSGas *h)
   for (PetscInt c = 0; c < h->nc; c++) {
     HSClass *k = &h->c[c];
     k->G       = sqrt(h->vmax2[k->i]) + sqrt(h->vmax2[k->j]);
+    k->G += 0.5 * fabs(k->shift); /* ES.2: |k_x k_y| <= 1/2 (shift = 0 without shear) */
     k->G2      = k->G * k->G;
     L += k->P * h->C * k->s1 * k->G;
     h->cum[c] = L;
@@ -405,7 +411,7 @@ static void HSRaise(HSGas *h, PetscInt k, double v2)
 
 /* the check of one collision (HSD.6): |Delta P| relative to m_i |v_p| + m_j |v_q| and the error of the
    energy loss formula relative to the pair's kinetic energy (the scales of their rounding) */
-static void HSCheck(HSGas *h, const HSClass *k, const double vp0[], const double vq0[], const double *vp, const double *vq, double gs2)
+static void HSCheck(HSGas *h, const HSClass *k, const double vp0[], const double vq0[], const double *vp, const double *vq, double loss)
 {
   const PetscInt d = h->g.d;
   const double   mi = h->g.m[k->i], mj = h->g.m[k->j];
@@ -418,7 +424,7 @@ static void HSCheck(HSGas *h, const HSClass *k, const double vp0[], const double
     dE += 0.5 * mi * (vp[l] * vp[l] - vp0[l] * vp0[l]) + 0.5 * mj * (vq[l] * vq[l] - vq0[l] * vq0[l]);
   }
   h->err_P = PetscMax(h->err_P, sqrt(dP2) / (mi * sqrt(p2) + mj * sqrt(q2)));
-  h->err_E = PetscMax(h->err_E, fabs(dE + k->eloss * gs2) / (0.5 * mi * p2 + 0.5 * mj * q2));
+  h->err_E = PetscMax(h->err_E, fabs(dE + loss) / (0.5 * mi * p2 + 0.5 * mj * q2));
 }
 
 /* a candidate: class with probability Lambda_c/Lambda, then a uniform pair of the class */
@@ -466,7 +472,7 @@ DSMCRNG_INLINE void HSRunD(HSGas *h, double tau_end, const int D)
   for (unsigned a = 0; a < HS_AHEAD; a++) HSDraw(h, get, st, &ring[a], D);
   while (tau < tau_end) {
     uint32_t  p, q;
-    double    g[IMMIX_MAXD], g2 = 0, del[IMMIX_MAXD], gs2, sig[IMMIX_MAXD];
+    double    g[IMMIX_MAXD], g2 = 0, del[IMMIX_MAXD], gs2, sig[IMMIX_MAXD] = {0};
     HSClass  *k;
     t += dt;
     tau += dtau;
@@ -490,13 +496,16 @@ DSMCRNG_INLINE void HSRunD(HSGas *h, double tau_end, const int D)
       const double u = DSMCRandOpen(get, st);
       DSMCRandSphere(get, st, h->g.rng, D, sig);
       for (int l = 0; l < D; l++) gs += g[l] * sig[l];
-      if (u * k->G >= fabs(gs)) continue; /* reject: |g.sigma| <= u G */
+      if (h->shear) { /* ES.1: partner at r + sigma_ij k, relative velocity g - a sigma_ij k_y x; k = sig */
+        gs -= k->shift * sig[0] * sig[1];
+        if (u * k->G >= gs) continue; /* reject: (g.k) <= u G, including g.k <= 0 */
+      } else if (u * k->G >= fabs(gs)) continue; /* reject: |g.sigma| <= u G */
       for (int l = 0; l < D; l++) del[l] = gs * sig[l];
       gs2 = gs * gs;
     }
     /* accepted: v_p' = v_p - a_ij (g.sigma) sigma, v_q' = v_q + a_ji (g.sigma) sigma (eq. 2.4) */
     {
-      double      *vp = v + p * D, *vq = v + q * D, vp0[IMMIX_MAXD], vq0[IMMIX_MAXD], p2 = 0, q2 = 0;
+      double      *vp = v + p * D, *vq = v + q * D, vp0[IMMIX_MAXD], vq0[IMMIX_MAXD], p2 = 0, q2 = 0, eshear = 0;
       if (h->r) {
         HSFlight(h, (PetscInt)p, D, t);
         HSFlight(h, (PetscInt)q, D, t);
@@ -512,11 +521,18 @@ DSMCRNG_INLINE void HSRunD(HSGas *h, double tau_end, const int D)
         p2 += vp[l] * vp[l];
         q2 += vq[l] * vq[l];
       }
-      if (DSMCRNG_UNLIKELY(h->check)) HSCheck(h, k, vp0, vq0, vp, vq, gs2);
+      if (h->shear) { /* ES.3: the collisional stress; ES.4: the work of the shifted impulse, a sigma_ij k_x k_y M (1+alpha) (g.k) */
+        const double w = k->vir * sqrt(gs2) / (2 * E);
+        h->Pc[0] += w * sig[0] * sig[0];
+        h->Pc[1] += w * sig[0] * sig[1];
+        h->Pc[2] += w * sig[1] * sig[1];
+        eshear = h->ashear * k->vir * sqrt(gs2) * sig[0] * sig[1];
+      }
+      if (DSMCRNG_UNLIKELY(h->check)) HSCheck(h, k, vp0, vq0, vp, vq, k->eloss * gs2 + eshear);
       nacc++;
       if (k->vir > 0) vir += k->vir * sqrt(gs2) / (2 * E); /* E.5: r.Delta p/(2E) of the collision */
-      if (k->eloss > 0) {
-        E -= k->eloss * gs2; /* HSD.6 */
+      if (k->eloss > 0 || h->shear) {
+        E -= k->eloss * gs2 + eshear; /* HSD.6, ES.4 */
         dtau = sqrt(E) * h->dtau_per_sqrtE;
       }
       if (DSMCRNG_UNLIKELY(p2 > h->vmax2[k->i] || q2 > h->vmax2[k->j])) {
@@ -874,25 +890,150 @@ static PetscErrorCode ReplicaShear(const ImmixMixture *mix, const ImmixDSMCMulti
   PetscFunctionReturn(0);
 }
 
+/* ---------------------------------------------------------------------------------------
+   ESMC of uniform shear flow of dense hard spheres (docs/enskog.md part 3, labels ES.n):
+   the HSGas above with the shear shift of ES.1 and the stress sums of ES.3.
+   --------------------------------------------------------------------------------------- */
+
+/* the shear rate a (units 1/t of the kernel) of the next collision stage: shifts a sigma_ij
+   (sigma_ij in units l), the majorants (ES.2) and the candidate rates */
+static void HSSetShear(HSGas *h, const ImmixMixture *mix, double a)
+{
+  h->ashear = a;
+  for (PetscInt c = 0; c < h->nc; c++) h->c[c].shift = a * mix->sigmaij[h->c[c].i][h->c[c].j] * mix->nsd;
+  HSRates(h);
+}
+
+/* the streaming of the peculiar velocities, V_x -= s V_y (USF.7), and in the same pass the exact
+   energy and speed bounds (as HSBounds) and the candidate rates */
+static void HSShearMap(HSGas *h, double sh)
+{
+  const PetscInt d = h->g.d;
+  double         v2max[IMMIX_MAXS] = {0}, E = 0;
+  for (PetscInt p = 0; p < h->g.N; p++) {
+    const PetscInt k  = h->g.spc[p];
+    double        *v  = h->g.v + p * d, v2 = 0;
+    v[0] -= sh * v[1];
+    for (PetscInt l = 0; l < d; l++) v2 += v[l] * v[l];
+    v2max[k] = PetscMax(v2max[k], v2);
+    E += 0.5 * h->g.m[k] * v2;
+  }
+  for (PetscInt k = 0; k < h->g.s; k++) h->vmax2[k] = v2max[k];
+  h->E = E;
+  HSRates(h);
+}
+
+/* the kinetic temperature 2E/(dN) of the scaled velocities (E tracked collision by collision) */
+static double HSTemperature(const HSGas *h)
+{
+  return 2 * h->E / (h->g.d * h->g.N);
+}
+
+/* one Strang step of length dt (tau): collide dt/2 | V_x -= a* dt V_y | collide dt/2 (USF.7 with the
+   HS clock); a* = a0 (T/T0)^(-q) at the start of each stage, T = Tscaled exp(lnT); returns in *etac
+   the sum over the stage's collisions of -d (ES.3 xy weight)/a* (ES.5) */
+static void HSShearStep(HSGas *h, const ImmixMixture *mix, const ImmixDSMCMultiShear *sh, double q, double lnT, double tau0, double *etac)
+{
+  for (int half = 0; half < 2; half++) {
+    const double T  = HSTemperature(h), as = sh->a0 * pow(T * exp(lnT), -q), pc0 = h->Pc[1];
+    HSSetShear(h, mix, as * sqrt(2 * T)); /* a = a* nu_HS, nu_HS = sqrt(2T) in the kernel's units (HSD.1) */
+    HSRun(h, tau0 + 0.5 * (half + 1) * sh->dt);
+    *etac -= h->g.d * (h->Pc[1] - pc0) / as;
+    if (half == 0) HSShearMap(h, sh->a0 * pow(HSTemperature(h) * exp(lnT), -q) * sh->dt); /* the whole step at the midpoint a* */
+  }
+}
+
+/* one sample's record (layout of ReplicaShear, plus [4 + 5s ..]: P^c_xy/(nT), eta_c, p_c/(nT), eta_k, P^k_xy/(nT)) */
+static void HSShearRecord(const HSGas *h, double lnT, double astar, double tint, double pcxy, double etac, double pc, double *r)
+{
+  const PetscInt s = h->g.s, d = h->g.d;
+  ImmixUSFTensor P[IMMIX_MAXS];
+  double         Pxy = 0;
+  GasPressureTensors(&h->g, P); /* kinetic, in units of the kinetic pressure nT */
+  for (PetscInt i = 0; i < s; i++) Pxy += P[i].xy;
+  r[0] = exp(lnT);
+  r[1] = astar;
+  r[2] = Pxy + (tint > 0 ? pcxy / tint : 0);
+  r[3] = -Pxy / astar + (tint > 0 ? etac / tint : 0);
+  for (PetscInt i = 0; i < s; i++) {
+    r[4 + 4 * i]     = P[i].xx;
+    r[4 + 4 * i + 1] = P[i].xy;
+    r[4 + 4 * i + 2] = P[i].yy;
+    r[4 + 4 * i + 3] = P[i].zz;
+    r[4 + 4 * s + i] = (P[i].xx + P[i].yy + (d - 2) * P[i].zz) / d;
+  }
+  r[4 + 5 * s]     = tint > 0 ? pcxy / tint : 0;
+  r[4 + 5 * s + 1] = tint > 0 ? etac / tint : 0;
+  r[4 + 5 * s + 2] = pc;
+  r[4 + 5 * s + 3] = -Pxy / astar;
+  r[4 + 5 * s + 4] = Pxy;
+}
+
+/* hard spheres, one replica: HCS (weighted sampler) for tau_equil, then the ESMC of USF (ES.1-ES.5) */
+static PetscErrorCode ReplicaShearHS(const ImmixMixture *mix, const ImmixDSMCMultiParams *par, const ImmixDSMCMultiShear *sh, const PetscInt Nk[], unsigned long seed, PetscInt n, double *rec, PetscInt nrec, double *acc)
+{
+  HSGas        h;
+  const long   nequil = (long)llround(par->tau_equil / par->sample_dt), nstep = (long)llround(par->sample_dt / sh->dt);
+  const double q = sh->protocol == IMMIX_USF_PHYSICAL ? 0.5 : 0;
+  double       lnT = 0, pc = 0;
+
+  PetscFunctionBegin;
+  PetscCall(HSCreate(mix, par, Nk, seed, &h));
+  for (long b = 0; b < nequil; b++) {
+    const double vir0 = h.vir;
+    double       Tb;
+    h.tau = 0;
+    HSRun(&h, par->sample_dt);
+    pc    = (h.vir - vir0) / h.t; /* E.5 over the last interval: p_c/(nT) at tau = 0 */
+    Tb    = Rescale(&h.g);
+    HSBounds(&h, 1 / sqrt(Tb));
+    h.t = 0;
+  }
+  h.shear   = PETSC_TRUE; /* ES.1: k uniform over the whole sphere, accepted with (g.k)/G, C = S_d */
+  h.sampler = IMMIX_DSMC_HS_SIGMA_UNIFORM;
+  h.C       = 2 * ImmixDSMCHSCandidateConstant(mix->d, IMMIX_DSMC_HS_SIGMA_UNIFORM);
+  HSRates(&h);
+  for (PetscInt k = 0; k < n; k++) {
+    double tint = 0, pcxy = 0, etac = 0;
+    if (k > 0) {
+      const double vir0 = h.vir, pcxy0 = h.Pc[1];
+      double       Tb;
+      h.tau = h.t = 0;
+      for (long st = 0; st < nstep; st++) HSShearStep(&h, mix, sh, q, lnT, st * sh->dt, &etac);
+      tint = h.t;
+      pcxy = mix->d * (h.Pc[1] - pcxy0); /* ES.3: P^c_xy/(nT) times the interval */
+      pc   = (h.vir - vir0) / tint;
+      Tb   = Rescale(&h.g);
+      lnT += log(Tb);
+      HSBounds(&h, 1 / sqrt(Tb));
+    }
+    HSShearRecord(&h, lnT, sh->a0 * pow(exp(lnT), -q), tint, pcxy, etac, pc, rec + k * nrec);
+  }
+  *acc += h.acc;
+  PetscCall(HSDestroy(&h));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCMultiParams *par, const ImmixDSMCMultiShear *sh, ImmixDSMCMultiShearResult *res)
 {
   ImmixMixture   mix;
-  const PetscInt R = par->replicas, s = mix0->s, nrec = 4 + 5 * s;
+  const PetscInt R = par->replicas, s = mix0->s, nrec = 4 + 5 * s + 5;
+  const PetscBool hs = par->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES ? PETSC_TRUE : PETSC_FALSE;
   PetscInt       n;
-  double        *rec, *x;
+  double        *rec, *x, acc = 0;
   long           nstep;
   PetscLogDouble t0, t1;
 
   PetscFunctionBegin;
   PetscCheck(R >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: error bars need at least 2 replicas, got %" PetscInt_FMT, R);
-  PetscCheck(par->kernel == IMMIX_DSMC_KERNEL_MAXWELL, PETSC_COMM_SELF, PETSC_ERR_SUP, "dsmc: uniform shear flow is implemented for the Maxwell kernel only");
-  PetscCall(ImmixMixtureCheckDilute(mix0, "dsmc: uniform shear flow (Enskog DSMC with collisional transfer)"));
+  PetscCheck(par->kernel == IMMIX_DSMC_KERNEL_MAXWELL || hs, PETSC_COMM_SELF, PETSC_ERR_SUP, "dsmc: uniform shear flow: unknown kernel %d; allowed maxwell, hard_spheres", (int)par->kernel);
+  if (!hs) PetscCall(ImmixMixtureCheckDilute(mix0, "dsmc: uniform shear flow of the Maxwell kernel (the Enskog form is the hard_spheres kernel)"));
   PetscCheck(mix0->d >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: shear flow needs d >= 2, got d = %" PetscInt_FMT, mix0->d);
   PetscCheck(sh->a0 > 0 && sh->dt > 0 && sh->tau > 0, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: shear rate %g, step %g and length %g must be positive", (double)sh->a0, (double)sh->dt, (double)sh->tau);
   nstep = (long)llround(par->sample_dt / sh->dt);
   PetscCheck(nstep >= 1 && fabs(nstep * sh->dt - par->sample_dt) <= 1e-9 * par->sample_dt, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the sampling interval %g must be a multiple of the shear step %g", (double)par->sample_dt, (double)sh->dt);
-  PetscCheck((long)llround(sh->dt * par->N / 2) >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the shear step %g holds fewer than 2 collisions at N = %" PetscInt_FMT, (double)sh->dt, par->N);
-  PetscCheck(fabs(2.0 * llround(sh->dt * par->N / 2) / par->N - sh->dt) <= 1e-9 * sh->dt, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the shear step %g is not a whole number of collisions (dt N/2) at N = %" PetscInt_FMT, (double)sh->dt, par->N);
+  PetscCheck(hs || (long)llround(sh->dt * par->N / 2) >= 2, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the shear step %g holds fewer than 2 collisions at N = %" PetscInt_FMT, (double)sh->dt, par->N);
+  PetscCheck(hs || fabs(2.0 * llround(sh->dt * par->N / 2) / par->N - sh->dt) <= 1e-9 * sh->dt, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc: the shear step %g is not a whole number of collisions (dt N/2) at N = %" PetscInt_FMT, (double)sh->dt, par->N);
   n = (PetscInt)llround(sh->tau / par->sample_dt) + 1;
   PetscCall(PetscMemzero(res, sizeof(*res)));
   PetscCall(ImmixDSMCMultiSpeciesCounts(mix0, par->N, res->Nk));
@@ -901,15 +1042,20 @@ PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCM
   res->s    = s;
   res->d    = mix0->d;
   res->nrep = R;
-  PetscCall(PetscMalloc2((size_t)R * n * nrec, &rec, R, &x));
+  PetscCall(PetscCalloc2((size_t)R * n * nrec, &rec, R, &x));
   PetscCall(PetscTime(&t0));
-  for (PetscInt r = 0; r < R; r++) PetscCall(ReplicaShear(&mix, par, sh, res->Nk, par->seed + (unsigned long)r, n, rec + (size_t)r * n * nrec, nrec));
+  for (PetscInt r = 0; r < R; r++) {
+    if (hs) PetscCall(ReplicaShearHS(&mix, par, sh, res->Nk, par->seed + (unsigned long)r, n, rec + (size_t)r * n * nrec, nrec, &acc));
+    else PetscCall(ReplicaShear(&mix, par, sh, res->Nk, par->seed + (unsigned long)r, n, rec + (size_t)r * n * nrec, nrec));
+  }
   PetscCall(PetscTime(&t1));
   PetscCall(PetscMalloc5(n, &res->tau, n, &res->T, n, &res->T_err, n, &res->astar, n, &res->astar_err));
   PetscCall(PetscMalloc4(n, &res->Pxy, n, &res->Pxy_err, n, &res->eta, n, &res->eta_err));
   PetscCall(PetscMalloc4((size_t)n * s, &res->P, (size_t)n * s, &res->P_err, (size_t)n * s, &res->p, (size_t)n * s, &res->p_err));
+  PetscCall(PetscMalloc4(n, &res->Pxy_c, n, &res->Pxy_c_err, n, &res->eta_c, n, &res->eta_c_err));
+  PetscCall(PetscMalloc6(n, &res->pc, n, &res->pc_err, n, &res->eta_k, n, &res->eta_k_err, n, &res->Pxy_k, n, &res->Pxy_k_err));
   for (PetscInt k = 0; k < n; k++) {
-    PetscReal m[4 + 5 * IMMIX_MAXS], e[4 + 5 * IMMIX_MAXS];
+    PetscReal m[9 + 5 * IMMIX_MAXS], e[9 + 5 * IMMIX_MAXS];
     for (PetscInt c = 0; c < nrec; c++) {
       for (PetscInt r = 0; r < R; r++) x[r] = rec[((size_t)r * n + k) * nrec + c];
       MeanError(x, R, &m[c], &e[c]);
@@ -925,18 +1071,27 @@ PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCM
       E->xx = e[4 + 4 * i], E->xy = e[5 + 4 * i], E->yy = e[6 + 4 * i], E->zz = e[7 + 4 * i];
       res->p[k * s + i] = m[4 + 4 * s + i], res->p_err[k * s + i] = e[4 + 4 * s + i];
     }
+    res->Pxy_c[k] = m[4 + 5 * s], res->Pxy_c_err[k] = e[4 + 5 * s];
+    res->eta_c[k] = m[5 + 5 * s], res->eta_c_err[k] = e[5 + 5 * s];
+    res->pc[k] = m[6 + 5 * s], res->pc_err[k] = e[6 + 5 * s];
+    res->eta_k[k] = m[7 + 5 * s], res->eta_k_err[k] = e[7 + 5 * s];
+    res->Pxy_k[k] = m[8 + 5 * s], res->Pxy_k_err[k] = e[8 + 5 * s];
   }
   res->nwin = 0;
-  for (PetscInt k = 0; k < n; k++) res->nwin += (sh->window[1] > sh->window[0] && res->tau[k] >= sh->window[0] - 1e-9 && res->tau[k] <= sh->window[1] + 1e-9);
+  for (PetscInt k = 0; k < n; k++) res->nwin += ImmixDSMCMultiShearInWindow(sh, res->tau[k]);
   if (res->nwin > 0) {
-    for (PetscInt r = 0; r < R; r++) {
-      x[r] = 0;
-      for (PetscInt k = 0; k < n; k++)
-        if (res->tau[k] >= sh->window[0] - 1e-9 && res->tau[k] <= sh->window[1] + 1e-9) x[r] += rec[((size_t)r * n + k) * nrec + 3] / res->nwin;
+    const PetscInt col[5] = {3, 7 + 5 * s, 5 + 5 * s, 1, 6 + 5 * s}; /* eta, eta_k, eta_c, a*, p_c */
+    PetscReal     *mean[5] = {&res->eta_win, &res->eta_k_win, &res->eta_c_win, &res->astar_win, &res->pc_win}, *err[5] = {&res->eta_win_err, &res->eta_k_win_err, &res->eta_c_win_err, &res->astar_win_err, &res->pc_win_err};
+    for (PetscInt c = 0; c < (hs ? 5 : 1); c++) {
+      for (PetscInt r = 0; r < R; r++) {
+        x[r] = 0;
+        for (PetscInt k = 0; k < n; k++)
+          if (ImmixDSMCMultiShearInWindow(sh, res->tau[k])) x[r] += rec[((size_t)r * n + k) * nrec + col[c]] / res->nwin;
+      }
+      MeanError(x, R, mean[c], err[c]);
     }
-    MeanError(x, R, &res->eta_win, &res->eta_win_err);
   }
-  res->collisions_per_second = R * (par->tau_equil + sh->tau) * par->N / 2 / (t1 - t0);
+  res->collisions_per_second = hs ? acc / (t1 - t0) : R * (par->tau_equil + sh->tau) * par->N / 2 / (t1 - t0);
   PetscCall(PetscFree2(rec, x));
   PetscFunctionReturn(0);
 }
@@ -947,5 +1102,47 @@ PetscErrorCode ImmixDSMCMultiShearResultDestroy(ImmixDSMCMultiShearResult *res)
   PetscCall(PetscFree5(res->tau, res->T, res->T_err, res->astar, res->astar_err));
   PetscCall(PetscFree4(res->Pxy, res->Pxy_err, res->eta, res->eta_err));
   PetscCall(PetscFree4(res->P, res->P_err, res->p, res->p_err));
+  PetscCall(PetscFree4(res->Pxy_c, res->Pxy_c_err, res->eta_c, res->eta_c_err));
+  PetscCall(PetscFree6(res->pc, res->pc_err, res->eta_k, res->eta_k_err, res->Pxy_k, res->Pxy_k_err));
+  PetscFunctionReturn(0);
+}
+
+/*@
+   ImmixDSMCMultiShearInWindow - whether the sample time tau lies in the averaging window of the shear run
+
+   Input Parameters:
++  sh  - the shear parameters (window [w0, w1]; none when w1 <= w0)
+-  tau - a sample time
+
+   Level: intermediate
+
+.seealso: ImmixDSMCMultiShearRun(), ImmixDSMCMultiShearWindowMean()
+@*/
+PetscBool ImmixDSMCMultiShearInWindow(const ImmixDSMCMultiShear *sh, PetscReal tau)
+{
+  return sh->window[1] > sh->window[0] && tau >= sh->window[0] - 1e-9 && tau <= sh->window[1] + 1e-9 ? PETSC_TRUE : PETSC_FALSE;
+}
+
+/*@
+   ImmixDSMCMultiShearWindowMean - the mean over the window's samples of a series given on the sample grid of a shear result
+
+   Input Parameters:
++  sh  - the shear parameters (the window)
+.  res - the result (its sample times and window count)
+-  v   - res->n values on the sample grid (e.g. an exact evolution or a theory)
+
+   Output Parameter:
+.  mean - the mean over the res->nwin samples in the window (0 when there are none)
+
+   Level: intermediate
+
+.seealso: ImmixDSMCMultiShearRun(), ImmixDSMCMultiShearInWindow()
+@*/
+PetscErrorCode ImmixDSMCMultiShearWindowMean(const ImmixDSMCMultiShear *sh, const ImmixDSMCMultiShearResult *res, const PetscReal v[], PetscReal *mean)
+{
+  PetscFunctionBegin;
+  *mean = 0;
+  for (PetscInt k = 0; k < res->n; k++)
+    if (ImmixDSMCMultiShearInWindow(sh, res->tau[k])) *mean += v[k] / res->nwin;
   PetscFunctionReturn(0);
 }
