@@ -58,7 +58,8 @@ expect_error hcs "-sweep phi -sweep_min 0 -sweep_max 0.2" "applies to -collision
 $B transport $HS -packing_fraction 0.2 > "$tmp/o" 2> "$tmp/err" && grep -q "eta" "$tmp/o" && ok "transport $HS -packing_fraction 0.2: the Enskog coefficients" || bad "transport at phi = 0.2: $(head -2 "$tmp/err")"
 expect_error spatial "$HS -packing_fraction 0.2" "not implemented at phi > 0"
 expect_error dsmc-spatial "$HS -packing_fraction 0.2" "not implemented at phi > 0"
-expect_error dsmc-usf "$HS -packing_fraction 0.2" "not implemented at phi > 0"
+# dsmc-usf has the Enskog DSMC of uniform shear flow (docs/enskog.md part 3): at phi > 0 it reaches its own option check
+expect_error dsmc-usf "$HS -packing_fraction 0.2" "option -dsmc_shear"
 expect_error spectrum "$HS -packing_fraction 0.2" "not implemented at phi > 0"
 # phi = 0 is the dilute program: the same rows as without the option (the new columns aside)
 $B hcs $HS -mu 2 -diameters 1,2 -alpha 0.8 -packing_fraction 0 | grep -v '^#' > "$tmp/a"

@@ -129,12 +129,14 @@ static PetscErrorCode Refuse(void)
   err = ImmixDSMCMultiShearRun(&mix, &par, &sh, &res); /* 0.5 is not a multiple of 0.03 */
   PetscCall(PetscPopErrorHandler());
   CheckTrue("refuses a sampling interval that is not a multiple of the shear step", err == PETSC_ERR_USER_INPUT);
-  par.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
-  sh.dt      = 0.05;
+  /* the hard-sphere kernel is the Enskog DSMC (tests/test_dsmc_usf_hs.c); the Maxwell kernel has no dense form */
+  sh.dt   = 0.05;
+  mix.phi = 0.2;
+  PetscCall(ImmixMixtureSetUp(&mix));
   PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
   err = ImmixDSMCMultiShearRun(&mix, &par, &sh, &res);
   PetscCall(PetscPopErrorHandler());
-  CheckTrue("refuses the hard-sphere kernel", err == PETSC_ERR_SUP);
+  CheckTrue("refuses the Maxwell kernel at phi > 0", err != 0);
   PetscFunctionReturn(0);
 }
 

@@ -144,6 +144,11 @@ typedef struct {
   PetscReal *Pxy_c, *Pxy_c_err, *eta_c, *eta_c_err, *pc, *pc_err, *eta_k, *eta_k_err, *Pxy_k, *Pxy_k_err;
   /* hard spheres: window averages of eta_k, eta_c, a*, p_c (as eta_win) */
   PetscReal  eta_k_win, eta_k_win_err, eta_c_win, eta_c_win_err, astar_win, astar_win_err, pc_win, pc_win_err;
+  /* hard spheres: the bookkeeping of ImmixDSMCMultiStats over all replicas (exceeded: candidates
+     with g.k above the majorant, ES.2; the checks with par->check, the energy one against the
+     loss formula with the work of the shifted impulse, ES.4) */
+  double     candidates, accepted, exceeded;
+  PetscReal  check_momentum, check_energy, check_bound;
 } ImmixDSMCMultiShearResult;
 
 PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *, const ImmixDSMCMultiParams *, const ImmixDSMCMultiShear *, ImmixDSMCMultiShearResult *);

@@ -9,6 +9,7 @@
    point, unlike the one-row-per-state-point tables of immix dsmc.  docs/dsmc_usf.md.
 */
 #include "app.h"
+#include <string.h>
 #include <immix/options.h>
 #include <immix/usf.h>
 #include <immix/multi.h>
@@ -459,7 +460,11 @@ static PetscErrorCode Run(ImmixCollision coll)
   PetscFunctionBegin;
   PetscCall(GetOptions(&S));
   if (S.help) PetscFunctionReturn(0);
-  if (coll) PetscCall(ImmixCollisionGetDSMCKernel(coll, &kernel));
+  if (coll) { /* the hard-sphere kernel for its model; every other model goes to the Maxwell route, whose ODE set-up names what it accepts */
+    ImmixCollisionType type;
+    PetscCall(ImmixCollisionGetType(coll, &type));
+    if (!strcmp(type, IMMIX_COLLISION_HARD_SPHERES)) PetscCall(ImmixCollisionGetDSMCKernel(coll, &kernel));
+  }
   if (kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES) PetscCall(RunHS(&S, coll));
   else PetscCall(RunMaxwell(&S, coll));
   PetscFunctionReturn(0);

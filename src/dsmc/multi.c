@@ -498,6 +498,7 @@ DSMCRNG_INLINE void HSRunD(HSGas *h, double tau_end, const int D)
       for (int l = 0; l < D; l++) gs += g[l] * sig[l];
       if (h->shear) { /* ES.1: partner at r + sigma_ij k, relative velocity g - a sigma_ij k_y x; k = sig */
         gs -= k->shift * sig[0] * sig[1];
+        if (DSMCRNG_UNLIKELY(gs > k->G)) h->exceeded++; /* cannot happen: ES.2 */
         if (u * k->G >= gs) continue; /* reject: (g.k) <= u G, including g.k <= 0 */
       } else if (u * k->G >= fabs(gs)) continue; /* reject: |g.sigma| <= u G */
       for (int l = 0; l < D; l++) del[l] = gs * sig[l];
@@ -970,7 +971,7 @@ static void HSShearRecord(const HSGas *h, double lnT, double astar, double tint,
 }
 
 /* hard spheres, one replica: HCS (weighted sampler) for tau_equil, then the ESMC of USF (ES.1-ES.5) */
-static PetscErrorCode ReplicaShearHS(const ImmixMixture *mix, const ImmixDSMCMultiParams *par, const ImmixDSMCMultiShear *sh, const PetscInt Nk[], unsigned long seed, PetscInt n, double *rec, PetscInt nrec, double *acc)
+static PetscErrorCode ReplicaShearHS(const ImmixMixture *mix, const ImmixDSMCMultiParams *par, const ImmixDSMCMultiShear *sh, const PetscInt Nk[], unsigned long seed, PetscInt n, double *rec, PetscInt nrec, ImmixDSMCMultiShearResult *res)
 {
   HSGas        h;
   const long   nequil = (long)llround(par->tau_equil / par->sample_dt), nstep = (long)llround(par->sample_dt / sh->dt);
@@ -1009,7 +1010,12 @@ static PetscErrorCode ReplicaShearHS(const ImmixMixture *mix, const ImmixDSMCMul
     }
     HSShearRecord(&h, lnT, sh->a0 * pow(exp(lnT), -q), tint, pcxy, etac, pc, rec + k * nrec);
   }
-  *acc += h.acc;
+  res->candidates += h.cand;
+  res->accepted += h.acc;
+  res->exceeded += h.exceeded;
+  res->check_momentum = PetscMax(res->check_momentum, h.err_P);
+  res->check_energy   = PetscMax(res->check_energy, h.err_E);
+  res->check_bound    = PetscMax(res->check_bound, PetscMax(h.err_bound, 0));
   PetscCall(HSDestroy(&h));
   PetscFunctionReturn(0);
 }
@@ -1020,7 +1026,7 @@ PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCM
   const PetscInt R = par->replicas, s = mix0->s, nrec = 4 + 5 * s + 5;
   const PetscBool hs = par->kernel == IMMIX_DSMC_KERNEL_HARD_SPHERES ? PETSC_TRUE : PETSC_FALSE;
   PetscInt       n;
-  double        *rec, *x, acc = 0;
+  double        *rec, *x;
   long           nstep;
   PetscLogDouble t0, t1;
 
@@ -1045,7 +1051,7 @@ PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCM
   PetscCall(PetscCalloc2((size_t)R * n * nrec, &rec, R, &x));
   PetscCall(PetscTime(&t0));
   for (PetscInt r = 0; r < R; r++) {
-    if (hs) PetscCall(ReplicaShearHS(&mix, par, sh, res->Nk, par->seed + (unsigned long)r, n, rec + (size_t)r * n * nrec, nrec, &acc));
+    if (hs) PetscCall(ReplicaShearHS(&mix, par, sh, res->Nk, par->seed + (unsigned long)r, n, rec + (size_t)r * n * nrec, nrec, res));
     else PetscCall(ReplicaShear(&mix, par, sh, res->Nk, par->seed + (unsigned long)r, n, rec + (size_t)r * n * nrec, nrec));
   }
   PetscCall(PetscTime(&t1));
@@ -1091,7 +1097,7 @@ PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCM
       MeanError(x, R, mean[c], err[c]);
     }
   }
-  res->collisions_per_second = hs ? acc / (t1 - t0) : R * (par->tau_equil + sh->tau) * par->N / 2 / (t1 - t0);
+  res->collisions_per_second = hs ? res->accepted / (t1 - t0) : R * (par->tau_equil + sh->tau) * par->N / 2 / (t1 - t0);
   PetscCall(PetscFree2(rec, x));
   PetscFunctionReturn(0);
 }
