@@ -1020,6 +1020,29 @@ static PetscErrorCode ReplicaShearHS(const ImmixMixture *mix, const ImmixDSMCMul
   PetscFunctionReturn(0);
 }
 
+/* the window means over the replicas of the per-replica window averages (eta; with hs also eta_k, eta_c, a*, p_c) */
+static PetscErrorCode ShearWindow(const ImmixDSMCMultiShear *sh, const double *rec, double *x, PetscInt R, PetscInt nrec, PetscBool hs, ImmixDSMCMultiShearResult *res)
+{
+  const PetscInt n = res->n, s = res->s;
+
+  PetscFunctionBegin;
+  res->nwin = 0;
+  for (PetscInt k = 0; k < n; k++) res->nwin += ImmixDSMCMultiShearInWindow(sh, res->tau[k]);
+  if (res->nwin > 0) {
+    const PetscInt col[5] = {3, 7 + 5 * s, 5 + 5 * s, 1, 6 + 5 * s}; /* eta, eta_k, eta_c, a*, p_c */
+    PetscReal     *mean[5] = {&res->eta_win, &res->eta_k_win, &res->eta_c_win, &res->astar_win, &res->pc_win}, *err[5] = {&res->eta_win_err, &res->eta_k_win_err, &res->eta_c_win_err, &res->astar_win_err, &res->pc_win_err};
+    for (PetscInt c = 0; c < (hs ? 5 : 1); c++) {
+      for (PetscInt r = 0; r < R; r++) {
+        x[r] = 0;
+        for (PetscInt k = 0; k < n; k++)
+          if (ImmixDSMCMultiShearInWindow(sh, res->tau[k])) x[r] += rec[((size_t)r * n + k) * nrec + col[c]] / res->nwin;
+      }
+      MeanError(x, R, mean[c], err[c]);
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCMultiParams *par, const ImmixDSMCMultiShear *sh, ImmixDSMCMultiShearResult *res)
 {
   ImmixMixture   mix;
@@ -1083,20 +1106,7 @@ PetscErrorCode ImmixDSMCMultiShearRun(const ImmixMixture *mix0, const ImmixDSMCM
     res->eta_k[k] = m[7 + 5 * s], res->eta_k_err[k] = e[7 + 5 * s];
     res->Pxy_k[k] = m[8 + 5 * s], res->Pxy_k_err[k] = e[8 + 5 * s];
   }
-  res->nwin = 0;
-  for (PetscInt k = 0; k < n; k++) res->nwin += ImmixDSMCMultiShearInWindow(sh, res->tau[k]);
-  if (res->nwin > 0) {
-    const PetscInt col[5] = {3, 7 + 5 * s, 5 + 5 * s, 1, 6 + 5 * s}; /* eta, eta_k, eta_c, a*, p_c */
-    PetscReal     *mean[5] = {&res->eta_win, &res->eta_k_win, &res->eta_c_win, &res->astar_win, &res->pc_win}, *err[5] = {&res->eta_win_err, &res->eta_k_win_err, &res->eta_c_win_err, &res->astar_win_err, &res->pc_win_err};
-    for (PetscInt c = 0; c < (hs ? 5 : 1); c++) {
-      for (PetscInt r = 0; r < R; r++) {
-        x[r] = 0;
-        for (PetscInt k = 0; k < n; k++)
-          if (ImmixDSMCMultiShearInWindow(sh, res->tau[k])) x[r] += rec[((size_t)r * n + k) * nrec + col[c]] / res->nwin;
-      }
-      MeanError(x, R, mean[c], err[c]);
-    }
-  }
+  PetscCall(ShearWindow(sh, rec, x, R, nrec, hs, res));
   res->collisions_per_second = hs ? res->accepted / (t1 - t0) : R * (par->tau_equil + sh->tau) * par->N / 2 / (t1 - t0);
   PetscCall(PetscFree2(rec, x));
   PetscFunctionReturn(0);
