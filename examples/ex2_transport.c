@@ -29,7 +29,8 @@ int main(int argc, char **argv)
   /* the solver: three KSPs (mass, viscosity, heat), reused over any number of points */
   PetscCall(ImmixTransportSolverCreate(PETSC_COMM_WORLD, &solver));
   PetscCall(ImmixTransportSolverSetFromOptions(solver));
-  PetscCall(ImmixTransportSolverSolve(solver, &mix, &tr));
+  PetscCall(ImmixTransportSolverSolve(solver, &mix));
+  PetscCall(ImmixTransportSolverGetBinary(solver, &tr));
 
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "state: d = %" PetscInt_FMT " mu = %g x1 = %g alpha11 = %g alpha22 = %g alpha12 = %g (units n = T = m2 = nu = 1)\n", mix.d, (double)mix.mu, (double)mix.x1, (double)mix.alpha[0][0], (double)mix.alpha[1][1], (double)mix.alpha[0][1]));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "lambda %.12g\n", (double)tr.lambda));

@@ -1,5 +1,5 @@
 /*
-   Throughput of the s-species Navier-Stokes coefficients (ImmixMultiTransport: engine
+   Throughput of the s-species Navier-Stokes coefficients (ImmixTransportSolver: engine
    assembly, HCS, exact x-derivatives, three KSP solves with condition estimates) for
    s = 2 and s = 3 (and 4, 8 for scale), against the binary code (ImmixTransportSolver and
    ImmixTransportComputeDirect) in the same run, over a sweep in the mass of species 1
@@ -30,7 +30,7 @@ static PetscErrorCode Mixture(PetscInt s, PetscInt k, PetscInt n, ImmixContext c
 int main(int argc, char **argv)
 {
   ImmixContext         ctx;
-  ImmixMultiTransport  tr;
+  ImmixTransportSolver  tr;
   ImmixTransportSolver bin;
   PetscInt             n = 20000, sizes[4] = {2, 3, 4, 8};
   PetscLogDouble       t0, t1;
@@ -39,8 +39,8 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-n", &n, NULL));
   n = PetscMax(n, 2);
   PetscCall(ImmixContextCreate(PETSC_COMM_SELF, &ctx));
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
-  PetscCall(ImmixMultiTransportSetFromOptions(tr));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &tr));
+  PetscCall(ImmixTransportSolverSetFromOptions(tr));
   PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &bin));
   PetscCall(ImmixTransportSolverSetFromOptions(bin));
   printf("bench_multi: %" PetscInt_FMT " state points per line (m_1 sweep 0.1..10, d = 3, alpha = 0.8, x_1 = 0.2), all coefficients + partials\n", n);
@@ -51,8 +51,10 @@ int main(int argc, char **argv)
       PetscCall(PetscTime(&t0));
       for (PetscInt k = 0; k < n; k++) {
         PetscCall(Mixture(2, k, n, ctx, &mix));
-        if (w == 0) PetscCall(ImmixTransportSolverSolve(bin, &mix, &t));
-        else PetscCall(ImmixTransportComputeDirect(&mix, IMMIX_CUMULANT_GAUSSIAN, &t));
+        if (w == 0) {
+          PetscCall(ImmixTransportSolverSolve(bin, &mix));
+          PetscCall(ImmixTransportSolverGetBinary(bin, &t));
+        } else PetscCall(ImmixTransportComputeDirect(&mix, IMMIX_CUMULANT_GAUSSIAN, &t));
       }
       PetscCall(PetscTime(&t1));
       if (rep) printf("  binary code, %-28s %8.2f us/point  %8.0f points/s\n", w ? "direct (dense LU):" : "PETSc (ImmixTransportSolver):", 1e6 * (t1 - t0) / n, n / (t1 - t0));
@@ -63,14 +65,14 @@ int main(int argc, char **argv)
       PetscCall(PetscTime(&t0));
       for (PetscInt k = 0; k < nn; k++) {
         PetscCall(Mixture(s, k, nn, ctx, &mix));
-        PetscCall(ImmixMultiTransportSolve(tr, &mix));
+        PetscCall(ImmixTransportSolverSolve(tr, &mix));
       }
       PetscCall(PetscTime(&t1));
-      if (rep) printf("  ImmixMultiTransport, s = %-2d (systems %3d, %2d, %3d): %8.2f us/point  %8.0f points/s%s\n", (int)s, (int)((s + 1) * (s - 1)), (int)s, (int)(s * (s + 1)), 1e6 * (t1 - t0) / nn, nn / (t1 - t0), s == 3 ? (nn / (t1 - t0) >= 1e4 ? "  (goal >= 1e4: met)" : "  (goal >= 1e4: NOT met)") : "");
+      if (rep) printf("  ImmixTransportSolver, s = %-2d (systems %3d, %2d, %3d): %8.2f us/point  %8.0f points/s%s\n", (int)s, (int)((s + 1) * (s - 1)), (int)s, (int)(s * (s + 1)), 1e6 * (t1 - t0) / nn, nn / (t1 - t0), s == 3 ? (nn / (t1 - t0) >= 1e4 ? "  (goal >= 1e4: met)" : "  (goal >= 1e4: NOT met)") : "");
     }
   }
   PetscCall(ImmixTransportSolverDestroy(&bin));
-  PetscCall(ImmixMultiTransportDestroy(&tr));
+  PetscCall(ImmixTransportSolverDestroy(&tr));
   PetscCall(ImmixContextDestroy(&ctx));
   PetscCall(PetscFinalize());
   return 0;

@@ -37,7 +37,8 @@ int main(int argc, char **argv)
       m.mu = PetscExpReal(PetscLogReal(0.1) + (PetscLogReal(10.0) - PetscLogReal(0.1)) * k / (n - 1));
       PetscCall(ImmixMixtureSetUp(&m));
       PetscCall(PetscTime(&t0));
-      PetscCall(ImmixTransportSolverSolve(sol, &m, &a));
+      PetscCall(ImmixTransportSolverSolve(sol, &m));
+      PetscCall(ImmixTransportSolverGetBinary(sol, &a));
       PetscCall(PetscTime(&t1));
       tp += t1 - t0;
       PetscCall(PetscTime(&t0));

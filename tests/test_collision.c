@@ -3,7 +3,7 @@
    - registry: default type, unknown type (one error naming the registered types), SetType
      twice, options prefix, -sonine_order range, Has, a registered type without operations
      (every dispatcher fails with PETSC_ERR_SUP), no memory left after Destroy on every path
-   - maxwell: HCS and transport identical (==) to ImmixMultiHCSCompute / ImmixMultiTransport
+   - maxwell: HCS and transport identical (==) to ImmixMultiHCSCompute / ImmixTransportSolver
    - general rates: the temperature form of the x-derivatives (MR.4) with w = 1 equals the
      pressure form (M.4) of the plain IMM, at random mixtures
    - maxwell_improved: elastic limit, single gas (closed form), HCS equations MR.2 satisfied
@@ -73,10 +73,10 @@ static PetscErrorCode Registry(void)
   PetscCall(ImmixCollisionRegisterAll()); /* the list itself stays until PetscFinalize */
   PetscCall(ImmixCollisionRegister("empty_test", Create_EmptyTest));
   { /* warm-up: PETSc's packages (KSP, PC, Mat) and the options table allocate once, on first use */
-    ImmixMultiTransport t;
-    PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &t));
-    PetscCall(ImmixMultiTransportSolve(t, &mix));
-    PetscCall(ImmixMultiTransportDestroy(&t));
+    ImmixTransportSolver t;
+    PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &t));
+    PetscCall(ImmixTransportSolverSolve(t, &mix));
+    PetscCall(ImmixTransportSolverDestroy(&t));
     PetscCall(PetscOptionsSetValue(NULL, "-lhs_collision", "maxwell"));
     PetscCall(PetscOptionsSetValue(NULL, "-collision", "maxwell"));
     PetscCall(PetscOptionsSetValue(NULL, "-lhs_sonine_order", "1"));
@@ -154,13 +154,13 @@ static PetscErrorCode Registry(void)
 static PetscErrorCode MaxwellIdentical(void)
 {
   ImmixCollision      coll;
-  ImmixMultiTransport t;
+  ImmixTransportSolver t;
   int                 nbad = 0, n = 0;
 
   PetscFunctionBegin;
   PetscCall(ImmixCollisionCreate(PETSC_COMM_SELF, &coll));
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &t));
-  PetscCall(ImmixMultiTransportSetFromOptions(t));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &t));
+  PetscCall(ImmixTransportSolverSetFromOptions(t));
   for (int k = 0; k < 40; k++) {
     ImmixMixture           mix = k % 2 ? RandomBinary() : RandomMixture(3 + k % 3, 2 + k % 3);
     ImmixMultiHCS          a, b;
@@ -168,12 +168,12 @@ static PetscErrorCode MaxwellIdentical(void)
     PetscCall(ImmixCollisionHCS(coll, &mix, &a));
     PetscCall(ImmixMultiHCSCompute(&mix, &b));
     PetscCall(ImmixCollisionTransport(coll, &mix, &ca));
-    PetscCall(ImmixMultiTransportSolve(t, &mix));
-    PetscCall(ImmixMultiTransportGetCoefficients(t, &cb));
+    PetscCall(ImmixTransportSolverSolve(t, &mix));
+    PetscCall(ImmixTransportSolverGetCoefficients(t, &cb));
     n++;
     if (memcmp(&a, &b, sizeof(a)) || memcmp(&ca, &cb, sizeof(ca))) nbad++;
   }
-  CheckRecord(nbad == 0, "maxwell type: ImmixCollisionHCS/Transport == ImmixMultiHCSCompute/ImmixMultiTransport byte for byte", "%g of %g state points differ%.0s", nbad, n, 0);
+  CheckRecord(nbad == 0, "maxwell type: ImmixCollisionHCS/Transport == ImmixMultiHCSCompute/ImmixTransportSolver byte for byte", "%g of %g state points differ%.0s", nbad, n, 0);
   /* its frequencies (ImmixCollisionFrequencies) are the model's: used as the pair rates
      w_ij = omega_ij/x_j of the general IMM (ImmixMultiHCSComputeRates) they give its HCS */
   {
@@ -195,7 +195,7 @@ static PetscErrorCode MaxwellIdentical(void)
     }
     AccCheck("maxwell type: its frequencies omega_ij as the pair rates of the general IMM give the plain HCS (lambda, p_i; 20 random mixtures)", &acc);
   }
-  PetscCall(ImmixMultiTransportDestroy(&t));
+  PetscCall(ImmixTransportSolverDestroy(&t));
   PetscCall(ImmixCollisionDestroy(&coll));
   PetscFunctionReturn(0);
 }

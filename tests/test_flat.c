@@ -5,7 +5,7 @@
      p_i*, T_i/T, Lambda4_i (inf where they diverge) = ImmixMultiHCSCompute; both values of
      the flag occur among the mixtures;
    - ImmixFlatTransport: D_ij, Dp_i, DT_i, eta, eta_i, Dpp_j, L, kappa, kappa_i and the three
-     statuses = ImmixMultiTransport; ImmixFlatTransportSize(s) = the documented count;
+     statuses = ImmixTransportSolver; ImmixFlatTransportSize(s) = the documented count;
    - ImmixFlatHCSModel with maxwell_improved and diameters = ImmixCollisionHCS;
    - errors: s = 0 returns nonzero with a one-line message naming the species count;
    - ImmixFlatHCSMany / ImmixFlatTransportMany (one call for many points, with and without a
@@ -39,7 +39,7 @@ static PetscErrorCode Mixture(const Case *c, ImmixMixture *mix)
 int main(int argc, char **argv)
 {
   ImmixContext        ctx;
-  ImmixMultiTransport tr;
+  ImmixTransportSolver tr;
   const Case          cases[] = {
     {3, 2, {2, 1}, {0.3, 0.7}, {0.8, 0.7, 0.9}},
     {2, 2, {20, 1}, {1e-3, 1 - 1e-3}, {0.9, 0.9, 0.6}}, /* ordered heavy impurity: fourth moments diverge */
@@ -51,7 +51,7 @@ int main(int argc, char **argv)
 
   (void)argc, (void)argv;
   if (ImmixFlatInitialize(&ctx)) return 1;
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &tr));
   for (size_t k = 0; k < sizeof(cases) / sizeof(cases[0]); k++) {
     const Case            *c = &cases[k];
     const int              s = c->s;
@@ -77,8 +77,8 @@ int main(int argc, char **argv)
     snprintf(name, sizeof(name), "flat HCS d = %d s = %d (case %d, fourth moments %s): lambda, xi, flag, p_i, T_i, Lambda4_i = ImmixMultiHCSCompute (%d values)", c->d, s, (int)k, h.fourth_exists ? "steady" : "diverge", n);
     CheckTrue(name, rc == 0 && bad == 0);
 
-    PetscCall(ImmixMultiTransportSolve(tr, &mix));
-    PetscCall(ImmixMultiTransportGetCoefficients(tr, &co));
+    PetscCall(ImmixTransportSolverSolve(tr, &mix));
+    PetscCall(ImmixTransportSolverGetCoefficients(tr, &co));
     rc  = ImmixFlatTransport(ctx, c->d, s, c->m, c->x, c->a, tout, st);
     bad = 0;
     for (int i = 0; i < s; i++)
@@ -92,7 +92,7 @@ int main(int argc, char **argv)
     bad += !Same(tout[kk++], co.kappa);
     for (int i = 0; i < s; i++) bad += !Same(tout[kk++], co.kappa_i[i]);
     bad += st[0] != (int)co.mass_status || st[1] != (int)co.visc_status || st[2] != (int)co.heat_status;
-    snprintf(name, sizeof(name), "flat transport d = %d s = %d (case %d): D_ij, Dp_i, DT_i, eta, eta_i, Dpp_j, L, kappa, kappa_i, statuses = ImmixMultiTransport; %d values = ImmixFlatTransportSize(s) = s(s-1) + 4s + s - 1 + 3 = %d", c->d, s, (int)k, kk, ImmixFlatTransportSize(s));
+    snprintf(name, sizeof(name), "flat transport d = %d s = %d (case %d): D_ij, Dp_i, DT_i, eta, eta_i, Dpp_j, L, kappa, kappa_i, statuses = ImmixTransportSolver; %d values = ImmixFlatTransportSize(s) = s(s-1) + 4s + s - 1 + 3 = %d", c->d, s, (int)k, kk, ImmixFlatTransportSize(s));
     CheckTrue(name, rc == 0 && bad == 0 && kk == ImmixFlatTransportSize(s) && kk == s * (s - 1) + 4 * s + (s - 1) + 3);
   }
   snprintf(name, sizeof(name), "flat HCS: both values of the fourth-moment flag tested (%d steady, %d diverging)", nflag[1], nflag[0]);
@@ -166,7 +166,7 @@ int main(int argc, char **argv)
       CheckTrue(name, rc != 0 && err[2] == rc && others == 0 && !strncmp(msg, "point 2: ", 9) && !strchr(msg, '\n'));
     }
   }
-  PetscCall(ImmixMultiTransportDestroy(&tr));
+  PetscCall(ImmixTransportSolverDestroy(&tr));
   {
     int r = CheckSummary("test_flat");
     if (ImmixFlatFinalize(&ctx)) r = 1;

@@ -34,14 +34,14 @@ static ImmixMixture Permute(const ImmixMixture *o, const PetscInt perm[])
 }
 
 
-static ImmixMultiTransport tr;
+static ImmixTransportSolver tr;
 
 static PetscErrorCode Solve(const ImmixMixture *mix, ImmixCumulant cum, ImmixMultiCoefficients *c)
 {
   PetscFunctionBegin;
-  PetscCall(ImmixMultiTransportSetCumulant(tr, cum));
-  PetscCall(ImmixMultiTransportSolve(tr, mix));
-  PetscCall(ImmixMultiTransportGetCoefficients(tr, c));
+  PetscCall(ImmixTransportSolverSetCumulant(tr, cum));
+  PetscCall(ImmixTransportSolverSolve(tr, mix));
+  PetscCall(ImmixTransportSolverGetCoefficients(tr, c));
   PetscFunctionReturn(0);
 }
 
@@ -483,7 +483,7 @@ static PetscErrorCode TracerContinuity(void)
     double                 eps[3] = {1e-6, 1e-7, 1e-8};
     PetscBool              ordered;
     PetscCall(Solve(&mix0, IMMIX_CUMULANT_GAUSSIAN, &c0));
-    PetscCall(ImmixMultiTransportGetHCS(tr, &h0));
+    PetscCall(ImmixTransportSolverGetHCS(tr, &h0));
     ordered = h0.ordered[0];
     for (int e = 0; e < 3; e++) {
       PetscReal    x[3] = {eps[e], 0.4 * (1 - eps[e]), 0.6 * (1 - eps[e])};
@@ -519,7 +519,7 @@ static PetscErrorCode TracerContinuity(void)
 /* KSP options through the prefixes; the object reused over changing s */
 static PetscErrorCode Options(void)
 {
-  ImmixMultiTransport    alt;
+  ImmixTransportSolver    alt;
   ImmixMultiCoefficients a, b, c;
   ImmixMixture           mix = RandomMixture(3, 3), m4 = RandomMixture(4, 2);
   double                 dev = 0;
@@ -532,19 +532,19 @@ static PetscErrorCode Options(void)
   PetscCall(PetscOptionsSetValue(NULL, "-alt_heat_pc_type", "none"));
   PetscCall(PetscOptionsSetValue(NULL, "-alt_heat_ksp_rtol", "1e-14"));
   PetscCall(PetscOptionsSetValue(NULL, "-alt_hcs_cumulant", "exact"));
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &alt));
-  PetscCall(ImmixMultiTransportSetOptionsPrefix(alt, "alt_"));
-  PetscCall(ImmixMultiTransportSetFromOptions(alt));
-  PetscCall(ImmixMultiTransportSolve(alt, &mix));
-  PetscCall(ImmixMultiTransportGetCoefficients(alt, &a));
-  PetscCall(ImmixMultiTransportView(alt, PETSC_VIEWER_STDOUT_SELF));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &alt));
+  PetscCall(ImmixTransportSolverSetOptionsPrefix(alt, "alt_"));
+  PetscCall(ImmixTransportSolverSetFromOptions(alt));
+  PetscCall(ImmixTransportSolverSolve(alt, &mix));
+  PetscCall(ImmixTransportSolverGetCoefficients(alt, &a));
+  PetscCall(ImmixTransportSolverView(alt, PETSC_VIEWER_STDOUT_SELF));
   PetscCall(Solve(&mix, IMMIX_CUMULANT_EXACT, &b));
   {
     double va[] = {a.D[0][0], a.D[0][1], a.D[2][1], a.Dp[0], a.DT[1], a.eta, a.Dpp[0], a.Dpp[1], a.L, a.kappa};
     double vb[] = {b.D[0][0], b.D[0][1], b.D[2][1], b.Dp[0], b.DT[1], b.eta, b.Dpp[0], b.Dpp[1], b.L, b.kappa};
     for (int q = 0; q < 10; q++) dev = PetscMax(dev, fabs(va[q] - vb[q]) / fabs(vb[q]));
   }
-  PetscCall(ImmixMultiTransportDestroy(&alt));
+  PetscCall(ImmixTransportSolverDestroy(&alt));
   {
     char nm[200];
     snprintf(nm, sizeof nm, "-alt_mass_ksp_type gmres -alt_heat_ksp_type gmres (prefix alt_), -alt_hcs_cumulant exact = LU values (max rel. dev. %.1e)", dev);
@@ -554,7 +554,7 @@ static PetscErrorCode Options(void)
   PetscCall(Solve(&mix, IMMIX_CUMULANT_GAUSSIAN, &a));
   PetscCall(Solve(&m4, IMMIX_CUMULANT_GAUSSIAN, &c));
   PetscCall(Solve(&mix, IMMIX_CUMULANT_GAUSSIAN, &b));
-  CheckTrue("one ImmixMultiTransport reused over s = 3, 4, 3: identical coefficients", a.eta == b.eta && a.kappa == b.kappa && a.L == b.L && a.D[0][0] == b.D[0][0] && a.D[2][1] == b.D[2][1] && a.Dpp[1] == b.Dpp[1] && c.s == 4);
+  CheckTrue("one ImmixTransportSolver reused over s = 3, 4, 3: identical coefficients", a.eta == b.eta && a.kappa == b.kappa && a.L == b.L && a.D[0][0] == b.D[0][0] && a.D[2][1] == b.D[2][1] && a.Dpp[1] == b.Dpp[1] && c.s == 4);
   PetscFunctionReturn(0);
 }
 
@@ -562,8 +562,8 @@ int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   PetscCall(ImmixContextCreate(PETSC_COMM_SELF, &ctx));
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
-  PetscCall(ImmixMultiTransportSetFromOptions(tr));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &tr));
+  PetscCall(ImmixTransportSolverSetFromOptions(tr));
   PetscCall(BinaryUnchanged());
   PetscCall(BinaryImpurity());
   PetscCall(Splitting());
@@ -573,7 +573,7 @@ int main(int argc, char **argv)
   PetscCall(Elastic());
   PetscCall(TracerContinuity());
   PetscCall(Options());
-  PetscCall(ImmixMultiTransportDestroy(&tr));
+  PetscCall(ImmixTransportSolverDestroy(&tr));
   PetscCall(ImmixContextDestroy(&ctx));
   {
     int rc = CheckSummary("test_multi_transport");

@@ -249,9 +249,11 @@ static PetscErrorCode CheckTolerance(PetscReal mu0)
 
   PetscFunctionBegin;
   PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &solver));
-  PetscCall(ImmixTransportSolverSolve(solver, &m, &a)); /* default 1e-6 */
+  PetscCall(ImmixTransportSolverSolve(solver, &m)); /* default 1e-6 */
+  PetscCall(ImmixTransportSolverGetBinary(solver, &a));
   PetscCall(ImmixTransportSolverSetPoleTolerance(solver, 1e-3));
-  PetscCall(ImmixTransportSolverSolve(solver, &m, &b));
+  PetscCall(ImmixTransportSolverSolve(solver, &m));
+  PetscCall(ImmixTransportSolverGetBinary(solver, &b));
   PetscCall(ImmixTransportSolverDestroy(&solver));
   PetscCall(ImmixTransportComputeDirectTol(&m, IMMIX_CUMULANT_GAUSSIAN, 1e-3, &c));
   PetscCall(ImmixTransportComputeDirectTol(&m, IMMIX_CUMULANT_GAUSSIAN, 0, &e));

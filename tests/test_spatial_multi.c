@@ -4,7 +4,7 @@
    first-order cooling rate (src/transport/multi_cooling.c, docs/multicomponent.md M.19-M.21):
    - s = 2: eigenvalues equal those of the binary NS matrix of commit 2f88d67 (stored below,
      printed with 17 digits before the s-species rewrite) at six (d, mu, x1, alphas) and three
-     k, with the binary coefficients and with the s-species ones (ImmixMultiTransport)
+     k, with the binary coefficients and with the s-species ones (ImmixTransportSolver)
    - splitting 1 -> 2, 2 -> 3, 3 -> 4 (one species into two mechanically identical ones): the
      eigenvalues of the original are unchanged and one extra eigenvalue appears, the
      interdiffusion of the two halves, -(mbar/2) k^2 D_self with D_self = m_q D_qq/rho the
@@ -48,23 +48,23 @@ static PetscErrorCode SortedEig(PetscInt n, const PetscReal A[], PetscReal ev[][
 }
 
 /* the NS input from the s-species library (exact cumulant, as ImmixSpatialSetState) */
-static PetscErrorCode MultiNS(ImmixMultiTransport mt, const ImmixMixture *mix, ImmixSpatialNSCoefficients *ns, ImmixMultiCoefficients *c)
+static PetscErrorCode MultiNS(ImmixTransportSolver mt, const ImmixMixture *mix, ImmixSpatialNSCoefficients *ns, ImmixMultiCoefficients *c)
 {
   ImmixMultiHCS       h;
   ImmixMultiHCSDerivs der;
   PetscReal           zetaU, delta[IMMIX_MAXS];
 
   PetscFunctionBegin;
-  PetscCall(ImmixMultiTransportSolve(mt, mix));
-  PetscCall(ImmixMultiTransportGetCoefficients(mt, c));
-  PetscCall(ImmixMultiTransportGetHCS(mt, &h));
+  PetscCall(ImmixTransportSolverSolve(mt, mix));
+  PetscCall(ImmixTransportSolverGetCoefficients(mt, c));
+  PetscCall(ImmixTransportSolverGetHCS(mt, &h));
   PetscCall(ImmixMultiHCSDerivatives(mix, &h, IMMIX_CUMULANT_EXACT, &der));
   PetscCall(ImmixMultiFirstOrderCooling(mix, &h, &zetaU, delta));
   PetscCall(ImmixSpatialNSFromMulti(mix, c, &der, zetaU, ns));
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode MultiEig(ImmixMultiTransport mt, const ImmixMixture *mix, ImmixSpatialSector sec, PetscReal k, PetscInt *n, PetscReal ev[][2])
+static PetscErrorCode MultiEig(ImmixTransportSolver mt, const ImmixMixture *mix, ImmixSpatialSector sec, PetscReal k, PetscInt *n, PetscReal ev[][2])
 {
   ImmixSpatialNSCoefficients ns;
   ImmixMultiCoefficients     c;
@@ -104,7 +104,7 @@ static const BinaryRef bref[] = {
   {2, 1, 0.5, 0.8, 0.8, 0.8, 0.2, {-0.022493947613504144, 0, -0.02469135802469136, 0, -0.071210889063482108, 0.086314195524880247, -0.071210889063482108, -0.086314195524880247}, 0.022777777777777786},
 };
 
-static PetscErrorCode TestBinary(ImmixMultiTransport mt)
+static PetscErrorCode TestBinary(ImmixTransportSolver mt)
 {
   Acc wrap = {0}, multi = {0};
 
@@ -132,26 +132,26 @@ static PetscErrorCode TestBinary(ImmixMultiTransport mt)
     AccAdd(&multi, ev[0][0], r->shear, 1e-12, 0);
   }
   AccCheck("s = 2: binary coefficients, X.7 for s species = stored binary NS eigenvalues (rtol 1e-12, atol 1e-12 max|ev|)", &wrap);
-  AccCheck("s = 2: ImmixMultiTransport coefficients = stored binary NS eigenvalues (rtol 1e-12, atol 1e-12 max|ev|)", &multi);
+  AccCheck("s = 2: ImmixTransportSolver coefficients = stored binary NS eigenvalues (rtol 1e-12, atol 1e-12 max|ev|)", &multi);
   PetscFunctionReturn(0);
 }
 
 /* ---- splitting ---- */
 /* tracer (self-)diffusion of species q in mix: a copy of q at x = 0 (index q of Split(mix, q, 0)),
    D_self = m_q D_qq/rho, its flux response to its own fraction gradient (M.7, M.18) */
-static PetscErrorCode SelfDiffusion(ImmixMultiTransport mt, const ImmixMixture *mix, PetscInt q, PetscReal *Dself)
+static PetscErrorCode SelfDiffusion(ImmixTransportSolver mt, const ImmixMixture *mix, PetscInt q, PetscReal *Dself)
 {
   ImmixMixture           imp = Split(mix, q, 0.0);
   ImmixMultiCoefficients c;
 
   PetscFunctionBegin;
-  PetscCall(ImmixMultiTransportSolve(mt, &imp));
-  PetscCall(ImmixMultiTransportGetCoefficients(mt, &c));
+  PetscCall(ImmixTransportSolverSolve(mt, &imp));
+  PetscCall(ImmixTransportSolverGetCoefficients(mt, &c));
   *Dself = imp.m[q] * c.D[q][q] / imp.rho;
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode TestSplit(ImmixMultiTransport mt, const char *label, const ImmixMixture *o, PetscInt q, PetscReal f)
+static PetscErrorCode TestSplit(ImmixTransportSolver mt, const char *label, const ImmixMixture *o, PetscInt q, PetscReal f)
 {
   ImmixMixture sp = Split(o, q, f);
   PetscReal    k[3] = {0.01, 0.05, 0.2}, Dself;
@@ -211,7 +211,7 @@ static PetscErrorCode KineticC2(const ImmixMixture *mix, PetscInt N, PetscInt *n
 }
 
 /* the Boltzmann hierarchy of the split mixture has the extra mode with the same k^2 coefficient */
-static PetscErrorCode TestSplitKinetic(ImmixMultiTransport mt, const ImmixMixture *o, PetscInt q)
+static PetscErrorCode TestSplitKinetic(ImmixTransportSolver mt, const ImmixMixture *o, PetscInt q)
 {
   ImmixMixture sp = Split(o, q, 0.5);
   PetscReal    cb[MAXN], cn[MAXN], Dself, want, best = PETSC_MAX_REAL;
@@ -230,7 +230,7 @@ static PetscErrorCode TestSplitKinetic(ImmixMultiTransport mt, const ImmixMixtur
 }
 
 /* ---- s = 1 ---- */
-static PetscErrorCode TestSingle(ImmixMultiTransport mt)
+static PetscErrorCode TestSingle(ImmixTransportSolver mt)
 {
   PetscReal m[1] = {1}, x[1] = {1}, a1[1] = {1}, a8[1] = {0.8};
   PetscReal h = 1e-3, ev1[MAXN][2], ev2[MAXN][2];
@@ -299,7 +299,7 @@ static PetscErrorCode TestSmallK(const char *label, const ImmixMixture *mix, Pet
 }
 
 /* ---- permutations ---- */
-static PetscErrorCode TestPermutations(ImmixMultiTransport mt, PetscInt d, PetscInt s, const PetscReal M[], const PetscReal x[], const PetscReal a[][IMMIX_MAXS], PetscInt np, const PetscInt perms[][IMMIX_MAXS])
+static PetscErrorCode TestPermutations(ImmixTransportSolver mt, PetscInt d, PetscInt s, const PetscReal M[], const PetscReal x[], const PetscReal a[][IMMIX_MAXS], PetscInt np, const PetscInt perms[][IMMIX_MAXS])
 {
   ImmixMixture ref;
   PetscReal    up[IMMIX_MAXS * (IMMIX_MAXS + 1) / 2], k = 0.05, mref, evr[MAXN][2], evs[MAXN][2];
@@ -382,13 +382,13 @@ static PetscErrorCode TestCooling(void)
 
 int main(int argc, char **argv)
 {
-  ImmixMultiTransport mt;
+  ImmixTransportSolver mt;
 
   PetscCall(SlepcInitialize(&argc, &argv, NULL, NULL));
   PetscCall(ImmixContextCreate(PETSC_COMM_SELF, &ctx));
   (void)RandomBinary; /* shared helper (multi_common.h) not used here */
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &mt));
-  PetscCall(ImmixMultiTransportSetCumulant(mt, IMMIX_CUMULANT_EXACT));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &mt));
+  PetscCall(ImmixTransportSolverSetCumulant(mt, IMMIX_CUMULANT_EXACT));
   PetscCall(TestBinary(mt));
   PetscCall(TestCooling());
   PetscCall(TestSingle(mt));
@@ -425,7 +425,7 @@ int main(int argc, char **argv)
     PetscCall(TestPermutations(mt, 2, 3, M, x3, a, 6, p3));
     PetscCall(TestPermutations(mt, 3, 4, M, x, a, 3, p4));
   }
-  PetscCall(ImmixMultiTransportDestroy(&mt));
+  PetscCall(ImmixTransportSolverDestroy(&mt));
   PetscCall(ImmixContextDestroy(&ctx));
   {
     int rc = CheckSummary("test_spatial_multi");

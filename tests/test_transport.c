@@ -238,7 +238,8 @@ static PetscErrorCode CheckPETScPath(void)
     for (int k = 0; k < 3; k++) { /* the same objects over a "sweep" */
       ImmixTransport a, b;
       char           nm[160];
-      PetscCall(ImmixTransportSolverSolve(sol, &m[k], &a));
+      PetscCall(ImmixTransportSolverSolve(sol, &m[k]));
+      PetscCall(ImmixTransportSolverGetBinary(sol, &a));
       PetscCall(ImmixTransportComputeDirect(&m[k], IMMIX_CUMULANT_GAUSSIAN, &b));
       {
         PetscReal va[] = {a.D, a.Dp, a.Dprime, a.eta1, a.eta2, a.Dpp1, a.Dpp2, a.L1, a.L2, a.kappa1, a.kappa2};

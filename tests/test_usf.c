@@ -13,15 +13,15 @@
 #include <gsl/gsl_poly.h>
 #include "multi_common.h"
 
-static ImmixMultiTransport tr;
+static ImmixTransportSolver tr;
 
 static PetscErrorCode CEEta(const ImmixMixture *mix, PetscReal *eta)
 {
   ImmixMultiCoefficients c;
 
   PetscFunctionBegin;
-  PetscCall(ImmixMultiTransportSolve(tr, mix));
-  PetscCall(ImmixMultiTransportGetCoefficients(tr, &c));
+  PetscCall(ImmixTransportSolverSolve(tr, mix));
+  PetscCall(ImmixTransportSolverGetCoefficients(tr, &c));
   *eta = c.eta;
   PetscFunctionReturn(0);
 }
@@ -212,8 +212,8 @@ int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   PetscCall(ImmixContextCreate(PETSC_COMM_SELF, &ctx));
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
-  PetscCall(ImmixMultiTransportSetFromOptions(tr));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &tr));
+  PetscCall(ImmixTransportSolverSetFromOptions(tr));
   PetscCall(SingleGas(3, 1));
   PetscCall(SingleGas(2, 1));
   PetscCall(SingleGas(3, 0.8));
@@ -230,7 +230,7 @@ int main(int argc, char **argv)
   PetscCall(Splitting());
   PetscCall(Energy());
   PetscCall(Refuse());
-  PetscCall(ImmixMultiTransportDestroy(&tr));
+  PetscCall(ImmixTransportSolverDestroy(&tr));
   PetscCall(ImmixContextDestroy(&ctx));
   {
     int rc = CheckSummary("test_usf");

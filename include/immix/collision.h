@@ -95,7 +95,7 @@ PetscErrorCode ImmixCollisionGetDSMCKernel(ImmixCollision, ImmixDSMCKernel *kern
    rates (an inelastic Maxwell model, ImmixCollisionGetRates) or its own solution */
 PetscErrorCode ImmixCollisionHCS(ImmixCollision, const ImmixMixture *, ImmixMultiHCS *);
 /* the Navier-Stokes coefficients of the mixture (conventions of immix/multi.h), solved by the
-   transport layer (src/transport/collision_transport.c; an ImmixMultiTransport composed with
+   transport layer (src/transport/collision_transport.c; an ImmixTransportSolver composed with
    the model, created on first use under the model's options prefix and reused) */
 PetscErrorCode ImmixCollisionTransport(ImmixCollision, const ImmixMixture *, ImmixMultiCoefficients *);
 

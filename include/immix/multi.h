@@ -136,25 +136,12 @@ PetscErrorCode ImmixMultiHeatRHS(const ImmixMixture *, const ImmixMultiSystems *
 /* coefficients from the three solutions (flux moments), M.7, M.11, M.14 */
 PetscErrorCode ImmixMultiFinish(const ImmixMixture *, const ImmixMultiSystems *, const PetscReal Xm[], const PetscReal Xv[], const PetscReal Xh[], ImmixMultiCoefficients *);
 
-/* the PETSc object: Mat (MATSEQDENSE) + KSP per system, created once, reused; options
-   prefixes multi_mass_, multi_visc_, multi_heat_ (after the object's own prefix);
-   -multi_cumulant gaussian|exact.  Default KSP preonly, PC lu. */
-typedef struct _p_ImmixMultiTransport *ImmixMultiTransport;
-PetscErrorCode ImmixMultiTransportCreate(MPI_Comm, ImmixMultiTransport *);
-PetscErrorCode ImmixMultiTransportSetOptionsPrefix(ImmixMultiTransport, const char[]);
-PetscErrorCode ImmixMultiTransportSetCumulant(ImmixMultiTransport, ImmixCumulant);
-PetscErrorCode ImmixMultiTransportSetFromOptions(ImmixMultiTransport);
-PetscErrorCode ImmixMultiTransportSolve(ImmixMultiTransport, const ImmixMixture *);
+/* the transport solver of any s is ImmixTransportSolver (immix/transport.h); its accessors
+   with the s-species types: */
 /* temperature-dependent rates: each Solve gets the HCS and its rates from ImmixMultiHCSSolveRates(fn, ctx, tol) */
-PetscErrorCode ImmixMultiTransportSetRates(ImmixMultiTransport, ImmixMultiRatesFn fn, void *ctx, PetscReal tol);
-PetscErrorCode ImmixMultiTransportGetCoefficients(ImmixMultiTransport, ImmixMultiCoefficients *);
-PetscErrorCode ImmixMultiTransportGetHCS(ImmixMultiTransport, ImmixMultiHCS *);
-/* arrays: D row-major s x (s-1), Dp, DT length s; eta_i length s; Dpp_i row-major s x (s-1), L_i, kappa_i length s (NULL: skip) */
-PetscErrorCode ImmixMultiTransportGetDiffusion(ImmixMultiTransport, PetscReal D[], PetscReal Dp[], PetscReal DT[], ImmixCoefStatus *);
-PetscErrorCode ImmixMultiTransportGetViscosity(ImmixMultiTransport, PetscReal *eta, PetscReal eta_i[], ImmixCoefStatus *);
-PetscErrorCode ImmixMultiTransportGetHeat(ImmixMultiTransport, PetscReal Dpp[], PetscReal *L, PetscReal *kappa, PetscReal Dpp_i[], PetscReal L_i[], PetscReal kappa_i[], ImmixCoefStatus *);
-PetscErrorCode ImmixMultiTransportView(ImmixMultiTransport, PetscViewer);
-PetscErrorCode ImmixMultiTransportDestroy(ImmixMultiTransport *);
+PetscErrorCode ImmixTransportSolverSetRates(ImmixTransportSolver, ImmixMultiRatesFn fn, void *ctx, PetscReal tol);
+PetscErrorCode ImmixTransportSolverGetCoefficients(ImmixTransportSolver, ImmixMultiCoefficients *);
+PetscErrorCode ImmixTransportSolverGetHCS(ImmixTransportSolver, ImmixMultiHCS *);
 
 /* ---------------- first-order cooling rate (src/transport/multi_cooling.c, M.19-M.21) ----------------
    zeta^(1) = zeta_U div u and the first-order partial pressures delta_i = n_i T_i^(1) = x_i varpi_i

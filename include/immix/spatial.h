@@ -95,7 +95,7 @@ PetscErrorCode ImmixSpatialSetTrackStep(ImmixSpatial, PetscReal dk);
 PetscErrorCode ImmixSpatialSetFromOptions(ImmixSpatial);
 /* the state point: HCS hierarchy, A0 (Cartesian, spectrum.c), streaming, transport
    coefficients (exact cumulant) for the Navier-Stokes prediction -- s = 2 from the binary
-   module (its statuses and pole flags), s != 2 from ImmixMultiTransport; Mat/EPS are
+   module (its statuses and pole flags), s != 2 from ImmixTransportSolver; Mat/EPS are
    created once and reused while d, s, N and the sector do not change */
 PetscErrorCode ImmixSpatialSetState(ImmixSpatial, const ImmixMixture *);
 PetscErrorCode ImmixSpatialGetSize(ImmixSpatial, PetscInt *);

@@ -156,13 +156,17 @@ void            ImmixTransportScalarOperator(const ImmixMixture *, const PetscRe
 PetscErrorCode ImmixTransportComputeDirect(const ImmixMixture *, ImmixCumulant, ImmixTransport *); /* pole tol IMMIX_TRANSPORT_POLE_TOL */
 PetscErrorCode ImmixTransportComputeDirectTol(const ImmixMixture *, ImmixCumulant, PetscReal pole_tol, ImmixTransport *);
 
-/* ---- PETSc path: one Mat/Vec/KSP per system, created once, reused over a sweep ----
-   Options: -hcs_cumulant gaussian|exact, -transport_monitor; KSPs are configured from
-   the plain options (-ksp_type, -pc_type, ...; apply to all three systems) and then
-   from the prefixed ones (-mass_, -visc_, -heat_), which take precedence.  Default:
-   -ksp_type preonly -pc_type lu. */
+/* ---- the one transport solver (src/transport/solver.c): any s, any registered model ----
+   One Mat/Vec/KSP per system (mass, visc, heat), created when s changes, reused over a sweep.
+   Options (after the object's prefix): -hcs_cumulant gaussian|exact, -transport_monitor,
+   -transport_view, -ksp_view; the KSPs read the plain options (-ksp_type, -pc_type, ...; all
+   three systems) and then the prefixed ones (-mass_, -visc_, -heat_), which take precedence.
+   Default: -ksp_type preonly -pc_type lu.  The s-species results: ImmixTransportSolverGet-
+   Coefficients/GetHCS/SetRates (immix/multi.h) and GetDiffusion/GetViscosity/GetHeat below;
+   the s = 2 special case (binary unknowns, pole factors): ImmixTransportSolverGetBinary. */
 typedef struct _p_ImmixTransportSolver *ImmixTransportSolver;
 PetscErrorCode ImmixTransportSolverCreate(MPI_Comm, ImmixTransportSolver *);
+PetscErrorCode ImmixTransportSolverSetOptionsPrefix(ImmixTransportSolver, const char[]);
 PetscErrorCode ImmixTransportSolverSetFromOptions(ImmixTransportSolver);
 PetscErrorCode ImmixTransportSolverSetCumulant(ImmixTransportSolver, ImmixCumulant);
 PetscErrorCode ImmixTransportSolverGetCumulant(ImmixTransportSolver, ImmixCumulant *);
@@ -170,7 +174,14 @@ PetscErrorCode ImmixTransportSolverSetMonitor(ImmixTransportSolver, PetscBool);
 PetscErrorCode ImmixTransportSolverGetMonitor(ImmixTransportSolver, PetscBool *);
 PetscErrorCode ImmixTransportSolverSetPoleTolerance(ImmixTransportSolver, PetscReal); /* default IMMIX_TRANSPORT_POLE_TOL */
 PetscErrorCode ImmixTransportSolverGetPoleTolerance(ImmixTransportSolver, PetscReal *);
-PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver, const ImmixMixture *, ImmixTransport *);
+PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver, const ImmixMixture *);
+/* s = 2, plain IMM, 0 < x1 < 1: the binary result (D, D', D'', L, kappa, poles); refuses anything else */
+PetscErrorCode ImmixTransportSolverGetBinary(ImmixTransportSolver, ImmixTransport *);
+/* arrays: D row-major s x (s-1), Dp, DT length s; eta_i length s; Dpp_i row-major s x (s-1), L_i, kappa_i length s (NULL: skip) */
+PetscErrorCode ImmixTransportSolverGetDiffusion(ImmixTransportSolver, PetscReal D[], PetscReal Dp[], PetscReal DT[], ImmixCoefStatus *);
+PetscErrorCode ImmixTransportSolverGetViscosity(ImmixTransportSolver, PetscReal *eta, PetscReal eta_i[], ImmixCoefStatus *);
+PetscErrorCode ImmixTransportSolverGetHeat(ImmixTransportSolver, PetscReal Dpp[], PetscReal *L, PetscReal *kappa, PetscReal Dpp_i[], PetscReal L_i[], PetscReal kappa_i[], ImmixCoefStatus *);
+PetscErrorCode ImmixTransportSolverView(ImmixTransportSolver, PetscViewer);
 PetscErrorCode ImmixTransportSolverDestroy(ImmixTransportSolver *);
 
 /* ---- tracer limit x1 -> 0: closed forms of seed sect. 4 (corrected, docs sect. 8) ----

@@ -95,7 +95,7 @@ static PetscErrorCode Run(ImmixCollision coll)
   ImmixUSF                  u;
   ImmixUSFState            *ode = NULL;
   ImmixUSFTensor            P0[IMMIX_MAXS];
-  ImmixMultiTransport       tr;
+  ImmixTransportSolver       tr;
   ImmixMultiCoefficients    c;
   ImmixTable                t;
   char                      out[PETSC_MAX_PATH_LEN];
@@ -149,11 +149,11 @@ static PetscErrorCode Run(ImmixCollision coll)
   }
   PetscCall(ImmixDSMCMultiRealisedMixture(&base, par.N, &real));
   PetscCall(ImmixUSFSetUp(&real, coll, sh.a0, sh.protocol, &u)); /* refuses non-Maxwell models before the run */
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &tr));
   {
-    PetscErrorCode ierr = ImmixMultiTransportSolve(tr, &real);
-    if (!ierr) ierr = ImmixMultiTransportGetCoefficients(tr, &c);
-    PetscCall(ImmixMultiTransportDestroy(&tr)); /* also on the error path */
+    PetscErrorCode ierr = ImmixTransportSolverSolve(tr, &real);
+    if (!ierr) ierr = ImmixTransportSolverGetCoefficients(tr, &c);
+    PetscCall(ImmixTransportSolverDestroy(&tr)); /* also on the error path */
     PetscCall(ierr);
   }
   if (ode_only) {

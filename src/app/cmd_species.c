@@ -169,7 +169,7 @@ static PetscErrorCode CheckTracer(const ImmixMixture *base, ImmixCollision coll)
 /* one point of a sweep, through ImmixAppTryPoint (a solver failure flags the row) */
 typedef struct {
   ImmixCollision         coll;
-  ImmixMultiTransport    tr;
+  ImmixTransportSolver   tr;
   const ImmixMixture    *mix;
   ImmixMultiHCS          h;
   ImmixMultiCoefficients c;
@@ -192,8 +192,8 @@ static PetscErrorCode TransportPoint(void *ctx)
   PetscFunctionBegin;
   if (pt->coll) PetscCall(ImmixCollisionTransport(pt->coll, pt->mix, &pt->c));
   else {
-    PetscCall(ImmixMultiTransportSolve(pt->tr, pt->mix));
-    PetscCall(ImmixMultiTransportGetCoefficients(pt->tr, &pt->c));
+    PetscCall(ImmixTransportSolverSolve(pt->tr, pt->mix));
+    PetscCall(ImmixTransportSolverGetCoefficients(pt->tr, &pt->c));
   }
   PetscFunctionReturn(0);
 }
@@ -304,38 +304,32 @@ PetscErrorCode ImmixCommandHCSSpecies(const ImmixMixture *base, ImmixCollision c
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixCollision coll)
+/* the solver of the plain IMM (also with a model: -hcs_cumulant, -transport_monitor and the
+   KSP options are read, and listed, once, here); a model that solves its own systems (hard
+   spheres) has no cumulant choice and no KSPs */
+static PetscErrorCode TransportSolverCreate(ImmixCollision coll, ImmixTransportSolver *tr)
 {
-  ImmixSweep          sweep;
-  ImmixTable          t;
-  ImmixMultiTransport tr;
-  char                out[PETSC_MAX_PATH_LEN];
-  PetscInt            n, s = base->s;
+  ImmixMultiRatesFn  fn;
+  void              *ctx;
+  PetscReal          tol;
+  PetscBool          imm, given;
+  ImmixCollisionType type;
 
   PetscFunctionBegin;
-  PetscCall(CheckTracer(base, coll));
-  PetscCall(ImmixSweepSetFromOptions(&sweep));
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
-  PetscCall(ImmixMultiTransportSetFromOptions(tr)); /* also with a model: -hcs_cumulant, -transport_monitor, KSP options read (and listed) once, here */
-  if (coll) { /* a model that solves its own systems (hard spheres) has no cumulant choice and no KSPs */
-    ImmixMultiRatesFn fn;
-    void             *ctx;
-    PetscReal         tol;
-    PetscBool         imm, given;
-    PetscCall(ImmixCollisionGetRates(coll, &fn, &ctx, &tol, &imm));
-    PetscCall(PetscOptionsHasName(NULL, NULL, "-hcs_cumulant", &given));
-    if (!imm && given) {
-      ImmixCollisionType type;
-      PetscCall(ImmixCollisionGetType(coll, &type));
-      PetscCall(ImmixMultiTransportDestroy(&tr));
-      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -hcs_cumulant is not available with -collision %s (its Sonine solution has no cumulant choice)", type);
-    }
-  }
-  PetscCall(BeginTable("transport", base, &sweep, coll, "j_i = -sum_j (m_i m_j n/rho) D_ij grad x_j - (rho/p) Dp_i grad p - (rho/T) DT_i grad T (j = 1..s-1, x_s = 1 - sum); q = -T^2 sum_j Dpp_j grad x_j - L grad p - kappa grad T (docs/multicomponent.md)", out, sizeof(out), &t));
-  if (!t) { /* -help */
-    PetscCall(ImmixMultiTransportDestroy(&tr));
-    PetscFunctionReturn(0);
-  }
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, tr));
+  PetscCall(ImmixTransportSolverSetFromOptions(*tr));
+  if (!coll) PetscFunctionReturn(0);
+  PetscCall(ImmixCollisionGetRates(coll, &fn, &ctx, &tol, &imm));
+  PetscCall(PetscOptionsHasName(NULL, NULL, "-hcs_cumulant", &given));
+  if (imm || !given) PetscFunctionReturn(0);
+  PetscCall(ImmixCollisionGetType(coll, &type));
+  PetscCall(ImmixTransportSolverDestroy(tr));
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -hcs_cumulant is not available with -collision %s (its Sonine solution has no cumulant choice)", type);
+}
+
+static PetscErrorCode TransportColumns(ImmixTable t, PetscInt s)
+{
+  PetscFunctionBegin;
   for (PetscInt i = 0; i < s; i++)
     for (PetscInt j = 0; j < s - 1; j++) PetscCall(Column(t, "D_%d%d", i, j, "diffusion matrix D_ij, units T/(m_s nu)"));
   for (PetscInt i = 0; i < s; i++) PetscCall(Column(t, "Dp_%d", i, -1, "pressure diffusion Dp_i, units T/(m_s nu)"));
@@ -349,14 +343,89 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
   PetscCall(ImmixTableAddColumn(t, "mass_status", "ok | diverges | does_not_exist | failed (the solver failed at this point of a sweep: see the WARNING comment); near_pole:cond=C (condition estimate above 1e8, or above 1e6 with a coefficient of the group above 1e8), with a coefficient above 1e8 otherwise small_x:X (a species below 1e-6), mass_ratio:R (>= 1e9) or large"));
   PetscCall(ImmixTableAddColumn(t, "visc_status", "ok | diverges | does_not_exist | failed"));
   PetscCall(ImmixTableAddColumn(t, "heat_status", "ok | diverges | does_not_exist | failed"));
+  PetscFunctionReturn(0);
+}
+
+/* the three status columns of one row (GroupStatus over each group's coefficients) */
+static PetscErrorCode TransportStatuses(ImmixTable t, const ImmixMixture *mix, const ImmixMultiCoefficients *c)
+{
+  const PetscInt s = mix->s;
+  PetscReal      v[IMMIX_MAXS * IMMIX_MAXS + 2 * IMMIX_MAXS + 2];
+  PetscInt       nv = 0;
+  char           st[64];
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < s; i++) {
+    for (PetscInt j = 0; j < s - 1; j++) v[nv++] = c->D[i][j];
+    v[nv++] = c->Dp[i];
+    v[nv++] = c->DT[i];
+  }
+  GroupStatus(mix, c->mass_status, c->cond[0], nv, v, st, sizeof(st));
+  PetscCall(ImmixTableSetString(t, "mass_status", st));
+  nv      = 0;
+  v[nv++] = c->eta;
+  for (PetscInt i = 0; i < s; i++) v[nv++] = c->eta_i[i];
+  GroupStatus(mix, c->visc_status, c->cond[1], nv, v, st, sizeof(st));
+  PetscCall(ImmixTableSetString(t, "visc_status", st));
+  nv      = 0;
+  v[nv++] = c->L;
+  v[nv++] = c->kappa;
+  for (PetscInt j = 0; j < s - 1; j++) v[nv++] = c->Dpp[j];
+  for (PetscInt i = 0; i < s; i++) v[nv++] = c->kappa_i[i];
+  GroupStatus(mix, c->heat_status, PetscMax(c->cond[0], c->cond[2]), nv, v, st, sizeof(st));
+  PetscCall(ImmixTableSetString(t, "heat_status", st));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode TransportRow(ImmixTable t, const ImmixMixture *mix, ImmixCollision coll, const ImmixMultiCoefficients *c)
+{
+  const PetscInt s = mix->s;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTableBeginRow(t));
+  PetscCall(ImmixAppSetSpeciesValues(t, mix, coll));
+  PetscCall(ImmixTableSetReal(t, "lambda", c->lambda));
+  for (PetscInt i = 0; i < s; i++) {
+    for (PetscInt j = 0; j < s - 1; j++) PetscCall(SetColumn(t, "D_%d%d", i, j, c->D[i][j]));
+    PetscCall(SetColumn(t, "Dp_%d", i, -1, c->Dp[i]));
+    PetscCall(SetColumn(t, "DT_%d", i, -1, c->DT[i]));
+    PetscCall(SetColumn(t, "eta_%d", i, -1, c->eta_i[i]));
+    PetscCall(SetColumn(t, "kappa_%d", i, -1, c->kappa_i[i]));
+  }
+  for (PetscInt j = 0; j < s - 1; j++) PetscCall(SetColumn(t, "Dpp_%d", j, -1, c->Dpp[j]));
+  PetscCall(ImmixTableSetReal(t, "eta", c->eta));
+  PetscCall(ImmixTableSetReal(t, "L", c->L));
+  PetscCall(ImmixTableSetReal(t, "kappa", c->kappa));
+  PetscCall(TransportStatuses(t, mix, c));
+  PetscCall(ImmixTableEndRow(t));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixCollision coll)
+{
+  ImmixSweep           sweep;
+  ImmixTable           t;
+  ImmixTransportSolver tr;
+  char                 out[PETSC_MAX_PATH_LEN];
+  PetscInt             n;
+
+  PetscFunctionBegin;
+  PetscCall(CheckTracer(base, coll));
+  PetscCall(ImmixSweepSetFromOptions(&sweep));
+  PetscCall(TransportSolverCreate(coll, &tr));
+  PetscCall(BeginTable("transport", base, &sweep, coll, "j_i = -sum_j (m_i m_j n/rho) D_ij grad x_j - (rho/p) Dp_i grad p - (rho/T) DT_i grad T (j = 1..s-1, x_s = 1 - sum); q = -T^2 sum_j Dpp_j grad x_j - L grad p - kappa grad T (docs/multicomponent.md)", out, sizeof(out), &t));
+  if (!t) { /* -help */
+    PetscCall(ImmixTransportSolverDestroy(&tr));
+    PetscFunctionReturn(0);
+  }
+  PetscCall(TransportColumns(t, base->s));
   PetscCall(ImmixTableStream(t, out)); /* a long sweep streams its rows: memory independent of -sweep_n */
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt k = 0; k < n; k++) {
-    ImmixMixture           mix;
-    ImmixMultiCoefficients c;
-    Point                  pt;
-    PetscBool              failed;
-    char                   msg[2048];
+    ImmixMixture mix;
+    Point        pt;
+    PetscBool    failed;
+    char         msg[2048];
     PetscCall(ImmixSweepGetPoint(&sweep, base, k, &mix));
     pt.coll = coll;
     pt.tr   = tr;
@@ -367,49 +436,10 @@ PetscErrorCode ImmixCommandTransportSpecies(const ImmixMixture *base, ImmixColli
       PetscCall(FailedRow(t, &mix, coll, status, msg));
       continue;
     }
-    c = pt.c;
-    PetscCall(ImmixTableBeginRow(t));
-    PetscCall(ImmixAppSetSpeciesValues(t, &mix, coll));
-    PetscCall(ImmixTableSetReal(t, "lambda", c.lambda));
-    for (PetscInt i = 0; i < s; i++) {
-      for (PetscInt j = 0; j < s - 1; j++) PetscCall(SetColumn(t, "D_%d%d", i, j, c.D[i][j]));
-      PetscCall(SetColumn(t, "Dp_%d", i, -1, c.Dp[i]));
-      PetscCall(SetColumn(t, "DT_%d", i, -1, c.DT[i]));
-      PetscCall(SetColumn(t, "eta_%d", i, -1, c.eta_i[i]));
-      PetscCall(SetColumn(t, "kappa_%d", i, -1, c.kappa_i[i]));
-    }
-    for (PetscInt j = 0; j < s - 1; j++) PetscCall(SetColumn(t, "Dpp_%d", j, -1, c.Dpp[j]));
-    PetscCall(ImmixTableSetReal(t, "eta", c.eta));
-    PetscCall(ImmixTableSetReal(t, "L", c.L));
-    PetscCall(ImmixTableSetReal(t, "kappa", c.kappa));
-    {
-      PetscReal v[IMMIX_MAXS * IMMIX_MAXS + 2 * IMMIX_MAXS + 2];
-      PetscInt  nv = 0;
-      char      st[64];
-      for (PetscInt i = 0; i < s; i++) {
-        for (PetscInt j = 0; j < s - 1; j++) v[nv++] = c.D[i][j];
-        v[nv++] = c.Dp[i];
-        v[nv++] = c.DT[i];
-      }
-      GroupStatus(&mix, c.mass_status, c.cond[0], nv, v, st, sizeof(st));
-      PetscCall(ImmixTableSetString(t, "mass_status", st));
-      nv      = 0;
-      v[nv++] = c.eta;
-      for (PetscInt i = 0; i < s; i++) v[nv++] = c.eta_i[i];
-      GroupStatus(&mix, c.visc_status, c.cond[1], nv, v, st, sizeof(st));
-      PetscCall(ImmixTableSetString(t, "visc_status", st));
-      nv      = 0;
-      v[nv++] = c.L;
-      v[nv++] = c.kappa;
-      for (PetscInt j = 0; j < s - 1; j++) v[nv++] = c.Dpp[j];
-      for (PetscInt i = 0; i < s; i++) v[nv++] = c.kappa_i[i];
-      GroupStatus(&mix, c.heat_status, PetscMax(c.cond[0], c.cond[2]), nv, v, st, sizeof(st));
-      PetscCall(ImmixTableSetString(t, "heat_status", st));
-    }
-    PetscCall(ImmixTableEndRow(t));
+    PetscCall(TransportRow(t, &mix, coll, &pt.c));
   }
   PetscCall(EndTable(&t, out));
-  PetscCall(ImmixMultiTransportDestroy(&tr));
+  PetscCall(ImmixTransportSolverDestroy(&tr));
   PetscFunctionReturn(0);
 }
 
@@ -461,50 +491,45 @@ PetscErrorCode ImmixCommandSpectrumSpecies(const ImmixMixture *base, ImmixSpectr
   PetscFunctionReturn(0);
 }
 
-/* immix dsmc -species s (s != 2): the s-species DSMC (src/dsmc/multi.c) against the exact
-   HCS at the realised fractions, per species with error bars from independent replicas */
-PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
+/* the mixture, the sweep and the DSMC parameters of immix dsmc -species s, and the comment of its table */
+static PetscErrorCode DSMCSpeciesSetFromOptions(ImmixCollision coll, ImmixMixture *base, ImmixSweep *sweep, ImmixDSMCMultiParams *par, char comment[], size_t len)
 {
-  ImmixMixture         base;
-  ImmixSweep           sweep;
-  ImmixTable           t;
-  ImmixDSMCMultiParams par;
-  char                 out[PETSC_MAX_PATH_LEN], comment[512];
-  PetscInt             n, s, seed;
-  ImmixCollisionType   type = IMMIX_COLLISION_MAXWELL;
-  PetscBool            dense = PETSC_FALSE;
+  PetscInt           seed;
+  ImmixCollisionType type = IMMIX_COLLISION_MAXWELL;
 
   PetscFunctionBegin;
-  if (coll) PetscCall(ImmixCollisionHasDenseForm(coll, &dense)); /* phi and the virial pressure columns */
-  PetscCall(ImmixMixtureSetDefaults(&base));
-  PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
-  PetscCall(ImmixMixtureSetFromOptions(&base));
-  s = base.s;
-  PetscCall(ImmixSweepSetFromOptions(&sweep));
-  PetscCall(ImmixDSMCMultiParamsSetDefaults(&par));
+  PetscCall(ImmixMixtureSetDefaults(base));
+  PetscCall(ImmixMixtureSetContext(base, ImmixAppContext()));
+  PetscCall(ImmixMixtureSetFromOptions(base));
+  PetscCall(ImmixSweepSetFromOptions(sweep));
+  PetscCall(ImmixDSMCMultiParamsSetDefaults(par));
   if (coll) { /* the model supplies the collision rule and rate (NULL: the plain IMM) */
-    PetscCall(ImmixCollisionGetDSMCKernel(coll, &par.kernel));
+    PetscCall(ImmixCollisionGetDSMCKernel(coll, &par->kernel));
     PetscCall(ImmixCollisionGetType(coll, &type));
   }
-  seed = (PetscInt)par.seed;
+  seed = (PetscInt)par->seed;
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "DSMC of the homogeneous mixture of s species (immix dsmc -species s, or -collision hard_spheres)", NULL);
-  PetscCall(ImmixOptionsIntMacro("-N", "Number of particles", 2, 100000000, &par.N, NULL));
-  PetscCall(ImmixOptionsIntMacro("-replicas", "Independent replicas (error bars from their spread)", 2, 100000, &par.replicas, NULL));
-  PetscCall(ImmixOptionsRealMacro("-tau_equil", "Equilibration length in tau", 0, PETSC_FALSE, 1e9, &par.tau_equil, NULL));
-  PetscCall(ImmixOptionsRealMacro("-tau_sample", "Sampling length in tau (per replica)", 0, PETSC_TRUE, 1e9, &par.tau_sample, NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmc_sample_dt", "Interval (tau) of samples, rescalings and momentum removal", 0, PETSC_TRUE, 1e6, &par.sample_dt, NULL));
+  PetscCall(ImmixOptionsIntMacro("-N", "Number of particles", 2, 100000000, &par->N, NULL));
+  PetscCall(ImmixOptionsIntMacro("-replicas", "Independent replicas (error bars from their spread)", 2, 100000, &par->replicas, NULL));
+  PetscCall(ImmixOptionsRealMacro("-tau_equil", "Equilibration length in tau", 0, PETSC_FALSE, 1e9, &par->tau_equil, NULL));
+  PetscCall(ImmixOptionsRealMacro("-tau_sample", "Sampling length in tau (per replica)", 0, PETSC_TRUE, 1e9, &par->tau_sample, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmc_sample_dt", "Interval (tau) of samples, rescalings and momentum removal", 0, PETSC_TRUE, 1e6, &par->sample_dt, NULL));
   PetscCall(ImmixOptionsIntMacro("-seed", "Seed of replica 0 (replica r uses seed + r)", 0, 2147483647, &seed, NULL));
   PetscOptionsEnd();
-  par.seed = (unsigned long)seed;
-  par.comm = PETSC_COMM_WORLD; /* replicas spread over the ranks; the statistics do not depend on their number */
-  if (par.kernel == IMMIX_DSMC_KERNEL_MAXWELL) PetscCall(PetscSNPrintf(comment, sizeof(comment), "DSMC of s species (docs/dsmc.md): N = %" PetscInt_FMT ", %" PetscInt_FMT " replicas, tau %g + %g, seeds %lu + r; theory: exact HCS at the realised fractions x_k = N_k/N", par.N, par.replicas, (double)par.tau_equil, (double)par.tau_sample, par.seed));
+  par->seed = (unsigned long)seed;
+  par->comm = PETSC_COMM_WORLD; /* replicas spread over the ranks; the statistics do not depend on their number */
+  if (par->kernel == IMMIX_DSMC_KERNEL_MAXWELL) PetscCall(PetscSNPrintf(comment, len, "DSMC of s species (docs/dsmc.md): N = %" PetscInt_FMT ", %" PetscInt_FMT " replicas, tau %g + %g, seeds %lu + r; theory: exact HCS at the realised fractions x_k = N_k/N", par->N, par->replicas, (double)par->tau_equil, (double)par->tau_sample, par->seed));
   else {
     PetscInt M;
     PetscCall(ImmixCollisionGetSonineOrder(coll, &M));
-    PetscCall(PetscSNPrintf(comment, sizeof(comment), "DSMC of s species, %s kernel (docs/dsmc_hard_spheres.md): N = %" PetscInt_FMT ", %" PetscInt_FMT " replicas, tau %g + %g (unit 1/nu_HS, lambda = -zeta*), seeds %lu + r; theory columns: the model's HCS (%s) at the realised fractions", type, par.N, par.replicas, (double)par.tau_equil, (double)par.tau_sample, par.seed, M == 0 ? "Maxwellian approximation, -sonine_order 0" : "first Sonine approximation, a2_k linear"));
+    PetscCall(PetscSNPrintf(comment, len, "DSMC of s species, %s kernel (docs/dsmc_hard_spheres.md): N = %" PetscInt_FMT ", %" PetscInt_FMT " replicas, tau %g + %g (unit 1/nu_HS, lambda = -zeta*), seeds %lu + r; theory columns: the model's HCS (%s) at the realised fractions", type, par->N, par->replicas, (double)par->tau_equil, (double)par->tau_sample, par->seed, M == 0 ? "Maxwellian approximation, -sonine_order 0" : "first Sonine approximation, a2_k linear"));
   }
-  PetscCall(BeginTable("dsmc", &base, &sweep, coll, comment, out, sizeof(out), &t));
-  if (!t) PetscFunctionReturn(0);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode DSMCSpeciesColumns(ImmixTable t, PetscInt s, PetscBool dense)
+{
+  PetscFunctionBegin;
   PetscCall(ImmixTableAddColumn(t, "lambda_err", "standard error of lambda over the replicas"));
   PetscCall(ImmixTableAddColumn(t, "lambda_theory", "HCS lambda of the theory"));
   for (PetscInt k = 0; k < s; k++) {
@@ -527,45 +552,76 @@ PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
     PetscCall(ImmixTableAddColumn(t, "pressure_at_T", "E.3 at the measured partial temperatures T_k (E.3 holds for any isotropic distributions)"));
   }
   PetscCall(ImmixTableAddColumn(t, "collisions_per_second", "wall-clock rate of this run"));
+  PetscFunctionReturn(0);
+}
+
+/* one point: the run, the theory at the realised fractions, the row */
+static PetscErrorCode DSMCSpeciesRow(ImmixTable t, ImmixCollision coll, const ImmixMixture *mix, const ImmixDSMCMultiParams *par, PetscBool dense)
+{
+  ImmixMixture        real;
+  ImmixDSMCMultiStats st;
+  ImmixMultiHCS       h;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCMultiRun(mix, par, &st));
+  PetscCall(ImmixDSMCMultiRealisedMixture(mix, par->N, &real));
+  if (coll) PetscCall(ImmixCollisionHCS(coll, &real, &h));
+  else PetscCall(ImmixMultiHCSCompute(&real, &h));
+  PetscCall(ImmixTableBeginRow(t));
+  PetscCall(ImmixAppSetSpeciesValues(t, &real, coll));
+  PetscCall(ImmixTableSetReal(t, "lambda", st.lambda));
+  PetscCall(ImmixTableSetReal(t, "lambda_err", st.lambda_err));
+  PetscCall(ImmixTableSetReal(t, "lambda_theory", h.lambda));
+  for (PetscInt k = 0; k < mix->s; k++) {
+    PetscCall(SetColumn(t, "N_%d", k, -1, (PetscReal)st.Nk[k]));
+    PetscCall(SetColumn(t, "T_%d", k, -1, st.T[k]));
+    PetscCall(SetColumn(t, "T_%d_err", k, -1, st.T_err[k]));
+    PetscCall(SetColumn(t, "T_%d_theory", k, -1, h.T[k]));
+    PetscCall(SetColumn(t, "Lambda4_%d", k, -1, st.Lambda4[k]));
+    PetscCall(SetColumn(t, "Lambda4_%d_err", k, -1, st.Lambda4_err[k]));
+    PetscCall(SetColumn(t, "Lambda4_%d_theory", k, -1, h.fourth_exists ? h.Lambda4[k] : IMMIX_INF));
+    PetscCall(SetColumn(t, "a2_%d", k, -1, st.a2[k]));
+    PetscCall(SetColumn(t, "a2_%d_err", k, -1, st.a2_err[k]));
+    PetscCall(SetColumn(t, "a2_%d_theory", k, -1, h.a2[k]));
+  }
+  if (dense) {
+    PetscReal pth;
+    PetscCall(ImmixMixturePressure(&real, h.T, &pth, NULL));
+    PetscCall(ImmixTableSetReal(t, "phi", real.phi));
+    PetscCall(ImmixTableSetReal(t, "pressure", 1 + st.pc));
+    PetscCall(ImmixTableSetReal(t, "pressure_err", st.pc_err));
+    PetscCall(ImmixTableSetReal(t, "pressure_theory", pth));
+    PetscCall(ImmixMixturePressure(&real, st.T, &pth, NULL));
+    PetscCall(ImmixTableSetReal(t, "pressure_at_T", pth));
+  }
+  PetscCall(ImmixTableSetReal(t, "collisions_per_second", st.collisions_per_second));
+  PetscCall(ImmixTableEndRow(t));
+  PetscFunctionReturn(0);
+}
+
+/* immix dsmc -species s (s != 2): the s-species DSMC (src/dsmc/multi.c) against the exact
+   HCS at the realised fractions, per species with error bars from independent replicas */
+PetscErrorCode ImmixCommandDSMCSpecies(ImmixCollision coll)
+{
+  ImmixMixture         base;
+  ImmixSweep           sweep;
+  ImmixTable           t;
+  ImmixDSMCMultiParams par;
+  char                 out[PETSC_MAX_PATH_LEN], comment[512];
+  PetscInt             n;
+  PetscBool            dense = PETSC_FALSE;
+
+  PetscFunctionBegin;
+  if (coll) PetscCall(ImmixCollisionHasDenseForm(coll, &dense)); /* phi and the virial pressure columns */
+  PetscCall(DSMCSpeciesSetFromOptions(coll, &base, &sweep, &par, comment, sizeof(comment)));
+  PetscCall(BeginTable("dsmc", &base, &sweep, coll, comment, out, sizeof(out), &t));
+  if (!t) PetscFunctionReturn(0);
+  PetscCall(DSMCSpeciesColumns(t, base.s, dense));
   PetscCall(ImmixSweepGetSize(&sweep, &n));
   for (PetscInt p = 0; p < n; p++) {
-    ImmixMixture        mix, real;
-    ImmixDSMCMultiStats st;
-    ImmixMultiHCS       h;
+    ImmixMixture mix;
     PetscCall(ImmixSweepGetPoint(&sweep, &base, p, &mix));
-    PetscCall(ImmixDSMCMultiRun(&mix, &par, &st));
-    PetscCall(ImmixDSMCMultiRealisedMixture(&mix, par.N, &real));
-    if (coll) PetscCall(ImmixCollisionHCS(coll, &real, &h));
-    else PetscCall(ImmixMultiHCSCompute(&real, &h));
-    PetscCall(ImmixTableBeginRow(t));
-    PetscCall(ImmixAppSetSpeciesValues(t, &real, coll));
-    PetscCall(ImmixTableSetReal(t, "lambda", st.lambda));
-    PetscCall(ImmixTableSetReal(t, "lambda_err", st.lambda_err));
-    PetscCall(ImmixTableSetReal(t, "lambda_theory", h.lambda));
-    for (PetscInt k = 0; k < s; k++) {
-      PetscCall(SetColumn(t, "N_%d", k, -1, (PetscReal)st.Nk[k]));
-      PetscCall(SetColumn(t, "T_%d", k, -1, st.T[k]));
-      PetscCall(SetColumn(t, "T_%d_err", k, -1, st.T_err[k]));
-      PetscCall(SetColumn(t, "T_%d_theory", k, -1, h.T[k]));
-      PetscCall(SetColumn(t, "Lambda4_%d", k, -1, st.Lambda4[k]));
-      PetscCall(SetColumn(t, "Lambda4_%d_err", k, -1, st.Lambda4_err[k]));
-      PetscCall(SetColumn(t, "Lambda4_%d_theory", k, -1, h.fourth_exists ? h.Lambda4[k] : IMMIX_INF));
-      PetscCall(SetColumn(t, "a2_%d", k, -1, st.a2[k]));
-      PetscCall(SetColumn(t, "a2_%d_err", k, -1, st.a2_err[k]));
-      PetscCall(SetColumn(t, "a2_%d_theory", k, -1, h.a2[k]));
-    }
-    if (dense) {
-      PetscReal pth;
-      PetscCall(ImmixMixturePressure(&real, h.T, &pth, NULL));
-      PetscCall(ImmixTableSetReal(t, "phi", real.phi));
-      PetscCall(ImmixTableSetReal(t, "pressure", 1 + st.pc));
-      PetscCall(ImmixTableSetReal(t, "pressure_err", st.pc_err));
-      PetscCall(ImmixTableSetReal(t, "pressure_theory", pth));
-      PetscCall(ImmixMixturePressure(&real, st.T, &pth, NULL));
-      PetscCall(ImmixTableSetReal(t, "pressure_at_T", pth));
-    }
-    PetscCall(ImmixTableSetReal(t, "collisions_per_second", st.collisions_per_second));
-    PetscCall(ImmixTableEndRow(t));
+    PetscCall(DSMCSpeciesRow(t, coll, &mix, &par, dense));
   }
   PetscCall(EndTable(&t, out));
   PetscFunctionReturn(0);

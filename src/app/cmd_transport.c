@@ -191,7 +191,10 @@ static PetscErrorCode Run(ImmixTransportSolver solver, ImmixTable tab, const Imm
     ImmixTransport t, el, *pel = NULL;
     PetscCall(ImmixSweepGetPoint(sweep, base, k, &mix));
     if (mix.tracer) PetscCall(ImmixTransportTracerTol(&mix, o->crit_tol, o->pole_tol, &t));
-    else PetscCall(ImmixTransportSolverSolve(solver, &mix, &t));
+    else {
+      PetscCall(ImmixTransportSolverSolve(solver, &mix));
+      PetscCall(ImmixTransportSolverGetBinary(solver, &t));
+    }
     if (o->elastic_ref) {
       ImmixMixture e = mix;
       e.alpha[0][0] = e.alpha[1][1] = e.alpha[0][1] = e.alpha[1][0] = 1;

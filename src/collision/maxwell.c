@@ -2,7 +2,7 @@
    Collision type "maxwell": the plain inelastic Maxwell model of the seed (eq. 2.21),
    omega_ij = x_j nu with nu = A n sqrt(T), time unit 1/nu.  Its pair rates are w_ij = 1 (the
    rates operation returns no rate function); the HCS layer (ImmixCollisionHCS:
-   ImmixMultiHCSCompute) and the transport layer (ImmixCollisionTransport: ImmixMultiTransport)
+   ImmixMultiHCSCompute) and the transport layer (ImmixCollisionTransport: ImmixTransportSolver)
    solve it exactly.
 */
 #include "collisionimpl.h"

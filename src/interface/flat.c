@@ -11,9 +11,9 @@
 /* the flat layer's state, kept in the context: the message of the last failure (the
    error handler's ctx argument) and one transport solver reused over all calls */
 typedef struct {
-  char                message[512];
-  ImmixMultiTransport tr;
-  ImmixSpectrum       sp; /* created on the first spectrum call, reused */
+  char                 message[512];
+  ImmixTransportSolver tr;
+  ImmixSpectrum        sp; /* created on the first spectrum call, reused */
 } FlatErrors;
 
 static PetscErrorCode FlatErrorsDestroy(void *p)
@@ -21,7 +21,7 @@ static PetscErrorCode FlatErrorsDestroy(void *p)
   FlatErrors *e = (FlatErrors *)p;
 
   PetscFunctionBegin;
-  PetscCall(ImmixMultiTransportDestroy(&e->tr));
+  PetscCall(ImmixTransportSolverDestroy(&e->tr));
   PetscCall(ImmixSpectrumDestroy(&e->sp));
   PetscCall(PetscFree(p));
   PetscFunctionReturn(0);
@@ -284,9 +284,9 @@ static PetscErrorCode FlatTransportPoint(ImmixContext ctx, ImmixCollision coll, 
   PetscCheck(e, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONGSTATE, "context not created by ImmixFlatInitialize");
   if (coll) PetscCall(ImmixCollisionTransport(coll, &mix, &c));
   else {
-    if (!e->tr) PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &e->tr));
-    PetscCall(ImmixMultiTransportSolve(e->tr, &mix));
-    PetscCall(ImmixMultiTransportGetCoefficients(e->tr, &c));
+    if (!e->tr) PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &e->tr));
+    PetscCall(ImmixTransportSolverSolve(e->tr, &mix));
+    PetscCall(ImmixTransportSolverGetCoefficients(e->tr, &c));
   }
   for (int i = 0; i < s; i++)
     for (int j = 0; j < s - 1; j++) out[k++] = c.D[i][j];
@@ -332,10 +332,10 @@ static PetscErrorCode FlatTransport(ImmixContext ctx, const char model[], int d,
             ImmixCoefStatus)
 
    Notes:
-   Solved by the ImmixMultiTransport kept in the context (created on the first call).
+   Solved by the ImmixTransportSolver kept in the context (created on the first call).
    Returns the error code (0: ok).
 
-.seealso: ImmixFlatTransportModel(), ImmixFlatTransportMany(), ImmixMultiTransportSolve()
+.seealso: ImmixFlatTransportModel(), ImmixFlatTransportMany(), ImmixTransportSolverSolve()
 @*/
 int ImmixFlatTransport(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], double out[], int status[])
 {

@@ -51,7 +51,7 @@ struct _p_ImmixSpatial {
   ImmixMixture       mix;
   ImmixHierarchy     H;
   ImmixTransport     tr;    /* s = 2: the binary module's result                       */
-  ImmixMultiTransport mt;   /* s != 2: the s-species transport (created when first needed) */
+  ImmixTransportSolver mt;   /* s != 2: the s-species transport (created when first needed) */
   ImmixSpatialNSCoefficients ns; /* input of X.7, any s                                   */
   char               ns_note[384];
   PetscBool          have_state, ns_ok;
@@ -96,7 +96,7 @@ PetscErrorCode ImmixSpatialDestroy(ImmixSpatial *sp)
   PetscFunctionBegin;
   ImmixObjectDereference(sp, IMMIX_SPATIAL_CLASSID);
   PetscCall(DestroyObjects(*sp));
-  PetscCall(ImmixMultiTransportDestroy(&(*sp)->mt));
+  PetscCall(ImmixTransportSolverDestroy(&(*sp)->mt));
   PetscCall(PetscHeaderDestroy(sp));
   PetscFunctionReturn(0);
 }
@@ -280,7 +280,7 @@ static PetscErrorCode SetUpObjects(ImmixSpatial sp, PetscInt d, PetscInt s)
 }
 
 /* the input of X.7 (docs/spatial.md sect. 3): s = 2 from the binary transport module, whose
-   statuses and pole flags decide availability as before; s != 2 from ImmixMultiTransport
+   statuses and pole flags decide availability as before; s != 2 from ImmixTransportSolver
    (statuses of M.15); zeta_U from T.10.5 or M.20 */
 static PetscErrorCode SetNavierStokes(ImmixSpatial sp, const ImmixMixture *mix)
 {
@@ -303,12 +303,12 @@ static PetscErrorCode SetNavierStokes(ImmixSpatial sp, const ImmixMixture *mix)
     ImmixMultiHCSDerivs    der;
     PetscReal              zetaU, delta[IMMIX_MAXS];
     if (!sp->mt) {
-      PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &sp->mt));
-      PetscCall(ImmixMultiTransportSetCumulant(sp->mt, IMMIX_CUMULANT_EXACT));
+      PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &sp->mt));
+      PetscCall(ImmixTransportSolverSetCumulant(sp->mt, IMMIX_CUMULANT_EXACT));
     }
-    PetscCall(ImmixMultiTransportSolve(sp->mt, mix));
-    PetscCall(ImmixMultiTransportGetCoefficients(sp->mt, &c));
-    PetscCall(ImmixMultiTransportGetHCS(sp->mt, &h));
+    PetscCall(ImmixTransportSolverSolve(sp->mt, mix));
+    PetscCall(ImmixTransportSolverGetCoefficients(sp->mt, &c));
+    PetscCall(ImmixTransportSolverGetHCS(sp->mt, &h));
     sp->ns_ok = (PetscBool)(c.mass_status == IMMIX_COEF_OK && c.visc_status == IMMIX_COEF_OK && c.heat_status == IMMIX_COEF_OK);
     PetscCall(PetscStrncpy(sp->ns_note, c.note, sizeof(sp->ns_note)));
     if (sp->ns_ok) {

@@ -4,8 +4,8 @@
    assembly (src/transport/multi_assemble.c, docs/multicomponent.md M.6-M.14) in the
    binary unknowns (D, Dp, D'), (eta1, eta2), (D''_i, L_i, kappa_i); the status and the
    direct (GSL) solution path.  Units n = T = m2 = nu = 1 (p = 1).
-*/#include <immix/transport.h>
-#include <immix/multi.h>
+*/
+#include "transportimpl.h"
 #include "../hcs/binary.h"
 
 /*@
@@ -39,13 +39,11 @@
 @*/
 PetscErrorCode ImmixTransportAssemble(const ImmixMixture *mix, ImmixCumulant cum, ImmixTransportSystems *s)
 {
-  PetscReal         buf[9 + 3 + 4 + 2 + 36 + 6], rho = mix->rho;
+  PetscReal         buf[9 + 3 + 4 + 2 + 36 + 6];
   ImmixMultiSystems ms;
 
   PetscFunctionBegin;
-  PetscCall(ImmixMixtureCheckBinary(mix, "the binary transport systems"));
-  PetscCheck(mix->x1 > 0 && mix->x1 < 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "the finite-concentration transport systems need 0 < x1 < 1 (got x1 = %g); use -tracer for the x1 -> 0 closed forms", (double)mix->x1);
-  PetscCall(PetscMemzero(s, sizeof(*s)));
+  PetscCall(ImmixTransportCheckBinarySystems(mix, NULL));
   /* ms (20 kB) is not cleared per point: ImmixMultiAssemble sets every field it leaves
      behind (hcs and der are cleared by their solvers) except chi and Bmass where no heat
      matrices exist (an ordered impurity or a degenerate lambda) */
@@ -58,33 +56,54 @@ PetscErrorCode ImmixTransportAssemble(const ImmixMixture *mix, ImmixCumulant cum
   ms.heat   = buf + 18;
   ms.heatY0 = buf + 54;
   PetscCall(ImmixMultiAssemble(mix, cum, &ms));
-  PetscCheck(ms.mass_defined, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "HCS eigenvalue lambda is degenerate (critical point at x1 = 0): its x1-derivative does not exist");
+  PetscCall(ImmixTransportCheckBinarySystems(mix, &ms));
+  PetscCall(ImmixTransportSystemsFromMulti(mix, &ms, cum, s));
+  PetscFunctionReturn(0);
+}
+
+/* the binary checks, in the order of the old assembly: s = 2, 0 < x1 < 1 and (ms given) a simple lambda */
+PetscErrorCode ImmixTransportCheckBinarySystems(const ImmixMixture *mix, const ImmixMultiSystems *ms)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixMixtureCheckBinary(mix, "the binary transport systems"));
+  PetscCheck(mix->x1 > 0 && mix->x1 < 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "the finite-concentration transport systems need 0 < x1 < 1 (got x1 = %g); use -tracer for the x1 -> 0 closed forms", (double)mix->x1);
+  PetscCheck(!ms || ms->mass_defined, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "HCS eigenvalue lambda is degenerate (critical point at x1 = 0): its x1-derivative does not exist");
+  PetscFunctionReturn(0);
+}
+
+/* the s = 2 systems in the binary unknowns (see ImmixTransportAssemble()) */
+PetscErrorCode ImmixTransportSystemsFromMulti(const ImmixMixture *mix, const ImmixMultiSystems *ms, ImmixCumulant cum, ImmixTransportSystems *s)
+{
+  const PetscReal rho = mix->rho;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(s, sizeof(*s)));
   s->cumulant = cum;
-  ImmixHCSFromMulti(mix, &ms.hcs, &s->hcs);
-  ImmixHCSDerivsFromMulti(&ms.hcs, &ms.der, &s->der);
+  ImmixHCSFromMulti(mix, &ms->hcs, &s->hcs);
+  ImmixHCSDerivsFromMulti(&ms->hcs, &ms->der, &s->der);
   for (int i = 0; i < 2; i++) {
-    s->T[i] = ms.hcs.T[i];
+    s->T[i] = ms->hcs.T[i];
     for (int j = 0; j < 2; j++) {
-      s->Lmass[i][j] = ms.Lmass[i][j];
-      s->tau[i][j]   = ms.tau[i][j];
-      s->chi[i][j]   = ms.chi[i][j];
-      s->Bmass[i][j] = ms.Bmass[i][j];
-      s->visc[i][j]  = ms.visc[2 * i + j];
+      s->Lmass[i][j] = ms->Lmass[i][j];
+      s->tau[i][j]   = ms->tau[i][j];
+      s->chi[i][j]   = ms->chi[i][j];
+      s->Bmass[i][j] = ms->Bmass[i][j];
+      s->visc[i][j]  = ms->visc[2 * i + j];
     }
-    s->viscY[i] = ms.viscY[i];
+    s->viscY[i] = ms->viscY[i];
   }
   s->nuD  = s->Lmass[0][0] - s->Lmass[0][1]; /* j2 = -j1 (seed b4) */
   s->B[0] = s->Bmass[0][0] - s->Bmass[0][1]; /* seed b19 */
   s->B[1] = s->Bmass[1][1] - s->Bmass[1][0];
   for (int r = 0; r < 3; r++) {
-    s->mass[r][0] = ms.mass[3 * r] * mix->m[0] / rho;
-    s->mass[r][1] = ms.mass[3 * r + 1] * rho;
-    s->mass[r][2] = ms.mass[3 * r + 2] * rho;
-    s->massY[r]   = -ms.massY[r];
+    s->mass[r][0] = ms->mass[3 * r] * mix->m[0] / rho;
+    s->mass[r][1] = ms->mass[3 * r + 1] * rho;
+    s->mass[r][2] = ms->mass[3 * r + 2] * rho;
+    s->massY[r]   = -ms->massY[r];
   }
   for (int r = 0; r < 6; r++) { /* W = inf (exact cumulant, xi >= 0): Y0 infinite, the heat system is not solved */
-    for (int c = 0; c < 6; c++) s->heat[r][c] = ms.heat[6 * r + c];
-    s->heatY0[r] = ms.heatY0[r];
+    for (int c = 0; c < 6; c++) s->heat[r][c] = ms->heat[6 * r + c];
+    s->heatY0[r] = ms->heatY0[r];
   }
   PetscFunctionReturn(0);
 }

@@ -1,7 +1,7 @@
 /*
    The Navier-Stokes coefficients of any collision model (include/immix/collision.h
    ImmixCollisionTransport): the transport layer solves what the model supplies.  An inelastic
-   Maxwell model gives its pair rates and is solved by an ImmixMultiTransport (M.8-M.15, with
+   Maxwell model gives its pair rates and is solved by an ImmixTransportSolver (M.8-M.15, with
    the rates of MR.4-MR.6), which is composed with the model (PetscObjectCompose) on first use,
    under the model's options prefix, and reused for every later point; it goes with the model.
    A model with its own NS systems (hard spheres, Sonine order M) solves them.
@@ -22,7 +22,7 @@
 .  coef - coefficients and statuses (immix/multi.h ImmixMultiCoefficients)
 
    Notes:
-   An inelastic Maxwell model is solved by an ImmixMultiTransport (M.8-M.15, with the rates
+   An inelastic Maxwell model is solved by an ImmixTransportSolver (M.8-M.15, with the rates
    of MR.4-MR.6), composed with the model on first use under the model's options prefix and
    reused for every later point; it goes with the model.  A model with its own NS systems
    (hard spheres, Sonine order M) solves them (ImmixCollisionModelTransport(), logged as
@@ -31,7 +31,7 @@
    Errors: PETSC_ERR_SUP when the model provides no transport coefficients; the HCS
    solver's.
 
-.seealso: ImmixMultiTransportSolve(), ImmixCollisionGetRates(), ImmixCollisionHCS()
+.seealso: ImmixTransportSolverSolve(), ImmixCollisionGetRates(), ImmixCollisionHCS()
 @*/
 PetscErrorCode ImmixCollisionTransport(ImmixCollision coll, const ImmixMixture *mix, ImmixMultiCoefficients *coef)
 {
@@ -46,23 +46,23 @@ PetscErrorCode ImmixCollisionTransport(ImmixCollision coll, const ImmixMixture *
   PetscCall(ImmixCollisionGetRates(coll, &fn, &ctx, &tol, &imm));
   if (imm) {
     PetscObject         obj;
-    ImmixMultiTransport t;
-    PetscCall(PetscObjectQuery((PetscObject)coll, "ImmixMultiTransport", &obj));
+    ImmixTransportSolver t;
+    PetscCall(PetscObjectQuery((PetscObject)coll, "ImmixTransportSolver", &obj));
     if (!obj) {
       const char *prefix;
-      PetscCall(ImmixMultiTransportCreate(PetscObjectComm((PetscObject)coll), &t));
+      PetscCall(ImmixTransportSolverCreate(PetscObjectComm((PetscObject)coll), &t));
       PetscCall(PetscObjectGetOptionsPrefix((PetscObject)coll, &prefix));
-      if (prefix) PetscCall(ImmixMultiTransportSetOptionsPrefix(t, prefix));
-      PetscCall(ImmixMultiTransportSetFromOptions(t));
-      PetscCall(PetscObjectCompose((PetscObject)coll, "ImmixMultiTransport", (PetscObject)t));
-      PetscCall(ImmixMultiTransportDestroy(&t)); /* the model holds the reference */
-      PetscCall(PetscObjectQuery((PetscObject)coll, "ImmixMultiTransport", &obj));
+      if (prefix) PetscCall(ImmixTransportSolverSetOptionsPrefix(t, prefix));
+      PetscCall(ImmixTransportSolverSetFromOptions(t));
+      PetscCall(PetscObjectCompose((PetscObject)coll, "ImmixTransportSolver", (PetscObject)t));
+      PetscCall(ImmixTransportSolverDestroy(&t)); /* the model holds the reference */
+      PetscCall(PetscObjectQuery((PetscObject)coll, "ImmixTransportSolver", &obj));
     }
-    t = (ImmixMultiTransport)obj;
-    PetscCall(ImmixMultiTransportSetRates(t, fn, ctx, tol));
-    PetscCall(ImmixMultiTransportSolve(t, mix));
-    PetscCall(ImmixMultiTransportGetCoefficients(t, coef));
-  } else { /* the model's own systems (the IMM branch is logged inside ImmixMultiTransportSolve) */
+    t = (ImmixTransportSolver)obj;
+    PetscCall(ImmixTransportSolverSetRates(t, fn, ctx, tol));
+    PetscCall(ImmixTransportSolverSolve(t, mix));
+    PetscCall(ImmixTransportSolverGetCoefficients(t, coef));
+  } else { /* the model's own systems (the IMM branch is logged inside ImmixTransportSolverSolve) */
     PetscCall(PetscLogEventBegin(IMMIX_TRANSPORT_Solve, coll, 0, 0, 0));
     PetscCall(ImmixCollisionModelTransport(coll, mix, coef, &done));
     if (!done) PetscCall(ImmixCollisionNotProvided(coll, "Navier-Stokes transport coefficients"));
