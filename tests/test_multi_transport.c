@@ -10,11 +10,14 @@
      and Dufour/pressure-energy coefficients from the diffusion matrix
    - ternary with one impurity (x_1 -> 0), both phases: finite-x values converge linearly
    - PETSc options: -mass_ksp_type gmres gives the same values; object reused over s
+   - one solver for every s: at s = 2 both forms of one Solve bit for bit independent of the
+     order they are read in; GetBinary = direct path; GetBinary refuses s = 3, x1 = 0
 */
 #include <immix/multi.h>
 #include <immix/transport.h>
 #include "check.h"
 #include <stdlib.h>
+#include <string.h>
 
 #include "multi_common.h"
 #include <gsl/gsl_linalg.h>
@@ -558,6 +561,75 @@ static PetscErrorCode Options(void)
   PetscFunctionReturn(0);
 }
 
+/* one solver object for every s: at s = 2 the binary result (GetBinary) and the s-species
+   form (GetCoefficients) of one Solve, in either order and whichever the solver completed at
+   Solve, are bit for bit those of a solver that was asked for that form only; the binary one
+   equals the direct path (ImmixTransportComputeDirect, as test_transport; the map between the
+   two forms is BinaryUnchanged's); GetBinary refuses s != 2, x1 = 0 and reading before a solve */
+static PetscErrorCode OneSolver(void)
+{
+  ImmixTransportSolver bin, multi;
+  PetscBool            same_bin = PETSC_TRUE, same_multi = PETSC_TRUE;
+  PetscReal            edirect = 0;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &bin));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &multi));
+  {
+    ImmixTransport t;
+    PetscErrorCode ierr;
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = ImmixTransportSolverGetBinary(bin, &t);
+    PetscCall(PetscPopErrorHandler());
+    CheckTrue("GetBinary before any Solve is an error (PETSC_ERR_ORDER)", ierr == PETSC_ERR_ORDER);
+  }
+  for (int k = 0; k < 40; k++) {
+    ImmixMixture           mix = RandomBinary();
+    ImmixTransport         a1, a2, d;
+    ImmixMultiCoefficients c1, c2;
+    /* bin reads the binary form first (completed at Solve), then the s-species one (lazily);
+       multi reads the s-species form first (after point 0 completed at Solve), then the binary one */
+    PetscCall(ImmixTransportSolverSolve(bin, &mix));
+    PetscCall(ImmixTransportSolverGetBinary(bin, &a1));
+    PetscCall(ImmixTransportSolverGetCoefficients(bin, &c1));
+    PetscCall(ImmixTransportSolverSolve(multi, &mix));
+    PetscCall(ImmixTransportSolverGetCoefficients(multi, &c2));
+    PetscCall(ImmixTransportSolverGetBinary(multi, &a2));
+    PetscCall(ImmixTransportComputeDirect(&mix, IMMIX_CUMULANT_GAUSSIAN, &d));
+    {
+      PetscReal va[] = {a1.D, a1.Dp, a1.Dprime, a1.eta1, a1.eta2, a1.Dpp1, a1.Dpp2, a1.L1, a1.L2, a1.kappa1, a1.kappa2, a1.pole_dist};
+      PetscReal vb[] = {a2.D, a2.Dp, a2.Dprime, a2.eta1, a2.eta2, a2.Dpp1, a2.Dpp2, a2.L1, a2.L2, a2.kappa1, a2.kappa2, a2.pole_dist};
+      PetscReal vd[] = {d.D, d.Dp, d.Dprime, d.eta1, d.eta2, d.Dpp1, d.Dpp2, d.L1, d.L2, d.kappa1, d.kappa2};
+      for (int q = 0; q < 12; q++) same_bin = (PetscBool)(same_bin && va[q] == vb[q]);
+      same_bin = (PetscBool)(same_bin && a1.mass_status == a2.mass_status && a1.heat_status == a2.heat_status && a1.pole_nearest == a2.pole_nearest && !strcmp(a1.note, a2.note));
+      for (int q = 0; q < 11; q++) edirect = PetscMax(edirect, PetscAbsReal(va[q] - vd[q]) / (1 + PetscAbsReal(vd[q])));
+    }
+    same_multi = (PetscBool)(same_multi && !memcmp(&c1, &c2, sizeof(c1)));
+  }
+  CheckTrue("s = 2: the binary result of one Solve is bit for bit the same whether it was completed at Solve or on request", same_bin);
+  CheckTrue("s = 2: the s-species coefficients of one Solve are bit for bit the same whether completed at Solve or on request", same_multi);
+  CheckClose("s = 2: GetBinary = ImmixTransportComputeDirect (max relative difference over 40 points)", edirect, 0, 0, 1e-12);
+  {
+    const PetscReal m[2] = {2, 1}, x[2] = {0, 1}, al[3] = {0.8, 0.9, 0.7};
+    ImmixMixture    m3 = RandomMixture(3, 3), m0 = Species(3, 2, m, x, al);
+    ImmixTransport  t;
+    PetscErrorCode  ierr;
+    PetscCall(ImmixTransportSolverSolve(bin, &m3));
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = ImmixTransportSolverGetBinary(bin, &t);
+    PetscCall(PetscPopErrorHandler());
+    CheckTrue("GetBinary at s = 3 is an error (PETSC_ERR_SUP)", ierr == PETSC_ERR_SUP);
+    PetscCall(ImmixTransportSolverSolve(bin, &m0));
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = ImmixTransportSolverGetBinary(bin, &t);
+    PetscCall(PetscPopErrorHandler());
+    CheckTrue("GetBinary at x1 = 0 (an impurity: s-species form only) is an error (PETSC_ERR_USER_INPUT)", ierr == PETSC_ERR_USER_INPUT);
+  }
+  PetscCall(ImmixTransportSolverDestroy(&bin));
+  PetscCall(ImmixTransportSolverDestroy(&multi));
+  PetscFunctionReturn(0);
+}
+
 int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
@@ -573,6 +645,7 @@ int main(int argc, char **argv)
   PetscCall(Elastic());
   PetscCall(TracerContinuity());
   PetscCall(Options());
+  PetscCall(OneSolver());
   PetscCall(ImmixTransportSolverDestroy(&tr));
   PetscCall(ImmixContextDestroy(&ctx));
   {

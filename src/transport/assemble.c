@@ -41,9 +41,10 @@ PetscErrorCode ImmixTransportAssemble(const ImmixMixture *mix, ImmixCumulant cum
 {
   PetscReal         buf[9 + 3 + 4 + 2 + 36 + 6];
   ImmixMultiSystems ms;
+  PetscBool         exist;
 
   PetscFunctionBegin;
-  PetscCall(ImmixTransportCheckBinarySystems(mix, NULL));
+  PetscCall(ImmixTransportBinarySystemsExist(mix, NULL, PETSC_TRUE, &exist));
   /* ms (20 kB) is not cleared per point: ImmixMultiAssemble sets every field it leaves
      behind (hcs and der are cleared by their solvers) except chi and Bmass where no heat
      matrices exist (an ordered impurity or a degenerate lambda) */
@@ -56,15 +57,17 @@ PetscErrorCode ImmixTransportAssemble(const ImmixMixture *mix, ImmixCumulant cum
   ms.heat   = buf + 18;
   ms.heatY0 = buf + 54;
   PetscCall(ImmixMultiAssemble(mix, cum, &ms));
-  PetscCall(ImmixTransportCheckBinarySystems(mix, &ms));
+  PetscCall(ImmixTransportBinarySystemsExist(mix, &ms, PETSC_TRUE, &exist));
   PetscCall(ImmixTransportSystemsFromMulti(mix, &ms, cum, s));
   PetscFunctionReturn(0);
 }
 
-/* the binary checks, in the order of the old assembly: s = 2, 0 < x1 < 1 and (ms given) a simple lambda */
-PetscErrorCode ImmixTransportCheckBinarySystems(const ImmixMixture *mix, const ImmixMultiSystems *ms)
+/* the binary systems exist: s = 2, 0 < x1 < 1 and (ms given) a simple lambda (raise: the error of the first missing) */
+PetscErrorCode ImmixTransportBinarySystemsExist(const ImmixMixture *mix, const ImmixMultiSystems *ms, PetscBool raise, PetscBool *exist)
 {
   PetscFunctionBegin;
+  *exist = (PetscBool)(mix->s == 2 && mix->x1 > 0 && mix->x1 < 1 && (!ms || ms->mass_defined));
+  if (*exist || !raise) PetscFunctionReturn(0);
   PetscCall(ImmixMixtureCheckBinary(mix, "the binary transport systems"));
   PetscCheck(mix->x1 > 0 && mix->x1 < 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "the finite-concentration transport systems need 0 < x1 < 1 (got x1 = %g); use -tracer for the x1 -> 0 closed forms", (double)mix->x1);
   PetscCheck(!ms || ms->mass_defined, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "HCS eigenvalue lambda is degenerate (critical point at x1 = 0): its x1-derivative does not exist");

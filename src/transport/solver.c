@@ -574,7 +574,8 @@ PetscErrorCode ImmixTransportSolverSolve(ImmixTransportSolver s, const ImmixMixt
     PetscCall(ImmixMultiHCSSolveRates(mix, s->ratesfn, s->ratesctx, s->ratestol, &s->rates, &s->rateshcs));
     PetscCall(ImmixMultiAssembleRates(mix, &s->rates, &s->rateshcs, s->cum, sys));
   } else PetscCall(ImmixMultiAssemble(mix, s->cum, sys));
-  s->bin_exists = (PetscBool)(mix->s == 2 && !s->ratesfn && mix->x1 > 0 && mix->x1 < 1 && sys->mass_defined);
+  PetscCall(ImmixTransportBinarySystemsExist(mix, sys, PETSC_FALSE, &s->bin_exists));
+  if (s->ratesfn) s->bin_exists = PETSC_FALSE; /* the binary systems are the plain IMM's */
   s->npoints++;
   if (s->bin_exists && s->want_bin) PetscCall(CompleteBinary(s));
   else PetscCall(CompleteMulti(s));
@@ -613,7 +614,7 @@ PetscErrorCode ImmixTransportSolverGetBinary(ImmixTransportSolver s, ImmixTransp
   PetscValidHeaderSpecific(s, IMMIX_TRANSPORT_CLASSID, 1);
   PetscCheck(s->npoints > 0, PETSC_COMM_SELF, PETSC_ERR_ORDER, "no state point solved yet: call ImmixTransportSolverSolve first");
   PetscCheck(!s->ratesfn, PETSC_COMM_SELF, PETSC_ERR_SUP, "the binary transport result is the plain IMM's: this solver has pair rates (ImmixTransportSolverSetRates)");
-  if (!s->bin_exists) PetscCall(ImmixTransportCheckBinarySystems(&s->mix, &s->sys));
+  PetscCall(ImmixTransportBinarySystemsExist(&s->mix, &s->sys, PETSC_TRUE, &s->bin_exists));
   s->want_bin = PETSC_TRUE;
   PetscCall(CompleteBinary(s));
   if (s->monitor && !s->bin_monitored)

@@ -7,6 +7,7 @@
 
 /* ms: ImmixMultiAssemble() at the binary mix (0 < x1 < 1, ms->mass_defined) with cum */
 PetscErrorCode ImmixTransportSystemsFromMulti(const ImmixMixture *, const ImmixMultiSystems *ms, ImmixCumulant cum, ImmixTransportSystems *);
-/* the errors of a mixture that has no binary systems (s != 2, x1 outside (0, 1), degenerate lambda) */
-PetscErrorCode ImmixTransportCheckBinarySystems(const ImmixMixture *, const ImmixMultiSystems *ms);
+/* whether mix has binary systems: s = 2, 0 < x1 < 1 and (ms given) a simple lambda; with raise
+   a missing one is the error that says which (PETSC_ERR_SUP or PETSC_ERR_USER_INPUT) */
+PetscErrorCode ImmixTransportBinarySystemsExist(const ImmixMixture *, const ImmixMultiSystems *ms, PetscBool raise, PetscBool *exist);
 #endif
