@@ -182,6 +182,7 @@ PetscErrorCode ImmixTransportSolverSetRates(ImmixTransportSolver s, ImmixMultiRa
 PetscErrorCode ImmixTransportSolverSetCumulant(ImmixTransportSolver s, ImmixCumulant c)
 {
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(s, IMMIX_TRANSPORT_CLASSID, 1);
   s->cum = c;
   PetscFunctionReturn(0);
 }
@@ -202,6 +203,7 @@ PetscErrorCode ImmixTransportSolverSetCumulant(ImmixTransportSolver s, ImmixCumu
 PetscErrorCode ImmixTransportSolverGetCumulant(ImmixTransportSolver s, ImmixCumulant *c)
 {
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(s, IMMIX_TRANSPORT_CLASSID, 1);
   *c = s->cum;
   PetscFunctionReturn(0);
 }
@@ -220,6 +222,7 @@ PetscErrorCode ImmixTransportSolverGetCumulant(ImmixTransportSolver s, ImmixCumu
 PetscErrorCode ImmixTransportSolverSetMonitor(ImmixTransportSolver s, PetscBool flg)
 {
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(s, IMMIX_TRANSPORT_CLASSID, 1);
   s->monitor = flg;
   PetscFunctionReturn(0);
 }
@@ -240,6 +243,7 @@ PetscErrorCode ImmixTransportSolverSetMonitor(ImmixTransportSolver s, PetscBool 
 PetscErrorCode ImmixTransportSolverGetMonitor(ImmixTransportSolver s, PetscBool *flg)
 {
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(s, IMMIX_TRANSPORT_CLASSID, 1);
   *flg = s->monitor;
   PetscFunctionReturn(0);
 }
@@ -261,6 +265,7 @@ PetscErrorCode ImmixTransportSolverGetMonitor(ImmixTransportSolver s, PetscBool 
 PetscErrorCode ImmixTransportSolverSetPoleTolerance(ImmixTransportSolver s, PetscReal tol)
 {
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(s, IMMIX_TRANSPORT_CLASSID, 1);
   PetscCheck(tol >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "pole tolerance must be >= 0 (got %g)", (double)tol);
   s->pole_tol = tol;
   PetscFunctionReturn(0);
@@ -282,6 +287,7 @@ PetscErrorCode ImmixTransportSolverSetPoleTolerance(ImmixTransportSolver s, Pets
 PetscErrorCode ImmixTransportSolverGetPoleTolerance(ImmixTransportSolver s, PetscReal *tol)
 {
   PetscFunctionBegin;
+  PetscValidHeaderSpecific(s, IMMIX_TRANSPORT_CLASSID, 1);
   *tol = s->pole_tol;
   PetscFunctionReturn(0);
 }
