@@ -25,5 +25,5 @@ $B spectrum -degree 2 -spectrum_view > "$tmp/v" 2>&1
 nm=$(grep -c "^  q = " "$tmp/v")
 grep -q "^ImmixSpectrum: degree <= 2, block assembly, sonine basis; $nm modes" "$tmp/v" && [ "$nm" -gt 0 ] && ok "-spectrum_view lists the $nm modes it announces" || bad "-spectrum_view: $(head -c 300 "$tmp/v")"
 $B transport -species 3 -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.9 -transport_view > "$tmp/v" 2>&1
-grep -q "^ImmixMultiTransport: Gaussian cumulant, 1 points solved" "$tmp/v" && ok "-transport_view views the s-species solver after its solve" || bad "-transport_view: $(head -c 300 "$tmp/v")"
+grep -q "^ImmixTransportSolver: Gaussian cumulant, 1 points solved" "$tmp/v" && ok "-transport_view views the s-species solver after its solve" || bad "-transport_view: $(head -c 300 "$tmp/v")"
 finish cli_objects

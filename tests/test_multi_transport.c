@@ -10,11 +10,14 @@
      and Dufour/pressure-energy coefficients from the diffusion matrix
    - ternary with one impurity (x_1 -> 0), both phases: finite-x values converge linearly
    - PETSc options: -mass_ksp_type gmres gives the same values; object reused over s
+   - one solver for every s: at s = 2 both forms of one Solve bit for bit independent of the
+     order they are read in; GetBinary = direct path; GetBinary refuses s = 3, x1 = 0
 */
 #include <immix/multi.h>
 #include <immix/transport.h>
 #include "check.h"
 #include <stdlib.h>
+#include <string.h>
 
 #include "multi_common.h"
 #include <gsl/gsl_linalg.h>
@@ -34,14 +37,14 @@ static ImmixMixture Permute(const ImmixMixture *o, const PetscInt perm[])
 }
 
 
-static ImmixMultiTransport tr;
+static ImmixTransportSolver tr;
 
 static PetscErrorCode Solve(const ImmixMixture *mix, ImmixCumulant cum, ImmixMultiCoefficients *c)
 {
   PetscFunctionBegin;
-  PetscCall(ImmixMultiTransportSetCumulant(tr, cum));
-  PetscCall(ImmixMultiTransportSolve(tr, mix));
-  PetscCall(ImmixMultiTransportGetCoefficients(tr, c));
+  PetscCall(ImmixTransportSolverSetCumulant(tr, cum));
+  PetscCall(ImmixTransportSolverSolve(tr, mix));
+  PetscCall(ImmixTransportSolverGetCoefficients(tr, c));
   PetscFunctionReturn(0);
 }
 
@@ -483,7 +486,7 @@ static PetscErrorCode TracerContinuity(void)
     double                 eps[3] = {1e-6, 1e-7, 1e-8};
     PetscBool              ordered;
     PetscCall(Solve(&mix0, IMMIX_CUMULANT_GAUSSIAN, &c0));
-    PetscCall(ImmixMultiTransportGetHCS(tr, &h0));
+    PetscCall(ImmixTransportSolverGetHCS(tr, &h0));
     ordered = h0.ordered[0];
     for (int e = 0; e < 3; e++) {
       PetscReal    x[3] = {eps[e], 0.4 * (1 - eps[e]), 0.6 * (1 - eps[e])};
@@ -519,7 +522,7 @@ static PetscErrorCode TracerContinuity(void)
 /* KSP options through the prefixes; the object reused over changing s */
 static PetscErrorCode Options(void)
 {
-  ImmixMultiTransport    alt;
+  ImmixTransportSolver    alt;
   ImmixMultiCoefficients a, b, c;
   ImmixMixture           mix = RandomMixture(3, 3), m4 = RandomMixture(4, 2);
   double                 dev = 0;
@@ -532,19 +535,19 @@ static PetscErrorCode Options(void)
   PetscCall(PetscOptionsSetValue(NULL, "-alt_heat_pc_type", "none"));
   PetscCall(PetscOptionsSetValue(NULL, "-alt_heat_ksp_rtol", "1e-14"));
   PetscCall(PetscOptionsSetValue(NULL, "-alt_hcs_cumulant", "exact"));
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &alt));
-  PetscCall(ImmixMultiTransportSetOptionsPrefix(alt, "alt_"));
-  PetscCall(ImmixMultiTransportSetFromOptions(alt));
-  PetscCall(ImmixMultiTransportSolve(alt, &mix));
-  PetscCall(ImmixMultiTransportGetCoefficients(alt, &a));
-  PetscCall(ImmixMultiTransportView(alt, PETSC_VIEWER_STDOUT_SELF));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &alt));
+  PetscCall(ImmixTransportSolverSetOptionsPrefix(alt, "alt_"));
+  PetscCall(ImmixTransportSolverSetFromOptions(alt));
+  PetscCall(ImmixTransportSolverSolve(alt, &mix));
+  PetscCall(ImmixTransportSolverGetCoefficients(alt, &a));
+  PetscCall(ImmixTransportSolverView(alt, PETSC_VIEWER_STDOUT_SELF));
   PetscCall(Solve(&mix, IMMIX_CUMULANT_EXACT, &b));
   {
     double va[] = {a.D[0][0], a.D[0][1], a.D[2][1], a.Dp[0], a.DT[1], a.eta, a.Dpp[0], a.Dpp[1], a.L, a.kappa};
     double vb[] = {b.D[0][0], b.D[0][1], b.D[2][1], b.Dp[0], b.DT[1], b.eta, b.Dpp[0], b.Dpp[1], b.L, b.kappa};
     for (int q = 0; q < 10; q++) dev = PetscMax(dev, fabs(va[q] - vb[q]) / fabs(vb[q]));
   }
-  PetscCall(ImmixMultiTransportDestroy(&alt));
+  PetscCall(ImmixTransportSolverDestroy(&alt));
   {
     char nm[200];
     snprintf(nm, sizeof nm, "-alt_mass_ksp_type gmres -alt_heat_ksp_type gmres (prefix alt_), -alt_hcs_cumulant exact = LU values (max rel. dev. %.1e)", dev);
@@ -554,7 +557,76 @@ static PetscErrorCode Options(void)
   PetscCall(Solve(&mix, IMMIX_CUMULANT_GAUSSIAN, &a));
   PetscCall(Solve(&m4, IMMIX_CUMULANT_GAUSSIAN, &c));
   PetscCall(Solve(&mix, IMMIX_CUMULANT_GAUSSIAN, &b));
-  CheckTrue("one ImmixMultiTransport reused over s = 3, 4, 3: identical coefficients", a.eta == b.eta && a.kappa == b.kappa && a.L == b.L && a.D[0][0] == b.D[0][0] && a.D[2][1] == b.D[2][1] && a.Dpp[1] == b.Dpp[1] && c.s == 4);
+  CheckTrue("one ImmixTransportSolver reused over s = 3, 4, 3: identical coefficients", a.eta == b.eta && a.kappa == b.kappa && a.L == b.L && a.D[0][0] == b.D[0][0] && a.D[2][1] == b.D[2][1] && a.Dpp[1] == b.Dpp[1] && c.s == 4);
+  PetscFunctionReturn(0);
+}
+
+/* one solver object for every s: at s = 2 the binary result (GetBinary) and the s-species
+   form (GetCoefficients) of one Solve, in either order and whichever the solver completed at
+   Solve, are bit for bit those of a solver that was asked for that form only; the binary one
+   equals the direct path (ImmixTransportComputeDirect, as test_transport; the map between the
+   two forms is BinaryUnchanged's); GetBinary refuses s != 2, x1 = 0 and reading before a solve */
+static PetscErrorCode OneSolver(void)
+{
+  ImmixTransportSolver bin, multi;
+  PetscBool            same_bin = PETSC_TRUE, same_multi = PETSC_TRUE;
+  PetscReal            edirect = 0;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &bin));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &multi));
+  {
+    ImmixTransport t;
+    PetscErrorCode ierr;
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = ImmixTransportSolverGetBinary(bin, &t);
+    PetscCall(PetscPopErrorHandler());
+    CheckTrue("GetBinary before any Solve is an error (PETSC_ERR_ORDER)", ierr == PETSC_ERR_ORDER);
+  }
+  for (int k = 0; k < 40; k++) {
+    ImmixMixture           mix = RandomBinary();
+    ImmixTransport         a1, a2, d;
+    ImmixMultiCoefficients c1, c2;
+    /* bin reads the binary form first (completed at Solve), then the s-species one (lazily);
+       multi reads the s-species form first (after point 0 completed at Solve), then the binary one */
+    PetscCall(ImmixTransportSolverSolve(bin, &mix));
+    PetscCall(ImmixTransportSolverGetBinary(bin, &a1));
+    PetscCall(ImmixTransportSolverGetCoefficients(bin, &c1));
+    PetscCall(ImmixTransportSolverSolve(multi, &mix));
+    PetscCall(ImmixTransportSolverGetCoefficients(multi, &c2));
+    PetscCall(ImmixTransportSolverGetBinary(multi, &a2));
+    PetscCall(ImmixTransportComputeDirect(&mix, IMMIX_CUMULANT_GAUSSIAN, &d));
+    {
+      PetscReal va[] = {a1.D, a1.Dp, a1.Dprime, a1.eta1, a1.eta2, a1.Dpp1, a1.Dpp2, a1.L1, a1.L2, a1.kappa1, a1.kappa2, a1.pole_dist};
+      PetscReal vb[] = {a2.D, a2.Dp, a2.Dprime, a2.eta1, a2.eta2, a2.Dpp1, a2.Dpp2, a2.L1, a2.L2, a2.kappa1, a2.kappa2, a2.pole_dist};
+      PetscReal vd[] = {d.D, d.Dp, d.Dprime, d.eta1, d.eta2, d.Dpp1, d.Dpp2, d.L1, d.L2, d.kappa1, d.kappa2};
+      for (int q = 0; q < 12; q++) same_bin = (PetscBool)(same_bin && va[q] == vb[q]);
+      same_bin = (PetscBool)(same_bin && a1.mass_status == a2.mass_status && a1.heat_status == a2.heat_status && a1.pole_nearest == a2.pole_nearest && !strcmp(a1.note, a2.note));
+      for (int q = 0; q < 11; q++) edirect = PetscMax(edirect, PetscAbsReal(va[q] - vd[q]) / (1 + PetscAbsReal(vd[q])));
+    }
+    same_multi = (PetscBool)(same_multi && !memcmp(&c1, &c2, sizeof(c1)));
+  }
+  CheckTrue("s = 2: the binary result of one Solve is bit for bit the same whether it was completed at Solve or on request", same_bin);
+  CheckTrue("s = 2: the s-species coefficients of one Solve are bit for bit the same whether completed at Solve or on request", same_multi);
+  CheckClose("s = 2: GetBinary = ImmixTransportComputeDirect (max relative difference over 40 points)", edirect, 0, 0, 1e-12);
+  {
+    const PetscReal m[2] = {2, 1}, x[2] = {0, 1}, al[3] = {0.8, 0.9, 0.7};
+    ImmixMixture    m3 = RandomMixture(3, 3), m0 = Species(3, 2, m, x, al);
+    ImmixTransport  t;
+    PetscErrorCode  ierr;
+    PetscCall(ImmixTransportSolverSolve(bin, &m3));
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = ImmixTransportSolverGetBinary(bin, &t);
+    PetscCall(PetscPopErrorHandler());
+    CheckTrue("GetBinary at s = 3 is an error (PETSC_ERR_SUP)", ierr == PETSC_ERR_SUP);
+    PetscCall(ImmixTransportSolverSolve(bin, &m0));
+    PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+    ierr = ImmixTransportSolverGetBinary(bin, &t);
+    PetscCall(PetscPopErrorHandler());
+    CheckTrue("GetBinary at x1 = 0 (an impurity: s-species form only) is an error (PETSC_ERR_USER_INPUT)", ierr == PETSC_ERR_USER_INPUT);
+  }
+  PetscCall(ImmixTransportSolverDestroy(&bin));
+  PetscCall(ImmixTransportSolverDestroy(&multi));
   PetscFunctionReturn(0);
 }
 
@@ -562,8 +634,8 @@ int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   PetscCall(ImmixContextCreate(PETSC_COMM_SELF, &ctx));
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
-  PetscCall(ImmixMultiTransportSetFromOptions(tr));
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &tr));
+  PetscCall(ImmixTransportSolverSetFromOptions(tr));
   PetscCall(BinaryUnchanged());
   PetscCall(BinaryImpurity());
   PetscCall(Splitting());
@@ -573,7 +645,8 @@ int main(int argc, char **argv)
   PetscCall(Elastic());
   PetscCall(TracerContinuity());
   PetscCall(Options());
-  PetscCall(ImmixMultiTransportDestroy(&tr));
+  PetscCall(OneSolver());
+  PetscCall(ImmixTransportSolverDestroy(&tr));
   PetscCall(ImmixContextDestroy(&ctx));
   {
     int rc = CheckSummary("test_multi_transport");

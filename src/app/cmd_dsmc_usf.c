@@ -152,15 +152,15 @@ static PetscErrorCode GetOptions(Setup *S)
 /* the Maxwell route: the exact ODE set-up and the CE coefficients at the realised fractions */
 static PetscErrorCode MaxwellTheory(const Setup *S, ImmixCollision coll, ImmixUSF *u, ImmixMultiCoefficients *c)
 {
-  ImmixMultiTransport tr;
+  ImmixTransportSolver tr;
   PetscErrorCode      ierr;
 
   PetscFunctionBegin;
   PetscCall(ImmixUSFSetUp(&S->real, coll, S->sh.a0, S->sh.protocol, u)); /* refuses non-Maxwell models before the run */
-  PetscCall(ImmixMultiTransportCreate(PETSC_COMM_SELF, &tr));
-  ierr = ImmixMultiTransportSolve(tr, &S->real);
-  if (!ierr) ierr = ImmixMultiTransportGetCoefficients(tr, c);
-  PetscCall(ImmixMultiTransportDestroy(&tr)); /* also on the error path */
+  PetscCall(ImmixTransportSolverCreate(PETSC_COMM_SELF, &tr));
+  ierr = ImmixTransportSolverSolve(tr, &S->real);
+  if (!ierr) ierr = ImmixTransportSolverGetCoefficients(tr, c);
+  PetscCall(ImmixTransportSolverDestroy(&tr)); /* also on the error path */
   PetscCall(ierr);
   PetscFunctionReturn(0);
 }
