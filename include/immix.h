@@ -16,7 +16,7 @@
      -> Navier-Stokes coefficients                          immix/transport.h
      -> spectrum and spatial modes                          immix/spectrum.h, immix/spatial.h
      the DSMC beside them as the independent check           immix/dsmc.h, immix/dsmc_multi.h,
-        immix/dsmc_spatial.h, immix/dsmc_spatial_dm.h; uniform shear flow immix/usf.h
+        immix/dsmc_checkpoint.h, immix/dsmc_spatial.h, immix/dsmc_spatial_dm.h; uniform shear flow immix/usf.h
      theory-vs-DSMC predictions, above both                   immix/compare.h
      a flat interface for other languages (Python)          immix/flat.h
 */
@@ -42,6 +42,7 @@
 #include <immix/spectrum.h>
 #include <immix/spatial.h>
 #include <immix/dsmc.h>
+#include <immix/dsmc_checkpoint.h>
 #include <immix/dsmc_multi.h>
 #include <immix/dsmc_spatial.h>
 #include <immix/dsmc_spatial_dm.h>

@@ -9,6 +9,7 @@
 #include <immix/spectrum.h>
 #include "table.h"
 #include <immix/collision.h>
+#include <immix/dsmc_checkpoint.h>
 
 PetscErrorCode ImmixCommandHCS(void);
 PetscErrorCode ImmixCommandTransport(void);
@@ -78,16 +79,7 @@ PetscBool ImmixAppNumericalFailure(PetscErrorCode);
 PetscErrorCode ImmixAppTryPoint(PetscBool sweep, PetscErrorCode (*fn)(void *), void *ctx, PetscBool *failed, char msg[], size_t len);
 PetscErrorCode ImmixErrorHandler(MPI_Comm, int, const char *, const char *, PetscErrorCode, PetscErrorType, const char *, void *);
 
-/* the checkpoint lock (src/app/lock.c): an fcntl write lock on NAME.lock, refused in one line
-   naming NAME, the holder's pid and the lock file when another live process holds it; the
-   kernel drops it when the holder dies, so a stale NAME.lock never blocks.  Release removes
-   the file (a no-op when not held: fd = -1). */
-typedef struct {
-  int  fd; /* -1: not held */
-  char name[PETSC_MAX_PATH_LEN + 16];
-} ImmixCheckpointLock;
-PetscErrorCode ImmixCheckpointLockAcquire(const char name[], ImmixCheckpointLock *);
-void           ImmixCheckpointLockRelease(ImmixCheckpointLock *);
+/* the checkpoint lock, framing and signals: include/immix/dsmc_checkpoint.h */
 /* runs step(ctx) on every rank of comm; if it fails anywhere, every rank fails with the
    message of the lowest failing rank (one line, printed once by ImmixErrorHandler on rank 0);
    who names the command in a message-less error */

@@ -43,11 +43,8 @@
 
 #define CKPT_MAGIC "IMMIX-DSMC-CHECKPOINT-2"
 
-static volatile sig_atomic_t dsmc_signal = 0;
-static void                  DSMCOnSignal(int sig)
-{
-  dsmc_signal = sig;
-}
+/* the framing of immix dsmc's checkpoints (src/dsmc/checkpoint.c) and the texts of its messages */
+static const ImmixCheckpointFormat ckpt_format = {CKPT_MAGIC, "", "option -restart: ", "", "an immix dsmc"};
 
 /* every option that changes the results (stored in the checkpoint, compared on -restart) and
    the I/O and timing options (not stored) */
@@ -138,9 +135,9 @@ typedef struct {
   PetscInt        *status;
   ImmixDSMC        sim;
   ImmixCheckpointLock lock; /* fd -1: no lock held */
-  PetscBool        handlers, interrupted;
+  ImmixCheckpointSignals sig; /* NULL: the handlers are not installed */
+  PetscBool        interrupted;
   PetscInt         global_interrupted;
-  struct sigaction old_int, old_term, old_hup;
   double           t_start, work_total, work_done;
 } Run;
 
@@ -494,12 +491,11 @@ PetscErrorCode ImmixAppCheckResources(const char command[], double bytes, const 
 static PetscErrorCode CheckpointName(const Run *r, const char base[], PetscMPIInt rank, char name[], size_t len)
 {
   PetscFunctionBegin;
-  if (r->size == 1) PetscCall(PetscStrncpy(name, base, len));
-  else PetscCall(PetscSNPrintf(name, len, "%s.%d", base, (int)rank));
+  PetscCall(ImmixCheckpointName(base, r->size, rank, name, len));
   PetscFunctionReturn(0);
 }
 
-/* the checkpoint lock on FILE.lock (src/app/lock.c), held until RunDestroy */
+/* the checkpoint lock on FILE.lock (src/dsmc/checkpoint.c), held until RunDestroy */
 static PetscErrorCode LockAcquire(Run *r)
 {
   char name[PETSC_MAX_PATH_LEN];
@@ -565,70 +561,16 @@ static PetscErrorCode BodyOf(void *ctx, ImmixDSMCStream *st)
   PetscFunctionReturn(0);
 }
 
-/* writes the file tmp (opened as fp): magic, length, payload, checksum; fsync */
-static PetscErrorCode WriteFile(const Run *r, FILE *fp, const char tmp[], PetscInt cur, ImmixDSMC sim)
-{
-  const char magic[32] = CKPT_MAGIC;
-  BodyCtx    b         = {r, cur, sim};
-
-  PetscFunctionBegin;
-  PetscCall(ImmixDSMCStreamWriteFramed(fp, tmp, magic, BodyOf, &b));
-  PetscFunctionReturn(0);
-}
-
 /* the file of this rank: written to a new FILE.tmpXXXXXX in the same folder, fsync'd, renamed */
-typedef struct {
-  const Run *r;
-  PetscInt   cur;
-  ImmixDSMC  sim;
-} WriteFileCtx;
-
-static PetscErrorCode WriteFileBody(FILE *fp, const char tmp[], void *p)
-{
-  const WriteFileCtx *c = (const WriteFileCtx *)p;
-  return WriteFile(c->r, fp, tmp, c->cur, c->sim);
-}
-
 static PetscErrorCode WriteCheckpoint(const Run *r, PetscInt cur, ImmixDSMC sim)
 {
-  char name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 32], dir[PETSC_MAX_PATH_LEN], *slash;
-  int  fd, err;
+  char    name[PETSC_MAX_PATH_LEN];
+  BodyCtx b = {r, cur, sim};
 
   PetscFunctionBegin;
   PetscCall(CheckpointName(r, r->o.ckpt, r->rank, name, sizeof(name)));
-  {
-    WriteFileCtx   c = {r, cur, sim};
-    ImmixTempStage stage;
-    PetscCall(ImmixTempWrite(name, WriteFileBody, &c, tmp, sizeof(tmp), &stage, &err)); /* the last good checkpoint stays on a failure */
-    PetscCheck(stage != IMMIX_TEMP_CREATE, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create a temporary checkpoint file beside %s: %s", name, strerror(err));
-    PetscCheck(stage != IMMIX_TEMP_OPEN, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
-  }
-  PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", name, strerror(err));
-  /* the rename itself reaches the disk with the folder */
-  PetscCall(PetscStrncpy(dir, name, sizeof(dir)));
-  slash = strrchr(dir, '/');
-  if (slash) *(slash == dir ? slash + 1 : slash) = 0;
-  else PetscCall(PetscStrncpy(dir, ".", sizeof(dir)));
-  fd = open(dir, O_RDONLY | O_CLOEXEC);
-  if (fd >= 0) {
-    err = fsync(fd) ? errno : 0;
-    close(fd);
-    PetscCheck(!err || err == EINVAL || err == EROFS, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot sync the folder %s of the checkpoint: %s", dir, strerror(err));
-  }
+  PetscCall(ImmixCheckpointWrite(&ckpt_format, name, BodyOf, &b));
   PetscFunctionReturn(0);
-}
-
-/* ranks that wrote FILE (from its header), -1 if it is not a readable checkpoint */
-static int ProbeRanks(const char file[])
-{
-  char    magic[32];
-  int64_t v[2];
-  FILE   *fp = fopen(file, "rb");
-  int     n  = -1;
-  if (!fp) return -1;
-  if (fread(magic, 1, 32, fp) == 32 && !strncmp(magic, CKPT_MAGIC, 32) && fread(v, sizeof(int64_t), 2, fp) == 2 && v[1] >= 1 && v[1] < 1000000) n = (int)v[1];
-  fclose(fp);
-  return n;
 }
 
 /* FILE cannot be opened: say what the checkpoints that are there need */
@@ -639,8 +581,8 @@ static PetscErrorCode MissingFile(const Run *r, const char name[], int err)
 
   PetscFunctionBegin;
   PetscCall(PetscSNPrintf(other, sizeof(other), "%s.0", r->o.restart));
-  n = ProbeRanks(other);
-  if (n < 0 && r->size > 1) n = ProbeRanks(r->o.restart) == 1 ? 1 : -1;
+  n = ImmixCheckpointProbeRanks(&ckpt_format, other);
+  if (n < 0 && r->size > 1) n = ImmixCheckpointProbeRanks(&ckpt_format, r->o.restart) == 1 ? 1 : -1;
   if (n >= 1 && n != r->size) {
     if (n == 1) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by 1 rank: restart without mpiexec (or with mpiexec -n 1)", r->o.restart);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by %d ranks (%s.0 ... %s.%d): restart with mpiexec -n %d", r->o.restart, n, r->o.restart, r->o.restart, n - 1, n);
@@ -648,45 +590,16 @@ static PetscErrorCode MissingFile(const Run *r, const char name[], int err)
   SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot open %s: %s", name, strerror(err));
 }
 
-/* first pass: length and checksum, before anything in the file is believed */
-static PetscErrorCode VerifyFile(FILE *fp, const char name[])
+/* the payload (after its verification, ImmixCheckpointRead): header, options, tasks */
+static PetscErrorCode ParseFile(void *ctx, ImmixDSMCStream *st)
 {
-  char            magic[32];
-  unsigned char   buf[65536];
-  uint64_t        len, sum, left;
-  struct stat     sb;
-  ImmixDSMCStream st;
-
-  PetscFunctionBegin;
-  PetscCheck(fstat(fileno(fp), &sb) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot read %s: %s", name, strerror(errno));
-  PetscCheck((uint64_t)sb.st_size >= sizeof(magic) + 3 * sizeof(len), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated (%lld bytes)", name, (long long)sb.st_size);
-  PetscCheck(fread(magic, 1, sizeof(magic), fp) == sizeof(magic) && !strncmp(magic, CKPT_MAGIC, sizeof(magic)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is not an immix dsmc checkpoint (or one of another version)", name);
-  PetscCheck(fread(&len, sizeof(len), 1, fp) == 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated (%lld bytes)", name, (long long)sb.st_size);
-  PetscCheck(len == (uint64_t)sb.st_size, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated or damaged (%lld bytes, its header says %llu)", name, (long long)sb.st_size, (unsigned long long)len);
-  PetscCall(ImmixDSMCStreamInit(&st, fp, name));
-  for (left = len - sizeof(magic) - 2 * sizeof(len); left > 0;) {
-    const size_t n = (size_t)PetscMin((uint64_t)sizeof(buf), left);
-    PetscCall(ImmixDSMCStreamRead(&st, buf, n));
-    left -= n;
-  }
-  PetscCheck(fread(&sum, sizeof(sum), 1, fp) == 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated", name);
-  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
-  ImmixDSMCStreamHash(&st, &len, sizeof(len));
-  PetscCheck(ImmixDSMCStreamChecksum(&st) == sum, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is corrupted (checksum mismatch)", name);
-  PetscFunctionReturn(0);
-}
-
-/* second pass: header, options, tasks */
-static PetscErrorCode ParseFile(Run *r, FILE *fp, const char name[])
-{
+  Run            *r = (Run *)ctx;
+  const char     *name = st->name;
   int64_t         hdr[5], sig;
-  ImmixDSMCStream st;
   PetscInt        nrun = 0;
 
   PetscFunctionBegin;
-  PetscCheck(fseek(fp, 40, SEEK_SET) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot read %s: %s", name, strerror(errno));
-  PetscCall(ImmixDSMCStreamInit(&st, fp, name));
-  PetscCall(ImmixDSMCStreamRead(&st, hdr, sizeof(hdr)));
+  PetscCall(ImmixDSMCStreamRead(st, hdr, sizeof(hdr)));
   if (hdr[0] != r->size) {
     if (hdr[0] == 1) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by 1 rank: restart without mpiexec (or with mpiexec -n 1)", name);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by %d ranks: restart with mpiexec -n %d", name, (int)hdr[0], (int)hdr[0]);
@@ -694,24 +607,20 @@ static PetscErrorCode ParseFile(Run *r, FILE *fp, const char name[])
   PetscCheck(hdr[1] == r->rank, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by rank %d, not %d (renamed files?)", name, (int)hdr[1], (int)r->rank);
   PetscCall(OptSignature(&sig));
   PetscCheck(hdr[4] == sig, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by another version of immix (other stored options)", name);
-  PetscCall(OptCompare(&r->o, &st, name));
+  PetscCall(OptCompare(&r->o, st, name));
   PetscCheck(hdr[2] == r->ntasks && hdr[3] == r->rsize, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s holds %d tasks of %d doubles, this run has %d of %d", name, (int)hdr[2], (int)hdr[3], (int)r->ntasks, (int)r->rsize);
   for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
     int64_t status;
-    PetscCall(TaskIO(&st, PETSC_FALSE, &status, &r->info[t]));
+    PetscCall(TaskIO(st, PETSC_FALSE, &status, &r->info[t]));
     PetscCheck(status >= 0 && status <= 2 && (status != 1 || nrun == 0), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is inconsistent (task %d has status %d)", name, (int)t, (int)status);
     r->info[t].status = (PetscInt)status;
-    if (status == 2) PetscCall(ImmixDSMCStreamRead(&st, r->res + (size_t)t * r->rsize, sizeof(double) * (size_t)r->rsize));
+    if (status == 2) PetscCall(ImmixDSMCStreamRead(st, r->res + (size_t)t * r->rsize, sizeof(double) * (size_t)r->rsize));
     if (status == 1) {
       const Point *pt = &r->pts[t / r->o.R];
-      PetscCall(ImmixDSMCLoad(&pt->mix, &pt->par, t, &st, &r->sim));
+      PetscCall(ImmixDSMCLoad(&pt->mix, &pt->par, t, st, &r->sim));
       r->cur = t;
       nrun++;
     }
-  }
-  {
-    uint64_t sum;
-    PetscCheck(fread(&sum, sizeof(sum), 1, fp) == 1 && fgetc(fp) == EOF, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s has an unexpected layout (another version?)", name);
   }
   PetscFunctionReturn(0);
 }
@@ -727,8 +636,7 @@ static PetscErrorCode ReadCheckpoint(Run *r)
   PetscCall(CheckpointName(r, r->o.restart, r->rank, name, sizeof(name)));
   fp = fopen(name, "rb");
   if (!fp) PetscCall(MissingFile(r, name, errno));
-  ierr = VerifyFile(fp, name);
-  if (!ierr) ierr = ParseFile(r, fp, name);
+  ierr = ImmixCheckpointRead(&ckpt_format, fp, name, ParseFile, r);
   fclose(fp);
   PetscCall(ierr);
   PetscFunctionReturn(0);
@@ -759,39 +667,6 @@ static PetscErrorCode RunCheckpoint(Run *r, PetscInt cur)
   }
   PetscCall(ierr);
   PetscFunctionReturn(0);
-}
-
-/* -------------------------------------------------------------- signals */
-static PetscErrorCode SignalsInstall(Run *r)
-{
-  struct sigaction sa;
-
-  PetscFunctionBegin;
-  dsmc_signal = 0;
-  memset(&sa, 0, sizeof(sa));
-  sa.sa_handler = DSMCOnSignal;
-  sigemptyset(&sa.sa_mask);
-  PetscCheck(sigaction(SIGINT, &sa, &r->old_int) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
-  if (sigaction(SIGTERM, &sa, &r->old_term) != 0) {
-    sigaction(SIGINT, &r->old_int, NULL);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
-  }
-  if (sigaction(SIGHUP, &sa, &r->old_hup) != 0) { /* a closed terminal: as SIGTERM */
-    sigaction(SIGINT, &r->old_int, NULL);
-    sigaction(SIGTERM, &r->old_term, NULL);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
-  }
-  r->handlers = PETSC_TRUE;
-  PetscFunctionReturn(0);
-}
-
-static void SignalsRestore(Run *r)
-{
-  if (!r->handlers) return;
-  sigaction(SIGINT, &r->old_int, NULL);
-  sigaction(SIGTERM, &r->old_term, NULL);
-  sigaction(SIGHUP, &r->old_hup, NULL);
-  r->handlers = PETSC_FALSE;
 }
 
 /* -------------------------------------------------------------- the run */
@@ -837,7 +712,7 @@ static PetscErrorCode RunTasks(Run *r)
       PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
       now = MPI_Wtime();
       if (interrupt_tau > 0 && n >= (uint64_t)(interrupt_tau / h) && !done) {
-        dsmc_signal   = SIGINT;
+        *ImmixCheckpointSignalFlag() = SIGINT;
         interrupt_tau = 0;
       }
       if (!o->progress_set && !progress && now - r->t_start > 2) {
@@ -853,13 +728,13 @@ static PetscErrorCode RunTasks(Run *r)
         PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank 0: replica %" PetscInt_FMT "/%" PetscInt_FMT " of point %" PetscInt_FMT "/%" PetscInt_FMT ", %s tau %.0f of %.0f, %.1f%% of this rank's work, %.3g collisions/s, about %s left\n", t % R + 1, R, t / R + 1, r->npts, n * h < pt->par.tau_equil ? "equilibration" : "sampling", n * h < pt->par.tau_equil ? (double)n * h : (double)n * h - pt->par.tau_equil, n * h < pt->par.tau_equil ? (double)pt->par.tau_equil : (double)pt->par.tau_sample, 100.0 * wd / r->work_total, rate, left));
         t_last_prog = now;
       }
-      if (dsmc_signal) {
+      if (*ImmixCheckpointSignalFlag()) {
         r->info[t].coll += (double)(n - n0);
         r->info[t].seconds += now - t0;
         n0 = n;
         t0 = now;
         PetscCall(RunCheckpoint(r, t));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, dsmc_signal == SIGTERM ? "SIGTERM" : (dsmc_signal == SIGHUP ? "SIGHUP" : "SIGINT"), (double)n * h, t % R + 1, t / R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
+        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, ImmixCheckpointSignalName(*ImmixCheckpointSignalFlag()), (double)n * h, t % R + 1, t / R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
         r->interrupted = PETSC_TRUE;
         break;
       }
@@ -1160,7 +1035,7 @@ static PetscErrorCode WriteTable(Run *r)
 static PetscErrorCode RunDestroy(Run *r)
 {
   PetscFunctionBegin;
-  SignalsRestore(r);
+  ImmixCheckpointSignalsRestore(&r->sig);
   LockRelease(r);
   PetscCall(ImmixDSMCDestroy(&r->sim));
   PetscCall(PetscFree(r->pts));
@@ -1194,10 +1069,10 @@ static PetscErrorCode DSMCMain(Run *r)
   PetscCall(Collective(r, LockAcquire));
   PetscCall(Collective(r, ReadCheckpoint));
   PetscCall(Collective(r, FirstCheckpoint));
-  PetscCall(SignalsInstall(r));
+  PetscCall(ImmixCheckpointSignalsInstall(&r->sig));
   r->t_start = MPI_Wtime();
   PetscCall(RunTasks(r));
-  SignalsRestore(r);
+  ImmixCheckpointSignalsRestore(&r->sig);
   PetscCall(Reduce(r));
   PetscCall(WriteTable(r));
   if (r->global_interrupted) SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "dsmc: interrupted; the statistics so far were written%s", r->o.ckpt[0] ? ", continue with -restart" : "");

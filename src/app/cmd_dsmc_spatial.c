@@ -12,16 +12,9 @@
 #include <immix/dsmc_spatial_dm.h>
 #include <immix/spatial.h>
 #include <gsl/gsl_fit.h>
-#include <signal.h>
 #include <errno.h>
 #include <unistd.h>
 #include <sys/stat.h>
-
-static volatile sig_atomic_t dsmcs_signal = 0;
-static void                  DSMCSOnSignal(int sig)
-{
-  dsmcs_signal = sig;
-}
 
 typedef struct {
   PetscReal t0, decay, min_ppc, amp_max, amp2, boltz_degree;
@@ -257,7 +250,7 @@ static PetscErrorCode SecondRunControl(const ImmixDSMCSpatialControl *c, ImmixDS
 }
 
 /* the checkpoint lock of this rank: FILE.lock (rank k of P > 1: FILE.k.lock, the name of its
-   checkpoint plus .lock), one for the set with FILE.amp2 (src/app/lock.c, as immix dsmc) */
+   checkpoint plus .lock), one for the set with FILE.amp2 (src/dsmc/checkpoint.c, as immix dsmc) */
 typedef struct {
   const char          *file;
   ImmixCheckpointLock *lock;
@@ -272,8 +265,7 @@ static PetscErrorCode LockOne(void *ctx)
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
-  if (size == 1) PetscCall(PetscStrncpy(name, l->file, sizeof(name)));
-  else PetscCall(PetscSNPrintf(name, sizeof(name), "%s.%d", l->file, (int)rank));
+  PetscCall(ImmixCheckpointName(l->file, size, rank, name, sizeof(name)));
   PetscCall(ImmixCheckpointLockAcquire(name, l->lock));
   PetscFunctionReturn(0);
 }
@@ -303,7 +295,7 @@ static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock
   PetscFunctionBegin;
   PetscCall(PetscMemzero(&hs, sizeof(hs)));
   PetscCall(ImmixDSMCSpatialControlSetDefaults(&ctl));
-  ctl.stop = &dsmcs_signal;
+  ctl.stop = ImmixCheckpointSignalFlag();
   PetscCall(ImmixMixtureSetDefaults(&base));
   PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
   PetscCall(ImmixMixtureSetFromOptions(&base));
@@ -628,23 +620,15 @@ PetscErrorCode ImmixCommandDSMCSpatial(void)
     }
   }
   {
-    struct sigaction sa, old_int, old_term, old_hup;
-    PetscBool           interrupted = PETSC_FALSE, decompose = PETSC_FALSE;
-    ImmixCheckpointLock lock        = {-1, ""};
+    ImmixCheckpointSignals sig         = NULL;
+    PetscBool              interrupted = PETSC_FALSE, decompose = PETSC_FALSE;
+    ImmixCheckpointLock    lock        = {-1, ""};
     PetscCall(PetscOptionsGetBool(NULL, NULL, "-dsmcs_decompose", &decompose, NULL)); /* no checkpoints there: signals keep their default action */
-    memset(&sa, 0, sizeof(sa));
-    sa.sa_handler = DSMCSOnSignal;
-    sigemptyset(&sa.sa_mask);
-    dsmcs_signal = 0;
-    if (!decompose) PetscCheck(sigaction(SIGINT, &sa, &old_int) == 0 && sigaction(SIGTERM, &sa, &old_term) == 0 && sigaction(SIGHUP, &sa, &old_hup) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed"); /* SIGHUP (a closed terminal): as SIGTERM */
+    if (!decompose) PetscCall(ImmixCheckpointSignalsInstall(&sig)); /* SIGINT, SIGTERM, SIGHUP (a closed terminal: as SIGTERM) */
     ierr = ImmixTableCreate(&t);
     if (!ierr) ierr = Run(t, plain ? NULL : coll, &lock, &interrupted);
     ImmixCheckpointLockRelease(&lock); /* normal exit, error, SIGINT/SIGTERM (the run stops and returns) */
-    if (!decompose) {
-      sigaction(SIGINT, &old_int, NULL);
-      sigaction(SIGTERM, &old_term, NULL);
-      sigaction(SIGHUP, &old_hup, NULL);
-    }
+    ImmixCheckpointSignalsRestore(&sig);
     PetscCall(ImmixTableDestroy(&t));
     PetscCall(ImmixCollisionDestroy(&coll));
     PetscCall(ierr);

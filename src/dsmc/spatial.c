@@ -8,6 +8,7 @@
 #include <immix/dsmc_spatial.h>
 #include <immix/dsmc_multi.h>
 #include <immix/dsmc.h>
+#include <immix/dsmc_checkpoint.h>
 #include <immix/sys.h>
 #include "spatialimpl.h"
 #include <immix/options.h>
@@ -1186,6 +1187,8 @@ PetscErrorCode ImmixDSMCSpatialMSDSlope(const ImmixDSMCSpatialData *dat, PetscRe
    text (ParamsText, compared line by line on restart); per slot of this rank its status
    and, if started, its samples, results or replica state and the gas (GasSave). */
 #define DSMCS_MAGIC "IMMIX-DSMCS-CHECKPOINT-1"
+/* the framing, lock and verified read of src/dsmc/checkpoint.c with this format's messages */
+static const ImmixCheckpointFormat dsmcs_format = {DSMCS_MAGIC, "dsmc-spatial: ", "dsmc-spatial: ", "checkpoint ", "a dsmc-spatial"};
 
 /* every quantity that changes the results, one "name = value" per line */
 static PetscErrorCode ParamsText(const ImmixMixture *mix, const ImmixDSMCSpatialParams *p, char *buf, size_t n)
@@ -1254,8 +1257,7 @@ static PetscErrorCode GasLoad(ImmixDSMCSpatialGas g, ImmixDSMCStream *st)
 static PetscErrorCode CheckpointName(const Slots *sl, const char base[], char name[], size_t n)
 {
   PetscFunctionBegin;
-  if (sl->size == 1) PetscCall(PetscStrncpy(name, base, n));
-  else PetscCall(PetscSNPrintf(name, n, "%s.%d", base, (int)sl->rank));
+  PetscCall(ImmixCheckpointName(base, sl->size, sl->rank, name, n));
   PetscFunctionReturn(0);
 }
 
@@ -1355,35 +1357,14 @@ static PetscErrorCode BodyOf(void *sl, ImmixDSMCStream *st)
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode WriteStream(Slots *sl, FILE *fp, const char tmp[])
-{
-  const char magic[32] = DSMCS_MAGIC;
-
-  PetscFunctionBegin;
-  PetscCall(ImmixDSMCStreamWriteFramed(fp, tmp, magic, BodyOf, sl));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode WriteStreamBody(FILE *fp, const char tmp[], void *sl)
-{
-  return WriteStream((Slots *)sl, fp, tmp);
-}
-
 /* a new FILE.tmpXXXXXX, fsync'd, renamed over FILE: a failure leaves the last good checkpoint */
 static PetscErrorCode CheckpointWrite(Slots *sl)
 {
-  char           name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 32];
-  struct stat    sb;
-  ImmixTempStage stage;
-  int            err;
+  char name[PETSC_MAX_PATH_LEN];
 
   PetscFunctionBegin;
   PetscCall(CheckpointName(sl, sl->ctl->checkpoint, name, sizeof(name)));
-  PetscCheck(lstat(name, &sb) != 0 || S_ISREG(sb.st_mode), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s exists and is not a regular file", name);
-  PetscCall(ImmixTempWrite(name, WriteStreamBody, sl, tmp, sizeof(tmp), &stage, &err));
-  PetscCheck(stage != IMMIX_TEMP_CREATE, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot create a temporary checkpoint file beside %s: %s", name, strerror(err));
-  PetscCheck(stage != IMMIX_TEMP_OPEN, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
-  PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot write the checkpoint %s: %s", name, strerror(err));
+  PetscCall(ImmixCheckpointWrite(&dsmcs_format, name, BodyOf, sl));
   PetscCall(PetscTime(&sl->last));
   PetscFunctionReturn(0);
 }
@@ -1405,10 +1386,12 @@ static void FirstDiff(const char *a, const char *b, char la[], char lb[], size_t
   la[0] = lb[0] = 0;
 }
 
-static PetscErrorCode ParseBody(Slots *sl, ImmixDSMCStream *st, const char name[])
+static PetscErrorCode ParseBody(void *ctx, ImmixDSMCStream *st)
 {
-  int64_t hdr[5], tl;
-  char    text[4096], mine[4096], la[256], lb[256];
+  Slots      *sl   = (Slots *)ctx;
+  const char *name = st->name;
+  int64_t     hdr[5], tl;
+  char        text[4096], mine[4096], la[256], lb[256];
 
   PetscFunctionBegin;
   PetscCall(ImmixDSMCStreamRead(st, hdr, sizeof(hdr)));
@@ -1429,18 +1412,12 @@ static PetscErrorCode ParseBody(Slots *sl, ImmixDSMCStream *st, const char name[
   PetscFunctionReturn(0);
 }
 
-/* the whole file is read and its length and checksum verified before anything is parsed */
+/* the whole file's length and checksum are verified before anything is parsed (ImmixCheckpointRead) */
 static PetscErrorCode CheckpointRead(Slots *sl, RepState *rs)
 {
-  char            name[PETSC_MAX_PATH_LEN], magic[32];
-  FILE           *fp, *mem;
-  unsigned char  *buf;
-  struct stat     sb;
-  uint64_t        len, sum;
-  ImmixDSMCStream st;
-  size_t          size;
-  PetscErrorCode  ierr;
-  PetscBool       extra;
+  char           name[PETSC_MAX_PATH_LEN];
+  FILE          *fp;
+  PetscErrorCode ierr;
 
   PetscFunctionBegin;
   (void)rs;
@@ -1451,45 +1428,8 @@ static PetscErrorCode CheckpointRead(Slots *sl, RepState *rs)
     PetscCheck(!(sl->size > 1 && access(sl->ctl->restart, R_OK) == 0), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s was written by 1 rank, this run has %d: restart on 1 rank", sl->ctl->restart, (int)sl->size);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "dsmc-spatial: cannot open the checkpoint %s: %s", name, strerror(err));
   }
-  if (fstat(fileno(fp), &sb) != 0 || sb.st_size < (off_t)(sizeof(magic) + 2 * sizeof(len))) {
-    fclose(fp);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s is truncated (%lld bytes)", name, (long long)sb.st_size);
-  }
-  size = (size_t)sb.st_size;
-  ierr = PetscMalloc1(size, &buf);
-  if (ierr || fread(buf, 1, size, fp) != size) {
-    fclose(fp);
-    if (!ierr) PetscCall(PetscFree(buf));
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "dsmc-spatial: cannot read the checkpoint %s", name);
-  }
+  ierr = ImmixCheckpointRead(&dsmcs_format, fp, name, ParseBody, sl);
   fclose(fp);
-  memcpy(magic, buf, sizeof(magic));
-  memcpy(&len, buf + sizeof(magic), sizeof(len));
-  memcpy(&sum, buf + size - sizeof(sum), sizeof(sum));
-  if (strncmp(magic, DSMCS_MAGIC, sizeof(magic)) || len != size) {
-    PetscCall(PetscFree(buf));
-    PetscCheck(!strncmp(magic, DSMCS_MAGIC, sizeof(magic)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: %s is not a dsmc-spatial checkpoint (or one of another version)", name);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s is truncated or damaged (%llu bytes, its header says %llu)", name, (unsigned long long)size, (unsigned long long)len);
-  }
-  PetscCall(ImmixDSMCStreamInit(&st, NULL, name));
-  ImmixDSMCStreamHash(&st, buf + sizeof(magic) + sizeof(len), size - sizeof(magic) - 2 * sizeof(len));
-  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
-  ImmixDSMCStreamHash(&st, &len, sizeof(len));
-  if (ImmixDSMCStreamChecksum(&st) != sum) {
-    PetscCall(PetscFree(buf));
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s is corrupted (checksum mismatch)", name);
-  }
-  mem = fmemopen(buf + sizeof(magic) + sizeof(len), size - sizeof(magic) - 2 * sizeof(len), "rb");
-  if (!mem) {
-    PetscCall(PetscFree(buf));
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_MEM, "dsmc-spatial: cannot read the checkpoint %s from memory", name);
-  }
-  PetscCall(ImmixDSMCStreamInit(&st, mem, name));
-  ierr  = ParseBody(sl, &st, name);
-  extra = (PetscBool)(!ierr && fgetc(mem) != EOF);
-  fclose(mem);
-  PetscCall(PetscFree(buf));
   PetscCall(ierr);
-  PetscCheck(!extra, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s has an unexpected layout (another version?)", name);
   PetscFunctionReturn(0);
 }
