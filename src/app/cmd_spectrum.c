@@ -89,90 +89,123 @@ static PetscErrorCode MomentsColumns(ImmixTable t)
   PetscFunctionReturn(0);
 }
 
+/* the slowest hydrodynamic and the fastest kinetic rate of the spectrum (has: whether any) */
+typedef struct {
+  PetscReal hmin, kmax;
+  PetscBool hh, hk;
+} Extremes;
+
+static Extremes SpectrumExtremes(PetscInt nm, const ImmixMode m[])
+{
+  Extremes e = {PETSC_MAX_REAL, -PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE};
+  for (PetscInt k = 0; k < nm; k++) {
+    if (m[k].hydrodynamic) {
+      e.hmin = PetscMin(e.hmin, m[k].re);
+      e.hh   = PETSC_TRUE;
+    } else {
+      e.kmax = PetscMax(e.kmax, m[k].re);
+      e.hk   = PETSC_TRUE;
+    }
+  }
+  return e;
+}
+
+static PetscErrorCode ModeRows(ImmixTable t, const ImmixMixture *mix, const ImmixHCS *h, const ImmixHierarchy *H, PetscInt nm, const ImmixMode m[], Extremes e)
+{
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < nm; k++) {
+    PetscCall(ImmixTableBeginRow(t));
+    PetscCall(CommonValues(t, mix, H->lambda, h));
+    PetscCall(ImmixTableSetInt(t, "degree", m[k].degree));
+    PetscCall(ImmixTableSetInt(t, "ell", m[k].ell));
+    PetscCall(ImmixTableSetReal(t, "re", m[k].re));
+    PetscCall(ImmixTableSetReal(t, "im", m[k].im));
+    PetscCall(ImmixTableSetString(t, "kind", m[k].hydrodynamic ? "hydrodynamic" : "kinetic"));
+    PetscCall(ImmixTableSetString(t, "mode", m[k].name));
+    PetscCall(ImmixTableSetInt(t, "multiplicity", m[k].multiplicity));
+    PetscCall(ImmixTableSetReal(t, "frozen", !strcmp(m[k].name, "temperature") ? H->lambda : m[k].re + 0.5 * m[k].degree * H->lambda));
+    if (e.hh) PetscCall(ImmixTableSetReal(t, "hydro_min", e.hmin));
+    if (e.hk) PetscCall(ImmixTableSetReal(t, "kinetic_max", e.kmax));
+    if (e.hh && e.hk) PetscCall(ImmixTableSetReal(t, "gap", e.hmin - e.kmax));
+    PetscCall(ImmixTableEndRow(t));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* the hydrodynamic field a block drives and its rate in the scaled frame (docs/spectrum.md) */
+static const char *BlockDriver(const ImmixBlockSummary *b, PetscReal lambda, PetscReal *rate)
+{
+  *rate = 0;
+  if (b->degree == 1 && b->ell == 1) return "density";
+  if (b->degree == 2 && b->ell == 2) return *rate = -0.5 * lambda, "momentum";
+  if ((b->degree == 3 && b->ell == 1) || (b->degree == 2 && b->ell == 0)) return *rate = 0.5 * lambda, "temperature";
+  return "-";
+}
+
+static PetscErrorCode BlockRows(ImmixTable t, const ImmixMixture *mix, const ImmixHCS *h, const ImmixHierarchy *H, PetscInt nm, const ImmixMode m[], PetscInt nb, const ImmixBlockSummary b[], Extremes e)
+{
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < nb; k++) {
+    const char *hname = "-", *drv;
+    PetscReal   rate;
+    for (PetscInt s = 0; s < nm; s++)
+      if (m[s].hydrodynamic && m[s].degree == b[k].degree && m[s].ell == b[k].ell) hname = m[s].name;
+    PetscCall(ImmixTableBeginRow(t));
+    PetscCall(CommonValues(t, mix, H->lambda, h));
+    PetscCall(ImmixTableSetInt(t, "degree", b[k].degree));
+    PetscCall(ImmixTableSetInt(t, "ell", b[k].ell));
+    PetscCall(ImmixTableSetString(t, "hydro_mode", hname));
+    if (b[k].has_hydro) PetscCall(ImmixTableSetReal(t, "hydro", b[k].hydro));
+    if (b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "kinetic", b[k].kinetic));
+    if (b[k].has_hydro && b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "separation", b[k].hydro - b[k].kinetic));
+    if (e.hh && b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "sep_hydro_min", e.hmin - b[k].kinetic));
+    drv = BlockDriver(&b[k], H->lambda, &rate);
+    PetscCall(ImmixTableSetString(t, "driver", drv));
+    if (drv[0] != '-' && b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "sep_driver", rate - b[k].kinetic));
+    PetscCall(ImmixTableEndRow(t));
+  }
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode HierarchyRows(ImmixTable t, ImmixSpectrum sp, const ImmixMixture *mix, const ImmixHCS *h)
+{
+  ImmixHierarchy     Hm;
+  ImmixSpectrumBasis basis;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixSpectrumGetBasis(sp, &basis)); /* monomial: the engine's coefficients, as before */
+  if (basis == IMMIX_BASIS_MONOMIAL) PetscCall(ImmixHierarchyComputeMonomial(mix, IMMIX_HIERARCHY_MAXN, &Hm));
+  else PetscCall(ImmixHierarchyCompute(mix, IMMIX_HIERARCHY_MAXN, &Hm));
+  for (PetscInt n = 1; n <= Hm.nmax; n++) {
+    PetscCall(ImmixTableBeginRow(t));
+    PetscCall(CommonValues(t, mix, Hm.lambda, h));
+    PetscCall(ImmixTableSetInt(t, "degree", 2 * n));
+    PetscCall(ImmixTableSetReal(t, "M1", Hm.M[0][n]));
+    PetscCall(ImmixTableSetReal(t, "M2", Hm.M[1][n]));
+    PetscCall(ImmixTableSetReal(t, "xi", Hm.xi[n]));
+    PetscCall(ImmixTableSetReal(t, "L11", Hm.L[n][0][0]));
+    PetscCall(ImmixTableSetReal(t, "L22", Hm.L[n][1][1]));
+    PetscCall(ImmixTableSetString(t, "steady", n <= Hm.nexist ? "yes" : "no"));
+    PetscCall(ImmixTableSetInt(t, "max_degree", 2 * Hm.nexist));
+    PetscCall(ImmixTableEndRow(t));
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode AddPoint(ImmixTable t, TableKind kind, ImmixSpectrum sp, const ImmixMixture *mix, const ImmixHCS *h)
 {
   const ImmixHierarchy    *H;
   const ImmixMode         *m;
   const ImmixBlockSummary *b;
   PetscInt                 nm, nb;
-  PetscReal                hmin = PETSC_MAX_REAL, kmax = -PETSC_MAX_REAL;
-  PetscBool                hh = PETSC_FALSE, hk = PETSC_FALSE;
 
   PetscFunctionBegin;
   PetscCall(ImmixSpectrumGetHierarchy(sp, &H));
   PetscCall(ImmixSpectrumGetModes(sp, &nm, &m));
   PetscCall(ImmixSpectrumGetBlocks(sp, &nb, &b));
-  for (PetscInt k = 0; k < nm; k++) {
-    if (m[k].hydrodynamic) {
-      hmin = PetscMin(hmin, m[k].re);
-      hh   = PETSC_TRUE;
-    } else {
-      kmax = PetscMax(kmax, m[k].re);
-      hk   = PETSC_TRUE;
-    }
-  }
-  if (kind == TABLE_MODES)
-    for (PetscInt k = 0; k < nm; k++) {
-      PetscCall(ImmixTableBeginRow(t));
-      PetscCall(CommonValues(t, mix, H->lambda, h));
-      PetscCall(ImmixTableSetInt(t, "degree", m[k].degree));
-      PetscCall(ImmixTableSetInt(t, "ell", m[k].ell));
-      PetscCall(ImmixTableSetReal(t, "re", m[k].re));
-      PetscCall(ImmixTableSetReal(t, "im", m[k].im));
-      PetscCall(ImmixTableSetString(t, "kind", m[k].hydrodynamic ? "hydrodynamic" : "kinetic"));
-      PetscCall(ImmixTableSetString(t, "mode", m[k].name));
-      PetscCall(ImmixTableSetInt(t, "multiplicity", m[k].multiplicity));
-      PetscCall(ImmixTableSetReal(t, "frozen", !strcmp(m[k].name, "temperature") ? H->lambda : m[k].re + 0.5 * m[k].degree * H->lambda));
-      if (hh) PetscCall(ImmixTableSetReal(t, "hydro_min", hmin));
-      if (hk) PetscCall(ImmixTableSetReal(t, "kinetic_max", kmax));
-      if (hh && hk) PetscCall(ImmixTableSetReal(t, "gap", hmin - kmax));
-      PetscCall(ImmixTableEndRow(t));
-    }
-  else if (kind == TABLE_BLOCKS)
-    for (PetscInt k = 0; k < nb; k++) {
-      const char *hname = "-";
-      for (PetscInt s = 0; s < nm; s++)
-        if (m[s].hydrodynamic && m[s].degree == b[k].degree && m[s].ell == b[k].ell) hname = m[s].name;
-      PetscCall(ImmixTableBeginRow(t));
-      PetscCall(CommonValues(t, mix, H->lambda, h));
-      PetscCall(ImmixTableSetInt(t, "degree", b[k].degree));
-      PetscCall(ImmixTableSetInt(t, "ell", b[k].ell));
-      PetscCall(ImmixTableSetString(t, "hydro_mode", hname));
-      if (b[k].has_hydro) PetscCall(ImmixTableSetReal(t, "hydro", b[k].hydro));
-      if (b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "kinetic", b[k].kinetic));
-      if (b[k].has_hydro && b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "separation", b[k].hydro - b[k].kinetic));
-      if (hh && b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "sep_hydro_min", hmin - b[k].kinetic));
-      {
-        const char *drv = "-";
-        PetscReal   rate = 0;
-        if (b[k].degree == 1 && b[k].ell == 1) drv = "density", rate = 0;
-        if (b[k].degree == 2 && b[k].ell == 2) drv = "momentum", rate = -0.5 * H->lambda;
-        if ((b[k].degree == 3 && b[k].ell == 1) || (b[k].degree == 2 && b[k].ell == 0)) drv = "temperature", rate = 0.5 * H->lambda;
-        PetscCall(ImmixTableSetString(t, "driver", drv));
-        if (drv[0] != '-' && b[k].has_kinetic) PetscCall(ImmixTableSetReal(t, "sep_driver", rate - b[k].kinetic));
-      }
-      PetscCall(ImmixTableEndRow(t));
-    }
-  else {
-    ImmixHierarchy     Hm;
-    ImmixSpectrumBasis basis;
-    PetscCall(ImmixSpectrumGetBasis(sp, &basis)); /* monomial: the engine's coefficients, as before */
-    if (basis == IMMIX_BASIS_MONOMIAL) PetscCall(ImmixHierarchyComputeMonomial(mix, IMMIX_HIERARCHY_MAXN, &Hm));
-    else PetscCall(ImmixHierarchyCompute(mix, IMMIX_HIERARCHY_MAXN, &Hm));
-    for (PetscInt n = 1; n <= Hm.nmax; n++) {
-      PetscCall(ImmixTableBeginRow(t));
-      PetscCall(CommonValues(t, mix, Hm.lambda, h));
-      PetscCall(ImmixTableSetInt(t, "degree", 2 * n));
-      PetscCall(ImmixTableSetReal(t, "M1", Hm.M[0][n]));
-      PetscCall(ImmixTableSetReal(t, "M2", Hm.M[1][n]));
-      PetscCall(ImmixTableSetReal(t, "xi", Hm.xi[n]));
-      PetscCall(ImmixTableSetReal(t, "L11", Hm.L[n][0][0]));
-      PetscCall(ImmixTableSetReal(t, "L22", Hm.L[n][1][1]));
-      PetscCall(ImmixTableSetString(t, "steady", n <= Hm.nexist ? "yes" : "no"));
-      PetscCall(ImmixTableSetInt(t, "max_degree", 2 * Hm.nexist));
-      PetscCall(ImmixTableEndRow(t));
-    }
-  }
+  if (kind == TABLE_MODES) PetscCall(ModeRows(t, mix, h, H, nm, m, SpectrumExtremes(nm, m)));
+  else if (kind == TABLE_BLOCKS) PetscCall(BlockRows(t, mix, h, H, nm, m, nb, b, SpectrumExtremes(nm, m)));
+  else PetscCall(HierarchyRows(t, sp, mix, h));
   PetscFunctionReturn(0);
 }
 
