@@ -43,11 +43,14 @@
 #include <immix/spatial.h>
 #include <immix/dsmc.h>
 #include <immix/dsmc_checkpoint.h>
+#include <immix/dsmc_estimators.h>
+#include <immix/dsmc_ensemble.h>
 #include <immix/dsmc_multi.h>
 #include <immix/dsmc_spatial.h>
 #include <immix/dsmc_spatial_dm.h>
 #include <immix/usf.h>
 #include <immix/compare.h>
+#include <immix/compare_dsmc.h>
 #include <immix/flat.h>
 
 #endif

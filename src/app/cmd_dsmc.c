@@ -28,6 +28,9 @@
 #include <immix/dsmc.h>
 #include <immix/hcs.h>
 #include <immix/options.h>
+#include <immix/compare_dsmc.h>
+#include <immix/dsmc_ensemble.h>
+#include <immix/dsmc_estimators.h>
 #include "sweep.h"
 #include <signal.h>
 #include <stdio.h>
@@ -39,7 +42,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 #include <sys/stat.h>
-#include <gsl/gsl_fit.h>
 
 #define CKPT_MAGIC "IMMIX-DSMC-CHECKPOINT-2"
 
@@ -670,104 +672,148 @@ static PetscErrorCode RunCheckpoint(Run *r, PetscInt cur)
 }
 
 /* -------------------------------------------------------------- the run */
-static PetscErrorCode RunTasks(Run *r)
+/* the state of the task loop of this rank: timers of checkpoints and progress lines */
+typedef struct {
+  double    t_last_ckpt, t_last_prog, rate_est;
+  PetscReal interrupt_tau; /* testing: 0 once it acted */
+  PetscBool progress;
+} Loop;
+
+/* the replica being run and its counters since the last bookkeeping */
+typedef struct {
+  PetscInt     t;
+  const Point *pt;
+  double       h, t0;
+  uint64_t     n0, nlast_ckpt;
+  PetscBool    done;
+} Task;
+
+/* collisions and seconds since the last bookkeeping go to the task's record */
+static void TaskAccount(Run *r, Task *k, uint64_t n, double now)
+{
+  r->info[k->t].coll += (double)(n - k->n0);
+  r->info[k->t].seconds += now - k->t0;
+  k->n0 = n;
+  k->t0 = now;
+}
+
+/* a progress line on rank 0 (on by -dsmc_progress, or when the run is estimated to take more than 30 s) */
+static PetscErrorCode Progress(Run *r, Loop *L, const Task *k, uint64_t n, double now)
 {
   const Options *o = &r->o;
-  const PetscInt R = o->R;
-  double         t_last_ckpt, t_last_prog, rate_est = 3e7;
-  PetscReal      interrupt_tau = o->interrupt_tau;
-  PetscBool      progress      = o->progress;
+  const PetscInt R = o->R, t = k->t;
+  const Point   *pt = k->pt;
+  const double   h  = k->h;
 
   PetscFunctionBegin;
-  t_last_ckpt = t_last_prog = r->t_start;
-  for (PetscInt t = r->rank; t < r->ntasks && !r->interrupted; t += r->size) {
-    const Point *pt   = &r->pts[t / R];
-    PetscBool    done = PETSC_FALSE;
-    uint64_t     n0, ntot, nlast_ckpt;
-    double       t0;
-    const double h = 2.0 / pt->par.N;
+  if (!o->progress_set && !L->progress && now - r->t_start > 2) {
+    double rate = (r->work_done + (double)(n - k->n0)) / (now - r->t_start);
+    if (rate > 0 && (r->work_total - r->work_done) / rate > 30) L->progress = PETSC_TRUE;
+  }
+  if (L->progress && r->rank == 0 && now - L->t_last_prog >= o->progress_dt) {
+    char   left[64];
+    double rate = (double)(n - k->n0) / (now - k->t0);
+    double wd   = r->work_done + (double)n;
+    if (rate > 0) L->rate_est = rate;
+    FormatSeconds((r->work_total - wd) / L->rate_est, left, sizeof(left));
+    PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank 0: replica %" PetscInt_FMT "/%" PetscInt_FMT " of point %" PetscInt_FMT "/%" PetscInt_FMT ", %s tau %.0f of %.0f, %.1f%% of this rank's work, %.3g collisions/s, about %s left\n", t % R + 1, R, t / R + 1, r->npts, n * h < pt->par.tau_equil ? "equilibration" : "sampling", n * h < pt->par.tau_equil ? (double)n * h : (double)n * h - pt->par.tau_equil, n * h < pt->par.tau_equil ? (double)pt->par.tau_equil : (double)pt->par.tau_sample, 100.0 * wd / r->work_total, rate, left));
+    L->t_last_prog = now;
+  }
+  PetscFunctionReturn(0);
+}
 
+/* one chunk of collisions of the task, then the testing interruption, progress, a signal
+   (last checkpoint, stop) and the checkpoint interval */
+static PetscErrorCode TaskChunk(Run *r, Loop *L, Task *k)
+{
+  const Options *o     = &r->o;
+  uint64_t       n, chunk = (uint64_t)1 << 20;
+  double         now;
+  const double   h = k->h;
+
+  PetscFunctionBegin;
+  if (L->interrupt_tau > 0) {
+    uint64_t nint = (uint64_t)(L->interrupt_tau / h);
+    PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
+    if (n < nint) chunk = PetscMin(chunk, nint - n);
+  }
+  PetscCall(ImmixDSMCRun(r->sim, chunk, &k->done));
+  PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
+  now = MPI_Wtime();
+  if (L->interrupt_tau > 0 && n >= (uint64_t)(L->interrupt_tau / h) && !k->done) {
+    *ImmixCheckpointSignalFlag() = SIGINT;
+    L->interrupt_tau             = 0;
+  }
+  PetscCall(Progress(r, L, k, n, now));
+  if (*ImmixCheckpointSignalFlag()) {
+    TaskAccount(r, k, n, now);
+    PetscCall(RunCheckpoint(r, k->t));
+    PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, ImmixCheckpointSignalName(*ImmixCheckpointSignalFlag()), (double)n * h, k->t % o->R + 1, k->t / o->R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
+    r->interrupted = PETSC_TRUE;
+    PetscFunctionReturn(0);
+  }
+  if (o->ckpt[0] && !k->done && (now - L->t_last_ckpt >= o->ckpt_interval || (o->ckpt_tau > 0 && (double)(n - k->nlast_ckpt) * h >= o->ckpt_tau))) {
+    TaskAccount(r, k, n, now);
+    PetscCall(RunCheckpoint(r, k->t));
+    L->t_last_ckpt = now;
+    k->nlast_ckpt  = n;
+  }
+  PetscFunctionReturn(0);
+}
+
+/* task t: resumed (from the checkpoint) or created, run to its end or an interruption; its
+   record (complete, or partial when interrupted) */
+static PetscErrorCode RunTask(Run *r, Loop *L, PetscInt t)
+{
+  Task k = {t, &r->pts[t / r->o.R], 0, 0, 0, 0, PETSC_FALSE};
+
+  PetscFunctionBegin;
+  k.h = 2.0 / k.pt->par.N;
+  if (!(r->info[t].status == 1 && r->cur == t && r->sim)) {
+    PetscCall(ImmixDSMCCreate(&k.pt->mix, &k.pt->par, t, &r->sim));
+    r->info[t].status = 1;
+    r->info[t].coll = r->info[t].seconds = 0;
+    r->cur                               = t;
+  }
+  PetscCall(ImmixDSMCGetProgress(r->sim, &k.n0, NULL, NULL));
+  k.nlast_ckpt = k.n0;
+  k.t0         = MPI_Wtime();
+  while (!k.done && !r->interrupted) PetscCall(TaskChunk(r, L, &k));
+  PetscCall(ImmixDSMCGetResult(r->sim, r->res + (size_t)t * r->rsize));
+  if (k.done) {
+    uint64_t n;
+    PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
+    r->info[t].coll += (double)(n - k.n0);
+    r->info[t].seconds += MPI_Wtime() - k.t0;
+    r->info[t].status = 2;
+    r->work_done += (double)n;
+    PetscCall(ImmixDSMCDestroy(&r->sim));
+    r->cur = -1;
+    PetscCall(RunCheckpoint(r, -1));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* the tasks of this rank (t = rank, rank + size, ..., include/immix/dsmc_ensemble.h) */
+static PetscErrorCode RunTasks(Run *r)
+{
+  Loop L = {r->t_start, r->t_start, 3e7, r->o.interrupt_tau, r->o.progress};
+
+  PetscFunctionBegin;
+  for (PetscInt t = r->rank; t < r->ntasks && !r->interrupted; t += r->size) {
+    const Point *pt = &r->pts[t / r->o.R];
     if (r->info[t].status == 2) {
       r->work_done += (pt->par.tau_equil + pt->par.tau_sample) * pt->par.N / 2;
       continue;
     }
-    if (!(r->info[t].status == 1 && r->cur == t && r->sim)) {
-      PetscCall(ImmixDSMCCreate(&pt->mix, &pt->par, t, &r->sim));
-      r->info[t].status = 1;
-      r->info[t].coll = r->info[t].seconds = 0;
-      r->cur                               = t;
-    }
-    PetscCall(ImmixDSMCGetProgress(r->sim, &n0, &ntot, NULL));
-    nlast_ckpt = n0;
-    t0         = MPI_Wtime();
-    while (!done) {
-      uint64_t n, chunk = (uint64_t)1 << 20;
-      double   now;
-      if (interrupt_tau > 0) {
-        uint64_t nint = (uint64_t)(interrupt_tau / h);
-        PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
-        if (n < nint) chunk = PetscMin(chunk, nint - n);
-      }
-      PetscCall(ImmixDSMCRun(r->sim, chunk, &done));
-      PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
-      now = MPI_Wtime();
-      if (interrupt_tau > 0 && n >= (uint64_t)(interrupt_tau / h) && !done) {
-        *ImmixCheckpointSignalFlag() = SIGINT;
-        interrupt_tau = 0;
-      }
-      if (!o->progress_set && !progress && now - r->t_start > 2) {
-        double rate = (r->work_done + (double)(n - n0)) / (now - r->t_start);
-        if (rate > 0 && (r->work_total - r->work_done) / rate > 30) progress = PETSC_TRUE;
-      }
-      if (progress && r->rank == 0 && now - t_last_prog >= o->progress_dt) {
-        char   left[64];
-        double rate = (double)(n - n0) / (now - t0);
-        double wd   = r->work_done + (double)n;
-        if (rate > 0) rate_est = rate;
-        FormatSeconds((r->work_total - wd) / rate_est, left, sizeof(left));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank 0: replica %" PetscInt_FMT "/%" PetscInt_FMT " of point %" PetscInt_FMT "/%" PetscInt_FMT ", %s tau %.0f of %.0f, %.1f%% of this rank's work, %.3g collisions/s, about %s left\n", t % R + 1, R, t / R + 1, r->npts, n * h < pt->par.tau_equil ? "equilibration" : "sampling", n * h < pt->par.tau_equil ? (double)n * h : (double)n * h - pt->par.tau_equil, n * h < pt->par.tau_equil ? (double)pt->par.tau_equil : (double)pt->par.tau_sample, 100.0 * wd / r->work_total, rate, left));
-        t_last_prog = now;
-      }
-      if (*ImmixCheckpointSignalFlag()) {
-        r->info[t].coll += (double)(n - n0);
-        r->info[t].seconds += now - t0;
-        n0 = n;
-        t0 = now;
-        PetscCall(RunCheckpoint(r, t));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, ImmixCheckpointSignalName(*ImmixCheckpointSignalFlag()), (double)n * h, t % R + 1, t / R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
-        r->interrupted = PETSC_TRUE;
-        break;
-      }
-      if (o->ckpt[0] && !done && (now - t_last_ckpt >= o->ckpt_interval || (o->ckpt_tau > 0 && (double)(n - nlast_ckpt) * h >= o->ckpt_tau))) {
-        r->info[t].coll += (double)(n - n0);
-        r->info[t].seconds += now - t0;
-        n0 = n;
-        t0 = now;
-        PetscCall(RunCheckpoint(r, t));
-        t_last_ckpt = now;
-        nlast_ckpt  = n;
-      }
-    }
-    /* this replica's record (complete, or partial when interrupted) */
-    PetscCall(ImmixDSMCGetResult(r->sim, r->res + (size_t)t * r->rsize));
-    if (done) {
-      uint64_t n;
-      PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
-      r->info[t].coll += (double)(n - n0);
-      r->info[t].seconds += MPI_Wtime() - t0;
-      r->info[t].status = 2;
-      r->work_done += (double)n;
-      PetscCall(ImmixDSMCDestroy(&r->sim));
-      r->cur = -1;
-      PetscCall(RunCheckpoint(r, -1));
-    }
+    PetscCall(RunTask(r, &L, t));
   }
   PetscCall(ImmixDSMCDestroy(&r->sim));
   r->cur = -1;
   PetscFunctionReturn(0);
 }
 
-/* every slot has one owner: the sums are exact */
+/* every slot has one owner: the sums are exact (ImmixDSMCEnsembleReduce) */
 static PetscErrorCode Reduce(Run *r)
 {
   const PetscInt n = r->ntasks;
@@ -779,12 +825,7 @@ static PetscErrorCode Reduce(Run *r)
     r->secs[t]   = r->info[t].seconds;
     r->status[t] = r->info[t].status;
   }
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->res, (PetscMPIInt)((size_t)n * r->rsize), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->coll, (PetscMPIInt)n, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->secs, (PetscMPIInt)n, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->status, (PetscMPIInt)n, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
-  r->global_interrupted = r->interrupted ? 1 : 0;
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &r->global_interrupted, 1, MPIU_INT, MPI_MAX, PETSC_COMM_WORLD));
+  PetscCall(ImmixDSMCEnsembleReduce(PETSC_COMM_WORLD, n, r->rsize, r->res, r->coll, r->secs, r->status, r->interrupted, &r->global_interrupted));
   PetscFunctionReturn(0);
 }
 
@@ -859,45 +900,14 @@ static PetscErrorCode TableHeader(Run *r, ImmixTable tab)
   PetscFunctionReturn(0);
 }
 
-/* the row of point p: statistics of its replicas with data, theory, flags */
-static PetscErrorCode TableRow(Run *r, ImmixTable tab, PetscInt p)
+/* the theory and run-length columns of point p */
+static PetscErrorCode TheoryValues(ImmixTable tab, const Point *pt)
 {
-  const ImmixDSMCParams  par = r->o.par;
-  const PetscInt         R = r->o.R, rsize = r->rsize;
-  const Point           *pts  = r->pts;
-  const double          *res = r->res, *coll = r->coll, *secs = r->secs;
-  const PetscInt        *status = r->status;
-  double                *fitD = r->fitD, *pres = r->pres;
-
   PetscFunctionBegin;
-  const Point   *pt = &pts[p];
-  ImmixDSMCStats st;
-  PetscInt       nr = 0, npart = 0;
-  double         c = 0, sec = 0;
-  char           flags[96] = "";
-  PetscReal      nuD = (1 + pt->mix.beta[0][1]) / (2.0 * pt->mix.d), lam0 = pt->ht.ordered ? pt->ht.lambda0[0] : pt->ht.lambda0[1], f52;
-
-  for (PetscInt r = 0; r < R; r++) {
-    const PetscInt t = p * R + r;
-    c += coll[t];
-    sec += secs[t];
-    if (status[t] >= 1) {
-      /* a replica has data when any block has impurity samples */
-      double nimp = 0;
-      for (PetscInt b = 0; b < par.nblocks; b++) nimp += res[(size_t)t * rsize + (size_t)b * (rsize / par.nblocks) + IMMIX_DSMC_M_NIMP];
-      if (nimp > 0) {
-        PetscCall(PetscArraycpy(pres + (size_t)nr * rsize, res + (size_t)t * rsize, rsize));
-        nr++;
-        if (status[t] != 2) npart++;
-      }
-    }
-  }
-  PetscCall(ImmixTableBeginRow(tab));
   PetscCall(ImmixTableSetReal(tab, "mu", pt->mix.mu));
   PetscCall(ImmixTableSetReal(tab, "x1", pt->mix.x1));
   PetscCall(ImmixTableSetInt(tab, "N", pt->par.N));
   PetscCall(ImmixTableSetInt(tab, "N1", ImmixDSMCImpurities(&pt->mix, pt->par.N)));
-  PetscCall(ImmixTableSetInt(tab, "replicas", nr));
   PetscCall(ImmixTableSetString(tab, "phase", pt->ht.ordered ? "ordered" : "disordered"));
   PetscCall(ImmixTableSetReal(tab, "gamma_theory", pt->hf.gamma));
   PetscCall(ImmixTableSetReal(tab, "gamma_tracer", pt->ht.ordered ? (PetscReal)INFINITY : pt->ht.gamma));
@@ -916,87 +926,117 @@ static PetscErrorCode TableRow(Run *r, ImmixTable tab, PetscInt p)
   PetscCall(ImmixTableSetReal(tab, "tau_equil", pt->par.tau_equil));
   PetscCall(ImmixTableSetReal(tab, "tau_sample", pt->par.tau_sample));
   PetscCall(ImmixTableSetReal(tab, "lag_max", pt->par.lag_max));
-  if (sec > 0) PetscCall(ImmixTableSetReal(tab, "collisions_per_second", c / sec));
-  if (nr > 0) {
-    PetscCall(ImmixDSMCStatistics(&pt->mix, &pt->par, nr, pres, &st));
+  PetscFunctionReturn(0);
+}
+
+/* the measured columns of point p and their flags; fitD: D_D0 and its error for the scaling fit */
+static PetscErrorCode StatValues(ImmixTable tab, const Point *pt, const ImmixDSMCStats *st, PetscInt ntrack, double fitD[2], char flags[], size_t len)
+{
+  const PetscReal f52 = ImmixDSMCEq52Factor(&pt->mix, &pt->ht); /* eq. 5.2 */
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTableSetReal(tab, "gamma", st->gamma));
+  PetscCall(ImmixTableSetReal(tab, "gamma_err", st->gamma_err));
+  PetscCall(ImmixTableSetReal(tab, "E1_E", st->E1_E));
+  PetscCall(ImmixTableSetReal(tab, "E1_E_err", st->E1_E_err));
+  PetscCall(ImmixTableSetReal(tab, "Lambda4_1", st->Lambda4[0]));
+  PetscCall(ImmixTableSetReal(tab, "Lambda4_1_err", st->Lambda4_err[0]));
+  PetscCall(ImmixTableSetReal(tab, "Lambda4_2", st->Lambda4[1]));
+  PetscCall(ImmixTableSetReal(tab, "Lambda4_2_err", st->Lambda4_err[1]));
+  PetscCall(ImmixTableSetReal(tab, "lambda", st->lambda));
+  PetscCall(ImmixTableSetReal(tab, "lambda_err", st->lambda_err));
+  if (st->have_ens) {
+    PetscCall(ImmixTableSetReal(tab, "E1_E_ens", st->E1_E_ens));
+    PetscCall(ImmixTableSetReal(tab, "E1_E_ens_err", st->E1_E_ens_err));
+    PetscCall(ImmixTableSetReal(tab, "lambda_ens", st->lambda_ens));
+    PetscCall(ImmixTableSetReal(tab, "lambda_ens_err", st->lambda_ens_err));
+    PetscCall(ImmixTableSetReal(tab, "ens_eff", st->ens_eff));
+    if (st->ens_eff < 0.05) PetscCall(PetscStrlcat(flags, "fewEns,", len));
   }
-  if (nr > 0 && st.nunits > 0) {
-    PetscCall(ImmixTableSetReal(tab, "gamma", st.gamma));
-    PetscCall(ImmixTableSetReal(tab, "gamma_err", st.gamma_err));
-    PetscCall(ImmixTableSetReal(tab, "E1_E", st.E1_E));
-    PetscCall(ImmixTableSetReal(tab, "E1_E_err", st.E1_E_err));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_1", st.Lambda4[0]));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_1_err", st.Lambda4_err[0]));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_2", st.Lambda4[1]));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_2_err", st.Lambda4_err[1]));
-    PetscCall(ImmixTableSetReal(tab, "lambda", st.lambda));
-    PetscCall(ImmixTableSetReal(tab, "lambda_err", st.lambda_err));
-    if (st.have_ens) {
-      PetscCall(ImmixTableSetReal(tab, "E1_E_ens", st.E1_E_ens));
-      PetscCall(ImmixTableSetReal(tab, "E1_E_ens_err", st.E1_E_ens_err));
-      PetscCall(ImmixTableSetReal(tab, "lambda_ens", st.lambda_ens));
-      PetscCall(ImmixTableSetReal(tab, "lambda_ens_err", st.lambda_ens_err));
-      PetscCall(ImmixTableSetReal(tab, "ens_eff", st.ens_eff));
-      if (st.ens_eff < 0.05) PetscCall(PetscStrlcat(flags, "fewEns,", sizeof(flags)));
-    }
-    PetscCall(ImmixTableSetReal(tab, "ens_window", st.ens_window));
-    if (st.ens_window < 4.99 * pt->t_relax) PetscCall(PetscStrlcat(flags, "shortWin,", sizeof(flags)));
-    if (st.have_D) {
-      fitD[2 * p]     = st.D_msd;
-      fitD[2 * p + 1] = st.D_msd_err;
-      PetscCall(ImmixTableSetReal(tab, "D_D0", st.D_msd));
-      PetscCall(ImmixTableSetReal(tab, "D_D0_err", st.D_msd_err));
-      PetscCall(ImmixTableSetReal(tab, "D_D0_vacf", st.D_vacf));
-      PetscCall(ImmixTableSetReal(tab, "D_D0_vacf_err", st.D_vacf_err));
-    }
-    f52 = 2.0 * pt->mix.mred[1][0] / pt->mix.d / (nuD + lam0 / 2); /* eq. 5.2 */
-    PetscCall(ImmixTableSetReal(tab, "D_D0_eq52", f52 * st.gamma));
-    PetscCall(ImmixTableSetReal(tab, "D_D0_eq52_err", f52 * st.gamma_err));
-    if (!pt->hf.fourth_exists) PetscCall(PetscStrlcat(flags, "L4grow,", sizeof(flags)));
-    if (st.drift_p < 0.0027) PetscCall(PetscStrlcat(flags, "T1drift,", sizeof(flags)));
-    if (st.drift_L4_p < 0.0027) PetscCall(PetscStrlcat(flags, "L4drift,", sizeof(flags)));
-    if (!st.have_D && par.ntrack > 0) PetscCall(PetscStrlcat(flags, "noD,", sizeof(flags)));
+  PetscCall(ImmixTableSetReal(tab, "ens_window", st->ens_window));
+  if (st->ens_window < 4.99 * pt->t_relax) PetscCall(PetscStrlcat(flags, "shortWin,", len));
+  if (st->have_D) {
+    fitD[0] = st->D_msd;
+    fitD[1] = st->D_msd_err;
+    PetscCall(ImmixTableSetReal(tab, "D_D0", st->D_msd));
+    PetscCall(ImmixTableSetReal(tab, "D_D0_err", st->D_msd_err));
+    PetscCall(ImmixTableSetReal(tab, "D_D0_vacf", st->D_vacf));
+    PetscCall(ImmixTableSetReal(tab, "D_D0_vacf_err", st->D_vacf_err));
   }
-  if (pt->hf.fourth_exists && pt->hf.xi < 0 && pt->par.tau_sample < 20 / PetscAbsReal(pt->hf.xi)) PetscCall(PetscStrlcat(flags, "slowL4,", sizeof(flags)));
-  if (pt->par.tau_equil < pt->t_equil_need) PetscCall(PetscStrlcat(flags, "shortEq,", sizeof(flags)));
-  if (par.ntrack > 0 && pt->par.tau_sample < 10 * pt->par.lag_max) PetscCall(PetscStrlcat(flags, "shortD,", sizeof(flags)));
-  if (npart > 0 || nr < R) PetscCall(PetscStrlcat(flags, "partial,", sizeof(flags)));
-  if (!flags[0]) PetscCall(PetscStrncpy(flags, "ok", sizeof(flags)));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_eq52", f52 * st->gamma));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_eq52_err", f52 * st->gamma_err));
+  if (!pt->hf.fourth_exists) PetscCall(PetscStrlcat(flags, "L4grow,", len));
+  if (st->drift_p < 0.0027) PetscCall(PetscStrlcat(flags, "T1drift,", len));
+  if (st->drift_L4_p < 0.0027) PetscCall(PetscStrlcat(flags, "L4drift,", len));
+  if (!st->have_D && ntrack > 0) PetscCall(PetscStrlcat(flags, "noD,", len));
+  PetscFunctionReturn(0);
+}
+
+/* the flags of the run lengths and of a partial point; "ok" when none */
+static PetscErrorCode RunFlags(const Point *pt, PetscInt ntrack, PetscBool partial, char flags[], size_t len)
+{
+  PetscFunctionBegin;
+  if (pt->hf.fourth_exists && pt->hf.xi < 0 && pt->par.tau_sample < 20 / PetscAbsReal(pt->hf.xi)) PetscCall(PetscStrlcat(flags, "slowL4,", len));
+  if (pt->par.tau_equil < pt->t_equil_need) PetscCall(PetscStrlcat(flags, "shortEq,", len));
+  if (ntrack > 0 && pt->par.tau_sample < 10 * pt->par.lag_max) PetscCall(PetscStrlcat(flags, "shortD,", len));
+  if (partial) PetscCall(PetscStrlcat(flags, "partial,", len));
+  if (!flags[0]) PetscCall(PetscStrncpy(flags, "ok", len));
   else flags[strlen(flags) - 1] = 0;
-  flags[sizeof(flags) - 1] = 0;
+  flags[len - 1] = 0;
+  PetscFunctionReturn(0);
+}
+
+/* the row of point p: statistics of its replicas with data, theory, flags */
+static PetscErrorCode TableRow(Run *r, ImmixTable tab, PetscInt p)
+{
+  const PetscInt R = r->o.R;
+  const Point   *pt = &r->pts[p];
+  ImmixDSMCStats st;
+  PetscInt       nr, npart;
+  double         c = 0, sec = 0;
+  char           flags[96] = "";
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < R; k++) {
+    c += r->coll[p * R + k];
+    sec += r->secs[p * R + k];
+  }
+  PetscCall(ImmixDSMCEnsembleGather(&r->o.par, R, r->rsize, p, r->res, r->status, r->pres, &nr, &npart));
+  PetscCall(ImmixTableBeginRow(tab));
+  PetscCall(TheoryValues(tab, pt));
+  PetscCall(ImmixTableSetInt(tab, "replicas", nr));
+  if (sec > 0) PetscCall(ImmixTableSetReal(tab, "collisions_per_second", c / sec));
+  if (nr > 0) PetscCall(ImmixDSMCStatistics(&pt->mix, &pt->par, nr, r->pres, &st));
+  if (nr > 0 && st.nunits > 0) PetscCall(StatValues(tab, pt, &st, r->o.par.ntrack, &r->fitD[2 * p], flags, sizeof(flags)));
+  PetscCall(RunFlags(pt, r->o.par.ntrack, (PetscBool)(npart > 0 || nr < R), flags, sizeof(flags)));
   PetscCall(ImmixTableSetString(tab, "flags", flags));
   PetscCall(ImmixTableEndRow(tab));
   PetscFunctionReturn(0);
 }
 
+/* scaling study (issue item 7): D ~ x1^(-a) fitted over a sweep of x1 (ImmixDSMCPowerLawFit) */
 static PetscErrorCode TableFit(Run *r, ImmixTable tab)
 {
-  const ImmixSweep       sweep = r->o.sweep;
-  const PetscInt         npts  = r->npts;
-  const Point           *pts   = r->pts;
-  const double          *fitD  = r->fitD;
-  double                *lx = r->lx, *ly = r->ly, *w = r->w, *ty = r->ty;
+  const double *fitD = r->fitD;
+  double       *lx = r->lx, *ly = r->ly, *w = r->w, *ty = r->ty;
+  PetscInt      n  = 0;
 
   PetscFunctionBegin;
-  /* scaling study (issue item 7): D ~ x1^(-a) fitted over a sweep of x1 */
-  if (sweep.active && !strcmp(sweep.param, "x1") && npts >= 2) {
-    PetscInt n = 0;
-    for (PetscInt p = 0; p < npts; p++) {
-      const Point   *pt = &pts[p];
-      if (!(fitD[2 * p] > 0 && fitD[2 * p + 1] > 0)) continue;
-      lx[n] = log(pt->mix.x1);
-      ly[n] = log(fitD[2 * p]);
-      w[n]  = 1.0 / PetscSqr(fitD[2 * p + 1] / fitD[2 * p]);
-      ty[n] = log(pt->Dself);
-      n++;
-    }
-    if (n >= 2) {
-      double c0, c1, c00, c01, c11, chi2, t0, t1, t00, t01, t11, tss;
-      gsl_fit_wlinear(lx, 1, w, 1, ly, 1, (size_t)n, &c0, &c1, &c00, &c01, &c11, &chi2);
-      gsl_fit_linear(lx, 1, ty, 1, (size_t)n, &t0, &t1, &t00, &t01, &t11, &tss);
-      PetscCall(ImmixTableAddComment(tab, "scaling fit (gsl_fit_wlinear, weights 1/sigma_lnD^2, %" PetscInt_FMT " points): D_D0 ~ x1^(-a), a = %.4f +- %.4f (chi2/dof = %.3g); exact finite-x1 self-diffusion theory over the same x1: a = %.4f", n, -c1, sqrt(c11), n > 2 ? chi2 / (n - 2) : 0.0, -t1));
-    } else PetscCall(ImmixTableAddComment(tab, "scaling fit: fewer than 2 points with D_D0 and its error"));
+  if (!(r->o.sweep.active && !strcmp(r->o.sweep.param, "x1") && r->npts >= 2)) PetscFunctionReturn(0);
+  for (PetscInt p = 0; p < r->npts; p++) {
+    if (!(fitD[2 * p] > 0 && fitD[2 * p + 1] > 0)) continue;
+    lx[n] = r->pts[p].mix.x1; /* x1, D, its error and the theory's D of the fitted points */
+    ly[n] = fitD[2 * p];
+    w[n]  = fitD[2 * p + 1];
+    ty[n] = r->pts[p].Dself;
+    n++;
   }
+  if (n >= 2) {
+    double a, aerr, chi2dof, at, aterr, tss;
+    PetscCall(ImmixDSMCPowerLawFit(n, lx, ly, w, &a, &aerr, &chi2dof));
+    PetscCall(ImmixDSMCPowerLawFit(n, lx, ty, NULL, &at, &aterr, &tss));
+    PetscCall(ImmixTableAddComment(tab, "scaling fit (gsl_fit_wlinear, weights 1/sigma_lnD^2, %" PetscInt_FMT " points): D_D0 ~ x1^(-a), a = %.4f +- %.4f (chi2/dof = %.3g); exact finite-x1 self-diffusion theory over the same x1: a = %.4f", n, a, aerr, chi2dof, at));
+  } else PetscCall(ImmixTableAddComment(tab, "scaling fit: fewer than 2 points with D_D0 and its error"));
   PetscFunctionReturn(0);
 }
 
