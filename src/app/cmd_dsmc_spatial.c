@@ -9,9 +9,10 @@
 #include <immix/options.h>
 #include <immix/dsmc_spatial.h>
 #include <immix/compare.h>
+#include <immix/compare_dsmc.h>
+#include <immix/dsmc_estimators.h>
 #include <immix/dsmc_spatial_dm.h>
 #include <immix/spatial.h>
-#include <gsl/gsl_fit.h>
 #include <errno.h>
 #include <unistd.h>
 #include <sys/stat.h>
@@ -20,109 +21,6 @@ typedef struct {
   PetscReal t0, decay, min_ppc, amp_max, amp2, boltz_degree;
   char      curves[PETSC_MAX_PATH_LEN];
 } Opts;
-
-/* the coefficient a rate implies (SD.8) and its name:
-   shear eta = -(s + lambda/2) 2 rho/(mbar k^2); concentration D = -s/((mbar/2) k^2);
-   heat kappa_elastic = -(s - lambda/2)(d + 2)/(mbar k^2) (the single-gas form, exact for
-   mechanically equivalent species) */
-static PetscReal Coefficient(const ImmixMixture *mix, ImmixDSMCSpatialWave w, PetscReal k, PetscReal s, PetscReal lambda)
-{
-  const PetscReal g = 0.5 * mix->mbar * k * k;
-  switch (w) {
-  case IMMIX_DSMCS_SHEAR: return -(s + 0.5 * lambda) * mix->rho / g;
-  case IMMIX_DSMCS_CONCENTRATION: return -s / g;
-  case IMMIX_DSMCS_HEAT: return -(s - 0.5 * lambda) * (mix->d + 2) / (2 * g);
-  default: return IMMIX_INF;
-  }
-}
-
-/* SD.14: the single-gas heat coefficient of Coefficient() describes the isobaric wave only for an
-   elastic gas of mechanically equivalent species.  With cooling (any alpha < 1) or unequal
-   species the isobaric state is not one NS eigenvector: at k -> 0 it is a combination of the
-   density (clustering) mode and the temperature mode (docs/dsmc_spatial.md sect. 5, heat wave
-   at x1 = 0.2), so no coefficient is implied by the rate alone; the measured rate is kept */
-static PetscBool HeatCoefficientDefined(const ImmixMixture *mix)
-{
-  for (PetscInt i = 0; i < mix->s; i++) {
-    if (mix->m[i] != mix->m[0]) return PETSC_FALSE;
-    for (PetscInt j = 0; j < mix->s; j++)
-      if (mix->alpha[i][j] != 1) return PETSC_FALSE;
-  }
-  return PETSC_TRUE;
-}
-
-static const char *CoefName(ImmixDSMCSpatialWave w)
-{
-  return w == IMMIX_DSMCS_SHEAR ? "eta" : (w == IMMIX_DSMCS_CONCENTRATION ? "D" : "kappa_eff");
-}
-
-/* the hard-sphere theory of the collision model (-collision hard_spheres, -sonine_order M):
-   HCS (T_i/T, lambda) and eta; the shear instability from the NS shear rate
-   s(k) = -eta mbar k^2/(2 rho) - lambda/2 (SD.8 inverted): k_c^2 = -lambda rho/(eta mbar) */
-typedef struct {
-  PetscBool on, ok;
-  PetscInt  M;
-  PetscReal eta, lambda, T[IMMIX_MAXS], kc;
-} HSTheory;
-
-static PetscErrorCode HSTheoryCompute(ImmixCollision coll, const ImmixMixture *mix, HSTheory *hs)
-{
-  ImmixMultiHCS          hcs;
-  ImmixMultiCoefficients coef;
-
-  PetscFunctionBegin;
-  PetscCall(PetscMemzero(hs, sizeof(*hs)));
-  hs->on = PETSC_TRUE;
-  PetscCall(ImmixCollisionGetSonineOrder(coll, &hs->M));
-  PetscCall(ImmixCollisionHCS(coll, mix, &hcs));
-  PetscCall(ImmixCollisionTransport(coll, mix, &coef));
-  hs->lambda = hcs.lambda;
-  for (PetscInt k = 0; k < mix->s; k++) hs->T[k] = hcs.T[k];
-  hs->eta = coef.eta;
-  hs->ok  = (PetscBool)(coef.visc_status == IMMIX_COEF_OK && coef.eta > 0);
-  hs->kc  = hs->ok && hs->lambda < -1e-12 ? PetscSqrtReal(-hs->lambda * mix->rho / (hs->eta * mix->mbar)) : 0;
-  PetscFunctionReturn(0);
-}
-
-static PetscReal ExactCoefficient(const ImmixDSMCSpatialTheory *th, const HSTheory *hs, ImmixDSMCSpatialWave w)
-{
-  if (hs->on) return hs->ok && w == IMMIX_DSMCS_SHEAR ? hs->eta : IMMIX_INF;
-  if (!th->ok) return IMMIX_INF;
-  switch (w) {
-  case IMMIX_DSMCS_SHEAR: return th->tr.eta;
-  case IMMIX_DSMCS_CONCENTRATION: return th->tr.D;
-  case IMMIX_DSMCS_HEAT: return th->tr.kappa + th->tr.L; /* conductivity at fixed density (single gas: kappa + n L) */
-  default: return IMMIX_INF;
-  }
-}
-
-/* Boltzmann hydrodynamic mode of the wave at the box's k (immix spatial), where the HCS
-   moments to the degree exist; inf otherwise */
-static PetscErrorCode BoltzmannRates(const ImmixMixture *mix, const ImmixDSMCSpatialTheory *th, ImmixDSMCSpatialWave w, PetscInt degree, PetscInt nk, const PetscReal k[], PetscReal out[])
-{
-  ImmixSpatial       sp;
-  ImmixSpatialHydro *hm;
-  const char        *want = w == IMMIX_DSMCS_SHEAR ? "shear" : (w == IMMIX_DSMCS_CONCENTRATION ? "diffusion" : "temperature");
-  PetscBool          exists;
-
-  PetscFunctionBegin;
-  for (PetscInt j = 0; j < nk; j++) out[j] = IMMIX_INF;
-  if (!th->ok || w == IMMIX_DSMCS_NONE) PetscFunctionReturn(0);
-  PetscCall(ImmixSpatialExists(mix, degree, &exists, NULL)); /* HCS moments of this degree (not only the fourth: near mu+- they stop at 4 or 6) */
-  if (!exists) PetscFunctionReturn(0);
-  PetscCall(ImmixSpatialCreate(PETSC_COMM_SELF, &sp));
-  PetscCall(ImmixSpatialSetDegree(sp, degree));
-  PetscCall(ImmixSpatialSetSector(sp, w == IMMIX_DSMCS_SHEAR ? IMMIX_SPATIAL_TRANSVERSE : IMMIX_SPATIAL_LONGITUDINAL));
-  PetscCall(ImmixSpatialSetState(sp, mix));
-  PetscCall(PetscMalloc1(nk, &hm));
-  PetscCall(ImmixSpatialHydroModes(sp, nk, k, hm));
-  for (PetscInt j = 0; j < nk; j++)
-    for (PetscInt h = 0; h < hm[j].n; h++)
-      if (!strcmp(hm[j].name[h], want) && PetscAbsReal(hm[j].im[h]) < 1e-12) out[j] = hm[j].re[h];
-  PetscCall(PetscFree(hm));
-  PetscCall(ImmixSpatialDestroy(&sp));
-  PetscFunctionReturn(0);
-}
 
 /* the curves through the table's safe write (temporary file beside it, renamed; a read-only
    file refused): 0 or the errno of the first failed write.  ns holds the NS initial-value
@@ -270,328 +168,454 @@ static PetscErrorCode LockOne(void *ctx)
   PetscFunctionReturn(0);
 }
 
-/* lock: released by the caller on every path */
-static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock *lock, PetscBool *interrupted)
-{
-  ImmixMixture           base, mix;
-  ImmixDSMCSpatialParams par;
-  ImmixDSMCSpatialTheory th;
-  ImmixDSMCSpatialData   dat, dat2;
-  Opts                   o = {2.0, 1.5, 20, 0.15, 0, 4, ""};
-  PetscInt               degree = 4;
-  char                   out[PETSC_MAX_PATH_LEN];
-  PetscBool              help, unstable = PETSC_FALSE, fewppc, have2;
-  PetscReal              rate[IMMIX_DSMCS_MAXMODES], err[IMMIX_DSMCS_MAXMODES], t1[IMMIX_DSMCS_MAXMODES], boltz[IMMIX_DSMCS_MAXMODES];
-  PetscBool              okf[IMMIX_DSMCS_MAXMODES], nonlin[IMMIX_DSMCS_MAXMODES];
-  PetscReal              Lc = IMMIX_INF, lam, grow_shear = 0, grow_long = 0;
-  PetscBool              start_hcs = PETSC_TRUE, decompose = PETSC_FALSE;
+/* everything one run of the command computes */
+typedef struct {
+  ImmixMixture               base, mix;
+  ImmixDSMCSpatialParams     par;
+  ImmixDSMCSpatialTheory     th;
+  ImmixDSMCSpatialHSTheory   hs;
+  ImmixDSMCSpatialData       dat, dat2;
   ImmixDSMCSpatialSwarmStats st;
-  ImmixDSMCSpatialMigrate    migrate = IMMIX_DSMCS_MIGRATE_NEIGHBOUR;
+  ImmixDSMCSpatialMigrate    migrate;
   ImmixDSMCSpatialControl    ctl;
-  HSTheory                   hs;
-  PetscBool                  lchecked;
-  PetscReal                  lam_exact;
+  Opts                       o;
+  PetscInt                   degree;
+  char                       out[PETSC_MAX_PATH_LEN];
+  PetscBool                  unstable, fewppc, have2, start_hcs, decompose, lchecked;
+  PetscReal                  rate[IMMIX_DSMCS_MAXMODES], err[IMMIX_DSMCS_MAXMODES], t1[IMMIX_DSMCS_MAXMODES], boltz[IMMIX_DSMCS_MAXMODES];
+  PetscBool                  okf[IMMIX_DSMCS_MAXMODES], nonlin[IMMIX_DSMCS_MAXMODES];
+  PetscReal                  Lc, lam, grow_shear, grow_long, lam_exact;
+} Ctx;
+
+static PetscErrorCode ParseOptions(Ctx *c, PetscBool *help)
+{
+  Opts *o = &c->o;
 
   PetscFunctionBegin;
-  PetscCall(PetscMemzero(&hs, sizeof(hs)));
-  PetscCall(ImmixDSMCSpatialControlSetDefaults(&ctl));
-  ctl.stop = ImmixCheckpointSignalFlag();
-  PetscCall(ImmixMixtureSetDefaults(&base));
-  PetscCall(ImmixMixtureSetContext(&base, ImmixAppContext()));
-  PetscCall(ImmixMixtureSetFromOptions(&base));
-  PetscCall(ImmixDSMCSpatialParamsSetDefaults(&par));
-  PetscCall(ImmixDSMCSpatialParamsSetFromOptions(PETSC_COMM_WORLD, &par));
+  PetscCall(ImmixDSMCSpatialControlSetDefaults(&c->ctl));
+  c->ctl.stop = ImmixCheckpointSignalFlag();
+  PetscCall(ImmixMixtureSetDefaults(&c->base));
+  PetscCall(ImmixMixtureSetContext(&c->base, ImmixAppContext()));
+  PetscCall(ImmixMixtureSetFromOptions(&c->base));
+  PetscCall(ImmixDSMCSpatialParamsSetDefaults(&c->par));
+  PetscCall(ImmixDSMCSpatialParamsSetFromOptions(PETSC_COMM_WORLD, &c->par));
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "immix dsmc-spatial: fits, flags, output", NULL);
-  PetscCall(ImmixOptionsRealMacro("-dsmcs_fit_t0", "Start of the fit window, tau after the wave (kinetic transients)", 0, PETSC_FALSE, 1e9, &o.t0, NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmcs_fit_decay", "The fit ends where the mean amplitude has decayed by exp(-decay) from the window start", 0, PETSC_TRUE, 20, &o.decay, NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmcs_min_ppc", "Flag fewppc below this mean number of particles per cell", 0, PETSC_FALSE, 1e9, &o.min_ppc, NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmcs_amp_max", "Flag nonlinear when A x modes exceeds this and no second amplitude is run", 0, PETSC_TRUE, 1, &o.amp_max, NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmcs_amp2", "Second amplitude: the run is repeated with it (seeds shifted by replicas) and rates differing by > 3 sigma are flagged nonlinear (0: none)", 0, PETSC_FALSE, 1, &o.amp2, NULL));
-  PetscCall(ImmixOptionsIntMacro("-dsmcs_boltz_degree", "Truncation degree of the Boltzmann modes (immix spatial)", 2, 8, &degree, NULL));
-  PetscCall(PetscOptionsBool("-dsmcs_start_hcs", "Start from Maxwellians at the exact HCS partial temperatures T_i = p_i^* T/x_i (binary; else all T_i = T)", NULL, start_hcs, &start_hcs, NULL));
-  PetscCall(PetscOptionsBool("-dsmcs_decompose", "Decompose the box over the MPI ranks (DMDA cells, DMSwarm particles; results identical for any number of ranks, other random streams than the default replica-per-rank run)", NULL, decompose, &decompose, NULL));
-  PetscCall(PetscOptionsEnum("-dsmcs_migrate", "With -dsmcs_decompose: how particles change rank: neighbour (one message per neighbouring rank) or dmswarm (DMSwarmMigrate); the results are the same", NULL, ImmixDSMCSpatialMigrates, (PetscEnum)migrate, (PetscEnum *)&migrate, NULL));
-  PetscCall(PetscOptionsString("-dsmcs_curves", "File for the replica-mean amplitudes vs tau", NULL, o.curves, o.curves, sizeof(o.curves), NULL));
-  PetscCall(PetscOptionsString("-checkpoint", "Checkpoint file (rank k of a parallel run writes FILE.k; the -dsmcs_amp2 run FILE.amp2; FILE.lock, FILE.k.lock keep a second run off)", NULL, ctl.checkpoint, ctl.checkpoint, sizeof(ctl.checkpoint), NULL));
-  PetscCall(ImmixOptionsRealMacro("-checkpoint_interval", "Seconds of wall time between checkpoints (also after each replica and on SIGINT/SIGTERM)", 0, PETSC_TRUE, 1e12, &ctl.interval, NULL));
-  PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint file (the simulation parameters must be those of the original run)", NULL, ctl.restart, ctl.restart, sizeof(ctl.restart), NULL));
-  PetscCall(ImmixOptionsRealMacro("-dsmcs_interrupt_tau", "Testing: act as on SIGINT when the running replica reaches this tau (0: off)", 0, PETSC_FALSE, 1e12, &ctl.interrupt_tau, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmcs_fit_t0", "Start of the fit window, tau after the wave (kinetic transients)", 0, PETSC_FALSE, 1e9, &o->t0, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmcs_fit_decay", "The fit ends where the mean amplitude has decayed by exp(-decay) from the window start", 0, PETSC_TRUE, 20, &o->decay, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmcs_min_ppc", "Flag fewppc below this mean number of particles per cell", 0, PETSC_FALSE, 1e9, &o->min_ppc, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmcs_amp_max", "Flag nonlinear when A x modes exceeds this and no second amplitude is run", 0, PETSC_TRUE, 1, &o->amp_max, NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmcs_amp2", "Second amplitude: the run is repeated with it (seeds shifted by replicas) and rates differing by > 3 sigma are flagged nonlinear (0: none)", 0, PETSC_FALSE, 1, &o->amp2, NULL));
+  PetscCall(ImmixOptionsIntMacro("-dsmcs_boltz_degree", "Truncation degree of the Boltzmann modes (immix spatial)", 2, 8, &c->degree, NULL));
+  PetscCall(PetscOptionsBool("-dsmcs_start_hcs", "Start from Maxwellians at the exact HCS partial temperatures T_i = p_i^* T/x_i (binary; else all T_i = T)", NULL, c->start_hcs, &c->start_hcs, NULL));
+  PetscCall(PetscOptionsBool("-dsmcs_decompose", "Decompose the box over the MPI ranks (DMDA cells, DMSwarm particles; results identical for any number of ranks, other random streams than the default replica-per-rank run)", NULL, c->decompose, &c->decompose, NULL));
+  PetscCall(PetscOptionsEnum("-dsmcs_migrate", "With -dsmcs_decompose: how particles change rank: neighbour (one message per neighbouring rank) or dmswarm (DMSwarmMigrate); the results are the same", NULL, ImmixDSMCSpatialMigrates, (PetscEnum)c->migrate, (PetscEnum *)&c->migrate, NULL));
+  PetscCall(PetscOptionsString("-dsmcs_curves", "File for the replica-mean amplitudes vs tau", NULL, o->curves, o->curves, sizeof(o->curves), NULL));
+  PetscCall(PetscOptionsString("-checkpoint", "Checkpoint file (rank k of a parallel run writes FILE.k; the -dsmcs_amp2 run FILE.amp2; FILE.lock, FILE.k.lock keep a second run off)", NULL, c->ctl.checkpoint, c->ctl.checkpoint, sizeof(c->ctl.checkpoint), NULL));
+  PetscCall(ImmixOptionsRealMacro("-checkpoint_interval", "Seconds of wall time between checkpoints (also after each replica and on SIGINT/SIGTERM)", 0, PETSC_TRUE, 1e12, &c->ctl.interval, NULL));
+  PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint file (the simulation parameters must be those of the original run)", NULL, c->ctl.restart, c->ctl.restart, sizeof(c->ctl.restart), NULL));
+  PetscCall(ImmixOptionsRealMacro("-dsmcs_interrupt_tau", "Testing: act as on SIGINT when the running replica reaches this tau (0: off)", 0, PETSC_FALSE, 1e12, &c->ctl.interrupt_tau, NULL));
   PetscOptionsEnd();
   { /* a folder given to -restart: named as -restart (it also becomes the -checkpoint file) */
     struct stat sb;
-    PetscCheck(!(ctl.restart[0] && stat(ctl.restart, &sb) == 0 && S_ISDIR(sb.st_mode)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is a directory, not a checkpoint file", ctl.restart);
+    PetscCheck(!(c->ctl.restart[0] && stat(c->ctl.restart, &sb) == 0 && S_ISDIR(sb.st_mode)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is a directory, not a checkpoint file", c->ctl.restart);
   }
-  if (ctl.restart[0] && !ctl.checkpoint[0]) PetscCall(PetscStrncpy(ctl.checkpoint, ctl.restart, sizeof(ctl.checkpoint)));
-  PetscCall(ImmixAppGetOutput(out, sizeof(out)));
+  if (c->ctl.restart[0] && !c->ctl.checkpoint[0]) PetscCall(PetscStrncpy(c->ctl.checkpoint, c->ctl.restart, sizeof(c->ctl.checkpoint)));
+  PetscCall(ImmixAppGetOutput(c->out, sizeof(c->out)));
   PetscCall(ImmixOptionsCheckUnused());
-  PetscCall(ImmixAppHelpOnly(&help));
-  if (help) PetscFunctionReturn(0);
-  if (decompose) { /* the decomposed gas (spatial_dm.c) has the Maxwell and hard-sphere cell kernels, no checkpoints */
-    const char *other = ctl.checkpoint[0] ? (ctl.restart[0] ? "-restart" : "-checkpoint") : ctl.interrupt_tau > 0 ? "-dsmcs_interrupt_tau" : NULL;
+  PetscCall(ImmixAppHelpOnly(help));
+  PetscFunctionReturn(0);
+}
+
+/* refusals, the checkpoint lock of every rank and the memory/time estimate, before any allocation */
+static PetscErrorCode Admit(Ctx *c, ImmixCheckpointLock *lock)
+{
+  const ImmixDSMCSpatialControl *ctl = &c->ctl;
+  const ImmixDSMCSpatialParams  *par = &c->par;
+
+  PetscFunctionBegin;
+  if (c->decompose) { /* the decomposed gas (spatial_dm.c) has the Maxwell and hard-sphere cell kernels, no checkpoints */
+    const char *other = ctl->checkpoint[0] ? (ctl->restart[0] ? "-restart" : "-checkpoint") : ctl->interrupt_tau > 0 ? "-dsmcs_interrupt_tau" : NULL;
     PetscCheck(!other, PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "option -dsmcs_decompose: not with %s (the decomposed gas has no checkpoint/restart yet)", other);
   }
-  PetscCheck(!base.tracer, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -tracer: the DSMC simulates a finite mole fraction; give -x1");
-  if (ctl.checkpoint[0]) { /* every rank or none holds its lock; a refusal names the file and the holder */
-    LockStep ls = {ctl.checkpoint, lock};
+  PetscCheck(!c->base.tracer, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -tracer: the DSMC simulates a finite mole fraction; give -x1");
+  if (ctl->checkpoint[0]) { /* every rank or none holds its lock; a refusal names the file and the holder */
+    LockStep ls = {ctl->checkpoint, lock};
     PetscCall(ImmixAppCollective(PETSC_COMM_WORLD, "dsmc-spatial", LockOne, &ls));
   }
-
   { /* the gas (two copies of z, u[d], dz, species; the cell index) and the cells (spatial.c), as immix dsmc estimates: refused before any allocation */
-    const double d = (double)base.d, per = 2 * (3 * sizeof(double) + d * sizeof(double) + sizeof(int)) + sizeof(PetscInt), cell = 3 * sizeof(double) + 2 * sizeof(PetscInt);
+    const double d = (double)c->base.d, per = 2 * (3 * sizeof(double) + d * sizeof(double) + sizeof(int)) + sizeof(PetscInt), cell = 3 * sizeof(double) + 2 * sizeof(PetscInt);
     char         detail[256];
-    PetscCall(PetscSNPrintf(detail, sizeof(detail), "%.0f bytes per particle x N = %.4g + %.0f bytes per cell x %.4g cells", per, (double)par.N, cell, (double)par.ncells));
-    PetscCall(ImmixAppCheckResources("dsmc-spatial", per * (double)par.N + cell * (double)par.ncells + 1e6, detail, "-N or -dsmcs_cells", ((0.5 * (double)par.N + 2.0 * par.ncells / par.dt) * (double)(par.tau_equil + par.tau_run)) * (double)par.replicas * (o.amp2 > 0 ? 2 : 1))); /* collisions, plus every cell visited per step at the cost of about 2 */
+    PetscCall(PetscSNPrintf(detail, sizeof(detail), "%.0f bytes per particle x N = %.4g + %.0f bytes per cell x %.4g cells", per, (double)par->N, cell, (double)par->ncells));
+    PetscCall(ImmixAppCheckResources("dsmc-spatial", per * (double)par->N + cell * (double)par->ncells + 1e6, detail, "-N or -dsmcs_cells", ((0.5 * (double)par->N + 2.0 * par->ncells / par->dt) * (double)(par->tau_equil + par->tau_run)) * (double)par->replicas * (c->o.amp2 > 0 ? 2 : 1))); /* collisions, plus every cell visited per step at the cost of about 2 */
   }
-  PetscCall(ImmixDSMCSpatialRealisedMixture(&base, par.N, &mix));
-  if (coll) { /* hard spheres: the Maxwell-model predictions do not apply */
-    PetscCall(PetscMemzero(&th, sizeof(th)));
-    PetscCall(HSTheoryCompute(coll, &mix, &hs));
-    par.kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
-    if (hs.ok) {
-      Lc       = hs.kc > 0 ? 2 * PETSC_PI / hs.kc : IMMIX_INF;
-      unstable = (PetscBool)(par.L > Lc);
-      grow_shear = -hs.eta * mix.mbar * PetscSqr(2 * PETSC_PI / par.L) / (2 * mix.rho) - 0.5 * hs.lambda;
-    }
-    if (start_hcs)
-      for (PetscInt k = 0; k < mix.s; k++) par.T0[k] = hs.T[k];
-  } else PetscCall(ImmixDSMCSpatialTheoryCompute(&mix, &th));
-  lchecked  = (PetscBool)(th.ok || hs.ok);
-  lam_exact = hs.on ? hs.lambda : (th.ok ? th.hcs.lambda : IMMIX_INF);
-  if (th.ok) { /* SD.7: the box's longest wave k_1 = 2 pi/L must not grow (shear: L < 2 pi/k_c) */
-    Lc = th.kc_shear > 0 ? 2 * PETSC_PI / th.kc_shear : IMMIX_INF;
-    PetscCall(ImmixDSMCSpatialTheoryGrowth(&mix, &th, 2 * PETSC_PI / par.L, &grow_shear, &grow_long));
-    unstable = (PetscBool)(par.L > Lc); /* longitudinal growth: a warning only (SD.7) */
-  }
-  if (th.ok && start_hcs) { /* start at the HCS partial temperatures T_i/T = p_i^* over x_i */
-    par.T0[0] = th.hcs.p[0] / mix.x[0];
-    par.T0[1] = th.hcs.p[1] / mix.x[1];
-  }
-  fewppc = (PetscBool)((PetscReal)par.N / par.ncells < o.min_ppc);
+  PetscFunctionReturn(0);
+}
 
-  if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &par, migrate, &dat, &st));
-  else PetscCall(ImmixDSMCSpatialRunControlled(PETSC_COMM_WORLD, &mix, &par, &ctl, &dat));
-  have2 = (PetscBool)(o.amp2 > 0 && par.wave != IMMIX_DSMCS_NONE && dat.complete);
-  if (have2) {
-    ImmixDSMCSpatialParams  p2 = par;
-    ImmixDSMCSpatialControl c2 = ctl;
-    p2.amp                     = o.amp2;
-    p2.seed                    = par.seed + (unsigned long)par.replicas;
-    if (decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &mix, &p2, migrate, &dat2, NULL));
-    else {
-      PetscCall(SecondRunControl(&ctl, &c2));
-      PetscCall(ImmixDSMCSpatialRunControlled(PETSC_COMM_WORLD, &mix, &p2, &c2, &dat2));
+/* the theory at the simulated mixture: the instability length, the start temperatures */
+static PetscErrorCode SetUpTheory(Ctx *c, ImmixCollision coll)
+{
+  ImmixDSMCSpatialParams *par = &c->par;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCSpatialRealisedMixture(&c->base, par->N, &c->mix));
+  if (coll) { /* hard spheres: the Maxwell-model predictions do not apply */
+    PetscCall(PetscMemzero(&c->th, sizeof(c->th)));
+    PetscCall(ImmixDSMCSpatialHSTheoryCompute(coll, &c->mix, &c->hs));
+    par->kernel = IMMIX_DSMC_KERNEL_HARD_SPHERES;
+    if (c->hs.ok) {
+      c->Lc         = c->hs.kc > 0 ? 2 * PETSC_PI / c->hs.kc : IMMIX_INF;
+      c->unstable   = (PetscBool)(par->L > c->Lc);
+      c->grow_shear = ImmixDSMCSpatialHSShearRate(&c->mix, &c->hs, 2 * PETSC_PI / par->L);
     }
-    if (!dat2.complete) { /* interrupted in the second run: its rates are not compared */
-      dat.complete = PETSC_FALSE;
-      dat.stop_tau = dat2.stop_tau;
-      PetscCall(ImmixDSMCSpatialDataFree(&dat2));
-      have2 = PETSC_FALSE;
+  } else PetscCall(ImmixDSMCSpatialTheoryCompute(&c->mix, &c->th));
+  c->lchecked  = (PetscBool)(c->th.ok || c->hs.ok);
+  c->lam_exact = c->hs.on ? c->hs.lambda : (c->th.ok ? c->th.hcs.lambda : IMMIX_INF);
+  if (c->th.ok) { /* SD.7: the box's longest wave k_1 = 2 pi/L must not grow (shear: L < 2 pi/k_c) */
+    c->Lc = c->th.kc_shear > 0 ? 2 * PETSC_PI / c->th.kc_shear : IMMIX_INF;
+    PetscCall(ImmixDSMCSpatialTheoryGrowth(&c->mix, &c->th, 2 * PETSC_PI / par->L, &c->grow_shear, &c->grow_long));
+    c->unstable = (PetscBool)(par->L > c->Lc); /* longitudinal growth: a warning only (SD.7) */
+  }
+  if (c->start_hcs) PetscCall(ImmixDSMCSpatialStartTemperatures(&c->mix, &c->th, &c->hs, par->T0)); /* the HCS partial temperatures */
+  c->fewppc = (PetscBool)((PetscReal)par->N / par->ncells < c->o.min_ppc);
+  PetscFunctionReturn(0);
+}
+
+/* the run, and the run at the second amplitude (-dsmcs_amp2) when the first was complete */
+static PetscErrorCode Simulate(Ctx *c)
+{
+  PetscFunctionBegin;
+  if (c->decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &c->mix, &c->par, c->migrate, &c->dat, &c->st));
+  else PetscCall(ImmixDSMCSpatialRunControlled(PETSC_COMM_WORLD, &c->mix, &c->par, &c->ctl, &c->dat));
+  c->have2 = (PetscBool)(c->o.amp2 > 0 && c->par.wave != IMMIX_DSMCS_NONE && c->dat.complete);
+  if (c->have2) {
+    ImmixDSMCSpatialParams  p2 = c->par;
+    ImmixDSMCSpatialControl c2 = c->ctl;
+    p2.amp                     = c->o.amp2;
+    p2.seed                    = c->par.seed + (unsigned long)c->par.replicas;
+    if (c->decompose) PetscCall(ImmixDSMCSpatialRunDecomposed(PETSC_COMM_WORLD, &c->mix, &p2, c->migrate, &c->dat2, NULL));
+    else {
+      PetscCall(SecondRunControl(&c->ctl, &c2));
+      PetscCall(ImmixDSMCSpatialRunControlled(PETSC_COMM_WORLD, &c->mix, &p2, &c2, &c->dat2));
+    }
+    if (!c->dat2.complete) { /* interrupted in the second run: its rates are not compared */
+      c->dat.complete = PETSC_FALSE;
+      c->dat.stop_tau = c->dat2.stop_tau;
+      PetscCall(ImmixDSMCSpatialDataFree(&c->dat2));
+      c->have2 = PETSC_FALSE;
     }
   }
-  *interrupted = (PetscBool)!dat.complete;
-  lam = dat.lambda_mean;
-  for (PetscInt n = 0; n < dat.nmodes; n++) {
-    PetscCall(ImmixDSMCSpatialFitRate(&dat, n, o.t0, o.decay, &rate[n], &err[n], &t1[n], &okf[n]));
-    nonlin[n] = (PetscBool)(!have2 && par.amp * par.nmodes > o.amp_max);
-    if (have2 && okf[n]) {
+  PetscFunctionReturn(0);
+}
+
+/* the decay rate of every harmonic, its linearity against the second amplitude, the Boltzmann modes */
+static PetscErrorCode FitRates(Ctx *c, ImmixTable t)
+{
+  const ImmixDSMCSpatialData *dat = &c->dat;
+  const Opts                 *o   = &c->o;
+
+  PetscFunctionBegin;
+  c->lam = dat->lambda_mean;
+  for (PetscInt n = 0; n < dat->nmodes; n++) {
+    PetscCall(ImmixDSMCSpatialFitRate(dat, n, o->t0, o->decay, &c->rate[n], &c->err[n], &c->t1[n], &c->okf[n]));
+    c->nonlin[n] = (PetscBool)(!c->have2 && c->par.amp * c->par.nmodes > o->amp_max);
+    if (c->have2 && c->okf[n]) {
       PetscReal r2, e2, tt;
       PetscBool ok2;
-      PetscCall(ImmixDSMCSpatialFitRate(&dat2, n, o.t0, o.decay, &r2, &e2, &tt, &ok2));
-      nonlin[n] = (PetscBool)(!ok2 || PetscAbsReal(r2 - rate[n]) > 3 * PetscSqrtReal(err[n] * err[n] + e2 * e2));
-      PetscCall(ImmixTableAddComment(t, "linearity: k = %.6g: rate %.6g +- %.2g at A = %g, %.6g +- %.2g at A = %g", (double)dat.k[n], (double)rate[n], (double)err[n], (double)par.amp, (double)r2, (double)e2, (double)o.amp2));
+      PetscCall(ImmixDSMCSpatialFitRate(&c->dat2, n, o->t0, o->decay, &r2, &e2, &tt, &ok2));
+      c->nonlin[n] = (PetscBool)(!ok2 || PetscAbsReal(r2 - c->rate[n]) > 3 * PetscSqrtReal(c->err[n] * c->err[n] + e2 * e2));
+      PetscCall(ImmixTableAddComment(t, "linearity: k = %.6g: rate %.6g +- %.2g at A = %g, %.6g +- %.2g at A = %g", (double)dat->k[n], (double)c->rate[n], (double)c->err[n], (double)c->par.amp, (double)r2, (double)e2, (double)o->amp2));
     }
   }
-  PetscCall(BoltzmannRates(&mix, &th, par.wave, degree, dat.nmodes, dat.k, boltz));
-  PetscCall(WriteCurves(o.curves, &dat, &mix, hs.on ? NULL : &th, par.wave, degree));
+  PetscCall(ImmixDSMCSpatialBoltzmannRates(&c->mix, &c->th, c->par.wave, c->degree, dat->nmodes, dat->k, c->boltz));
+  PetscFunctionReturn(0);
+}
 
-  PetscCall(ImmixAppTableHeader(t, "dsmc-spatial", &mix));
-  PetscCall(ImmixTableAddComment(t, "simulation: N = %" PetscInt_FMT " (N1 = %" PetscInt_FMT "), %" PetscInt_FMT " cells, L = %g l, %" PetscInt_FMT " replicas (seeds %lu + r), h = %g, tau_equil %g, tau_run %g, wave %s, A = %g x %" PetscInt_FMT " harmonics, theta_tau %g%s", par.N, dat.Nk[0], par.ncells, (double)par.L, par.replicas, par.seed, (double)par.dt, (double)par.tau_equil, (double)par.tau_run, ImmixDSMCSpatialWaves[par.wave], (double)par.amp, par.nmodes, (double)par.theta_tau, par.fixed_rate ? ", FIXED RATE (check mode)" : ""));
-  PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions, rms(theta_c - 1) = %.3g", (double)dat.lambda_mean, (double)dat.lambda_err, (double)lam_exact, (double)dat.collisions, (double)dat.theta_sd));
-  PetscCall(ImmixTableAddComment(t, "timing: %.3g s of wall time for this process's part, %.3g collisions/s per rank", (double)dat.seconds, (double)dat.collisions_per_second));
-  if (decompose) { /* the last replica's layout and traffic (docs/dsmc_spatial.md sect. 9) */
-    const double per = st.size > 1 && st.steps > 0 ? st.sent / st.steps / st.size : 0;
-    PetscCall(ImmixTableAddComment(t, "decomposition: %d ranks, %" PetscInt_FMT "-%" PetscInt_FMT " cells per rank (DMDA), DMSwarm particles of %g bytes (fields), %.4g particles = %.4g bytes migrated per step per rank boundary (%s), %.3g of the step time in the migration and %.3g in the per-cell reductions (rank 0)", (int)st.size, st.cells_min, st.cells_max, st.bytes_fields, per, per * st.bytes_per_point, ImmixDSMCSpatialMigrates[migrate], st.seconds > 0 ? st.seconds_migrate / st.seconds : 0.0, st.seconds > 0 ? st.seconds_reduce / st.seconds : 0.0));
+/* the comments on the simulation, its measurement and the theory */
+static PetscErrorCode RunComments(const Ctx *c, ImmixTable t)
+{
+  const ImmixDSMCSpatialParams *par = &c->par;
+  const ImmixDSMCSpatialData   *dat = &c->dat;
+  const ImmixDSMCSpatialTheory *th  = &c->th;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixAppTableHeader(t, "dsmc-spatial", &c->mix));
+  PetscCall(ImmixTableAddComment(t, "simulation: N = %" PetscInt_FMT " (N1 = %" PetscInt_FMT "), %" PetscInt_FMT " cells, L = %g l, %" PetscInt_FMT " replicas (seeds %lu + r), h = %g, tau_equil %g, tau_run %g, wave %s, A = %g x %" PetscInt_FMT " harmonics, theta_tau %g%s", par->N, dat->Nk[0], par->ncells, (double)par->L, par->replicas, par->seed, (double)par->dt, (double)par->tau_equil, (double)par->tau_run, ImmixDSMCSpatialWaves[par->wave], (double)par->amp, par->nmodes, (double)par->theta_tau, par->fixed_rate ? ", FIXED RATE (check mode)" : ""));
+  PetscCall(ImmixTableAddComment(t, "measured: lambda = %.8g +- %.2g (exact %.8g), %.4g collisions, rms(theta_c - 1) = %.3g", (double)dat->lambda_mean, (double)dat->lambda_err, (double)c->lam_exact, (double)dat->collisions, (double)dat->theta_sd));
+  PetscCall(ImmixTableAddComment(t, "timing: %.3g s of wall time for this process's part, %.3g collisions/s per rank", (double)dat->seconds, (double)dat->collisions_per_second));
+  if (c->decompose) { /* the last replica's layout and traffic (docs/dsmc_spatial.md sect. 9) */
+    const ImmixDSMCSpatialSwarmStats *st  = &c->st;
+    const double                      per = st->size > 1 && st->steps > 0 ? st->sent / st->steps / st->size : 0;
+    PetscCall(ImmixTableAddComment(t, "decomposition: %d ranks, %" PetscInt_FMT "-%" PetscInt_FMT " cells per rank (DMDA), DMSwarm particles of %g bytes (fields), %.4g particles = %.4g bytes migrated per step per rank boundary (%s), %.3g of the step time in the migration and %.3g in the per-cell reductions (rank 0)", (int)st->size, st->cells_min, st->cells_max, st->bytes_fields, per, per * st->bytes_per_point, ImmixDSMCSpatialMigrates[c->migrate], st->seconds > 0 ? st->seconds_migrate / st->seconds : 0.0, st->seconds > 0 ? st->seconds_reduce / st->seconds : 0.0));
   }
-  if (!dat.complete) PetscCall(ImmixTableAddComment(t, "INCOMPLETE: interrupted (tau %.6g of the running replica); the rows use the %" PetscInt_FMT " finished of %" PetscInt_FMT " replicas (flag incomplete)%s", (double)dat.stop_tau, dat.nrep, dat.nrep_total, ctl.checkpoint[0] ? "; continue with -restart" : "; no -checkpoint was given"));
-  if (th.ok) {
-    PetscCall(ImmixTableAddComment(t, "theory at the simulated x1 (%s HCS fourth moments): eta = %.8g, D = %.8g, D_self = %.8g (velocity correlation time %.4g), kappa + L = %.8g, D0 = %.8g; NS instability: k_c l = %.6g (shear), %.6g (longitudinal), critical box length L_c = %.6g l", th.cumulant == IMMIX_CUMULANT_EXACT ? "exact" : "Gaussian", (double)th.tr.eta, (double)th.tr.D, (double)(th.Dself_D0 * th.D0), (double)th.tcorr, (double)(th.tr.kappa + th.tr.L), (double)th.D0, (double)th.kc_shear, (double)th.kc_long, (double)Lc));
-    if (th.kgrow_long > 0 || th.kgrow_shear > 0) PetscCall(ImmixTableAddComment(t, "note: the NS modes grow again for k l > %.4g (longitudinal) / %.4g (shear; 0: never): the NS heat mode with a positive k^2 coefficient, not an HCS instability (docs/dsmc_spatial.md SD.7)", (double)th.kgrow_long, (double)th.kgrow_shear));
-  } else if (hs.on) {
-    PetscCall(ImmixTableAddComment(t, "hard-sphere cell kernel (SD.12; tau = int nu_HS dt, nu_HS = n sigma_s^(d-1) sqrt(2T/m_s), l = v0/nu_HS); theory of -collision hard_spheres at Sonine order %" PetscInt_FMT ": lambda = %.8g, eta = %.8g (the exact column: eta only); NS shear instability k_c l = %.6g, critical box length L_c = %.6g l", hs.M, (double)hs.lambda, (double)hs.eta, (double)hs.kc, (double)Lc));
-    if (!hs.ok) PetscCall(ImmixTableAddComment(t, "WARNING: the hard-sphere viscosity is not available at this state: the box L = %g l is not checked against the instability length (flag Lunchecked)", (double)par.L));
+  if (!dat->complete) PetscCall(ImmixTableAddComment(t, "INCOMPLETE: interrupted (tau %.6g of the running replica); the rows use the %" PetscInt_FMT " finished of %" PetscInt_FMT " replicas (flag incomplete)%s", (double)dat->stop_tau, dat->nrep, dat->nrep_total, c->ctl.checkpoint[0] ? "; continue with -restart" : "; no -checkpoint was given"));
+  if (th->ok) {
+    PetscCall(ImmixTableAddComment(t, "theory at the simulated x1 (%s HCS fourth moments): eta = %.8g, D = %.8g, D_self = %.8g (velocity correlation time %.4g), kappa + L = %.8g, D0 = %.8g; NS instability: k_c l = %.6g (shear), %.6g (longitudinal), critical box length L_c = %.6g l", th->cumulant == IMMIX_CUMULANT_EXACT ? "exact" : "Gaussian", (double)th->tr.eta, (double)th->tr.D, (double)(th->Dself_D0 * th->D0), (double)th->tcorr, (double)(th->tr.kappa + th->tr.L), (double)th->D0, (double)th->kc_shear, (double)th->kc_long, (double)c->Lc));
+    if (th->kgrow_long > 0 || th->kgrow_shear > 0) PetscCall(ImmixTableAddComment(t, "note: the NS modes grow again for k l > %.4g (longitudinal) / %.4g (shear; 0: never): the NS heat mode with a positive k^2 coefficient, not an HCS instability (docs/dsmc_spatial.md SD.7)", (double)th->kgrow_long, (double)th->kgrow_shear));
+  } else if (c->hs.on) {
+    PetscCall(ImmixTableAddComment(t, "hard-sphere cell kernel (SD.12; tau = int nu_HS dt, nu_HS = n sigma_s^(d-1) sqrt(2T/m_s), l = v0/nu_HS); theory of -collision hard_spheres at Sonine order %" PetscInt_FMT ": lambda = %.8g, eta = %.8g (the exact column: eta only); NS shear instability k_c l = %.6g, critical box length L_c = %.6g l", c->hs.M, (double)c->hs.lambda, (double)c->hs.eta, (double)c->hs.kc, (double)c->Lc));
+    if (!c->hs.ok) PetscCall(ImmixTableAddComment(t, "WARNING: the hard-sphere viscosity is not available at this state: the box L = %g l is not checked against the instability length (flag Lunchecked)", (double)par->L));
   } else {
     PetscCall(ImmixTableAddComment(t, "theory: not available here (s != 2 or a coefficient does not exist): exact columns inf"));
-    PetscCall(ImmixTableAddComment(t, "WARNING: without the NS coefficients the instability length is unknown: the box L = %g l is not checked against it (flag Lunchecked)", (double)par.L));
+    PetscCall(ImmixTableAddComment(t, "WARNING: without the NS coefficients the instability length is unknown: the box L = %g l is not checked against it (flag Lunchecked)", (double)par->L));
   }
-  if (unstable) PetscCall(ImmixTableAddComment(t, "WARNING: the box L = %g l is longer than the shear instability length %g l (NS growth rate at k_1 = 2 pi/L: %.4g): the HCS shears and clusters (flag unstable)", (double)par.L, (double)Lc, (double)grow_shear));
-  if (th.ok && grow_long > 1e-12) PetscCall(ImmixTableAddComment(t, "WARNING: the longitudinal NS modes grow at k_1 = 2 pi/L (rate %.4g): a longitudinal instability if NS holds there; where the heat coefficients are large or negative (ordered phase, kappa + L = %.4g) this NS sector is not a reliable criterion (docs/dsmc_spatial.md SD.7)", (double)grow_long, (double)(th.tr.kappa + th.tr.L)));
-  if (fewppc) { /* SD.10: E[theta^(3/2)] - 1 = 3/(4 d (N_c - 1)) for this step's estimate */
-    const PetscReal ppc = (PetscReal)par.N / par.ncells, bias = ppc > 1 ? 3 / (4 * mix.d * (ppc - 1)) : IMMIX_INF;
-    PetscCall(ImmixTableAddComment(t, "WARNING: %g particles per cell, below %g: the cell temperature estimate is noisy; this step's estimate would raise the local cooling rate by 3/(4 d (N_c - 1)) = %.3g%% (SD.10; -dsmcs_theta_tau %g smooths it) (flag fewppc)", (double)ppc, (double)o.min_ppc, (double)(100 * bias), (double)par.theta_tau));
+  PetscFunctionReturn(0);
+}
+
+/* the warnings of the box, the cells and the linearity, and the Boltzmann notes */
+static PetscErrorCode WarningComments(const Ctx *c, ImmixTable t)
+{
+  const ImmixDSMCSpatialParams *par = &c->par;
+
+  PetscFunctionBegin;
+  if (c->unstable) PetscCall(ImmixTableAddComment(t, "WARNING: the box L = %g l is longer than the shear instability length %g l (NS growth rate at k_1 = 2 pi/L: %.4g): the HCS shears and clusters (flag unstable)", (double)par->L, (double)c->Lc, (double)c->grow_shear));
+  if (c->th.ok && c->grow_long > 1e-12) PetscCall(ImmixTableAddComment(t, "WARNING: the longitudinal NS modes grow at k_1 = 2 pi/L (rate %.4g): a longitudinal instability if NS holds there; where the heat coefficients are large or negative (ordered phase, kappa + L = %.4g) this NS sector is not a reliable criterion (docs/dsmc_spatial.md SD.7)", (double)c->grow_long, (double)(c->th.tr.kappa + c->th.tr.L)));
+  if (c->fewppc) { /* SD.10: E[theta^(3/2)] - 1 = 3/(4 d (N_c - 1)) for this step's estimate */
+    const PetscReal ppc = (PetscReal)par->N / par->ncells, bias = ppc > 1 ? 3 / (4 * c->mix.d * (ppc - 1)) : IMMIX_INF;
+    PetscCall(ImmixTableAddComment(t, "WARNING: %g particles per cell, below %g: the cell temperature estimate is noisy; this step's estimate would raise the local cooling rate by 3/(4 d (N_c - 1)) = %.3g%% (SD.10; -dsmcs_theta_tau %g smooths it) (flag fewppc)", (double)ppc, (double)c->o.min_ppc, (double)(100 * bias), (double)par->theta_tau));
   }
-  if (have2) {
+  if (c->have2) {
     PetscInt nnl = 0;
-    for (PetscInt n = 0; n < dat.nmodes; n++) nnl += nonlin[n] ? 1 : 0;
-    if (nnl) PetscCall(ImmixTableAddComment(t, "WARNING: the rates at A = %g and A = %g differ by more than 3 sigma (or the second has no fit) at %" PetscInt_FMT " of %" PetscInt_FMT " wave numbers: outside the linear regime (flag nonlinear)", (double)par.amp, (double)o.amp2, nnl, dat.nmodes));
+    for (PetscInt n = 0; n < c->dat.nmodes; n++) nnl += c->nonlin[n] ? 1 : 0;
+    if (nnl) PetscCall(ImmixTableAddComment(t, "WARNING: the rates at A = %g and A = %g differ by more than 3 sigma (or the second has no fit) at %" PetscInt_FMT " of %" PetscInt_FMT " wave numbers: outside the linear regime (flag nonlinear)", (double)par->amp, (double)c->o.amp2, nnl, c->dat.nmodes));
   }
-  if (!have2 && par.amp * par.nmodes > o.amp_max) PetscCall(ImmixTableAddComment(t, "WARNING: amplitude %g x %" PetscInt_FMT " above %g and not checked by -dsmcs_amp2 (flag nonlinear)", (double)par.amp, par.nmodes, (double)o.amp_max));
-  PetscCall(ImmixTableAddComment(t, "Boltzmann modes: moments of degree <= %" PetscInt_FMT " (immix spatial; k l > 0.1 is not converged in the degree, docs/spatial.md sect. 5); boltz_response: the same hierarchy with the Hermite closure (X.11), evolved from the wave's initial moments (docs/dsmc_spatial.md, \"Boltzmann initial-value response\": its convergence in the degree)", degree));
-  if (!hs.on) {
+  if (!c->have2 && par->amp * par->nmodes > c->o.amp_max) PetscCall(ImmixTableAddComment(t, "WARNING: amplitude %g x %" PetscInt_FMT " above %g and not checked by -dsmcs_amp2 (flag nonlinear)", (double)par->amp, par->nmodes, (double)c->o.amp_max));
+  PetscCall(ImmixTableAddComment(t, "Boltzmann modes: moments of degree <= %" PetscInt_FMT " (immix spatial; k l > 0.1 is not converged in the degree, docs/spatial.md sect. 5); boltz_response: the same hierarchy with the Hermite closure (X.11), evolved from the wave's initial moments (docs/dsmc_spatial.md, \"Boltzmann initial-value response\": its convergence in the degree)", c->degree));
+  if (!c->hs.on) {
     PetscBool bex;
     PetscInt  steady;
-    PetscCall(ImmixSpatialExists(&mix, degree, &bex, &steady));
-    if (!bex) PetscCall(ImmixTableAddComment(t, "note: no Boltzmann hierarchy of degree %" PetscInt_FMT " here: the HCS moments are steady only up to degree %" PetscInt_FMT " (ordered phase or near mu+-): boltz_rate and boltz_response inf (-dsmcs_boltz_degree %" PetscInt_FMT " or less would exist)", degree, steady, steady + 1));
+    PetscCall(ImmixSpatialExists(&c->mix, c->degree, &bex, &steady));
+    if (!bex) PetscCall(ImmixTableAddComment(t, "note: no Boltzmann hierarchy of degree %" PetscInt_FMT " here: the HCS moments are steady only up to degree %" PetscInt_FMT " (ordered phase or near mu+-): boltz_rate and boltz_response inf (-dsmcs_boltz_degree %" PetscInt_FMT " or less would exist)", c->degree, steady, steady + 1));
   }
-  PetscCall(Columns(t));
+  PetscFunctionReturn(0);
+}
 
-  if (par.wave != IMMIX_DSMCS_NONE) {
-    PetscReal x[IMMIX_DSMCS_MAXMODES], y[IMMIX_DSMCS_MAXMODES], wgt[IMMIX_DSMCS_MAXMODES];
-    PetscInt        nfit = 0;
-    PetscBool       anynl = PETSC_FALSE;
-    const PetscBool coefok = (PetscBool)(par.wave != IMMIX_DSMCS_HEAT || HeatCoefficientDefined(&mix));
-    if (!coefok) PetscCall(ImmixTableAddComment(t, "WARNING: heat wave in a cooling gas or a mixture of unequal species: the isobaric state is not one NS mode (it excites the density mode too, docs/dsmc_spatial.md sect. 5 and SD.14), so no kappa_eff is implied by the rate alone (value, exact, ns_value inf; flag nocoef); compare the measured rate with the NS response of the same observable, examples/ex6_ns_wave_response.c"));
-    for (PetscInt n = 0; n < dat.nmodes; n++) {
-      const PetscReal k = dat.k[n];
-      PetscReal       ns, v, ve, nsr, bzr, ex = ExactCoefficient(&th, &hs, par.wave);
-      char            flags[128] = "";
-      if (hs.on) ns = hs.ok && par.wave == IMMIX_DSMCS_SHEAR ? -hs.eta * mix.mbar * k * k / (2 * mix.rho) - 0.5 * hs.lambda : IMMIX_INF; /* SD.8 inverted */
-      else PetscCall(ImmixDSMCSpatialTheoryRate(&mix, &th, par.wave, k, &ns));
-      v  = okf[n] && coefok ? Coefficient(&mix, par.wave, k, rate[n], lam) : IMMIX_INF;
-      ve = okf[n] && coefok ? PetscAbsReal(Coefficient(&mix, par.wave, k, err[n], 0) - Coefficient(&mix, par.wave, k, 0, 0)) : IMMIX_INF;
-      if (!coefok) ex = IMMIX_INF;
-      if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
-      if (!lchecked) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
-      if (nonlin[n]) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
-      if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
-      if (!okf[n]) PetscCall(PetscStrlcat(flags, "nofit,", sizeof(flags)));
-      else if (t1[n] - o.t0 < 2) PetscCall(PetscStrlcat(flags, "shortfit,", sizeof(flags)));
-      nsr = bzr = IMMIX_INF;
-      if (okf[n] && !hs.on && th.ok) { /* the NS response over the samples of the DSMC's fit */
-        PetscBool okr;
-        PetscCall(ImmixDSMCSpatialTheoryResponseRate(&mix, &th, par.wave, k, dat.sample_dt, (PetscInt)llround(o.t0 / dat.sample_dt), (PetscInt)llround(t1[n] / dat.sample_dt), &nsr, &okr));
-        if (!okr) nsr = IMMIX_INF;
-      }
-      if (okf[n] && !hs.on) { /* the Boltzmann response over the same samples (any s; inf where the hierarchy does not exist) */
-        PetscBool okr;
-        PetscCall(ImmixDSMCSpatialBoltzmannResponseRate(&mix, degree, par.wave, k, dat.sample_dt, (PetscInt)llround(o.t0 / dat.sample_dt), (PetscInt)llround(t1[n] / dat.sample_dt), &bzr, &okr));
-        if (!okr) bzr = IMMIX_INF;
-      }
-      if (!coefok) PetscCall(PetscStrlcat(flags, "nocoef,", sizeof(flags)));
-      if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
-      if (!flags[0]) PetscCall(PetscStrcpy(flags, "ok"));
-      else flags[strlen(flags) - 1] = 0;
-      anynl = (PetscBool)(anynl || nonlin[n]);
-      PetscCall(ImmixTableBeginRow(t));
-      PetscCall(ImmixAppSetStateValues(t, &mix));
-      PetscCall(ImmixTableSetString(t, "wave", ImmixDSMCSpatialWaves[par.wave]));
-      PetscCall(ImmixTableSetInt(t, "n", n + 1));
-      PetscCall(ImmixTableSetReal(t, "k", k));
-      PetscCall(ImmixTableSetReal(t, "rate", rate[n]));
-      PetscCall(ImmixTableSetReal(t, "rate_err", err[n]));
-      PetscCall(ImmixTableSetReal(t, "fit_end", t1[n]));
-      PetscCall(ImmixTableSetReal(t, "ns_rate", ns));
-      PetscCall(ImmixTableSetReal(t, "boltz_rate", boltz[n]));
-      PetscCall(ImmixTableSetString(t, "coef", CoefName(par.wave)));
-      PetscCall(ImmixTableSetReal(t, "value", v));
-      PetscCall(ImmixTableSetReal(t, "value_err", ve));
-      PetscCall(ImmixTableSetReal(t, "exact", ex));
-      PetscCall(ImmixTableSetReal(t, "ns_value", PetscIsInfReal(ns) || !coefok ? IMMIX_INF : Coefficient(&mix, par.wave, k, ns, lam_exact)));
-      PetscCall(ImmixTableSetReal(t, "D_self", par.wave == IMMIX_DSMCS_CONCENTRATION && th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "z_exact", okf[n] && !PetscIsInfReal(ex) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
-      PetscCall(ImmixTableSetString(t, "flags", flags));
-      PetscCall(ImmixTableSetReal(t, "ns_response", nsr));
-      PetscCall(ImmixTableSetReal(t, "dev_ns", !PetscIsInfReal(nsr) && err[n] > 0 ? (rate[n] - nsr) / err[n] : IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "boltz_response", bzr));
-      PetscCall(ImmixTableSetReal(t, "dev_boltz", !PetscIsInfReal(bzr) && err[n] > 0 ? (rate[n] - bzr) / err[n] : IMMIX_INF));
-      PetscCall(ImmixTableEndRow(t));
-      if (okf[n] && coefok && ve > 0) {
-        x[nfit]   = k * k;
-        y[nfit]   = v;
-        wgt[nfit] = 1 / (ve * ve);
-        nfit++;
-      }
-    }
-    if (nfit >= 2) { /* SD.9: value(k) = value(0) + c k^2, weighted least squares */
-      double    c0, c1, c00, c01, c11, chi2, ex = ExactCoefficient(&th, &hs, par.wave);
-      char      flags[128] = "";
-      gsl_fit_wlinear(x, 1, wgt, 1, y, 1, (size_t)nfit, &c0, &c1, &c00, &c01, &c11, &chi2);
-      if (unstable) PetscCall(PetscStrlcat(flags, "unstable,", sizeof(flags)));
-      if (!lchecked) PetscCall(PetscStrlcat(flags, "Lunchecked,", sizeof(flags)));
-      if (anynl) PetscCall(PetscStrlcat(flags, "nonlinear,", sizeof(flags)));
-      if (fewppc) PetscCall(PetscStrlcat(flags, "fewppc,", sizeof(flags)));
-      if (!dat.complete) PetscCall(PetscStrlcat(flags, "incomplete,", sizeof(flags)));
-      if (!flags[0]) PetscCall(PetscStrcpy(flags, "ok"));
-      else flags[strlen(flags) - 1] = 0;
-      PetscCall(ImmixTableAddComment(t, "k -> 0: %s(k) = %.6g + (%.6g) k^2 from %" PetscInt_FMT " wave numbers, chi2 = %.3g", CoefName(par.wave), c0, c1, nfit, chi2));
-      PetscCall(ImmixTableBeginRow(t));
-      PetscCall(ImmixAppSetStateValues(t, &mix));
-      PetscCall(ImmixTableSetString(t, "wave", ImmixDSMCSpatialWaves[par.wave]));
-      PetscCall(ImmixTableSetInt(t, "n", 0));
-      PetscCall(ImmixTableSetReal(t, "k", 0));
-      PetscCall(ImmixTableSetReal(t, "rate", IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "rate_err", IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "fit_end", IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "ns_rate", IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "boltz_rate", IMMIX_INF));
-      PetscCall(ImmixTableSetString(t, "coef", CoefName(par.wave)));
-      PetscCall(ImmixTableSetReal(t, "value", c0));
-      PetscCall(ImmixTableSetReal(t, "value_err", sqrt(c00)));
-      PetscCall(ImmixTableSetReal(t, "exact", ex));
-      PetscCall(ImmixTableSetReal(t, "ns_value", IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "D_self", par.wave == IMMIX_DSMCS_CONCENTRATION && th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "z_exact", !PetscIsInfReal(ex) && c00 > 0 ? (c0 - ex) / sqrt(c00) : IMMIX_INF));
-      PetscCall(ImmixTableSetString(t, "flags", flags));
-      PetscCall(ImmixTableSetReal(t, "ns_response", IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "dev_ns", IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "boltz_response", IMMIX_INF));
-      PetscCall(ImmixTableSetReal(t, "dev_boltz", IMMIX_INF));
-      PetscCall(ImmixTableEndRow(t));
+/* one row of the table (Columns); RowInit: every number inf */
+typedef struct {
+  const char *wave, *coef;
+  char        flags[128];
+  PetscInt    n;
+  PetscReal   k, rate, rate_err, fit_end, ns_rate, boltz_rate, value, value_err, exact, ns_value, D_self, z_exact, ns_response, dev_ns, boltz_response, dev_boltz;
+} Row;
+
+static void RowInit(Row *w, const char wave[], const char coef[])
+{
+  w->wave = wave, w->coef = coef, w->flags[0] = 0, w->n = 0, w->k = 0;
+  w->rate = w->rate_err = w->fit_end = w->ns_rate = w->boltz_rate = w->value = w->value_err = w->exact = IMMIX_INF;
+  w->ns_value = w->D_self = w->z_exact = w->ns_response = w->dev_ns = w->boltz_response = w->dev_boltz = IMMIX_INF;
+}
+
+static PetscErrorCode WriteRow(ImmixTable t, const ImmixMixture *mix, const Row *w)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixTableBeginRow(t));
+  PetscCall(ImmixAppSetStateValues(t, mix));
+  PetscCall(ImmixTableSetString(t, "wave", w->wave));
+  PetscCall(ImmixTableSetInt(t, "n", w->n));
+  PetscCall(ImmixTableSetReal(t, "k", w->k));
+  PetscCall(ImmixTableSetReal(t, "rate", w->rate));
+  PetscCall(ImmixTableSetReal(t, "rate_err", w->rate_err));
+  PetscCall(ImmixTableSetReal(t, "fit_end", w->fit_end));
+  PetscCall(ImmixTableSetReal(t, "ns_rate", w->ns_rate));
+  PetscCall(ImmixTableSetReal(t, "boltz_rate", w->boltz_rate));
+  PetscCall(ImmixTableSetString(t, "coef", w->coef));
+  PetscCall(ImmixTableSetReal(t, "value", w->value));
+  PetscCall(ImmixTableSetReal(t, "value_err", w->value_err));
+  PetscCall(ImmixTableSetReal(t, "exact", w->exact));
+  PetscCall(ImmixTableSetReal(t, "ns_value", w->ns_value));
+  PetscCall(ImmixTableSetReal(t, "D_self", w->D_self));
+  PetscCall(ImmixTableSetReal(t, "z_exact", w->z_exact));
+  PetscCall(ImmixTableSetString(t, "flags", w->flags[0] ? w->flags : "ok"));
+  PetscCall(ImmixTableSetReal(t, "ns_response", w->ns_response));
+  PetscCall(ImmixTableSetReal(t, "dev_ns", w->dev_ns));
+  PetscCall(ImmixTableSetReal(t, "boltz_response", w->boltz_response));
+  PetscCall(ImmixTableSetReal(t, "dev_boltz", w->dev_boltz));
+  PetscCall(ImmixTableEndRow(t));
+  PetscFunctionReturn(0);
+}
+
+/* appends "flag," when on; FlagsEnd drops the last comma */
+static PetscErrorCode Flag(Row *w, PetscBool on, const char flag[])
+{
+  PetscFunctionBegin;
+  if (on) {
+    PetscCall(PetscStrlcat(w->flags, flag, sizeof(w->flags)));
+    PetscCall(PetscStrlcat(w->flags, ",", sizeof(w->flags)));
+  }
+  PetscFunctionReturn(0);
+}
+
+static void FlagsEnd(Row *w)
+{
+  size_t n = strlen(w->flags);
+  if (n) w->flags[n - 1] = 0;
+}
+
+/* the flags of the box and the cells every row carries */
+static PetscErrorCode BoxFlags(const Ctx *c, Row *w, PetscBool nonlinear)
+{
+  PetscFunctionBegin;
+  PetscCall(Flag(w, c->unstable, "unstable"));
+  PetscCall(Flag(w, !c->lchecked, "Lunchecked"));
+  PetscCall(Flag(w, nonlinear, "nonlinear"));
+  PetscCall(Flag(w, c->fewppc, "fewppc"));
+  PetscFunctionReturn(0);
+}
+
+/* the NS and Boltzmann responses over the samples of the DSMC's fit of harmonic n */
+static PetscErrorCode Responses(const Ctx *c, PetscInt n, Row *w)
+{
+  const ImmixDSMCSpatialData *dat = &c->dat;
+  const PetscInt              i0 = (PetscInt)llround(c->o.t0 / dat->sample_dt), i1 = (PetscInt)llround(c->t1[n] / dat->sample_dt);
+  PetscBool                   okr;
+
+  PetscFunctionBegin;
+  if (!c->okf[n] || c->hs.on) PetscFunctionReturn(0);
+  if (c->th.ok) {
+    PetscCall(ImmixDSMCSpatialTheoryResponseRate(&c->mix, &c->th, c->par.wave, dat->k[n], dat->sample_dt, i0, i1, &w->ns_response, &okr));
+    if (!okr) w->ns_response = IMMIX_INF;
+  }
+  PetscCall(ImmixDSMCSpatialBoltzmannResponseRate(&c->mix, c->degree, c->par.wave, dat->k[n], dat->sample_dt, i0, i1, &w->boltz_response, &okr)); /* any s; inf where the hierarchy does not exist */
+  if (!okr) w->boltz_response = IMMIX_INF;
+  if (!PetscIsInfReal(w->ns_response) && c->err[n] > 0) w->dev_ns = (c->rate[n] - w->ns_response) / c->err[n];
+  if (!PetscIsInfReal(w->boltz_response) && c->err[n] > 0) w->dev_boltz = (c->rate[n] - w->boltz_response) / c->err[n];
+  PetscFunctionReturn(0);
+}
+
+/* the row of harmonic n: measured rate, the coefficient it implies (SD.8), NS and Boltzmann */
+static PetscErrorCode WaveRow(const Ctx *c, ImmixTable t, PetscInt n, PetscBool coefok, Row *w)
+{
+  const ImmixMixture        *mix  = &c->mix;
+  const ImmixDSMCSpatialWave wave = c->par.wave;
+  const PetscReal            k    = c->dat.k[n];
+
+  PetscFunctionBegin;
+  RowInit(w, ImmixDSMCSpatialWaves[wave], ImmixDSMCSpatialCoefficientName(wave));
+  w->n = n + 1, w->k = k, w->rate = c->rate[n], w->rate_err = c->err[n], w->fit_end = c->t1[n], w->boltz_rate = c->boltz[n];
+  if (c->hs.on) w->ns_rate = wave == IMMIX_DSMCS_SHEAR ? ImmixDSMCSpatialHSShearRate(mix, &c->hs, k) : IMMIX_INF;
+  else PetscCall(ImmixDSMCSpatialTheoryRate(mix, &c->th, wave, k, &w->ns_rate));
+  if (c->okf[n] && coefok) {
+    w->value     = ImmixDSMCSpatialCoefficient(mix, wave, k, c->rate[n], c->lam);
+    w->value_err = PetscAbsReal(ImmixDSMCSpatialCoefficient(mix, wave, k, c->err[n], 0) - ImmixDSMCSpatialCoefficient(mix, wave, k, 0, 0));
+  }
+  w->exact = coefok ? ImmixDSMCSpatialExactCoefficient(&c->th, &c->hs, wave) : IMMIX_INF;
+  PetscCall(BoxFlags(c, w, c->nonlin[n]));
+  PetscCall(Flag(w, !c->okf[n], "nofit"));
+  PetscCall(Flag(w, c->okf[n] && c->t1[n] - c->o.t0 < 2, "shortfit"));
+  PetscCall(Responses(c, n, w));
+  PetscCall(Flag(w, !coefok, "nocoef"));
+  PetscCall(Flag(w, !c->dat.complete, "incomplete"));
+  FlagsEnd(w);
+  if (!PetscIsInfReal(w->ns_rate) && coefok) w->ns_value = ImmixDSMCSpatialCoefficient(mix, wave, k, w->ns_rate, c->lam_exact);
+  if (wave == IMMIX_DSMCS_CONCENTRATION && c->th.ok) w->D_self = c->th.Dself_D0 * c->th.D0;
+  if (c->okf[n] && !PetscIsInfReal(w->exact) && w->value_err > 0) w->z_exact = (w->value - w->exact) / w->value_err;
+  PetscCall(WriteRow(t, mix, w));
+  PetscFunctionReturn(0);
+}
+
+/* the rows of the harmonics and the k -> 0 extrapolation row (SD.9) */
+static PetscErrorCode WaveRows(const Ctx *c, ImmixTable t)
+{
+  const ImmixDSMCSpatialWave wave = c->par.wave;
+  const PetscBool            coefok = (PetscBool)(wave != IMMIX_DSMCS_HEAT || ImmixDSMCSpatialHeatCoefficientDefined(&c->mix));
+  PetscReal                  x[IMMIX_DSMCS_MAXMODES], y[IMMIX_DSMCS_MAXMODES], ye[IMMIX_DSMCS_MAXMODES];
+  PetscInt                   nfit  = 0;
+  PetscBool                  anynl = PETSC_FALSE;
+  Row                        w;
+
+  PetscFunctionBegin;
+  if (!coefok) PetscCall(ImmixTableAddComment(t, "WARNING: heat wave in a cooling gas or a mixture of unequal species: the isobaric state is not one NS mode (it excites the density mode too, docs/dsmc_spatial.md sect. 5 and SD.14), so no kappa_eff is implied by the rate alone (value, exact, ns_value inf; flag nocoef); compare the measured rate with the NS response of the same observable, examples/ex6_ns_wave_response.c"));
+  for (PetscInt n = 0; n < c->dat.nmodes; n++) {
+    PetscCall(WaveRow(c, t, n, coefok, &w));
+    anynl = (PetscBool)(anynl || c->nonlin[n]);
+    if (c->okf[n] && coefok && w.value_err > 0) {
+      x[nfit]  = w.k * w.k;
+      y[nfit]  = w.value;
+      ye[nfit] = w.value_err;
+      nfit++;
     }
   }
-  { /* tagged particles: <dz^2> = 2 (D_self/(nu l^2)) tau, nu l^2/D0 = 4/d (docs/dsmc.md) */
-    /* hard spheres: D0 = d/(2 mbar) is the conversion nu l^2 = 2 T/(mbar nu) of any model (the IMM's D0 equals it) */
-    PetscReal sl, se, D0 = th.ok ? th.D0 : (hs.on ? mix.d / (2 * mix.mbar) : ImmixTransportD0(&mix)), v, ve, ex = th.ok ? th.Dself_D0 * th.D0 : IMMIX_INF;
-    PetscCall(ImmixDSMCSpatialMSDSlope(&dat, par.sample_dt, &sl, &se));
-    v  = 2 * sl / mix.d * D0;
-    ve = 2 * se / mix.d * D0;
-    PetscCall(ImmixTableBeginRow(t));
-    PetscCall(ImmixAppSetStateValues(t, &mix));
-    PetscCall(ImmixTableSetString(t, "wave", "msd"));
-    PetscCall(ImmixTableSetInt(t, "n", 0));
-    PetscCall(ImmixTableSetReal(t, "k", 0));
-    PetscCall(ImmixTableSetReal(t, "rate", IMMIX_INF));
-    PetscCall(ImmixTableSetReal(t, "rate_err", IMMIX_INF));
-    PetscCall(ImmixTableSetReal(t, "fit_end", IMMIX_INF));
-    PetscCall(ImmixTableSetReal(t, "ns_rate", IMMIX_INF));
-    PetscCall(ImmixTableSetReal(t, "boltz_rate", IMMIX_INF));
-    PetscCall(ImmixTableSetString(t, "coef", "D_self"));
-    PetscCall(ImmixTableSetReal(t, "value", v));
-    PetscCall(ImmixTableSetReal(t, "value_err", ve));
-    PetscCall(ImmixTableSetReal(t, "exact", ex));
-    PetscCall(ImmixTableSetReal(t, "ns_value", IMMIX_INF));
-    PetscCall(ImmixTableSetReal(t, "D_self", ex));
-    PetscCall(ImmixTableSetReal(t, "z_exact", !PetscIsInfReal(ex) && !PetscIsInfReal(v) && ve > 0 ? (v - ex) / ve : IMMIX_INF));
-    { /* the slope is diffusive only over lags >> the velocity correlation time */
-      char fl[128] = "";
-      if (par.wave == IMMIX_DSMCS_CONCENTRATION || par.wave == IMMIX_DSMCS_HEAT) PetscCall(PetscStrlcat(fl, "wave,", sizeof(fl)));
-      if (th.ok && 0.5 * par.tau_run < 10 * th.tcorr) PetscCall(PetscStrlcat(fl, "shortMSD,", sizeof(fl)));
-      if (unstable) PetscCall(PetscStrlcat(fl, "unstable,", sizeof(fl)));
-      if (!lchecked) PetscCall(PetscStrlcat(fl, "Lunchecked,", sizeof(fl)));
-      if (fewppc) PetscCall(PetscStrlcat(fl, "fewppc,", sizeof(fl)));
-      if (!dat.complete) PetscCall(PetscStrlcat(fl, "incomplete,", sizeof(fl)));
-      if (!fl[0]) PetscCall(PetscStrcpy(fl, "ok"));
-      else fl[strlen(fl) - 1] = 0;
-      PetscCall(ImmixTableSetString(t, "flags", fl));
-    }
-    PetscCall(ImmixTableSetReal(t, "ns_response", IMMIX_INF));
-    PetscCall(ImmixTableSetReal(t, "dev_ns", IMMIX_INF));
-    PetscCall(ImmixTableSetReal(t, "boltz_response", IMMIX_INF));
-    PetscCall(ImmixTableSetReal(t, "dev_boltz", IMMIX_INF));
-    PetscCall(ImmixTableEndRow(t));
+  if (nfit < 2) PetscFunctionReturn(0);
+  RowInit(&w, ImmixDSMCSpatialWaves[wave], ImmixDSMCSpatialCoefficientName(wave));
+  { /* SD.9: value(k) = value(0) + c k^2, weighted least squares */
+    double c0, c1, e0, chi2;
+    PetscCall(ImmixDSMCExtrapolateK0(nfit, x, y, ye, &c0, &e0, &c1, &chi2));
+    PetscCall(ImmixTableAddComment(t, "k -> 0: %s(k) = %.6g + (%.6g) k^2 from %" PetscInt_FMT " wave numbers, chi2 = %.3g", ImmixDSMCSpatialCoefficientName(wave), c0, c1, nfit, chi2));
+    w.value = c0, w.value_err = e0;
   }
-  PetscCall(ImmixDSMCSpatialDataFree(&dat));
-  if (have2) PetscCall(ImmixDSMCSpatialDataFree(&dat2));
-  PetscCall(ImmixTableWrite(t, out));
+  w.exact = ImmixDSMCSpatialExactCoefficient(&c->th, &c->hs, wave);
+  if (wave == IMMIX_DSMCS_CONCENTRATION && c->th.ok) w.D_self = c->th.Dself_D0 * c->th.D0;
+  if (!PetscIsInfReal(w.exact) && w.value_err > 0) w.z_exact = (w.value - w.exact) / w.value_err;
+  PetscCall(BoxFlags(c, &w, anynl));
+  PetscCall(Flag(&w, !c->dat.complete, "incomplete"));
+  FlagsEnd(&w);
+  PetscCall(WriteRow(t, &c->mix, &w));
+  PetscFunctionReturn(0);
+}
+
+/* tagged particles: <dz^2> = 2 (D_self/(nu l^2)) tau (ImmixDSMCSpatialMSDDiffusion) */
+static PetscErrorCode MSDRow(const Ctx *c, ImmixTable t)
+{
+  const ImmixDSMCSpatialParams *par = &c->par;
+  PetscReal                     sl, se;
+  Row                           w;
+
+  PetscFunctionBegin;
+  RowInit(&w, "msd", "D_self");
+  PetscCall(ImmixDSMCSpatialMSDSlope(&c->dat, par->sample_dt, &sl, &se));
+  w.value     = ImmixDSMCSpatialMSDDiffusion(&c->mix, &c->th, &c->hs, sl);
+  w.value_err = ImmixDSMCSpatialMSDDiffusion(&c->mix, &c->th, &c->hs, se);
+  w.exact = w.D_self = c->th.ok ? c->th.Dself_D0 * c->th.D0 : IMMIX_INF;
+  if (!PetscIsInfReal(w.exact) && !PetscIsInfReal(w.value) && w.value_err > 0) w.z_exact = (w.value - w.exact) / w.value_err;
+  /* the slope is diffusive only over lags >> the velocity correlation time */
+  PetscCall(Flag(&w, par->wave == IMMIX_DSMCS_CONCENTRATION || par->wave == IMMIX_DSMCS_HEAT, "wave"));
+  PetscCall(Flag(&w, c->th.ok && 0.5 * par->tau_run < 10 * c->th.tcorr, "shortMSD"));
+  PetscCall(BoxFlags(c, &w, PETSC_FALSE));
+  PetscCall(Flag(&w, !c->dat.complete, "incomplete"));
+  FlagsEnd(&w);
+  PetscCall(WriteRow(t, &c->mix, &w));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode RunSteps(Ctx *c, ImmixTable t, ImmixCollision coll, ImmixCheckpointLock *lock, PetscBool *interrupted)
+{
+  PetscBool help;
+
+  PetscFunctionBegin;
+  PetscCall(ParseOptions(c, &help));
+  if (help) PetscFunctionReturn(0);
+  PetscCall(Admit(c, lock));
+  PetscCall(SetUpTheory(c, coll));
+  PetscCall(Simulate(c));
+  *interrupted = (PetscBool)!c->dat.complete;
+  PetscCall(FitRates(c, t));
+  PetscCall(WriteCurves(c->o.curves, &c->dat, &c->mix, c->hs.on ? NULL : &c->th, c->par.wave, c->degree));
+  PetscCall(RunComments(c, t));
+  PetscCall(WarningComments(c, t));
+  PetscCall(Columns(t));
+  if (c->par.wave != IMMIX_DSMCS_NONE) PetscCall(WaveRows(c, t));
+  PetscCall(MSDRow(c, t));
+  PetscCall(ImmixTableWrite(t, c->out));
+  PetscFunctionReturn(0);
+}
+
+/* lock: released by the caller on every path; the data of the runs are freed here on every path */
+static PetscErrorCode Run(ImmixTable t, ImmixCollision coll, ImmixCheckpointLock *lock, PetscBool *interrupted)
+{
+  Ctx           *c;
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc1(1, &c));
+  c->o         = (Opts){2.0, 1.5, 20, 0.15, 0, 4, ""};
+  c->degree    = 4;
+  c->start_hcs = PETSC_TRUE;
+  c->migrate   = IMMIX_DSMCS_MIGRATE_NEIGHBOUR;
+  c->Lc        = IMMIX_INF;
+  ierr         = RunSteps(c, t, coll, lock, interrupted);
+  PetscCall(ImmixDSMCSpatialDataFree(&c->dat));
+  PetscCall(ImmixDSMCSpatialDataFree(&c->dat2));
+  PetscCall(PetscFree(c));
+  PetscCall(ierr);
   PetscFunctionReturn(0);
 }
 
