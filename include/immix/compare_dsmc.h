@@ -10,6 +10,7 @@
 */
 #include <immix/compare.h>
 #include <immix/collision.h>
+#include <immix/dsmc.h>
 
 /* the hard-sphere theory of a collision model (-collision hard_spheres, -sonine_order M) for
    the spatial DSMC: HCS (T_i/T, lambda), eta, and the NS shear instability k_c */
@@ -29,5 +30,16 @@ PetscErrorCode ImmixDSMCSpatialBoltzmannRates(const ImmixMixture *, const ImmixD
 PetscErrorCode ImmixDSMCSpatialStartTemperatures(const ImmixMixture *, const ImmixDSMCSpatialTheory *, const ImmixDSMCSpatialHSTheory *, PetscReal T0[]);
 PetscReal      ImmixDSMCSpatialMSDDiffusion(const ImmixMixture *, const ImmixDSMCSpatialTheory *, const ImmixDSMCSpatialHSTheory *, PetscReal slope);
 PetscReal      ImmixDSMCEq52Factor(const ImmixMixture *, const ImmixHCS *tracer);
+
+/* the theory of a homogeneous binary DSMC run at its simulated mole fraction x1 = N1/N */
+typedef struct {
+  ImmixHCS  hf, ht;                      /* finite-x1 and tracer-limit HCS                                     */
+  PetscReal t_relax;                     /* 1/|lambda1^(0) - lambda2^(0)|: relaxation time of the impurity energy */
+  PetscReal t_corr, Dself;               /* velocity correlation time and self-diffusion D/D0 of tagged impurities */
+  PetscReal t_equil_need;                /* (5 + ln(max(1, E1/E / x1))) t_relax                                 */
+  PetscReal D_CE, D_CE_tracer;           /* Chapman-Enskog (mutual) D/D0: finite x1 (T.3), tracer (eqs. 4.4, 4.13); inf where it diverges */
+} ImmixDSMCTheory;
+PetscErrorCode ImmixDSMCTheoryCompute(const ImmixMixture *, ImmixDSMCTheory *);
+PetscErrorCode ImmixDSMCTheoryAutoParams(const ImmixDSMCTheory *, ImmixDSMCParams *);
 
 #endif

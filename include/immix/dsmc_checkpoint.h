@@ -17,8 +17,12 @@
    - the signals (ImmixCheckpointSignalsInstall): SIGINT, SIGTERM and SIGHUP set a flag
      that the run polls to write a last checkpoint and its statistics so far.
 
-   The identity check (the options or parameters a restart must share with the original run)
-   is the caller's: it is the first thing its parse function reads.
+   - the identity check of a binary option table (ImmixCheckpointFields*): the values of the
+     options that change the results, stored (not a hash) and compared on restart, the first
+     that differs refused by name; a signature of the table (names, types, lengths) tells
+     another layout from this one.  The spatial run stores its parameters as text instead
+     (ImmixCheckpointTextDiff finds the first line that differs).  The caller's parse
+     function reads the identity first.
 */
 #include <immix/dsmc.h>
 #include <signal.h>
@@ -38,6 +42,21 @@ PetscErrorCode ImmixCheckpointName(const char base[], PetscMPIInt size, PetscMPI
 PetscErrorCode ImmixCheckpointWrite(const ImmixCheckpointFormat *, const char name[], ImmixDSMCStreamBodyFn body, void *ctx);
 PetscErrorCode ImmixCheckpointRead(const ImmixCheckpointFormat *, FILE *fp, const char name[], ImmixCheckpointParseFn parse, void *ctx);
 int            ImmixCheckpointProbeRanks(const ImmixCheckpointFormat *, const char name[]);
+
+/* one stored option: the name the user sets it by (the refusal names it), its type, its
+   offset in the caller's structure, n > 1: an array of n elements.  The type's number is part
+   of the signature: do not reorder. */
+typedef enum { IMMIX_CKPT_INT, IMMIX_CKPT_REAL, IMMIX_CKPT_BOOL, IMMIX_CKPT_STR32 } ImmixCheckpointFieldType;
+typedef struct {
+  const char              *option;
+  ImmixCheckpointFieldType type;
+  size_t                   off;
+  PetscInt                 n;
+} ImmixCheckpointField;
+PetscErrorCode ImmixCheckpointFieldsSignature(PetscInt nf, const ImmixCheckpointField f[], int64_t *sig);
+PetscErrorCode ImmixCheckpointFieldsWrite(PetscInt nf, const ImmixCheckpointField f[], const void *base, ImmixDSMCStream *);
+PetscErrorCode ImmixCheckpointFieldsCompare(const ImmixCheckpointFormat *, PetscInt nf, const ImmixCheckpointField f[], const void *base, ImmixDSMCStream *);
+void           ImmixCheckpointTextDiff(const char a[], const char b[], char la[], char lb[], size_t len);
 
 /* the lock on NAME.lock: refused in one line naming NAME, the holder's pid and the lock
    file when another live process holds it.  Release removes the file (a no-op when not

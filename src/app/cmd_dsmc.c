@@ -15,7 +15,8 @@
               per task of this rank: int64 status, double collisions, double seconds,
               the record of a finished task, the state of the running one (ImmixDSMCSave),
      uint64 checksum (ImmixDSMCStreamChecksum of the payload, then of magic and length).
-   Written to FILE.tmpXXXXXX (a new file, ImmixTempCreate) in the same folder, fsync'd, renamed over FILE, the folder fsync'd.
+   Written by the checkpoint engine (src/dsmc/checkpoint.c) to FILE.tmpXXXXXX (a new file,
+   ImmixTempCreate) in the same folder, fsync'd, renamed over FILE, the folder fsync'd.
    A run with -checkpoint holds an fcntl lock on FILE.lock (the kernel drops it when the
    process dies, so a killed run never blocks its restart; the file records the pid for the
    message of a second run).  Set-up steps that can fail on some ranks only (memory, lock,
@@ -61,64 +62,51 @@ typedef struct {
   PetscReal ckpt_interval, ckpt_tau, interrupt_tau, progress_dt;
 } Options;
 
-/* The stored options: one table for save and load.  n > 1: an array of n elements. */
-typedef enum {
-  OPT_PINT,
-  OPT_REAL,
-  OPT_BOOL,
-  OPT_STR32
-} OptType;
-typedef struct {
-  const char *option; /* how the user sets it (the refusal names it) */
-  OptType     type;
-  size_t      off;
-  PetscInt    n;
-} OptField;
+/* The stored options (the identity check of a restart, ImmixCheckpointFieldsCompare): one table
+   for save and load.  n > 1: an array of n elements. */
 #define OFIELD(opt, type, member, n) {opt, type, offsetof(Options, member), n}
-static const OptField opt_fields[] = {
-  OFIELD("-d", OPT_PINT, base.d, 1),
-  OFIELD("-species", OPT_PINT, base.s, 1),
-  OFIELD("-mu", OPT_REAL, base.mu, 1),
-  OFIELD("-x1", OPT_REAL, base.x1, 1),
-  OFIELD("-alpha11 (or -alpha)", OPT_REAL, base.alpha[0][0], 1),
-  OFIELD("-alpha12 (or -alpha)", OPT_REAL, base.alpha[0][1], 1),
-  OFIELD("-alpha22 (or -alpha)", OPT_REAL, base.alpha[1][1], 1),
-  OFIELD("-tracer", OPT_BOOL, base.tracer, 1),
-  OFIELD("-sweep", OPT_BOOL, sweep.active, 1),
-  OFIELD("-sweep (parameter)", OPT_STR32, sweep.param, 1),
-  OFIELD("-sweep_min", OPT_REAL, sweep.min, 1),
-  OFIELD("-sweep_max", OPT_REAL, sweep.max, 1),
-  OFIELD("-sweep_n", OPT_PINT, sweep.n, 1),
-  OFIELD("-sweep_log", OPT_BOOL, sweep.log, 1),
-  OFIELD("-series", OPT_BOOL, sweep.series, 1),
-  OFIELD("-series (parameter)", OPT_STR32, sweep.series_param, 1),
-  OFIELD("-series_values (count)", OPT_PINT, sweep.nseries, 1),
-  OFIELD("-series_values", OPT_REAL, sweep.series_values, 64),
-  OFIELD("-N", OPT_PINT, par.N, 1),
-  OFIELD("-dsmc_N1", OPT_PINT, N1fixed, 1),
-  OFIELD("-seed", OPT_PINT, seed, 1),
-  OFIELD("-dsmc_rng", OPT_STR32, par.rng, 1),
-  OFIELD("-replicas", OPT_PINT, R, 1),
-  OFIELD("-tau_equil", OPT_REAL, par.tau_equil, 1),
-  OFIELD("-tau_sample", OPT_REAL, par.tau_sample, 1),
-  OFIELD("-dsmc_sample_dt", OPT_REAL, par.sample_dt, 1),
-  OFIELD("-dsmc_full_dt", OPT_REAL, par.full_dt, 1),
-  OFIELD("-dsmc_rescale_dt", OPT_REAL, par.rescale_dt, 1),
-  OFIELD("-dsmc_lag_max", OPT_REAL, par.lag_max, 1),
-  OFIELD("-dsmc_nlag", OPT_PINT, par.nlag, 1),
-  OFIELD("-dsmc_track", OPT_PINT, par.ntrack, 1),
-  OFIELD("-dsmc_blocks", OPT_PINT, par.nblocks, 1),
-  OFIELD("-dsmc_ens_window", OPT_REAL, par.ens_window, 1),
+static const ImmixCheckpointField opt_fields[] = {
+  OFIELD("-d", IMMIX_CKPT_INT, base.d, 1),
+  OFIELD("-species", IMMIX_CKPT_INT, base.s, 1),
+  OFIELD("-mu", IMMIX_CKPT_REAL, base.mu, 1),
+  OFIELD("-x1", IMMIX_CKPT_REAL, base.x1, 1),
+  OFIELD("-alpha11 (or -alpha)", IMMIX_CKPT_REAL, base.alpha[0][0], 1),
+  OFIELD("-alpha12 (or -alpha)", IMMIX_CKPT_REAL, base.alpha[0][1], 1),
+  OFIELD("-alpha22 (or -alpha)", IMMIX_CKPT_REAL, base.alpha[1][1], 1),
+  OFIELD("-tracer", IMMIX_CKPT_BOOL, base.tracer, 1),
+  OFIELD("-sweep", IMMIX_CKPT_BOOL, sweep.active, 1),
+  OFIELD("-sweep (parameter)", IMMIX_CKPT_STR32, sweep.param, 1),
+  OFIELD("-sweep_min", IMMIX_CKPT_REAL, sweep.min, 1),
+  OFIELD("-sweep_max", IMMIX_CKPT_REAL, sweep.max, 1),
+  OFIELD("-sweep_n", IMMIX_CKPT_INT, sweep.n, 1),
+  OFIELD("-sweep_log", IMMIX_CKPT_BOOL, sweep.log, 1),
+  OFIELD("-series", IMMIX_CKPT_BOOL, sweep.series, 1),
+  OFIELD("-series (parameter)", IMMIX_CKPT_STR32, sweep.series_param, 1),
+  OFIELD("-series_values (count)", IMMIX_CKPT_INT, sweep.nseries, 1),
+  OFIELD("-series_values", IMMIX_CKPT_REAL, sweep.series_values, 64),
+  OFIELD("-N", IMMIX_CKPT_INT, par.N, 1),
+  OFIELD("-dsmc_N1", IMMIX_CKPT_INT, N1fixed, 1),
+  OFIELD("-seed", IMMIX_CKPT_INT, seed, 1),
+  OFIELD("-dsmc_rng", IMMIX_CKPT_STR32, par.rng, 1),
+  OFIELD("-replicas", IMMIX_CKPT_INT, R, 1),
+  OFIELD("-tau_equil", IMMIX_CKPT_REAL, par.tau_equil, 1),
+  OFIELD("-tau_sample", IMMIX_CKPT_REAL, par.tau_sample, 1),
+  OFIELD("-dsmc_sample_dt", IMMIX_CKPT_REAL, par.sample_dt, 1),
+  OFIELD("-dsmc_full_dt", IMMIX_CKPT_REAL, par.full_dt, 1),
+  OFIELD("-dsmc_rescale_dt", IMMIX_CKPT_REAL, par.rescale_dt, 1),
+  OFIELD("-dsmc_lag_max", IMMIX_CKPT_REAL, par.lag_max, 1),
+  OFIELD("-dsmc_nlag", IMMIX_CKPT_INT, par.nlag, 1),
+  OFIELD("-dsmc_track", IMMIX_CKPT_INT, par.ntrack, 1),
+  OFIELD("-dsmc_blocks", IMMIX_CKPT_INT, par.nblocks, 1),
+  OFIELD("-dsmc_ens_window", IMMIX_CKPT_REAL, par.ens_window, 1),
 };
 #undef OFIELD
 #define NOPT ((PetscInt)(sizeof(opt_fields) / sizeof(opt_fields[0])))
 
 typedef struct {
-  ImmixMixture    mix;   /* with x1 = N1/N */
+  ImmixMixture    mix; /* with x1 = N1/N */
   ImmixDSMCParams par;
-  ImmixHCS        hf, ht; /* finite-x1 and tracer-limit theory */
-  PetscReal       t_relax, t_corr, t_equil_need, Dself;
-  PetscReal       D_CE, D_CE_tracer; /* Chapman-Enskog (mutual) D/D0: finite x1 (T.3), tracer (eqs. 4.4, 4.13); inf where it diverges */
+  ImmixDSMCTheory th;  /* HCS, times, diffusion at this x1 (src/compare/dsmc_coefficients.c) */
 } Point;
 
 typedef struct {
@@ -163,15 +151,6 @@ static PetscErrorCode Collective(Run *r, PetscErrorCode (*step)(Run *))
   PetscFunctionBegin;
   PetscCall(ImmixAppCollective(PETSC_COMM_WORLD, "dsmc", CallStep, &c));
   PetscFunctionReturn(0);
-}
-
-/* shortest %g that reads back as the same double */
-static void FormatReal(double x, char buf[], size_t len)
-{
-  for (int p = 6; p <= 17; p++) {
-    snprintf(buf, len, "%.*g", p, x);
-    if (strtod(buf, NULL) == x) return;
-  }
 }
 
 static void FormatBytes(double b, char buf[], size_t len)
@@ -246,96 +225,11 @@ static PetscErrorCode ParseOptions(Options *o)
   PetscFunctionReturn(0);
 }
 
-/* option k, element e as 32 bytes (numbers: 8 bytes, zero padded) */
-static void OptEncode(const Options *o, PetscInt k, PetscInt e, unsigned char v[32])
-{
-  const OptField *f = &opt_fields[k];
-  const char     *p = (const char *)o + f->off;
-  int64_t         i;
-  double          x;
-  memset(v, 0, 32);
-  switch (f->type) {
-  case OPT_PINT: i = ((const PetscInt *)p)[e], memcpy(v, &i, 8); break;
-  case OPT_BOOL: i = ((const PetscBool *)p)[e] ? 1 : 0, memcpy(v, &i, 8); break;
-  case OPT_REAL: x = (double)((const PetscReal *)p)[e], memcpy(v, &x, 8); break;
-  case OPT_STR32: memcpy(v, p + 32 * e, 31); break;
-  }
-}
-
-static void OptFormat(PetscInt k, const unsigned char v[32], char buf[], size_t len)
-{
-  int64_t i;
-  double  x;
-  switch (opt_fields[k].type) {
-  case OPT_PINT: memcpy(&i, v, 8), snprintf(buf, len, "%lld", (long long)i); break;
-  case OPT_BOOL: memcpy(&i, v, 8), snprintf(buf, len, "%s", i ? "true" : "false"); break;
-  case OPT_REAL: memcpy(&x, v, 8), FormatReal(x, buf, len); break;
-  case OPT_STR32: snprintf(buf, len, "%.31s", (const char *)v); break;
-  }
-}
-
-static size_t OptSize(PetscInt k)
-{
-  return opt_fields[k].type == OPT_STR32 ? 32 : 8;
-}
-
-/* a signature of the table (names, types, lengths): another layout is another version */
-static PetscErrorCode OptSignature(int64_t *sig)
-{
-  ImmixDSMCStream h;
-
-  PetscFunctionBegin;
-  PetscCall(ImmixDSMCStreamInit(&h, NULL, NULL));
-  for (PetscInt k = 0; k < NOPT; k++) {
-    int64_t tn[2] = {opt_fields[k].type, opt_fields[k].n};
-    ImmixDSMCStreamHash(&h, opt_fields[k].option, strlen(opt_fields[k].option));
-    ImmixDSMCStreamHash(&h, tn, sizeof(tn));
-  }
-  *sig = (int64_t)ImmixDSMCStreamChecksum(&h);
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode OptWrite(const Options *o, ImmixDSMCStream *st)
-{
-  unsigned char v[32];
-
-  PetscFunctionBegin;
-  for (PetscInt k = 0; k < NOPT; k++)
-    for (PetscInt e = 0; e < opt_fields[k].n; e++) {
-      OptEncode(o, k, e, v);
-      PetscCall(ImmixDSMCStreamWrite(st, v, OptSize(k)));
-    }
-  PetscFunctionReturn(0);
-}
-
-/* reads the stored options and refuses the first that differs from this run's, naming it */
-static PetscErrorCode OptCompare(const Options *o, ImmixDSMCStream *st, const char file[])
-{
-  unsigned char v[32], w[32];
-
-  PetscFunctionBegin;
-  for (PetscInt k = 0; k < NOPT; k++)
-    for (PetscInt e = 0; e < opt_fields[k].n; e++) {
-      memset(v, 0, sizeof(v));
-      PetscCall(ImmixDSMCStreamRead(st, v, OptSize(k)));
-      OptEncode(o, k, e, w);
-      if (memcmp(v, w, OptSize(k))) {
-        char a[64], b[64], el[32] = "";
-        OptFormat(k, v, a, sizeof(a));
-        OptFormat(k, w, b, sizeof(b));
-        if (opt_fields[k].n > 1) snprintf(el, sizeof(el), " (value %d)", (int)e + 1);
-        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written with %s%s = %s, this run has %s; a restart must use the options of the original run", file, opt_fields[k].option, el, a, b);
-      }
-    }
-  PetscFunctionReturn(0);
-}
-
 /* -------------------------------------------------------------- state points */
 static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams *par_in, PetscInt N1fixed, Point *pt)
 {
   ImmixDSMCParams par1 = *par_in, *par0 = &par1;
   PetscInt        N1;
-  PetscReal       gap;
 
   PetscFunctionBegin;
   if (N1fixed > 0) { /* -dsmc_N1: N = round(N1/x1) at every point */
@@ -349,24 +243,8 @@ static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams
   pt->mix.x1 = (PetscReal)N1 / (PetscReal)par0->N;
   PetscCall(ImmixMixtureSetUp(&pt->mix));
   pt->par = *par0;
-  PetscCall(ImmixHCSCompute(&pt->mix, &pt->hf));
-  PetscCall(ImmixHCSTracer(&pt->mix, &pt->ht));
-  gap         = PetscAbsReal(pt->ht.lambda0[0] - pt->ht.lambda0[1]);
-  pt->t_relax = gap > 1e-12 ? 1.0 / gap : 1e12;
-  PetscCall(ImmixTransportSelfDiffusion(&pt->mix, pt->hf.lambda, pt->hf.p1_over_x1, &pt->Dself, &pt->t_corr));
-  if (!(pt->t_corr > 0) || !isfinite(pt->t_corr)) pt->t_corr = 10;
-  {
-    ImmixTransport tr; /* the mutual D of eq. b1 at the simulated x1 (mass system T.3) */
-    PetscCall(ImmixTransportComputeDirect(&pt->mix, IMMIX_CUMULANT_GAUSSIAN, &tr));
-    pt->D_CE = tr.mass_status == IMMIX_COEF_OK ? tr.D_D0 : (PetscReal)INFINITY;
-    PetscCall(ImmixTransportTracerDiffusion(&pt->mix, &pt->D_CE_tracer)); /* eqs. 4.4, 4.13 */
-  }
-  if (pt->par.lag_max <= 0) pt->par.lag_max = 10 * pt->t_corr;
-  /* the impurity energy relaxes at the rate |lambda1^(0) - lambda2^(0)|; in the ordered phase it
-     must grow from x1 (equal temperatures at the start) to E1/E: ln(E1/E / x1) more e-foldings */
-  pt->t_equil_need = 5 * pt->t_relax;
-  if (pt->hf.E1_E > pt->mix.x1) pt->t_equil_need += PetscLogReal(pt->hf.E1_E / pt->mix.x1) * pt->t_relax;
-  if (pt->par.tau_equil < 0) pt->par.tau_equil = PetscMin(2e4, PetscMax(20.0, PetscMax(2 * pt->t_equil_need, 5 * pt->t_corr)));
+  PetscCall(ImmixDSMCTheoryCompute(&pt->mix, &pt->th));
+  PetscCall(ImmixDSMCTheoryAutoParams(&pt->th, &pt->par));
   PetscFunctionReturn(0);
 }
 
@@ -533,9 +411,9 @@ static PetscErrorCode WriteBody(const Run *r, ImmixDSMCStream *st, PetscInt cur,
   int64_t hdr[5] = {r->size, r->rank, r->ntasks, r->rsize, 0};
 
   PetscFunctionBegin;
-  PetscCall(OptSignature(&hdr[4]));
+  PetscCall(ImmixCheckpointFieldsSignature(NOPT, opt_fields, &hdr[4]));
   PetscCall(ImmixDSMCStreamWrite(st, hdr, sizeof(hdr)));
-  PetscCall(OptWrite(&r->o, st));
+  PetscCall(ImmixCheckpointFieldsWrite(NOPT, opt_fields, &r->o, st));
   for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
     int64_t status = r->info[t].status;
     PetscCall(TaskIO(st, PETSC_TRUE, &status, &r->info[t]));
@@ -607,9 +485,9 @@ static PetscErrorCode ParseFile(void *ctx, ImmixDSMCStream *st)
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by %d ranks: restart with mpiexec -n %d", name, (int)hdr[0], (int)hdr[0]);
   }
   PetscCheck(hdr[1] == r->rank, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by rank %d, not %d (renamed files?)", name, (int)hdr[1], (int)r->rank);
-  PetscCall(OptSignature(&sig));
+  PetscCall(ImmixCheckpointFieldsSignature(NOPT, opt_fields, &sig));
   PetscCheck(hdr[4] == sig, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by another version of immix (other stored options)", name);
-  PetscCall(OptCompare(&r->o, st, name));
+  PetscCall(ImmixCheckpointFieldsCompare(&ckpt_format, NOPT, opt_fields, &r->o, st));
   PetscCheck(hdr[2] == r->ntasks && hdr[3] == r->rsize, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s holds %d tasks of %d doubles, this run has %d of %d", name, (int)hdr[2], (int)hdr[3], (int)r->ntasks, (int)r->rsize);
   for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
     int64_t status;
@@ -908,21 +786,21 @@ static PetscErrorCode TheoryValues(ImmixTable tab, const Point *pt)
   PetscCall(ImmixTableSetReal(tab, "x1", pt->mix.x1));
   PetscCall(ImmixTableSetInt(tab, "N", pt->par.N));
   PetscCall(ImmixTableSetInt(tab, "N1", ImmixDSMCImpurities(&pt->mix, pt->par.N)));
-  PetscCall(ImmixTableSetString(tab, "phase", pt->ht.ordered ? "ordered" : "disordered"));
-  PetscCall(ImmixTableSetReal(tab, "gamma_theory", pt->hf.gamma));
-  PetscCall(ImmixTableSetReal(tab, "gamma_tracer", pt->ht.ordered ? (PetscReal)INFINITY : pt->ht.gamma));
-  PetscCall(ImmixTableSetReal(tab, "E1_E_theory", pt->hf.E1_E));
-  PetscCall(ImmixTableSetReal(tab, "E1_E_tracer", pt->ht.ordered ? pt->ht.E1_E : 0.0));
-  if (pt->hf.fourth_exists) {
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_1_theory", pt->hf.Lambda4[0]));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_2_theory", pt->hf.Lambda4[1]));
+  PetscCall(ImmixTableSetString(tab, "phase", pt->th.ht.ordered ? "ordered" : "disordered"));
+  PetscCall(ImmixTableSetReal(tab, "gamma_theory", pt->th.hf.gamma));
+  PetscCall(ImmixTableSetReal(tab, "gamma_tracer", pt->th.ht.ordered ? (PetscReal)INFINITY : pt->th.ht.gamma));
+  PetscCall(ImmixTableSetReal(tab, "E1_E_theory", pt->th.hf.E1_E));
+  PetscCall(ImmixTableSetReal(tab, "E1_E_tracer", pt->th.ht.ordered ? pt->th.ht.E1_E : 0.0));
+  if (pt->th.hf.fourth_exists) {
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_1_theory", pt->th.hf.Lambda4[0]));
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_2_theory", pt->th.hf.Lambda4[1]));
   }
-  if (!pt->ht.ordered && pt->ht.fourth_exists) PetscCall(ImmixTableSetReal(tab, "Lambda4_2_tracer", pt->ht.Lambda4[1]));
-  PetscCall(ImmixTableSetReal(tab, "xi", pt->hf.xi));
-  PetscCall(ImmixTableSetReal(tab, "lambda_theory", pt->hf.lambda));
-  PetscCall(ImmixTableSetReal(tab, "D_D0_self_theory", pt->Dself));
-  PetscCall(ImmixTableSetReal(tab, "D_D0_CE_theory", pt->D_CE));
-  PetscCall(ImmixTableSetReal(tab, "D_D0_CE_tracer", pt->D_CE_tracer));
+  if (!pt->th.ht.ordered && pt->th.ht.fourth_exists) PetscCall(ImmixTableSetReal(tab, "Lambda4_2_tracer", pt->th.ht.Lambda4[1]));
+  PetscCall(ImmixTableSetReal(tab, "xi", pt->th.hf.xi));
+  PetscCall(ImmixTableSetReal(tab, "lambda_theory", pt->th.hf.lambda));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_self_theory", pt->th.Dself));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_CE_theory", pt->th.D_CE));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_CE_tracer", pt->th.D_CE_tracer));
   PetscCall(ImmixTableSetReal(tab, "tau_equil", pt->par.tau_equil));
   PetscCall(ImmixTableSetReal(tab, "tau_sample", pt->par.tau_sample));
   PetscCall(ImmixTableSetReal(tab, "lag_max", pt->par.lag_max));
@@ -932,7 +810,7 @@ static PetscErrorCode TheoryValues(ImmixTable tab, const Point *pt)
 /* the measured columns of point p and their flags; fitD: D_D0 and its error for the scaling fit */
 static PetscErrorCode StatValues(ImmixTable tab, const Point *pt, const ImmixDSMCStats *st, PetscInt ntrack, double fitD[2], char flags[], size_t len)
 {
-  const PetscReal f52 = ImmixDSMCEq52Factor(&pt->mix, &pt->ht); /* eq. 5.2 */
+  const PetscReal f52 = ImmixDSMCEq52Factor(&pt->mix, &pt->th.ht); /* eq. 5.2 */
 
   PetscFunctionBegin;
   PetscCall(ImmixTableSetReal(tab, "gamma", st->gamma));
@@ -954,7 +832,7 @@ static PetscErrorCode StatValues(ImmixTable tab, const Point *pt, const ImmixDSM
     if (st->ens_eff < 0.05) PetscCall(PetscStrlcat(flags, "fewEns,", len));
   }
   PetscCall(ImmixTableSetReal(tab, "ens_window", st->ens_window));
-  if (st->ens_window < 4.99 * pt->t_relax) PetscCall(PetscStrlcat(flags, "shortWin,", len));
+  if (st->ens_window < 4.99 * pt->th.t_relax) PetscCall(PetscStrlcat(flags, "shortWin,", len));
   if (st->have_D) {
     fitD[0] = st->D_msd;
     fitD[1] = st->D_msd_err;
@@ -965,7 +843,7 @@ static PetscErrorCode StatValues(ImmixTable tab, const Point *pt, const ImmixDSM
   }
   PetscCall(ImmixTableSetReal(tab, "D_D0_eq52", f52 * st->gamma));
   PetscCall(ImmixTableSetReal(tab, "D_D0_eq52_err", f52 * st->gamma_err));
-  if (!pt->hf.fourth_exists) PetscCall(PetscStrlcat(flags, "L4grow,", len));
+  if (!pt->th.hf.fourth_exists) PetscCall(PetscStrlcat(flags, "L4grow,", len));
   if (st->drift_p < 0.0027) PetscCall(PetscStrlcat(flags, "T1drift,", len));
   if (st->drift_L4_p < 0.0027) PetscCall(PetscStrlcat(flags, "L4drift,", len));
   if (!st->have_D && ntrack > 0) PetscCall(PetscStrlcat(flags, "noD,", len));
@@ -976,8 +854,8 @@ static PetscErrorCode StatValues(ImmixTable tab, const Point *pt, const ImmixDSM
 static PetscErrorCode RunFlags(const Point *pt, PetscInt ntrack, PetscBool partial, char flags[], size_t len)
 {
   PetscFunctionBegin;
-  if (pt->hf.fourth_exists && pt->hf.xi < 0 && pt->par.tau_sample < 20 / PetscAbsReal(pt->hf.xi)) PetscCall(PetscStrlcat(flags, "slowL4,", len));
-  if (pt->par.tau_equil < pt->t_equil_need) PetscCall(PetscStrlcat(flags, "shortEq,", len));
+  if (pt->th.hf.fourth_exists && pt->th.hf.xi < 0 && pt->par.tau_sample < 20 / PetscAbsReal(pt->th.hf.xi)) PetscCall(PetscStrlcat(flags, "slowL4,", len));
+  if (pt->par.tau_equil < pt->th.t_equil_need) PetscCall(PetscStrlcat(flags, "shortEq,", len));
   if (ntrack > 0 && pt->par.tau_sample < 10 * pt->par.lag_max) PetscCall(PetscStrlcat(flags, "shortD,", len));
   if (partial) PetscCall(PetscStrlcat(flags, "partial,", len));
   if (!flags[0]) PetscCall(PetscStrncpy(flags, "ok", len));
@@ -1028,7 +906,7 @@ static PetscErrorCode TableFit(Run *r, ImmixTable tab)
     lx[n] = r->pts[p].mix.x1; /* x1, D, its error and the theory's D of the fitted points */
     ly[n] = fitD[2 * p];
     w[n]  = fitD[2 * p + 1];
-    ty[n] = r->pts[p].Dself;
+    ty[n] = r->pts[p].th.Dself;
     n++;
   }
   if (n >= 2) {

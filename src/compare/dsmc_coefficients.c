@@ -9,6 +9,7 @@
 #include <immix/spatial.h>
 #include <immix/multi.h>
 #include <string.h>
+#include <math.h>
 
 /*@
    ImmixDSMCSpatialHSTheoryCompute - the hard-sphere theory of a collision model for the spatial DSMC: HCS, eta, shear instability
@@ -277,4 +278,65 @@ PetscReal ImmixDSMCEq52Factor(const ImmixMixture *mix, const ImmixHCS *tracer)
 {
   const PetscReal nuD = (1 + mix->beta[0][1]) / (2.0 * mix->d), lam0 = tracer->ordered ? tracer->lambda0[0] : tracer->lambda0[1];
   return 2.0 * mix->mred[1][0] / mix->d / (nuD + lam0 / 2);
+}
+
+/*@
+   ImmixDSMCTheoryCompute - the theory of a homogeneous binary DSMC run: HCS, relaxation and correlation times, self- and mutual diffusion
+
+   Not collective
+
+   Input Parameter:
+.  mix - the simulated mixture (x1 = N1/N, set up)
+
+   Output Parameter:
+.  th - the finite-x1 (ImmixHCSCompute()) and tracer-limit (ImmixHCSTracer()) HCS; t_relax =
+        1/|lambda1^(0) - lambda2^(0)| (1e12 when they coincide); the self-diffusion of tagged
+        impurities and its velocity correlation time (10 when not positive and finite); the
+        equilibration the impurity energy needs, 5 t_relax plus ln(E1/E / x1) t_relax in the
+        ordered phase (it grows from x1 at equal start temperatures); the Chapman-Enskog D/D0
+        at x1 (system T.3; inf unless it exists) and in the tracer limit (eqs. 4.4, 4.13)
+
+.seealso: ImmixDSMCTheoryAutoParams(), ImmixTransportSelfDiffusion()
+@*/
+PetscErrorCode ImmixDSMCTheoryCompute(const ImmixMixture *mix, ImmixDSMCTheory *th)
+{
+  PetscReal      gap;
+  ImmixTransport tr; /* the mutual D of eq. b1 at the simulated x1 (mass system T.3) */
+
+  PetscFunctionBegin;
+  PetscCall(ImmixHCSCompute(mix, &th->hf));
+  PetscCall(ImmixHCSTracer(mix, &th->ht));
+  gap         = PetscAbsReal(th->ht.lambda0[0] - th->ht.lambda0[1]);
+  th->t_relax = gap > 1e-12 ? 1.0 / gap : 1e12;
+  PetscCall(ImmixTransportSelfDiffusion(mix, th->hf.lambda, th->hf.p1_over_x1, &th->Dself, &th->t_corr));
+  if (!(th->t_corr > 0) || !isfinite(th->t_corr)) th->t_corr = 10;
+  PetscCall(ImmixTransportComputeDirect(mix, IMMIX_CUMULANT_GAUSSIAN, &tr));
+  th->D_CE = tr.mass_status == IMMIX_COEF_OK ? tr.D_D0 : (PetscReal)INFINITY;
+  PetscCall(ImmixTransportTracerDiffusion(mix, &th->D_CE_tracer)); /* eqs. 4.4, 4.13 */
+  /* the impurity energy relaxes at the rate |lambda1^(0) - lambda2^(0)|; in the ordered phase it
+     must grow from x1 (equal temperatures at the start) to E1/E: ln(E1/E / x1) more e-foldings */
+  th->t_equil_need = 5 * th->t_relax;
+  if (th->hf.E1_E > mix->x1) th->t_equil_need += PetscLogReal(th->hf.E1_E / mix->x1) * th->t_relax;
+  PetscFunctionReturn(0);
+}
+
+/*@
+   ImmixDSMCTheoryAutoParams - the automatic run lengths of a homogeneous DSMC run from its theory
+
+   Not collective
+
+   Input Parameter:
+.  th - the theory (ImmixDSMCTheoryCompute())
+
+   Input/Output Parameter:
+.  par - lag_max <= 0 becomes 10 t_corr; tau_equil < 0 becomes max(20, 2 t_equil_need, 5 t_corr), at most 2e4
+
+.seealso: ImmixDSMCTheoryCompute(), ImmixDSMCParamsSetDefaults()
+@*/
+PetscErrorCode ImmixDSMCTheoryAutoParams(const ImmixDSMCTheory *th, ImmixDSMCParams *par)
+{
+  PetscFunctionBegin;
+  if (par->lag_max <= 0) par->lag_max = 10 * th->t_corr;
+  if (par->tau_equil < 0) par->tau_equil = PetscMin(2e4, PetscMax(20.0, PetscMax(2 * th->t_equil_need, 5 * th->t_corr)));
+  PetscFunctionReturn(0);
 }

@@ -16,6 +16,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 #include <sys/stat.h>
+#include <stdlib.h>
 #include <limits.h>
 #ifndef NAME_MAX
   #define NAME_MAX 255
@@ -209,6 +210,176 @@ int ImmixCheckpointProbeRanks(const ImmixCheckpointFormat *f, const char name[])
   if (fread(magic, 1, 32, fp) == 32 && !strncmp(magic, f->magic, 32) && fread(v, sizeof(int64_t), 2, fp) == 2 && v[1] >= 1 && v[1] < 1000000) n = (int)v[1];
   fclose(fp);
   return n;
+}
+
+/* ---------------------------------------------------------------- identity: option tables */
+/* option k, element e as 32 bytes (numbers: 8 bytes, zero padded) */
+static void FieldEncode(const ImmixCheckpointField *f, const void *base, PetscInt e, unsigned char v[32])
+{
+  const char *p = (const char *)base + f->off;
+  int64_t     i;
+  double      x;
+  memset(v, 0, 32);
+  switch (f->type) {
+  case IMMIX_CKPT_INT: i = ((const PetscInt *)p)[e], memcpy(v, &i, 8); break;
+  case IMMIX_CKPT_BOOL: i = ((const PetscBool *)p)[e] ? 1 : 0, memcpy(v, &i, 8); break;
+  case IMMIX_CKPT_REAL: x = (double)((const PetscReal *)p)[e], memcpy(v, &x, 8); break;
+  case IMMIX_CKPT_STR32: memcpy(v, p + 32 * e, 31); break;
+  }
+}
+
+/* shortest %g that reads back as the same double */
+static void FormatReal(double x, char buf[], size_t len)
+{
+  for (int p = 6; p <= 17; p++) {
+    snprintf(buf, len, "%.*g", p, x);
+    if (strtod(buf, NULL) == x) return;
+  }
+}
+
+static void FieldFormat(const ImmixCheckpointField *f, const unsigned char v[32], char buf[], size_t len)
+{
+  int64_t i;
+  double  x;
+  switch (f->type) {
+  case IMMIX_CKPT_INT: memcpy(&i, v, 8), snprintf(buf, len, "%lld", (long long)i); break;
+  case IMMIX_CKPT_BOOL: memcpy(&i, v, 8), snprintf(buf, len, "%s", i ? "true" : "false"); break;
+  case IMMIX_CKPT_REAL: memcpy(&x, v, 8), FormatReal(x, buf, len); break;
+  case IMMIX_CKPT_STR32: snprintf(buf, len, "%.31s", (const char *)v); break;
+  }
+}
+
+static size_t FieldSize(const ImmixCheckpointField *f)
+{
+  return f->type == IMMIX_CKPT_STR32 ? 32 : 8;
+}
+
+/*@
+   ImmixCheckpointFieldsSignature - a signature of an option table (names, types, lengths): another layout is another version
+
+   Not collective
+
+   Input Parameters:
++  nf - the number of options
+-  f - the table
+
+   Output Parameter:
+.  sig - the signature (the checksum of ImmixDSMCStream over the names and (type, n) pairs)
+
+.seealso: ImmixCheckpointFieldsWrite(), ImmixCheckpointFieldsCompare()
+@*/
+PetscErrorCode ImmixCheckpointFieldsSignature(PetscInt nf, const ImmixCheckpointField f[], int64_t *sig)
+{
+  ImmixDSMCStream h;
+
+  PetscFunctionBegin;
+  PetscCall(ImmixDSMCStreamInit(&h, NULL, NULL));
+  for (PetscInt k = 0; k < nf; k++) {
+    int64_t tn[2] = {f[k].type, f[k].n};
+    ImmixDSMCStreamHash(&h, f[k].option, strlen(f[k].option));
+    ImmixDSMCStreamHash(&h, tn, sizeof(tn));
+  }
+  *sig = (int64_t)ImmixDSMCStreamChecksum(&h);
+  PetscFunctionReturn(0);
+}
+
+/*@
+   ImmixCheckpointFieldsWrite - writes the values of an option table to a checkpoint stream
+
+   Not collective
+
+   Input Parameters:
++  nf - the number of options
+.  f - the table
+.  base - the structure the offsets refer to
+-  st - the stream
+
+   Notes:
+   Numbers as 8 bytes (PetscInt and PetscBool as int64, PetscReal as double), strings as 32 bytes.
+
+.seealso: ImmixCheckpointFieldsCompare(), ImmixCheckpointFieldsSignature()
+@*/
+PetscErrorCode ImmixCheckpointFieldsWrite(PetscInt nf, const ImmixCheckpointField f[], const void *base, ImmixDSMCStream *st)
+{
+  unsigned char v[32];
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < nf; k++)
+    for (PetscInt e = 0; e < f[k].n; e++) {
+      FieldEncode(&f[k], base, e, v);
+      PetscCall(ImmixDSMCStreamWrite(st, v, FieldSize(&f[k])));
+    }
+  PetscFunctionReturn(0);
+}
+
+/*@
+   ImmixCheckpointFieldsCompare - reads the stored values of an option table and refuses the first that differs from this run's
+
+   Not collective
+
+   Input Parameters:
++  fmt - the format (the prefix of the message)
+.  nf - the number of options
+.  f - the table
+.  base - this run's structure
+-  st - the stream (its name is the file's)
+
+   Errors: PETSC_ERR_USER_INPUT naming the file, the option (and element), the stored and this
+   run's values.
+
+.seealso: ImmixCheckpointFieldsWrite()
+@*/
+PetscErrorCode ImmixCheckpointFieldsCompare(const ImmixCheckpointFormat *fmt, PetscInt nf, const ImmixCheckpointField f[], const void *base, ImmixDSMCStream *st)
+{
+  unsigned char v[32], w[32];
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < nf; k++)
+    for (PetscInt e = 0; e < f[k].n; e++) {
+      memset(v, 0, sizeof(v));
+      PetscCall(ImmixDSMCStreamRead(st, v, FieldSize(&f[k])));
+      FieldEncode(&f[k], base, e, w);
+      if (memcmp(v, w, FieldSize(&f[k]))) {
+        char a[64], b[64], el[32] = "";
+        FieldFormat(&f[k], v, a, sizeof(a));
+        FieldFormat(&f[k], w, b, sizeof(b));
+        if (f[k].n > 1) snprintf(el, sizeof(el), " (value %d)", (int)e + 1);
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "%s%s was written with %s%s = %s, this run has %s; a restart must use the options of the original run", fmt->rprefix, st->name, f[k].option, el, a, b);
+      }
+    }
+  PetscFunctionReturn(0);
+}
+
+/*@C
+   ImmixCheckpointTextDiff - the first line where two parameter texts differ (empty strings: none)
+
+   Not collective
+
+   Input Parameters:
++  a - the stored text
+.  b - this run's text
+-  len - the size of la and lb
+
+   Output Parameters:
++  la - the first differing line of a
+-  lb - the same line of b
+
+.seealso: ImmixCheckpointFieldsCompare()
+@*/
+void ImmixCheckpointTextDiff(const char a[], const char b[], char la[], char lb[], size_t len)
+{
+  while (*a || *b) {
+    const char *ea = strchr(a, '\n'), *eb = strchr(b, '\n');
+    size_t      na = ea ? (size_t)(ea - a) : strlen(a), nb = eb ? (size_t)(eb - b) : strlen(b);
+    if (na != nb || strncmp(a, b, na)) {
+      snprintf(la, len, "%.*s", (int)na, a);
+      snprintf(lb, len, "%.*s", (int)nb, b);
+      return;
+    }
+    a += na + (ea ? 1 : 0);
+    b += nb + (eb ? 1 : 0);
+  }
+  la[0] = lb[0] = 0;
 }
 
 /*@

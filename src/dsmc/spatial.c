@@ -1369,23 +1369,6 @@ static PetscErrorCode CheckpointWrite(Slots *sl)
   PetscFunctionReturn(0);
 }
 
-/* the first line where two parameter texts differ */
-static void FirstDiff(const char *a, const char *b, char la[], char lb[], size_t n)
-{
-  while (*a || *b) {
-    const char *ea = strchr(a, '\n'), *eb = strchr(b, '\n');
-    size_t      na = ea ? (size_t)(ea - a) : strlen(a), nb = eb ? (size_t)(eb - b) : strlen(b);
-    if (na != nb || strncmp(a, b, na)) {
-      snprintf(la, n, "%.*s", (int)na, a);
-      snprintf(lb, n, "%.*s", (int)nb, b);
-      return;
-    }
-    a += na + (ea ? 1 : 0);
-    b += nb + (eb ? 1 : 0);
-  }
-  la[0] = lb[0] = 0;
-}
-
 static PetscErrorCode ParseBody(void *ctx, ImmixDSMCStream *st)
 {
   Slots      *sl   = (Slots *)ctx;
@@ -1405,7 +1388,7 @@ static PetscErrorCode ParseBody(void *ctx, ImmixDSMCStream *st)
   PetscCall(ImmixDSMCStreamRead(st, text, (size_t)tl));
   text[tl] = 0;
   PetscCall(ParamsText(sl->mix, sl->par, mine, sizeof(mine)));
-  FirstDiff(text, mine, la, lb, sizeof(la));
+  ImmixCheckpointTextDiff(text, mine, la, lb, sizeof(la));
   PetscCheck(!la[0] && !lb[0], PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s was written with %s, this run has %s; restart with the parameters of the original run", name, la[0] ? la : "(nothing)", lb[0] ? lb : "(nothing)");
   PetscCheck(hdr[2] == sl->R && hdr[3] == sl->nsamp && hdr[4] == sl->nm, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "dsmc-spatial: checkpoint %s holds %d replicas of %d samples of %d modes, this run %d of %d of %d", name, (int)hdr[2], (int)hdr[3], (int)hdr[4], (int)sl->R, (int)sl->nsamp, (int)sl->nm);
   PetscCall(SlotsIO(sl, st, PETSC_FALSE));
