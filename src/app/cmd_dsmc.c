@@ -15,7 +15,8 @@
               per task of this rank: int64 status, double collisions, double seconds,
               the record of a finished task, the state of the running one (ImmixDSMCSave),
      uint64 checksum (ImmixDSMCStreamChecksum of the payload, then of magic and length).
-   Written to FILE.tmpXXXXXX (a new file, ImmixTempCreate) in the same folder, fsync'd, renamed over FILE, the folder fsync'd.
+   Written by the checkpoint engine (src/dsmc/checkpoint.c) to FILE.tmpXXXXXX (a new file,
+   ImmixTempCreate) in the same folder, fsync'd, renamed over FILE, the folder fsync'd.
    A run with -checkpoint holds an fcntl lock on FILE.lock (the kernel drops it when the
    process dies, so a killed run never blocks its restart; the file records the pid for the
    message of a second run).  Set-up steps that can fail on some ranks only (memory, lock,
@@ -28,6 +29,9 @@
 #include <immix/dsmc.h>
 #include <immix/hcs.h>
 #include <immix/options.h>
+#include <immix/compare_dsmc.h>
+#include <immix/dsmc_ensemble.h>
+#include <immix/dsmc_estimators.h>
 #include "sweep.h"
 #include <signal.h>
 #include <stdio.h>
@@ -39,15 +43,11 @@
 #include <fcntl.h>
 #include <unistd.h>
 #include <sys/stat.h>
-#include <gsl/gsl_fit.h>
 
 #define CKPT_MAGIC "IMMIX-DSMC-CHECKPOINT-2"
 
-static volatile sig_atomic_t dsmc_signal = 0;
-static void                  DSMCOnSignal(int sig)
-{
-  dsmc_signal = sig;
-}
+/* the framing of immix dsmc's checkpoints (src/dsmc/checkpoint.c) and the texts of its messages */
+static const ImmixCheckpointFormat ckpt_format = {CKPT_MAGIC, "", "option -restart: ", "", "an immix dsmc"};
 
 /* every option that changes the results (stored in the checkpoint, compared on -restart) and
    the I/O and timing options (not stored) */
@@ -62,64 +62,51 @@ typedef struct {
   PetscReal ckpt_interval, ckpt_tau, interrupt_tau, progress_dt;
 } Options;
 
-/* The stored options: one table for save and load.  n > 1: an array of n elements. */
-typedef enum {
-  OPT_PINT,
-  OPT_REAL,
-  OPT_BOOL,
-  OPT_STR32
-} OptType;
-typedef struct {
-  const char *option; /* how the user sets it (the refusal names it) */
-  OptType     type;
-  size_t      off;
-  PetscInt    n;
-} OptField;
+/* The stored options (the identity check of a restart, ImmixCheckpointFieldsCompare): one table
+   for save and load.  n > 1: an array of n elements. */
 #define OFIELD(opt, type, member, n) {opt, type, offsetof(Options, member), n}
-static const OptField opt_fields[] = {
-  OFIELD("-d", OPT_PINT, base.d, 1),
-  OFIELD("-species", OPT_PINT, base.s, 1),
-  OFIELD("-mu", OPT_REAL, base.mu, 1),
-  OFIELD("-x1", OPT_REAL, base.x1, 1),
-  OFIELD("-alpha11 (or -alpha)", OPT_REAL, base.alpha[0][0], 1),
-  OFIELD("-alpha12 (or -alpha)", OPT_REAL, base.alpha[0][1], 1),
-  OFIELD("-alpha22 (or -alpha)", OPT_REAL, base.alpha[1][1], 1),
-  OFIELD("-tracer", OPT_BOOL, base.tracer, 1),
-  OFIELD("-sweep", OPT_BOOL, sweep.active, 1),
-  OFIELD("-sweep (parameter)", OPT_STR32, sweep.param, 1),
-  OFIELD("-sweep_min", OPT_REAL, sweep.min, 1),
-  OFIELD("-sweep_max", OPT_REAL, sweep.max, 1),
-  OFIELD("-sweep_n", OPT_PINT, sweep.n, 1),
-  OFIELD("-sweep_log", OPT_BOOL, sweep.log, 1),
-  OFIELD("-series", OPT_BOOL, sweep.series, 1),
-  OFIELD("-series (parameter)", OPT_STR32, sweep.series_param, 1),
-  OFIELD("-series_values (count)", OPT_PINT, sweep.nseries, 1),
-  OFIELD("-series_values", OPT_REAL, sweep.series_values, 64),
-  OFIELD("-N", OPT_PINT, par.N, 1),
-  OFIELD("-dsmc_N1", OPT_PINT, N1fixed, 1),
-  OFIELD("-seed", OPT_PINT, seed, 1),
-  OFIELD("-dsmc_rng", OPT_STR32, par.rng, 1),
-  OFIELD("-replicas", OPT_PINT, R, 1),
-  OFIELD("-tau_equil", OPT_REAL, par.tau_equil, 1),
-  OFIELD("-tau_sample", OPT_REAL, par.tau_sample, 1),
-  OFIELD("-dsmc_sample_dt", OPT_REAL, par.sample_dt, 1),
-  OFIELD("-dsmc_full_dt", OPT_REAL, par.full_dt, 1),
-  OFIELD("-dsmc_rescale_dt", OPT_REAL, par.rescale_dt, 1),
-  OFIELD("-dsmc_lag_max", OPT_REAL, par.lag_max, 1),
-  OFIELD("-dsmc_nlag", OPT_PINT, par.nlag, 1),
-  OFIELD("-dsmc_track", OPT_PINT, par.ntrack, 1),
-  OFIELD("-dsmc_blocks", OPT_PINT, par.nblocks, 1),
-  OFIELD("-dsmc_ens_window", OPT_REAL, par.ens_window, 1),
+static const ImmixCheckpointField opt_fields[] = {
+  OFIELD("-d", IMMIX_CKPT_INT, base.d, 1),
+  OFIELD("-species", IMMIX_CKPT_INT, base.s, 1),
+  OFIELD("-mu", IMMIX_CKPT_REAL, base.mu, 1),
+  OFIELD("-x1", IMMIX_CKPT_REAL, base.x1, 1),
+  OFIELD("-alpha11 (or -alpha)", IMMIX_CKPT_REAL, base.alpha[0][0], 1),
+  OFIELD("-alpha12 (or -alpha)", IMMIX_CKPT_REAL, base.alpha[0][1], 1),
+  OFIELD("-alpha22 (or -alpha)", IMMIX_CKPT_REAL, base.alpha[1][1], 1),
+  OFIELD("-tracer", IMMIX_CKPT_BOOL, base.tracer, 1),
+  OFIELD("-sweep", IMMIX_CKPT_BOOL, sweep.active, 1),
+  OFIELD("-sweep (parameter)", IMMIX_CKPT_STR32, sweep.param, 1),
+  OFIELD("-sweep_min", IMMIX_CKPT_REAL, sweep.min, 1),
+  OFIELD("-sweep_max", IMMIX_CKPT_REAL, sweep.max, 1),
+  OFIELD("-sweep_n", IMMIX_CKPT_INT, sweep.n, 1),
+  OFIELD("-sweep_log", IMMIX_CKPT_BOOL, sweep.log, 1),
+  OFIELD("-series", IMMIX_CKPT_BOOL, sweep.series, 1),
+  OFIELD("-series (parameter)", IMMIX_CKPT_STR32, sweep.series_param, 1),
+  OFIELD("-series_values (count)", IMMIX_CKPT_INT, sweep.nseries, 1),
+  OFIELD("-series_values", IMMIX_CKPT_REAL, sweep.series_values, 64),
+  OFIELD("-N", IMMIX_CKPT_INT, par.N, 1),
+  OFIELD("-dsmc_N1", IMMIX_CKPT_INT, N1fixed, 1),
+  OFIELD("-seed", IMMIX_CKPT_INT, seed, 1),
+  OFIELD("-dsmc_rng", IMMIX_CKPT_STR32, par.rng, 1),
+  OFIELD("-replicas", IMMIX_CKPT_INT, R, 1),
+  OFIELD("-tau_equil", IMMIX_CKPT_REAL, par.tau_equil, 1),
+  OFIELD("-tau_sample", IMMIX_CKPT_REAL, par.tau_sample, 1),
+  OFIELD("-dsmc_sample_dt", IMMIX_CKPT_REAL, par.sample_dt, 1),
+  OFIELD("-dsmc_full_dt", IMMIX_CKPT_REAL, par.full_dt, 1),
+  OFIELD("-dsmc_rescale_dt", IMMIX_CKPT_REAL, par.rescale_dt, 1),
+  OFIELD("-dsmc_lag_max", IMMIX_CKPT_REAL, par.lag_max, 1),
+  OFIELD("-dsmc_nlag", IMMIX_CKPT_INT, par.nlag, 1),
+  OFIELD("-dsmc_track", IMMIX_CKPT_INT, par.ntrack, 1),
+  OFIELD("-dsmc_blocks", IMMIX_CKPT_INT, par.nblocks, 1),
+  OFIELD("-dsmc_ens_window", IMMIX_CKPT_REAL, par.ens_window, 1),
 };
 #undef OFIELD
 #define NOPT ((PetscInt)(sizeof(opt_fields) / sizeof(opt_fields[0])))
 
 typedef struct {
-  ImmixMixture    mix;   /* with x1 = N1/N */
+  ImmixMixture    mix; /* with x1 = N1/N */
   ImmixDSMCParams par;
-  ImmixHCS        hf, ht; /* finite-x1 and tracer-limit theory */
-  PetscReal       t_relax, t_corr, t_equil_need, Dself;
-  PetscReal       D_CE, D_CE_tracer; /* Chapman-Enskog (mutual) D/D0: finite x1 (T.3), tracer (eqs. 4.4, 4.13); inf where it diverges */
+  ImmixDSMCTheory th;  /* HCS, times, diffusion at this x1 (src/compare/dsmc_coefficients.c) */
 } Point;
 
 typedef struct {
@@ -138,9 +125,9 @@ typedef struct {
   PetscInt        *status;
   ImmixDSMC        sim;
   ImmixCheckpointLock lock; /* fd -1: no lock held */
-  PetscBool        handlers, interrupted;
+  ImmixCheckpointSignals sig; /* NULL: the handlers are not installed */
+  PetscBool        interrupted;
   PetscInt         global_interrupted;
-  struct sigaction old_int, old_term, old_hup;
   double           t_start, work_total, work_done;
 } Run;
 
@@ -164,15 +151,6 @@ static PetscErrorCode Collective(Run *r, PetscErrorCode (*step)(Run *))
   PetscFunctionBegin;
   PetscCall(ImmixAppCollective(PETSC_COMM_WORLD, "dsmc", CallStep, &c));
   PetscFunctionReturn(0);
-}
-
-/* shortest %g that reads back as the same double */
-static void FormatReal(double x, char buf[], size_t len)
-{
-  for (int p = 6; p <= 17; p++) {
-    snprintf(buf, len, "%.*g", p, x);
-    if (strtod(buf, NULL) == x) return;
-  }
 }
 
 static void FormatBytes(double b, char buf[], size_t len)
@@ -247,96 +225,11 @@ static PetscErrorCode ParseOptions(Options *o)
   PetscFunctionReturn(0);
 }
 
-/* option k, element e as 32 bytes (numbers: 8 bytes, zero padded) */
-static void OptEncode(const Options *o, PetscInt k, PetscInt e, unsigned char v[32])
-{
-  const OptField *f = &opt_fields[k];
-  const char     *p = (const char *)o + f->off;
-  int64_t         i;
-  double          x;
-  memset(v, 0, 32);
-  switch (f->type) {
-  case OPT_PINT: i = ((const PetscInt *)p)[e], memcpy(v, &i, 8); break;
-  case OPT_BOOL: i = ((const PetscBool *)p)[e] ? 1 : 0, memcpy(v, &i, 8); break;
-  case OPT_REAL: x = (double)((const PetscReal *)p)[e], memcpy(v, &x, 8); break;
-  case OPT_STR32: memcpy(v, p + 32 * e, 31); break;
-  }
-}
-
-static void OptFormat(PetscInt k, const unsigned char v[32], char buf[], size_t len)
-{
-  int64_t i;
-  double  x;
-  switch (opt_fields[k].type) {
-  case OPT_PINT: memcpy(&i, v, 8), snprintf(buf, len, "%lld", (long long)i); break;
-  case OPT_BOOL: memcpy(&i, v, 8), snprintf(buf, len, "%s", i ? "true" : "false"); break;
-  case OPT_REAL: memcpy(&x, v, 8), FormatReal(x, buf, len); break;
-  case OPT_STR32: snprintf(buf, len, "%.31s", (const char *)v); break;
-  }
-}
-
-static size_t OptSize(PetscInt k)
-{
-  return opt_fields[k].type == OPT_STR32 ? 32 : 8;
-}
-
-/* a signature of the table (names, types, lengths): another layout is another version */
-static PetscErrorCode OptSignature(int64_t *sig)
-{
-  ImmixDSMCStream h;
-
-  PetscFunctionBegin;
-  PetscCall(ImmixDSMCStreamInit(&h, NULL, NULL));
-  for (PetscInt k = 0; k < NOPT; k++) {
-    int64_t tn[2] = {opt_fields[k].type, opt_fields[k].n};
-    ImmixDSMCStreamHash(&h, opt_fields[k].option, strlen(opt_fields[k].option));
-    ImmixDSMCStreamHash(&h, tn, sizeof(tn));
-  }
-  *sig = (int64_t)ImmixDSMCStreamChecksum(&h);
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode OptWrite(const Options *o, ImmixDSMCStream *st)
-{
-  unsigned char v[32];
-
-  PetscFunctionBegin;
-  for (PetscInt k = 0; k < NOPT; k++)
-    for (PetscInt e = 0; e < opt_fields[k].n; e++) {
-      OptEncode(o, k, e, v);
-      PetscCall(ImmixDSMCStreamWrite(st, v, OptSize(k)));
-    }
-  PetscFunctionReturn(0);
-}
-
-/* reads the stored options and refuses the first that differs from this run's, naming it */
-static PetscErrorCode OptCompare(const Options *o, ImmixDSMCStream *st, const char file[])
-{
-  unsigned char v[32], w[32];
-
-  PetscFunctionBegin;
-  for (PetscInt k = 0; k < NOPT; k++)
-    for (PetscInt e = 0; e < opt_fields[k].n; e++) {
-      memset(v, 0, sizeof(v));
-      PetscCall(ImmixDSMCStreamRead(st, v, OptSize(k)));
-      OptEncode(o, k, e, w);
-      if (memcmp(v, w, OptSize(k))) {
-        char a[64], b[64], el[32] = "";
-        OptFormat(k, v, a, sizeof(a));
-        OptFormat(k, w, b, sizeof(b));
-        if (opt_fields[k].n > 1) snprintf(el, sizeof(el), " (value %d)", (int)e + 1);
-        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written with %s%s = %s, this run has %s; a restart must use the options of the original run", file, opt_fields[k].option, el, a, b);
-      }
-    }
-  PetscFunctionReturn(0);
-}
-
 /* -------------------------------------------------------------- state points */
 static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams *par_in, PetscInt N1fixed, Point *pt)
 {
   ImmixDSMCParams par1 = *par_in, *par0 = &par1;
   PetscInt        N1;
-  PetscReal       gap;
 
   PetscFunctionBegin;
   if (N1fixed > 0) { /* -dsmc_N1: N = round(N1/x1) at every point */
@@ -350,24 +243,8 @@ static PetscErrorCode SetUpPoint(const ImmixMixture *mix0, const ImmixDSMCParams
   pt->mix.x1 = (PetscReal)N1 / (PetscReal)par0->N;
   PetscCall(ImmixMixtureSetUp(&pt->mix));
   pt->par = *par0;
-  PetscCall(ImmixHCSCompute(&pt->mix, &pt->hf));
-  PetscCall(ImmixHCSTracer(&pt->mix, &pt->ht));
-  gap         = PetscAbsReal(pt->ht.lambda0[0] - pt->ht.lambda0[1]);
-  pt->t_relax = gap > 1e-12 ? 1.0 / gap : 1e12;
-  PetscCall(ImmixTransportSelfDiffusion(&pt->mix, pt->hf.lambda, pt->hf.p1_over_x1, &pt->Dself, &pt->t_corr));
-  if (!(pt->t_corr > 0) || !isfinite(pt->t_corr)) pt->t_corr = 10;
-  {
-    ImmixTransport tr; /* the mutual D of eq. b1 at the simulated x1 (mass system T.3) */
-    PetscCall(ImmixTransportComputeDirect(&pt->mix, IMMIX_CUMULANT_GAUSSIAN, &tr));
-    pt->D_CE = tr.mass_status == IMMIX_COEF_OK ? tr.D_D0 : (PetscReal)INFINITY;
-    PetscCall(ImmixTransportTracerDiffusion(&pt->mix, &pt->D_CE_tracer)); /* eqs. 4.4, 4.13 */
-  }
-  if (pt->par.lag_max <= 0) pt->par.lag_max = 10 * pt->t_corr;
-  /* the impurity energy relaxes at the rate |lambda1^(0) - lambda2^(0)|; in the ordered phase it
-     must grow from x1 (equal temperatures at the start) to E1/E: ln(E1/E / x1) more e-foldings */
-  pt->t_equil_need = 5 * pt->t_relax;
-  if (pt->hf.E1_E > pt->mix.x1) pt->t_equil_need += PetscLogReal(pt->hf.E1_E / pt->mix.x1) * pt->t_relax;
-  if (pt->par.tau_equil < 0) pt->par.tau_equil = PetscMin(2e4, PetscMax(20.0, PetscMax(2 * pt->t_equil_need, 5 * pt->t_corr)));
+  PetscCall(ImmixDSMCTheoryCompute(&pt->mix, &pt->th));
+  PetscCall(ImmixDSMCTheoryAutoParams(&pt->th, &pt->par));
   PetscFunctionReturn(0);
 }
 
@@ -494,12 +371,11 @@ PetscErrorCode ImmixAppCheckResources(const char command[], double bytes, const 
 static PetscErrorCode CheckpointName(const Run *r, const char base[], PetscMPIInt rank, char name[], size_t len)
 {
   PetscFunctionBegin;
-  if (r->size == 1) PetscCall(PetscStrncpy(name, base, len));
-  else PetscCall(PetscSNPrintf(name, len, "%s.%d", base, (int)rank));
+  PetscCall(ImmixCheckpointName(base, r->size, rank, name, len));
   PetscFunctionReturn(0);
 }
 
-/* the checkpoint lock on FILE.lock (src/app/lock.c), held until RunDestroy */
+/* the checkpoint lock on FILE.lock (src/dsmc/checkpoint.c), held until RunDestroy */
 static PetscErrorCode LockAcquire(Run *r)
 {
   char name[PETSC_MAX_PATH_LEN];
@@ -535,9 +411,9 @@ static PetscErrorCode WriteBody(const Run *r, ImmixDSMCStream *st, PetscInt cur,
   int64_t hdr[5] = {r->size, r->rank, r->ntasks, r->rsize, 0};
 
   PetscFunctionBegin;
-  PetscCall(OptSignature(&hdr[4]));
+  PetscCall(ImmixCheckpointFieldsSignature(NOPT, opt_fields, &hdr[4]));
   PetscCall(ImmixDSMCStreamWrite(st, hdr, sizeof(hdr)));
-  PetscCall(OptWrite(&r->o, st));
+  PetscCall(ImmixCheckpointFieldsWrite(NOPT, opt_fields, &r->o, st));
   for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
     int64_t status = r->info[t].status;
     PetscCall(TaskIO(st, PETSC_TRUE, &status, &r->info[t]));
@@ -565,70 +441,16 @@ static PetscErrorCode BodyOf(void *ctx, ImmixDSMCStream *st)
   PetscFunctionReturn(0);
 }
 
-/* writes the file tmp (opened as fp): magic, length, payload, checksum; fsync */
-static PetscErrorCode WriteFile(const Run *r, FILE *fp, const char tmp[], PetscInt cur, ImmixDSMC sim)
-{
-  const char magic[32] = CKPT_MAGIC;
-  BodyCtx    b         = {r, cur, sim};
-
-  PetscFunctionBegin;
-  PetscCall(ImmixDSMCStreamWriteFramed(fp, tmp, magic, BodyOf, &b));
-  PetscFunctionReturn(0);
-}
-
 /* the file of this rank: written to a new FILE.tmpXXXXXX in the same folder, fsync'd, renamed */
-typedef struct {
-  const Run *r;
-  PetscInt   cur;
-  ImmixDSMC  sim;
-} WriteFileCtx;
-
-static PetscErrorCode WriteFileBody(FILE *fp, const char tmp[], void *p)
-{
-  const WriteFileCtx *c = (const WriteFileCtx *)p;
-  return WriteFile(c->r, fp, tmp, c->cur, c->sim);
-}
-
 static PetscErrorCode WriteCheckpoint(const Run *r, PetscInt cur, ImmixDSMC sim)
 {
-  char name[PETSC_MAX_PATH_LEN], tmp[PETSC_MAX_PATH_LEN + 32], dir[PETSC_MAX_PATH_LEN], *slash;
-  int  fd, err;
+  char    name[PETSC_MAX_PATH_LEN];
+  BodyCtx b = {r, cur, sim};
 
   PetscFunctionBegin;
   PetscCall(CheckpointName(r, r->o.ckpt, r->rank, name, sizeof(name)));
-  {
-    WriteFileCtx   c = {r, cur, sim};
-    ImmixTempStage stage;
-    PetscCall(ImmixTempWrite(name, WriteFileBody, &c, tmp, sizeof(tmp), &stage, &err)); /* the last good checkpoint stays on a failure */
-    PetscCheck(stage != IMMIX_TEMP_CREATE, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create a temporary checkpoint file beside %s: %s", name, strerror(err));
-    PetscCheck(stage != IMMIX_TEMP_OPEN, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open the checkpoint file %s for writing: %s", tmp, strerror(err));
-  }
-  PetscCheck(!err, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write the checkpoint %s: %s", name, strerror(err));
-  /* the rename itself reaches the disk with the folder */
-  PetscCall(PetscStrncpy(dir, name, sizeof(dir)));
-  slash = strrchr(dir, '/');
-  if (slash) *(slash == dir ? slash + 1 : slash) = 0;
-  else PetscCall(PetscStrncpy(dir, ".", sizeof(dir)));
-  fd = open(dir, O_RDONLY | O_CLOEXEC);
-  if (fd >= 0) {
-    err = fsync(fd) ? errno : 0;
-    close(fd);
-    PetscCheck(!err || err == EINVAL || err == EROFS, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot sync the folder %s of the checkpoint: %s", dir, strerror(err));
-  }
+  PetscCall(ImmixCheckpointWrite(&ckpt_format, name, BodyOf, &b));
   PetscFunctionReturn(0);
-}
-
-/* ranks that wrote FILE (from its header), -1 if it is not a readable checkpoint */
-static int ProbeRanks(const char file[])
-{
-  char    magic[32];
-  int64_t v[2];
-  FILE   *fp = fopen(file, "rb");
-  int     n  = -1;
-  if (!fp) return -1;
-  if (fread(magic, 1, 32, fp) == 32 && !strncmp(magic, CKPT_MAGIC, 32) && fread(v, sizeof(int64_t), 2, fp) == 2 && v[1] >= 1 && v[1] < 1000000) n = (int)v[1];
-  fclose(fp);
-  return n;
 }
 
 /* FILE cannot be opened: say what the checkpoints that are there need */
@@ -639,8 +461,8 @@ static PetscErrorCode MissingFile(const Run *r, const char name[], int err)
 
   PetscFunctionBegin;
   PetscCall(PetscSNPrintf(other, sizeof(other), "%s.0", r->o.restart));
-  n = ProbeRanks(other);
-  if (n < 0 && r->size > 1) n = ProbeRanks(r->o.restart) == 1 ? 1 : -1;
+  n = ImmixCheckpointProbeRanks(&ckpt_format, other);
+  if (n < 0 && r->size > 1) n = ImmixCheckpointProbeRanks(&ckpt_format, r->o.restart) == 1 ? 1 : -1;
   if (n >= 1 && n != r->size) {
     if (n == 1) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by 1 rank: restart without mpiexec (or with mpiexec -n 1)", r->o.restart);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by %d ranks (%s.0 ... %s.%d): restart with mpiexec -n %d", r->o.restart, n, r->o.restart, r->o.restart, n - 1, n);
@@ -648,70 +470,37 @@ static PetscErrorCode MissingFile(const Run *r, const char name[], int err)
   SETERRQ(PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot open %s: %s", name, strerror(err));
 }
 
-/* first pass: length and checksum, before anything in the file is believed */
-static PetscErrorCode VerifyFile(FILE *fp, const char name[])
+/* the payload (after its verification, ImmixCheckpointRead): header, options, tasks */
+static PetscErrorCode ParseFile(void *ctx, ImmixDSMCStream *st)
 {
-  char            magic[32];
-  unsigned char   buf[65536];
-  uint64_t        len, sum, left;
-  struct stat     sb;
-  ImmixDSMCStream st;
-
-  PetscFunctionBegin;
-  PetscCheck(fstat(fileno(fp), &sb) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot read %s: %s", name, strerror(errno));
-  PetscCheck((uint64_t)sb.st_size >= sizeof(magic) + 3 * sizeof(len), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated (%lld bytes)", name, (long long)sb.st_size);
-  PetscCheck(fread(magic, 1, sizeof(magic), fp) == sizeof(magic) && !strncmp(magic, CKPT_MAGIC, sizeof(magic)), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is not an immix dsmc checkpoint (or one of another version)", name);
-  PetscCheck(fread(&len, sizeof(len), 1, fp) == 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated (%lld bytes)", name, (long long)sb.st_size);
-  PetscCheck(len == (uint64_t)sb.st_size, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated or damaged (%lld bytes, its header says %llu)", name, (long long)sb.st_size, (unsigned long long)len);
-  PetscCall(ImmixDSMCStreamInit(&st, fp, name));
-  for (left = len - sizeof(magic) - 2 * sizeof(len); left > 0;) {
-    const size_t n = (size_t)PetscMin((uint64_t)sizeof(buf), left);
-    PetscCall(ImmixDSMCStreamRead(&st, buf, n));
-    left -= n;
-  }
-  PetscCheck(fread(&sum, sizeof(sum), 1, fp) == 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is truncated", name);
-  ImmixDSMCStreamHash(&st, magic, sizeof(magic));
-  ImmixDSMCStreamHash(&st, &len, sizeof(len));
-  PetscCheck(ImmixDSMCStreamChecksum(&st) == sum, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is corrupted (checksum mismatch)", name);
-  PetscFunctionReturn(0);
-}
-
-/* second pass: header, options, tasks */
-static PetscErrorCode ParseFile(Run *r, FILE *fp, const char name[])
-{
+  Run            *r = (Run *)ctx;
+  const char     *name = st->name;
   int64_t         hdr[5], sig;
-  ImmixDSMCStream st;
   PetscInt        nrun = 0;
 
   PetscFunctionBegin;
-  PetscCheck(fseek(fp, 40, SEEK_SET) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "option -restart: cannot read %s: %s", name, strerror(errno));
-  PetscCall(ImmixDSMCStreamInit(&st, fp, name));
-  PetscCall(ImmixDSMCStreamRead(&st, hdr, sizeof(hdr)));
+  PetscCall(ImmixDSMCStreamRead(st, hdr, sizeof(hdr)));
   if (hdr[0] != r->size) {
     if (hdr[0] == 1) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by 1 rank: restart without mpiexec (or with mpiexec -n 1)", name);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by %d ranks: restart with mpiexec -n %d", name, (int)hdr[0], (int)hdr[0]);
   }
   PetscCheck(hdr[1] == r->rank, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by rank %d, not %d (renamed files?)", name, (int)hdr[1], (int)r->rank);
-  PetscCall(OptSignature(&sig));
+  PetscCall(ImmixCheckpointFieldsSignature(NOPT, opt_fields, &sig));
   PetscCheck(hdr[4] == sig, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s was written by another version of immix (other stored options)", name);
-  PetscCall(OptCompare(&r->o, &st, name));
+  PetscCall(ImmixCheckpointFieldsCompare(&ckpt_format, NOPT, opt_fields, &r->o, st));
   PetscCheck(hdr[2] == r->ntasks && hdr[3] == r->rsize, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s holds %d tasks of %d doubles, this run has %d of %d", name, (int)hdr[2], (int)hdr[3], (int)r->ntasks, (int)r->rsize);
   for (PetscInt t = r->rank; t < r->ntasks; t += r->size) {
     int64_t status;
-    PetscCall(TaskIO(&st, PETSC_FALSE, &status, &r->info[t]));
+    PetscCall(TaskIO(st, PETSC_FALSE, &status, &r->info[t]));
     PetscCheck(status >= 0 && status <= 2 && (status != 1 || nrun == 0), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s is inconsistent (task %d has status %d)", name, (int)t, (int)status);
     r->info[t].status = (PetscInt)status;
-    if (status == 2) PetscCall(ImmixDSMCStreamRead(&st, r->res + (size_t)t * r->rsize, sizeof(double) * (size_t)r->rsize));
+    if (status == 2) PetscCall(ImmixDSMCStreamRead(st, r->res + (size_t)t * r->rsize, sizeof(double) * (size_t)r->rsize));
     if (status == 1) {
       const Point *pt = &r->pts[t / r->o.R];
-      PetscCall(ImmixDSMCLoad(&pt->mix, &pt->par, t, &st, &r->sim));
+      PetscCall(ImmixDSMCLoad(&pt->mix, &pt->par, t, st, &r->sim));
       r->cur = t;
       nrun++;
     }
-  }
-  {
-    uint64_t sum;
-    PetscCheck(fread(&sum, sizeof(sum), 1, fp) == 1 && fgetc(fp) == EOF, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "option -restart: %s has an unexpected layout (another version?)", name);
   }
   PetscFunctionReturn(0);
 }
@@ -727,8 +516,7 @@ static PetscErrorCode ReadCheckpoint(Run *r)
   PetscCall(CheckpointName(r, r->o.restart, r->rank, name, sizeof(name)));
   fp = fopen(name, "rb");
   if (!fp) PetscCall(MissingFile(r, name, errno));
-  ierr = VerifyFile(fp, name);
-  if (!ierr) ierr = ParseFile(r, fp, name);
+  ierr = ImmixCheckpointRead(&ckpt_format, fp, name, ParseFile, r);
   fclose(fp);
   PetscCall(ierr);
   PetscFunctionReturn(0);
@@ -761,138 +549,149 @@ static PetscErrorCode RunCheckpoint(Run *r, PetscInt cur)
   PetscFunctionReturn(0);
 }
 
-/* -------------------------------------------------------------- signals */
-static PetscErrorCode SignalsInstall(Run *r)
+/* -------------------------------------------------------------- the run */
+/* the state of the task loop of this rank: timers of checkpoints and progress lines */
+typedef struct {
+  double    t_last_ckpt, t_last_prog, rate_est;
+  PetscReal interrupt_tau; /* testing: 0 once it acted */
+  PetscBool progress;
+} Loop;
+
+/* the replica being run and its counters since the last bookkeeping */
+typedef struct {
+  PetscInt     t;
+  const Point *pt;
+  double       h, t0;
+  uint64_t     n0, nlast_ckpt;
+  PetscBool    done;
+} Task;
+
+/* collisions and seconds since the last bookkeeping go to the task's record */
+static void TaskAccount(Run *r, Task *k, uint64_t n, double now)
 {
-  struct sigaction sa;
+  r->info[k->t].coll += (double)(n - k->n0);
+  r->info[k->t].seconds += now - k->t0;
+  k->n0 = n;
+  k->t0 = now;
+}
+
+/* a progress line on rank 0 (on by -dsmc_progress, or when the run is estimated to take more than 30 s) */
+static PetscErrorCode Progress(Run *r, Loop *L, const Task *k, uint64_t n, double now)
+{
+  const Options *o = &r->o;
+  const PetscInt R = o->R, t = k->t;
+  const Point   *pt = k->pt;
+  const double   h  = k->h;
 
   PetscFunctionBegin;
-  dsmc_signal = 0;
-  memset(&sa, 0, sizeof(sa));
-  sa.sa_handler = DSMCOnSignal;
-  sigemptyset(&sa.sa_mask);
-  PetscCheck(sigaction(SIGINT, &sa, &r->old_int) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
-  if (sigaction(SIGTERM, &sa, &r->old_term) != 0) {
-    sigaction(SIGINT, &r->old_int, NULL);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+  if (!o->progress_set && !L->progress && now - r->t_start > 2) {
+    double rate = (r->work_done + (double)(n - k->n0)) / (now - r->t_start);
+    if (rate > 0 && (r->work_total - r->work_done) / rate > 30) L->progress = PETSC_TRUE;
   }
-  if (sigaction(SIGHUP, &sa, &r->old_hup) != 0) { /* a closed terminal: as SIGTERM */
-    sigaction(SIGINT, &r->old_int, NULL);
-    sigaction(SIGTERM, &r->old_term, NULL);
-    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_SYS, "sigaction failed");
+  if (L->progress && r->rank == 0 && now - L->t_last_prog >= o->progress_dt) {
+    char   left[64];
+    double rate = (double)(n - k->n0) / (now - k->t0);
+    double wd   = r->work_done + (double)n;
+    if (rate > 0) L->rate_est = rate;
+    FormatSeconds((r->work_total - wd) / L->rate_est, left, sizeof(left));
+    PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank 0: replica %" PetscInt_FMT "/%" PetscInt_FMT " of point %" PetscInt_FMT "/%" PetscInt_FMT ", %s tau %.0f of %.0f, %.1f%% of this rank's work, %.3g collisions/s, about %s left\n", t % R + 1, R, t / R + 1, r->npts, n * h < pt->par.tau_equil ? "equilibration" : "sampling", n * h < pt->par.tau_equil ? (double)n * h : (double)n * h - pt->par.tau_equil, n * h < pt->par.tau_equil ? (double)pt->par.tau_equil : (double)pt->par.tau_sample, 100.0 * wd / r->work_total, rate, left));
+    L->t_last_prog = now;
   }
-  r->handlers = PETSC_TRUE;
   PetscFunctionReturn(0);
 }
 
-static void SignalsRestore(Run *r)
+/* one chunk of collisions of the task, then the testing interruption, progress, a signal
+   (last checkpoint, stop) and the checkpoint interval */
+static PetscErrorCode TaskChunk(Run *r, Loop *L, Task *k)
 {
-  if (!r->handlers) return;
-  sigaction(SIGINT, &r->old_int, NULL);
-  sigaction(SIGTERM, &r->old_term, NULL);
-  sigaction(SIGHUP, &r->old_hup, NULL);
-  r->handlers = PETSC_FALSE;
-}
-
-/* -------------------------------------------------------------- the run */
-static PetscErrorCode RunTasks(Run *r)
-{
-  const Options *o = &r->o;
-  const PetscInt R = o->R;
-  double         t_last_ckpt, t_last_prog, rate_est = 3e7;
-  PetscReal      interrupt_tau = o->interrupt_tau;
-  PetscBool      progress      = o->progress;
+  const Options *o     = &r->o;
+  uint64_t       n, chunk = (uint64_t)1 << 20;
+  double         now;
+  const double   h = k->h;
 
   PetscFunctionBegin;
-  t_last_ckpt = t_last_prog = r->t_start;
-  for (PetscInt t = r->rank; t < r->ntasks && !r->interrupted; t += r->size) {
-    const Point *pt   = &r->pts[t / R];
-    PetscBool    done = PETSC_FALSE;
-    uint64_t     n0, ntot, nlast_ckpt;
-    double       t0;
-    const double h = 2.0 / pt->par.N;
+  if (L->interrupt_tau > 0) {
+    uint64_t nint = (uint64_t)(L->interrupt_tau / h);
+    PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
+    if (n < nint) chunk = PetscMin(chunk, nint - n);
+  }
+  PetscCall(ImmixDSMCRun(r->sim, chunk, &k->done));
+  PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
+  now = MPI_Wtime();
+  if (L->interrupt_tau > 0 && n >= (uint64_t)(L->interrupt_tau / h) && !k->done) {
+    *ImmixCheckpointSignalFlag() = SIGINT;
+    L->interrupt_tau             = 0;
+  }
+  PetscCall(Progress(r, L, k, n, now));
+  if (*ImmixCheckpointSignalFlag()) {
+    TaskAccount(r, k, n, now);
+    PetscCall(RunCheckpoint(r, k->t));
+    PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, ImmixCheckpointSignalName(*ImmixCheckpointSignalFlag()), (double)n * h, k->t % o->R + 1, k->t / o->R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
+    r->interrupted = PETSC_TRUE;
+    PetscFunctionReturn(0);
+  }
+  if (o->ckpt[0] && !k->done && (now - L->t_last_ckpt >= o->ckpt_interval || (o->ckpt_tau > 0 && (double)(n - k->nlast_ckpt) * h >= o->ckpt_tau))) {
+    TaskAccount(r, k, n, now);
+    PetscCall(RunCheckpoint(r, k->t));
+    L->t_last_ckpt = now;
+    k->nlast_ckpt  = n;
+  }
+  PetscFunctionReturn(0);
+}
 
+/* task t: resumed (from the checkpoint) or created, run to its end or an interruption; its
+   record (complete, or partial when interrupted) */
+static PetscErrorCode RunTask(Run *r, Loop *L, PetscInt t)
+{
+  Task k = {t, &r->pts[t / r->o.R], 0, 0, 0, 0, PETSC_FALSE};
+
+  PetscFunctionBegin;
+  k.h = 2.0 / k.pt->par.N;
+  if (!(r->info[t].status == 1 && r->cur == t && r->sim)) {
+    PetscCall(ImmixDSMCCreate(&k.pt->mix, &k.pt->par, t, &r->sim));
+    r->info[t].status = 1;
+    r->info[t].coll = r->info[t].seconds = 0;
+    r->cur                               = t;
+  }
+  PetscCall(ImmixDSMCGetProgress(r->sim, &k.n0, NULL, NULL));
+  k.nlast_ckpt = k.n0;
+  k.t0         = MPI_Wtime();
+  while (!k.done && !r->interrupted) PetscCall(TaskChunk(r, L, &k));
+  PetscCall(ImmixDSMCGetResult(r->sim, r->res + (size_t)t * r->rsize));
+  if (k.done) {
+    uint64_t n;
+    PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
+    r->info[t].coll += (double)(n - k.n0);
+    r->info[t].seconds += MPI_Wtime() - k.t0;
+    r->info[t].status = 2;
+    r->work_done += (double)n;
+    PetscCall(ImmixDSMCDestroy(&r->sim));
+    r->cur = -1;
+    PetscCall(RunCheckpoint(r, -1));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* the tasks of this rank (t = rank, rank + size, ..., include/immix/dsmc_ensemble.h) */
+static PetscErrorCode RunTasks(Run *r)
+{
+  Loop L = {r->t_start, r->t_start, 3e7, r->o.interrupt_tau, r->o.progress};
+
+  PetscFunctionBegin;
+  for (PetscInt t = r->rank; t < r->ntasks && !r->interrupted; t += r->size) {
+    const Point *pt = &r->pts[t / r->o.R];
     if (r->info[t].status == 2) {
       r->work_done += (pt->par.tau_equil + pt->par.tau_sample) * pt->par.N / 2;
       continue;
     }
-    if (!(r->info[t].status == 1 && r->cur == t && r->sim)) {
-      PetscCall(ImmixDSMCCreate(&pt->mix, &pt->par, t, &r->sim));
-      r->info[t].status = 1;
-      r->info[t].coll = r->info[t].seconds = 0;
-      r->cur                               = t;
-    }
-    PetscCall(ImmixDSMCGetProgress(r->sim, &n0, &ntot, NULL));
-    nlast_ckpt = n0;
-    t0         = MPI_Wtime();
-    while (!done) {
-      uint64_t n, chunk = (uint64_t)1 << 20;
-      double   now;
-      if (interrupt_tau > 0) {
-        uint64_t nint = (uint64_t)(interrupt_tau / h);
-        PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
-        if (n < nint) chunk = PetscMin(chunk, nint - n);
-      }
-      PetscCall(ImmixDSMCRun(r->sim, chunk, &done));
-      PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
-      now = MPI_Wtime();
-      if (interrupt_tau > 0 && n >= (uint64_t)(interrupt_tau / h) && !done) {
-        dsmc_signal   = SIGINT;
-        interrupt_tau = 0;
-      }
-      if (!o->progress_set && !progress && now - r->t_start > 2) {
-        double rate = (r->work_done + (double)(n - n0)) / (now - r->t_start);
-        if (rate > 0 && (r->work_total - r->work_done) / rate > 30) progress = PETSC_TRUE;
-      }
-      if (progress && r->rank == 0 && now - t_last_prog >= o->progress_dt) {
-        char   left[64];
-        double rate = (double)(n - n0) / (now - t0);
-        double wd   = r->work_done + (double)n;
-        if (rate > 0) rate_est = rate;
-        FormatSeconds((r->work_total - wd) / rate_est, left, sizeof(left));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank 0: replica %" PetscInt_FMT "/%" PetscInt_FMT " of point %" PetscInt_FMT "/%" PetscInt_FMT ", %s tau %.0f of %.0f, %.1f%% of this rank's work, %.3g collisions/s, about %s left\n", t % R + 1, R, t / R + 1, r->npts, n * h < pt->par.tau_equil ? "equilibration" : "sampling", n * h < pt->par.tau_equil ? (double)n * h : (double)n * h - pt->par.tau_equil, n * h < pt->par.tau_equil ? (double)pt->par.tau_equil : (double)pt->par.tau_sample, 100.0 * wd / r->work_total, rate, left));
-        t_last_prog = now;
-      }
-      if (dsmc_signal) {
-        r->info[t].coll += (double)(n - n0);
-        r->info[t].seconds += now - t0;
-        n0 = n;
-        t0 = now;
-        PetscCall(RunCheckpoint(r, t));
-        PetscCall(PetscFPrintf(PETSC_COMM_SELF, stderr, "immix dsmc: rank %d: %s received at tau %.6g of replica %" PetscInt_FMT " of point %" PetscInt_FMT "%s%s; writing the statistics so far\n", (int)r->rank, dsmc_signal == SIGTERM ? "SIGTERM" : (dsmc_signal == SIGHUP ? "SIGHUP" : "SIGINT"), (double)n * h, t % R + 1, t / R + 1, o->ckpt[0] ? ", checkpoint written to " : " (no -checkpoint given)", o->ckpt[0] ? o->ckpt : ""));
-        r->interrupted = PETSC_TRUE;
-        break;
-      }
-      if (o->ckpt[0] && !done && (now - t_last_ckpt >= o->ckpt_interval || (o->ckpt_tau > 0 && (double)(n - nlast_ckpt) * h >= o->ckpt_tau))) {
-        r->info[t].coll += (double)(n - n0);
-        r->info[t].seconds += now - t0;
-        n0 = n;
-        t0 = now;
-        PetscCall(RunCheckpoint(r, t));
-        t_last_ckpt = now;
-        nlast_ckpt  = n;
-      }
-    }
-    /* this replica's record (complete, or partial when interrupted) */
-    PetscCall(ImmixDSMCGetResult(r->sim, r->res + (size_t)t * r->rsize));
-    if (done) {
-      uint64_t n;
-      PetscCall(ImmixDSMCGetProgress(r->sim, &n, NULL, NULL));
-      r->info[t].coll += (double)(n - n0);
-      r->info[t].seconds += MPI_Wtime() - t0;
-      r->info[t].status = 2;
-      r->work_done += (double)n;
-      PetscCall(ImmixDSMCDestroy(&r->sim));
-      r->cur = -1;
-      PetscCall(RunCheckpoint(r, -1));
-    }
+    PetscCall(RunTask(r, &L, t));
   }
   PetscCall(ImmixDSMCDestroy(&r->sim));
   r->cur = -1;
   PetscFunctionReturn(0);
 }
 
-/* every slot has one owner: the sums are exact */
+/* every slot has one owner: the sums are exact (ImmixDSMCEnsembleReduce) */
 static PetscErrorCode Reduce(Run *r)
 {
   const PetscInt n = r->ntasks;
@@ -904,12 +703,7 @@ static PetscErrorCode Reduce(Run *r)
     r->secs[t]   = r->info[t].seconds;
     r->status[t] = r->info[t].status;
   }
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->res, (PetscMPIInt)((size_t)n * r->rsize), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->coll, (PetscMPIInt)n, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->secs, (PetscMPIInt)n, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, r->status, (PetscMPIInt)n, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
-  r->global_interrupted = r->interrupted ? 1 : 0;
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &r->global_interrupted, 1, MPIU_INT, MPI_MAX, PETSC_COMM_WORLD));
+  PetscCall(ImmixDSMCEnsembleReduce(PETSC_COMM_WORLD, n, r->rsize, r->res, r->coll, r->secs, r->status, r->interrupted, &r->global_interrupted));
   PetscFunctionReturn(0);
 }
 
@@ -984,144 +778,143 @@ static PetscErrorCode TableHeader(Run *r, ImmixTable tab)
   PetscFunctionReturn(0);
 }
 
-/* the row of point p: statistics of its replicas with data, theory, flags */
-static PetscErrorCode TableRow(Run *r, ImmixTable tab, PetscInt p)
+/* the theory and run-length columns of point p */
+static PetscErrorCode TheoryValues(ImmixTable tab, const Point *pt)
 {
-  const ImmixDSMCParams  par = r->o.par;
-  const PetscInt         R = r->o.R, rsize = r->rsize;
-  const Point           *pts  = r->pts;
-  const double          *res = r->res, *coll = r->coll, *secs = r->secs;
-  const PetscInt        *status = r->status;
-  double                *fitD = r->fitD, *pres = r->pres;
-
   PetscFunctionBegin;
-  const Point   *pt = &pts[p];
-  ImmixDSMCStats st;
-  PetscInt       nr = 0, npart = 0;
-  double         c = 0, sec = 0;
-  char           flags[96] = "";
-  PetscReal      nuD = (1 + pt->mix.beta[0][1]) / (2.0 * pt->mix.d), lam0 = pt->ht.ordered ? pt->ht.lambda0[0] : pt->ht.lambda0[1], f52;
-
-  for (PetscInt r = 0; r < R; r++) {
-    const PetscInt t = p * R + r;
-    c += coll[t];
-    sec += secs[t];
-    if (status[t] >= 1) {
-      /* a replica has data when any block has impurity samples */
-      double nimp = 0;
-      for (PetscInt b = 0; b < par.nblocks; b++) nimp += res[(size_t)t * rsize + (size_t)b * (rsize / par.nblocks) + IMMIX_DSMC_M_NIMP];
-      if (nimp > 0) {
-        PetscCall(PetscArraycpy(pres + (size_t)nr * rsize, res + (size_t)t * rsize, rsize));
-        nr++;
-        if (status[t] != 2) npart++;
-      }
-    }
-  }
-  PetscCall(ImmixTableBeginRow(tab));
   PetscCall(ImmixTableSetReal(tab, "mu", pt->mix.mu));
   PetscCall(ImmixTableSetReal(tab, "x1", pt->mix.x1));
   PetscCall(ImmixTableSetInt(tab, "N", pt->par.N));
   PetscCall(ImmixTableSetInt(tab, "N1", ImmixDSMCImpurities(&pt->mix, pt->par.N)));
-  PetscCall(ImmixTableSetInt(tab, "replicas", nr));
-  PetscCall(ImmixTableSetString(tab, "phase", pt->ht.ordered ? "ordered" : "disordered"));
-  PetscCall(ImmixTableSetReal(tab, "gamma_theory", pt->hf.gamma));
-  PetscCall(ImmixTableSetReal(tab, "gamma_tracer", pt->ht.ordered ? (PetscReal)INFINITY : pt->ht.gamma));
-  PetscCall(ImmixTableSetReal(tab, "E1_E_theory", pt->hf.E1_E));
-  PetscCall(ImmixTableSetReal(tab, "E1_E_tracer", pt->ht.ordered ? pt->ht.E1_E : 0.0));
-  if (pt->hf.fourth_exists) {
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_1_theory", pt->hf.Lambda4[0]));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_2_theory", pt->hf.Lambda4[1]));
+  PetscCall(ImmixTableSetString(tab, "phase", pt->th.ht.ordered ? "ordered" : "disordered"));
+  PetscCall(ImmixTableSetReal(tab, "gamma_theory", pt->th.hf.gamma));
+  PetscCall(ImmixTableSetReal(tab, "gamma_tracer", pt->th.ht.ordered ? (PetscReal)INFINITY : pt->th.ht.gamma));
+  PetscCall(ImmixTableSetReal(tab, "E1_E_theory", pt->th.hf.E1_E));
+  PetscCall(ImmixTableSetReal(tab, "E1_E_tracer", pt->th.ht.ordered ? pt->th.ht.E1_E : 0.0));
+  if (pt->th.hf.fourth_exists) {
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_1_theory", pt->th.hf.Lambda4[0]));
+    PetscCall(ImmixTableSetReal(tab, "Lambda4_2_theory", pt->th.hf.Lambda4[1]));
   }
-  if (!pt->ht.ordered && pt->ht.fourth_exists) PetscCall(ImmixTableSetReal(tab, "Lambda4_2_tracer", pt->ht.Lambda4[1]));
-  PetscCall(ImmixTableSetReal(tab, "xi", pt->hf.xi));
-  PetscCall(ImmixTableSetReal(tab, "lambda_theory", pt->hf.lambda));
-  PetscCall(ImmixTableSetReal(tab, "D_D0_self_theory", pt->Dself));
-  PetscCall(ImmixTableSetReal(tab, "D_D0_CE_theory", pt->D_CE));
-  PetscCall(ImmixTableSetReal(tab, "D_D0_CE_tracer", pt->D_CE_tracer));
+  if (!pt->th.ht.ordered && pt->th.ht.fourth_exists) PetscCall(ImmixTableSetReal(tab, "Lambda4_2_tracer", pt->th.ht.Lambda4[1]));
+  PetscCall(ImmixTableSetReal(tab, "xi", pt->th.hf.xi));
+  PetscCall(ImmixTableSetReal(tab, "lambda_theory", pt->th.hf.lambda));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_self_theory", pt->th.Dself));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_CE_theory", pt->th.D_CE));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_CE_tracer", pt->th.D_CE_tracer));
   PetscCall(ImmixTableSetReal(tab, "tau_equil", pt->par.tau_equil));
   PetscCall(ImmixTableSetReal(tab, "tau_sample", pt->par.tau_sample));
   PetscCall(ImmixTableSetReal(tab, "lag_max", pt->par.lag_max));
-  if (sec > 0) PetscCall(ImmixTableSetReal(tab, "collisions_per_second", c / sec));
-  if (nr > 0) {
-    PetscCall(ImmixDSMCStatistics(&pt->mix, &pt->par, nr, pres, &st));
+  PetscFunctionReturn(0);
+}
+
+/* the measured columns of point p and their flags; fitD: D_D0 and its error for the scaling fit */
+static PetscErrorCode StatValues(ImmixTable tab, const Point *pt, const ImmixDSMCStats *st, PetscInt ntrack, double fitD[2], char flags[], size_t len)
+{
+  const PetscReal f52 = ImmixDSMCEq52Factor(&pt->mix, &pt->th.ht); /* eq. 5.2 */
+
+  PetscFunctionBegin;
+  PetscCall(ImmixTableSetReal(tab, "gamma", st->gamma));
+  PetscCall(ImmixTableSetReal(tab, "gamma_err", st->gamma_err));
+  PetscCall(ImmixTableSetReal(tab, "E1_E", st->E1_E));
+  PetscCall(ImmixTableSetReal(tab, "E1_E_err", st->E1_E_err));
+  PetscCall(ImmixTableSetReal(tab, "Lambda4_1", st->Lambda4[0]));
+  PetscCall(ImmixTableSetReal(tab, "Lambda4_1_err", st->Lambda4_err[0]));
+  PetscCall(ImmixTableSetReal(tab, "Lambda4_2", st->Lambda4[1]));
+  PetscCall(ImmixTableSetReal(tab, "Lambda4_2_err", st->Lambda4_err[1]));
+  PetscCall(ImmixTableSetReal(tab, "lambda", st->lambda));
+  PetscCall(ImmixTableSetReal(tab, "lambda_err", st->lambda_err));
+  if (st->have_ens) {
+    PetscCall(ImmixTableSetReal(tab, "E1_E_ens", st->E1_E_ens));
+    PetscCall(ImmixTableSetReal(tab, "E1_E_ens_err", st->E1_E_ens_err));
+    PetscCall(ImmixTableSetReal(tab, "lambda_ens", st->lambda_ens));
+    PetscCall(ImmixTableSetReal(tab, "lambda_ens_err", st->lambda_ens_err));
+    PetscCall(ImmixTableSetReal(tab, "ens_eff", st->ens_eff));
+    if (st->ens_eff < 0.05) PetscCall(PetscStrlcat(flags, "fewEns,", len));
   }
-  if (nr > 0 && st.nunits > 0) {
-    PetscCall(ImmixTableSetReal(tab, "gamma", st.gamma));
-    PetscCall(ImmixTableSetReal(tab, "gamma_err", st.gamma_err));
-    PetscCall(ImmixTableSetReal(tab, "E1_E", st.E1_E));
-    PetscCall(ImmixTableSetReal(tab, "E1_E_err", st.E1_E_err));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_1", st.Lambda4[0]));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_1_err", st.Lambda4_err[0]));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_2", st.Lambda4[1]));
-    PetscCall(ImmixTableSetReal(tab, "Lambda4_2_err", st.Lambda4_err[1]));
-    PetscCall(ImmixTableSetReal(tab, "lambda", st.lambda));
-    PetscCall(ImmixTableSetReal(tab, "lambda_err", st.lambda_err));
-    if (st.have_ens) {
-      PetscCall(ImmixTableSetReal(tab, "E1_E_ens", st.E1_E_ens));
-      PetscCall(ImmixTableSetReal(tab, "E1_E_ens_err", st.E1_E_ens_err));
-      PetscCall(ImmixTableSetReal(tab, "lambda_ens", st.lambda_ens));
-      PetscCall(ImmixTableSetReal(tab, "lambda_ens_err", st.lambda_ens_err));
-      PetscCall(ImmixTableSetReal(tab, "ens_eff", st.ens_eff));
-      if (st.ens_eff < 0.05) PetscCall(PetscStrlcat(flags, "fewEns,", sizeof(flags)));
-    }
-    PetscCall(ImmixTableSetReal(tab, "ens_window", st.ens_window));
-    if (st.ens_window < 4.99 * pt->t_relax) PetscCall(PetscStrlcat(flags, "shortWin,", sizeof(flags)));
-    if (st.have_D) {
-      fitD[2 * p]     = st.D_msd;
-      fitD[2 * p + 1] = st.D_msd_err;
-      PetscCall(ImmixTableSetReal(tab, "D_D0", st.D_msd));
-      PetscCall(ImmixTableSetReal(tab, "D_D0_err", st.D_msd_err));
-      PetscCall(ImmixTableSetReal(tab, "D_D0_vacf", st.D_vacf));
-      PetscCall(ImmixTableSetReal(tab, "D_D0_vacf_err", st.D_vacf_err));
-    }
-    f52 = 2.0 * pt->mix.mred[1][0] / pt->mix.d / (nuD + lam0 / 2); /* eq. 5.2 */
-    PetscCall(ImmixTableSetReal(tab, "D_D0_eq52", f52 * st.gamma));
-    PetscCall(ImmixTableSetReal(tab, "D_D0_eq52_err", f52 * st.gamma_err));
-    if (!pt->hf.fourth_exists) PetscCall(PetscStrlcat(flags, "L4grow,", sizeof(flags)));
-    if (st.drift_p < 0.0027) PetscCall(PetscStrlcat(flags, "T1drift,", sizeof(flags)));
-    if (st.drift_L4_p < 0.0027) PetscCall(PetscStrlcat(flags, "L4drift,", sizeof(flags)));
-    if (!st.have_D && par.ntrack > 0) PetscCall(PetscStrlcat(flags, "noD,", sizeof(flags)));
+  PetscCall(ImmixTableSetReal(tab, "ens_window", st->ens_window));
+  if (st->ens_window < 4.99 * pt->th.t_relax) PetscCall(PetscStrlcat(flags, "shortWin,", len));
+  if (st->have_D) {
+    fitD[0] = st->D_msd;
+    fitD[1] = st->D_msd_err;
+    PetscCall(ImmixTableSetReal(tab, "D_D0", st->D_msd));
+    PetscCall(ImmixTableSetReal(tab, "D_D0_err", st->D_msd_err));
+    PetscCall(ImmixTableSetReal(tab, "D_D0_vacf", st->D_vacf));
+    PetscCall(ImmixTableSetReal(tab, "D_D0_vacf_err", st->D_vacf_err));
   }
-  if (pt->hf.fourth_exists && pt->hf.xi < 0 && pt->par.tau_sample < 20 / PetscAbsReal(pt->hf.xi)) PetscCall(PetscStrlcat(flags, "slowL4,", sizeof(flags)));
-  if (pt->par.tau_equil < pt->t_equil_need) PetscCall(PetscStrlcat(flags, "shortEq,", sizeof(flags)));
-  if (par.ntrack > 0 && pt->par.tau_sample < 10 * pt->par.lag_max) PetscCall(PetscStrlcat(flags, "shortD,", sizeof(flags)));
-  if (npart > 0 || nr < R) PetscCall(PetscStrlcat(flags, "partial,", sizeof(flags)));
-  if (!flags[0]) PetscCall(PetscStrncpy(flags, "ok", sizeof(flags)));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_eq52", f52 * st->gamma));
+  PetscCall(ImmixTableSetReal(tab, "D_D0_eq52_err", f52 * st->gamma_err));
+  if (!pt->th.hf.fourth_exists) PetscCall(PetscStrlcat(flags, "L4grow,", len));
+  if (st->drift_p < 0.0027) PetscCall(PetscStrlcat(flags, "T1drift,", len));
+  if (st->drift_L4_p < 0.0027) PetscCall(PetscStrlcat(flags, "L4drift,", len));
+  if (!st->have_D && ntrack > 0) PetscCall(PetscStrlcat(flags, "noD,", len));
+  PetscFunctionReturn(0);
+}
+
+/* the flags of the run lengths and of a partial point; "ok" when none */
+static PetscErrorCode RunFlags(const Point *pt, PetscInt ntrack, PetscBool partial, char flags[], size_t len)
+{
+  PetscFunctionBegin;
+  if (pt->th.hf.fourth_exists && pt->th.hf.xi < 0 && pt->par.tau_sample < 20 / PetscAbsReal(pt->th.hf.xi)) PetscCall(PetscStrlcat(flags, "slowL4,", len));
+  if (pt->par.tau_equil < pt->th.t_equil_need) PetscCall(PetscStrlcat(flags, "shortEq,", len));
+  if (ntrack > 0 && pt->par.tau_sample < 10 * pt->par.lag_max) PetscCall(PetscStrlcat(flags, "shortD,", len));
+  if (partial) PetscCall(PetscStrlcat(flags, "partial,", len));
+  if (!flags[0]) PetscCall(PetscStrncpy(flags, "ok", len));
   else flags[strlen(flags) - 1] = 0;
-  flags[sizeof(flags) - 1] = 0;
+  flags[len - 1] = 0;
+  PetscFunctionReturn(0);
+}
+
+/* the row of point p: statistics of its replicas with data, theory, flags */
+static PetscErrorCode TableRow(Run *r, ImmixTable tab, PetscInt p)
+{
+  const PetscInt R = r->o.R;
+  const Point   *pt = &r->pts[p];
+  ImmixDSMCStats st;
+  PetscInt       nr, npart;
+  double         c = 0, sec = 0;
+  char           flags[96] = "";
+
+  PetscFunctionBegin;
+  for (PetscInt k = 0; k < R; k++) {
+    c += r->coll[p * R + k];
+    sec += r->secs[p * R + k];
+  }
+  PetscCall(ImmixDSMCEnsembleGather(&r->o.par, R, r->rsize, p, r->res, r->status, r->pres, &nr, &npart));
+  PetscCall(ImmixTableBeginRow(tab));
+  PetscCall(TheoryValues(tab, pt));
+  PetscCall(ImmixTableSetInt(tab, "replicas", nr));
+  if (sec > 0) PetscCall(ImmixTableSetReal(tab, "collisions_per_second", c / sec));
+  if (nr > 0) PetscCall(ImmixDSMCStatistics(&pt->mix, &pt->par, nr, r->pres, &st));
+  if (nr > 0 && st.nunits > 0) PetscCall(StatValues(tab, pt, &st, r->o.par.ntrack, &r->fitD[2 * p], flags, sizeof(flags)));
+  PetscCall(RunFlags(pt, r->o.par.ntrack, (PetscBool)(npart > 0 || nr < R), flags, sizeof(flags)));
   PetscCall(ImmixTableSetString(tab, "flags", flags));
   PetscCall(ImmixTableEndRow(tab));
   PetscFunctionReturn(0);
 }
 
+/* scaling study (issue item 7): D ~ x1^(-a) fitted over a sweep of x1 (ImmixDSMCPowerLawFit) */
 static PetscErrorCode TableFit(Run *r, ImmixTable tab)
 {
-  const ImmixSweep       sweep = r->o.sweep;
-  const PetscInt         npts  = r->npts;
-  const Point           *pts   = r->pts;
-  const double          *fitD  = r->fitD;
-  double                *lx = r->lx, *ly = r->ly, *w = r->w, *ty = r->ty;
+  const double *fitD = r->fitD;
+  double       *lx = r->lx, *ly = r->ly, *w = r->w, *ty = r->ty;
+  PetscInt      n  = 0;
 
   PetscFunctionBegin;
-  /* scaling study (issue item 7): D ~ x1^(-a) fitted over a sweep of x1 */
-  if (sweep.active && !strcmp(sweep.param, "x1") && npts >= 2) {
-    PetscInt n = 0;
-    for (PetscInt p = 0; p < npts; p++) {
-      const Point   *pt = &pts[p];
-      if (!(fitD[2 * p] > 0 && fitD[2 * p + 1] > 0)) continue;
-      lx[n] = log(pt->mix.x1);
-      ly[n] = log(fitD[2 * p]);
-      w[n]  = 1.0 / PetscSqr(fitD[2 * p + 1] / fitD[2 * p]);
-      ty[n] = log(pt->Dself);
-      n++;
-    }
-    if (n >= 2) {
-      double c0, c1, c00, c01, c11, chi2, t0, t1, t00, t01, t11, tss;
-      gsl_fit_wlinear(lx, 1, w, 1, ly, 1, (size_t)n, &c0, &c1, &c00, &c01, &c11, &chi2);
-      gsl_fit_linear(lx, 1, ty, 1, (size_t)n, &t0, &t1, &t00, &t01, &t11, &tss);
-      PetscCall(ImmixTableAddComment(tab, "scaling fit (gsl_fit_wlinear, weights 1/sigma_lnD^2, %" PetscInt_FMT " points): D_D0 ~ x1^(-a), a = %.4f +- %.4f (chi2/dof = %.3g); exact finite-x1 self-diffusion theory over the same x1: a = %.4f", n, -c1, sqrt(c11), n > 2 ? chi2 / (n - 2) : 0.0, -t1));
-    } else PetscCall(ImmixTableAddComment(tab, "scaling fit: fewer than 2 points with D_D0 and its error"));
+  if (!(r->o.sweep.active && !strcmp(r->o.sweep.param, "x1") && r->npts >= 2)) PetscFunctionReturn(0);
+  for (PetscInt p = 0; p < r->npts; p++) {
+    if (!(fitD[2 * p] > 0 && fitD[2 * p + 1] > 0)) continue;
+    lx[n] = r->pts[p].mix.x1; /* x1, D, its error and the theory's D of the fitted points */
+    ly[n] = fitD[2 * p];
+    w[n]  = fitD[2 * p + 1];
+    ty[n] = r->pts[p].th.Dself;
+    n++;
   }
+  if (n >= 2) {
+    double a, aerr, chi2dof, at, aterr, tss;
+    PetscCall(ImmixDSMCPowerLawFit(n, lx, ly, w, &a, &aerr, &chi2dof));
+    PetscCall(ImmixDSMCPowerLawFit(n, lx, ty, NULL, &at, &aterr, &tss));
+    PetscCall(ImmixTableAddComment(tab, "scaling fit (gsl_fit_wlinear, weights 1/sigma_lnD^2, %" PetscInt_FMT " points): D_D0 ~ x1^(-a), a = %.4f +- %.4f (chi2/dof = %.3g); exact finite-x1 self-diffusion theory over the same x1: a = %.4f", n, a, aerr, chi2dof, at));
+  } else PetscCall(ImmixTableAddComment(tab, "scaling fit: fewer than 2 points with D_D0 and its error"));
   PetscFunctionReturn(0);
 }
 
@@ -1160,7 +953,7 @@ static PetscErrorCode WriteTable(Run *r)
 static PetscErrorCode RunDestroy(Run *r)
 {
   PetscFunctionBegin;
-  SignalsRestore(r);
+  ImmixCheckpointSignalsRestore(&r->sig);
   LockRelease(r);
   PetscCall(ImmixDSMCDestroy(&r->sim));
   PetscCall(PetscFree(r->pts));
@@ -1194,10 +987,10 @@ static PetscErrorCode DSMCMain(Run *r)
   PetscCall(Collective(r, LockAcquire));
   PetscCall(Collective(r, ReadCheckpoint));
   PetscCall(Collective(r, FirstCheckpoint));
-  PetscCall(SignalsInstall(r));
+  PetscCall(ImmixCheckpointSignalsInstall(&r->sig));
   r->t_start = MPI_Wtime();
   PetscCall(RunTasks(r));
-  SignalsRestore(r);
+  ImmixCheckpointSignalsRestore(&r->sig);
   PetscCall(Reduce(r));
   PetscCall(WriteTable(r));
   if (r->global_interrupted) SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "dsmc: interrupted; the statistics so far were written%s", r->o.ckpt[0] ? ", continue with -restart" : "");
