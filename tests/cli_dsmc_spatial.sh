@@ -95,7 +95,7 @@ if grep -q '^# INCOMPLETE' "$tmp/l1.tsv" 2> /dev/null; then
   if [ $rc -ne 0 ] && strip2 "$tmp/l0.tsv" > "$tmp/a" && strip2 "$tmp/l2.tsv" > "$tmp/b" && cmp -s "$tmp/a" "$tmp/b"; then ok "SIGINT mid-run (exit $rc): checkpoint and INCOMPLETE table written; restart identical to the straight run"; else bad "SIGINT restart (rc $rc) differs: $(diff "$tmp/a" "$tmp/b" | head -4)"; fi
 elif [ -s "$tmp/l1.tsv" ]; then ok "SIGINT: the run finished before the signal (machine fast); nothing to restart"
 else bad "SIGINT left no table (rc $rc): $(head -3 "$tmp/el")"; fi
-# 6. the checkpoint lock (src/app/lock.c, shared with immix dsmc): a second run on the file is refused in one
+# 6. the checkpoint lock (src/dsmc/checkpoint.c, shared with immix dsmc): a second run on the file is refused in one
 #    line naming the file and the holder; SIGINT of the holder removes it; a stale lock (kill -9) does not block
 LK="$F3 -N 20000 -replicas 2 -tau_equil 1 -tau_run 5000 -dsmcs_L 12 -dsmcs_cells 40 -dsmcs_amp 0.05 -seed 7"
 waitlock() { n=0; while [ "$(cat "$1" 2> /dev/null)" != "$2" ] && [ $n -lt 600 ]; do sleep 0.05; n=$((n + 1)); done; }

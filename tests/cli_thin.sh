@@ -7,16 +7,9 @@
 cd "$(dirname "$0")/.." || exit 1
 . tests/cli_lib.sh
 MAXLEN=80
-# Exceptions while other branches split these functions (cmd_dsmc_usf.c and cmd_species.c
-# belong to other helpers of the redesign); the lead removes them at the merge.
-ALLOW="cmd_dsmc_usf.c:Run cmd_species.c:ImmixCommandTransportSpecies cmd_species.c:ImmixCommandDSMCSpecies"
-out=$(python3 scripts/funclen.py --max $MAXLEN --allow $ALLOW src/app 2>&1); rc=$?
-if [ $rc -eq 0 ]; then ok "thin: $(echo "$out" | tail -n 1) (exceptions: $ALLOW)"; else bad "thin: functions of src/app longer than $MAXLEN lines: $(echo "$out" | grep -v '(allowed' | tr '\n' ';')"; fi
-# the exceptions are no wider than needed: each is still long (else remove it from ALLOW)
-for a in $ALLOW; do
-  f=${a%%:*}; fn=${a#*:}
-  echo "$out" | grep -q "/$f:[0-9]* $fn [0-9]* (allowed exception)" && ok "thin: exception $a still needed" || bad "thin: exception $a is no longer needed (or its function is gone): remove it from ALLOW"
-done
+# No exceptions: cmd_dsmc_usf.c Run and cmd_species.c's two functions were split too.
+out=$(python3 scripts/funclen.py --max $MAXLEN src/app 2>&1); rc=$?
+if [ $rc -eq 0 ]; then ok "thin: $(echo "$out" | tail -n 1)"; else bad "thin: functions of src/app longer than $MAXLEN lines: $(echo "$out" | tr '\n' ';')"; fi
 # the checker itself: a lower bound reports the long functions that exist, with their lengths
 low=$(python3 scripts/funclen.py --max 60 src/app 2>&1); lrc=$?
 n=$(echo "$low" | grep -c ' [0-9]*$')
