@@ -7,7 +7,7 @@
 #   LMP=path   the LAMMPS binary (default: the first of lmp, lmp_serial, lmp_stable on PATH)
 #   NPROC=n    runs at once (default 2, at most 2 on a shared machine); every run is nice -n 10
 #   STAGE=table  only recombine the logs already in OUT
-# Full version: 60 runs, about 12 CPU minutes (docs/enskog_md.md gives the measured cost).
+# Full version: 184 runs, 3.9e7 time steps, about 13 CPU minutes (docs/enskog_md.md).
 cd "$(dirname "$0")/.." || exit 1
 out=${1:-md-results}
 if [ -z "$LMP" ]; then

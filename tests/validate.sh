@@ -94,3 +94,11 @@ if [ -n "$FIGURES" ]; then
 fi
 
 echo "tables in $out/"
+
+# 7. optional: granular MD (LAMMPS) of the dense HCS of a binary mixture against immix hcs
+#    (scripts/md_hcs.sh, docs/enskog_md.md; about 13 CPU minutes, QUICK: 5); one line and no
+#    check when LAMMPS is missing.  PASS/FAIL: the low-density anchor (phi = 0.05) within 3 sigma
+#    of first Sonine; RESULT lines: the dense points (MD - theory)/sigma, no verdict (they measure
+#    the beyond-Enskog deviations, docs/enskog_md.md)
+if [ -n "$QUICK" ]; then MDQ=1; else MDQ=; fi
+QUICK=$MDQ sh scripts/md_hcs.sh "$out/md" | grep -E '^(PASS|FAIL|RESULT|md_hcs)'

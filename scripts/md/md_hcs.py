@@ -27,9 +27,13 @@ MIXTURES = [("A", 4.0, 1.0), ("B", 8.0, 2.0)]
 PHIS = [0.1, 0.2, 0.3]
 TCNU = [0.015, 0.03, 0.06]      # contact time x mean Enskog collision frequency
 NCELL = 5                       # N = 4 ncell^3 = 500 (larger boxes: long-wave flows, docs)
-SEEDS = [11, 12, 13, 14]
+SEEDS = [11, 12, 13, 14, 15, 16, 17, 18]
+SIZE_SEEDS = SEEDS[:4]              # the box-size check
 # box-size check: mixture A, phi = 0.1 and 0.3, middle t_c, N = 256, 1372, 4000 (and 500 above)
 SIZE_CHECK = [("A", phi, 0.03, nc) for phi in (0.1, 0.3) for nc in (4, 7, 10)]
+# low-density anchor: mixture A at phi = 0.05, two shorter contacts (the overlap v t_c/sigma
+# grows as 1/phi at fixed t_c nu), line through the two
+ANCHOR = [("A", 0.05, tcnu) for tcnu in (0.005, 0.01)]
 
 
 def lengths():
@@ -112,8 +116,11 @@ def plan(out):
                 for seed in SEEDS:
                     rows.append((mix, phi, tcnu, seed, NCELL))
     for mix, phi, tcnu, ncell in SIZE_CHECK:
-        for seed in SEEDS:
+        for seed in SIZE_SEEDS:
             rows.append((mix, phi, tcnu, seed, ncell))
+    for mix, phi, tcnu in ANCHOR:
+        for seed in SEEDS:
+            rows.append((mix, phi, tcnu, seed, NCELL))
     with open(os.path.join(out, "jobs.txt"), "w") as jf, open(os.path.join(out, "plan.tsv"), "w") as pf:
         pf.write("tag\tmix\tphi\ttcnu\tseed\tN\tnu\ttc\tsteps\n")
         for r in rows:
@@ -244,7 +251,7 @@ def flow(dump, N1):
             i += 7 + n
         else:
             i += 1
-    S1, dR = [], []
+    S1, dR, Sn, Fl = [], [], [], []
     for L, a in snaps:
         typ = a[:, 1]
         m = a[:, 2]
@@ -260,6 +267,7 @@ def flow(dump, N1):
             ex += jj - th
             if sum(abs(c) for c in k) == 1:
                 s1.append(jj / th)
+                Sn.append(abs(np.sum(ph)) ** 2 / len(m))
         u2 = 2 * ex / M ** 2
         T1 = np.sum(m[typ == 1] * np.sum(v[typ == 1] ** 2, axis=1)) / (3 * np.sum(typ == 1))
         T2 = np.sum(m[typ == 2] * np.sum(v[typ == 2] ** 2, axis=1)) / (3 * np.sum(typ == 2))
@@ -267,11 +275,16 @@ def flow(dump, N1):
         m2 = m[typ == 2][0]
         S1.append(sum(s1) / len(s1))
         dR.append(m1 * u2 / 3 / T1 - m2 * u2 / 3 / T2)
+        Fl.append(M * u2 / (3 * len(m) * (np.sum(m * np.sum(v * v, axis=1)) / (3 * len(m)))))
     n = len(S1)
     ms = sum(S1) / n
     md = sum(dR) / n
     es = math.sqrt(sum((x - ms) ** 2 for x in S1) / (n * (n - 1)))
     ed = math.sqrt(sum((x - md) ** 2 for x in dR) / (n * (n - 1)))
+    flow.S_nn = sum(Sn) / len(Sn)      # density structure factor of shell 1 (mean)
+    # the flows' share f of the kinetic energy (mean, standard error)
+    mf = sum(Fl) / n
+    flow.f = (mf, math.sqrt(sum((x - mf) ** 2 for x in Fl) / (n * (n - 1))))
     return ms, es, md, ed
 
 
@@ -306,9 +319,15 @@ def wfit(xs, ys, es):
 
 
 def combine(vals):
-    """runs (mean, err) -> mean of the run means, error sqrt(sum err^2)/n."""
+    """runs (mean, err) -> mean of the run means; error the larger of sqrt(sum err^2)/n (the runs'
+    batch errors) and the standard error of the run means (the batch errors miss the slow
+    long-wave flows; docs/enskog_md.md)."""
     n = len(vals)
-    return sum(v[0] for v in vals) / n, math.sqrt(sum(v[1] ** 2 for v in vals)) / n
+    m = sum(v[0] for v in vals) / n
+    e = math.sqrt(sum(v[1] ** 2 for v in vals)) / n
+    if n > 1:
+        e = max(e, math.sqrt(sum((v[0] - m) ** 2 for v in vals) / (n * (n - 1))))
+    return m, e
 
 
 def table(out):
@@ -326,21 +345,38 @@ def table(out):
             continue
         (r, re), (l, le), info, nb = run_stats(log)
         S, Se, dR, dRe = flow(os.path.join(out, t + ".dump"), N // 2)
-        runs.setdefault((mix, phi, tcnu, N), []).append(((r, re), (l, le), (S, Se), (dR, dRe)))
+        f, fe = flow.f
+        # flow-corrected: T_i minus m_i <u^2>/3 (first order in dR); lambda x (1 - f)^(-3/2) (the
+        # dissipation follows the thermal T, the measured T includes the flow energy)
+        rc = (r * (1 - dR), math.hypot(re * (1 - dR), r * dRe))
+        lc = (l * (1 - f) ** -1.5, math.hypot(le, l * 1.5 * fe) * (1 - f) ** -1.5)
+        runs.setdefault((mix, phi, tcnu, N), []).append(((r, re), (l, le), (S, Se), (dR, dRe), (flow.S_nn, 0.0), rc, lc, (f, fe)))
         lines.append("# %s\t%d\t%.5f +- %.5f\t%.5f +- %.5f\t%.3f +- %.3f\t%.5f +- %.5f" % (t, nb, r, re, l, le, S, Se, dR, dRe))
     res = []
+    verdicts = []
     res.append("# restitution of the contact model (two-particle test, phase mean): e = %.5f" % e)
-    res.append("mix\tphi\tN\ttcnu\tnseeds\tT1_T2\tT1_T2_err\tlambda\tlambda_err\tS_k1\tflow_dR")
+    res.append("# S_k1: long-wave current |j_k|^2 / sum m^2 v^2 (1 without velocity correlations), flow_dR: the shift of"
+               " T1/T1 - T2/T2 by the flows of the 13 longest waves, S_nn: density structure factor at k = 2 pi/L"
+               " (equilibrium hard spheres, Carnahan-Starling, k -> 0: %s)" % ", ".join(
+                   "%.3f at phi = %g" % ((1 - p) ** 4 / ((1 + 2 * p) ** 2 - p ** 3 * (4 - p)), p) for p in PHIS))
+    res.append("# flow_f: the flows' share of the kinetic energy (13 longest waves); *_fc: flow-corrected, T_i - m_i <u^2>/3"
+               " and lambda (1 - flow_f)^(-3/2)")
+    res.append("mix\tphi\tN\ttcnu\tnseeds\tT1_T2\tT1_T2_err\tlambda\tlambda_err\tS_k1\tflow_dR\tS_nn\tflow_f\tT1_T2_fc\tT1_T2_fc_err\tlambda_fc\tlambda_fc_err")
     for k in sorted(runs):
         c = runs[k]
         r = combine([x[0] for x in c])
         l = combine([x[1] for x in c])
         S = combine([x[2] for x in c])
         d = combine([x[3] for x in c])
-        res.append("%s\t%g\t%d\t%g\t%d\t%.5f\t%.5f\t%.5f\t%.5f\t%.3f\t%.5f" % (k[0], k[1], k[3], k[2], len(c), r[0], r[1], l[0], l[1], S[0], d[0]))
+        sn = sum(x[4][0] for x in c) / len(c)
+        fl = combine([x[7] for x in c])
+        rc = combine([x[5] for x in c])
+        lc = combine([x[6] for x in c])
+        res.append("%s\t%g\t%d\t%g\t%d\t%.5f\t%.5f\t%.5f\t%.5f\t%.3f\t%.5f\t%.3f\t%.5f\t%.5f\t%.5f\t%.5f\t%.5f" % (k[0], k[1], k[3], k[2], len(c), r[0], r[1], l[0], l[1], S[0], d[0], sn, fl[0], rc[0], rc[1], lc[0], lc[1]))
     res.append("")
-    res.append("# t_c -> 0: weighted straight line through the three t_c (N = %d); sys = |line - line through"
-               " the two smallest t_c| at t_c = 0; z = (MD - theory)/sqrt(err^2 + sys^2)" % (4 * NCELL ** 3))
+    res.append("# t_c -> 0: weighted straight line through the three t_c (N = %d), intercept MD0 +- err (statistical,"
+               " slope free); sys = |MD0 - weighted mean of the three| (what the extrapolation moved); chi2 of"
+               " the line (1 dof); z = (MD0 - theory)/err" % (4 * NCELL ** 3))
     res.append("mix\tphi\tquantity\tMD0\terr\tsys\tchi2\tM0\tz0\tM1\tz1\tM2\tz2")
     for mix, _, _ in MIXTURES:
         for phi in PHIS:
@@ -348,18 +384,43 @@ def table(out):
             if len(pts) < 3:
                 continue
             th = [theory(mix, phi, e, M) for M in (0, 1, 2)]
-            for qi, qn in ((0, "T1_T2"), (1, "lambda")):
+            for qi, qn, ti in ((0, "T1_T2", 0), (1, "lambda", 1), (5, "T1_T2_flowcorr", 0), (6, "lambda_flowcorr", 1)):
                 xs = [p[0] for p in pts]
                 vals = [combine([x[qi] for x in p[1]]) for p in pts]
                 a, ae, b, chi2 = wfit(xs, [v[0] for v in vals], [v[1] for v in vals])
-                a2, _, _, _ = wfit(xs[:2], [v[0] for v in vals[:2]], [v[1] for v in vals[:2]])
-                sys_ = abs(a - a2)
-                s = math.sqrt(ae ** 2 + sys_ ** 2)
+                # the t_c-independent alternative: the weighted mean of the three
+                w = [1 / v[1] ** 2 for v in vals]
+                c = sum(wi * v[0] for wi, v in zip(w, vals)) / sum(w)
+                sys_ = abs(a - c)
+                s = ae
                 row = "%s\t%g\t%s\t%.5f\t%.5f\t%.5f\t%.2f" % (mix, phi, qn, a, ae, sys_, chi2)
                 for t in th:
-                    row += "\t%.5f\t%+.1f" % (t[qi], (a - t[qi]) / s)
+                    row += "\t%.5f\t%+.1f" % (t[ti], (a - t[ti]) / s)
                 res.append(row)
-    text = "\n".join(lines + res) + "\n"
+                verdicts.append("RESULT md-hcs %s phi=%g %s: MD (t_c -> 0) %.5f +- %.5f (sys %.5f) vs Maxwellian %.5f "
+                                "(z %+.1f), first Sonine %.5f (z %+.1f)" % (mix, phi, qn, a, ae, sys_, th[0][ti],
+                                (a - th[0][ti]) / s, th[1][ti], (a - th[1][ti]) / s))
+    res.append("")
+    res.append("# low-density anchor: line through the two t_c (exact), error propagated")
+    res.append("mix\tphi\tquantity\tMD0\terr\tM0\tz0\tM1\tz1\tM2\tz2")
+    pts = [(tcnu, runs.get((mix, phi, tcnu, 4 * NCELL ** 3))) for mix, phi, tcnu in ANCHOR]
+    if all(p[1] for p in pts):
+        mix, phi = ANCHOR[0][0], ANCHOR[0][1]
+        th = [theory(mix, phi, e, M) for M in (0, 1, 2)]
+        (x1, c1), (x2, c2) = pts
+        for qi, qn in ((0, "T1_T2"), (1, "lambda")):
+            (y1, e1), (y2, e2) = combine([x[qi] for x in c1]), combine([x[qi] for x in c2])
+            a = (x2 * y1 - x1 * y2) / (x2 - x1)
+            ae = math.sqrt((x2 * e1) ** 2 + (x1 * e2) ** 2) / (x2 - x1)
+            row = "%s\t%g\t%s\t%.5f\t%.5f" % (mix, phi, qn, a, ae)
+            for t in th:
+                row += "\t%.5f\t%+.1f" % (t[qi], (a - t[qi]) / ae)
+            res.append(row)
+            z = (a - th[1][qi]) / ae
+            verdicts.append("%s md-hcs anchor %s phi=%g %s (seeds %s): MD %.5f +- %.5f vs first Sonine %.5f (|z| = %.2f)"
+                            % ("PASS" if abs(z) <= 3 else "FAIL", mix, phi, qn, ",".join(str(x) for x in SEEDS),
+                               a, ae, th[1][qi], abs(z)))
+    text = "\n".join(lines + res + [""] + verdicts) + "\n"
     with open(os.path.join(out, "md_hcs.tsv"), "w") as f:
         f.write(text)
     print(text, end="")
