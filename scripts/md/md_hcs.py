@@ -138,7 +138,7 @@ def e2(out):
     """restitution of the contact model: every pair type, two speeds, K phases of the step grid."""
     tc = 0.01
     eta, w0 = contact_params(tc, E_NOMINAL)
-    K = 8 if os.environ.get("QUICK") else 16
+    K = 16
     rows = []
     cases = [(1, 2, 4.0, 1.0, 1.0, tc), (1, 1, 4.0, 1.0, 1.0, tc), (2, 2, 4.0, 1.0, 1.0, tc),
              (1, 2, 8.0, 2.0, 1.0, tc), (1, 2, 4.0, 1.0, 3.0, tc), (1, 2, 4.0, 1.0, 1.0, tc / 7)]
