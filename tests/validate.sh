@@ -96,7 +96,7 @@ fi
 echo "tables in $out/"
 
 # 7. optional: granular MD (LAMMPS) of the dense HCS of a binary mixture against immix hcs
-#    (scripts/md_hcs.sh, docs/enskog_md.md; about 13 CPU minutes, QUICK: 5); one line and no
+#    (scripts/md_hcs.sh, docs/enskog_md.md; about 13 CPU minutes, QUICK: 4); one line and no
 #    check when LAMMPS is missing.  PASS/FAIL: the low-density anchor (phi = 0.05) within 3 sigma
 #    of first Sonine; RESULT lines: the dense points (MD - theory)/sigma, no verdict (they measure
 #    the beyond-Enskog deviations, docs/enskog_md.md)
