@@ -1,4 +1,4 @@
-/* Shared by the benchmark programs: CPU clocks and one run of a SPARTA deck. */
+/* Shared by the benchmark programs: CPU clocks, one run of a SPARTA deck, MFIX's GHD routines. */
 #ifndef IMMIX_BENCH_COMMON_H
 #define IMMIX_BENCH_COMMON_H
 #include <stdio.h>
@@ -45,5 +45,90 @@ static inline int SpartaRun(const char *bin, const char *deck, double *occurs, d
   *cpu = ChildrenCPU() - c0;
   snprintf(cmd, sizeof(cmd), "rm -rf %s", dir);
   return system(cmd) ? 1 : 0;
+}
+
+/* the load averages (1, 5, 15 min) of /proc/loadavg as text, "n/a" elsewhere */
+static inline void LoadAverage(char *buf, size_t len)
+{
+  FILE  *f = fopen("/proc/loadavg", "r");
+  double a = 0, b = 0, c = 0;
+  if (f && fscanf(f, "%lf %lf %lf", &a, &b, &c) == 3) snprintf(buf, len, "%.2f %.2f %.2f", a, b, c);
+  else snprintf(buf, len, "n/a");
+  if (f) fclose(f);
+}
+
+/* The GHD routines of MFIX (a source tree mfix with the .f files of model/GhdTheory, e.g. a checkout of
+   github.com/CurtinIDS/mfix), compiled unmodified with gfortran -O2 in a temporary folder dir
+   (char[64]) outside the repository and linked with our stubs and timing driver
+   docs/mfix/mfix_stubs.f90, docs/mfix/ghd_bench.f90 (run from the repository root); the list of
+   files is that of docs/mfix/README.md.  0 on success; on failure the build log's tail is
+   printed and dir removed. */
+static inline int MfixBuild(const char *mfix, char *dir)
+{
+  static const char *f[] = {"ghd", "chi_ij_GHD", "cooling_rate", "cooling_rate_tc", "pressure", "bulk_viscosity", "shear_viscosity", "thermal_diffusivity", "mass_mobility", "ordinary_diff", "thermal_conductivity", "thermal_mobility", "dufour_coeff"};
+  char   src[4096], cmd[16384], stubs[4096], drv[4096];
+  size_t k;
+  int    rc;
+  if (!realpath(mfix, src) || !realpath("docs/mfix/mfix_stubs.f90", stubs) || !realpath("docs/mfix/ghd_bench.f90", drv)) return 1;
+  strcpy(dir, "/tmp/immix-mfix-XXXXXX");
+  if (!mkdtemp(dir)) return 1;
+  k = (size_t)snprintf(cmd, sizeof(cmd), "cd %s && { gfortran -O2 -c '%s'", dir, stubs);
+  for (size_t i = 0; i < sizeof(f) / sizeof(f[0]) && k < sizeof(cmd); i++) k += (size_t)snprintf(cmd + k, sizeof(cmd) - k, " && gfortran -O2 -ffree-form -ffree-line-length-none -c '%s/model/GhdTheory/%s.f'", src, f[i]);
+  if (k < sizeof(cmd)) k += (size_t)snprintf(cmd + k, sizeof(cmd) - k, " && gfortran -O2 '%s' *.o -o ghd_bench; } > build.log 2>&1 || { tail -n 5 build.log; exit 1; }", drv);
+  if (k >= sizeof(cmd)) return 1;
+  rc = system(cmd);
+  if (rc) {
+    snprintf(cmd, sizeof(cmd), "rm -rf %s", dir);
+    if (system(cmd)) return 1;
+  }
+  return rc ? 1 : 0;
+}
+
+/* runs dir/ghd_bench mode cells (the built driver on a cells file, see ghd_bench.f90): MFIX's
+   evaluations per CPU second and CPU seconds of its timed pass, the checksum (sum of eta), the
+   outputs of its first ncheck cells (v[c*nv + q], nv = 6 + 2 s) and, mode same, the driver's
+   check against GHD_MODEL itself (verify, -1 if absent); 0 on success */
+static inline int MfixRun(const char *dir, const char *mode, const char *cells, int ncheck, int nv, double *rate, double *cpu, double *checksum, double *v, double *verify)
+{
+  char  cmd[4096], line[8192];
+  FILE *p;
+  int   got = 0;
+  *rate = *cpu = *checksum = 0;
+  *verify = -1;
+  snprintf(cmd, sizeof(cmd), "'%s/ghd_bench' %s '%s' 2>&1", dir, mode, cells);
+  p = popen(cmd, "r");
+  if (!p) return 1;
+  while (fgets(line, sizeof(line), p)) {
+    if (!strncmp(line, "mfix ", 5)) {
+      const char *c = strstr(line, " cpu "), *r = strstr(line, " rate "), *s = strstr(line, " checksum ");
+      if (c && r && s) {
+        *cpu = atof(c + 5);
+        *rate = atof(r + 6);
+        *checksum = atof(s + 10);
+      }
+    } else if (!strncmp(line, "cell ", 5)) {
+      char *e, *q = line + 5;
+      long  c = strtol(q, &e, 10);
+      if (c < 0 || c >= ncheck) continue;
+      q = e;
+      for (int i = 0; i < nv; i++) {
+        v[c * nv + i] = strtod(q, &e);
+        if (e == q) break;
+        q = e;
+        if (i == nv - 1) got++;
+      }
+    } else if (!strncmp(line, "verify ", 7)) *verify = atof(line + 7);
+    else fputs(line, stdout); /* anything else (an error of the driver) is shown */
+  }
+  if (pclose(p)) return 1;
+  return (*rate > 0 && got == ncheck) ? 0 : 1;
+}
+
+/* removes the folder of MfixBuild */
+static inline void MfixClean(const char *dir)
+{
+  char cmd[256];
+  snprintf(cmd, sizeof(cmd), "rm -rf %s", dir);
+  if (system(cmd)) fprintf(stderr, "could not remove %s\n", dir);
 }
 #endif
