@@ -86,16 +86,20 @@ static inline int MfixBuild(const char *mfix, char *dir)
 
 /* runs dir/ghd_bench mode cells (the built driver on a cells file, see ghd_bench.f90): MFIX's
    evaluations per CPU second and CPU seconds of its timed pass, the checksum (sum of eta), the
-   outputs of its first ncheck cells (v[c*nv + q], nv = 6 + 2 s) and, mode same, the driver's
-   check against GHD_MODEL itself (verify, -1 if absent); 0 on success */
-static inline int MfixRun(const char *dir, const char *mode, const char *cells, int ncheck, int nv, double *rate, double *cpu, double *checksum, double *v, double *verify)
+   outputs of the cells idx[0..ncheck-1] (0-based, ncheck <= 8; v[c*nv + q], nv = 6 + 2 s) and,
+   mode same, the driver's check against GHD_MODEL itself (verify, -1 if absent); 0 on success */
+static inline int MfixRun(const char *dir, const char *mode, const char *cells, int ncheck, const int *idx, int nv, double *rate, double *cpu, double *checksum, double *v, double *verify)
 {
-  char  cmd[4096], line[8192];
-  FILE *p;
-  int   got = 0;
+  char   cmd[4096], line[8192];
+  FILE  *p;
+  int    got = 0;
+  size_t k;
   *rate = *cpu = *checksum = 0;
   *verify = -1;
-  snprintf(cmd, sizeof(cmd), "'%s/ghd_bench' %s '%s' 2>&1", dir, mode, cells);
+  k = (size_t)snprintf(cmd, sizeof(cmd), "'%s/ghd_bench' %s '%s'", dir, mode, cells);
+  for (int c = 0; c < ncheck && k < sizeof(cmd); c++) k += (size_t)snprintf(cmd + k, sizeof(cmd) - k, " %d", idx[c]);
+  if (k < sizeof(cmd)) k += (size_t)snprintf(cmd + k, sizeof(cmd) - k, " 2>&1");
+  if (k >= sizeof(cmd)) return 1;
   p = popen(cmd, "r");
   if (!p) return 1;
   while (fgets(line, sizeof(line), p)) {
@@ -108,8 +112,10 @@ static inline int MfixRun(const char *dir, const char *mode, const char *cells, 
       }
     } else if (!strncmp(line, "cell ", 5)) {
       char *e, *q = line + 5;
-      long  c = strtol(q, &e, 10);
-      if (c < 0 || c >= ncheck) continue;
+      long  K = strtol(q, &e, 10);
+      int   c = 0;
+      while (c < ncheck && idx[c] != K) c++;
+      if (c == ncheck) continue;
       q = e;
       for (int i = 0; i < nv; i++) {
         v[c * nv + i] = strtod(q, &e);

@@ -18,8 +18,8 @@
    On immix's side: ImmixEnskogClosureEvaluate (everything in ImmixEnskogSI: p, eta, bulk, lambda,
    D^T_i, T_i, zeta0, zeta_U), the same second-pass timing.  -bench_mfix_rounds R (default 4)
    interleaved rounds immix, MFIX same, MFIX full; medians and ranges of the evaluations per CPU
-   second and of the ratios.  Before the timing, the outputs of the first 3 cells of both sides
-   are compared (p, eta, bulk, zeta0, T_i, D^T_i to 1e-8: docs/mfix/README.md; lambda only for one
+   second and of the ratios.  In the first round the outputs of 3 cells (the smallest phi, the
+   one nearest 0.25, the largest) of both sides are compared (p, eta, bulk, zeta0, T_i, D^T_i to 1e-8: docs/mfix/README.md; lambda only for one
    species, since MFIX's F_ij misprint changes the binary's: docs/enskog.md), and the sums of eta
    over all cells (1e-8; MFIX's pi differs from pi by 3e-10 relative); a failed comparison
    makes the program fail.  Without MFIX one line says how to set it.
@@ -117,17 +117,24 @@ static PetscErrorCode WriteCells(const Cells *c, const char *path)
 
 static double RelDiff(double a, double b) { return PetscAbsReal(a - b) / PetscMax(PetscAbsReal(b), 1e-300); }
 
-/* immix's outputs of the first NCHECK cells against MFIX's (v: p eta kappa lambda zeta0 zetaU T_i DT_i),
+static double PhiTotal(const Cells *c, PetscInt k)
+{
+  double f = 0;
+  for (PetscInt i = 0; i < c->s; i++) f += c->phi[k * c->s + i];
+  return f;
+}
+
+/* immix's outputs of the cells idx[0..NCHECK-1] against MFIX's (v: p eta kappa lambda zeta0 zetaU T_i DT_i),
    and the sums of eta over all cells (sum, msum); ok = PETSC_FALSE if p, eta, bulk, zeta0, T_i,
    D^T_i (binary), lambda (one species) or the sum of eta differ by more than 1e-8 */
-static PetscErrorCode Compare(const Cells *c, const double *v, double sum, double msum, PetscBool *ok)
+static PetscErrorCode Compare(const Cells *c, const int *idx, const double *v, double sum, double msum, PetscBool *ok)
 {
   const PetscInt s = c->s, nv = 6 + 2 * s;
   double         e[8] = {0}; /* p eta bulk zeta0 T_i DT_i lambda zetaU */
 
   PetscFunctionBegin;
   for (PetscInt k = 0; k < NCHECK; k++) {
-    const ImmixEnskogSI *o = &c->o[k];
+    const ImmixEnskogSI *o = &c->o[idx[k]];
     const double        *w = v + k * nv;
     e[0] = PetscMax(e[0], RelDiff(o->p, w[0]));
     e[1] = PetscMax(e[1], RelDiff(o->eta, w[1]));
@@ -140,8 +147,8 @@ static PetscErrorCode Compare(const Cells *c, const double *v, double sum, doubl
     e[7] = PetscMax(e[7], RelDiff(o->zetaU, w[5]));
   }
   *ok = (PetscBool)(e[0] < 1e-8 && e[1] < 1e-8 && e[2] < 1e-8 && e[3] < 1e-8 && e[4] < 1e-8 && e[5] < 1e-8 && (s > 1 || e[6] < 1e-8) && RelDiff(sum, msum) < 1e-8);
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix_check s %" PetscInt_FMT ", first %d cells, immix vs MFIX (same routines), largest relative difference: p %.2g eta %.2g bulk %.2g zeta0 %.2g T_i %.2g D^T_i %s%.2g lambda %.2g%s zeta_U %.2g: %s\n", s, NCHECK, e[0], e[1], e[2], e[3], e[4], s > 1 ? "" : "(0 both, not compared) ", e[5], e[6], s > 1 ? " (MFIX's F_ij misprint, not compared)" : "", e[7], *ok ? "agree to 1e-8" : "DISAGREE (more than 1e-8)"));
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix_check s %" PetscInt_FMT " cell 0: immix p %.10g Pa eta %.10g Pa s; MFIX p %.10g Pa eta %.10g Pa s; sum of eta over all %" PetscInt_FMT " cells immix %.12g MFIX %.12g (relative difference %.2g, must be < 1e-8)\n", s, (double)c->o[0].p, (double)c->o[0].eta, v[0], v[1], c->n, sum, msum, RelDiff(sum, msum)));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix_check s %" PetscInt_FMT ", cells %d %d %d (phi %.3g %.3g %.3g), immix vs MFIX (same routines), largest relative difference: p %.2g eta %.2g bulk %.2g zeta0 %.2g T_i %.2g D^T_i %s%.2g lambda %.2g%s zeta_U %.2g: %s\n", s, idx[0], idx[1], idx[2], PhiTotal(c, idx[0]), PhiTotal(c, idx[1]), PhiTotal(c, idx[2]), e[0], e[1], e[2], e[3], e[4], s > 1 ? "" : "(0 both, not compared) ", e[5], e[6], s > 1 ? " (MFIX's F_ij misprint, not compared)" : "", e[7], *ok ? "agree to 1e-8" : "DISAGREE (more than 1e-8)"));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix_check s %" PetscInt_FMT " cell %d (phi %.3g): immix p %.10g Pa eta %.10g Pa s; MFIX p %.10g Pa eta %.10g Pa s; sum of eta over all %" PetscInt_FMT " cells immix %.12g MFIX %.12g (relative difference %.2g, must be < 1e-8)\n", s, idx[NCHECK - 1], PhiTotal(c, idx[NCHECK - 1]), (double)c->o[idx[NCHECK - 1]].p, (double)c->o[idx[NCHECK - 1]].eta, v[(NCHECK - 1) * nv], v[(NCHECK - 1) * nv + 1], c->n, sum, msum, RelDiff(sum, msum)));
   PetscFunctionReturn(0);
 }
 
@@ -156,24 +163,30 @@ static void MedianRange(double *x, size_t n, double *med, double *lo, double *hi
 /* immix against MFIX's GHD routines on the cells of c, interleaved rounds */
 static PetscErrorCode AgainstMfix(const char *dir, Cells *c, const char *what, PetscInt rounds, PetscBool *ok)
 {
-  char     cells[256];
-  double   ri[64], rs[64], rf[64], qs[64], qf[64], v[NCHECK * 10], med[5], lo[5], hi[5];
+  char      cells[256];
+  double    ri[64], rs[64], rf[64], qs[64], qf[64], v[NCHECK * 10], med[5], lo[5], hi[5];
   const int nv = 6 + 2 * (int)c->s;
+  int       idx[NCHECK] = {0, 0, 0}; /* the cells compared: smallest phi, nearest 0.25, largest */
 
   PetscFunctionBegin;
+  for (PetscInt k = 0; k < c->n; k++) {
+    if (PhiTotal(c, k) < PhiTotal(c, idx[0])) idx[0] = (int)k;
+    if (PetscAbsReal(PhiTotal(c, k) - 0.25) < PetscAbsReal(PhiTotal(c, idx[1]) - 0.25)) idx[1] = (int)k;
+    if (PhiTotal(c, k) > PhiTotal(c, idx[2])) idx[2] = (int)k;
+  }
   PetscCall(PetscSNPrintf(cells, sizeof(cells), "%s/cells_%d.txt", dir, (int)c->s));
   PetscCall(WriteCells(c, cells));
   for (PetscInt r = 0; r < rounds; r++) {
     double cpu, wall, sum, mcpu, msum, verify, fcpu, fsum, fverify;
     PetscCall(ImmixPass(c, &cpu, &wall, &sum));
-    PetscCheck(!MfixRun(dir, "same", cells, NCHECK, nv, &rs[r], &mcpu, &msum, v, &verify), PETSC_COMM_SELF, PETSC_ERR_SYS, "MFIX driver %s/ghd_bench same did not run", dir);
+    PetscCheck(!MfixRun(dir, "same", cells, NCHECK, idx, nv, &rs[r], &mcpu, &msum, v, &verify), PETSC_COMM_SELF, PETSC_ERR_SYS, "MFIX driver %s/ghd_bench same did not run", dir);
     if (r == 0) {
-      PetscCall(Compare(c, v, sum, msum, ok));
+      PetscCall(Compare(c, idx, v, sum, msum, ok));
       if (c->s > 1) PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix_check s %" PetscInt_FMT ": the timed routines with the driver's set-up vs GHD_MODEL itself, largest relative difference %.2g\n", c->s, verify));
     }
     {
       double w[NCHECK * 10];
-      PetscCheck(!MfixRun(dir, "full", cells, NCHECK, nv, &rf[r], &fcpu, &fsum, w, &fverify), PETSC_COMM_SELF, PETSC_ERR_SYS, "MFIX driver %s/ghd_bench full did not run", dir);
+      PetscCheck(!MfixRun(dir, "full", cells, NCHECK, idx, nv, &rf[r], &fcpu, &fsum, w, &fverify), PETSC_COMM_SELF, PETSC_ERR_SYS, "MFIX driver %s/ghd_bench full did not run", dir);
     }
     ri[r] = c->n / cpu;
     qs[r] = ri[r] / rs[r];
@@ -185,7 +198,7 @@ static PetscErrorCode AgainstMfix(const char *dir, Cells *c, const char *what, P
   MedianRange(rf, (size_t)rounds, &med[2], &lo[2], &hi[2]);
   MedianRange(qs, (size_t)rounds, &med[3], &lo[3], &hi[3]);
   MedianRange(qf, (size_t)rounds, &med[4], &lo[4], &hi[4]);
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "enskog_vs_mfix %s (%" PetscInt_FMT " cells, %" PetscInt_FMT " interleaved rounds, median [range]): evaluations per CPU second immix %.3g [%.3g, %.3g], MFIX same routines %.3g [%.3g, %.3g], MFIX GHD_MODEL %.3g [%.3g, %.3g]; ratio immix/MFIX %.2f [%.2f, %.2f] (same routines), %.2f [%.2f, %.2f] (GHD_MODEL); goal faster than MFIX: %s\n", what, c->n, rounds, med[0], lo[0], hi[0], med[1], lo[1], hi[1], med[2], lo[2], hi[2], med[3], lo[3], hi[3], med[4], lo[4], hi[4], med[3] > 1 ? "met" : "not-met"));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "enskog_vs_mfix %s (%" PetscInt_FMT " cells, %" PetscInt_FMT " interleaved rounds, median [range]): evaluations per CPU second immix %.3g [%.3g, %.3g], MFIX same routines %.3g [%.3g, %.3g], MFIX GHD_MODEL %.3g [%.3g, %.3g]; ratio immix/MFIX %.2f [%.2f, %.2f] (same routines), %.2f [%.2f, %.2f] (GHD_MODEL); goal faster than MFIX: %s\n", what, c->n, rounds, med[0], lo[0], hi[0], med[1], lo[1], hi[1], med[2], lo[2], hi[2], med[3], lo[3], hi[3], med[4], lo[4], hi[4], !*ok ? "not-met (the outputs disagree: not like with like)" : med[3] > 1 ? "met" : "not-met"));
   PetscFunctionReturn(0);
 }
 

@@ -3,7 +3,7 @@
 ! Our code: it contains no MFIX code; it is linked, in a temporary folder outside the
 ! repository, against MFIX's unmodified routines and the stub modules of mfix_stubs.f90.
 !
-! Usage: ghd_bench same|full CELLS
+! Usage: ghd_bench same|full CELLS [K1 K2 ...]
 ! CELLS (written by bench_enskog): line 1 "s ncell"; line 2 the diameters sigma_i [m], the
 ! material densities rho_i [kg/m^3] and alpha_ij (upper triangle row by row); then one line
 ! per cell "phi_1 .. phi_s T" (volume fractions, granular temperature T in J).
@@ -26,26 +26,37 @@
 ! in bench_enskog) and times the second with cpu_time.
 !
 ! Output: "mfix MODE s S cells N cpu SECONDS rate EVALS_PER_CPU_SECOND checksum SUM_ETA", then
-! for the first 3 cells "cell K p eta kappa lambda zeta0 zetaU T_1..T_s DT_1..DT_s" (SI, %.17g),
+! for the cells K1 K2 ... (0-based; default 0 1 2; at most 8)
+! "cell K p eta kappa lambda zeta0 zetaU T_1..T_s DT_1..DT_s" (SI, %.17g),
 ! then (mode same, s >= 2) "verify MAXREL": the largest relative difference of these outputs from
 ! GHD_MODEL's own for those cells (the set-up lines above reproduce GHD_MODEL's).
 program ghd_bench
   use drag, only: F_GS
   implicit none
-  integer, parameter :: smax = 15, ncheck = 3
+  integer, parameter :: smax = 15
   double precision, parameter :: pi = 3.14159265358979323846d0      ! the caller's pi (masses)
   double precision, parameter :: pi_mfix = 3.14159265458979323846d0 ! the pi of GhdTheory/*.f
   character(len=16) :: mode
   character(len=4096) :: path
-  integer :: s, ncell, i, j, k, pass, u, ios
+  character(len=32) :: arg
+  integer :: s, ncell, i, j, k, pass, u, ios, ncheck, chk(8), c
   double precision :: sigma_i(smax), rho_i(smax), alpha(smax, smax), mi(smax)
   double precision, allocatable :: phi(:, :), T(:), out(:, :)
   double precision :: c0, c1, checksum, worst
   double precision :: v(6 + 2*smax), w(6 + 2*smax)
 
-  if (command_argument_count() /= 2) stop 'usage: ghd_bench same|full CELLS'
+  if (command_argument_count() < 2 .or. command_argument_count() > 10) &
+    stop 'usage: ghd_bench same|full CELLS [K1 .. K8]'
   call get_command_argument(1, mode)
   call get_command_argument(2, path)
+  ncheck = command_argument_count() - 2
+  chk(1:3) = [0, 1, 2]
+  do c = 1, ncheck
+    call get_command_argument(2 + c, arg)
+    read(arg, *, iostat=ios) chk(c)
+    if (ios /= 0) stop 'ghd_bench: a cell index K is an integer'
+  end do
+  if (ncheck == 0) ncheck = 3
   if (mode /= 'same' .and. mode /= 'full') stop 'ghd_bench: mode is same or full'
   open(newunit=u, file=trim(path), status='old', action='read', iostat=ios)
   if (ios /= 0) stop 'ghd_bench: cannot open the cells file'
@@ -83,7 +94,9 @@ program ghd_bench
   write(*, '(a,a,a,i0,a,i0,a,es12.5,a,es12.5,a,es23.16)') 'mfix ', trim(mode), ' s ', s, &
     ' cells ', ncell, ' cpu ', c1 - c0, ' rate ', ncell/max(c1 - c0, 1.d-9), ' checksum ', checksum
   worst = 0.d0
-  do k = 1, min(ncheck, ncell)
+  do c = 1, ncheck
+    k = chk(c) + 1
+    if (k < 1 .or. k > ncell) stop 'ghd_bench: a cell index K is outside 0 .. ncell-1'
     write(*, '(a,i0,*(1x,es25.17e3))') 'cell ', k - 1, out(:, k)
     if (mode == 'same' .and. s >= 2) then
       call cell_full(s, sigma_i, alpha, mi, phi(:, k), T(k), w(1:6 + 2*s))
