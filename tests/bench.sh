@@ -5,8 +5,8 @@
 # SPARTA on tests/sparta/in.hs_single_cell, bench_dsmc_spatial on in.mm_periodic_1d and
 # in.hs_periodic_1d, when SPARTA names its binary (SPARTA=/path/spa_serial); without it they
 # print the ratios to immix's homogeneous kernels only.  bench_enskog runs MFIX's GHD routines
-# side by side (built with gfortran in a temporary folder, docs/mfix/README.md) when MFIX names a
-# source tree of MFIX (MFIX=/path/to/mfix, with model/GhdTheory/*.f).
+# side by side when MFIX names the timing driver docs/mfix/ghd_bench.f90 linked with them, built
+# outside this repository (MFIX=/path/to/ghd_bench; docs/mfix/README.md sect. 7).
 cd "$(dirname "$0")/.." || exit 1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 status=0

@@ -1,4 +1,4 @@
-/* Shared by the benchmark programs: CPU clocks, one run of a SPARTA deck, MFIX's GHD routines. */
+/* Shared by the benchmark programs: CPU clocks, one run of a SPARTA deck, one run of the MFIX timing driver. */
 #ifndef IMMIX_BENCH_COMMON_H
 #define IMMIX_BENCH_COMMON_H
 #include <stdio.h>
@@ -57,38 +57,19 @@ static inline void LoadAverage(char *buf, size_t len)
   if (f) fclose(f);
 }
 
-/* The GHD routines of MFIX (a source tree mfix with the .f files of model/GhdTheory, e.g. a checkout of
-   github.com/CurtinIDS/mfix), compiled unmodified with gfortran -O2 in a temporary folder dir
-   (char[64]) outside the repository and linked with our stubs and timing driver
-   docs/mfix/mfix_stubs.f90, docs/mfix/ghd_bench.f90 (run from the repository root); the list of
-   files is that of docs/mfix/README.md.  0 on success; on failure the build log's tail is
-   printed and dir removed. */
-static inline int MfixBuild(const char *mfix, char *dir)
+/* a temporary folder dir (char[64]) for the cells file of the MFIX comparison; 0 on success */
+static inline int MfixTempDir(char *dir)
 {
-  static const char *f[] = {"ghd", "chi_ij_GHD", "cooling_rate", "cooling_rate_tc", "pressure", "bulk_viscosity", "shear_viscosity", "thermal_diffusivity", "mass_mobility", "ordinary_diff", "thermal_conductivity", "thermal_mobility", "dufour_coeff"};
-  char   src[4096], cmd[16384], stubs[4096], drv[4096];
-  size_t k;
-  int    rc;
-  if (!realpath(mfix, src) || !realpath("docs/mfix/mfix_stubs.f90", stubs) || !realpath("docs/mfix/ghd_bench.f90", drv)) return 1;
   strcpy(dir, "/tmp/immix-mfix-XXXXXX");
-  if (!mkdtemp(dir)) return 1;
-  k = (size_t)snprintf(cmd, sizeof(cmd), "cd %s && { gfortran -O2 -c '%s'", dir, stubs);
-  for (size_t i = 0; i < sizeof(f) / sizeof(f[0]) && k < sizeof(cmd); i++) k += (size_t)snprintf(cmd + k, sizeof(cmd) - k, " && gfortran -O2 -ffree-form -ffree-line-length-none -c '%s/model/GhdTheory/%s.f'", src, f[i]);
-  if (k < sizeof(cmd)) k += (size_t)snprintf(cmd + k, sizeof(cmd) - k, " && gfortran -O2 '%s' *.o -o ghd_bench; } > build.log 2>&1 || { tail -n 5 build.log; exit 1; }", drv);
-  if (k >= sizeof(cmd)) return 1;
-  rc = system(cmd);
-  if (rc) {
-    snprintf(cmd, sizeof(cmd), "rm -rf %s", dir);
-    if (system(cmd)) return 1;
-  }
-  return rc ? 1 : 0;
+  return mkdtemp(dir) ? 0 : 1;
 }
 
-/* runs dir/ghd_bench mode cells (the built driver on a cells file, see ghd_bench.f90): MFIX's
+/* runs the timing driver drv (docs/mfix/ghd_bench.f90 linked with MFIX's routines, built by the
+   user outside this repository) as `drv mode cells idx...` on a cells file: MFIX's
    evaluations per CPU second and CPU seconds of its timed pass, the checksum (sum of eta), the
    outputs of the cells idx[0..ncheck-1] (0-based, ncheck <= 8; v[c*nv + q], nv = 6 + 2 s) and,
    mode same, the driver's check against GHD_MODEL itself (verify, -1 if absent); 0 on success */
-static inline int MfixRun(const char *dir, const char *mode, const char *cells, int ncheck, const int *idx, int nv, double *rate, double *cpu, double *checksum, double *v, double *verify)
+static inline int MfixRun(const char *drv, const char *mode, const char *cells, int ncheck, const int *idx, int nv, double *rate, double *cpu, double *checksum, double *v, double *verify)
 {
   char   cmd[4096], line[8192];
   FILE  *p;
@@ -96,7 +77,7 @@ static inline int MfixRun(const char *dir, const char *mode, const char *cells, 
   size_t k;
   *rate = *cpu = *checksum = 0;
   *verify = -1;
-  k = (size_t)snprintf(cmd, sizeof(cmd), "'%s/ghd_bench' %s '%s'", dir, mode, cells);
+  k = (size_t)snprintf(cmd, sizeof(cmd), "'%s' %s '%s'", drv, mode, cells);
   for (int c = 0; c < ncheck && k < sizeof(cmd); c++) k += (size_t)snprintf(cmd + k, sizeof(cmd) - k, " %d", idx[c]);
   if (k < sizeof(cmd)) k += (size_t)snprintf(cmd + k, sizeof(cmd) - k, " 2>&1");
   if (k >= sizeof(cmd)) return 1;
@@ -130,7 +111,7 @@ static inline int MfixRun(const char *dir, const char *mode, const char *cells, 
   return (*rate > 0 && got == ncheck) ? 0 : 1;
 }
 
-/* removes the folder of MfixBuild */
+/* removes the folder of MfixTempDir */
 static inline void MfixClean(const char *dir)
 {
   char cmd[256];

@@ -5,10 +5,10 @@
    2500 and 1200 kg/m^3, restitution 0.8, 0.7, 0.9).  Goals (issue 18): >= 1e6 evaluations/s one
    species, >= 2e5 binary.  Option: -n N (cells, default 200000).
 
-   MFIX side by side (issue 18 item 5): when the environment variable MFIX names a source tree of
-   MFIX (the .f files of model/GhdTheory), MFIX's GHD routines are compiled unmodified with gfortran -O2 in a
-   temporary folder with our timing driver docs/mfix/ghd_bench.f90, and run on the same cells
-   (written to a file there from the arrays immix evaluates).  Timed on MFIX's side, per cell:
+   MFIX side by side (issue 18 item 5): when the environment variable MFIX names the timing
+   driver (our docs/mfix/ghd_bench.f90 linked with MFIX's unmodified GHD routines; built by the
+   user outside this repository, which keeps no code of MFIX and no recipe that builds it), it
+   runs on the same cells (written to a temporary file from the arrays immix evaluates).  Timed on MFIX's side, per cell:
      same: the routines for the coefficients immix's closure gives (p, eta, bulk viscosity, lambda,
            D^T_i, zeta0, zeta_U, T_i): chi_ij_GHD, cooling_rate (HCS Newton), cooling_rate_tc,
            pressure, bulk_viscosity, shear_viscosity, thermal_diffusivity, thermal_conductivity,
@@ -161,7 +161,7 @@ static void MedianRange(double *x, size_t n, double *med, double *lo, double *hi
 }
 
 /* immix against MFIX's GHD routines on the cells of c, interleaved rounds */
-static PetscErrorCode AgainstMfix(const char *dir, Cells *c, const char *what, PetscInt rounds, PetscBool *ok)
+static PetscErrorCode AgainstMfix(const char *drv, const char *dir, Cells *c, const char *what, PetscInt rounds, PetscBool *ok)
 {
   char      cells[256];
   double    ri[64], rs[64], rf[64], qs[64], qf[64], v[NCHECK * 10], med[5], lo[5], hi[5];
@@ -179,14 +179,14 @@ static PetscErrorCode AgainstMfix(const char *dir, Cells *c, const char *what, P
   for (PetscInt r = 0; r < rounds; r++) {
     double cpu, wall, sum, mcpu, msum, verify, fcpu, fsum, fverify;
     PetscCall(ImmixPass(c, &cpu, &wall, &sum));
-    PetscCheck(!MfixRun(dir, "same", cells, NCHECK, idx, nv, &rs[r], &mcpu, &msum, v, &verify), PETSC_COMM_SELF, PETSC_ERR_SYS, "MFIX driver %s/ghd_bench same did not run", dir);
+    PetscCheck(!MfixRun(drv, "same", cells, NCHECK, idx, nv, &rs[r], &mcpu, &msum, v, &verify), PETSC_COMM_SELF, PETSC_ERR_SYS, "MFIX driver %s same did not run", drv);
     if (r == 0) {
       PetscCall(Compare(c, idx, v, sum, msum, ok));
       if (c->s > 1) PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix_check s %" PetscInt_FMT ": the timed routines with the driver's set-up vs GHD_MODEL itself, largest relative difference %.2g\n", c->s, verify));
     }
     {
       double w[NCHECK * 10];
-      PetscCheck(!MfixRun(dir, "full", cells, NCHECK, idx, nv, &rf[r], &fcpu, &fsum, w, &fverify), PETSC_COMM_SELF, PETSC_ERR_SYS, "MFIX driver %s/ghd_bench full did not run", dir);
+      PetscCheck(!MfixRun(drv, "full", cells, NCHECK, idx, nv, &rf[r], &fcpu, &fsum, w, &fverify), PETSC_COMM_SELF, PETSC_ERR_SYS, "MFIX driver %s full did not run", drv);
     }
     ri[r] = c->n / cpu;
     qs[r] = ri[r] / rs[r];
@@ -219,18 +219,17 @@ int main(int argc, char **argv)
   PetscCall(Run(&one, "one species", 1e6));
   PetscCall(Run(&two, "binary", 2e5));
   if (mfix && *mfix) {
-    char dir[64], tree[4096], load0[64], load1[64];
-    PetscCall(PetscSNPrintf(tree, sizeof(tree), "%s/model/GhdTheory/ghd.f", mfix));
-    PetscCheck(access(tree, R_OK) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "MFIX = %s: no model/GhdTheory/ghd.f there (MFIX names a source tree of MFIX)", mfix);
-    PetscCheck(!MfixBuild(mfix, dir), PETSC_COMM_SELF, PETSC_ERR_SYS, "MFIX's GHD routines of %s did not build with gfortran (run from the repository root)", mfix);
+    char dir[64], load0[64], load1[64];
+    PetscCheck(access(mfix, X_OK) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "MFIX = %s: not an executable (MFIX names the timing driver docs/mfix/ghd_bench.f90 linked with MFIX's GHD routines, built outside this repository)", mfix);
+    PetscCheck(!MfixTempDir(dir), PETSC_COMM_SELF, PETSC_ERR_SYS, "cannot create a temporary folder for the cells file");
     LoadAverage(load0, sizeof(load0));
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix: %s/model/GhdTheory built with gfortran -O2 and docs/mfix/ghd_bench.f90 in %s; load average %s\n", mfix, dir, load0));
-    PetscCall(AgainstMfix(dir, &one, "one species", rounds, &ok1));
-    PetscCall(AgainstMfix(dir, &two, "binary", rounds, &ok2));
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix: driver %s; load average %s\n", mfix, load0));
+    PetscCall(AgainstMfix(mfix, dir, &one, "one species", rounds, &ok1));
+    PetscCall(AgainstMfix(mfix, dir, &two, "binary", rounds, &ok2));
     LoadAverage(load1, sizeof(load1));
     PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix: load average at the start %s, at the end %s\n", load0, load1));
     MfixClean(dir);
-  } else PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix: set MFIX to a source tree of MFIX (with model/GhdTheory/*.f, e.g. a checkout of github.com/CurtinIDS/mfix) for MFIX's GHD routines side by side (gfortran)\n"));
+  } else PetscCall(PetscPrintf(PETSC_COMM_SELF, "mfix: set MFIX to the timing driver (docs/mfix/ghd_bench.f90 linked with MFIX's GHD routines, built outside this repository) for MFIX side by side\n"));
   PetscCall(CellsDestroy(&one));
   PetscCall(CellsDestroy(&two));
   PetscCall(PetscFinalize());
