@@ -123,6 +123,31 @@ rows = table("spectrum", "-species 3 -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.8 -de
 same = len(rows) == len(sp["re"]) and all(float(r["re"]) == sp["re"][k] and float(r["im"]) == sp["im"][k] and int(r["degree"]) == sp["degree"][k]
                                           and int(r["ell"]) == sp["ell"][k] and (r["kind"] == "hydrodynamic") == sp["hydrodynamic"][k] for k, r in enumerate(rows))
 check("spectrum() = immix spectrum -species 3 -degree 4, %d modes, digit for digit" % len(sp["re"]), same)
+# spatial modes: the program's hydro table of immix spatial, row by row (ternary and binary,
+# both sectors); the NS columns "-" where not available are NaN here
+def num(v):
+    return float("nan") if v == "-" else float(v)
+
+
+for opts, args in (("-species 3 -masses 1,2,5 -x 0.2,0.3,0.5 -alpha 0.8", (3, [1, 2, 5], [0.2, 0.3, 0.5], 0.8)),
+                   ("-mu 2 -x1 1e-3 -alpha11 0.9 -alpha12 0.9 -alpha22 0.6 -d 2", (2, [2, 1], 1e-3, [0.9, 0.9, 0.6]))):
+    for sec in ("longitudinal", "transverse"):
+        kk = [0.0, 0.15, 0.3]
+        opts_d = opts if " -d " in opts else opts + " -d 3"
+        rows = table("spatial", "%s -spatial_degree 4 -spatial_sector %s -k_min 0 -k_max 0.3 -k_n 3 -table_digits 17" % (opts_d, sec))
+        r = immix.spatial(args[0], args[1], args[2], args[3], k=kk, degree=4, sector=sec)
+        flat = [(kk[j], r["mode"][j][h], r["re"][j, h], r["im"][j, h], r["ns_re"][j, h], r["ns_im"][j, h]) for j in range(3) for h in range(len(r["mode"][j]))]
+        same = len(rows) == len(flat) and all(float(w["k"]) == f[0] and w["mode"] == f[1] and float(w["re"]) == f[2] and float(w["im"]) == f[3]
+                                              and (num(w["ns_re"]) == f[4] or (np.isnan(f[4]) and w["ns_re"] == "-"))
+                                              and (num(w["ns_im"]) == f[5] or (np.isnan(f[5]) and w["ns_im"] == "-")) for w, f in zip(rows, flat))
+        check("spatial(%s, %s) = immix spatial %s, %d rows digit for digit" % (opts.split()[0], sec, sec, len(rows)), same)
+        check("spatial(%s, %s): re = s0 at k = 0" % (opts.split()[0], sec), np.allclose(r["re"][0], r["s0"][0], rtol=0, atol=1e-13))
+for bad, text in (({"sector": "full"}, "sector"), ({"k": [0.2, 0.1]}, "increasing"), ({"degree": 0}, "degree")):
+    try:
+        immix.spatial(3, [1, 2, 5], [0.2, 0.3, 0.5], 0.8, **dict({"k": [0.1]}, **bad))
+        check("spatial %s refused" % bad, False, "no error")
+    except immix.ImmixError as e:
+        check("spatial: bad argument refused: %s" % e, text in str(e) and "\n" not in str(e), str(e))
 # the DSMC: the program's statistics, digit for digit, with the same parameters and seed
 for c in ("maxwell", "hard_spheres"):
     ds = immix.dsmc(3, [1, 2, 5], [0.2, 0.3, 0.5], 0.8, N=3000, replicas=3, tau_equil=5, tau_sample=10, seed=21, collision=c)

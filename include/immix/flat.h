@@ -67,6 +67,21 @@ enum {
 int ImmixFlatSpectrumSize(int s, int degree);
 int ImmixFlatSpectrum(ImmixContext ctx, int d, int s, const double m[], const double x[], const double alpha_upper[], int degree, int maxmodes, int *nmodes, double re[], double im[], int info[]);
 int ImmixFlatDSMC(ImmixContext ctx, const char model[], int d, int s, const double m[], const double x[], const double alpha_upper[], const double sigma[], int N, int replicas, double tau_equil, double tau_sample, unsigned long seed, double out[]);
+/* the hydrodynamic modes of the linearised Boltzmann hierarchy of the plain IMM at nk
+   increasing wave numbers k[] (units 1/l, as `immix spatial`), truncation degree, sector 0
+   longitudinal / 1 transverse: nmodes[nk], code[nk MAXMODES] (0 diffusion, 1 density,
+   2 momentum, 3 temperature, 4 shear), out[nk MAXMODES NVALUES] (units nu; NS_* NaN where the
+   Navier-Stokes prediction is not available) */
+#define IMMIX_FLAT_SPATIAL_MAXMODES (16 + 8 + 1)
+enum {
+  IMMIX_FLAT_SPATIAL_RE = 0, /* eigenvalue of the truncated hierarchy, real part      */
+  IMMIX_FLAT_SPATIAL_IM,     /* imaginary part                                        */
+  IMMIX_FLAT_SPATIAL_S0,     /* exact k = 0 value                                     */
+  IMMIX_FLAT_SPATIAL_NS_RE,  /* Navier-Stokes eigenvalue (X.7), real part             */
+  IMMIX_FLAT_SPATIAL_NS_IM,  /* imaginary part                                        */
+  IMMIX_FLAT_SPATIAL_NVALUES
+};
+int ImmixFlatSpatialModes(ImmixContext ctx, int d, int s, const double m[], const double x[], const double alpha_upper[], int degree, int sector, int nk, const double k[], int nmodes[], int code[], double out[]);
 /* The Enskog (GHD, first Sonine, d = 3) closure for CFD codes in SI units (immix/enskog.h,
    docs/enskog.md): s solid species of diameters sigma[s] [m], material densities rho_s[s]
    [kg/m^3], restitution alpha_upper; ncell cells of volume fractions phi[ncell s] (cell-major)

@@ -19,7 +19,7 @@ import os
 
 import numpy as np
 
-__all__ = ["hcs", "transport", "spectrum", "dsmc", "ImmixError", "library_path"]
+__all__ = ["hcs", "transport", "spectrum", "spatial", "dsmc", "enskog_closure", "ImmixError", "library_path"]
 
 
 class ImmixError(RuntimeError):
@@ -73,6 +73,8 @@ _lib.ImmixFlatSpectrum.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, 
                                    _ip, _dp, _dp, _ip]
 _lib.ImmixFlatHCSMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip]
 _lib.ImmixFlatEnskogClosure.argtypes = [ctypes.c_void_p, ctypes.c_int, _dp, _dp, _dp, ctypes.c_int, _dp, _dp, _dp]
+_lib.ImmixFlatSpatialModes.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, ctypes.c_int, ctypes.c_int,
+                                       ctypes.c_int, _dp, _ip, _ip, _dp]
 _lib.ImmixFlatTransportMany.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_int, ctypes.c_int, _dp, _dp, _dp, _dp, _dp, _ip, _ip]
 
 _ctx = ctypes.c_void_p()
@@ -267,6 +269,44 @@ def spectrum(d, masses, x, alpha, degree=4):
     n, inf = nm.value, info.reshape(-1, 4)
     return {"re": re[:n], "im": im[:n], "degree": inf[:n, 0].copy(), "ell": inf[:n, 1].copy(),
             "hydrodynamic": inf[:n, 2] > 0, "multiplicity": inf[:n, 3].copy()}
+
+
+_SPATIAL_MAXMODES, _SPATIAL_NVALUES = 16 + 8 + 1, 5  # IMMIX_FLAT_SPATIAL_MAXMODES, _NVALUES (flat.h)
+_SPATIAL_NAMES = ("diffusion", "density", "momentum", "temperature", "shear")
+
+
+def spatial(d, masses, x, alpha, k, degree=4, sector="longitudinal"):
+    """Hydrodynamic modes of the linearised Boltzmann hierarchy at wave numbers k (plain IMM,
+    docs/spatial.md; the rows of `immix spatial`): k an increasing array of k l (units of the
+    inverse mean free path), moments of degree <= degree, sector "longitudinal" or "transverse".
+    Returns a dict: k (nk), mode (list of nk lists of labels), and arrays of shape (nk, nmodes):
+    re, im (units nu), s0 (exact k = 0 value), ns_re, ns_im (Navier-Stokes, NaN where that
+    prediction is not available)."""
+    dd = _dim(d)
+    s, m, xs, a = _points(masses, x, alpha)
+    if xs.shape[0] != 1:
+        raise ImmixError("spatial: one state point per call (x of shape (%d, %d) given)" % xs.shape)
+    q = _count(degree, "degree", 1, 14)
+    sectors = {"longitudinal": 0, "transverse": 1}
+    if sector not in sectors:
+        raise ImmixError("spatial: sector must be 'longitudinal' or 'transverse', got %r" % (sector,))
+    kk = np.ascontiguousarray(np.atleast_1d(np.asarray(k, dtype=float)))
+    if kk.ndim != 1 or kk.size < 1:
+        raise ImmixError("spatial: k must be a number or a 1-d array of wave numbers, got shape %s" % (kk.shape,))
+    nk = kk.size
+    nmodes = np.zeros(nk, dtype=np.intc)
+    code = np.full(nk * _SPATIAL_MAXMODES, -1, dtype=np.intc)
+    out = np.full(nk * _SPATIAL_MAXMODES * _SPATIAL_NVALUES, np.nan)
+    xk = np.ascontiguousarray(xs[0])
+    _check(_lib.ImmixFlatSpatialModes(_ctx, dd, s, _ptr(m), _ptr(xk), _ptr(a), q, sectors[sector], nk, _ptr(kk),
+                                      nmodes.ctypes.data_as(_ip), code.ctypes.data_as(_ip), _ptr(out)))
+    n = int(nmodes.max())
+    if int(nmodes.min()) != n:
+        raise ImmixError("spatial: the number of hydrodynamic modes changes with k (%d to %d)" % (int(nmodes.min()), n))
+    v = out.reshape(nk, _SPATIAL_MAXMODES, _SPATIAL_NVALUES)[:, :n, :]
+    c = code.reshape(nk, _SPATIAL_MAXMODES)[:, :n]
+    return {"k": kk, "mode": [[_SPATIAL_NAMES[i] for i in row] for row in c], "re": v[:, :, 0].copy(),
+            "im": v[:, :, 1].copy(), "s0": v[:, :, 2].copy(), "ns_re": v[:, :, 3].copy(), "ns_im": v[:, :, 4].copy()}
 
 
 def enskog_closure(sigma, rho_s, alpha, phi, T):

@@ -6,7 +6,12 @@
 #include <immix/collision.h>
 #include <immix/dsmc_multi.h>
 #include <immix/spectrum.h>
+#include <immix/spatial.h>
 #include <string.h>
+#include <math.h>
+
+/* the flat layout has room for every hydrodynamic mode of the object */
+typedef char FlatSpatialRoom[(IMMIX_FLAT_SPATIAL_MAXMODES >= IMMIX_SPATIAL_MAXHYDRO) ? 1 : -1];
 
 /* the flat layer's state, kept in the context: the message of the last failure (the
    error handler's ctx argument) and one transport solver reused over all calls */
@@ -625,6 +630,91 @@ int ImmixFlatSpectrum(ImmixContext ctx, int d, int s, const double m[], const do
   PetscFunctionBegin;
   PetscCall(FlatBegin(ctx));
   ierr = FlatSpectrum(ctx, d, s, m, x, a, degree, maxmodes, nmodes, re, im, info);
+  PetscCall(PetscPopErrorHandler());
+  return (int)ierr;
+}
+
+/* the hydrodynamic modes of ImmixSpatialHydroModes() in the flat layout */
+static PetscErrorCode FlatSpatial(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], int degree, int sector, int nk, const double k[], int nmodes[], int code[], double out[])
+{
+  static const char *const names[] = {"diffusion", "density", "momentum", "temperature", "shear"};
+  ImmixMixture       mix;
+  ImmixSpatial       sp = NULL;
+  ImmixSpatialHydro *hm = NULL;
+  PetscReal         *kk = NULL;
+  PetscErrorCode     ierr;
+
+  PetscFunctionBegin;
+  PetscCheck(sector == IMMIX_SPATIAL_LONGITUDINAL || sector == IMMIX_SPATIAL_TRANSVERSE, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial modes: sector %d must be 0 (longitudinal) or 1 (transverse); the full sector has no labelled modes", sector);
+  PetscCheck(nk >= 1, PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial modes: number of wave numbers %d must be >= 1", nk);
+  for (int j = 0; j < nk; j++) PetscCheck(k[j] >= 0 && PetscIsNormalReal(k[j] + 1) && (j == 0 || k[j] > k[j - 1]), PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "spatial modes: wave numbers must be finite, >= 0 and increasing (k[%d] = %g)", j, k[j]);
+  PetscCall(FlatMixture(ctx, d, s, m, x, a, &mix));
+  PetscCall(PetscMalloc2(nk, &hm, nk, &kk));
+  for (int j = 0; j < nk; j++) kk[j] = k[j];
+  ierr = ImmixSpatialCreate(PETSC_COMM_SELF, &sp);
+  if (!ierr) ierr = ImmixSpatialSetDegree(sp, degree);
+  if (!ierr) ierr = ImmixSpatialSetSector(sp, (ImmixSpatialSector)sector);
+  if (!ierr) ierr = ImmixSpatialSetState(sp, &mix);
+  if (!ierr) ierr = ImmixSpatialHydroModes(sp, nk, kk, hm);
+  for (int j = 0; !ierr && j < nk; j++) {
+    nmodes[j] = (int)hm[j].n;
+    for (PetscInt h = 0; h < hm[j].n; h++) {
+      double *v = out + ((size_t)j * IMMIX_FLAT_SPATIAL_MAXMODES + (size_t)h) * IMMIX_FLAT_SPATIAL_NVALUES;
+      int     c = -1;
+      for (int q = 0; q < 5; q++)
+        if (!strcmp(hm[j].name[h], names[q])) c = q;
+      code[j * IMMIX_FLAT_SPATIAL_MAXMODES + h] = c;
+      v[IMMIX_FLAT_SPATIAL_RE]    = hm[j].re[h];
+      v[IMMIX_FLAT_SPATIAL_IM]    = hm[j].im[h];
+      v[IMMIX_FLAT_SPATIAL_S0]    = hm[j].s0[h];
+      v[IMMIX_FLAT_SPATIAL_NS_RE] = hm[j].has_ns ? hm[j].ns_re[h] : NAN;
+      v[IMMIX_FLAT_SPATIAL_NS_IM] = hm[j].has_ns ? hm[j].ns_im[h] : NAN;
+    }
+  }
+  PetscCall(ImmixSpatialDestroy(&sp)); /* also on the error path */
+  PetscCall(PetscFree2(hm, kk));
+  PetscCall(ierr);
+  PetscFunctionReturn(0);
+}
+
+/*@C
+   ImmixFlatSpatialModes - the hydrodynamic modes of the linearised Boltzmann hierarchy at wave
+   numbers k (docs/spatial.md) with their Navier-Stokes prediction, for the bindings
+   (python/immix: immix.spatial)
+
+   Not collective
+
+   Input Parameters:
++  ctx, d, s, m, x, alpha_upper - as in ImmixFlatHCS() (the plain IMM)
+.  degree - truncation: moments of degree <= degree (1..14)
+.  sector - 0 longitudinal (diffusion, density, temperature, momentum), 1 transverse (shear)
+.  nk - number of wave numbers
+-  k - the wave numbers k l, increasing, >= 0 (units of the inverse mean free path, as
+       `immix spatial`)
+
+   Output Parameters:
++  nmodes - per wave number, the number of modes (<= IMMIX_FLAT_SPATIAL_MAXMODES)
+.  code - code[j IMMIX_FLAT_SPATIAL_MAXMODES + h]: 0 diffusion, 1 density, 2 momentum,
+          3 temperature, 4 shear (the label followed from k = 0)
+-  out - out[(j IMMIX_FLAT_SPATIAL_MAXMODES + h) IMMIX_FLAT_SPATIAL_NVALUES + q], q one of
+         IMMIX_FLAT_SPATIAL_RE ... NS_IM (units nu; NS_RE and NS_IM are NaN where the
+         Navier-Stokes prediction is not available, e.g. a diverging coefficient)
+
+   Notes:
+   The rows of `immix spatial -spatial_table hydro`: the same object (ImmixSpatial) and the same
+   continuation from k = 0.
+
+   Errors: PETSC_ERR_USER_INPUT for a bad sector, degree, or wave numbers not increasing
+
+.seealso: ImmixSpatialHydroModes(), ImmixFlatSpectrum()
+@*/
+int ImmixFlatSpatialModes(ImmixContext ctx, int d, int s, const double m[], const double x[], const double a[], int degree, int sector, int nk, const double k[], int nmodes[], int code[], double out[])
+{
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(FlatBegin(ctx));
+  ierr = FlatSpatial(ctx, d, s, m, x, a, degree, sector, nk, k, nmodes, code, out);
   PetscCall(PetscPopErrorHandler());
   return (int)ierr;
 }
