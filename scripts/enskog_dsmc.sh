@@ -12,12 +12,16 @@
 # Four independent runs per point (seeds S..S+R-1, S = 1, 1001, 2001, 3001), combined: mean of
 # the run means, error sqrt(sum err_k^2)/4.  Prints markdown tables.  ENSKOG_N, ENSKOG_R,
 # ENSKOG_TAU, ENSKOG_EQUIL, ENSKOG_PHI, ENSKOG_MIX (table 1; table 2 uses it with
-# -diameters 1,1) override the defaults.
+# -diameters 1,1), ENSKOG_DIAM (table 1's diameters, default 2,1) override the defaults;
+# ENSKOG_TABLE2=0 skips table 2.  E.g. the ES-1/ES-2 binary at phi = 0.4 (docs/enskog.md part 3):
+#   ENSKOG_PHI=0.4 ENSKOG_DIAM=1.5,1 ENSKOG_TABLE2=0 ENSKOG_MIX='-d 3 -mu 2 -x1 0.5 -alpha 0.7
+#   -collision hard_spheres' sh scripts/enskog_dsmc.sh
 cd "$(dirname "$0")/.." || exit 1
 B=${IMMIX_BIN:-bin/immix}
 N=${ENSKOG_N:-20000}; R=${ENSKOG_R:-4}; TAU=${ENSKOG_TAU:-100}; EQ=${ENSKOG_EQUIL:-10}
 PHIS=${ENSKOG_PHI:-0 0.1 0.25 0.4}
 MIX=${ENSKOG_MIX:--d 3 -mu 2 -x1 0.5 -alpha 0.8 -collision hard_spheres}
+DIAM=${ENSKOG_DIAM:-2,1}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 col() { awk -F'\t' -v c="$2" '/^#/ {next} !h {for (i = 1; i <= NF; i++) if ($i == c) k = i; h = 1; next} {print $k}' "$1"; }
 # point DIAMETERS PHI: one line "phi chi11 chi12 chi22 p | T1 eT1 T2 lam elam a2_1 ea2_1 (per run) | T1 T2 lam (M=0) | T1 T2 lam (M=1)"
@@ -33,10 +37,10 @@ point() {
   for M in 0 1; do for c in T_1 T_2 lambda a2_1; do line="$line $(col "$tmp/h$M.tsv" $c)"; done; done
   echo "$line"
 }
-for phi in $PHIS; do point 2,1 "$phi"; done > "$tmp/t1"
-for phi in $PHIS; do point 1,1 "$phi"; done > "$tmp/t2"
+for phi in $PHIS; do point "$DIAM" "$phi"; done > "$tmp/t1"
+if [ "${ENSKOG_TABLE2:-1}" != 0 ]; then for phi in $PHIS; do point 1,1 "$phi"; done; fi > "$tmp/t2"
 echo "N = $N, $R replicas x 4 seeds (1, 1001, 2001, 3001 + r), tau $EQ + $TAU (unit 1/nu_HS), $MIX"
-/usr/bin/python3 - "$tmp/t1" "$tmp/t2" <<'PY'
+/usr/bin/python3 - "$tmp/t1" "$tmp/t2" "$DIAM" <<'PY'
 import sys, math
 def load(path):
     out = []
@@ -58,7 +62,8 @@ def load(path):
     return out
 t1, t2 = load(sys.argv[1]), load(sys.argv[2])
 z = lambda v, e, t: "%+.1f" % ((v - t) / e)
-print("\nTable 1: sigma_1/sigma_2 = 2.  (z) = (DSMC - theory)/sigma; res = DSMC/M1 - 1 in units of 1e-3\n")
+dm = [float(x) for x in sys.argv[3].split(",")]
+print("\nTable 1: sigma_1/sigma_2 = %g.  (z) = (DSMC - theory)/sigma; res = DSMC/M1 - 1 in units of 1e-3\n" % (dm[0] / dm[1]))
 print("| phi | chi_11 | chi_12 | chi_22 | p/(nT) DSMC (virial) | E.3 at M=1 (z) | E.3 at DSMC T_i (z) | T1/T2 DSMC | M=0 (z) | M=1 (z) | res | lambda DSMC | M=0 (z) | M=1 (z) | res | a2_1 DSMC | a2_1 M=1 |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for r in t1:
@@ -68,6 +73,8 @@ for r in t1:
         r['phi'], *r['c'], r['pd'], r['epd'], r['p'], zp, r['pT'], zT, r['g'], r['eg'], r['g0'], z(r['g'], r['eg'], r['g0']), r['g1'], z(r['g'], r['eg'], r['g1']),
         1e3 * (r['g'] / r['g1'] - 1), 1e3 * r['eg'] / r['g1'], r['lam'], r['elam'], r['l0'], z(r['lam'], r['elam'], r['l0']),
         r['l1'], z(r['lam'], r['elam'], r['l1']), 1e3 * (r['lam'] / r['l1'] - 1), 1e3 * r['elam'] / abs(r['l1']), r['a2'], r['ea2'], r['a21']))
+if not t2:
+    sys.exit(0)
 b = t2[0]
 print("\nTable 2: equal diameters (chi_ij = chi for all pairs), DSMC at phi against the DSMC at phi = 0; (z) = difference/sigma\n")
 print("| phi | chi | T1/T2 DSMC | T1/T2 (phi = 0) (z) | lambda DSMC | lambda/chi | lambda(phi = 0) (z) | a2_1 DSMC | a2_1 (phi = 0) (z) | lambda M=1 |")
