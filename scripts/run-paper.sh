@@ -27,7 +27,7 @@ for g in scripts/plots/fig*.gp; do
   [ -e "$g" ] && plot "$g" "$(basename "$g" .gp)"
 done
 # ESMC vs theory (docs/enskog.md part 3): drawn from the stored table docs/enskog/esmc.tsv, which
-# sh scripts/enskog_usf.sh regenerates (about 30 min; make run does not rerun the DSMC)
+# sh scripts/enskog_usf.sh regenerates (about 25 min; make run does not rerun the DSMC)
 [ -s docs/enskog/esmc.tsv ] && plot scripts/plots/esmc.gp esmc "tsv='docs/enskog/esmc.tsv'"
 for name in spectrum-fig2 spectrum-fig3; do
   [ -s "$out/$name.tsv" ] && plot scripts/plots/spectrum.gp "$name" "name='$name'"
