@@ -95,18 +95,8 @@ PetscErrorCode ImmixCollisionRegisterAll(void)
 /* the registered names, "a, b, c" (for error messages) */
 static PetscErrorCode TypeNames(char names[], size_t len)
 {
-  const char **list = NULL;
-  int          n    = 0;
-
   PetscFunctionBegin;
-  names[0] = 0;
-  PetscCall(PetscFunctionListGet(ImmixCollisionList, &list, &n));
-  for (int k = 0; k < n; k++) {
-    if (!list[k] || !list[k][0]) continue; /* skip empty entries of the list */
-    if (names[0]) PetscCall(PetscStrlcat(names, ", ", len));
-    PetscCall(PetscStrlcat(names, list[k], len));
-  }
-  PetscCall(PetscFree(list));
+  PetscCall(ImmixFunctionListNames(ImmixCollisionList, NULL, names, len));
   PetscFunctionReturn(0);
 }
 

@@ -21,4 +21,8 @@ struct _ImmixNoOps {
     } \
   } while (0)
 
+/* "a, b, c" of the names registered in list (for one-line error messages); label(name, buf,
+   len), when given, writes the text that stands for a name (e.g. "bmcsl (d = 3)") */
+PetscErrorCode ImmixFunctionListNames(PetscFunctionList list, PetscErrorCode (*label)(const char name[], char buf[], size_t len), char names[], size_t len);
+
 #endif

@@ -5,6 +5,7 @@
    lists the events (ImmixHCSSolve, ImmixTransportSolve, ...) and the objects per class.
 */
 #include <immix/sys.h>
+#include "immiximpl.h"
 
 PetscClassId  IMMIX_COLLISION_CLASSID, IMMIX_HCS_CLASSID, IMMIX_TRANSPORT_CLASSID, IMMIX_SPECTRUM_CLASSID, IMMIX_SPATIAL_CLASSID, IMMIX_DSMC_CLASSID;
 PetscLogEvent IMMIX_HCS_Solve, IMMIX_TRANSPORT_Solve, IMMIX_SPECTRUM_Solve, IMMIX_SPATIAL_Solve, IMMIX_DSMC_Run;
@@ -50,5 +51,26 @@ PetscErrorCode ImmixInitializePackage(void)
   PetscCall(PetscLogEventRegister("ImmixSpatialSolve", IMMIX_SPATIAL_CLASSID, &IMMIX_SPATIAL_Solve));
   PetscCall(PetscLogEventRegister("ImmixDSMCRun", IMMIX_DSMC_CLASSID, &IMMIX_DSMC_Run));
   PetscCall(PetscRegisterFinalize(ImmixFinalizePackage));
+  PetscFunctionReturn(0);
+}
+
+/* the names of a registry's list, for error messages (src/core/immiximpl.h) */
+PetscErrorCode ImmixFunctionListNames(PetscFunctionList list, PetscErrorCode (*label)(const char name[], char buf[], size_t len), char names[], size_t len)
+{
+  const char **all = NULL;
+  int          n   = 0;
+
+  PetscFunctionBegin;
+  names[0] = 0;
+  PetscCall(PetscFunctionListGet(list, &all, &n));
+  for (int k = 0; k < n; k++) {
+    char one[96];
+    if (!all[k] || !all[k][0]) continue; /* skip empty entries of the list */
+    if (label) PetscCall((*label)(all[k], one, sizeof(one)));
+    else PetscCall(PetscStrncpy(one, all[k], sizeof(one)));
+    if (names[0]) PetscCall(PetscStrlcat(names, ", ", len));
+    PetscCall(PetscStrlcat(names, one, len));
+  }
+  PetscCall(PetscFree(all));
   PetscFunctionReturn(0);
 }

@@ -5,6 +5,7 @@
    state.
 */
 #include <immix/rdf.h>
+#include "immiximpl.h"
 #include <gsl/gsl_sf_gamma.h>
 #include <string.h>
 
@@ -108,27 +109,24 @@ PetscErrorCode ImmixRDFRegister(const char name[], PetscErrorCode (*create)(Immi
   PetscFunctionReturn(0);
 }
 
-/* "name (d = D), ..." of the registered types, for error messages */
-static PetscErrorCode TypeNames(char names[], size_t len)
+/* "name (d = D)" of a registered type, for error messages */
+static PetscErrorCode TypeLabel(const char name[], char buf[], size_t len)
 {
-  const char **list = NULL;
-  int          n    = 0;
+  PetscErrorCode (*create)(ImmixRDFOps *) = NULL;
+  ImmixRDFOps ops;
 
   PetscFunctionBegin;
-  names[0] = 0;
-  PetscCall(PetscFunctionListGet(ImmixRDFList, &list, &n));
-  for (int k = 0; k < n; k++) {
-    PetscErrorCode (*create)(ImmixRDFOps *) = NULL;
-    ImmixRDFOps ops;
-    char        one[96];
-    if (!list[k] || !list[k][0]) continue;
-    PetscCall(PetscFunctionListFind(ImmixRDFList, list[k], &create));
-    PetscCall(PetscMemzero(&ops, sizeof(ops)));
-    if (create) PetscCall((*create)(&ops));
-    PetscCall(PetscSNPrintf(one, sizeof(one), "%s%s (d = %" PetscInt_FMT ")", names[0] ? ", " : "", list[k], ops.d));
-    PetscCall(PetscStrlcat(names, one, len));
-  }
-  PetscCall(PetscFree(list));
+  PetscCall(PetscFunctionListFind(ImmixRDFList, name, &create));
+  PetscCall(PetscMemzero(&ops, sizeof(ops)));
+  if (create) PetscCall((*create)(&ops));
+  PetscCall(PetscSNPrintf(buf, len, "%s (d = %" PetscInt_FMT ")", name, ops.d));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode TypeNames(char names[], size_t len)
+{
+  PetscFunctionBegin;
+  PetscCall(ImmixFunctionListNames(ImmixRDFList, TypeLabel, names, len));
   PetscFunctionReturn(0);
 }
 
